@@ -1,0 +1,71 @@
+cmake_minimum_required(VERSION 3.25)
+project(orient VERSION 0.1.0 DESCRIPTION "3D orientation: representations, conversions, interpolation"
+        LANGUAGES CXX)
+
+include(GNUInstallDirs)
+include(CMakePackageConfigHelpers)
+
+option(ORIENT_BUILD_TESTS "Build orient's tests" ${PROJECT_IS_TOP_LEVEL})
+option(ORIENT_BUILD_TOOLS "Build the orient command-line tool" ${PROJECT_IS_TOP_LEVEL})
+option(ORIENT_BUILD_EXAMPLES "Build the examples" ${PROJECT_IS_TOP_LEVEL})
+option(ORIENT_WERROR "Treat warnings in orient's own code as errors" OFF)
+option(ORIENT_CHECKED "Check documented preconditions with ORIENT_ASSERT" OFF)
+
+if(NOT CMAKE_CXX_STANDARD)
+  set(CMAKE_CXX_STANDARD 20)
+endif()
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+
+# Strict warnings for orient's own targets only (never propagated to users).
+add_library(orient_warnings INTERFACE)
+target_compile_options(orient_warnings INTERFACE
+  -Wall -Wextra -Wpedantic -Wshadow -Wconversion -Wsign-conversion -Wold-style-cast
+  -Wnon-virtual-dtor -Woverloaded-virtual -Wnull-dereference -Wimplicit-fallthrough
+  $<$<BOOL:${ORIENT_WERROR}>:-Werror>)
+
+configure_file(cmake/version.hpp.in ${PROJECT_BINARY_DIR}/include/orient/version.hpp @ONLY)
+
+add_library(orient
+  src/axis_angle.cpp
+  src/construct.cpp
+  src/euler.cpp
+  src/interpolate.cpp
+  src/quat.cpp
+  src/rotation_matrix.cpp)
+add_library(orient::orient ALIAS orient)
+target_compile_features(orient PUBLIC cxx_std_20)
+target_include_directories(orient PUBLIC
+  $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include>
+  $<BUILD_INTERFACE:${PROJECT_BINARY_DIR}/include>
+  $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
+target_link_libraries(orient PRIVATE $<BUILD_INTERFACE:orient_warnings>)
+target_compile_definitions(orient PUBLIC $<$<BOOL:${ORIENT_CHECKED}>:ORIENT_CHECKED>)
+set_target_properties(orient PROPERTIES VERSION ${PROJECT_VERSION} SOVERSION ${PROJECT_VERSION_MAJOR}
+                                        POSITION_INDEPENDENT_CODE ON)
+
+if(ORIENT_BUILD_TOOLS)
+  add_subdirectory(tools/orient)
+endif()
+if(ORIENT_BUILD_EXAMPLES)
+  add_subdirectory(examples)
+endif()
+if(ORIENT_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()
+
+# Installation and the CMake package: find_package(orient CONFIG REQUIRED) → orient::orient.
+install(TARGETS orient EXPORT orientTargets
+  ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
+  LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}
+  RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+install(DIRECTORY include/orient DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+install(FILES ${PROJECT_BINARY_DIR}/include/orient/version.hpp DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/orient)
+set(ORIENT_CMAKE_DIR ${CMAKE_INSTALL_LIBDIR}/cmake/orient)
+install(EXPORT orientTargets NAMESPACE orient:: DESTINATION ${ORIENT_CMAKE_DIR})
+configure_package_config_file(cmake/orientConfig.cmake.in ${PROJECT_BINARY_DIR}/orientConfig.cmake
+  INSTALL_DESTINATION ${ORIENT_CMAKE_DIR})
+write_basic_package_version_file(${PROJECT_BINARY_DIR}/orientConfigVersion.cmake COMPATIBILITY SameMinorVersion)
+install(FILES ${PROJECT_BINARY_DIR}/orientConfig.cmake ${PROJECT_BINARY_DIR}/orientConfigVersion.cmake
+  DESTINATION ${ORIENT_CMAKE_DIR})

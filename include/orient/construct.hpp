@@ -1,0 +1,36 @@
+#pragma once
+/// \file construct.hpp
+/// Building rotations from geometry, and splitting them: shortest arc between two vectors,
+/// swing–twist decomposition.
+
+#include <orient/quat.hpp>
+#include <orient/vec3.hpp>
+
+#include <concepts>
+
+namespace orient {
+
+/// The shortest-arc rotation taking the direction of `from` to the direction of `to`
+/// (neither needs unit length). Angle `atan2(|a × b|, a · b)`, so it is accurate for
+/// nearly parallel and nearly antiparallel inputs. Exactly antiparallel inputs give a
+/// rotation by π about an axis perpendicular to `from` (deterministic: the coordinate axis
+/// least aligned with `from`, crossed with it). A zero or non-finite input gives NaN.
+template <std::floating_point T>
+[[nodiscard]] Quat<T> from_two_vectors(const Vec3<T>& from, const Vec3<T>& to) noexcept;
+
+/// `q == swing * twist`, where `twist` rotates about the axis and `swing` about an axis
+/// perpendicular to it.
+template <std::floating_point T>
+struct SwingTwist {
+    Quat<T> swing;
+    Quat<T> twist;
+};
+
+/// Swing–twist decomposition of unit quaternion `q` about unit `axis`: `twist` is the
+/// normalised projection of `q` onto the rotations about `axis`, `swing = q · twist⁻¹`.
+/// When `q` turns `axis` by exactly π the twist is undefined and identity is returned.
+/// `twist` has `w ≥ 0` (angle in [−π, π]).
+template <std::floating_point T>
+[[nodiscard]] SwingTwist<T> swing_twist(const Quat<T>& q, const Vec3<T>& axis) noexcept;
+
+}  // namespace orient

@@ -1,0 +1,138 @@
+#pragma once
+/// \file euler.hpp
+/// Euler angles in all 24 conventions: 12 axis sequences, each intrinsic or extrinsic.
+///
+/// String form (as scipy): upper case is intrinsic (rotating axes), lower case extrinsic
+/// (fixed axes). Intrinsic `XYZ(a, b, c)` is `Rx(a) Ry(b) Rz(c)`; extrinsic `xyz(a, b, c)`
+/// is `Rz(c) Ry(b) Rx(a)`; so `XYZ(a, b, c) == zyx(c, b, a)`. Angles in radians.
+
+#include <orient/mat3.hpp>
+#include <orient/quat.hpp>
+#include <orient/result.hpp>
+
+#include <array>
+#include <concepts>
+#include <string>
+#include <string_view>
+
+namespace orient {
+
+enum class Axis : unsigned char { x = 0, y = 1, z = 2 };
+
+/// Intrinsic: each rotation about an axis of the frame the previous ones moved.
+/// Extrinsic: each rotation about an axis of the fixed (world) frame.
+enum class Frame : unsigned char { intrinsic, extrinsic };
+
+/// An Euler convention: three axes, in the order they are written, and the frame.
+/// Euler orders are data; one table-driven implementation serves all 24.
+struct EulerOrder {
+    Axis first = Axis::z, second = Axis::y, third = Axis::x;
+    Frame frame = Frame::intrinsic;
+
+    /// Proper Euler (first axis repeated, `ZXZ`) rather than Tait–Bryan (`ZYX`).
+    [[nodiscard]] constexpr bool is_proper() const noexcept { return first == third; }
+    /// Consecutive axes differ (the only requirement of a valid sequence).
+    [[nodiscard]] constexpr bool is_valid() const noexcept { return first != second && second != third; }
+    [[nodiscard]] constexpr Axis axis(int i) const noexcept { return i == 0 ? first : (i == 1 ? second : third); }
+
+    friend constexpr bool operator==(const EulerOrder&, const EulerOrder&) = default;
+};
+
+/// Parses `"ZYX"` (intrinsic) or `"zyx"` (extrinsic). Errors name the problem: wrong length,
+/// a letter other than x/y/z, mixed case, or repeated consecutive axes (`"XXY"`). The
+/// error's `column` is the 1-based position of the offending character, when there is one.
+[[nodiscard]] Result<EulerOrder> parse_euler_order(std::string_view text);
+
+/// `"ZYX"` for intrinsic, `"zyx"` for extrinsic.
+[[nodiscard]] std::string to_string(EulerOrder order);
+
+/// The same axis sequence reversed, in the other frame: the convention that describes the
+/// same rotations with the angles reversed (`XYZ` ↔ `zyx`).
+[[nodiscard]] constexpr EulerOrder reversed(EulerOrder o) noexcept {
+    return {o.third, o.second, o.first, o.frame == Frame::intrinsic ? Frame::extrinsic : Frame::intrinsic};
+}
+
+namespace euler_order {
+namespace detail {
+constexpr std::array<EulerOrder, 24> make_all() noexcept {
+    std::array<EulerOrder, 24> all{};
+    constexpr Axis seq[12][3] = {
+        {Axis::x, Axis::y, Axis::z}, {Axis::x, Axis::z, Axis::y}, {Axis::y, Axis::x, Axis::z},
+        {Axis::y, Axis::z, Axis::x}, {Axis::z, Axis::x, Axis::y}, {Axis::z, Axis::y, Axis::x},
+        {Axis::x, Axis::y, Axis::x}, {Axis::x, Axis::z, Axis::x}, {Axis::y, Axis::x, Axis::y},
+        {Axis::y, Axis::z, Axis::y}, {Axis::z, Axis::x, Axis::z}, {Axis::z, Axis::y, Axis::z}};
+    unsigned n = 0;
+    for (Frame f : {Frame::intrinsic, Frame::extrinsic})
+        for (const auto& s : seq) all[n++] = EulerOrder{s[0], s[1], s[2], f};
+    return all;
+}
+}  // namespace detail
+
+/// All 24 conventions: the 6 Tait–Bryan then the 6 proper sequences, intrinsic then extrinsic.
+inline constexpr std::array<EulerOrder, 24> all = detail::make_all();
+
+inline constexpr EulerOrder XYZ{Axis::x, Axis::y, Axis::z, Frame::intrinsic};
+inline constexpr EulerOrder ZYX{Axis::z, Axis::y, Axis::x, Frame::intrinsic};
+inline constexpr EulerOrder ZXY{Axis::z, Axis::x, Axis::y, Frame::intrinsic};
+inline constexpr EulerOrder ZXZ{Axis::z, Axis::x, Axis::z, Frame::intrinsic};
+inline constexpr EulerOrder ZYZ{Axis::z, Axis::y, Axis::z, Frame::intrinsic};
+inline constexpr EulerOrder xyz{Axis::x, Axis::y, Axis::z, Frame::extrinsic};
+inline constexpr EulerOrder zyx{Axis::z, Axis::y, Axis::x, Frame::extrinsic};
+}  // namespace euler_order
+
+/// Three angles (radians) and the convention they are written in: `angles[0]` goes with
+/// `order.first`, and so on.
+template <std::floating_point T>
+struct EulerAngles {
+    std::array<T, 3> angles{};
+    EulerOrder order{};
+
+    friend constexpr bool operator==(const EulerAngles&, const EulerAngles&) = default;
+};
+
+/// At gimbal lock only the sum or difference of the first and third angles is defined;
+/// this says which of them is set to zero (the other carries the whole rotation).
+enum class GimbalZero : unsigned char { third, first };
+
+/// Euler angles extracted from a rotation, and whether the middle angle sits on its
+/// singularity (0 or π for proper sequences, ±π/2 for Tait–Bryan) to within what the
+/// input's precision can resolve.
+template <std::floating_point T>
+struct EulerResult {
+    EulerAngles<T> euler;
+    bool gimbal_lock = false;
+};
+
+/// Rotation of the angles as a unit quaternion (product of the three axis rotations).
+template <std::floating_point T>
+[[nodiscard]] Quat<T> to_quat(const EulerAngles<T>& e) noexcept;
+
+/// Rotation of the angles as a matrix (product of the three axis matrices).
+template <std::floating_point T>
+[[nodiscard]] Mat3<T> to_matrix(const EulerAngles<T>& e) noexcept;
+
+/// Euler angles of unit quaternion `q` in convention `order`, by the direct method of
+/// Bernardes & Viollet, "Quaternion to Euler angles conversion: a direct, general and
+/// computationally efficient method", PLoS ONE 17(11), 2022: one table-driven code path
+/// for all 24 conventions. Output ranges: first and third angle in (−π, π]; middle in
+/// [−π/2, π/2] (Tait–Bryan) or [0, π] (proper). At gimbal lock the angle named by `zero`
+/// is exactly 0 and `gimbal_lock` is set. No threshold costs accuracy: the round trip
+/// `to_quat(to_euler(q))` is within 4 ε (double) / 6 ε (float) of `q` everywhere.
+/// Requires a valid `order`; NaN in gives NaN angles.
+template <std::floating_point T>
+[[nodiscard]] EulerResult<T> to_euler(const Quat<T>& q, EulerOrder order, GimbalZero zero = GimbalZero::third) noexcept;
+
+/// Euler angles of rotation matrix `m` (via the accurate matrix → quaternion conversion).
+template <std::floating_point T>
+[[nodiscard]] EulerResult<T> to_euler(const Mat3<T>& m, EulerOrder order, GimbalZero zero = GimbalZero::third) noexcept;
+
+/// The same rotation written in another convention.
+template <std::floating_point T>
+[[nodiscard]] EulerResult<T> to_euler(const EulerAngles<T>& e, EulerOrder order,
+                                      GimbalZero zero = GimbalZero::third) noexcept;
+
+/// Wraps an angle to (−π, π].
+template <std::floating_point T>
+[[nodiscard]] T wrap_angle(T angle) noexcept;
+
+}  // namespace orient

@@ -1,0 +1,14 @@
+#pragma once
+/// \file orient.hpp
+/// The whole core of orient: types, conversions, algebra and interpolation.
+
+#include <orient/axis_angle.hpp>
+#include <orient/construct.hpp>
+#include <orient/euler.hpp>
+#include <orient/interpolate.hpp>
+#include <orient/mat3.hpp>
+#include <orient/quat.hpp>
+#include <orient/result.hpp>
+#include <orient/rotation_matrix.hpp>
+#include <orient/vec3.hpp>
+#include <orient/version.hpp>

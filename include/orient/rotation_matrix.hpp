@@ -1,0 +1,74 @@
+#pragma once
+/// \file rotation_matrix.hpp
+/// Rotation matrices: conversion to and from quaternions, checks, and the nearest rotation.
+
+#include <orient/mat3.hpp>
+#include <orient/quat.hpp>
+
+#include <concepts>
+
+namespace orient {
+
+/// Rotation matrix of the rotation `q` denotes (`to_matrix(a * b) == to_matrix(a) *
+/// to_matrix(b)`). Scaled by `2/|q|²` rather than 2, so that a quaternion normalised in T
+/// (unit only to within an ε or two) still gives a matrix within ~2 ε of the exact rotation,
+/// and any non-zero `q` gives a rotation. Zero gives NaN.
+template <std::floating_point T>
+[[nodiscard]] constexpr Mat3<T> to_matrix(const Quat<T>& q) noexcept {
+    const T s = T(2) / squared_norm(q);
+    const T x2 = q.x * s, y2 = q.y * s, z2 = q.z * s;
+    const T xx = q.x * x2, yy = q.y * y2, zz = q.z * z2;
+    const T xy = q.x * y2, xz = q.x * z2, yz = q.y * z2;
+    const T wx = q.w * x2, wy = q.w * y2, wz = q.w * z2;
+    return Mat3<T>::from_rows(T(1) - (yy + zz), xy - wz, xz + wy,  //
+                              xy + wz, T(1) - (xx + zz), yz - wx,  //
+                              xz - wy, yz + wx, T(1) - (xx + yy));
+}
+
+/// Unit quaternion (with `w ≥ 0`) of rotation matrix `m`. Magnitudes of all four components
+/// by Sarabandi & Thomas, "Accurate computation of quaternions from rotation matrices"
+/// (ARK 2018), which uses the off-diagonal sums and differences where `1 ± trace` terms
+/// would cancel; signs relative to the largest component, as in Shepperd's method (J.
+/// Guidance & Control 1(3), 1978), so that they stay right at and near 180°. Error
+/// ≤ 0.75 ε for rotation matrices (docs/accuracy.md). A non-rotation gives an unspecified
+/// unit quaternion; check with `is_rotation` or project with `orthonormalize` first.
+template <std::floating_point T>
+[[nodiscard]] Quat<T> to_quat(const Mat3<T>& m) noexcept;
+
+/// Faster, less accurate matrix → quaternion (Shepperd): the largest component from the
+/// diagonal, the others from one row of sums/differences, one normalisation. Error ≤ 2 ε.
+template <std::floating_point T>
+[[nodiscard]] Quat<T> to_quat_fast(const Mat3<T>& m) noexcept;
+
+/// The largest entry of `|mᵀm − I|`: how far `m` is from orthonormal.
+template <std::floating_point T>
+[[nodiscard]] T orthonormality_error(const Mat3<T>& m) noexcept;
+
+/// True when `m` is orthonormal within `tolerance` (`orthonormality_error(m) <= tolerance`)
+/// and has determinant +1 (not a reflection). NaN gives false.
+template <std::floating_point T>
+[[nodiscard]] bool is_rotation(const Mat3<T>& m, T tolerance) noexcept;
+
+/// Outcome of `orthonormalize`.
+enum class OrthonormalizeStatus : unsigned char {
+    ok,          ///< `rotation` is the nearest rotation to the input
+    reflection,  ///< the input has det < 0: its nearest orthogonal matrix is a reflection
+    singular,    ///< the input is (numerically) singular or not finite: no nearest rotation
+};
+
+template <std::floating_point T>
+struct Orthonormalized {
+    Mat3<T> rotation = Mat3<T>::identity();  ///< valid only when `status == ok`
+    OrthonormalizeStatus status = OrthonormalizeStatus::ok;
+    [[nodiscard]] explicit operator bool() const noexcept { return status == OrthonormalizeStatus::ok; }
+};
+
+/// The rotation nearest to `m` in the Frobenius norm: the orthogonal factor of the polar
+/// decomposition `m = R S`, by Newton's iteration `X ← (ζX + (ζX)⁻ᵀ)/2` with determinant
+/// scaling (Higham, "Computing the polar decomposition — with applications", SIAM J. Sci.
+/// Stat. Comput. 7(4), 1986). A reflection (det m < 0) is reported, never silently turned
+/// into a rotation; so is a singular or non-finite input.
+template <std::floating_point T>
+[[nodiscard]] Orthonormalized<T> orthonormalize(const Mat3<T>& m) noexcept;
+
+}  // namespace orient

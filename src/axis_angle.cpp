@@ -1,0 +1,75 @@
+// Axis–angle and rotation-vector conversions.
+#include <orient/axis_angle.hpp>
+#include <orient/rotation_matrix.hpp>
+
+#include "numeric.hpp"
+
+#include <cmath>
+
+namespace orient {
+
+template <std::floating_point T>
+Quat<T> to_quat(const AxisAngle<T>& aa) noexcept {
+    const T h = aa.angle / T(2);
+    const T s = std::sin(h);
+    return Quat<T>::from_wxyz(std::cos(h), s * aa.axis.x, s * aa.axis.y, s * aa.axis.z);
+}
+
+template <std::floating_point T>
+AxisAngle<T> to_axis_angle(const Quat<T>& q) noexcept {
+    const T s = norm(q.vec());
+    if (s == T(0)) return {{T(1), T(0), T(0)}, T(0)};
+    const T k = (q.w < T(0) ? T(-1) : T(1)) / s;
+    return {k * q.vec(), T(2) * std::atan2(s, std::fabs(q.w))};
+}
+
+template <std::floating_point T>
+Mat3<T> to_matrix(const AxisAngle<T>& aa) noexcept {
+    // Rodrigues: R = I + sin θ [a]× + (1 − cos θ) [a]×², with 1 − cos θ = 2 sin²(θ/2) to
+    // avoid cancellation at small angles.
+    // Evaluated in the wider type and rounded once per entry (about ½ ε instead of ~3 ε).
+    using W = detail::Wider<T>;
+    const Vec3<W> a{W(aa.axis.x), W(aa.axis.y), W(aa.axis.z)};
+    const W s = std::sin(W(aa.angle));
+    const W sh = std::sin(W(aa.angle) / W(2));
+    const W c1 = W(2) * sh * sh;
+    const W xx = c1 * a.x * a.x, yy = c1 * a.y * a.y, zz = c1 * a.z * a.z;
+    const W xy = c1 * a.x * a.y, xz = c1 * a.x * a.z, yz = c1 * a.y * a.z;
+    return Mat3<T>::from_rows(T(W(1) - (yy + zz)), T(xy - s * a.z), T(xz + s * a.y),  //
+                              T(xy + s * a.z), T(W(1) - (xx + zz)), T(yz - s * a.x),  //
+                              T(xz - s * a.y), T(yz + s * a.x), T(W(1) - (xx + yy)));
+}
+
+template <std::floating_point T>
+AxisAngle<T> to_axis_angle(const Mat3<T>& m) noexcept {
+    return to_axis_angle(to_quat(m));
+}
+
+template <std::floating_point T>
+Quat<T> from_rotation_vector(const Vec3<T>& r) noexcept {
+    const Vec3<T> h = r / T(2);
+    const auto theta = detail::wide_norm(h.x, h.y, h.z);  // see exp()
+    const T k = T(detail::sinc(theta));
+    return Quat<T>::from_wxyz(T(std::cos(theta)), k * h.x, k * h.y, k * h.z);
+}
+
+template <std::floating_point T>
+Vec3<T> to_rotation_vector(const Quat<T>& q) noexcept {
+    const T s = norm(q.vec());
+    const T aw = std::fabs(q.w);
+    // 2 atan2(s, |w|)/s → 2/|w| as s → 0 (and the vector part is then 0 anyway).
+    const T k = s == T(0) ? T(2) / aw : T(2) * std::atan2(s, aw) / s;
+    return (q.w < T(0) ? -k : k) * q.vec();
+}
+
+#define ORIENT_INST(T)                                                    \
+    template Quat<T> to_quat(const AxisAngle<T>&) noexcept;               \
+    template AxisAngle<T> to_axis_angle(const Quat<T>&) noexcept;         \
+    template Mat3<T> to_matrix(const AxisAngle<T>&) noexcept;             \
+    template AxisAngle<T> to_axis_angle(const Mat3<T>&) noexcept;         \
+    template Quat<T> from_rotation_vector(const Vec3<T>&) noexcept;       \
+    template Vec3<T> to_rotation_vector(const Quat<T>&) noexcept;
+ORIENT_INSTANTIATE(ORIENT_INST)
+#undef ORIENT_INST
+
+}  // namespace orient

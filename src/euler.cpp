@@ -1,0 +1,195 @@
+// Euler angles for all 24 conventions, table-driven: parsing, Euler → quaternion/matrix,
+// and quaternion → Euler by the direct method of Bernardes & Viollet (PLoS ONE, 2022).
+#include <orient/euler.hpp>
+#include <orient/rotation_matrix.hpp>
+
+#include "numeric.hpp"
+
+#include <cmath>
+#include <string>
+
+namespace orient {
+
+Result<EulerOrder> parse_euler_order(std::string_view text) {
+    std::string quoted(1, '\'');  // built by appending: GCC 12's -Wrestrict misfires on "'" + s
+    quoted.append(text).push_back('\'');
+    if (text.size() != 3)
+        return Error{ErrorCode::invalid_argument,
+                     "Euler sequence " + quoted + " must have 3 axis letters, not " + std::to_string(text.size()), 0,
+                     0};
+    Axis axes[3]{};
+    bool upper[3]{};
+    for (std::size_t i = 0; i < 3; ++i) {
+        const char c = text[i];
+        switch (c) {
+            case 'x': case 'X': axes[i] = Axis::x; break;
+            case 'y': case 'Y': axes[i] = Axis::y; break;
+            case 'z': case 'Z': axes[i] = Axis::z; break;
+            default:
+                return Error{ErrorCode::invalid_argument,
+                             "unknown Euler sequence " + quoted + ": '" + std::string(1, c) +
+                                 "' is not an axis (x, y or z; upper case intrinsic, lower case extrinsic)",
+                             0, i + 1};
+        }
+        upper[i] = c >= 'A' && c <= 'Z';
+        if (i > 0 && upper[i] != upper[0])
+            return Error{ErrorCode::invalid_argument,
+                         "Euler sequence " + quoted +
+                             " mixes upper case (intrinsic) and lower case (extrinsic): use one case",
+                         0, i + 1};
+        if (i > 0 && axes[i] == axes[i - 1])
+            return Error{ErrorCode::invalid_argument,
+                         "unknown Euler sequence " + quoted + ": consecutive axes must differ", 0, i + 1};
+    }
+    return EulerOrder{axes[0], axes[1], axes[2], upper[0] ? Frame::intrinsic : Frame::extrinsic};
+}
+
+std::string to_string(EulerOrder order) {
+    const char* letters = order.frame == Frame::intrinsic ? "XYZ" : "xyz";
+    std::string s(3, '?');
+    for (int i = 0; i < 3; ++i) s[static_cast<std::size_t>(i)] = letters[static_cast<int>(order.axis(i))];
+    return s;
+}
+
+template <std::floating_point T>
+T wrap_angle(T angle) noexcept {
+    if (!std::isfinite(angle)) return angle + T(0) * angle;  // NaN for ±inf too
+    constexpr T pi = std::numbers::pi_v<T>;
+    if (angle > -pi && angle <= pi) return angle;
+    if (angle == -pi) return pi;
+    // Near-exact reduction: k whole turns, removed with the split 2π.
+    const T k = std::round(angle / detail::TwoPi<T>::hi);
+    T r = (angle - k * detail::TwoPi<T>::hi) - k * detail::TwoPi<T>::lo;
+    if (r > pi) r = detail::shift_by_two_pi(r, 1);
+    if (r <= -pi) r = detail::shift_by_two_pi(r, -1);
+    // An angle within rounding of ±π is π (the shift of −π lands an ulp off the T nearest π).
+    return r > pi ? pi : r;
+}
+
+namespace {
+
+template <std::floating_point T>
+Quat<T> axis_quat(Axis axis, T angle) noexcept {
+    const T h = angle / T(2);
+    const T s = std::sin(h), c = std::cos(h);
+    switch (axis) {
+        case Axis::x: return Quat<T>::from_wxyz(c, s, T(0), T(0));
+        case Axis::y: return Quat<T>::from_wxyz(c, T(0), s, T(0));
+        default: return Quat<T>::from_wxyz(c, T(0), T(0), s);
+    }
+}
+
+template <std::floating_point T>
+Mat3<T> axis_matrix(Axis axis, T angle) noexcept {
+    const T s = std::sin(angle), c = std::cos(angle);
+    switch (axis) {
+        case Axis::x: return Mat3<T>::from_rows(1, 0, 0, 0, c, -s, 0, s, c);
+        case Axis::y: return Mat3<T>::from_rows(c, 0, s, 0, 1, 0, -s, 0, c);
+        default: return Mat3<T>::from_rows(c, -s, 0, s, c, 0, 0, 0, 1);
+    }
+}
+
+// Bernardes–Viollet treat an extrinsic sequence; an intrinsic one is the reversed extrinsic
+// one with the angles reversed. Which slot holds the angle that `zero` names:
+// the user's third angle is the extrinsic form's third for extrinsic orders, its first for
+// intrinsic ones.
+template <std::floating_point T>
+EulerResult<T> euler_from_quat(const Quat<T>& q, EulerOrder order, GimbalZero zero) noexcept {
+    const bool intrinsic = order.frame == Frame::intrinsic;
+    int i = static_cast<int>(intrinsic ? order.third : order.first);
+    const int j = static_cast<int>(order.second);
+    int k = static_cast<int>(intrinsic ? order.first : order.third);
+    const bool proper = i == k;
+    if (proper) k = 3 - i - j;
+    // Parity of (i, j, k) as a permutation of (0, 1, 2).
+    const T sign = T((i - j) * (j - k) * (k - i) / 2);
+    const T v[3] = {q.x, q.y, q.z};
+
+    // Step 1: the quaternion in the frame where the sequence is the proper i–j–i one
+    // (for Tait–Bryan, a rotation by π/2 about j, scaled by √2, which the ratios ignore).
+    T a, b, c, d;
+    if (proper) {
+        a = q.w, b = v[i], c = v[j], d = v[k] * sign;
+    } else {
+        a = q.w - v[j], b = v[i] + v[k] * sign, c = v[j] + q.w, d = v[k] * sign - v[i];
+    }
+    // Step 2: the middle angle, from the two half-norms (never from acos).
+    const T nab = std::hypot(a, b), ncd = std::hypot(c, d);
+    T t2 = T(2) * std::atan2(ncd, nab);
+    const T half_sum = std::atan2(b, a), half_diff = std::atan2(d, c);
+
+    // Step 3: first and third angles. At the lock only their sum (middle angle 0) or
+    // difference (middle angle π) is defined. "At the lock" means the small half-norm is
+    // below what rounding of a unit input leaves: then the third-angle information it
+    // holds is noise, and dropping it changes the rotation by no more than that noise.
+    const T lock_tol = detail::eps<T>;
+    const bool at_zero = ncd <= lock_tol * nab, at_pi = nab <= lock_tol * ncd;
+    const bool zero_first_slot = intrinsic == (zero == GimbalZero::third);
+    T t1, t3;
+    if (at_zero) {
+        t1 = zero_first_slot ? T(0) : T(2) * half_sum;
+        t3 = zero_first_slot ? T(2) * half_sum : T(0);
+    } else if (at_pi) {
+        t1 = zero_first_slot ? T(0) : T(-2) * half_diff;
+        t3 = zero_first_slot ? T(2) * half_diff : T(0);
+    } else {
+        t1 = half_sum - half_diff;
+        t3 = half_sum + half_diff;
+    }
+    if (!proper) {
+        if (sign < T(0)) t3 = -t3;
+        t2 = detail::minus_half_pi(t2);
+    }
+    t1 = wrap_angle(t1) + T(0);  // + 0 turns −0 into +0
+    t3 = wrap_angle(t3) + T(0);
+    EulerResult<T> r;
+    r.euler.order = order;
+    r.euler.angles = intrinsic ? std::array<T, 3>{t3, t2, t1} : std::array<T, 3>{t1, t2, t3};
+    r.gimbal_lock = at_zero || at_pi;
+    return r;
+}
+
+}  // namespace
+
+template <std::floating_point T>
+Quat<T> to_quat(const EulerAngles<T>& e) noexcept {
+    const Quat<T> q1 = axis_quat(e.order.first, e.angles[0]);
+    const Quat<T> q2 = axis_quat(e.order.second, e.angles[1]);
+    const Quat<T> q3 = axis_quat(e.order.third, e.angles[2]);
+    return e.order.frame == Frame::intrinsic ? q1 * (q2 * q3) : q3 * (q2 * q1);
+}
+
+template <std::floating_point T>
+Mat3<T> to_matrix(const EulerAngles<T>& e) noexcept {
+    const Mat3<T> m1 = axis_matrix(e.order.first, e.angles[0]);
+    const Mat3<T> m2 = axis_matrix(e.order.second, e.angles[1]);
+    const Mat3<T> m3 = axis_matrix(e.order.third, e.angles[2]);
+    return e.order.frame == Frame::intrinsic ? m1 * (m2 * m3) : m3 * (m2 * m1);
+}
+
+template <std::floating_point T>
+EulerResult<T> to_euler(const Quat<T>& q, EulerOrder order, GimbalZero zero) noexcept {
+    return euler_from_quat(q, order, zero);
+}
+
+template <std::floating_point T>
+EulerResult<T> to_euler(const Mat3<T>& m, EulerOrder order, GimbalZero zero) noexcept {
+    return euler_from_quat(to_quat(m), order, zero);
+}
+
+template <std::floating_point T>
+EulerResult<T> to_euler(const EulerAngles<T>& e, EulerOrder order, GimbalZero zero) noexcept {
+    return euler_from_quat(to_quat(e), order, zero);
+}
+
+#define ORIENT_INST(T)                                                                   \
+    template T wrap_angle(T) noexcept;                                                   \
+    template Quat<T> to_quat(const EulerAngles<T>&) noexcept;                            \
+    template Mat3<T> to_matrix(const EulerAngles<T>&) noexcept;                          \
+    template EulerResult<T> to_euler(const Quat<T>&, EulerOrder, GimbalZero) noexcept;   \
+    template EulerResult<T> to_euler(const Mat3<T>&, EulerOrder, GimbalZero) noexcept;   \
+    template EulerResult<T> to_euler(const EulerAngles<T>&, EulerOrder, GimbalZero) noexcept;
+ORIENT_INSTANTIATE(ORIENT_INST)
+#undef ORIENT_INST
+
+}  // namespace orient

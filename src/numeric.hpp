@@ -1,0 +1,90 @@
+#pragma once
+// Private numeric helpers shared by the sources: constants split for exact argument
+// reduction, sinc with its series, and the explicit-instantiation macro.
+
+#include <cmath>
+#include <concepts>
+#include <limits>
+#include <numbers>
+
+namespace orient::detail {
+
+template <std::floating_point T>
+inline constexpr T eps = std::numeric_limits<T>::epsilon();
+
+/// 2π split as hi + lo, hi the nearest T to 2π (Cody & Waite's argument reduction): x − hi
+/// is exact for x in [π, 4π] (Sterbenz), so x − hi − lo is wrapped with one rounding.
+template <std::floating_point T>
+struct TwoPi;
+template <>
+struct TwoPi<float> {
+    static constexpr float hi = 6.28318548202514648f;
+    static constexpr float lo = -1.7484556000744971e-07f;
+};
+template <>
+struct TwoPi<double> {
+    static constexpr double hi = 6.28318530717958623;
+    static constexpr double lo = 2.4492935982947064e-16;
+};
+template <>
+struct TwoPi<long double> {
+    static constexpr long double hi = 6.283185307179586476925286766559005768L;
+    static constexpr long double lo = -1.0033115225336681390734914408223563621755e-19L;
+};
+
+/// `x − k·2π` for integer `k`, with hi/lo so the shift itself adds no rounding error.
+template <std::floating_point T>
+constexpr T shift_by_two_pi(T x, int k) noexcept {
+    return (x - T(k) * TwoPi<T>::hi) - T(k) * TwoPi<T>::lo;
+}
+
+/// `x − π/2`, exact split as above.
+template <std::floating_point T>
+constexpr T minus_half_pi(T x) noexcept {
+    return (x - TwoPi<T>::hi / T(4)) - TwoPi<T>::lo / T(4);
+}
+
+/// A wider type for the few intermediate results whose rounding would dominate an error
+/// bound (a vector's length before a cosine, a cross product of nearly parallel vectors):
+/// float → double, double → long double (64-bit mantissa on x86; where long double is
+/// double the bound degrades gracefully to the plain computation).
+template <std::floating_point T>
+struct WiderT {
+    using type = long double;
+};
+template <>
+struct WiderT<float> {
+    using type = double;
+};
+template <std::floating_point T>
+using Wider = typename WiderT<T>::type;
+
+/// |v| computed in the wider type, then rounded once: within ½ ulp (plus a hair).
+template <std::floating_point T>
+Wider<T> wide_norm(T x, T y, T z) noexcept {
+    using W = Wider<T>;
+    return std::sqrt(W(x) * W(x) + W(y) * W(y) + W(z) * W(z));
+}
+
+/// Below this |x|, `1 − x²/6 + x⁴/120` is sin(x)/x to within the rounding of T
+/// (the first omitted term, x⁶/5040, is < ε/1000).
+template <std::floating_point T>
+inline constexpr T sinc_series_limit = sizeof(T) <= 4 ? T(0.05) : (sizeof(T) <= 8 ? T(1e-3) : T(1e-4));
+
+/// sin(x)/x, 1 at 0, accurate to ~1 ε everywhere.
+template <std::floating_point T>
+T sinc(T x) noexcept {
+    if (std::fabs(x) < sinc_series_limit<T>) {
+        const T x2 = x * x;
+        return T(1) - x2 * (T(1) / T(6) - x2 / T(120));
+    }
+    return std::sin(x) / x;
+}
+
+}  // namespace orient::detail
+
+/// Explicitly instantiates `MACRO(T)` for float, double and long double.
+#define ORIENT_INSTANTIATE(MACRO) \
+    MACRO(float)                  \
+    MACRO(double)                 \
+    MACRO(long double)

@@ -1,0 +1,63 @@
+// Transcendental functions of quaternions and the rotation-aware comparisons.
+#include <orient/quat.hpp>
+
+#include "numeric.hpp"
+
+#include <cmath>
+
+namespace orient {
+
+template <std::floating_point T>
+Quat<T> exp(const Quat<T>& q) noexcept {
+    const Vec3<T> v = q.vec();
+    // |v| in the wider type: its rounding error, times sin|v|, would otherwise dominate cos|v|.
+    const auto r = detail::wide_norm(v.x, v.y, v.z);
+    const T e = std::exp(q.w);
+    const T k = e * T(detail::sinc(r));
+    return Quat<T>::from_wxyz(e * T(std::cos(r)), k * v.x, k * v.y, k * v.z);
+}
+
+template <std::floating_point T>
+Quat<T> log(const Quat<T>& q) noexcept {
+    const Vec3<T> v = q.vec();
+    using W = detail::Wider<T>;
+    const W s = detail::wide_norm(v.x, v.y, v.z);
+    // ln|q| = ½ ln(|q|²) = ½ log1p(|q|² − 1): the subtraction is exact near 1, where unit
+    // quaternions live, so the tiny real part is accurate.
+    const T lnorm = T(0.5) * std::log1p(squared_norm(q) - T(1));
+    if (s == W(0)) {
+        if (q.w < T(0)) return Quat<T>::from_wxyz(lnorm, std::numbers::pi_v<T>, T(0), T(0));
+        return Quat<T>::from_wxyz(lnorm, T(0), T(0), T(0));
+    }
+    // atan2(|v|, w)/|v| and its products in the wider type, rounded once.
+    const W k = std::atan2(s, W(q.w)) / s;
+    return Quat<T>::from_wxyz(lnorm, T(k * v.x), T(k * v.y), T(k * v.z));
+}
+
+template <std::floating_point T>
+Quat<T> pow(const Quat<T>& q, T t) noexcept {
+    const Quat<T> l = log(q);
+    return exp(Quat<T>::from_wxyz(t * l.w, t * l.x, t * l.y, t * l.z));
+}
+
+template <std::floating_point T>
+T angular_distance(const Quat<T>& a, const Quat<T>& b) noexcept {
+    const Quat<T> bb = dot(a, b) < T(0) ? -b : b;
+    return T(4) * std::atan2(norm(a - bb), norm(a + bb));
+}
+
+template <std::floating_point T>
+bool approx_equal(const Quat<T>& a, const Quat<T>& b, T tolerance) noexcept {
+    return angular_distance(a, b) <= tolerance;
+}
+
+#define ORIENT_INST(T)                                                      \
+    template Quat<T> exp(const Quat<T>&) noexcept;                          \
+    template Quat<T> log(const Quat<T>&) noexcept;                          \
+    template Quat<T> pow(const Quat<T>&, T) noexcept;                       \
+    template T angular_distance(const Quat<T>&, const Quat<T>&) noexcept;   \
+    template bool approx_equal(const Quat<T>&, const Quat<T>&, T) noexcept;
+ORIENT_INSTANTIATE(ORIENT_INST)
+#undef ORIENT_INST
+
+}  // namespace orient

@@ -1,0 +1,24 @@
+find_package(GTest REQUIRED)
+find_package(rapidcheck REQUIRED)
+find_package(Eigen3 3.4 REQUIRED NO_MODULE)
+include(GoogleTest)
+
+add_library(orient_test_support INTERFACE)
+target_include_directories(orient_test_support INTERFACE ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(orient_test_support INTERFACE orient::orient GTest::gtest GTest::gtest_main)
+
+add_executable(orient_unit_tests
+  unit/test_axis_angle.cpp unit/test_construct.cpp unit/test_euler.cpp unit/test_interpolate.cpp
+  unit/test_lecture.cpp unit/test_long_double.cpp unit/test_quat.cpp unit/test_rotation_matrix.cpp)
+target_link_libraries(orient_unit_tests PRIVATE orient_test_support orient_warnings)
+gtest_discover_tests(orient_unit_tests DISCOVERY_TIMEOUT 60)
+
+add_executable(orient_property_tests property/test_properties.cpp)
+target_link_libraries(orient_property_tests PRIVATE orient_test_support rapidcheck rapidcheck_gtest)
+gtest_discover_tests(orient_property_tests DISCOVERY_TIMEOUT 60)
+
+add_subdirectory(accuracy)
+if(ORIENT_BUILD_TOOLS)
+  add_subdirectory(cli)
+endif()
+add_subdirectory(package)

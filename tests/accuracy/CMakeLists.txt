@@ -1,0 +1,13 @@
+# The accuracy suite: a program that measures, asserts the targets and writes the table.
+add_executable(orient_accuracy accuracy.cpp)
+target_link_libraries(orient_accuracy PRIVATE orient::orient Eigen3::Eigen)
+find_package(Threads REQUIRED)
+target_link_libraries(orient_accuracy PRIVATE Threads::Threads)
+option(ORIENT_WRITE_ACCURACY_DOC "The accuracy test rewrites docs/accuracy.md (else a copy in the build tree)" OFF)
+if(ORIENT_WRITE_ACCURACY_DOC)
+  set(ORIENT_ACCURACY_OUT ${PROJECT_SOURCE_DIR}/docs/accuracy.md)
+else()
+  set(ORIENT_ACCURACY_OUT ${PROJECT_BINARY_DIR}/accuracy.md)
+endif()
+add_test(NAME accuracy COMMAND orient_accuracy ${ORIENT_ACCURACY_OUT})
+set_tests_properties(accuracy PROPERTIES TIMEOUT 1200)
