@@ -1,0 +1,233 @@
+// The orient command line, run as a user runs it: arguments, standard input, exit status,
+// standard output and error. Outputs are checked against the library's own results.
+#include <orient/orient.hpp>
+
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <string>
+#include <vector>
+
+namespace {
+
+struct Outcome {
+    int status = -1;
+    std::string out, err;
+};
+
+std::string slurp(const std::filesystem::path& p) {
+    std::ifstream f(p, std::ios::binary);
+    std::stringstream s;
+    s << f.rdbuf();
+    return s.str();
+}
+
+Outcome run(const std::string& args, const std::string& input = "") {
+    static int counter = 0;
+    const auto dir = std::filesystem::temp_directory_path() /
+                     ("orient_cli_test_" + std::to_string(::getpid()) + "_" + std::to_string(counter++));
+    std::filesystem::create_directories(dir);
+    {
+        std::ofstream(dir / "in", std::ios::binary) << input;
+    }
+    const std::string cmd = std::string("'") + ORIENT_BIN + "' " + args + " < '" + (dir / "in").string() + "' > '" +
+                            (dir / "out").string() + "' 2> '" + (dir / "err").string() + "'";
+    const int rc = std::system(cmd.c_str());
+    Outcome r;
+    r.status = WIFEXITED(rc) ? WEXITSTATUS(rc) : -1;
+    r.out = slurp(dir / "out");
+    r.err = slurp(dir / "err");
+    std::filesystem::remove_all(dir);
+    return r;
+}
+
+std::vector<std::string> lines(const std::string& s) {
+    std::vector<std::string> v;
+    std::istringstream in(s);
+    for (std::string l; std::getline(in, l);) v.push_back(l);
+    return v;
+}
+
+std::vector<double> numbers(const std::string& line) {
+    std::vector<double> v;
+    std::istringstream in(line);
+    for (double d; in >> d;) v.push_back(d);
+    return v;
+}
+
+using namespace orient;
+constexpr double deg = std::numbers::pi / 180;
+
+}  // namespace
+
+TEST(Cli, ConvertsOneRotationToSeveralRepresentationsInOrder) {
+    const Outcome r = run("convert --from euler:ZYX --to wxyz,matrix,euler:zyx --degrees 30 20 10");
+    ASSERT_EQ(r.status, 0) << r.err;
+    const auto v = numbers(r.out);
+    ASSERT_EQ(v.size(), 4u + 9u + 3u);
+    const auto q = to_quat(EulerAngles<double>{{30 * deg, 20 * deg, 10 * deg}, euler_order::ZYX});
+    // Shortest round-trip text: the numbers read back to exactly the library's values.
+    EXPECT_EQ(v[0], q.w);
+    EXPECT_EQ(v[1], q.x);
+    EXPECT_EQ(v[3], q.z);
+    const auto m = to_matrix(q);
+    for (int i = 0; i < 9; ++i) EXPECT_EQ(v[4 + std::size_t(i)], m.data[std::size_t(i)]);
+    // Intrinsic ZYX(30, 20, 10) is extrinsic zyx... in reverse order of angles: xyz(10, 20, 30);
+    // zyx is another convention, so just check it denotes the same rotation.
+    const EulerAngles<double> e{{v[13] * deg, v[14] * deg, v[15] * deg}, euler_order::zyx};
+    EXPECT_LT(angular_distance(to_quat(e), q), 1e-14);
+}
+
+TEST(Cli, EveryRepresentationRoundTrips) {
+    const std::string reps[] = {"wxyz", "quat", "xyzw", "matrix", "axis-angle", "rotvec", "euler:XYZ", "euler:zxz"};
+    const auto q = normalize(Quat<double>::from_wxyz(0.3, -0.5, 0.7, 0.2));
+    std::ostringstream in;
+    in.precision(17);
+    in << q.w << ' ' << q.x << ' ' << q.y << ' ' << q.z;
+    for (const auto& rep : reps) {
+        for (const char* deg_flag : {"", " --degrees"}) {
+            const Outcome a = run("convert --from wxyz --to " + rep + deg_flag + " " + in.str());
+            ASSERT_EQ(a.status, 0) << rep << a.err;
+            const std::string values = a.out.substr(0, a.out.find('\n'));
+            const Outcome b = run("convert --from " + rep + " --to wxyz" + deg_flag + " " + values);
+            ASSERT_EQ(b.status, 0) << rep << b.err;
+            const auto v = numbers(b.out);
+            ASSERT_EQ(v.size(), 4u);
+            EXPECT_LT(angular_distance(Quat<double>::from_wxyz(v[0], v[1], v[2], v[3]), q), 1e-14) << rep;
+        }
+    }
+}
+
+TEST(Cli, DegreesApplyToAnglesAxisAngleAndRotationVectorLength) {
+    const Outcome a = run("convert --from axis-angle --to rotvec,axis-angle --degrees 0 0 2 90");
+    ASSERT_EQ(a.status, 0) << a.err;
+    const auto v = numbers(a.out);
+    ASSERT_EQ(v.size(), 7u);
+    EXPECT_NEAR(v[2], 90, 1e-12);
+    EXPECT_NEAR(v[6], 90, 1e-12);
+    const Outcome b = run("convert --from axis-angle --to rotvec 0 0 2 1.5");
+    EXPECT_NEAR(numbers(b.out)[2], 1.5, 1e-15);
+}
+
+TEST(Cli, PrecisionCanonicalAndNegativeZero) {
+    const Outcome a = run("convert --from wxyz --to wxyz --precision 3 -0.123456 0.5 0.5 0.5");
+    ASSERT_EQ(a.status, 0) << a.err;
+    const auto v = numbers(a.out);
+    EXPECT_EQ(a.out, "-0.141 0.572 0.572 0.572\n");  // normalised, then 3 significant digits
+    EXPECT_EQ(v.size(), 4u);
+    const Outcome c = run("convert --from wxyz --to wxyz --canonical -1 0 0 0");
+    EXPECT_EQ(c.out, "1 0 0 0\n");
+    const Outcome n = run("convert --from wxyz --to wxyz -1 0 0 0");
+    EXPECT_EQ(n.out, "-1 0 0 0\n");  // without --canonical the sign is kept; 0 not -0
+}
+
+TEST(Cli, JsonWithGimbalLockFlag) {
+    const Outcome a = run("convert --from euler:ZYX --to wxyz,euler:ZYX --degrees --json 40 90 10");
+    ASSERT_EQ(a.status, 0) << a.err;
+    const auto j = nlohmann::json::parse(a.out);
+    ASSERT_TRUE(j.contains("wxyz"));
+    ASSERT_TRUE(j.contains("euler:ZYX"));
+    EXPECT_EQ(j["euler:ZYX"].size(), 3u);
+    EXPECT_EQ(j["gimbal_lock"], true);
+    EXPECT_NEAR(j["euler:ZYX"][0].get<double>(), 30, 1e-9);
+    EXPECT_EQ(j["euler:ZYX"][2].get<double>(), 0);
+    const Outcome b = run("convert --from euler:ZYX --to euler:ZYX --degrees --json 40 20 10");
+    EXPECT_EQ(nlohmann::json::parse(b.out)["gimbal_lock"], false);
+    const Outcome c = run("convert --from euler:ZYX --to wxyz --json 0.1 0.2 0.3");
+    EXPECT_FALSE(nlohmann::json::parse(c.out).contains("gimbal_lock"));
+}
+
+TEST(Cli, StreamsStandardInputLineByLine) {
+    std::string input = "# a comment line\n\n";
+    const int n = 20000;
+    for (int i = 0; i < n; ++i) input += std::to_string(i % 360 - 180) + ", 10, " + std::to_string(i % 7) + "\r\n";
+    const Outcome r = run("convert --from euler:zyx --to euler:zyx --degrees --precision 12", input);
+    ASSERT_EQ(r.status, 0) << r.err;
+    const auto out = lines(r.out);
+    ASSERT_EQ(out.size(), std::size_t(n));
+    for (int i = 0; i < n; i += 997) {
+        const auto v = numbers(out[std::size_t(i)]);
+        ASSERT_EQ(v.size(), 3u);
+        const double yaw = i % 360 - 180;
+        EXPECT_NEAR(v[0], yaw == -180 ? 180 : yaw, 1e-9) << i;
+        EXPECT_NEAR(v[2], i % 7, 1e-9);
+    }
+}
+
+TEST(Cli, BadLinesAreReportedWithLineAndColumnAndSkipped) {
+    const std::string input =
+        "1 0 0 0\n"
+        "0 0 0 0\n"
+        "1 2 x 3\n"
+        "1 0 0\n"
+        "nan 0 0 1\n"
+        "0 1 0 0\n";
+    const Outcome r = run("convert --from wxyz --to wxyz", input);
+    EXPECT_EQ(r.status, 2);
+    EXPECT_EQ(r.out, "1 0 0 0\n0 1 0 0\n");  // no output line for the bad ones, order kept
+    EXPECT_NE(r.err.find("<stdin>:2:1: error: quaternion (0 0 0 0) has zero norm"), std::string::npos) << r.err;
+    EXPECT_NE(r.err.find("<stdin>:3:5: error: 'x' is not a number"), std::string::npos) << r.err;
+    EXPECT_NE(r.err.find("<stdin>:4:1: error: wxyz takes 4 numbers, got 3"), std::string::npos) << r.err;
+    EXPECT_NE(r.err.find("<stdin>:5:1: error: value nan is not finite"), std::string::npos) << r.err;
+}
+
+TEST(Cli, BadMatricesSequencesAndRepresentations) {
+    const Outcome refl = run("convert --from matrix --to wxyz -1 0 0 0 1 0 0 0 1");
+    EXPECT_EQ(refl.status, 2);
+    EXPECT_TRUE(refl.out.empty());
+    EXPECT_NE(refl.err.find("is a reflection (det = -1)"), std::string::npos) << refl.err;
+    const Outcome refl2 = run("convert --from matrix --to wxyz --orthonormalize -1 0 0 0 1 0 0 0 1");
+    EXPECT_EQ(refl2.status, 2);
+    EXPECT_NE(refl2.err.find("reflection"), std::string::npos) << refl2.err;
+    const Outcome noisy = run("convert --from matrix --to wxyz 1 0 0 0 1 0 0 0 1.01");
+    EXPECT_EQ(noisy.status, 2);
+    EXPECT_NE(noisy.err.find("--orthonormalize"), std::string::npos) << noisy.err;
+    EXPECT_NE(noisy.err.find("0.0201"), std::string::npos) << noisy.err;
+    const Outcome fixed = run("convert --from matrix --to wxyz --orthonormalize 1 0 0 0 1 0 0 0 1.01");
+    EXPECT_EQ(fixed.status, 0);
+    EXPECT_EQ(fixed.out, "1 0 0 0\n");
+    const Outcome tol = run("convert --from matrix --to wxyz --tolerance 0.1 1 0 0 0 1 0 0 0 1.01");
+    EXPECT_EQ(tol.status, 0) << tol.err;
+    const Outcome sing = run("convert --from matrix --to wxyz --orthonormalize 1 0 0 0 1 0 0 0 0");
+    EXPECT_EQ(sing.status, 2);
+    EXPECT_NE(sing.err.find("singular"), std::string::npos);
+    const Outcome seq = run("convert --from euler:XXY --to wxyz 1 2 3");
+    EXPECT_EQ(seq.status, 2);
+    EXPECT_NE(seq.err.find("unknown Euler sequence 'XXY': consecutive axes must differ"), std::string::npos);
+    const Outcome rep = run("convert --from wxyz --to quaternion 1 0 0 0");
+    EXPECT_EQ(rep.status, 2);
+    EXPECT_NE(rep.err.find("unknown representation 'quaternion'"), std::string::npos);
+    const Outcome axis = run("convert --from axis-angle --to wxyz 0 0 0 1");
+    EXPECT_EQ(axis.status, 2);
+    EXPECT_NE(axis.err.find("axis (0 0 0) has zero length"), std::string::npos);
+    const Outcome word = run("convert --from wxyz --to wxyz 1 0 zero 0");
+    EXPECT_EQ(word.status, 2);
+    EXPECT_NE(word.err.find("'zero' is not a number"), std::string::npos);
+    const Outcome usage = run("convert --to wxyz 1 0 0 0");
+    EXPECT_EQ(usage.status, 2);
+    EXPECT_NE(usage.err.find("--from"), std::string::npos);
+}
+
+TEST(Cli, DemoShowsEveryConventionAndGimbalLock) {
+    const Outcome r = run("demo");
+    ASSERT_EQ(r.status, 0) << r.err;
+    for (const auto& o : euler_order::all) EXPECT_NE(r.out.find("  " + to_string(o) + "  "), std::string::npos) << to_string(o);
+    EXPECT_NE(r.out.find("gimbal_lock = true"), std::string::npos);
+    EXPECT_NE(r.out.find("rotation matrix"), std::string::npos);
+}
+
+TEST(Cli, VersionAndHelp) {
+    const Outcome v = run("--version");
+    EXPECT_EQ(v.status, 0);
+    EXPECT_NE(v.out.find("orient "), std::string::npos);
+    const Outcome h = run("convert --help");
+    EXPECT_EQ(h.status, 0);
+    EXPECT_NE(h.out.find("--orthonormalize"), std::string::npos);
+    const Outcome none = run("");
+    EXPECT_EQ(none.status, 2);
+}

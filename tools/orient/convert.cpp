@@ -1,0 +1,167 @@
+#include "convert.hpp"
+
+#include "numbers.hpp"
+
+#include <nlohmann/json.hpp>
+
+#include <cstdio>
+#include <cstdlib>
+#include <string_view>
+
+namespace orient::cli {
+
+namespace {
+
+// Rounds to `precision` significant digits (for JSON, whose writer prints shortest text).
+double rounded(double v, int precision) {
+    if (precision <= 0) return v + 0.0;
+    return std::strtod(format_number(v, precision).c_str(), nullptr) + 0.0;
+}
+
+struct Converter {
+    const ConvertOptions& opt;
+    std::vector<Representation> outputs;
+    ReadOptions read;
+    std::string buffer;  // text output, flushed in large blocks
+    std::FILE* out;
+
+    // Converts one input; appends its output, or returns the error.
+    std::optional<Error> convert(const Representation& from, std::span<const double> values) {
+        auto q = to_rotation(from, values, read);
+        if (!q) return q.error();
+        if (opt.json) {
+            nlohmann::ordered_json j;
+            bool any_lock = false, has_euler = false;
+            nlohmann::json locked = nlohmann::json::array();
+            for (const auto& rep : outputs) {
+                bool lock = false;
+                const auto nums = from_rotation(rep, *q, opt.degrees, opt.canonical, &lock);
+                nlohmann::json arr = nlohmann::json::array();
+                for (double v : nums) arr.push_back(rounded(v, opt.precision));
+                j[rep.name()] = std::move(arr);
+                if (rep.kind == RepKind::euler) {
+                    has_euler = true;
+                    any_lock = any_lock || lock;
+                    if (lock) locked.push_back(rep.name());
+                }
+            }
+            if (has_euler) {
+                j["gimbal_lock"] = any_lock;
+                if (outputs.size() > 1 && any_lock) j["gimbal_lock_in"] = locked;
+            }
+            buffer += j.dump();
+            buffer += '\n';
+        } else {
+            bool first = true;
+            for (const auto& rep : outputs)
+                for (double v : from_rotation(rep, *q, opt.degrees, opt.canonical)) {
+                    if (!first) buffer += ' ';
+                    first = false;
+                    append_number(buffer, v, opt.precision);
+                }
+            buffer += '\n';
+        }
+        if (buffer.size() > (1u << 16)) flush();
+        return std::nullopt;
+    }
+
+    void flush() {
+        std::fwrite(buffer.data(), 1, buffer.size(), out);
+        buffer.clear();
+    }
+};
+
+void report(std::FILE* err, const std::string& where, const std::string& message) {
+    std::fprintf(err, "%s: error: %s\n", where.c_str(), message.c_str());
+}
+
+}  // namespace
+
+int run_convert(const ConvertOptions& opt, std::FILE* in, std::FILE* out, std::FILE* err) {
+    auto from = parse_representation(opt.from);
+    if (!from) {
+        report(err, "--from", from.error().message);
+        return 2;
+    }
+    Converter conv{opt, {}, {opt.degrees, opt.orthonormalize, opt.tolerance}, {}, out};
+    std::string_view list = opt.to;
+    while (true) {
+        const auto comma = list.find(',');
+        const std::string_view item = list.substr(0, comma);
+        auto rep = parse_representation(item);
+        if (!rep) {
+            report(err, "--to", rep.error().message);
+            return 2;
+        }
+        conv.outputs.push_back(*rep);
+        if (comma == std::string_view::npos) break;
+        list.remove_prefix(comma + 1);
+    }
+    if (!(opt.tolerance > 0)) {
+        report(err, "--tolerance", "must be positive, got " + format_number(opt.tolerance));
+        return 2;
+    }
+    if (opt.precision < 0 || opt.precision > 17) {
+        report(err, "--precision", "must be 1 to 17 significant digits, got " + std::to_string(opt.precision));
+        return 2;
+    }
+
+    std::vector<Field> fields;
+    std::vector<double> values;
+    std::string bad;
+    std::size_t bad_col = 0;
+    int status = 0;
+
+    if (!opt.values.empty()) {
+        // Values from the command line: each argument may itself hold several numbers.
+        values.clear();
+        for (std::size_t a = 0; a < opt.values.size(); ++a) {
+            if (!split_numbers(opt.values[a], fields, bad, bad_col)) {
+                report(err, "argument " + std::to_string(a + 1), "'" + bad + "' is not a number");
+                return 2;
+            }
+            for (const Field& f : fields) values.push_back(f.value);
+        }
+        if (auto e = conv.convert(*from, values)) {
+            std::string where = "input";
+            if (e->column) where += " value " + std::to_string(e->column);
+            report(err, where, e->message);
+            status = 2;
+        }
+        conv.flush();
+        return status;
+    }
+
+    // One rotation per line of standard input.
+    char* line = nullptr;
+    std::size_t cap = 0;
+    std::size_t line_no = 0;
+    ssize_t len;
+    while ((len = ::getline(&line, &cap, in)) >= 0) {
+        ++line_no;
+        std::string_view text(line, static_cast<std::size_t>(len));
+        while (!text.empty() && (text.back() == '\n' || text.back() == '\r')) text.remove_suffix(1);
+        const std::size_t start = text.find_first_not_of(" \t");
+        if (start == std::string_view::npos || text[start] == '#') continue;
+        const std::string where = "<stdin>:" + std::to_string(line_no);
+        if (!split_numbers(text, fields, bad, bad_col)) {
+            report(err, where + ":" + std::to_string(bad_col), "'" + bad + "' is not a number");
+            status = 2;
+            continue;
+        }
+        values.clear();
+        for (const Field& f : fields) values.push_back(f.value);
+        if (auto e = conv.convert(*from, values)) {
+            // Point at the number to blame, or at the line's first number.
+            const std::size_t col =
+                e->column && e->column <= fields.size() ? fields[e->column - 1].column : (fields.empty() ? 1 : fields[0].column);
+            report(err, where + ":" + std::to_string(col), e->message);
+            status = 2;
+        }
+    }
+    std::free(line);
+    conv.flush();
+    return status;
+}
+
+}  // namespace orient::cli

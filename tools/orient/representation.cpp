@@ -1,0 +1,160 @@
+#include "representation.hpp"
+
+#include "numbers.hpp"
+
+#include <cmath>
+#include <numbers>
+
+namespace orient::cli {
+
+namespace {
+constexpr double deg = std::numbers::pi / 180.0;
+
+Error value_error(std::string message, std::size_t index) {
+    return Error{ErrorCode::invalid_argument, std::move(message), 0, index};
+}
+
+// The numbers as given, for messages: "(0 0 0 0)".
+std::string shown(std::span<const double> v) {
+    std::string s = "(";
+    for (std::size_t i = 0; i < v.size(); ++i) {
+        if (i) s += ' ';
+        append_number(s, v[i], 6);
+    }
+    return s + ")";
+}
+}  // namespace
+
+std::size_t Representation::count() const noexcept {
+    switch (kind) {
+        case RepKind::wxyz:
+        case RepKind::xyzw:
+        case RepKind::axis_angle: return 4;
+        case RepKind::matrix: return 9;
+        case RepKind::rotvec:
+        case RepKind::euler: return 3;
+    }
+    return 0;
+}
+
+std::string Representation::name() const {
+    switch (kind) {
+        case RepKind::wxyz: return "wxyz";
+        case RepKind::xyzw: return "xyzw";
+        case RepKind::matrix: return "matrix";
+        case RepKind::axis_angle: return "axis-angle";
+        case RepKind::rotvec: return "rotvec";
+        case RepKind::euler: return "euler:" + to_string(order);
+    }
+    return "?";
+}
+
+Result<Representation> parse_representation(std::string_view text) {
+    if (text == "wxyz" || text == "quat") return Representation{RepKind::wxyz, {}};
+    if (text == "xyzw") return Representation{RepKind::xyzw, {}};
+    if (text == "matrix") return Representation{RepKind::matrix, {}};
+    if (text == "axis-angle") return Representation{RepKind::axis_angle, {}};
+    if (text == "rotvec") return Representation{RepKind::rotvec, {}};
+    if (text.substr(0, 6) == "euler:") {
+        auto order = parse_euler_order(text.substr(6));
+        if (!order) return order.error();
+        return Representation{RepKind::euler, *order};
+    }
+    return Error{ErrorCode::invalid_argument,
+                 "unknown representation '" + std::string(text) +
+                     "': use wxyz (or quat), xyzw, matrix, axis-angle, rotvec or euler:SEQ (e.g. euler:ZYX "
+                     "intrinsic, euler:zyx extrinsic)",
+                 0, 0};
+}
+
+Result<Quat<double>> to_rotation(const Representation& rep, std::span<const double> v, const ReadOptions& opt) {
+    if (v.size() != rep.count())
+        return value_error(rep.name() + " takes " + std::to_string(rep.count()) + " numbers, got " +
+                               std::to_string(v.size()) + " " + shown(v),
+                           0);
+    for (std::size_t i = 0; i < v.size(); ++i)
+        if (!std::isfinite(v[i])) return value_error("value " + format_number(v[i]) + " is not finite", i + 1);
+    const double unit = opt.degrees ? deg : 1.0;
+    switch (rep.kind) {
+        case RepKind::wxyz:
+        case RepKind::xyzw: {
+            const auto q = rep.kind == RepKind::wxyz ? Quat<double>::from_wxyz(v.data())
+                                                     : Quat<double>::from_xyzw(v.data());
+            auto n = try_normalize(q);
+            if (!n) return value_error("quaternion " + shown(v) + " has zero norm", 0);
+            return *n;
+        }
+        case RepKind::matrix: {
+            Mat3<double> m;
+            for (unsigned i = 0; i < 9; ++i) m.data[i] = v[i];
+            const double det = determinant(m);
+            if (opt.orthonormalize) {
+                const auto r = orthonormalize(m);
+                if (r.status == OrthonormalizeStatus::reflection)
+                    return value_error("matrix " + shown(v) + " is a reflection (det = " + format_number(det, 6) +
+                                           " < 0): no rotation is near it",
+                                       0);
+                if (r.status == OrthonormalizeStatus::singular)
+                    return value_error("matrix " + shown(v) + " is singular (det = " + format_number(det, 6) +
+                                           "): it has no nearest rotation",
+                                       0);
+                return to_quat(r.rotation);
+            }
+            const double err = orthonormality_error(m);
+            if (det < 0 && err <= opt.tolerance)
+                return value_error("matrix " + shown(v) + " is a reflection (det = " + format_number(det, 6) +
+                                       "), not a rotation",
+                                   0);
+            if (!(err <= opt.tolerance) || !(det > 0))
+                return value_error("matrix " + shown(v) + " is not a rotation: orthonormality error |MᵀM − I| = " +
+                                       format_number(err, 3) + " exceeds the tolerance " +
+                                       format_number(opt.tolerance, 3) + " (det = " + format_number(det, 6) +
+                                       "); use --orthonormalize to take the nearest rotation, or --tolerance",
+                                   0);
+            return to_quat(m);
+        }
+        case RepKind::axis_angle: {
+            const Vec3<double> axis{v[0], v[1], v[2]};
+            const double len = norm(axis);
+            if (!(len > 0)) return value_error("axis " + shown(v.first(3)) + " has zero length", 1);
+            return to_quat(AxisAngle<double>{axis / len, v[3] * unit});
+        }
+        case RepKind::rotvec: {
+            const Vec3<double> r{v[0], v[1], v[2]};
+            return from_rotation_vector(r * unit);
+        }
+        case RepKind::euler:
+            return to_quat(EulerAngles<double>{{v[0] * unit, v[1] * unit, v[2] * unit}, rep.order});
+    }
+    return value_error("unsupported representation", 0);
+}
+
+std::vector<double> from_rotation(const Representation& rep, const Quat<double>& q0, bool degrees, bool canonical_q,
+                                  bool* gimbal_lock) {
+    const Quat<double> q = canonical_q ? canonical(q0) : q0;
+    const double unit = degrees ? 1.0 / deg : 1.0;
+    switch (rep.kind) {
+        case RepKind::wxyz: return {q.w, q.x, q.y, q.z};
+        case RepKind::xyzw: return {q.x, q.y, q.z, q.w};
+        case RepKind::matrix: {
+            const Mat3<double> m = to_matrix(q);
+            return {m.data.begin(), m.data.end()};
+        }
+        case RepKind::axis_angle: {
+            const auto aa = to_axis_angle(q);
+            return {aa.axis.x, aa.axis.y, aa.axis.z, aa.angle * unit};
+        }
+        case RepKind::rotvec: {
+            const Vec3<double> r = to_rotation_vector(q) * unit;
+            return {r.x, r.y, r.z};
+        }
+        case RepKind::euler: {
+            const auto e = to_euler(q, rep.order);
+            if (gimbal_lock) *gimbal_lock = e.gimbal_lock;
+            return {e.euler.angles[0] * unit, e.euler.angles[1] * unit, e.euler.angles[2] * unit};
+        }
+    }
+    return {};
+}
+
+}  // namespace orient::cli

@@ -1,0 +1,47 @@
+#pragma once
+// Text representations of a rotation for the command line: their names (`wxyz`, `matrix`,
+// `euler:ZYX`, …), reading numbers into a quaternion with validation, and writing a
+// quaternion out in any of them. Shared by the subcommands that take or print rotations.
+
+#include <orient/orient.hpp>
+
+#include <span>
+#include <string>
+#include <string_view>
+#include <vector>
+
+namespace orient::cli {
+
+enum class RepKind { wxyz, xyzw, matrix, axis_angle, rotvec, euler };
+
+struct Representation {
+    RepKind kind = RepKind::wxyz;
+    EulerOrder order{};  // for RepKind::euler
+
+    [[nodiscard]] std::size_t count() const noexcept;  // how many numbers it has
+    [[nodiscard]] std::string name() const;            // canonical spelling, e.g. "euler:ZYX"
+};
+
+/// Parses a representation name: wxyz (alias quat), xyzw, matrix, axis-angle, rotvec,
+/// euler:SEQ. The error says what is accepted.
+Result<Representation> parse_representation(std::string_view text);
+
+/// How input numbers are read and checked.
+struct ReadOptions {
+    bool degrees = false;        // Euler angles, the axis–angle angle, the rotation-vector length
+    bool orthonormalize = false;  // project a noisy matrix onto the nearest rotation
+    double tolerance = 1e-6;      // largest accepted |MᵀM − I| entry for a matrix input
+};
+
+/// Validates `values` as `rep` and returns the unit quaternion. Errors (with `column` set to
+/// the 1-based index of the offending number when one is to blame) name the problem:
+/// wrong count, non-finite value, zero quaternion or axis, reflection, non-rotation matrix.
+Result<Quat<double>> to_rotation(const Representation& rep, std::span<const double> values,
+                                 const ReadOptions& options);
+
+/// The numbers of `q` in `rep`. For Euler outputs, `gimbal_lock` is set when the sequence
+/// is at its singularity. `canonical` makes quaternion outputs w ≥ 0.
+std::vector<double> from_rotation(const Representation& rep, const Quat<double>& q, bool degrees, bool canonical,
+                                  bool* gimbal_lock = nullptr);
+
+}  // namespace orient::cli
