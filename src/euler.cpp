@@ -138,7 +138,11 @@ EulerResult<T> euler_from_quat(const Quat<T>& q, EulerOrder order, GimbalZero ze
     }
     if (!proper) {
         if (sign < T(0)) t3 = -t3;
-        t2 = detail::minus_half_pi(t2);
+        // t2 − π/2, without the subtraction: sin and cos of it are (|cd|² − |ab|²)/N and
+        // 2|ab||cd|/N, and |cd|² − |ab|² = 4(w qj − sign qi qk) exactly in real arithmetic.
+        // Computed from the products, the middle angle of a rotation about the first or
+        // third axis alone comes out exactly 0, and no rounding of π/2 enters.
+        t2 = std::atan2(T(2) * (q.w * v[j] - sign * v[i] * v[k]), nab * ncd);
     }
     t1 = wrap_angle(t1) + T(0);  // + 0 turns −0 into +0
     t3 = wrap_angle(t3) + T(0);

@@ -38,12 +38,6 @@ constexpr T shift_by_two_pi(T x, int k) noexcept {
     return (x - T(k) * TwoPi<T>::hi) - T(k) * TwoPi<T>::lo;
 }
 
-/// `x − π/2`, exact split as above.
-template <std::floating_point T>
-constexpr T minus_half_pi(T x) noexcept {
-    return (x - TwoPi<T>::hi / T(4)) - TwoPi<T>::lo / T(4);
-}
-
 /// A wider type for the few intermediate results whose rounding would dominate an error
 /// bound (a vector's length before a cosine, a cross product of nearly parallel vectors):
 /// float → double, double → long double (64-bit mantissa on x86; where long double is

@@ -1,0 +1,32 @@
+#!/usr/bin/env bash
+# Shared by scripts/demo.sh and scripts/test.sh: installs the Debian packages orient needs
+# (only those missing), then configures and builds the CMake preset $ORIENT_PRESET
+# (default: release). Source it; it leaves $ORIENT_BUILD set to the build directory.
+set -euo pipefail
+
+ORIENT_ROOT="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
+ORIENT_PRESET="${ORIENT_PRESET:-release}"
+ORIENT_BUILD="$ORIENT_ROOT/build/$ORIENT_PRESET"
+
+# Build tools, the CLI's libraries, and the test-only dependencies (GoogleTest, RapidCheck,
+# Eigen 3.4 as the accuracy peer). Clang only for the clang preset.
+packages=(cmake make g++ libcli11-dev nlohmann-json3-dev libgtest-dev libgmock-dev librapidcheck-dev libeigen3-dev)
+[ "$ORIENT_PRESET" = clang ] && packages+=(clang)
+
+missing=()
+for p in "${packages[@]}"; do
+  dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
+done
+if [ ${#missing[@]} -gt 0 ]; then
+  echo "orient: installing Debian packages: ${missing[*]}"
+  sudo=""
+  if [ "$(id -u)" -ne 0 ]; then
+    command -v sudo >/dev/null || { echo "orient: need root (or sudo) to install: ${missing[*]}" >&2; exit 1; }
+    sudo="sudo"
+  fi
+  $sudo apt-get update -qq
+  DEBIAN_FRONTEND=noninteractive $sudo apt-get install -y -qq --no-install-recommends "${missing[@]}" >/dev/null
+fi
+
+cd "$ORIENT_ROOT"
+cmake --preset "$ORIENT_PRESET" >/dev/null
