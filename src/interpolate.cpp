@@ -22,13 +22,27 @@ Quat<T> slerp(const Quat<T>& a, const Quat<T>& b, T t, Path path) noexcept {
         const T angle = std::numbers::pi_v<T> * t;
         return std::cos(angle) * a + std::sin(angle) * p;
     }
-    // ω, the angle between the 4-vectors, from the chord lengths: accurate at 0 and π/2.
-    const T omega = T(2) * std::atan2(norm(bb - a), plus);
-    const T s = detail::sinc(omega);
+    // ω, the angle between the 4-vectors, from the half chords h = |b − a|/2 = sin(ω/2) and
+    // g = |b + a|/2 = cos(ω/2): asin of the smaller one is well conditioned (argument ≤ 0.71),
+    // and sin ω = 2 h g needs no sine call. Never acos of a dot product.
+    const T h = norm(bb - a) / T(2), g = plus / T(2);
+    const T omega = h <= g ? T(2) * std::asin(h) : std::numbers::pi_v<T> - T(2) * std::asin(g > T(1) ? T(1) : g);
     const T u = T(1) - t;
-    const T wa = u * detail::sinc(u * omega) / s;
-    const T wb = t * detail::sinc(t * omega) / s;
-    return wa * a + wb * bb;
+    T wa, wb;
+    if (omega < detail::sinc_series_limit<T>) {
+        // Weights u·sinc(uω)/sinc(ω) and t·sinc(tω)/sinc(ω): exact, no 0/0, as ω → 0.
+        const T s = detail::sinc(omega);
+        wa = u * detail::sinc(u * omega) / s;
+        wb = t * detail::sinc(t * omega) / s;
+    } else {
+        const T inv = T(1) / (T(2) * h * g);
+        wa = std::sin(u * omega) * inv;
+        wb = std::sin(t * omega) * inv;
+    }
+    // One Newton step towards unit length, k = (3 − |r|²)/2: removes the rounding of the
+    // weights from the norm (|r| − 1 ≤ ~1 ε after it) at the cost of five multiplications.
+    const Quat<T> r = wa * a + wb * bb;
+    return ((T(3) - squared_norm(r)) / T(2)) * r;
 }
 
 template <std::floating_point T>

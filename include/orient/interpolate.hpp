@@ -31,10 +31,12 @@ template <std::floating_point T>
 }
 
 /// Spherical linear interpolation from `a` (t = 0) to `b` (t = 1), constant angular speed
-/// (Shoemake, "Animating rotation with quaternion curves", SIGGRAPH 1985). The angle
-/// between the 4-vectors is `ω = 2 atan2(|b − a|, |b + a|)` and the weights are
-/// `sin((1 − t) ω)/sin ω` and `sin(t ω)/sin ω`, written with `sinc` so that identical
-/// inputs need no division by sin 0. Shortest arc by default (`b` flipped to `a`'s
+/// (Shoemake, "Animating rotation with quaternion curves", SIGGRAPH 1985). The angle ω
+/// between the 4-vectors comes from the half chords `|b − a|/2 = sin(ω/2)` and
+/// `|b + a|/2 = cos(ω/2)` (never from acos of the dot product); the weights are
+/// `sin((1 − t) ω)/sin ω` and `sin(t ω)/sin ω`, as `t·sinc(tω)/sinc(ω)` for small ω so that
+/// identical inputs need no division by sin 0; one Newton step then restores unit length.
+/// Shortest arc by default (`b` flipped to `a`'s
 /// hemisphere, which also makes antipodal inputs identical); `Path::longest` goes the other
 /// way, and when that way is undefined (identical inputs: every great circle is a longest
 /// path) turns about the axis of `a`'s vector part (x if none). Requires unit inputs;
