@@ -17,10 +17,12 @@ Quat<T> to_quat(const AxisAngle<T>& aa) noexcept {
 
 template <std::floating_point T>
 AxisAngle<T> to_axis_angle(const Quat<T>& q) noexcept {
-    const T s = norm(q.vec());
-    if (s == T(0)) return {{T(1), T(0), T(0)}, T(0)};
-    const T k = (q.w < T(0) ? T(-1) : T(1)) / s;
-    return {k * q.vec(), T(2) * std::atan2(s, std::fabs(q.w))};
+    using C = detail::Compute<T>;
+    const C s = std::sqrt(C(q.x) * C(q.x) + C(q.y) * C(q.y) + C(q.z) * C(q.z));
+    if (s == C(0)) return {{T(1), T(0), T(0)}, T(0)};
+    const C sg = q.w < T(0) ? C(-s) : s;  // fold the sign of w into the axis
+    // Divide (one rounding), rather than multiply by a rounded 1/s.
+    return {{T(C(q.x) / sg), T(C(q.y) / sg), T(C(q.z) / sg)}, T(C(2) * std::atan2(s, C(std::fabs(q.w))))};
 }
 
 template <std::floating_point T>
@@ -55,11 +57,13 @@ Quat<T> from_rotation_vector(const Vec3<T>& r) noexcept {
 
 template <std::floating_point T>
 Vec3<T> to_rotation_vector(const Quat<T>& q) noexcept {
-    const T s = norm(q.vec());
-    const T aw = std::fabs(q.w);
+    using C = detail::Compute<T>;
+    const C s = std::sqrt(C(q.x) * C(q.x) + C(q.y) * C(q.y) + C(q.z) * C(q.z));
+    const C aw = std::fabs(C(q.w));
     // 2 atan2(s, |w|)/s → 2/|w| as s → 0 (and the vector part is then 0 anyway).
-    const T k = s == T(0) ? T(2) / aw : T(2) * std::atan2(s, aw) / s;
-    return (q.w < T(0) ? -k : k) * q.vec();
+    const C k0 = s == C(0) ? C(2) / aw : C(2) * std::atan2(s, aw) / s;
+    const C k = q.w < T(0) ? -k0 : k0;
+    return {T(k * C(q.x)), T(k * C(q.y)), T(k * C(q.z))};
 }
 
 #define ORIENT_INST(T)                                                    \

@@ -94,7 +94,10 @@ Mat3<T> axis_matrix(Axis axis, T angle) noexcept {
 // the user's third angle is the extrinsic form's third for extrinsic orders, its first for
 // intrinsic ones.
 template <std::floating_point T>
-EulerResult<T> euler_from_quat(const Quat<T>& q, EulerOrder order, GimbalZero zero) noexcept {
+EulerResult<T> euler_from_quat(const Quat<T>& qt, EulerOrder order, GimbalZero zero) noexcept {
+    // float is computed in double (free, and halves the error); the rest in T itself.
+    using C = detail::Compute<T>;
+    const Quat<C> q = Quat<C>::from_xyzw(C(qt.x), C(qt.y), C(qt.z), C(qt.w));
     const bool intrinsic = order.frame == Frame::intrinsic;
     int i = static_cast<int>(intrinsic ? order.third : order.first);
     const int j = static_cast<int>(order.second);
@@ -102,53 +105,61 @@ EulerResult<T> euler_from_quat(const Quat<T>& q, EulerOrder order, GimbalZero ze
     const bool proper = i == k;
     if (proper) k = 3 - i - j;
     // Parity of (i, j, k) as a permutation of (0, 1, 2).
-    const T sign = T((i - j) * (j - k) * (k - i) / 2);
-    const T v[3] = {q.x, q.y, q.z};
+    const C sign = C((i - j) * (j - k) * (k - i) / 2);
+    const C v[3] = {q.x, q.y, q.z};
 
     // Step 1: the quaternion in the frame where the sequence is the proper i–j–i one
     // (for Tait–Bryan, a rotation by π/2 about j, scaled by √2, which the ratios ignore).
-    T a, b, c, d;
+    C a, b, c, d;
     if (proper) {
         a = q.w, b = v[i], c = v[j], d = v[k] * sign;
     } else {
         a = q.w - v[j], b = v[i] + v[k] * sign, c = v[j] + q.w, d = v[k] * sign - v[i];
     }
     // Step 2: the middle angle, from the two half-norms (never from acos).
-    const T nab = std::hypot(a, b), ncd = std::hypot(c, d);
-    T t2 = T(2) * std::atan2(ncd, nab);
-    const T half_sum = std::atan2(b, a), half_diff = std::atan2(d, c);
+    const C nab = std::hypot(a, b), ncd = std::hypot(c, d);
+    C t2 = C(2) * std::atan2(ncd, nab);
 
-    // Step 3: first and third angles. At the lock only their sum (middle angle 0) or
-    // difference (middle angle π) is defined. "At the lock" means the small half-norm is
-    // below what rounding of a unit input leaves: then the third-angle information it
-    // holds is noise, and dropping it changes the rotation by no more than that noise.
-    const T lock_tol = detail::eps<T>;
+    // Step 3: first and third angles, θ1 = θ+ − θ− and θ3 = θ+ + θ− with θ+ = atan2(b, a) and
+    // θ− = atan2(d, c). Each is taken as one atan2 of the angle-difference and angle-sum
+    // products, so it is rounded once and lands in (−π, π] without a wrap. At the lock only
+    // their sum (middle angle 0: 2θ+) or difference (middle angle π: 2θ−) is defined. "At the
+    // lock" means the small half-norm is below what rounding of a unit input leaves: the
+    // third-angle information it holds is then noise, and dropping it changes the rotation by
+    // no more than that noise.
+    const C lock_tol = C(detail::eps<T>);
     const bool at_zero = ncd <= lock_tol * nab, at_pi = nab <= lock_tol * ncd;
     const bool zero_first_slot = intrinsic == (zero == GimbalZero::third);
-    T t1, t3;
+    C t1, t3;
     if (at_zero) {
-        t1 = zero_first_slot ? T(0) : T(2) * half_sum;
-        t3 = zero_first_slot ? T(2) * half_sum : T(0);
+        const C sum = wrap_angle(C(2) * std::atan2(b, a));
+        t1 = zero_first_slot ? C(0) : sum;
+        t3 = zero_first_slot ? sum : C(0);
     } else if (at_pi) {
-        t1 = zero_first_slot ? T(0) : T(-2) * half_diff;
-        t3 = zero_first_slot ? T(2) * half_diff : T(0);
+        const C diff = wrap_angle(C(2) * std::atan2(d, c));
+        t1 = zero_first_slot ? C(0) : -diff;
+        t3 = zero_first_slot ? diff : C(0);
     } else {
-        t1 = half_sum - half_diff;
-        t3 = half_sum + half_diff;
+        t1 = std::atan2(b * c - a * d, a * c + b * d);
+        t3 = std::atan2(b * c + a * d, a * c - b * d);
     }
     if (!proper) {
-        if (sign < T(0)) t3 = -t3;
+        if (sign < C(0)) t3 = -t3;
         // t2 − π/2, without the subtraction: sin and cos of it are (|cd|² − |ab|²)/N and
         // 2|ab||cd|/N, and |cd|² − |ab|² = 4(w qj − sign qi qk) exactly in real arithmetic.
         // Computed from the products, the middle angle of a rotation about the first or
         // third axis alone comes out exactly 0, and no rounding of π/2 enters.
-        t2 = std::atan2(T(2) * (q.w * v[j] - sign * v[i] * v[k]), nab * ncd);
+        t2 = std::atan2(C(2) * (q.w * v[j] - sign * v[i] * v[k]), nab * ncd);
     }
-    t1 = wrap_angle(t1) + T(0);  // + 0 turns −0 into +0
-    t3 = wrap_angle(t3) + T(0);
+    t1 += C(0);  // + 0 turns −0 into +0
+    t3 += C(0);
     EulerResult<T> r;
     r.euler.order = order;
-    r.euler.angles = intrinsic ? std::array<T, 3>{t3, t2, t1} : std::array<T, 3>{t1, t2, t3};
+    // atan2 and sign flips may give −π, and rounding from the compute type may land on it:
+    // outside (−π, π], that angle is π.
+    const auto to_range = [](C x) { const T y = T(x); return y == -std::numbers::pi_v<T> ? -y : y; };
+    const T a1 = to_range(t1), a2 = T(t2), a3 = to_range(t3);
+    r.euler.angles = intrinsic ? std::array<T, 3>{a3, a2, a1} : std::array<T, 3>{a1, a2, a3};
     r.gimbal_lock = at_zero || at_pi;
     return r;
 }
@@ -157,10 +168,12 @@ EulerResult<T> euler_from_quat(const Quat<T>& q, EulerOrder order, GimbalZero ze
 
 template <std::floating_point T>
 Quat<T> to_quat(const EulerAngles<T>& e) noexcept {
-    const Quat<T> q1 = axis_quat(e.order.first, e.angles[0]);
-    const Quat<T> q2 = axis_quat(e.order.second, e.angles[1]);
-    const Quat<T> q3 = axis_quat(e.order.third, e.angles[2]);
-    return e.order.frame == Frame::intrinsic ? q1 * (q2 * q3) : q3 * (q2 * q1);
+    using C = detail::Compute<T>;
+    const Quat<C> q1 = axis_quat(e.order.first, C(e.angles[0]));
+    const Quat<C> q2 = axis_quat(e.order.second, C(e.angles[1]));
+    const Quat<C> q3 = axis_quat(e.order.third, C(e.angles[2]));
+    const Quat<C> q = e.order.frame == Frame::intrinsic ? q1 * (q2 * q3) : q3 * (q2 * q1);
+    return Quat<T>::from_xyzw(T(q.x), T(q.y), T(q.z), T(q.w));
 }
 
 template <std::floating_point T>

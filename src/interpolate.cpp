@@ -7,8 +7,10 @@
 
 namespace orient {
 
+namespace {
+
 template <std::floating_point T>
-Quat<T> slerp(const Quat<T>& a, const Quat<T>& b, T t, Path path) noexcept {
+Quat<T> slerp_in(const Quat<T>& a, const Quat<T>& b, T t, Path path) noexcept {
     const T d = dot(a, b);
     const bool flip = path == Path::shortest ? d < T(0) : d > T(0);
     const Quat<T> bb = flip ? -b : b;
@@ -43,6 +45,17 @@ Quat<T> slerp(const Quat<T>& a, const Quat<T>& b, T t, Path path) noexcept {
     // weights from the norm (|r| − 1 ≤ ~1 ε after it) at the cost of five multiplications.
     const Quat<T> r = wa * a + wb * bb;
     return ((T(3) - squared_norm(r)) / T(2)) * r;
+}
+
+}  // namespace
+
+template <std::floating_point T>
+Quat<T> slerp(const Quat<T>& a, const Quat<T>& b, T t, Path path) noexcept {
+    // float is computed in double: as fast, and the error drops from ~2 ε to ~½ ε.
+    using C = detail::Compute<T>;
+    const auto up = [](const Quat<T>& q) { return Quat<C>::from_xyzw(C(q.x), C(q.y), C(q.z), C(q.w)); };
+    const Quat<C> r = slerp_in(up(a), up(b), C(t), path);
+    return Quat<T>::from_xyzw(T(r.x), T(r.y), T(r.z), T(r.w));
 }
 
 template <std::floating_point T>

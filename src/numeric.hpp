@@ -6,6 +6,7 @@
 #include <concepts>
 #include <limits>
 #include <numbers>
+#include <type_traits>
 
 namespace orient::detail {
 
@@ -52,6 +53,11 @@ struct WiderT<float> {
 };
 template <std::floating_point T>
 using Wider = typename WiderT<T>::type;
+
+/// Where widening costs nothing (float computed in double, whose functions are as fast), the
+/// type to compute a float result in; double and long double compute in themselves.
+template <std::floating_point T>
+using Compute = std::conditional_t<sizeof(T) <= 4, double, T>;
 
 /// |v| computed in the wider type, then rounded once: within ½ ulp (plus a hair).
 template <std::floating_point T>

@@ -6,6 +6,7 @@
 #include <orient/quat.hpp>
 
 #include <concepts>
+#include <type_traits>
 
 namespace orient {
 
@@ -14,15 +15,18 @@ namespace orient {
 /// (unit only to within an ε or two) still gives a matrix within ~2 ε of the exact rotation,
 /// and any non-zero `q` gives a rotation. Zero gives NaN.
 template <std::floating_point T>
-[[nodiscard]] constexpr Mat3<T> to_matrix(const Quat<T>& q) noexcept {
-    const T s = T(2) / squared_norm(q);
-    const T x2 = q.x * s, y2 = q.y * s, z2 = q.z * s;
-    const T xx = q.x * x2, yy = q.y * y2, zz = q.z * z2;
-    const T xy = q.x * y2, xz = q.x * z2, yz = q.y * z2;
-    const T wx = q.w * x2, wy = q.w * y2, wz = q.w * z2;
-    return Mat3<T>::from_rows(T(1) - (yy + zz), xy - wz, xz + wy,  //
-                              xy + wz, T(1) - (xx + zz), yz - wx,  //
-                              xz - wy, yz + wx, T(1) - (xx + yy));
+[[nodiscard]] constexpr Mat3<T> to_matrix(const Quat<T>& qt) noexcept {
+    // float is computed in double (as fast, and the result is then correctly rounded).
+    using C = std::conditional_t<sizeof(T) <= 4, double, T>;
+    const C x = qt.x, y = qt.y, z = qt.z, w = qt.w;
+    const C s = C(2) / (x * x + y * y + z * z + w * w);
+    const C x2 = x * s, y2 = y * s, z2 = z * s;
+    const C xx = x * x2, yy = y * y2, zz = z * z2;
+    const C xy = x * y2, xz = x * z2, yz = y * z2;
+    const C wx = w * x2, wy = w * y2, wz = w * z2;
+    return Mat3<T>::from_rows(T(C(1) - (yy + zz)), T(xy - wz), T(xz + wy),  //
+                              T(xy + wz), T(C(1) - (xx + zz)), T(yz - wx),  //
+                              T(xz - wy), T(yz + wx), T(C(1) - (xx + yy)));
 }
 
 /// Unit quaternion (with `w ≥ 0`) of rotation matrix `m`. Magnitudes of all four components
