@@ -231,3 +231,36 @@ TEST(Cli, VersionAndHelp) {
     const Outcome none = run("");
     EXPECT_EQ(none.status, 2);
 }
+
+// The examples in README.md and docs/*.md are true: every `$ orient convert …` line in a code
+// block is run, and its output must be the lines that follow it in the document.
+TEST(Cli, DocumentedExamplesAreTrue) {
+    int checked = 0;
+    for (const char* doc : {"README.md", "docs/conventions.md"}) {
+        const auto text = lines(slurp(std::filesystem::path(ORIENT_SOURCE_DIR) / doc));
+        ASSERT_FALSE(text.empty()) << doc;
+        for (std::size_t i = 0; i < text.size(); ++i) {
+            std::string cmd = text[i];
+            const auto start = cmd.find_first_not_of(' ');
+            if (start == std::string::npos) continue;
+            cmd = cmd.substr(start);
+            std::string args;
+            for (const char* prefix : {"$ orient ", "$ build/release/bin/orient "})
+                if (cmd.rfind(prefix, 0) == 0) args = cmd.substr(std::string(prefix).size());
+            if (args.empty() || args.find('|') != std::string::npos) continue;
+            std::string expected;
+            for (std::size_t k = i + 1; k < text.size(); ++k) {
+                std::string l = text[k];
+                const auto s = l.find_first_not_of(' ');
+                l = s == std::string::npos ? "" : l.substr(s);
+                if (l.rfind("```", 0) == 0 || l.rfind("$ ", 0) == 0 || l.empty()) break;
+                expected += l + "\n";
+            }
+            const Outcome r = run(args);
+            EXPECT_EQ(r.status, 0) << doc << ": " << args << "\n" << r.err;
+            EXPECT_EQ(r.out, expected) << doc << ": " << args;
+            ++checked;
+        }
+    }
+    EXPECT_GE(checked, 8);
+}
