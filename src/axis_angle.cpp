@@ -10,6 +10,7 @@ namespace orient {
 
 template <std::floating_point T>
 Quat<T> to_quat(const AxisAngle<T>& aa) noexcept {
+    ORIENT_ASSERT(detail::unit_or_nan(aa.axis), "to_quat: the axis must be a unit vector");
     const T h = aa.angle / T(2);
     const T s = std::sin(h);
     return Quat<T>::from_wxyz(std::cos(h), s * aa.axis.x, s * aa.axis.y, s * aa.axis.z);
@@ -17,6 +18,7 @@ Quat<T> to_quat(const AxisAngle<T>& aa) noexcept {
 
 template <std::floating_point T>
 AxisAngle<T> to_axis_angle(const Quat<T>& q) noexcept {
+    ORIENT_ASSERT(detail::unit_or_nan(q), "to_axis_angle: q must be a unit quaternion");
     using C = detail::Compute<T>;
     const C s = std::sqrt(C(q.x) * C(q.x) + C(q.y) * C(q.y) + C(q.z) * C(q.z));
     if (s == C(0)) return {{T(1), T(0), T(0)}, T(0)};
@@ -27,6 +29,7 @@ AxisAngle<T> to_axis_angle(const Quat<T>& q) noexcept {
 
 template <std::floating_point T>
 Mat3<T> to_matrix(const AxisAngle<T>& aa) noexcept {
+    ORIENT_ASSERT(detail::unit_or_nan(aa.axis), "to_matrix: the axis must be a unit vector");
     // Rodrigues: R = I + sin θ [a]× + (1 − cos θ) [a]×², with 1 − cos θ = 2 sin²(θ/2) to
     // avoid cancellation at small angles.
     // Evaluated in the wider type and rounded once per entry (about ½ ε instead of ~3 ε).
@@ -48,22 +51,23 @@ AxisAngle<T> to_axis_angle(const Mat3<T>& m) noexcept {
 }
 
 template <std::floating_point T>
-Quat<T> from_rotation_vector(const Vec3<T>& r) noexcept {
-    const Vec3<T> h = r / T(2);
+Quat<T> to_quat(const RotationVector<T>& r) noexcept {
+    const Vec3<T> h = r.vector / T(2);
     const auto theta = detail::wide_norm(h.x, h.y, h.z);  // see exp()
     const T k = T(detail::sinc(theta));
     return Quat<T>::from_wxyz(T(std::cos(theta)), k * h.x, k * h.y, k * h.z);
 }
 
 template <std::floating_point T>
-Vec3<T> to_rotation_vector(const Quat<T>& q) noexcept {
+RotationVector<T> to_rotation_vector(const Quat<T>& q) noexcept {
+    ORIENT_ASSERT(detail::unit_or_nan(q), "to_rotation_vector: q must be a unit quaternion");
     using C = detail::Compute<T>;
     const C s = std::sqrt(C(q.x) * C(q.x) + C(q.y) * C(q.y) + C(q.z) * C(q.z));
     const C aw = std::fabs(C(q.w));
     // 2 atan2(s, |w|)/s → 2/|w| as s → 0 (and the vector part is then 0 anyway).
     const C k0 = s == C(0) ? C(2) / aw : C(2) * std::atan2(s, aw) / s;
     const C k = q.w < T(0) ? -k0 : k0;
-    return {T(k * C(q.x)), T(k * C(q.y)), T(k * C(q.z))};
+    return {{T(k * C(q.x)), T(k * C(q.y)), T(k * C(q.z))}};
 }
 
 #define ORIENT_INST(T)                                                    \
@@ -71,8 +75,8 @@ Vec3<T> to_rotation_vector(const Quat<T>& q) noexcept {
     template AxisAngle<T> to_axis_angle(const Quat<T>&) noexcept;         \
     template Mat3<T> to_matrix(const AxisAngle<T>&) noexcept;             \
     template AxisAngle<T> to_axis_angle(const Mat3<T>&) noexcept;         \
-    template Quat<T> from_rotation_vector(const Vec3<T>&) noexcept;       \
-    template Vec3<T> to_rotation_vector(const Quat<T>&) noexcept;
+    template Quat<T> to_quat(const RotationVector<T>&) noexcept;           \
+    template RotationVector<T> to_rotation_vector(const Quat<T>&) noexcept;
 ORIENT_INSTANTIATE(ORIENT_INST)
 #undef ORIENT_INST
 

@@ -47,6 +47,7 @@ Quat<T> from_two_vectors(const Vec3<T>& from, const Vec3<T>& to) noexcept {
 
 template <std::floating_point T>
 SwingTwist<T> swing_twist(const Quat<T>& q, const Vec3<T>& axis) noexcept {
+    ORIENT_ASSERT(detail::unit_or_nan(q) && detail::unit_or_nan(axis), "swing_twist: unit q and unit axis required");
     const T p = dot(q.vec(), axis);
     const Quat<T> projected = Quat<T>::from_scalar_vector(q.w, p * axis);
     const T n = norm(projected);

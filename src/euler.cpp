@@ -95,6 +95,8 @@ Mat3<T> axis_matrix(Axis axis, T angle) noexcept {
 // intrinsic ones.
 template <std::floating_point T>
 EulerResult<T> euler_from_quat(const Quat<T>& qt, EulerOrder order, GimbalZero zero) noexcept {
+    ORIENT_ASSERT(order.is_valid(), "to_euler: invalid Euler order (consecutive axes must differ)");
+    ORIENT_ASSERT(detail::unit_or_nan(qt), "to_euler: q must be a unit quaternion");
     // float is computed in double (free, and halves the error); the rest in T itself.
     using C = detail::Compute<T>;
     const Quat<C> q = Quat<C>::from_xyzw(C(qt.x), C(qt.y), C(qt.z), C(qt.w));
@@ -168,6 +170,7 @@ EulerResult<T> euler_from_quat(const Quat<T>& qt, EulerOrder order, GimbalZero z
 
 template <std::floating_point T>
 Quat<T> to_quat(const EulerAngles<T>& e) noexcept {
+    ORIENT_ASSERT(e.order.is_valid(), "to_quat: invalid Euler order (consecutive axes must differ)");
     using C = detail::Compute<T>;
     const Quat<C> q1 = axis_quat(e.order.first, C(e.angles[0]));
     const Quat<C> q2 = axis_quat(e.order.second, C(e.angles[1]));
@@ -178,6 +181,7 @@ Quat<T> to_quat(const EulerAngles<T>& e) noexcept {
 
 template <std::floating_point T>
 Mat3<T> to_matrix(const EulerAngles<T>& e) noexcept {
+    ORIENT_ASSERT(e.order.is_valid(), "to_matrix: invalid Euler order (consecutive axes must differ)");
     const Mat3<T> m1 = axis_matrix(e.order.first, e.angles[0]);
     const Mat3<T> m2 = axis_matrix(e.order.second, e.angles[1]);
     const Mat3<T> m3 = axis_matrix(e.order.third, e.angles[2]);

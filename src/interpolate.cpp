@@ -51,6 +51,7 @@ Quat<T> slerp_in(const Quat<T>& a, const Quat<T>& b, T t, Path path) noexcept {
 
 template <std::floating_point T>
 Quat<T> slerp(const Quat<T>& a, const Quat<T>& b, T t, Path path) noexcept {
+    ORIENT_ASSERT(detail::unit_or_nan(a) && detail::unit_or_nan(b), "slerp: inputs must be unit quaternions");
     // float is computed in double: as fast, and the error drops from ~2 ε to ~½ ε.
     using C = detail::Compute<T>;
     const auto up = [](const Quat<T>& q) { return Quat<C>::from_xyzw(C(q.x), C(q.y), C(q.z), C(q.w)); };
@@ -60,6 +61,7 @@ Quat<T> slerp(const Quat<T>& a, const Quat<T>& b, T t, Path path) noexcept {
 
 template <std::floating_point T>
 EulerAngles<T> lerp_euler(const EulerAngles<T>& a, const EulerAngles<T>& b, T t) noexcept {
+    ORIENT_ASSERT(a.order == b.order, "lerp_euler: both triples must use the same convention");
     EulerAngles<T> r;
     r.order = a.order;
     for (std::size_t i = 0; i < 3; ++i) {

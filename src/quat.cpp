@@ -36,12 +36,14 @@ Quat<T> log(const Quat<T>& q) noexcept {
 
 template <std::floating_point T>
 Quat<T> pow(const Quat<T>& q, T t) noexcept {
+    ORIENT_ASSERT(detail::unit_or_nan(q), "pow: q must be a unit quaternion");
     const Quat<T> l = log(q);
     return exp(Quat<T>::from_wxyz(t * l.w, t * l.x, t * l.y, t * l.z));
 }
 
 template <std::floating_point T>
 T angular_distance(const Quat<T>& a, const Quat<T>& b) noexcept {
+    ORIENT_ASSERT(detail::unit_or_nan(a) && detail::unit_or_nan(b), "angular_distance: inputs must be unit quaternions");
     const Quat<T> bb = dot(a, b) < T(0) ? -b : b;
     return T(4) * std::atan2(norm(a - bb), norm(a + bb));
 }

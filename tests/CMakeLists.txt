@@ -10,6 +10,9 @@ target_link_libraries(orient_test_support INTERFACE orient::orient GTest::gtest 
 add_executable(orient_unit_tests
   unit/test_axis_angle.cpp unit/test_construct.cpp unit/test_euler.cpp unit/test_interpolate.cpp
   unit/test_lecture.cpp unit/test_long_double.cpp unit/test_quat.cpp unit/test_rotation_matrix.cpp)
+if(ORIENT_CHECKED)
+  target_sources(orient_unit_tests PRIVATE unit/test_checked.cpp)
+endif()
 target_link_libraries(orient_unit_tests PRIVATE orient_test_support orient_warnings)
 gtest_discover_tests(orient_unit_tests DISCOVERY_TIMEOUT 60)
 

@@ -26,6 +26,7 @@ template <std::floating_point T>
 /// Unit length; not constant angular speed. Requires unit inputs; NaN in gives NaN out.
 template <std::floating_point T>
 [[nodiscard]] Quat<T> nlerp(const Quat<T>& a, const Quat<T>& b, T t) noexcept {
+    ORIENT_ASSERT(detail::unit_or_nan(a) && detail::unit_or_nan(b), "nlerp: inputs must be unit quaternions");
     const Quat<T> bb = dot(a, b) < T(0) ? -b : b;
     return normalize(lerp(a, bb, t));
 }

@@ -4,6 +4,7 @@
 
 #include <orient/axis_angle.hpp>
 #include <orient/construct.hpp>
+#include <orient/convert.hpp>
 #include <orient/euler.hpp>
 #include <orient/interpolate.hpp>
 #include <orient/mat3.hpp>

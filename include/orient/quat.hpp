@@ -2,6 +2,7 @@
 /// \file quat.hpp
 /// Unit quaternions for rotations, with Hamilton's algebra (i² = j² = k² = ijk = −1).
 
+#include <orient/detail/assert.hpp>
 #include <orient/vec3.hpp>
 
 #include <cmath>
@@ -128,10 +129,27 @@ constexpr Quat<T> canonical(const Quat<T>& q) noexcept {
     return q;
 }
 
+namespace detail {
+/// For ORIENT_ASSERT: squared norm within 2e-3 of 1 — loose enough for data rounded to a
+/// few digits, tight enough to catch a forgotten normalisation — or NaN, which is passed
+/// through by design.
+template <std::floating_point T>
+constexpr bool unit_or_nan(const Quat<T>& q) noexcept {
+    const T n = squared_norm(q);
+    return !(n < T(0.998) || n > T(1.002));
+}
+template <std::floating_point T>
+constexpr bool unit_or_nan(const Vec3<T>& v) noexcept {
+    const T n = squared_norm(v);
+    return !(n < T(0.998) || n > T(1.002));
+}
+}  // namespace detail
+
 /// Rotates `v` by unit quaternion `q` (`q v q*`) with the cross-product form
 /// `v + w t + u × t`, `t = 2 u × v` (15 multiplications, 15 additions).
 template <std::floating_point T>
 constexpr Vec3<T> rotate(const Quat<T>& q, const Vec3<T>& v) noexcept {
+    ORIENT_ASSERT(detail::unit_or_nan(q), "rotate: q must be a unit quaternion");
     const Vec3<T> u = q.vec();
     const Vec3<T> t = T(2) * cross(u, v);
     return v + q.w * t + cross(u, t);

@@ -127,11 +127,15 @@ EV<T> unit_axis(Axis a) {
 // Eigen's Euler angles are intrinsic only (R = R_i(a0) R_j(a1) R_k(a2)); an extrinsic
 // convention is the reversed intrinsic one with the angles reversed.
 template <class T>
-EulerAngles<T> eigen_to_euler(const EQ<T>& q, EulerOrder o) {
+EulerAngles<T> eigen_to_euler(const EM<T>& m, EulerOrder o) {
     const EulerOrder io = o.frame == Frame::intrinsic ? o : reversed(o);
-    const EV<T> a = q.toRotationMatrix().eulerAngles(int(io.first), int(io.second), int(io.third));
+    const EV<T> a = m.eulerAngles(int(io.first), int(io.second), int(io.third));
     if (o.frame == Frame::intrinsic) return {{a[0], a[1], a[2]}, o};
     return {{a[2], a[1], a[0]}, o};
+}
+template <class T>
+EulerAngles<T> eigen_to_euler(const EQ<T>& q, EulerOrder o) {
+    return eigen_to_euler(EM<T>(q.toRotationMatrix()), o);
 }
 template <class T>
 EQ<T> eigen_from_euler(const EulerAngles<T>& e) {
@@ -203,6 +207,18 @@ Table measure(std::size_t n, std::uint64_t seed) {
         tab["quaternion → matrix"].orient.add(merr(to_matrix(q), r));
         tab["quaternion → matrix"].eigen.add(merr(om<T>(eq(q).toRotationMatrix()), r));
     };
+    // Round trips through each representation, back to the quaternion of the same rotation.
+    auto round_trips = [&](const Quat<T>& q) {
+        const ref::Q u = ref::unit(ref::from(q));
+        tab["round trip quaternion → matrix → quaternion"].orient.add(qerr(to_quat(to_matrix(q)), u));
+        tab["round trip quaternion → matrix → quaternion"].eigen.add(qerr(EQ<T>(eq(q).toRotationMatrix()), u));
+        tab["round trip quaternion → axis–angle → quaternion"].orient.add(qerr(to_quat(to_axis_angle(q)), u));
+        tab["round trip quaternion → axis–angle → quaternion"].eigen.add(qerr(EQ<T>(Eigen::AngleAxis<T>(eq(q))), u));
+        tab["round trip quaternion → rotation vector → quaternion"].orient.add(
+            qerr(to_quat(to_rotation_vector(q)), u));
+        // exp(log q) is q itself, norm included.
+        tab["round trip exp(log q)"].orient.add(qerr(exp(log(q)), ref::from(q)));
+    };
     // Matrix → quaternion: rotation matrices rounded from exact ones.
     auto m2q = [&](const ref::Q& qx) {
         const Mat3<L> ml = ref::matrix(qx);
@@ -227,7 +243,7 @@ Table measure(std::size_t n, std::uint64_t seed) {
         const Eigen::AngleAxis<T> ea(eq(q));
         // Eigen's angle is in [0, π] too.
         tab["quaternion → axis–angle"].eigen.add(err({ea.axis()[0], ea.axis()[1], ea.axis()[2]}, ea.angle()));
-        tab["quaternion → rotation vector"].orient.add(verr(to_rotation_vector(q), rv));
+        tab["quaternion → rotation vector"].orient.add(verr(to_rotation_vector(q).vector, rv));
         const EV<T> er = ea.axis() * ea.angle();
         tab["quaternion → rotation vector"].eigen.add(verr(Vec3<T>{er[0], er[1], er[2]}, rv));
     };
@@ -241,7 +257,7 @@ Table measure(std::size_t n, std::uint64_t seed) {
                  ref::matrix(ref_q)));
         tab["axis–angle → quaternion"].eigen.add(
             qerr(EQ<T>(Eigen::AngleAxis<T>(angle, EV<T>(axis.x, axis.y, axis.z))), ref_q));
-        tab["rotation vector → quaternion"].orient.add(qerr(from_rotation_vector(r), ref_q));
+        tab["rotation vector → quaternion"].orient.add(qerr(to_quat(RotationVector<T>{r}), ref_q));
         const T len = norm(r);
         const EQ<T> e = len > 0 ? EQ<T>(Eigen::AngleAxis<T>(len, EV<T>(r.x, r.y, r.z) / len)) : EQ<T>::Identity();
         tab["rotation vector → quaternion"].eigen.add(qerr(e, ref_q));
@@ -277,13 +293,14 @@ Table measure(std::size_t n, std::uint64_t seed) {
     for (std::size_t i = 0; i < n; ++i) {
         const Quat<T> q = in.quat<T>();
         q2m(q);
+        round_trips(q);
         m2q(in.quat_ld());
         aa(q);
         aa2q(in.unit_vec<T>(), T(in.uniform(-pi, pi)));
         logexp(q);
         // slerp: random pairs; every 8th pair is close (1e-3 … 1e-7 rad apart).
-        const Quat<T> b = (i % 8 == 0) ? normalize(q * from_rotation_vector(T(std::pow(10.0L, -in.uniform(3, 7))) *
-                                                                            in.unit_vec<T>()))
+        const Quat<T> b = (i % 8 == 0) ? normalize(q * to_quat(RotationVector<T>{T(std::pow(10.0L, -in.uniform(3, 7))) *
+                                                                            in.unit_vec<T>()}))
                                        : in.quat<T>();
         sl(q, b, T(in.uniform(0, 1)));
         tv(T(in.uniform(0.1L, 10)) * in.unit_vec<T>(), T(in.uniform(0.1L, 10)) * in.unit_vec<T>());
@@ -291,6 +308,7 @@ Table measure(std::size_t n, std::uint64_t seed) {
     for (const ref::Q& h : hard) {
         const Quat<T> q = round_quat<T>(h);
         q2m(q);
+        round_trips(q);
         m2q(h);
         aa(q);
         logexp(q);
@@ -307,7 +325,7 @@ Table measure(std::size_t n, std::uint64_t seed) {
     // Euler angles, every convention: random rotations, then inputs at and near gimbal lock.
     const std::size_t ne = std::max<std::size_t>(n / 8, 1000);
     for (const EulerOrder& o : euler_order::all) {
-        const std::string rt_row = "round trip " + to_string(o);
+        const std::string rt_row = "Euler round trip " + to_string(o);
         auto euler_case = [&](const Quat<T>& q) {
             const ref::Q qr = ref::unit(ref::from(q));
             const EulerResult<T> e = to_euler(q, o);
@@ -320,6 +338,12 @@ Table measure(std::size_t n, std::uint64_t seed) {
             const L eb = qerr(eigen_from_euler(ee), qr);
             tab[rt_row].eigen.add(eb);
             tab["quaternion → Euler → quaternion (all 24)"].eigen.add(eb);
+            // From the matrix (rounded to T) of the same rotation; the reference is the
+            // rotation nearest to that matrix.
+            const Mat3<T> m = to_matrix(q);
+            const ref::Q mr = ref::quat_of_nearest_rotation(m);
+            tab["matrix → Euler (all 24)"].orient.add(qdiff(ref::euler(to_euler(m, o).euler), mr) / eps<T>);
+            tab["matrix → Euler (all 24)"].eigen.add(qdiff(ref::euler(eigen_to_euler(em(m), o)), mr) / eps<T>);
         };
         for (std::size_t i = 0; i < ne; ++i) {
             euler_case(in.quat<T>());
@@ -400,7 +424,7 @@ int main(int argc, char** argv) {
               std::string(t.row) + " double max " + fmt(td[t.row].orient.max) + " > " + fmt(t.double_max));
     }
     for (const EulerOrder& o : euler_order::all) {
-        const std::string row = "round trip " + to_string(o);
+        const std::string row = "Euler round trip " + to_string(o);
         check(tf[row].orient.max <= 6, row + " float max " + fmt(tf[row].orient.max) + " > 6");
         check(td[row].orient.max <= 4, row + " double max " + fmt(td[row].orient.max) + " > 4");
     }
@@ -436,7 +460,7 @@ int main(int argc, char** argv) {
           "|---|---|---|---|---|---|\n";
     std::vector<std::string> rows;
     for (const auto& [row, m] : td)
-        if (row.rfind("round trip ", 0) != 0) rows.push_back(row);
+        if (row.rfind("Euler round trip ", 0) != 0) rows.push_back(row);
     for (const auto& row : rows) {
         std::string target = "";
         for (const Target& t : targets)
@@ -449,7 +473,7 @@ int main(int argc, char** argv) {
           "Target: ≤ 6 ε (float), ≤ 4 ε (double).\n\n"
           "| convention | float: orient | float: Eigen | double: orient | double: Eigen |\n|---|---|---|---|---|\n";
     for (const EulerOrder& o : euler_order::all) {
-        const std::string row = "round trip " + to_string(o);
+        const std::string row = "Euler round trip " + to_string(o);
         md << "| " << to_string(o) << " | " << cell(tf[row].orient) << " | " << cell(tf[row].eigen) << " | "
            << cell(td[row].orient) << " | " << cell(td[row].eigen) << " |\n";
     }

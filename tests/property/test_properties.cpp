@@ -41,7 +41,7 @@ void all_representations_round_trip(const Quat<T>& q, EulerOrder order) {
     const T tol_euler = (sizeof(T) == 4 ? 6 : 4) * eps<T>;
     RC_ASSERT(test::quat_diff(to_quat(to_matrix(q)), q) <= 3 * eps<T>);
     RC_ASSERT(test::quat_diff(to_quat(to_axis_angle(q)), q) <= 4 * eps<T>);
-    RC_ASSERT(test::quat_diff(from_rotation_vector(to_rotation_vector(q)), q) <= 4 * eps<T>);
+    RC_ASSERT(test::quat_diff(to_quat(to_rotation_vector(q)), q) <= 4 * eps<T>);
     const auto e = to_euler(q, order);
     RC_ASSERT(test::quat_diff(to_quat(e.euler), q) <= tol_euler);
     RC_ASSERT(test::mat_diff(to_matrix(e.euler), to_matrix(q)) <= 4 * tol_euler);

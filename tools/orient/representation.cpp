@@ -120,8 +120,7 @@ Result<Quat<double>> to_rotation(const Representation& rep, std::span<const doub
             return to_quat(AxisAngle<double>{axis / len, v[3] * unit});
         }
         case RepKind::rotvec: {
-            const Vec3<double> r{v[0], v[1], v[2]};
-            return from_rotation_vector(r * unit);
+            return to_quat(RotationVector<double>{Vec3<double>{v[0], v[1], v[2]} * unit});
         }
         case RepKind::euler:
             return to_quat(EulerAngles<double>{{v[0] * unit, v[1] * unit, v[2] * unit}, rep.order});
@@ -145,7 +144,7 @@ std::vector<double> from_rotation(const Representation& rep, const Quat<double>&
             return {aa.axis.x, aa.axis.y, aa.axis.z, aa.angle * unit};
         }
         case RepKind::rotvec: {
-            const Vec3<double> r = to_rotation_vector(q) * unit;
+            const Vec3<double> r = to_rotation_vector(q).vector * unit;
             return {r.x, r.y, r.z};
         }
         case RepKind::euler: {
