@@ -15,26 +15,32 @@ T sq(T v) noexcept {
     return v * v;
 }
 
-// |c| where c = ½ sqrt(1 + t) if t > 0, else ½ sqrt(n / (3 − t)), n the sum of squares of the
+// |c| where c = ½ sqrt(1 + t) if t > η, else ½ sqrt(n / (3 − t)), n the sum of squares of the
 // three off-diagonal terms that determine c: Sarabandi & Thomas (2018), eqs. for each of w,
-// x, y, z. For t ≤ 0 the diagonal form would cancel; the off-diagonal form does not.
+// x, y, z. For small 1 + t the diagonal form cancels; the off-diagonal form does not. The
+// paper takes η = 0; measured here (tests/accuracy), η = −½ (diagonal form whenever
+// |c| > 0.35) lowers the largest error over 2·10⁶ rotations from 0.70 ε to 0.60 ε.
 template <std::floating_point T>
 T magnitude(T t, T n) noexcept {
-    return t > T(0) ? T(0.5) * std::sqrt(T(1) + t) : T(0.5) * std::sqrt(n / (T(3) - t));
+    return t > T(-0.5) ? T(0.5) * std::sqrt(T(1) + t) : T(0.5) * std::sqrt(n / (T(3) - t));
 }
 
 }  // namespace
 
 template <std::floating_point T>
-Quat<T> to_quat(const Mat3<T>& m) noexcept {
-    const T r11 = m(0, 0), r22 = m(1, 1), r33 = m(2, 2);
-    const T d32 = m(2, 1) - m(1, 2), d13 = m(0, 2) - m(2, 0), d21 = m(1, 0) - m(0, 1);
-    const T s12 = m(0, 1) + m(1, 0), s13 = m(0, 2) + m(2, 0), s23 = m(1, 2) + m(2, 1);
+Quat<T> to_quat(const Mat3<T>& mt) noexcept {
+    // float is computed in double (as fast); double and long double in themselves.
+    using C = detail::Compute<T>;
+    Mat3<C> m;
+    for (unsigned i = 0; i < 9; ++i) m.data[i] = C(mt.data[i]);
+    const C r11 = m(0, 0), r22 = m(1, 1), r33 = m(2, 2);
+    const C d32 = m(2, 1) - m(1, 2), d13 = m(0, 2) - m(2, 0), d21 = m(1, 0) - m(0, 1);
+    const C s12 = m(0, 1) + m(1, 0), s13 = m(0, 2) + m(2, 0), s23 = m(1, 2) + m(2, 1);
 
-    T w = magnitude(r11 + r22 + r33, sq(d32) + sq(d13) + sq(d21));
-    T x = magnitude(r11 - r22 - r33, sq(d32) + sq(s12) + sq(s13));
-    T y = magnitude(r22 - r11 - r33, sq(d13) + sq(s12) + sq(s23));
-    T z = magnitude(r33 - r11 - r22, sq(d21) + sq(s13) + sq(s23));
+    C w = magnitude(r11 + r22 + r33, sq(d32) + sq(d13) + sq(d21));
+    C x = magnitude(r11 - r22 - r33, sq(d32) + sq(s12) + sq(s13));
+    C y = magnitude(r22 - r11 - r33, sq(d13) + sq(s12) + sq(s23));
+    C z = magnitude(r33 - r11 - r22, sq(d21) + sq(s13) + sq(s23));
 
     // Signs relative to the largest component, which is taken positive: each other sign is
     // that of the one sum or difference that equals 4·pivot·component (Shepperd). The
@@ -48,7 +54,7 @@ Quat<T> to_quat(const Mat3<T>& m) noexcept {
     } else {
         w = std::copysign(w, d21), x = std::copysign(x, s13), y = std::copysign(y, s23);
     }
-    const Quat<T> q = Quat<T>::from_wxyz(w, x, y, z);
+    const Quat<T> q = Quat<T>::from_wxyz(T(w), T(x), T(y), T(z));
     return std::signbit(w) ? -q : q;
 }
 

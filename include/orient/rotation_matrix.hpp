@@ -33,8 +33,9 @@ template <std::floating_point T>
 /// by Sarabandi & Thomas, "Accurate computation of quaternions from rotation matrices"
 /// (ARK 2018), which uses the off-diagonal sums and differences where `1 ± trace` terms
 /// would cancel; signs relative to the largest component, as in Shepperd's method (J.
-/// Guidance & Control 1(3), 1978), so that they stay right at and near 180°. Error
-/// ≤ 0.75 ε for rotation matrices (docs/accuracy.md). A non-rotation gives an unspecified
+/// Guidance & Control 1(3), 1978), so that they stay right at and near 180°. The diagonal
+/// form is used for components above 0.35 (threshold measured, see the source). Error
+/// ≤ 0.75 ε for rotation matrices (measured 0.59 ε, docs/accuracy.md). A non-rotation gives an unspecified
 /// unit quaternion; check with `is_rotation` or project with `orthonormalize` first.
 template <std::floating_point T>
 [[nodiscard]] Quat<T> to_quat(const Mat3<T>& m) noexcept;

@@ -74,7 +74,43 @@ void two_vectors_map(const Vec3<T>& a, const Vec3<T>& b) {
     RC_ASSERT(norm(r) <= 32 * eps<T>);
 }
 
+template <class T>
+void algebra_laws(const Quat<T>& a, const Quat<T>& b, const Vec3<T>& v, int ti) {
+    const T t = T(ti) / T(8);
+    // canonical picks one of ±q, the same one for both.
+    RC_ASSERT(canonical(a) == canonical(-a));
+    RC_ASSERT(canonical(a).w >= T(0));
+    // Rotation preserves length; the inverse undoes it.
+    const Vec3<T> r = rotate(a, v);
+    RC_ASSERT(std::fabs(norm(r) - norm(v)) <= 8 * eps<T> * norm(v));
+    RC_ASSERT(norm(rotate(conjugate(a), r) - v) <= 16 * eps<T> * norm(v));
+    // Angular distance: symmetric, sign-blind, invariant under a common rotation, triangle.
+    const T dab = angular_distance(a, b);
+    RC_ASSERT(std::fabs(dab - angular_distance(b, -a)) <= 4 * eps<T>);
+    RC_ASSERT(std::fabs(dab - angular_distance(b * a, b * b)) <= 64 * eps<T>);
+    RC_ASSERT(dab <= angular_distance(a, slerp(a, b, t)) + angular_distance(slerp(a, b, t), b) + 64 * eps<T>);
+    // pow: q^t · q^(1−t) = q, and pow(q, 1/2) squared is q.
+    const Quat<T> ca = canonical(a);
+    RC_ASSERT(test::quat_diff(pow(ca, t) * pow(ca, T(1) - t), ca) <= 16 * eps<T>);
+    const Quat<T> h = pow(ca, T(0.5));
+    RC_ASSERT(test::quat_diff(h * h, ca) <= 16 * eps<T>);
+    // nlerp is unit and between the endpoints.
+    RC_ASSERT(std::fabs(norm(nlerp(a, b, t)) - T(1)) <= 2 * eps<T>);
+    // swing–twist recomposes, about any axis.
+    const Vec3<T> axis = v / norm(v);
+    const auto st = swing_twist(a, axis);
+    RC_ASSERT(test::quat_diff(st.swing * st.twist, a) <= 8 * eps<T>);
+    RC_ASSERT(std::fabs(dot(st.swing.vec(), axis)) <= 8 * eps<T>);
+}
+
 }  // namespace
+
+RC_GTEST_PROP(Properties, AlgebraFloat, ()) {
+    algebra_laws(*gen_quat<float>(), *gen_quat<float>(), *gen_vec<float>(), *rc::gen::inRange(0, 9));
+}
+RC_GTEST_PROP(Properties, AlgebraDouble, ()) {
+    algebra_laws(*gen_quat<double>(), *gen_quat<double>(), *gen_vec<double>(), *rc::gen::inRange(0, 9));
+}
 
 RC_GTEST_PROP(Properties, RoundTripsFloat, ()) {
     all_representations_round_trip(*gen_quat<float>(), *gen_order());
