@@ -153,6 +153,12 @@ EulerResult<T> euler_from_quat(const Quat<T>& qt, EulerOrder order, GimbalZero z
         // third axis alone comes out exactly 0, and no rounding of π/2 enters.
         t2 = std::atan2(C(2) * (q.w * v[j] - sign * v[i] * v[k]), nab * ncd);
     }
+    // At the lock the middle angle is the singular value itself (it is within rounding of
+    // it by the definition of the lock): 0 or π for proper sequences, ∓π/2 for Tait–Bryan.
+    if (at_zero || at_pi) {
+        constexpr C pi = std::numbers::pi_v<C>;
+        t2 = proper ? (at_zero ? C(0) : pi) : (at_zero ? -pi / C(2) : pi / C(2));
+    }
     t1 += C(0);  // + 0 turns −0 into +0
     t3 += C(0);
     EulerResult<T> r;
@@ -175,7 +181,7 @@ Quat<T> to_quat(const EulerAngles<T>& e) noexcept {
     const Quat<C> q1 = axis_quat(e.order.first, C(e.angles[0]));
     const Quat<C> q2 = axis_quat(e.order.second, C(e.angles[1]));
     const Quat<C> q3 = axis_quat(e.order.third, C(e.angles[2]));
-    const Quat<C> q = e.order.frame == Frame::intrinsic ? q1 * (q2 * q3) : q3 * (q2 * q1);
+    const Quat<C> q = e.order.frame == Frame::intrinsic ? (q1 * q2) * q3 : (q3 * q2) * q1;
     return Quat<T>::from_xyzw(T(q.x), T(q.y), T(q.z), T(q.w));
 }
 
