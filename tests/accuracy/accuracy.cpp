@@ -456,6 +456,11 @@ int main(int argc, char** argv) {
           "Eigen 3.4 (Debian's `libeigen3-dev`) ran on the same inputs where it has the operation\n"
           "(Euler angles through `eulerAngles` and `AngleAxis` products; extrinsic conventions as the\n"
           "reversed intrinsic ones). Targets are DESIGN.md §2's and are asserted by the test.\n\n"
+          "orient computes float results in double wherever that costs no speed (Euler angles, matrix ↔\n"
+          "quaternion, axis–angle, rotation vectors, slerp), so its float errors are mostly the final\n"
+          "rounding to float. Reproduce with `bash scripts/test.sh`, which rewrites this page, or run\n"
+          "`build/release/tests/accuracy/orient_accuracy [OUT.md]` (environment: `ORIENT_SEED`,\n"
+          "`ORIENT_ACCURACY_SAMPLES`).\n\n"
           "| operation | float: orient | float: Eigen | double: orient | double: Eigen | target (float / double) |\n"
           "|---|---|---|---|---|---|\n";
     std::vector<std::string> rows;
@@ -477,6 +482,22 @@ int main(int argc, char** argv) {
         md << "| " << to_string(o) << " | " << cell(tf[row].orient) << " | " << cell(tf[row].eigen) << " | "
            << cell(td[row].orient) << " | " << cell(td[row].eigen) << " |\n";
     }
+    md << "\n## Where Eigen's largest error is lower\n\n";
+    int ahead = 0;
+    for (const auto& row : rows)
+        for (auto [name, tab] : {std::pair{"float", &tf}, std::pair{"double", &td}}) {
+            const Measured& m = (*tab)[row];
+            if (m.eigen.used() && m.eigen.nan == 0 && m.eigen.max < m.orient.max) {
+                md << "- " << row << " (" << name << "): Eigen " << fmt(m.eigen.max) << " ε, orient "
+                   << fmt(m.orient.max) << " ε (RMS " << fmt(m.eigen.rms()) << " and " << fmt(m.orient.rms())
+                   << ").\n";
+                ++ahead;
+            }
+        }
+    if (!ahead) md << "None.\n";
+    md << "\nslerp ends with one Newton step to unit length, one more rounding of each component, which\n"
+          "buys the unit-length column; matrix → Euler goes through the quaternion, whose rounding adds to\n"
+          "that of the angles.\n";
     md << "\nNo orient operation returned NaN for any of these finite, valid inputs (asserted).\n";
     std::fputs(md.str().c_str(), stdout);
     if (argc > 1) {
