@@ -17,7 +17,7 @@ target_link_libraries(orient_unit_tests PRIVATE orient_test_support orient_warni
 gtest_discover_tests(orient_unit_tests DISCOVERY_TIMEOUT 60)
 
 add_executable(orient_property_tests property/test_properties.cpp)
-target_link_libraries(orient_property_tests PRIVATE orient_test_support rapidcheck rapidcheck_gtest)
+target_link_libraries(orient_property_tests PRIVATE orient_test_support orient_warnings rapidcheck rapidcheck_gtest)
 # A fixed seed, so that runs are reproducible; run the binary with RC_PARAMS="seed=N" for others.
 gtest_discover_tests(orient_property_tests DISCOVERY_TIMEOUT 60
   PROPERTIES ENVIRONMENT "RC_PARAMS=seed=20261212 max_success=1000")

@@ -1,6 +1,6 @@
 # The accuracy suite: a program that measures, asserts the targets and writes the table.
 add_executable(orient_accuracy accuracy.cpp)
-target_link_libraries(orient_accuracy PRIVATE orient::orient Eigen3::Eigen)
+target_link_libraries(orient_accuracy PRIVATE orient::orient orient_warnings Eigen3::Eigen)
 find_package(Threads REQUIRED)
 target_link_libraries(orient_accuracy PRIVATE Threads::Threads)
 option(ORIENT_WRITE_ACCURACY_DOC "The accuracy test rewrites docs/accuracy.md (else a copy in the build tree)" OFF)
