@@ -58,10 +58,9 @@ T wrap_angle(T angle) noexcept {
     if (angle > -pi && angle <= pi) return angle;
     if (angle == -pi) return pi;
     // Near-exact reduction: k whole turns, removed with the split 2π.
-    const T k = std::round(angle / detail::TwoPi<T>::hi);
-    T r = (angle - k * detail::TwoPi<T>::hi) - k * detail::TwoPi<T>::lo;
-    if (r > pi) r = detail::shift_by_two_pi(r, 1);
-    if (r <= -pi) r = detail::shift_by_two_pi(r, -1);
+    T r = detail::shift_by_two_pi(angle, std::round(angle / detail::TwoPi<T>::hi));
+    if (r > pi) r = detail::shift_by_two_pi(r, T(1));
+    if (r <= -pi) r = detail::shift_by_two_pi(r, T(-1));
     // An angle within rounding of ±π is π (the shift of −π lands an ulp off the T nearest π).
     return r > pi ? pi : r;
 }

@@ -33,10 +33,11 @@ struct TwoPi<long double> {
     static constexpr long double lo = -1.0033115225336681390734914408223563621755e-19L;
 };
 
-/// `x − k·2π` for integer `k`, with hi/lo so the shift itself adds no rounding error.
+/// `x − k·2π` for a whole number `k`, with hi/lo so that for small k the shift adds no
+/// rounding of its own.
 template <std::floating_point T>
-constexpr T shift_by_two_pi(T x, int k) noexcept {
-    return (x - T(k) * TwoPi<T>::hi) - T(k) * TwoPi<T>::lo;
+constexpr T shift_by_two_pi(T x, T k) noexcept {
+    return (x - k * TwoPi<T>::hi) - k * TwoPi<T>::lo;
 }
 
 /// A wider type for the few intermediate results whose rounding would dominate an error

@@ -115,10 +115,13 @@ template <std::floating_point T>
 /// Bernardes & Viollet, "Quaternion to Euler angles conversion: a direct, general and
 /// computationally efficient method", PLoS ONE 17(11), 2022: one table-driven code path
 /// for all 24 conventions. Output ranges: first and third angle in (−π, π]; middle in
-/// [−π/2, π/2] (Tait–Bryan) or [0, π] (proper). At gimbal lock the angle named by `zero`
-/// is exactly 0 and `gimbal_lock` is set. No threshold costs accuracy: the round trip
-/// `to_quat(to_euler(q))` is within 4 ε (double) / 6 ε (float) of `q` everywhere.
-/// Requires a valid `order`; NaN in gives NaN angles.
+/// [−π/2, π/2] (Tait–Bryan) or [0, π] (proper). Gimbal lock is when the middle angle is
+/// within rounding (about ε) of its singularity: then `gimbal_lock` is set, the middle
+/// angle is the singular value exactly, the angle named by `zero` is exactly 0 and the other
+/// carries the sum or difference. No threshold costs accuracy: the round trip
+/// `to_quat(to_euler(q))` is within 4 ε (double) / 6 ε (float) of `q` everywhere, measured
+/// 1.7 ε / 1.0 ε (docs/accuracy.md). Requires a unit `q` and a valid `order`; NaN in gives
+/// NaN angles.
 template <std::floating_point T>
 [[nodiscard]] EulerResult<T> to_euler(const Quat<T>& q, EulerOrder order, GimbalZero zero = GimbalZero::third) noexcept;
 
