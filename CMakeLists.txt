@@ -44,6 +44,9 @@ target_compile_definitions(orient PUBLIC $<$<BOOL:${ORIENT_CHECKED}>:ORIENT_CHEC
 set_target_properties(orient PROPERTIES VERSION ${PROJECT_VERSION} SOVERSION ${PROJECT_VERSION_MAJOR}
                                         POSITION_INDEPENDENT_CODE ON)
 
+if(ORIENT_BUILD_TESTS)
+  enable_testing()  # before the examples, which register themselves as tests
+endif()
 if(ORIENT_BUILD_TOOLS)
   add_subdirectory(tools/orient)
 endif()
@@ -51,7 +54,6 @@ if(ORIENT_BUILD_EXAMPLES)
   add_subdirectory(examples)
 endif()
 if(ORIENT_BUILD_TESTS)
-  enable_testing()
   add_subdirectory(tests)
 endif()
 
