@@ -27,9 +27,11 @@ target_compile_options(orient_warnings INTERFACE
 configure_file(cmake/version.hpp.in ${PROJECT_BINARY_DIR}/include/orient/version.hpp @ONLY)
 
 add_library(orient
+  src/average.cpp
   src/axis_angle.cpp
   src/construct.cpp
   src/euler.cpp
+  src/euler_filter.cpp
   src/interpolate.cpp
   src/quat.cpp
   src/rotation_matrix.cpp)

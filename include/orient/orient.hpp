@@ -2,10 +2,12 @@
 /// \file orient.hpp
 /// The whole core of orient: types, conversions, algebra and interpolation.
 
+#include <orient/average.hpp>
 #include <orient/axis_angle.hpp>
 #include <orient/construct.hpp>
 #include <orient/convert.hpp>
 #include <orient/euler.hpp>
+#include <orient/euler_filter.hpp>
 #include <orient/interpolate.hpp>
 #include <orient/mat3.hpp>
 #include <orient/quat.hpp>

@@ -1,0 +1,118 @@
+// Weighted quaternion mean (Markley et al. 2007) by Jacobi's eigenvalue method, and the
+// normalised-sum blend.
+#include <orient/average.hpp>
+
+#include "numeric.hpp"
+
+#include <array>
+#include <cmath>
+#include <limits>
+
+namespace orient {
+
+namespace {
+
+// Cyclic Jacobi for a symmetric 4×4 matrix (Golub & Van Loan, "Matrix Computations",
+// §8.5): plane rotations zero each off-diagonal entry in turn until the off-diagonal mass
+// is negligible. On return a is diagonal (the eigenvalues) and the columns of v are the
+// eigenvectors.
+template <class C>
+void jacobi(std::array<std::array<C, 4>, 4>& a, std::array<std::array<C, 4>, 4>& v) {
+    for (std::size_t i = 0; i < 4; ++i)
+        for (std::size_t j = 0; j < 4; ++j) v[i][j] = i == j ? C(1) : C(0);
+    for (int sweep = 0; sweep < 64; ++sweep) {
+        C off = 0, diag = 0;
+        for (std::size_t p = 0; p < 4; ++p) {
+            diag += a[p][p] * a[p][p];
+            for (std::size_t q = p + 1; q < 4; ++q) off += a[p][q] * a[p][q];
+        }
+        if (!(off > std::numeric_limits<C>::epsilon() * std::numeric_limits<C>::epsilon() * diag * C(1e-4)))
+            return;
+        for (std::size_t p = 0; p < 4; ++p)
+            for (std::size_t q = p + 1; q < 4; ++q) {
+                if (a[p][q] == C(0)) continue;
+                // Rotation by φ with cot 2φ = θ zeroes a[p][q]; t = tan φ, the smaller root.
+                const C theta = (a[q][q] - a[p][p]) / (C(2) * a[p][q]);
+                const C t = (theta >= C(0) ? C(1) : C(-1)) / (std::fabs(theta) + std::sqrt(theta * theta + C(1)));
+                const C c = C(1) / std::sqrt(t * t + C(1)), s = t * c;
+                for (std::size_t k = 0; k < 4; ++k) {  // columns p and q
+                    const C akp = a[k][p], akq = a[k][q];
+                    a[k][p] = c * akp - s * akq;
+                    a[k][q] = s * akp + c * akq;
+                }
+                for (std::size_t k = 0; k < 4; ++k) {  // rows p and q
+                    const C apk = a[p][k], aqk = a[q][k];
+                    a[p][k] = c * apk - s * aqk;
+                    a[q][k] = s * apk + c * aqk;
+                }
+                for (std::size_t k = 0; k < 4; ++k) {
+                    const C vkp = v[k][p], vkq = v[k][q];
+                    v[k][p] = c * vkp - s * vkq;
+                    v[k][q] = s * vkp + c * vkq;
+                }
+            }
+    }
+}
+
+template <std::floating_point T>
+bool weights_ok(std::span<const Quat<T>> quats, std::span<const T> weights) {
+    ORIENT_ASSERT(weights.empty() || weights.size() == quats.size(), "average/blend: one weight per quaternion");
+    for (T w : weights)
+        if (!(w >= T(0)) || !std::isfinite(w)) return false;
+    return !quats.empty() && (weights.empty() || weights.size() == quats.size());
+}
+
+}  // namespace
+
+template <std::floating_point T>
+std::optional<Quat<T>> average(std::span<const Quat<T>> quats, std::span<const T> weights) {
+    if (!weights_ok(quats, weights)) return std::nullopt;
+    using C = detail::Compute<T>;
+    std::array<std::array<C, 4>, 4> m{}, v{};
+    for (std::size_t n = 0; n < quats.size(); ++n) {
+        const C w = weights.empty() ? C(1) : C(weights[n]);
+        const C q[4] = {C(quats[n].x), C(quats[n].y), C(quats[n].z), C(quats[n].w)};
+        for (std::size_t i = 0; i < 4; ++i)
+            for (std::size_t j = 0; j < 4; ++j) m[i][j] += w * q[i] * q[j];
+    }
+    for (const auto& row : m)
+        for (C e : row)
+            if (!std::isfinite(e)) return std::nullopt;
+    jacobi(m, v);
+    std::size_t best = 0;
+    for (std::size_t i = 1; i < 4; ++i)
+        if (m[i][i] > m[best][best]) best = i;
+    std::size_t second = best == 0 ? 1 : 0;
+    for (std::size_t i = 0; i < 4; ++i)
+        if (i != best && m[i][i] > m[second][second]) second = i;
+    const C top = m[best][best];
+    if (!(top > C(0))) return std::nullopt;
+    if (top - m[second][second] <= C(64) * std::numeric_limits<C>::epsilon() * top) return std::nullopt;
+    Quat<C> q = Quat<C>::from_xyzw(v[0][best], v[1][best], v[2][best], v[3][best]);
+    q = canonical(normalize(q));
+    return Quat<T>::from_xyzw(T(q.x), T(q.y), T(q.z), T(q.w));
+}
+
+template <std::floating_point T>
+std::optional<Quat<T>> blend(std::span<const Quat<T>> quats, std::span<const T> weights) {
+    if (!weights_ok(quats, weights)) return std::nullopt;
+    using C = detail::Compute<T>;
+    const Quat<C> first = Quat<C>::from_xyzw(C(quats[0].x), C(quats[0].y), C(quats[0].z), C(quats[0].w));
+    Quat<C> sum = Quat<C>::from_xyzw(C(0), C(0), C(0), C(0));
+    for (std::size_t n = 0; n < quats.size(); ++n) {
+        const C w = weights.empty() ? C(1) : C(weights[n]);
+        const Quat<C> q = Quat<C>::from_xyzw(C(quats[n].x), C(quats[n].y), C(quats[n].z), C(quats[n].w));
+        sum = sum + (dot(q, first) < C(0) ? -w : w) * q;
+    }
+    const auto n = try_normalize(sum);
+    if (!n) return std::nullopt;
+    return Quat<T>::from_xyzw(T(n->x), T(n->y), T(n->z), T(n->w));
+}
+
+#define ORIENT_INST(T)                                                                              \
+    template std::optional<Quat<T>> average(std::span<const Quat<T>>, std::span<const T>);          \
+    template std::optional<Quat<T>> blend(std::span<const Quat<T>>, std::span<const T>);
+ORIENT_INSTANTIATE(ORIENT_INST)
+#undef ORIENT_INST
+
+}  // namespace orient
