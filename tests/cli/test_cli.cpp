@@ -176,6 +176,28 @@ TEST(Cli, BadLinesAreReportedWithLineAndColumnAndSkipped) {
     EXPECT_NE(r.err.find("<stdin>:5:1: error: value nan is not finite"), std::string::npos) << r.err;
 }
 
+TEST(Cli, MalformedTextIsReportedPrecisely) {
+    std::string garbage = "1 0 \x01\xff";
+    garbage += std::string(500, 'A');
+    garbage += "\n";
+    const std::string input = "1,,0,0,0\n,1,0,0,0\n1,0,0,0,\n1e400 0 0 1\n1e-400 0 0 1\n" + garbage + "0 , 1 , 0 , 0\n";
+    const Outcome r = run("convert --from wxyz --to wxyz", input);
+    EXPECT_EQ(r.status, 2);
+    EXPECT_EQ(r.out, "0 0 0 1\n0 1 0 0\n");  // underflow to 0 is fine; spaces around commas too
+    EXPECT_NE(r.err.find("<stdin>:1:3: error: empty value before ','"), std::string::npos) << r.err;
+    EXPECT_NE(r.err.find("<stdin>:2:1: error: empty value before ','"), std::string::npos) << r.err;
+    EXPECT_NE(r.err.find("<stdin>:3:8: error: empty value after the last ','"), std::string::npos) << r.err;
+    EXPECT_NE(r.err.find("<stdin>:4:1: error: '1e400' is out of range for a double"), std::string::npos) << r.err;
+    // Non-printable bytes are escaped and long pieces cut short.
+    EXPECT_NE(r.err.find("<stdin>:6:5: error: '\\x01\\xffAAAA"), std::string::npos) << r.err;
+    EXPECT_LT(r.err.size(), 1000u);
+    const std::string many(2000, '1');
+    std::string ones;
+    for (int i = 0; i < 1000; ++i) ones += "1 ";
+    const Outcome m = run("convert --from wxyz --to wxyz", ones + "\n");
+    EXPECT_NE(m.err.find("wxyz takes 4 numbers, got 1000 (1 1 1 1 1 1 1 1 1 1 1 1 …)"), std::string::npos) << m.err;
+}
+
 TEST(Cli, BadMatricesSequencesAndRepresentations) {
     const Outcome refl = run("convert --from matrix --to wxyz -1 0 0 0 1 0 0 0 1");
     EXPECT_EQ(refl.status, 2);

@@ -108,16 +108,16 @@ int run_convert(const ConvertOptions& opt, std::FILE* in, std::FILE* out, std::F
 
     std::vector<Field> fields;
     std::vector<double> values;
-    std::string bad;
-    std::size_t bad_col = 0;
+    std::string problem;
+    std::size_t problem_col = 0;
     int status = 0;
 
     if (!opt.values.empty()) {
         // Values from the command line: each argument may itself hold several numbers.
         values.clear();
         for (std::size_t a = 0; a < opt.values.size(); ++a) {
-            if (!split_numbers(opt.values[a], fields, bad, bad_col)) {
-                report(err, "argument " + std::to_string(a + 1), "'" + bad + "' is not a number");
+            if (!split_numbers(opt.values[a], fields, problem, problem_col)) {
+                report(err, "argument " + std::to_string(a + 1), problem);
                 return 2;
             }
             for (const Field& f : fields) values.push_back(f.value);
@@ -144,8 +144,8 @@ int run_convert(const ConvertOptions& opt, std::FILE* in, std::FILE* out, std::F
         const std::size_t start = text.find_first_not_of(" \t");
         if (start == std::string_view::npos || text[start] == '#') continue;
         const std::string where = "<stdin>:" + std::to_string(line_no);
-        if (!split_numbers(text, fields, bad, bad_col)) {
-            report(err, where + ":" + std::to_string(bad_col), "'" + bad + "' is not a number");
+        if (!split_numbers(text, fields, problem, problem_col)) {
+            report(err, where + ":" + std::to_string(problem_col), problem);
             status = 2;
             continue;
         }

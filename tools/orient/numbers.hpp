@@ -21,8 +21,13 @@ struct Field {
     std::size_t column = 0;
 };
 
-/// Splits `line` at spaces, tabs, commas and line breaks and reads every piece as a number. On failure
-/// returns false and sets `bad` to the offending piece and `bad_column` to its column.
-bool split_numbers(std::string_view line, std::vector<Field>& out, std::string& bad, std::size_t& bad_column);
+/// Splits `line` into numbers separated by white space or by single commas (with optional
+/// white space around them) and reads each. On failure returns false, with `problem` saying
+/// what is wrong ("'x' is not a number", "empty value before ','", out of range) and
+/// `column` where (1-based).
+bool split_numbers(std::string_view line, std::vector<Field>& out, std::string& problem, std::size_t& column);
+
+/// `text` for an error message: at most `limit` characters, non-printable bytes as \xNN.
+std::string printable(std::string_view text, std::size_t limit = 40);
 
 }  // namespace orient::cli

@@ -14,14 +14,14 @@ Error value_error(std::string message, std::size_t index) {
     return Error{ErrorCode::invalid_argument, std::move(message), 0, index};
 }
 
-// The numbers as given, for messages: "(0 0 0 0)".
+// The numbers as given, for messages: "(0 0 0 0)", the first 12 of a longer list.
 std::string shown(std::span<const double> v) {
     std::string s = "(";
-    for (std::size_t i = 0; i < v.size(); ++i) {
+    for (std::size_t i = 0; i < v.size() && i < 12; ++i) {
         if (i) s += ' ';
         append_number(s, v[i], 6);
     }
-    return s + ")";
+    return s + (v.size() > 12 ? " …)" : ")");
 }
 }  // namespace
 
