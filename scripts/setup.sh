@@ -9,8 +9,8 @@ ORIENT_PRESET="${ORIENT_PRESET:-release}"
 ORIENT_BUILD="$ORIENT_ROOT/build/$ORIENT_PRESET"
 
 # Build tools, the CLI's libraries, and the test-only dependencies (GoogleTest, RapidCheck,
-# Eigen 3.4 as the accuracy peer). Clang only for the clang preset.
-packages=(cmake make g++ libcli11-dev nlohmann-json3-dev libgtest-dev libgmock-dev librapidcheck-dev libeigen3-dev)
+# Eigen 3.4 as the accuracy peer, GLM for the interop test). Clang only for the clang preset.
+packages=(cmake make g++ libcli11-dev nlohmann-json3-dev libgtest-dev libgmock-dev librapidcheck-dev libeigen3-dev libglm-dev)
 [ "$ORIENT_PRESET" = clang ] && packages+=(clang)
 
 missing=()

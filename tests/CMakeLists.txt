@@ -1,6 +1,7 @@
 find_package(GTest REQUIRED)
 find_package(rapidcheck REQUIRED)
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
+find_package(glm REQUIRED)
 include(GoogleTest)
 
 add_library(orient_test_support INTERFACE)
@@ -8,12 +9,12 @@ target_include_directories(orient_test_support INTERFACE ${CMAKE_CURRENT_SOURCE_
 target_link_libraries(orient_test_support INTERFACE orient::orient GTest::gtest GTest::gtest_main)
 
 add_executable(orient_unit_tests
-  unit/test_average.cpp unit/test_axis_angle.cpp unit/test_construct.cpp unit/test_euler.cpp unit/test_euler_filter.cpp unit/test_interpolate.cpp
+  unit/test_average.cpp unit/test_axis_angle.cpp unit/test_construct.cpp unit/test_euler.cpp unit/test_euler_filter.cpp unit/test_interop.cpp unit/test_interpolate.cpp
   unit/test_lecture.cpp unit/test_long_double.cpp unit/test_quat.cpp unit/test_rotation_matrix.cpp)
 if(ORIENT_CHECKED)
   target_sources(orient_unit_tests PRIVATE unit/test_checked.cpp)
 endif()
-target_link_libraries(orient_unit_tests PRIVATE orient_test_support orient_warnings)
+target_link_libraries(orient_unit_tests PRIVATE orient_test_support orient_warnings Eigen3::Eigen glm::glm)
 gtest_discover_tests(orient_unit_tests DISCOVERY_TIMEOUT 60)
 
 add_executable(orient_property_tests property/test_properties.cpp)
