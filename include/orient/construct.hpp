@@ -11,8 +11,9 @@
 namespace orient {
 
 /// The shortest-arc rotation taking the direction of `from` to the direction of `to`
-/// (neither needs unit length). Angle `atan2(|a × b|, a · b)`, so it is accurate for
-/// nearly parallel and nearly antiparallel inputs. Exactly antiparallel inputs give a
+/// (neither needs unit length). Angle `atan2(|a × b|, a · b)`, computed in a wider type
+/// without normalising first, so it is accurate (≈ ¼ ε, docs/accuracy.md) also for nearly
+/// parallel and nearly antiparallel inputs. Exactly antiparallel inputs give a
 /// rotation by π about an axis perpendicular to `from` (deterministic: the coordinate axis
 /// least aligned with `from`, crossed with it). A zero or non-finite input gives NaN.
 template <std::floating_point T>
