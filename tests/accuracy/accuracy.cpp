@@ -274,11 +274,11 @@ Table measure(std::size_t n, std::uint64_t seed) {
         const ref::Q r = ref::slerp(a, b, t);
         const Quat<T> s = slerp(a, b, t);
         tab["slerp"].orient.add(qerr(s, r));
-        tab["slerp: | |q| − 1 |"].orient.add(std::fabs(std::sqrt(ref::from(s).w * L(s.w) + L(s.x) * s.x +
+        tab["slerp: norm error, abs(norm − 1)"].orient.add(std::fabs(std::sqrt(ref::from(s).w * L(s.w) + L(s.x) * s.x +
                                                                   L(s.y) * s.y + L(s.z) * s.z) - 1) / eps<T>);
         const EQ<T> e = eq(a).slerp(t, eq(b));
         tab["slerp"].eigen.add(qerr(e, r));
-        tab["slerp: | |q| − 1 |"].eigen.add(std::fabs(std::sqrt(L(e.w()) * e.w() + L(e.x()) * e.x() +
+        tab["slerp: norm error, abs(norm − 1)"].eigen.add(std::fabs(std::sqrt(L(e.w()) * e.w() + L(e.x()) * e.x() +
                                                                  L(e.y()) * e.y() + L(e.z()) * e.z()) - 1) / eps<T>);
     };
     auto tv = [&](const Vec3<T>& a, const Vec3<T>& b) {
@@ -380,7 +380,7 @@ const Target targets[] = {
     {"matrix → quaternion", 0.75L, 0.75L},
     {"quaternion → Euler → quaternion (all 24)", 6, 4},
     {"slerp", 3, 3},
-    {"slerp: | |q| − 1 |", 3, 3},
+    {"slerp: norm error, abs(norm − 1)", 3, 3},
     {"log (unit quaternion)", 2, 2},
     {"exp (pure quaternion)", 2, 2},
 };
