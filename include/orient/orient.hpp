@@ -5,6 +5,7 @@
 #include <orient/average.hpp>
 #include <orient/axis_angle.hpp>
 #include <orient/construct.hpp>
+#include <orient/curves.hpp>
 #include <orient/convert.hpp>
 #include <orient/euler.hpp>
 #include <orient/euler_filter.hpp>

@@ -1,0 +1,71 @@
+#pragma once
+/// \file curves.hpp
+/// Smooth curves of orientations, built once from control rotations and evaluated many times.
+/// Each evaluation gives the rotation with its angular velocity and acceleration, in
+/// closed form. (More curves — Bézier, squad, interpolating splines, Hermite — and keyframe
+/// tracks follow.)
+
+#include <orient/quat.hpp>
+#include <orient/result.hpp>
+#include <orient/vec3.hpp>
+
+#include <concepts>
+#include <span>
+#include <vector>
+
+namespace orient {
+
+/// A curve at one time: the rotation, and its angular velocity and angular acceleration in the
+/// world (fixed) frame, in radians per unit of the curve's time (and per unit time squared).
+template <std::floating_point T>
+struct CurvePoint {
+    Quat<T> rotation;
+    Vec3<T> angular_velocity;
+    Vec3<T> angular_acceleration;
+
+    /// The angular velocity in the body (moving) frame: `R⁻¹ ω`.
+    [[nodiscard]] Vec3<T> body_angular_velocity() const noexcept {
+        return rotate(conjugate(rotation), angular_velocity);
+    }
+    /// The angular acceleration in the body frame: `R⁻¹ α` (the frame's own turning adds
+    /// nothing, since ω × ω = 0).
+    [[nodiscard]] Vec3<T> body_angular_acceleration() const noexcept {
+        return rotate(conjugate(rotation), angular_acceleration);
+    }
+};
+
+/// Cumulative cubic B-spline on the unit quaternions (Kim, Kim & Shin, "A general
+/// construction scheme for unit quaternion curves with simple high order derivatives",
+/// SIGGRAPH 1995): `q(t) = c_i · Π_{j=1..3} exp(B̃_j(u) Ω_{i+j})` with `Ω_k = log(c_{k−1}⁻¹ c_k)`
+/// taken the short way, and the cumulative basis `B̃_j` of the uniform cubic B-spline. C² (so
+/// angular acceleration is continuous), approximating (it does not pass through the control
+/// rotations), local (each control moves four segments), bi-invariant, and blind to the signs
+/// of the controls. Angular velocity and acceleration come from the product rule in closed
+/// form. Knots are uniform: segment i covers `[t0 + i·dt, t0 + (i + 1)·dt]` and is shaped by
+/// controls i … i + 3, so n controls give n − 3 segments; times outside are clamped to the
+/// curve's range.
+template <std::floating_point T>
+class CumulativeBSpline {
+public:
+    /// Validates and builds: at least 4 controls, each finite and non-zero (normalised here),
+    /// `dt` positive and finite, `t0` finite. The error names the offending control.
+    static Result<CumulativeBSpline> create(std::span<const Quat<T>> controls, T t0 = T(0), T dt = T(1));
+
+    [[nodiscard]] T start_time() const noexcept { return t0_; }
+    [[nodiscard]] T end_time() const noexcept { return t0_ + T(segments()) * dt_; }
+    [[nodiscard]] std::size_t segments() const noexcept { return controls_.size() - 3; }
+
+    /// Rotation, angular velocity and angular acceleration at time `t` (clamped to the range).
+    [[nodiscard]] CurvePoint<T> evaluate(T t) const noexcept;
+    [[nodiscard]] Quat<T> value(T t) const noexcept { return evaluate(t).rotation; }
+    [[nodiscard]] Vec3<T> angular_velocity(T t) const noexcept { return evaluate(t).angular_velocity; }
+    [[nodiscard]] Vec3<T> angular_acceleration(T t) const noexcept { return evaluate(t).angular_acceleration; }
+
+private:
+    CumulativeBSpline() = default;
+    std::vector<Quat<T>> controls_;
+    std::vector<Quat<T>> logs_;  // logs_[k] = log(c_{k}⁻¹ c_{k+1}), short way
+    T t0_ = T(0), dt_ = T(1);
+};
+
+}  // namespace orient

@@ -1,0 +1,91 @@
+// Cumulative cubic B-spline on the unit quaternions (Kim, Kim & Shin 1995), with angular
+// velocity and acceleration by the product rule.
+#include <orient/curves.hpp>
+
+#include "numeric.hpp"
+
+#include <cmath>
+#include <string>
+
+namespace orient {
+
+template <std::floating_point T>
+Result<CumulativeBSpline<T>> CumulativeBSpline<T>::create(std::span<const Quat<T>> controls, T t0, T dt) {
+    if (controls.size() < 4)
+        return Error{ErrorCode::invalid_argument,
+                     "a cubic B-spline needs at least 4 control rotations, got " + std::to_string(controls.size()), 0,
+                     0};
+    if (!std::isfinite(t0)) return Error{ErrorCode::invalid_argument, "start time is not finite", 0, 0};
+    if (!(dt > T(0)) || !std::isfinite(dt))
+        return Error{ErrorCode::invalid_argument, "knot spacing must be positive and finite", 0, 0};
+    CumulativeBSpline s;
+    s.t0_ = t0;
+    s.dt_ = dt;
+    for (std::size_t i = 0; i < controls.size(); ++i) {
+        const auto n = try_normalize(controls[i]);
+        if (!n)
+            return Error{ErrorCode::invalid_argument,
+                         "control rotation " + std::to_string(i) + " is zero or not finite", 0, 0};
+        s.controls_.push_back(*n);
+    }
+    for (std::size_t i = 0; i + 1 < s.controls_.size(); ++i) {
+        // The short way: canonical relative rotation (w ≥ 0), so control signs do not matter.
+        Quat<T> l = log(canonical(conjugate(s.controls_[i]) * s.controls_[i + 1]));
+        l.w = T(0);  // unit inputs: the real part is rounding
+        s.logs_.push_back(l);
+    }
+    return s;
+}
+
+template <std::floating_point T>
+CurvePoint<T> CumulativeBSpline<T>::evaluate(T t) const noexcept {
+    using C = detail::Compute<T>;
+    using Q = Quat<C>;
+    const auto up = [](const Quat<T>& q) { return Q::from_xyzw(C(q.x), C(q.y), C(q.z), C(q.w)); };
+
+    // Segment and local parameter u ∈ [0, 1].
+    const C s = (C(t) - C(t0_)) / C(dt_);
+    const C last = C(segments());
+    const C sc = std::isnan(s) ? s : std::fmin(std::fmax(s, C(0)), last);
+    std::size_t i = sc >= last ? segments() - 1 : static_cast<std::size_t>(sc);
+    if (std::isnan(sc)) i = 0;
+    const C u = sc - C(i);
+
+    // Cumulative basis B̃_j(u) and its first two derivatives in u.
+    const C u2 = u * u, u3 = u2 * u;
+    const C b[3] = {(C(5) + C(3) * u - C(3) * u2 + u3) / C(6), (C(1) + C(3) * u + C(3) * u2 - C(2) * u3) / C(6),
+                    u3 / C(6)};
+    const C d1[3] = {(C(1) - u) * (C(1) - u) / C(2), (C(1) + C(2) * u - C(2) * u2) / C(2), u2 / C(2)};
+    const C d2[3] = {u - C(1), C(1) - C(2) * u, u};
+
+    // A_j = exp(B̃_j Ω_j); A_j' = B̃_j' Ω_j A_j; A_j'' = (B̃_j'' Ω_j + B̃_j'² Ω_j²) A_j.
+    Q a[3], a1[3], a2[3];
+    for (std::size_t j = 0; j < 3; ++j) {
+        const Q om = up(logs_[i + j]);
+        a[j] = exp(b[j] * om);
+        a1[j] = (d1[j] * om) * a[j];
+        a2[j] = (d2[j] * om + (d1[j] * d1[j]) * (om * om)) * a[j];
+    }
+    const Q c = up(controls_[i]);
+    const Q q = c * a[0] * a[1] * a[2];
+    const Q dq = c * (a1[0] * a[1] * a[2] + a[0] * a1[1] * a[2] + a[0] * a[1] * a1[2]);
+    const Q ddq = c * (a2[0] * a[1] * a[2] + a[0] * a2[1] * a[2] + a[0] * a[1] * a2[2] +
+                       C(2) * (a1[0] * a1[1] * a[2] + a1[0] * a[1] * a1[2] + a[0] * a1[1] * a1[2]));
+
+    // In time: q̇ = q'/dt, q̈ = q''/dt². World frame: ω = 2 q̇ q̄, α = 2 (q̈ q̄ + q̇ q̄̇).
+    const C h = C(1) / C(dt_);
+    const Q qd = (h)*dq, qdd = (h * h) * ddq;
+    const Q w = C(2) * (qd * conjugate(q));
+    const Q al = C(2) * (qdd * conjugate(q) + qd * conjugate(qd));
+    CurvePoint<T> p;
+    p.rotation = Quat<T>::from_xyzw(T(q.x), T(q.y), T(q.z), T(q.w));
+    p.angular_velocity = {T(w.x), T(w.y), T(w.z)};
+    p.angular_acceleration = {T(al.x), T(al.y), T(al.z)};
+    return p;
+}
+
+template class CumulativeBSpline<float>;
+template class CumulativeBSpline<double>;
+template class CumulativeBSpline<long double>;
+
+}  // namespace orient
