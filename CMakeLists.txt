@@ -29,6 +29,7 @@ configure_file(cmake/version.hpp.in ${PROJECT_BINARY_DIR}/include/orient/version
 add_library(orient
   src/average.cpp
   src/axis_angle.cpp
+  src/bezier_squad.cpp
   src/bspline.cpp
   src/construct.cpp
   src/euler.cpp

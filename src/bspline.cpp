@@ -2,6 +2,7 @@
 // velocity and acceleration by the product rule.
 #include <orient/curves.hpp>
 
+#include "jet.hpp"
 #include "numeric.hpp"
 
 #include <cmath>
@@ -58,30 +59,15 @@ CurvePoint<T> CumulativeBSpline<T>::evaluate(T t) const noexcept {
     const C d1[3] = {(C(1) - u) * (C(1) - u) / C(2), (C(1) + C(2) * u - C(2) * u2) / C(2), u2 / C(2)};
     const C d2[3] = {u - C(1), C(1) - C(2) * u, u};
 
-    // A_j = exp(B̃_j Ω_j); A_j' = B̃_j' Ω_j A_j; A_j'' = (B̃_j'' Ω_j + B̃_j'² Ω_j²) A_j.
-    Q a[3], a1[3], a2[3];
+    // A_j = exp(B̃_j Ω_j) with A_j' = B̃_j' Ω_j A_j and A_j'' = (B̃_j'' Ω_j + B̃_j'² Ω_j²) A_j
+    // (Ω_j commutes with its own exponential); the product rule does the rest.
+    auto q = detail::QuatJet<C>::constant(up(controls_[i]));
     for (std::size_t j = 0; j < 3; ++j) {
         const Q om = up(logs_[i + j]);
-        a[j] = exp(b[j] * om);
-        a1[j] = (d1[j] * om) * a[j];
-        a2[j] = (d2[j] * om + (d1[j] * d1[j]) * (om * om)) * a[j];
+        const Q a = exp(b[j] * om);
+        q = q * detail::QuatJet<C>{a, (d1[j] * om) * a, (d2[j] * om + (d1[j] * d1[j]) * (om * om)) * a};
     }
-    const Q c = up(controls_[i]);
-    const Q q = c * a[0] * a[1] * a[2];
-    const Q dq = c * (a1[0] * a[1] * a[2] + a[0] * a1[1] * a[2] + a[0] * a[1] * a1[2]);
-    const Q ddq = c * (a2[0] * a[1] * a[2] + a[0] * a2[1] * a[2] + a[0] * a[1] * a2[2] +
-                       C(2) * (a1[0] * a1[1] * a[2] + a1[0] * a[1] * a1[2] + a[0] * a1[1] * a1[2]));
-
-    // In time: q̇ = q'/dt, q̈ = q''/dt². World frame: ω = 2 q̇ q̄, α = 2 (q̈ q̄ + q̇ q̄̇).
-    const C h = C(1) / C(dt_);
-    const Q qd = (h)*dq, qdd = (h * h) * ddq;
-    const Q w = C(2) * (qd * conjugate(q));
-    const Q al = C(2) * (qdd * conjugate(q) + qd * conjugate(qd));
-    CurvePoint<T> p;
-    p.rotation = Quat<T>::from_xyzw(T(q.x), T(q.y), T(q.z), T(q.w));
-    p.angular_velocity = {T(w.x), T(w.y), T(w.z)};
-    p.angular_acceleration = {T(al.x), T(al.y), T(al.z)};
-    return p;
+    return detail::curve_point<T>(q, C(1) / C(dt_));
 }
 
 template class CumulativeBSpline<float>;

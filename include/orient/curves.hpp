@@ -68,4 +68,57 @@ private:
     T t0_ = T(0), dt_ = T(1);
 };
 
+/// Bézier curve of any degree on the unit quaternions, evaluated by de Casteljau's algorithm
+/// with slerp in place of linear interpolation (Shoemake, "Animating rotation with quaternion
+/// curves", SIGGRAPH 1985). Control points are flipped to the short way at build time (each in
+/// the hemisphere of the one before), so their signs do not matter. It starts at the first
+/// control and ends at the last, tangent there to the first and last legs; degree 1 is slerp.
+/// Defined on `[t0, t1]`; times outside are clamped. Angular velocity and acceleration are
+/// exact derivatives of the de Casteljau recursion (forward-mode, no finite differences).
+template <std::floating_point T>
+class BezierCurve {
+public:
+    /// At least 2 controls, each finite and non-zero (normalised here); `t0 < t1`, finite.
+    static Result<BezierCurve> create(std::span<const Quat<T>> controls, T t0 = T(0), T t1 = T(1));
+
+    [[nodiscard]] std::size_t degree() const noexcept { return controls_.size() - 1; }
+    [[nodiscard]] T start_time() const noexcept { return t0_; }
+    [[nodiscard]] T end_time() const noexcept { return t1_; }
+    [[nodiscard]] CurvePoint<T> evaluate(T t) const noexcept;
+    [[nodiscard]] Quat<T> value(T t) const noexcept { return evaluate(t).rotation; }
+    [[nodiscard]] Vec3<T> angular_velocity(T t) const noexcept { return evaluate(t).angular_velocity; }
+    [[nodiscard]] Vec3<T> angular_acceleration(T t) const noexcept { return evaluate(t).angular_acceleration; }
+
+private:
+    BezierCurve() = default;
+    std::vector<Quat<T>> controls_;
+    T t0_ = T(0), t1_ = T(1);
+};
+
+/// Squad through keys at uniform times `t0 + i·dt` (Shoemake, "Quaternion calculus and fast
+/// animation", SIGGRAPH course notes, 1987): on segment i,
+/// `slerp(slerp(q_i, q_{i+1}, h), slerp(s_i, s_{i+1}, h), 2h(1 − h))` with the inner points
+/// `s_i = q_i exp(−(log(q_i⁻¹ q_{i+1}) + log(q_i⁻¹ q_{i−1}))/4)` (`s = q` at the ends). Passes
+/// through every key, C¹ (angular velocity continuous at the keys, acceleration not). Keys
+/// are flipped to the short way at build time. Times outside the range are clamped.
+template <std::floating_point T>
+class Squad {
+public:
+    /// At least 2 keys, each finite and non-zero (normalised here); `dt` positive, `t0` finite.
+    static Result<Squad> create(std::span<const Quat<T>> keys, T t0 = T(0), T dt = T(1));
+
+    [[nodiscard]] std::size_t segments() const noexcept { return keys_.size() - 1; }
+    [[nodiscard]] T start_time() const noexcept { return t0_; }
+    [[nodiscard]] T end_time() const noexcept { return t0_ + T(segments()) * dt_; }
+    [[nodiscard]] CurvePoint<T> evaluate(T t) const noexcept;
+    [[nodiscard]] Quat<T> value(T t) const noexcept { return evaluate(t).rotation; }
+    [[nodiscard]] Vec3<T> angular_velocity(T t) const noexcept { return evaluate(t).angular_velocity; }
+    [[nodiscard]] Vec3<T> angular_acceleration(T t) const noexcept { return evaluate(t).angular_acceleration; }
+
+private:
+    Squad() = default;
+    std::vector<Quat<T>> keys_, inner_;
+    T t0_ = T(0), dt_ = T(1);
+};
+
 }  // namespace orient

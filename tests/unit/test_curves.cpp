@@ -1,5 +1,6 @@
-// Curves: the cumulative B-spline. Analytic angular velocity and acceleration against
-// finite differences of value(t), C² continuity at the knots, bi-invariance, sign blindness.
+// Curves: the cumulative B-spline, Bézier (de Casteljau with slerp) and squad. Analytic
+// angular velocity and acceleration against finite differences of value(t), continuity at the
+// knots, passing through keys, bi-invariance, sign blindness.
 #include "support/support.hpp"
 
 #include <gtest/gtest.h>
@@ -27,12 +28,104 @@ T vdiff(const Vec3<T>& a, const Vec3<T>& b) {
 }
 // Central differences of the rotation and of the analytic angular velocity, in long double
 // arithmetic on the curve's own values (so the rounding of T dominates only the step).
-template <class T>
-Vec3<T> fd_velocity(const CumulativeBSpline<T>& s, T t, T h) {
+template <class Curve, class T>
+Vec3<T> fd_velocity(const Curve& s, T t, T h) {
     const Quat<T> d = s.value(t + h) * conjugate(s.value(t - h));
     return to_rotation_vector(d).vector / (2 * h);
 }
+// Analytic derivatives of `curve` at random times against central differences of value(t)
+// (velocity) and of the analytic velocity (acceleration), away from knots.
+template <class Curve, class T>
+void check_derivatives(const Curve& curve, test::Random& rng, std::size_t knots) {
+    const T h = sizeof(T) == 4 ? T(2e-3) : T(1e-5);
+    const T tol = sizeof(T) == 4 ? T(1e-3) : T(1e-7);
+    const T span = curve.end_time() - curve.start_time();
+    for (int k = 0; k < 25; ++k) {
+        T t = T(rng.uniform(double(curve.start_time() + 2 * h), double(curve.end_time() - 2 * h)));
+        // Keep the stencil inside one segment: the acceleration may jump at knots.
+        const T seg = span / T(knots);
+        const T local = std::fmod(t - curve.start_time(), seg);
+        if (local < 3 * h || seg - local < 3 * h) t += 6 * h;
+        if (t > curve.end_time() - 2 * h) continue;
+        const auto p = curve.evaluate(t);
+        EXPECT_NEAR(norm(p.rotation), 1, 4 * eps<T>);
+        const T scale = std::max(T(1), norm(p.angular_velocity));
+        EXPECT_LT(vdiff(p.angular_velocity, fd_velocity(curve, t, h)), tol * scale) << "t " << t;
+        const Vec3<T> fa = (curve.angular_velocity(t + h) - curve.angular_velocity(t - h)) / (2 * h);
+        EXPECT_LT(vdiff(p.angular_acceleration, fa), tol * 10 * std::max(T(1), norm(p.angular_acceleration)))
+            << "t " << t;
+        const Quat<T> db = conjugate(curve.value(t - h)) * curve.value(t + h);
+        EXPECT_LT(vdiff(p.body_angular_velocity(), to_rotation_vector(db).vector / (2 * h)), tol * scale);
+    }
+}
 }  // namespace
+
+TYPED_TEST(CurveTest, BezierAndSquadDerivativesMatchFiniteDifferences) {
+    using T = TypeParam;
+    test::Random rng(103);
+    for (int n = 0; n < 10; ++n) {
+        const auto c = random_controls<T>(rng, 2 + std::size_t(n % 5), 1.5);
+        const auto b = BezierCurve<T>::create(c, T(-1), T(rng.uniform(0.5, 3)));
+        ASSERT_TRUE(b.ok());
+        check_derivatives<BezierCurve<T>, T>(*b, rng, 1);
+        const auto s = Squad<T>::create(c, T(0.25), T(rng.uniform(0.3, 2)));
+        ASSERT_TRUE(s.ok());
+        check_derivatives<Squad<T>, T>(*s, rng, s->segments());
+    }
+}
+
+TYPED_TEST(CurveTest, BezierEndsAtItsEndControlsAndDegreeOneIsSlerp) {
+    using T = TypeParam;
+    test::Random rng(104);
+    for (int n = 0; n < 20; ++n) {
+        const auto c = random_controls<T>(rng, 2 + std::size_t(n % 6), 1.0);
+        const auto b = *BezierCurve<T>::create(c);
+        EXPECT_EQ(b.degree(), c.size() - 1);
+        EXPECT_LT(angular_distance(b.value(T(0)), c.front()), 4 * eps<T>);
+        EXPECT_LT(angular_distance(b.value(T(1)), c.back()), 4 * eps<T>);
+        // Tangent at the start along the first leg: ω(0) = degree · (rotation vector c0 → c1).
+        const Vec3<T> leg = rotate(c[0], to_rotation_vector(conjugate(c[0]) * c[1]).vector);
+        EXPECT_LT(vdiff(b.angular_velocity(T(0)), T(b.degree()) * leg), T(sizeof(T) == 4 ? 1e-5 : 1e-12));
+    }
+    const auto a = rng.unit_quat<T>(), z = rng.unit_quat<T>();
+    const std::vector<Quat<T>> two{a, -z};
+    const auto line = *BezierCurve<T>::create(two, T(0), T(2));
+    for (T t : {T(0), T(0.3), T(1), T(1.7), T(2)}) {
+        EXPECT_LT(angular_distance(line.value(t), slerp(a, z, t / 2)), 8 * eps<T>);
+        // Constant angular speed.
+        EXPECT_NEAR(norm(line.angular_velocity(t)), angular_distance(a, z) / 2, T(sizeof(T) == 4 ? 1e-5 : 1e-12));
+        EXPECT_LT(norm(line.angular_acceleration(t)), T(sizeof(T) == 4 ? 1e-5 : 1e-12));
+    }
+}
+
+TYPED_TEST(CurveTest, SquadPassesThroughKeysAndIsC1) {
+    using T = TypeParam;
+    test::Random rng(105);
+    const auto keys = random_controls<T>(rng, 7, 1.2);
+    const auto s = *Squad<T>::create(keys, T(0), T(1));
+    for (std::size_t i = 0; i < keys.size(); ++i) EXPECT_LT(angular_distance(s.value(T(i)), keys[i]), 4 * eps<T>);
+    const T d = sizeof(T) == 4 ? T(1e-3) : T(1e-7);
+    for (int knot = 1; knot < 6; ++knot) {
+        const auto l = s.evaluate(T(knot) - d), r = s.evaluate(T(knot) + d);
+        EXPECT_LT(vdiff(l.angular_velocity, r.angular_velocity), 50 * d);  // C¹
+    }
+    // Mixed signs and bi-invariance.
+    const Quat<T> r = rng.unit_quat<T>();
+    std::vector<Quat<T>> flipped, left, right;
+    for (std::size_t i = 0; i < keys.size(); ++i)
+        flipped.push_back(i % 3 ? keys[i] : -keys[i]), left.push_back(r * keys[i]), right.push_back(keys[i] * r);
+    const auto sf = *Squad<T>::create(flipped), sl = *Squad<T>::create(left), sr = *Squad<T>::create(right);
+    const T tol = sizeof(T) == 4 ? T(2e-5) : T(1e-12);
+    for (int k = 0; k <= 30; ++k) {
+        const T t = T(6) * T(k) / T(30);
+        EXPECT_LT(angular_distance(sf.value(t), s.value(t)), tol);
+        EXPECT_LT(angular_distance(sl.value(t), r * s.value(t)), tol);
+        EXPECT_LT(angular_distance(sr.value(t), s.value(t) * r), tol);
+        EXPECT_LT(vdiff(sl.angular_velocity(t), rotate(r, s.angular_velocity(t))), tol * 10);
+    }
+    EXPECT_FALSE(Squad<T>::create(std::vector<Quat<T>>{keys[0]}).ok());
+    EXPECT_FALSE(BezierCurve<T>::create(keys, T(1), T(1)).ok());
+}
 
 TYPED_TEST(CurveTest, BSplineDerivativesMatchFiniteDifferences) {
     using T = TypeParam;

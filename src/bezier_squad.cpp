@@ -1,0 +1,121 @@
+// Bézier curves on S³ by de Casteljau with slerp, and squad; derivatives by forward-mode jets.
+#include <orient/curves.hpp>
+
+#include "jet.hpp"
+#include "numeric.hpp"
+
+#include <cmath>
+#include <string>
+
+namespace orient {
+
+namespace {
+
+// Normalised copies of `in`, each flipped into the hemisphere of the one before; an error
+// naming the first zero or non-finite one.
+template <std::floating_point T>
+std::optional<Error> short_way(std::span<const Quat<T>> in, std::vector<Quat<T>>& out, const char* what) {
+    out.clear();
+    for (std::size_t i = 0; i < in.size(); ++i) {
+        auto n = try_normalize(in[i]);
+        if (!n) return Error{ErrorCode::invalid_argument, std::string(what) + " " + std::to_string(i) + " is zero or not finite", 0, 0};
+        if (!out.empty() && dot(out.back(), *n) < T(0)) *n = -*n;
+        out.push_back(*n);
+    }
+    return std::nullopt;
+}
+
+template <class C, std::floating_point T>
+Quat<C> up(const Quat<T>& q) {
+    return Quat<C>::from_xyzw(C(q.x), C(q.y), C(q.z), C(q.w));
+}
+
+// Parameter and segment for time t on n uniform segments from t0, clamped; NaN stays NaN.
+template <class C>
+std::pair<std::size_t, C> locate(C t, C t0, C dt, std::size_t n) {
+    const C s = (t - t0) / dt;
+    if (std::isnan(s)) return {0, s};
+    const C sc = std::fmin(std::fmax(s, C(0)), C(n));
+    const std::size_t i = sc >= C(n) ? n - 1 : static_cast<std::size_t>(sc);
+    return {i, sc - C(i)};
+}
+
+}  // namespace
+
+template <std::floating_point T>
+Result<BezierCurve<T>> BezierCurve<T>::create(std::span<const Quat<T>> controls, T t0, T t1) {
+    if (controls.size() < 2)
+        return Error{ErrorCode::invalid_argument,
+                     "a Bézier curve needs at least 2 control rotations, got " + std::to_string(controls.size()), 0, 0};
+    if (!std::isfinite(t0) || !std::isfinite(t1) || !(t0 < t1))
+        return Error{ErrorCode::invalid_argument, "the time range must be finite with start < end", 0, 0};
+    BezierCurve c;
+    if (auto e = short_way(controls, c.controls_, "control rotation")) return *e;
+    c.t0_ = t0;
+    c.t1_ = t1;
+    return c;
+}
+
+template <std::floating_point T>
+CurvePoint<T> BezierCurve<T>::evaluate(T t) const noexcept {
+    using C = detail::Compute<T>;
+    const auto [seg, u] = locate(C(t), C(t0_), C(t1_) - C(t0_), 1);
+    (void)seg;
+    // de Casteljau: n levels of slerp, each point a jet in the parameter.
+    std::vector<detail::QuatJet<C>> p;
+    p.reserve(controls_.size());
+    for (const auto& q : controls_) p.push_back(detail::QuatJet<C>::constant(up<C>(q)));
+    const auto h = detail::Jet<C>::variable(u);
+    for (std::size_t level = p.size() - 1; level > 0; --level)
+        for (std::size_t k = 0; k < level; ++k) p[k] = detail::slerp(p[k], p[k + 1], h);
+    return detail::curve_point<T>(p[0], C(1) / (C(t1_) - C(t0_)));
+}
+
+template <std::floating_point T>
+Result<Squad<T>> Squad<T>::create(std::span<const Quat<T>> keys, T t0, T dt) {
+    if (keys.size() < 2)
+        return Error{ErrorCode::invalid_argument, "squad needs at least 2 keys, got " + std::to_string(keys.size()), 0,
+                     0};
+    if (!std::isfinite(t0)) return Error{ErrorCode::invalid_argument, "start time is not finite", 0, 0};
+    if (!(dt > T(0)) || !std::isfinite(dt))
+        return Error{ErrorCode::invalid_argument, "key spacing must be positive and finite", 0, 0};
+    Squad s;
+    if (auto e = short_way(keys, s.keys_, "key")) return *e;
+    s.t0_ = t0;
+    s.dt_ = dt;
+    const std::size_t n = s.keys_.size();
+    for (std::size_t i = 0; i < n; ++i) {
+        if (i == 0 || i + 1 == n) {
+            s.inner_.push_back(s.keys_[i]);
+            continue;
+        }
+        const Quat<T> inv = conjugate(s.keys_[i]);
+        Quat<T> l = log(inv * s.keys_[i + 1]) + log(inv * s.keys_[i - 1]);
+        l = T(-0.25) * l;
+        l.w = T(0);
+        s.inner_.push_back(normalize(s.keys_[i] * exp(l)));
+    }
+    return s;
+}
+
+template <std::floating_point T>
+CurvePoint<T> Squad<T>::evaluate(T t) const noexcept {
+    using C = detail::Compute<T>;
+    using J = detail::Jet<C>;
+    using QJ = detail::QuatJet<C>;
+    const auto [i, u] = locate(C(t), C(t0_), C(dt_), segments());
+    const J h = J::variable(u);
+    const QJ outer = detail::slerp(QJ::constant(up<C>(keys_[i])), QJ::constant(up<C>(keys_[i + 1])), h);
+    const QJ inner = detail::slerp(QJ::constant(up<C>(inner_[i])), QJ::constant(up<C>(inner_[i + 1])), h);
+    const J g = C(2) * h * (J::constant(C(1)) - h);
+    return detail::curve_point<T>(detail::slerp(outer, inner, g), C(1) / C(dt_));
+}
+
+template class BezierCurve<float>;
+template class BezierCurve<double>;
+template class BezierCurve<long double>;
+template class Squad<float>;
+template class Squad<double>;
+template class Squad<long double>;
+
+}  // namespace orient

@@ -1,0 +1,169 @@
+#pragma once
+// Second-order forward-mode differentiation for curve evaluation: a Jet carries a value with
+// its first and second derivatives along the curve parameter, and every operation applies the
+// chain and product rules. Curves written once in terms of Jets and QuatJets (Bézier by de
+// Casteljau, squad) get analytic angular velocity and acceleration without a hand-derived
+// formula per curve. Private to the sources.
+
+#include <orient/curves.hpp>
+#include <orient/quat.hpp>
+
+#include <cmath>
+
+namespace orient::detail {
+
+template <class C>
+struct Jet {
+    C v{}, d{}, dd{};  // f, f', f''
+
+    static Jet constant(C x) { return {x, C(0), C(0)}; }
+    static Jet variable(C x) { return {x, C(1), C(0)}; }
+};
+
+template <class C>
+Jet<C> operator+(const Jet<C>& a, const Jet<C>& b) {
+    return {a.v + b.v, a.d + b.d, a.dd + b.dd};
+}
+template <class C>
+Jet<C> operator-(const Jet<C>& a, const Jet<C>& b) {
+    return {a.v - b.v, a.d - b.d, a.dd - b.dd};
+}
+template <class C>
+Jet<C> operator-(const Jet<C>& a) {
+    return {-a.v, -a.d, -a.dd};
+}
+template <class C>
+Jet<C> operator*(const Jet<C>& a, const Jet<C>& b) {
+    return {a.v * b.v, a.d * b.v + a.v * b.d, a.dd * b.v + C(2) * a.d * b.d + a.v * b.dd};
+}
+template <class C>
+Jet<C> operator*(C s, const Jet<C>& a) {
+    return {s * a.v, s * a.d, s * a.dd};
+}
+template <class C>
+Jet<C> operator/(const Jet<C>& a, const Jet<C>& b) {
+    // q = a/b: q' = (a' − q b')/b, q'' = (a'' − 2 q' b' − q b'')/b.
+    const C q = a.v / b.v;
+    const C q1 = (a.d - q * b.d) / b.v;
+    return {q, q1, (a.dd - C(2) * q1 * b.d - q * b.dd) / b.v};
+}
+
+// f(x) with f'(x) = f1 and f''(x) = f2 at x = a.v: (f∘a)' = f1 a', (f∘a)'' = f2 a'² + f1 a''.
+template <class C>
+Jet<C> chain(const Jet<C>& a, C f, C f1, C f2) {
+    return {f, f1 * a.d, f2 * a.d * a.d + f1 * a.dd};
+}
+template <class C>
+Jet<C> sin(const Jet<C>& a) {
+    const C s = std::sin(a.v), c = std::cos(a.v);
+    return chain(a, s, c, -s);
+}
+template <class C>
+Jet<C> cos(const Jet<C>& a) {
+    const C s = std::sin(a.v), c = std::cos(a.v);
+    return chain(a, c, -s, -c);
+}
+template <class C>
+Jet<C> sqrt(const Jet<C>& a) {  // requires a.v > 0
+    const C r = std::sqrt(a.v);
+    return chain(a, r, C(0.5) / r, C(-0.25) / (r * a.v));
+}
+template <class C>
+Jet<C> atan2(const Jet<C>& y, const Jet<C>& x) {
+    // θ' = (x y' − y x')/r², θ'' = (x y'' − y x'')/r² − 2 θ' (x x' + y y')/r².
+    const C r2 = x.v * x.v + y.v * y.v;
+    const C t1 = (x.v * y.d - y.v * x.d) / r2;
+    const C t2 = (x.v * y.dd - y.v * x.dd) / r2 - C(2) * t1 * (x.v * x.d + y.v * y.d) / r2;
+    return {std::atan2(y.v, x.v), t1, t2};
+}
+// sin(x)/x and its derivatives, by series near 0 (terms to x⁶, exact to rounding for |x| < 0.01).
+template <class C>
+Jet<C> sinc(const Jet<C>& a) {
+    const C x = a.v, x2 = x * x;
+    C f, f1, f2;
+    if (std::fabs(x) < C(0.01)) {
+        f = C(1) - x2 / C(6) + x2 * x2 / C(120) - x2 * x2 * x2 / C(5040);
+        f1 = x * (C(-1) / C(3) + x2 / C(30) - x2 * x2 / C(840));
+        f2 = C(-1) / C(3) + x2 / C(10) - x2 * x2 / C(168) + x2 * x2 * x2 / C(6480);
+    } else {
+        const C s = std::sin(x), c = std::cos(x);
+        f = s / x;
+        f1 = (c - f) / x;
+        f2 = -f - C(2) * f1 / x;
+    }
+    return chain(a, f, f1, f2);
+}
+
+// A quaternion-valued function of the parameter, with its first two derivatives.
+template <class C>
+struct QuatJet {
+    Quat<C> v, d, dd;
+
+    static QuatJet constant(const Quat<C>& q) {
+        const Quat<C> z = Quat<C>::from_xyzw(C(0), C(0), C(0), C(0));
+        return {q, z, z};
+    }
+};
+
+template <class C>
+QuatJet<C> operator+(const QuatJet<C>& a, const QuatJet<C>& b) {
+    return {a.v + b.v, a.d + b.d, a.dd + b.dd};
+}
+template <class C>
+QuatJet<C> operator-(const QuatJet<C>& a, const QuatJet<C>& b) {
+    return {a.v - b.v, a.d - b.d, a.dd - b.dd};
+}
+template <class C>
+QuatJet<C> operator-(const QuatJet<C>& a) {
+    return {-a.v, -a.d, -a.dd};
+}
+template <class C>
+QuatJet<C> operator*(const QuatJet<C>& a, const QuatJet<C>& b) {
+    return {a.v * b.v, a.d * b.v + a.v * b.d, a.dd * b.v + C(2) * (a.d * b.d) + a.v * b.dd};
+}
+template <class C>
+QuatJet<C> operator*(const Jet<C>& s, const QuatJet<C>& a) {
+    return {s.v * a.v, s.d * a.v + s.v * a.d, s.dd * a.v + C(2) * s.d * a.d + s.v * a.dd};
+}
+template <class C>
+Jet<C> dot(const QuatJet<C>& a, const QuatJet<C>& b) {
+    return {dot(a.v, b.v), dot(a.d, b.v) + dot(a.v, b.d), dot(a.dd, b.v) + C(2) * dot(a.d, b.d) + dot(a.v, b.dd)};
+}
+
+// Slerp between moving unit quaternions at a moving parameter, on the shorter arc of the
+// endpoints' current values: the sine formula with ω = 2 atan2(|b − a|, |b + a|), written as
+// h·sinc(hω)/sinc(ω) so that coinciding endpoints stay smooth.
+template <class C>
+QuatJet<C> slerp(const QuatJet<C>& a, const QuatJet<C>& b0, const Jet<C>& h) {
+    const QuatJet<C> b = dot(a.v, b0.v) < C(0) ? -b0 : b0;
+    const QuatJet<C> dm = b - a, dp = b + a;
+    const Jet<C> nm2 = dot(dm, dm), np2 = dot(dp, dp);
+    // |b − a| is not differentiable where it vanishes; there ω is 0 to first order and the
+    // weights are 1 − h and h, whose derivatives then follow from h alone.
+    const Jet<C> omega = nm2.v > C(0) ? C(2) * atan2(sqrt(nm2), sqrt(np2)) : Jet<C>::constant(C(0));
+    const Jet<C> u = Jet<C>::constant(C(1)) - h;
+    const Jet<C> s = sinc(omega);
+    const Jet<C> wa = u * sinc(u * omega) / s, wb = h * sinc(h * omega) / s;
+    return wa * a + wb * b;
+}
+
+}  // namespace orient::detail
+
+namespace orient::detail {
+
+/// The curve point of a unit-quaternion jet whose derivatives are per unit of a parameter
+/// that advances `rate` per unit time: q̇ = rate q', q̈ = rate² q''; world frame
+/// ω = 2 q̇ q̄ and α = 2 (q̈ q̄ + q̇ q̄̇) (vector parts; the real parts vanish for unit q).
+template <std::floating_point T, class C>
+CurvePoint<T> curve_point(const QuatJet<C>& j, C rate) {
+    const Quat<C> qd = rate * j.d, qdd = (rate * rate) * j.dd;
+    const Quat<C> w = C(2) * (qd * conjugate(j.v));
+    const Quat<C> a = C(2) * (qdd * conjugate(j.v) + qd * conjugate(qd));
+    CurvePoint<T> p;
+    p.rotation = Quat<T>::from_xyzw(T(j.v.x), T(j.v.y), T(j.v.z), T(j.v.w));
+    p.angular_velocity = {T(w.x), T(w.y), T(w.z)};
+    p.angular_acceleration = {T(a.x), T(a.y), T(a.z)};
+    return p;
+}
+
+}  // namespace orient::detail
