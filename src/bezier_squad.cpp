@@ -1,5 +1,7 @@
-// Bézier curves on S³ by de Casteljau with slerp, and squad; derivatives by forward-mode jets.
+// Bézier curves on S³ by de Casteljau with slerp, Bézier splines through keys, and squad;
+// derivatives by forward-mode jets.
 #include <orient/curves.hpp>
+#include <orient/interpolate.hpp>
 
 #include "jet.hpp"
 #include "numeric.hpp"
@@ -40,6 +42,28 @@ std::pair<std::size_t, C> locate(C t, C t0, C dt, std::size_t n) {
     return {i, sc - C(i)};
 }
 
+// de Casteljau with slerp on `controls` at parameter u, as a jet in u.
+template <class C, std::floating_point T>
+detail::QuatJet<C> de_casteljau(std::span<const Quat<T>> controls, C u) {
+    std::vector<detail::QuatJet<C>> p;
+    p.reserve(controls.size());
+    for (const auto& q : controls) p.push_back(detail::QuatJet<C>::constant(up<C>(q)));
+    const auto h = detail::Jet<C>::variable(u);
+    for (std::size_t level = p.size() - 1; level > 0; --level)
+        for (std::size_t k = 0; k < level; ++k) p[k] = detail::slerp(p[k], p[k + 1], h);
+    return p[0];
+}
+
+// Shoemake's "double" (p reflected through q on the great circle) and "bisect".
+template <std::floating_point T>
+Quat<T> reflect_through(const Quat<T>& p, const Quat<T>& q) {
+    return normalize(T(2) * dot(p, q) * q - p);
+}
+template <std::floating_point T>
+Quat<T> bisect(const Quat<T>& p, const Quat<T>& q) {
+    return normalize(p + q);
+}
+
 }  // namespace
 
 template <std::floating_point T>
@@ -61,14 +85,51 @@ CurvePoint<T> BezierCurve<T>::evaluate(T t) const noexcept {
     using C = detail::Compute<T>;
     const auto [seg, u] = locate(C(t), C(t0_), C(t1_) - C(t0_), 1);
     (void)seg;
-    // de Casteljau: n levels of slerp, each point a jet in the parameter.
-    std::vector<detail::QuatJet<C>> p;
-    p.reserve(controls_.size());
-    for (const auto& q : controls_) p.push_back(detail::QuatJet<C>::constant(up<C>(q)));
-    const auto h = detail::Jet<C>::variable(u);
-    for (std::size_t level = p.size() - 1; level > 0; --level)
-        for (std::size_t k = 0; k < level; ++k) p[k] = detail::slerp(p[k], p[k + 1], h);
-    return detail::curve_point<T>(p[0], C(1) / (C(t1_) - C(t0_)));
+    return detail::curve_point<T>(de_casteljau<C, T>(controls_, u), C(1) / (C(t1_) - C(t0_)));
+}
+
+template <std::floating_point T>
+Result<BezierSpline<T>> BezierSpline<T>::create(std::span<const Quat<T>> keys, T t0, T dt) {
+    if (keys.size() < 2)
+        return Error{ErrorCode::invalid_argument,
+                     "a Bézier spline needs at least 2 keys, got " + std::to_string(keys.size()), 0, 0};
+    if (!std::isfinite(t0)) return Error{ErrorCode::invalid_argument, "start time is not finite", 0, 0};
+    if (!(dt > T(0)) || !std::isfinite(dt))
+        return Error{ErrorCode::invalid_argument, "key spacing must be positive and finite", 0, 0};
+    std::vector<Quat<T>> q;
+    if (auto e = short_way(keys, q, "key")) return *e;
+    const std::size_t n = q.size();
+    // a[i]: the control leaving key i; b[i]: the control arriving at key i.
+    std::vector<Quat<T>> a(n), b(n);
+    for (std::size_t i = 0; i < n; ++i) {
+        if (i == 0) {
+            a[i] = slerp(q[0], q[1], T(1) / T(3));
+        } else if (i + 1 == n) {
+            b[i] = slerp(q[i], q[i - 1], T(1) / T(3));
+        } else {
+            const Quat<T> mid = bisect(reflect_through(q[i - 1], q[i]), q[i + 1]);
+            a[i] = slerp(q[i], mid, T(1) / T(3));
+            b[i] = reflect_through(a[i], q[i]);
+        }
+    }
+    BezierSpline s;
+    s.t0_ = t0;
+    s.dt_ = dt;
+    for (std::size_t i = 0; i + 1 < n; ++i) {
+        s.controls_.push_back(q[i]);
+        s.controls_.push_back(a[i]);
+        s.controls_.push_back(b[i + 1]);
+        s.controls_.push_back(q[i + 1]);
+    }
+    return s;
+}
+
+template <std::floating_point T>
+CurvePoint<T> BezierSpline<T>::evaluate(T t) const noexcept {
+    using C = detail::Compute<T>;
+    const auto [i, u] = locate(C(t), C(t0_), C(dt_), segments());
+    const std::span<const Quat<T>> seg(controls_.data() + 4 * i, 4);
+    return detail::curve_point<T>(de_casteljau<C, T>(seg, u), C(1) / C(dt_));
 }
 
 template <std::floating_point T>
@@ -114,6 +175,9 @@ CurvePoint<T> Squad<T>::evaluate(T t) const noexcept {
 template class BezierCurve<float>;
 template class BezierCurve<double>;
 template class BezierCurve<long double>;
+template class BezierSpline<float>;
+template class BezierSpline<double>;
+template class BezierSpline<long double>;
 template class Squad<float>;
 template class Squad<double>;
 template class Squad<long double>;

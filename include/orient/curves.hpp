@@ -95,6 +95,33 @@ private:
     T t0_ = T(0), t1_ = T(1);
 };
 
+/// Smooth interpolation through keys at uniform times `t0 + i·dt` by cubic Bézier segments on
+/// the unit quaternions (Shoemake 1985): segment i is the Bézier curve `q_i, a_i, b_{i+1},
+/// q_{i+1}` with the inner controls built from the neighbouring keys — `a_i` is a third of the
+/// way from `q_i` towards the bisector of `q_{i+1}` and the reflection of `q_{i−1}` through
+/// `q_i`, and `b_i` is `a_i` reflected through `q_i` — so that the curve passes through every
+/// key with a continuous tangent (C¹). At the two end keys the inner control lies a third of
+/// the way towards the neighbour. Keys are flipped to the short way; times are clamped.
+template <std::floating_point T>
+class BezierSpline {
+public:
+    /// At least 2 keys, each finite and non-zero (normalised here); `dt` positive, `t0` finite.
+    static Result<BezierSpline> create(std::span<const Quat<T>> keys, T t0 = T(0), T dt = T(1));
+
+    [[nodiscard]] std::size_t segments() const noexcept { return controls_.size() / 4; }
+    [[nodiscard]] T start_time() const noexcept { return t0_; }
+    [[nodiscard]] T end_time() const noexcept { return t0_ + T(segments()) * dt_; }
+    [[nodiscard]] CurvePoint<T> evaluate(T t) const noexcept;
+    [[nodiscard]] Quat<T> value(T t) const noexcept { return evaluate(t).rotation; }
+    [[nodiscard]] Vec3<T> angular_velocity(T t) const noexcept { return evaluate(t).angular_velocity; }
+    [[nodiscard]] Vec3<T> angular_acceleration(T t) const noexcept { return evaluate(t).angular_acceleration; }
+
+private:
+    BezierSpline() = default;
+    std::vector<Quat<T>> controls_;  // four per segment
+    T t0_ = T(0), dt_ = T(1);
+};
+
 /// Squad through keys at uniform times `t0 + i·dt` (Shoemake, "Quaternion calculus and fast
 /// animation", SIGGRAPH course notes, 1987): on segment i,
 /// `slerp(slerp(q_i, q_{i+1}, h), slerp(s_i, s_{i+1}, h), 2h(1 − h))` with the inner points

@@ -98,6 +98,35 @@ TYPED_TEST(CurveTest, BezierEndsAtItsEndControlsAndDegreeOneIsSlerp) {
     }
 }
 
+TYPED_TEST(CurveTest, BezierSplinePassesThroughKeysAndIsC1) {
+    using T = TypeParam;
+    test::Random rng(106);
+    for (int n = 0; n < 10; ++n) {
+        const auto keys = random_controls<T>(rng, 3 + std::size_t(n % 6), 1.2);
+        std::vector<Quat<T>> mixed = keys;
+        for (std::size_t i = 0; i < mixed.size(); i += 2) mixed[i] = -mixed[i];
+        const T dt = T(rng.uniform(0.3, 2));
+        const auto s = *BezierSpline<T>::create(mixed, T(1), dt);
+        EXPECT_EQ(s.segments(), keys.size() - 1);
+        for (std::size_t i = 0; i < keys.size(); ++i)
+            EXPECT_LT(angular_distance(s.value(T(1) + T(i) * dt), keys[i]), 8 * eps<T>);
+        const T d = sizeof(T) == 4 ? T(1e-3) : T(1e-7);
+        for (std::size_t k = 1; k + 1 < keys.size(); ++k) {
+            const T tk = T(1) + T(k) * dt;
+            const auto l = s.evaluate(tk - d), r = s.evaluate(tk + d);
+            EXPECT_LT(vdiff(l.angular_velocity, r.angular_velocity), 100 * d / (dt * dt)) << "key " << k;  // C¹
+        }
+        check_derivatives<BezierSpline<T>, T>(s, rng, s.segments());
+        // Bi-invariance.
+        const Quat<T> r = rng.unit_quat<T>();
+        std::vector<Quat<T>> left;
+        for (const auto& q : keys) left.push_back(r * q);
+        const auto sl = *BezierSpline<T>::create(left, T(1), dt);
+        for (T t = s.start_time(); t <= s.end_time(); t += dt / 7)
+            EXPECT_LT(angular_distance(sl.value(t), r * s.value(t)), T(sizeof(T) == 4 ? 2e-5 : 1e-12));
+    }
+}
+
 TYPED_TEST(CurveTest, SquadPassesThroughKeysAndIsC1) {
     using T = TypeParam;
     test::Random rng(105);
