@@ -34,6 +34,7 @@ add_library(orient
   src/construct.cpp
   src/euler.cpp
   src/euler_filter.cpp
+  src/hermite.cpp
   src/interpolate.cpp
   src/quat.cpp
   src/rotation_matrix.cpp)

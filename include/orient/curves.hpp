@@ -148,4 +148,66 @@ private:
     T t0_ = T(0), dt_ = T(1);
 };
 
+/// Hermite interpolation through keys at strictly increasing times with a given angular
+/// velocity (world frame) at every key: on each segment the cumulative Hermite form of Kim,
+/// Kim & Shin (1995), `q_i exp(β̃1(u) Ω1) exp(β̃2(u) Ω2) exp(β̃3(u) Ω3)` with
+/// β̃1 = 1 − (1 − u)³, β̃2 = 3u² − 2u³, β̃3 = u³, the end terms Ω1, Ω3 set by the body-frame
+/// velocities at the two keys (times the segment length over 6) and the middle one so that the
+/// segment ends on the next key. Passes through every key with exactly the given angular
+/// velocity there (C¹). Keys are flipped to the short way; times outside are clamped.
+template <std::floating_point T>
+class HermiteSpline {
+public:
+    /// Validates and builds: at least 2 keys, as many times and velocities, times finite and
+    /// strictly increasing, keys finite and non-zero (normalised here), velocities finite. The
+    /// error names the offending key.
+    static Result<HermiteSpline> create(std::span<const Quat<T>> keys, std::span<const T> times,
+                                        std::span<const Vec3<T>> angular_velocities);
+
+    [[nodiscard]] std::size_t segments() const noexcept { return times_.size() - 1; }
+    [[nodiscard]] T start_time() const noexcept { return times_.front(); }
+    [[nodiscard]] T end_time() const noexcept { return times_.back(); }
+    [[nodiscard]] CurvePoint<T> evaluate(T t) const noexcept;
+    [[nodiscard]] Quat<T> value(T t) const noexcept { return evaluate(t).rotation; }
+    [[nodiscard]] Vec3<T> angular_velocity(T t) const noexcept { return evaluate(t).angular_velocity; }
+    [[nodiscard]] Vec3<T> angular_acceleration(T t) const noexcept { return evaluate(t).angular_acceleration; }
+
+private:
+    HermiteSpline() = default;
+    std::vector<Quat<T>> keys_;
+    std::vector<T> times_;
+    std::vector<Quat<T>> omega_;  // three pure quaternions (Ω1, Ω2, Ω3) per segment
+};
+
+/// A glTF 2.0 CUBICSPLINE rotation track, exactly as the specification defines it (glTF 2.0,
+/// Appendix C, "Interpolation"): each keyframe k has an in-tangent a_k, a value v_k and an
+/// out-tangent b_k (4-vectors, stored x, y, z, w); between keys k and k + 1, with
+/// t_d = t_{k+1} − t_k and s ∈ [0, 1], the component-wise Hermite polynomial
+/// `(2s³ − 3s² + 1) v_k + t_d (s³ − 2s² + s) b_k + (−2s³ + 3s²) v_{k+1} + t_d (s³ − s²) a_{k+1}`
+/// is normalised. No hemisphere flipping (the file's values are taken as they are); the first
+/// in-tangent and the last out-tangent are unused, as in the specification.
+template <std::floating_point T>
+class GltfCubicSpline {
+public:
+    /// `in_tangents`, `values`, `out_tangents` and `times` all of one length ≥ 2; times finite
+    /// and strictly increasing; values finite and non-zero; tangents finite.
+    static Result<GltfCubicSpline> create(std::span<const T> times, std::span<const Quat<T>> in_tangents,
+                                          std::span<const Quat<T>> values, std::span<const Quat<T>> out_tangents);
+
+    [[nodiscard]] T start_time() const noexcept { return times_.front(); }
+    [[nodiscard]] T end_time() const noexcept { return times_.back(); }
+    /// The normalised polynomial and its exact derivatives. Where the polynomial passes
+    /// through zero (possible only with tangents far out of scale with the values) the result
+    /// is NaN.
+    [[nodiscard]] CurvePoint<T> evaluate(T t) const noexcept;
+    [[nodiscard]] Quat<T> value(T t) const noexcept { return evaluate(t).rotation; }
+    [[nodiscard]] Vec3<T> angular_velocity(T t) const noexcept { return evaluate(t).angular_velocity; }
+    [[nodiscard]] Vec3<T> angular_acceleration(T t) const noexcept { return evaluate(t).angular_acceleration; }
+
+private:
+    GltfCubicSpline() = default;
+    std::vector<T> times_;
+    std::vector<Quat<T>> in_, values_, out_;
+};
+
 }  // namespace orient

@@ -36,17 +36,15 @@ Vec3<T> fd_velocity(const Curve& s, T t, T h) {
 // Analytic derivatives of `curve` at random times against central differences of value(t)
 // (velocity) and of the analytic velocity (acceleration), away from knots.
 template <class Curve, class T>
-void check_derivatives(const Curve& curve, test::Random& rng, std::size_t knots) {
+void check_derivatives(const Curve& curve, test::Random& rng, std::vector<T> knots) {
     const T h = sizeof(T) == 4 ? T(2e-3) : T(1e-5);
     const T tol = sizeof(T) == 4 ? T(1e-3) : T(1e-7);
-    const T span = curve.end_time() - curve.start_time();
     for (int k = 0; k < 25; ++k) {
-        T t = T(rng.uniform(double(curve.start_time() + 2 * h), double(curve.end_time() - 2 * h)));
+        const T t = T(rng.uniform(double(curve.start_time() + 2 * h), double(curve.end_time() - 2 * h)));
         // Keep the stencil inside one segment: the acceleration may jump at knots.
-        const T seg = span / T(knots);
-        const T local = std::fmod(t - curve.start_time(), seg);
-        if (local < 3 * h || seg - local < 3 * h) t += 6 * h;
-        if (t > curve.end_time() - 2 * h) continue;
+        bool near_knot = false;
+        for (T kt : knots) near_knot = near_knot || std::fabs(t - kt) < 3 * h;
+        if (near_knot) continue;
         const auto p = curve.evaluate(t);
         EXPECT_NEAR(norm(p.rotation), 1, 4 * eps<T>);
         const T scale = std::max(T(1), norm(p.angular_velocity));
@@ -58,6 +56,14 @@ void check_derivatives(const Curve& curve, test::Random& rng, std::size_t knots)
         EXPECT_LT(vdiff(p.body_angular_velocity(), to_rotation_vector(db).vector / (2 * h)), tol * scale);
     }
 }
+// Knot times of a curve of `segments` uniform segments.
+template <class Curve, class T = decltype(std::declval<Curve>().start_time())>
+std::vector<T> uniform_knots(const Curve& c, std::size_t segments) {
+    std::vector<T> k;
+    for (std::size_t i = 0; i <= segments; ++i)
+        k.push_back(c.start_time() + (c.end_time() - c.start_time()) * T(i) / T(segments));
+    return k;
+}
 }  // namespace
 
 TYPED_TEST(CurveTest, BezierAndSquadDerivativesMatchFiniteDifferences) {
@@ -67,10 +73,10 @@ TYPED_TEST(CurveTest, BezierAndSquadDerivativesMatchFiniteDifferences) {
         const auto c = random_controls<T>(rng, 2 + std::size_t(n % 5), 1.5);
         const auto b = BezierCurve<T>::create(c, T(-1), T(rng.uniform(0.5, 3)));
         ASSERT_TRUE(b.ok());
-        check_derivatives<BezierCurve<T>, T>(*b, rng, 1);
+        check_derivatives<BezierCurve<T>, T>(*b, rng, uniform_knots(*b, 1));
         const auto s = Squad<T>::create(c, T(0.25), T(rng.uniform(0.3, 2)));
         ASSERT_TRUE(s.ok());
-        check_derivatives<Squad<T>, T>(*s, rng, s->segments());
+        check_derivatives<Squad<T>, T>(*s, rng, uniform_knots(*s, s->segments()));
     }
 }
 
@@ -81,8 +87,9 @@ TYPED_TEST(CurveTest, BezierEndsAtItsEndControlsAndDegreeOneIsSlerp) {
         const auto c = random_controls<T>(rng, 2 + std::size_t(n % 6), 1.0);
         const auto b = *BezierCurve<T>::create(c);
         EXPECT_EQ(b.degree(), c.size() - 1);
-        EXPECT_LT(angular_distance(b.value(T(0)), c.front()), 4 * eps<T>);
-        EXPECT_LT(angular_distance(b.value(T(1)), c.back()), 4 * eps<T>);
+        // Exactly the end controls, up to the final rounding (components within 2 ε).
+        EXPECT_LE(test::quat_diff(b.value(T(0)), normalize(c.front())), 2 * eps<T>);
+        EXPECT_LE(test::quat_diff(b.value(T(1)), normalize(c.back())), 2 * eps<T>);
         // Tangent at the start along the first leg: ω(0) = degree · (rotation vector c0 → c1).
         const Vec3<T> leg = rotate(c[0], to_rotation_vector(conjugate(c[0]) * c[1]).vector);
         EXPECT_LT(vdiff(b.angular_velocity(T(0)), T(b.degree()) * leg), T(sizeof(T) == 4 ? 1e-5 : 1e-12));
@@ -108,15 +115,19 @@ TYPED_TEST(CurveTest, BezierSplinePassesThroughKeysAndIsC1) {
         const T dt = T(rng.uniform(0.3, 2));
         const auto s = *BezierSpline<T>::create(mixed, T(1), dt);
         EXPECT_EQ(s.segments(), keys.size() - 1);
-        for (std::size_t i = 0; i < keys.size(); ++i)
-            EXPECT_LT(angular_distance(s.value(T(1) + T(i) * dt), keys[i]), 8 * eps<T>);
+        for (std::size_t i = 0; i < keys.size(); ++i) {
+            // The key time as computed here carries rounding (ε·t); the curve moves |ω| per unit time.
+            const T tk = T(1) + T(i) * dt;
+            const T slack = 2 * norm(s.angular_velocity(tk)) * eps<T> * (T(1) + std::fabs(tk));
+            EXPECT_LE(test::quat_diff(s.value(tk), normalize(keys[i])), 2 * eps<T> + slack);
+        }
         const T d = sizeof(T) == 4 ? T(1e-3) : T(1e-7);
         for (std::size_t k = 1; k + 1 < keys.size(); ++k) {
             const T tk = T(1) + T(k) * dt;
             const auto l = s.evaluate(tk - d), r = s.evaluate(tk + d);
             EXPECT_LT(vdiff(l.angular_velocity, r.angular_velocity), 100 * d / (dt * dt)) << "key " << k;  // C¹
         }
-        check_derivatives<BezierSpline<T>, T>(s, rng, s.segments());
+        check_derivatives<BezierSpline<T>, T>(s, rng, uniform_knots(s, s.segments()));
         // Bi-invariance.
         const Quat<T> r = rng.unit_quat<T>();
         std::vector<Quat<T>> left;
@@ -132,7 +143,7 @@ TYPED_TEST(CurveTest, SquadPassesThroughKeysAndIsC1) {
     test::Random rng(105);
     const auto keys = random_controls<T>(rng, 7, 1.2);
     const auto s = *Squad<T>::create(keys, T(0), T(1));
-    for (std::size_t i = 0; i < keys.size(); ++i) EXPECT_LT(angular_distance(s.value(T(i)), keys[i]), 4 * eps<T>);
+    for (std::size_t i = 0; i < keys.size(); ++i) EXPECT_LE(test::quat_diff(s.value(T(i)), normalize(keys[i])), 2 * eps<T>);
     const T d = sizeof(T) == 4 ? T(1e-3) : T(1e-7);
     for (int knot = 1; knot < 6; ++knot) {
         const auto l = s.evaluate(T(knot) - d), r = s.evaluate(T(knot) + d);
@@ -159,26 +170,11 @@ TYPED_TEST(CurveTest, SquadPassesThroughKeysAndIsC1) {
 TYPED_TEST(CurveTest, BSplineDerivativesMatchFiniteDifferences) {
     using T = TypeParam;
     test::Random rng(100);
-    const T h = sizeof(T) == 4 ? T(2e-3) : T(1e-5);
-    const T tol = sizeof(T) == 4 ? T(1e-3) : T(1e-7);
     for (int n = 0; n < 20; ++n) {
         const auto c = random_controls<T>(rng, 8, 1.2);
-        const T dt = T(rng.uniform(0.2, 2));
-        const auto s = CumulativeBSpline<T>::create(c, T(0.5), dt);
+        const auto s = CumulativeBSpline<T>::create(c, T(0.5), T(rng.uniform(0.2, 2)));
         ASSERT_TRUE(s.ok());
-        for (int k = 0; k < 25; ++k) {
-            const T t = T(rng.uniform(double(s->start_time() + 2 * h), double(s->end_time() - 2 * h)));
-            const auto p = s->evaluate(t);
-            EXPECT_NEAR(norm(p.rotation), 1, 4 * eps<T>);
-            const T scale = std::max(T(1), norm(p.angular_velocity));
-            EXPECT_LT(vdiff(p.angular_velocity, fd_velocity(*s, t, h)), tol * scale) << "t " << t;
-            const Vec3<T> fa = (s->angular_velocity(t + h) - s->angular_velocity(t - h)) / (2 * h);
-            EXPECT_LT(vdiff(p.angular_acceleration, fa), tol * std::max(T(1), norm(p.angular_acceleration)) * 10)
-                << "t " << t;
-            // Body frame: R⁻¹ ω equals 2 q̄ q̇ from differences of the body-frame increments.
-            const Quat<T> db = conjugate(s->value(t - h)) * s->value(t + h);
-            EXPECT_LT(vdiff(p.body_angular_velocity(), to_rotation_vector(db).vector / (2 * h)), tol * scale);
-        }
+        check_derivatives<CumulativeBSpline<T>, T>(*s, rng, uniform_knots(*s, s->segments()));
     }
 }
 
@@ -262,3 +258,96 @@ TYPED_TEST(CurveTest, BSplineRejectsBadControls) {
     EXPECT_FALSE(CumulativeBSpline<T>::create(four, T(0), T(0)).ok());
     EXPECT_FALSE(CumulativeBSpline<T>::create(four, std::numeric_limits<T>::infinity(), T(1)).ok());
 }
+
+TYPED_TEST(CurveTest, HermiteHitsKeysWithTheGivenVelocities) {
+    using T = TypeParam;
+    test::Random rng(107);
+    for (int n = 0; n < 10; ++n) {
+        const std::size_t count = 2 + std::size_t(n % 6);
+        const auto keys = random_controls<T>(rng, count, 1.2);
+        std::vector<T> times{T(rng.uniform(-1, 1))};
+        std::vector<Vec3<T>> vel;
+        for (std::size_t i = 0; i < count; ++i) {
+            if (i) times.push_back(times.back() + T(rng.uniform(0.2, 2)));
+            vel.push_back(T(rng.uniform(0, 2)) * rng.unit_vec<T>());
+        }
+        std::vector<Quat<T>> mixed = keys;
+        for (std::size_t i = 1; i < mixed.size(); i += 2) mixed[i] = -mixed[i];
+        const auto s = HermiteSpline<T>::create(mixed, times, vel);
+        ASSERT_TRUE(s.ok()) << s.error().message;
+        const T tol = sizeof(T) == 4 ? T(1e-5) : T(1e-12);
+        for (std::size_t i = 0; i < count; ++i) {
+            const auto p = s->evaluate(times[i]);
+            EXPECT_LE(test::quat_diff(p.rotation, normalize(keys[i])), 4 * eps<T>);
+            EXPECT_LT(vdiff(p.angular_velocity, vel[i]), tol * 10) << "key " << i;
+            if (i > 0) {  // arriving from the left: the same velocity (C¹)
+                const T d = sizeof(T) == 4 ? T(1e-3) : T(1e-7);
+                EXPECT_LT(vdiff(s->angular_velocity(times[i] - d), vel[i]), 200 * d) << "key " << i;
+            }
+        }
+        check_derivatives<HermiteSpline<T>, T>(*s, rng, times);
+        // Bi-invariance: rotating keys on the left rotates the curve and its world velocities.
+        const Quat<T> r = rng.unit_quat<T>();
+        std::vector<Quat<T>> left;
+        std::vector<Vec3<T>> lvel;
+        for (std::size_t i = 0; i < count; ++i) left.push_back(r * keys[i]), lvel.push_back(rotate(r, vel[i]));
+        const auto sl = *HermiteSpline<T>::create(left, times, lvel);
+        for (int k = 0; k <= 20; ++k) {
+            const T t = s->start_time() + (s->end_time() - s->start_time()) * T(k) / T(20);
+            EXPECT_LT(angular_distance(sl.value(t), r * s->value(t)), tol * 2);
+        }
+    }
+    // Bad input names the key.
+    const auto id = Quat<T>::identity();
+    const std::vector<Quat<T>> k3{id, id, id};
+    const std::vector<Vec3<T>> v3(3);
+    const auto unsorted = HermiteSpline<T>::create(k3, std::vector<T>{0, 2, 1}, v3);
+    ASSERT_FALSE(unsorted.ok());
+    EXPECT_NE(unsorted.error().message.find("key 2"), std::string::npos) << unsorted.error().message;
+    EXPECT_FALSE(HermiteSpline<T>::create(k3, std::vector<T>{0, 1}, v3).ok());
+    const auto dup = HermiteSpline<T>::create(k3, std::vector<T>{0, 1, 1}, v3);
+    ASSERT_FALSE(dup.ok());
+    EXPECT_NE(dup.error().message.find("key 2"), std::string::npos);
+}
+
+TYPED_TEST(CurveTest, GltfCubicSplineIsTheSpecificationsFormula) {
+    using T = TypeParam;
+    test::Random rng(108);
+    const std::size_t count = 5;
+    std::vector<T> times{T(0)};
+    std::vector<Quat<T>> in, val, out;
+    for (std::size_t i = 0; i < count; ++i) {
+        if (i) times.push_back(times.back() + T(rng.uniform(0.3, 1.5)));
+        val.push_back(rng.unit_quat<T>());
+        const auto tangent = [&] {
+            return Quat<T>::from_wxyz(T(rng.uniform(-0.5, 0.5)), T(rng.uniform(-0.5, 0.5)), T(rng.uniform(-0.5, 0.5)),
+                                      T(rng.uniform(-0.5, 0.5)));
+        };
+        in.push_back(tangent()), out.push_back(tangent());
+    }
+    for (std::size_t i = 1; i < count; ++i)
+        if (dot(val[i], val[i - 1]) < 0) val[i] = -val[i];  // as an exporter writes them
+    const auto g = GltfCubicSpline<T>::create(times, in, val, out);
+    ASSERT_TRUE(g.ok()) << g.error().message;
+    for (std::size_t i = 0; i < count; ++i) EXPECT_LT(test::quat_diff(g->value(times[i]), normalize(val[i])), 4 * eps<T>);
+    // Against the formula evaluated here in long double.
+    for (int k = 0; k < 200; ++k) {
+        const T t = T(rng.uniform(0, double(times.back())));
+        std::size_t i = 0;
+        while (i + 2 < count && t >= times[i + 1]) ++i;
+        using L = long double;
+        const L td = L(times[i + 1]) - L(times[i]), s = (L(t) - L(times[i])) / td;
+        const L h00 = 2 * s * s * s - 3 * s * s + 1, h10 = s * s * s - 2 * s * s + s, h01 = -2 * s * s * s + 3 * s * s,
+                h11 = s * s * s - s * s;
+        const auto c = [&](const Quat<T>& q) { return Quat<L>::from_xyzw(q.x, q.y, q.z, q.w); };
+        const Quat<L> p = h00 * c(val[i]) + (td * h10) * c(out[i]) + h01 * c(val[i + 1]) + (td * h11) * c(in[i + 1]);
+        const Quat<L> expect = normalize(p);
+        const Quat<T> got = g->value(t);
+        EXPECT_LT(test::quat_diff(Quat<L>::from_xyzw(got.x, got.y, got.z, got.w), expect), L(8) * L(eps<T>));
+    }
+    check_derivatives<GltfCubicSpline<T>, T>(*g, rng, times);
+    const auto bad = GltfCubicSpline<T>::create(std::vector<T>{0, 0}, std::span(in).first(2), std::span(val).first(2),
+                                                std::span(out).first(2));
+    EXPECT_FALSE(bad.ok());
+}
+

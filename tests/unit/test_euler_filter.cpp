@@ -27,8 +27,13 @@ std::vector<EulerAngles<T>> filtered(const std::vector<EulerAngles<T>>& in) {
     euler_filter<T>(in, out);
     return out;
 }
+// Rotation tolerance for a triple: unwrapped angles grow, and their rounding (ε·|angle|) with
+// them; a few ε per radian of the largest angle.
 template <class T>
-T tol_rot() { return T(sizeof(T) == 4 ? 2e-6 : 1e-13); }
+T tol_rot(const EulerAngles<T>& e) {
+    const T m = std::max({std::fabs(e.angles[0]), std::fabs(e.angles[1]), std::fabs(e.angles[2])});
+    return T(16) * eps<T> * (T(1) + m);
+}
 }  // namespace
 
 TYPED_TEST(EulerFilterTest, AlternateSolutionIsTheSameRotation) {
@@ -86,7 +91,7 @@ TYPED_TEST(EulerFilterTest, EachStepIsTheClosestEquivalentTriple) {
         }
         const auto out = filtered(in);
         for (std::size_t i = 1; i < in.size(); ++i) {
-            EXPECT_LT(angular_distance(to_quat(out[i]), to_quat(in[i])), tol_rot<T>()) << to_string(o) << " " << i;
+            EXPECT_LT(angular_distance(to_quat(out[i]), to_quat(in[i])), tol_rot(out[i])) << to_string(o) << " " << i;
             // No 2π shift of either solution is closer to the previous output.
             T chosen = 0;
             for (std::size_t k = 0; k < 3; ++k)
@@ -122,7 +127,7 @@ TYPED_TEST(EulerFilterTest, ContinuousThroughGimbalLockInAllConventions) {
             }
             const auto out = filtered(in);
             for (std::size_t i = 0; i < in.size(); ++i)
-                EXPECT_LT(angular_distance(to_quat(out[i]), to_quat(in[i])), tol_rot<T>()) << to_string(o);
+                EXPECT_LT(angular_distance(to_quat(out[i]), to_quat(in[i])), tol_rot(out[i])) << to_string(o);
             EXPECT_GT(largest_step(in), T(1)) << to_string(o) << " lock " << lock;
             // The truth moves by 0.004 rad a step; the filter recovers a path as smooth.
             EXPECT_LT(largest_step(out), T(0.02)) << to_string(o) << " lock " << lock;

@@ -56,9 +56,11 @@ TYPED_TEST(QuatTest, ProductComposesRotationsRightFirst) {
         const auto a = rng.unit_quat<T>(), b = rng.unit_quat<T>();
         const auto v = rng.unit_vec<T>();
         const Vec3<T> lhs = rotate(a * b, v), rhs = rotate(a, rotate(b, v));
-        EXPECT_NEAR(lhs.x, rhs.x, 8 * eps<T>);
-        EXPECT_NEAR(lhs.y, rhs.y, 8 * eps<T>);
-        EXPECT_NEAR(lhs.z, rhs.z, 8 * eps<T>);
+        // Each rotate rounds to within ~6 ε and the product adds ~2 ε per side: 16 ε between
+        // the two paths (8 ε was exceeded at one seed in 30).
+        EXPECT_NEAR(lhs.x, rhs.x, 16 * eps<T>);
+        EXPECT_NEAR(lhs.y, rhs.y, 16 * eps<T>);
+        EXPECT_NEAR(lhs.z, rhs.z, 16 * eps<T>);
         EXPECT_LE(test::mat_diff(to_matrix(a * b), to_matrix(a) * to_matrix(b)), 8 * eps<T>);
     }
 }
