@@ -36,6 +36,7 @@ add_library(orient
   src/euler_filter.cpp
   src/hermite.cpp
   src/interpolate.cpp
+  src/interpolating_spline.cpp
   src/quat.cpp
   src/rotation_matrix.cpp)
 add_library(orient::orient ALIAS orient)

@@ -167,3 +167,38 @@ CurvePoint<T> curve_point(const QuatJet<C>& j, C rate) {
 }
 
 }  // namespace orient::detail
+
+namespace orient::detail {
+
+/// exp of the pure quaternion (0, p/2) for a vector of jets p: the unit quaternion of the
+/// rotation vector p, with cos and sinc taken as analytic functions of x = |p/2|² (so that
+/// p passing through 0 is smooth), by series for small x.
+template <class C>
+QuatJet<C> exp_rotation_vector(const Jet<C> (&p)[3]) {
+    const Jet<C> h[3] = {C(0.5) * p[0], C(0.5) * p[1], C(0.5) * p[2]};
+    const Jet<C> x = h[0] * h[0] + h[1] * h[1] + h[2] * h[2];
+    C f, f1, f2, g, g1, g2;  // f(x) = cos √x, g(x) = sin √x / √x, and derivatives in x
+    if (x.v < C(1e-3)) {
+        const C y = x.v;
+        f = C(1) - y / C(2) + y * y / C(24) - y * y * y / C(720);
+        f1 = C(-1) / C(2) + y / C(12) - y * y / C(240);
+        f2 = C(1) / C(12) - y / C(120);
+        g = C(1) - y / C(6) + y * y / C(120) - y * y * y / C(5040);
+        g1 = C(-1) / C(6) + y / C(60) - y * y / C(1680);
+        g2 = C(1) / C(60) - y / C(840) + y * y / C(30240);
+    } else {
+        const C r = std::sqrt(x.v);
+        f = std::cos(r);
+        g = std::sin(r) / r;
+        f1 = -g / C(2);
+        g1 = (f - g) / (C(2) * x.v);
+        f2 = -g1 / C(2);
+        g2 = (f1 - g1) / (C(2) * x.v) - g1 / x.v;
+    }
+    const Jet<C> fw = chain(x, f, f1, f2), gs = chain(x, g, g1, g2);
+    const Jet<C> vx = gs * h[0], vy = gs * h[1], vz = gs * h[2];
+    return {Quat<C>::from_xyzw(vx.v, vy.v, vz.v, fw.v), Quat<C>::from_xyzw(vx.d, vy.d, vz.d, fw.d),
+            Quat<C>::from_xyzw(vx.dd, vy.dd, vz.dd, fw.dd)};
+}
+
+}  // namespace orient::detail

@@ -10,6 +10,7 @@
 #include <orient/vec3.hpp>
 
 #include <concepts>
+#include <optional>
 #include <span>
 #include <vector>
 
@@ -208,6 +209,45 @@ private:
     GltfCubicSpline() = default;
     std::vector<T> times_;
     std::vector<Quat<T>> in_, values_, out_;
+};
+
+/// End conditions of `InterpolatingSpline`: at each end either a given angular velocity
+/// (world frame) or, when absent, "natural" (zero angular acceleration there).
+template <std::floating_point T>
+struct SplineEnds {
+    std::optional<Vec3<T>> start_velocity;
+    std::optional<Vec3<T>> end_velocity;
+};
+
+/// A C² interpolating spline through keys at strictly increasing, non-uniform times, in the
+/// spirit of scipy's `RotationSpline` but with end conditions the caller chooses. On segment i,
+/// `R(t) = R_i Exp(p_i(t − t_i))` with p_i a cubic vector polynomial from 0 to the rotation
+/// vector of `R_i⁻¹ R_{i+1}`; its end slopes are set by the body-frame angular velocities at the
+/// keys, which are solved for so that the angular acceleration is continuous at every inner
+/// key (a block-tridiagonal linear system, iterated to convergence on the one term that is
+/// quadratic in the velocities). Passes through every key (C² everywhere). Consecutive keys
+/// must be less than π apart. Keys are flipped to the short way; times outside are clamped.
+template <std::floating_point T>
+class InterpolatingSpline {
+public:
+    /// At least 2 keys with as many times (finite, strictly increasing); keys finite and
+    /// non-zero (normalised here); given end velocities finite. Errors name the offending key.
+    static Result<InterpolatingSpline> create(std::span<const Quat<T>> keys, std::span<const T> times,
+                                              const SplineEnds<T>& ends = {});
+
+    [[nodiscard]] std::size_t segments() const noexcept { return times_.size() - 1; }
+    [[nodiscard]] T start_time() const noexcept { return times_.front(); }
+    [[nodiscard]] T end_time() const noexcept { return times_.back(); }
+    [[nodiscard]] CurvePoint<T> evaluate(T t) const noexcept;
+    [[nodiscard]] Quat<T> value(T t) const noexcept { return evaluate(t).rotation; }
+    [[nodiscard]] Vec3<T> angular_velocity(T t) const noexcept { return evaluate(t).angular_velocity; }
+    [[nodiscard]] Vec3<T> angular_acceleration(T t) const noexcept { return evaluate(t).angular_acceleration; }
+
+private:
+    InterpolatingSpline() = default;
+    std::vector<Quat<T>> keys_;
+    std::vector<T> times_;
+    std::vector<Vec3<T>> coef_;  // per segment: the s, s², s³ coefficients of p_i
 };
 
 }  // namespace orient

@@ -351,3 +351,70 @@ TYPED_TEST(CurveTest, GltfCubicSplineIsTheSpecificationsFormula) {
     EXPECT_FALSE(bad.ok());
 }
 
+
+TYPED_TEST(CurveTest, InterpolatingSplineIsC2ThroughKeysWithChosenEnds) {
+    using T = TypeParam;
+    test::Random rng(109);
+    const T tol = sizeof(T) == 4 ? T(2e-4) : T(1e-9);
+    for (int n = 0; n < 12; ++n) {
+        const std::size_t count = 2 + std::size_t(n % 7);
+        const auto keys = random_controls<T>(rng, count, 1.4);
+        std::vector<T> times{T(rng.uniform(-1, 1))};
+        for (std::size_t i = 1; i < count; ++i) times.push_back(times.back() + T(rng.uniform(0.2, 2)));
+        SplineEnds<T> ends;
+        if (n % 3 == 1) ends.start_velocity = T(rng.uniform(0, 2)) * rng.unit_vec<T>();
+        if (n % 3 != 0) ends.end_velocity = T(rng.uniform(0, 2)) * rng.unit_vec<T>();
+        const auto s = InterpolatingSpline<T>::create(keys, times, ends);
+        ASSERT_TRUE(s.ok()) << s.error().message;
+        for (std::size_t i = 0; i < count; ++i)
+            EXPECT_LE(test::quat_diff(s->value(times[i]), normalize(keys[i])), 8 * eps<T>) << "key " << i;
+        // C²: one-sided limits of velocity and acceleration agree at the inner keys.
+        const T d = sizeof(T) == 4 ? T(1e-3) : T(1e-6);
+        for (std::size_t i = 1; i + 1 < count; ++i) {
+            const auto l = s->evaluate(times[i] - d), r = s->evaluate(times[i] + d);
+            const T scale = std::max(T(1), norm(l.angular_acceleration));
+            EXPECT_LT(vdiff(l.angular_velocity, r.angular_velocity), 100 * d * scale) << "key " << i;
+            EXPECT_LT(vdiff(l.angular_acceleration, r.angular_acceleration), 1000 * d * scale) << "key " << i;
+        }
+        // End conditions.
+        const auto p0 = s->evaluate(times.front()), p1 = s->evaluate(times.back());
+        if (ends.start_velocity) EXPECT_LT(vdiff(p0.angular_velocity, *ends.start_velocity), tol);
+        else EXPECT_LT(norm(p0.angular_acceleration), tol * 10);
+        if (ends.end_velocity) EXPECT_LT(vdiff(p1.angular_velocity, *ends.end_velocity), tol);
+        else EXPECT_LT(norm(p1.angular_acceleration), tol * 10);
+        check_derivatives<InterpolatingSpline<T>, T>(*s, rng, times);
+        // Bi-invariance.
+        const Quat<T> q = rng.unit_quat<T>();
+        std::vector<Quat<T>> left;
+        for (const auto& k : keys) left.push_back(q * k);
+        SplineEnds<T> lends;
+        if (ends.start_velocity) lends.start_velocity = rotate(q, *ends.start_velocity);
+        if (ends.end_velocity) lends.end_velocity = rotate(q, *ends.end_velocity);
+        const auto sl = *InterpolatingSpline<T>::create(left, times, lends);
+        for (int k = 0; k <= 20; ++k) {
+            const T t = s->start_time() + (s->end_time() - s->start_time()) * T(k) / T(20);
+            EXPECT_LT(angular_distance(sl.value(t), q * s->value(t)), tol);
+        }
+    }
+}
+
+TYPED_TEST(CurveTest, InterpolatingSplineKnownCaseAndErrors) {
+    using T = TypeParam;
+    // Equal turns about one axis at equal times: constant angular velocity, natural ends.
+    const Vec3<T> axis = normalize(Quat<T>::from_wxyz(0, 1, 2, 2)).vec();
+    std::vector<Quat<T>> keys;
+    std::vector<T> times;
+    for (int i = 0; i < 6; ++i) keys.push_back(to_quat(AxisAngle<T>{axis, T(0.4) * T(i)})), times.push_back(T(0.5) * T(i));
+    const auto s = *InterpolatingSpline<T>::create(keys, times);
+    for (T t : {T(0), T(0.3), T(1.1), T(2.5)}) {
+        EXPECT_LT(vdiff(s.angular_velocity(t), T(0.8) * axis), T(sizeof(T) == 4 ? 1e-5 : 1e-12));
+        EXPECT_LT(norm(s.angular_acceleration(t)), T(sizeof(T) == 4 ? 1e-4 : 1e-11));
+    }
+    const auto id = Quat<T>::identity();
+    const std::vector<Quat<T>> two{id, id};
+    const auto bad = InterpolatingSpline<T>::create(two, std::vector<T>{1, 1});
+    ASSERT_FALSE(bad.ok());
+    EXPECT_NE(bad.error().message.find("key 1"), std::string::npos);
+    const std::vector<Quat<T>> half{id, Quat<T>::from_wxyz(0, 1, 0, 0)};
+    EXPECT_FALSE(InterpolatingSpline<T>::create(half, std::vector<T>{0, 1}).ok());
+}
