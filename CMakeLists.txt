@@ -38,7 +38,8 @@ add_library(orient
   src/interpolate.cpp
   src/interpolating_spline.cpp
   src/quat.cpp
-  src/rotation_matrix.cpp)
+  src/rotation_matrix.cpp
+  src/track.cpp)
 add_library(orient::orient ALIAS orient)
 target_compile_features(orient PUBLIC cxx_std_20)
 target_include_directories(orient PUBLIC

@@ -4,6 +4,7 @@
 
 #include "jet.hpp"
 #include "numeric.hpp"
+#include "segments.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -33,14 +34,12 @@ std::optional<Error> check_times(std::span<const T> times) {
     return std::nullopt;
 }
 
-// Segment i with times[i] ≤ t < times[i+1] (clamped to the range) and u ∈ [0, 1] there.
+// Segment of t (clamped) and u ∈ [0, 1] within it, through the cursor.
 template <std::floating_point T, class C>
-std::pair<std::size_t, C> locate(const std::vector<T>& times, C t) {
-    const std::size_t n = times.size() - 1;
-    if (std::isnan(t)) return {0, t};
-    const C tc = std::fmin(std::fmax(t, C(times.front())), C(times.back()));
-    std::size_t i = static_cast<std::size_t>(std::upper_bound(times.begin(), times.end(), T(tc)) - times.begin());
-    i = i == 0 ? 0 : std::min(i - 1, n - 1);
+std::pair<std::size_t, C> locate(const std::vector<T>& times, T t, std::size_t& cursor) {
+    const std::size_t i = detail::find_segment(times, t, cursor);
+    if (std::isnan(t)) return {0, C(t)};
+    const C tc = std::clamp(C(t), C(times.front()), C(times.back()));
     return {i, (tc - C(times[i])) / (C(times[i + 1]) - C(times[i]))};
 }
 
@@ -87,10 +86,10 @@ Result<HermiteSpline<T>> HermiteSpline<T>::create(std::span<const Quat<T>> keys,
 }
 
 template <std::floating_point T>
-CurvePoint<T> HermiteSpline<T>::evaluate(T t) const noexcept {
+CurvePoint<T> HermiteSpline<T>::evaluate(T t, std::size_t& cursor) const noexcept {
     using C = detail::Compute<T>;
     using Q = Quat<C>;
-    const auto [i, u] = locate(times_, C(t));
+    const auto [i, u] = locate<T, C>(times_, t, cursor);
     const C v = C(1) - u;
     // Cumulative Hermite basis and derivatives in u.
     const C b[3] = {C(1) - v * v * v, u * u * (C(3) - C(2) * u), u * u * u};
@@ -130,11 +129,11 @@ Result<GltfCubicSpline<T>> GltfCubicSpline<T>::create(std::span<const T> times, 
 }
 
 template <std::floating_point T>
-CurvePoint<T> GltfCubicSpline<T>::evaluate(T t) const noexcept {
+CurvePoint<T> GltfCubicSpline<T>::evaluate(T t, std::size_t& cursor) const noexcept {
     using C = detail::Compute<T>;
     using J = detail::Jet<C>;
     using QJ = detail::QuatJet<C>;
-    const auto [k, s] = locate(times_, C(t));
+    const auto [k, s] = locate<T, C>(times_, t, cursor);
     const C td = C(times_[k + 1]) - C(times_[k]);
     const J x = J::variable(s), one = J::constant(C(1));
     const J x2 = x * x, x3 = x2 * x;

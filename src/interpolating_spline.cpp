@@ -6,6 +6,7 @@
 
 #include "jet.hpp"
 #include "numeric.hpp"
+#include "segments.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -204,18 +205,11 @@ Result<InterpolatingSpline<T>> InterpolatingSpline<T>::create(std::span<const Qu
 }
 
 template <std::floating_point T>
-CurvePoint<T> InterpolatingSpline<T>::evaluate(T t) const noexcept {
+CurvePoint<T> InterpolatingSpline<T>::evaluate(T t, std::size_t& cursor) const noexcept {
     using C = detail::Compute<T>;
     using J = detail::Jet<C>;
-    const std::size_t n = times_.size() - 1;
-    std::size_t i = 0;
-    C sloc = C(t) - C(times_[0]);
-    if (!std::isnan(C(t))) {
-        const T tc = std::clamp(t, times_.front(), times_.back());
-        i = static_cast<std::size_t>(std::upper_bound(times_.begin(), times_.end(), tc) - times_.begin());
-        i = i == 0 ? 0 : std::min(i - 1, n - 1);
-        sloc = C(tc) - C(times_[i]);
-    }
+    const std::size_t i = detail::find_segment(times_, t, cursor);
+    const C sloc = std::isnan(t) ? C(t) : C(std::clamp(t, times_.front(), times_.back())) - C(times_[i]);
     const J s = J::variable(sloc);
     const J s2 = s * s, s3 = s2 * s;
     const Vec3<T>& a = coef_[3 * i];

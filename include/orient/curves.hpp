@@ -168,7 +168,13 @@ public:
     [[nodiscard]] std::size_t segments() const noexcept { return times_.size() - 1; }
     [[nodiscard]] T start_time() const noexcept { return times_.front(); }
     [[nodiscard]] T end_time() const noexcept { return times_.back(); }
-    [[nodiscard]] CurvePoint<T> evaluate(T t) const noexcept;
+    /// As `evaluate(t)`, with `cursor` remembering the segment between calls: O(1) per sample
+    /// when times move forward, O(log n) otherwise. Start a cursor at 0.
+    [[nodiscard]] CurvePoint<T> evaluate(T t, std::size_t& cursor) const noexcept;
+    [[nodiscard]] CurvePoint<T> evaluate(T t) const noexcept {
+        std::size_t cursor = 0;
+        return evaluate(t, cursor);
+    }
     [[nodiscard]] Quat<T> value(T t) const noexcept { return evaluate(t).rotation; }
     [[nodiscard]] Vec3<T> angular_velocity(T t) const noexcept { return evaluate(t).angular_velocity; }
     [[nodiscard]] Vec3<T> angular_acceleration(T t) const noexcept { return evaluate(t).angular_acceleration; }
@@ -199,8 +205,12 @@ public:
     [[nodiscard]] T end_time() const noexcept { return times_.back(); }
     /// The normalised polynomial and its exact derivatives. Where the polynomial passes
     /// through zero (possible only with tangents far out of scale with the values) the result
-    /// is NaN.
-    [[nodiscard]] CurvePoint<T> evaluate(T t) const noexcept;
+    /// is NaN. With a `cursor`, as for `HermiteSpline`.
+    [[nodiscard]] CurvePoint<T> evaluate(T t, std::size_t& cursor) const noexcept;
+    [[nodiscard]] CurvePoint<T> evaluate(T t) const noexcept {
+        std::size_t cursor = 0;
+        return evaluate(t, cursor);
+    }
     [[nodiscard]] Quat<T> value(T t) const noexcept { return evaluate(t).rotation; }
     [[nodiscard]] Vec3<T> angular_velocity(T t) const noexcept { return evaluate(t).angular_velocity; }
     [[nodiscard]] Vec3<T> angular_acceleration(T t) const noexcept { return evaluate(t).angular_acceleration; }
@@ -238,7 +248,13 @@ public:
     [[nodiscard]] std::size_t segments() const noexcept { return times_.size() - 1; }
     [[nodiscard]] T start_time() const noexcept { return times_.front(); }
     [[nodiscard]] T end_time() const noexcept { return times_.back(); }
-    [[nodiscard]] CurvePoint<T> evaluate(T t) const noexcept;
+    /// As `evaluate(t)`, with `cursor` remembering the segment between calls: O(1) per sample
+    /// when times move forward, O(log n) otherwise. Start a cursor at 0.
+    [[nodiscard]] CurvePoint<T> evaluate(T t, std::size_t& cursor) const noexcept;
+    [[nodiscard]] CurvePoint<T> evaluate(T t) const noexcept {
+        std::size_t cursor = 0;
+        return evaluate(t, cursor);
+    }
     [[nodiscard]] Quat<T> value(T t) const noexcept { return evaluate(t).rotation; }
     [[nodiscard]] Vec3<T> angular_velocity(T t) const noexcept { return evaluate(t).angular_velocity; }
     [[nodiscard]] Vec3<T> angular_acceleration(T t) const noexcept { return evaluate(t).angular_acceleration; }

@@ -14,5 +14,6 @@
 #include <orient/quat.hpp>
 #include <orient/result.hpp>
 #include <orient/rotation_matrix.hpp>
+#include <orient/track.hpp>
 #include <orient/vec3.hpp>
 #include <orient/version.hpp>

@@ -1,0 +1,77 @@
+#pragma once
+/// \file track.hpp
+/// Keyframe rotation tracks: keys at strictly increasing times, one interpolation mode, an
+/// extrapolation rule, and fast sampling (a cursor makes forward playback O(1) per sample).
+
+#include <orient/curves.hpp>
+#include <orient/quat.hpp>
+#include <orient/result.hpp>
+
+#include <concepts>
+#include <optional>
+#include <span>
+#include <vector>
+
+namespace orient {
+
+/// How a track interpolates between keys.
+enum class Interpolation : unsigned char {
+    step,     ///< the earlier key until the next one (angular velocity 0)
+    linear,   ///< slerp: constant angular velocity on each segment
+    nlerp,    ///< normalised lerp (cheaper, speed varies within a segment)
+    squad,    ///< Shoemake's squad, C¹ for evenly spaced keys
+    bezier,   ///< cubic Bézier segments through the keys (Shoemake), C¹ for evenly spaced keys
+    spline,   ///< the C² interpolating spline (natural ends), any spacing
+    hermite,  ///< Hermite with the given angular velocity (world frame) at every key, C¹
+};
+
+/// What a track does before its first key and after its last.
+enum class Extrapolation : unsigned char {
+    clamp,      ///< hold the end key (angular velocity and acceleration 0)
+    loop,       ///< repeat with the track's duration as period
+    ping_pong,  ///< play forward, then backward, and so on
+};
+
+/// A rotation track. Built once (validated), sampled many times.
+template <std::floating_point T>
+class RotationTrack {
+public:
+    /// `times` finite and strictly increasing, `keys` finite and non-zero (normalised here),
+    /// as many of each; `angular_velocities` one per key for `Interpolation::hermite` (and
+    /// ignored otherwise). At least 1 key (2 for the smooth modes, which also need consecutive
+    /// keys less than π apart for `spline`). Errors name the offending key.
+    static Result<RotationTrack> create(std::span<const T> times, std::span<const Quat<T>> keys, Interpolation mode,
+                                        Extrapolation extrapolation = Extrapolation::clamp,
+                                        std::span<const Vec3<T>> angular_velocities = {});
+
+    [[nodiscard]] T start_time() const noexcept { return times_.front(); }
+    [[nodiscard]] T end_time() const noexcept { return times_.back(); }
+    [[nodiscard]] Interpolation interpolation() const noexcept { return mode_; }
+    [[nodiscard]] Extrapolation extrapolation() const noexcept { return extrapolation_; }
+    [[nodiscard]] std::size_t size() const noexcept { return keys_.size(); }
+
+    /// The rotation and its angular velocity and acceleration (world frame) at time `t`;
+    /// `cursor` (start it at 0) remembers the segment between calls, so forward playback costs
+    /// O(1) per sample and random access O(log n). NaN time gives NaN.
+    [[nodiscard]] CurvePoint<T> evaluate(T t, std::size_t& cursor) const noexcept;
+    [[nodiscard]] CurvePoint<T> evaluate(T t) const noexcept {
+        std::size_t cursor = 0;
+        return evaluate(t, cursor);
+    }
+    [[nodiscard]] Quat<T> sample(T t) const noexcept { return evaluate(t).rotation; }
+    /// Samples `times` into `out` (same length, precondition), with one cursor throughout.
+    void sample(std::span<const T> times, std::span<Quat<T>> out) const noexcept;
+
+private:
+    RotationTrack() = default;
+    std::vector<T> times_;
+    std::vector<Quat<T>> keys_;  // normalised, each in the hemisphere of the one before
+    Interpolation mode_ = Interpolation::linear;
+    Extrapolation extrapolation_ = Extrapolation::clamp;
+    std::optional<Squad<T>> squad_;
+    std::optional<BezierSpline<T>> bezier_;
+    std::optional<InterpolatingSpline<T>> spline_;
+    std::optional<HermiteSpline<T>> hermite_;
+};
+
+}  // namespace orient

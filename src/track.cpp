@@ -1,0 +1,154 @@
+// Keyframe rotation tracks: validation, extrapolation, segment lookup with a cursor, and the
+// interpolation modes (the smooth ones delegate to the curves).
+#include <orient/interpolate.hpp>
+#include <orient/track.hpp>
+
+#include "jet.hpp"
+#include "numeric.hpp"
+#include "segments.hpp"
+
+#include <cmath>
+#include <string>
+
+namespace orient {
+
+namespace {
+Error key_error(std::size_t i, const std::string& what) {
+    return Error{ErrorCode::invalid_argument, "key " + std::to_string(i) + ": " + what, 0, 0};
+}
+}  // namespace
+
+template <std::floating_point T>
+Result<RotationTrack<T>> RotationTrack<T>::create(std::span<const T> times, std::span<const Quat<T>> keys,
+                                                  Interpolation mode, Extrapolation extrapolation,
+                                                  std::span<const Vec3<T>> velocities) {
+    if (keys.empty()) return Error{ErrorCode::invalid_argument, "a track needs at least 1 key", 0, 0};
+    if (times.size() != keys.size())
+        return Error{ErrorCode::invalid_argument,
+                     std::to_string(keys.size()) + " keys but " + std::to_string(times.size()) + " times", 0, 0};
+    const bool smooth = mode != Interpolation::step && mode != Interpolation::linear && mode != Interpolation::nlerp;
+    if (smooth && keys.size() < 2)
+        return Error{ErrorCode::invalid_argument, "this interpolation mode needs at least 2 keys", 0, 0};
+    if (mode == Interpolation::hermite && velocities.size() != keys.size())
+        return Error{ErrorCode::invalid_argument,
+                     "hermite needs one angular velocity per key: " + std::to_string(keys.size()) + " keys, " +
+                         std::to_string(velocities.size()) + " velocities",
+                     0, 0};
+    RotationTrack r;
+    r.mode_ = mode;
+    r.extrapolation_ = extrapolation;
+    for (std::size_t i = 0; i < keys.size(); ++i) {
+        if (!std::isfinite(times[i])) return key_error(i, "time is not finite");
+        if (i > 0 && !(times[i] > times[i - 1]))
+            return key_error(i, "time " + std::to_string(double(times[i])) + " is not after key " +
+                                    std::to_string(i - 1) + "'s " + std::to_string(double(times[i - 1])));
+        auto q = try_normalize(keys[i]);
+        if (!q) return key_error(i, "rotation is zero or not finite");
+        if (!r.keys_.empty() && dot(r.keys_.back(), *q) < T(0)) *q = -*q;
+        r.keys_.push_back(*q);
+    }
+    r.times_.assign(times.begin(), times.end());
+    const auto pass = [](auto result) -> std::optional<Error> {
+        return result.ok() ? std::nullopt : std::optional<Error>(result.error());
+    };
+    std::optional<Error> e;
+    // Squad and the Bézier spline run on the key index as parameter; evaluate maps time to it.
+    if (mode == Interpolation::squad) {
+        auto c = Squad<T>::create(r.keys_);
+        if (!(e = pass(c))) r.squad_ = std::move(c).value();
+    } else if (mode == Interpolation::bezier) {
+        auto c = BezierSpline<T>::create(r.keys_);
+        if (!(e = pass(c))) r.bezier_ = std::move(c).value();
+    } else if (mode == Interpolation::spline) {
+        auto c = InterpolatingSpline<T>::create(r.keys_, r.times_);
+        if (!(e = pass(c))) r.spline_ = std::move(c).value();
+    } else if (mode == Interpolation::hermite) {
+        auto c = HermiteSpline<T>::create(r.keys_, r.times_, velocities);
+        if (!(e = pass(c))) r.hermite_ = std::move(c).value();
+    }
+    if (e) return *e;
+    return r;
+}
+
+template <std::floating_point T>
+CurvePoint<T> RotationTrack<T>::evaluate(T t, std::size_t& cursor) const noexcept {
+    using C = detail::Compute<T>;
+    CurvePoint<T> p;
+    const T t0 = times_.front(), t1 = times_.back(), len = t1 - t0;
+    // Extrapolation: map t into [t0, t1]; `sign` is −1 on the backward half of ping-pong.
+    T sign = T(1);
+    bool held = false;
+    if (std::isnan(t)) {
+        const T nan = std::numeric_limits<T>::quiet_NaN();
+        p.rotation = Quat<T>::from_wxyz(nan, nan, nan, nan);
+        p.angular_velocity = p.angular_acceleration = {nan, nan, nan};
+        return p;
+    }
+    if (keys_.size() == 1 || len == T(0)) {
+        held = true;
+    } else if (t < t0 || t > t1) {
+        if (extrapolation_ == Extrapolation::clamp) {
+            t = t < t0 ? t0 : t1;
+            held = true;
+        } else if (extrapolation_ == Extrapolation::loop) {
+            T u = std::fmod(t - t0, len);
+            if (u < T(0)) u += len;
+            t = t0 + u;
+        } else {
+            T u = std::fmod(t - t0, T(2) * len);
+            if (u < T(0)) u += T(2) * len;
+            if (u > len) u = T(2) * len - u, sign = T(-1);
+            t = t0 + u;
+        }
+    }
+    const std::size_t i = keys_.size() == 1 ? 0 : detail::find_segment(times_, t, cursor);
+    const auto up = [](const Quat<T>& q) { return Quat<C>::from_xyzw(C(q.x), C(q.y), C(q.z), C(q.w)); };
+    const C dt = keys_.size() == 1 ? C(1) : C(times_[i + 1]) - C(times_[i]);
+    const C u = keys_.size() == 1 ? C(0) : std::clamp((C(t) - C(times_[i])) / dt, C(0), C(1));
+    switch (held ? Interpolation::step : mode_) {
+        case Interpolation::step:  // the later key from its own time on
+            p.rotation = keys_.size() > 1 && t >= times_[i + 1] ? keys_[i + 1] : keys_[i];
+            break;
+        case Interpolation::linear: {
+            using QJ = detail::QuatJet<C>;
+            p = detail::curve_point<T>(
+                detail::slerp(QJ::constant(up(keys_[i])), QJ::constant(up(keys_[i + 1])), detail::Jet<C>::variable(u)),
+                C(1) / dt);
+            break;
+        }
+        case Interpolation::nlerp: {
+            using QJ = detail::QuatJet<C>;
+            using J = detail::Jet<C>;
+            const J h = J::variable(u);
+            const QJ l = (J::constant(C(1)) - h) * QJ::constant(up(keys_[i])) + h * QJ::constant(up(keys_[i + 1]));
+            p = detail::curve_point<T>(J::constant(C(1)) / detail::sqrt(dot(l, l)) * l, C(1) / dt);
+            break;
+        }
+        case Interpolation::squad:
+        case Interpolation::bezier: {
+            // Parameter = key index + u; derivatives per unit parameter → per unit time.
+            const T s = T(i) + T(u);
+            p = squad_ ? squad_->evaluate(s) : bezier_->evaluate(s);
+            p.angular_velocity = T(C(1) / dt) * p.angular_velocity;
+            p.angular_acceleration = T(C(1) / (dt * dt)) * p.angular_acceleration;
+            break;
+        }
+        case Interpolation::spline: p = spline_->evaluate(t, cursor); break;
+        case Interpolation::hermite: p = hermite_->evaluate(t, cursor); break;
+    }
+    p.angular_velocity = sign * p.angular_velocity;
+    return p;
+}
+
+template <std::floating_point T>
+void RotationTrack<T>::sample(std::span<const T> times, std::span<Quat<T>> out) const noexcept {
+    ORIENT_ASSERT(times.size() == out.size(), "RotationTrack::sample: one output per time");
+    std::size_t cursor = 0;
+    for (std::size_t k = 0; k < times.size() && k < out.size(); ++k) out[k] = evaluate(times[k], cursor).rotation;
+}
+
+template class RotationTrack<float>;
+template class RotationTrack<double>;
+template class RotationTrack<long double>;
+
+}  // namespace orient

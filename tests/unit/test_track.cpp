@@ -1,0 +1,171 @@
+// Rotation tracks: every mode passes through its keys and matches its curve, every
+// extrapolation, cursor and random-access sampling agree, and bad keys are named.
+#include "support/support.hpp"
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <vector>
+
+using namespace orient;
+using orient::test::eps;
+
+template <class T>
+class TrackTest : public ::testing::Test {};
+using Types = ::testing::Types<float, double>;
+TYPED_TEST_SUITE(TrackTest, Types);
+
+namespace {
+constexpr Interpolation all_modes[] = {Interpolation::step,   Interpolation::linear, Interpolation::nlerp,
+                                       Interpolation::squad,  Interpolation::bezier, Interpolation::spline,
+                                       Interpolation::hermite};
+template <class T>
+struct Keys {
+    std::vector<T> times;
+    std::vector<Quat<T>> keys;
+    std::vector<Vec3<T>> vel;
+};
+template <class T>
+Keys<T> random_keys(test::Random& rng, std::size_t n, bool uniform) {
+    Keys<T> k;
+    k.times.push_back(T(rng.uniform(-2, 2)));
+    k.keys.push_back(rng.unit_quat<T>());
+    k.vel.push_back(rng.unit_vec<T>());
+    for (std::size_t i = 1; i < n; ++i) {
+        k.times.push_back(k.times.back() + (uniform ? T(0.5) : T(rng.uniform(0.2, 1.5))));
+        k.keys.push_back(k.keys.back() * to_quat(AxisAngle<T>{rng.unit_vec<T>(), T(rng.uniform(0.1, 1.2))}));
+        k.vel.push_back(T(rng.uniform(0, 2)) * rng.unit_vec<T>());
+    }
+    for (std::size_t i = 1; i < n; i += 2) k.keys[i] = -k.keys[i];  // mixed signs
+    return k;
+}
+}  // namespace
+
+TYPED_TEST(TrackTest, EveryModePassesThroughItsKeysAndMatchesItsCurve) {
+    using T = TypeParam;
+    test::Random rng(120);
+    const auto k = random_keys<T>(rng, 7, false);
+    const auto ku = random_keys<T>(rng, 7, true);
+    for (Interpolation mode : all_modes) {
+        const auto tr = RotationTrack<T>::create(k.times, k.keys, mode, Extrapolation::clamp, k.vel);
+        ASSERT_TRUE(tr.ok()) << tr.error().message;
+        for (std::size_t i = 0; i < k.keys.size(); ++i)
+            EXPECT_LT(angular_distance(tr->sample(k.times[i]), normalize(k.keys[i])), 16 * eps<T>)
+                << int(mode) << " key " << i;
+        const T mid = (k.times[2] + k.times[3]) / 2;
+        const T u = (mid - k.times[2]) / (k.times[3] - k.times[2]);
+        const Quat<T> a = normalize(k.keys[2]), b = normalize(k.keys[3]);
+        const T tol = sizeof(T) == 4 ? T(2e-5) : T(1e-12);
+        switch (mode) {
+            case Interpolation::step: EXPECT_LT(angular_distance(tr->sample(mid), a), tol); break;
+            case Interpolation::linear: EXPECT_LT(angular_distance(tr->sample(mid), slerp(a, b, u)), tol); break;
+            case Interpolation::nlerp: EXPECT_LT(angular_distance(tr->sample(mid), nlerp(a, b, u)), tol); break;
+            case Interpolation::spline:
+                EXPECT_LT(angular_distance(tr->sample(mid), InterpolatingSpline<T>::create(k.keys, k.times)->value(mid)), tol);
+                break;
+            case Interpolation::hermite:
+                EXPECT_LT(angular_distance(tr->sample(mid), HermiteSpline<T>::create(k.keys, k.times, k.vel)->value(mid)), tol);
+                break;
+            default: break;
+        }
+        // Squad and Bézier tracks with evenly spaced keys are the curves on those times.
+        const auto tu = *RotationTrack<T>::create(ku.times, ku.keys, mode, Extrapolation::clamp, ku.vel);
+        for (T t = ku.times.front(); t <= ku.times.back(); t += T(0.13)) {
+            if (mode == Interpolation::squad) {
+                const auto c = *Squad<T>::create(ku.keys, ku.times.front(), T(0.5));
+                EXPECT_LT(angular_distance(tu.sample(t), c.value(t)), tol);
+                EXPECT_LT(norm(tu.evaluate(t).angular_velocity - c.angular_velocity(t)), tol * 10);
+            }
+            if (mode == Interpolation::bezier) {
+                const auto c = *BezierSpline<T>::create(ku.keys, ku.times.front(), T(0.5));
+                EXPECT_LT(angular_distance(tu.sample(t), c.value(t)), tol);
+                EXPECT_LT(norm(tu.evaluate(t).angular_acceleration - c.angular_acceleration(t)), tol * 100);
+            }
+        }
+        // Linear: constant angular velocity on a segment, equal to the turn over the time.
+        if (mode == Interpolation::linear) {
+            const Vec3<T> w = tr->evaluate(mid).angular_velocity;
+            EXPECT_NEAR(norm(w), angular_distance(a, b) / (k.times[3] - k.times[2]), tol * 10);
+        }
+    }
+}
+
+TYPED_TEST(TrackTest, Extrapolation) {
+    using T = TypeParam;
+    test::Random rng(121);
+    const auto k = random_keys<T>(rng, 5, false);
+    const T t0 = k.times.front(), t1 = k.times.back(), len = t1 - t0;
+    const T tol = sizeof(T) == 4 ? T(5e-5) : T(1e-11);
+    for (Interpolation mode : all_modes) {
+        const auto c = *RotationTrack<T>::create(k.times, k.keys, mode, Extrapolation::clamp, k.vel);
+        const auto l = *RotationTrack<T>::create(k.times, k.keys, mode, Extrapolation::loop, k.vel);
+        const auto p = *RotationTrack<T>::create(k.times, k.keys, mode, Extrapolation::ping_pong, k.vel);
+        // Held at the end keys themselves.
+        EXPECT_LT(angular_distance(c.sample(t0 - 3), normalize(k.keys.front())), 2 * eps<T>);
+        EXPECT_LT(angular_distance(c.sample(t1 + 3), normalize(k.keys.back())), 2 * eps<T>);
+        EXPECT_LT(angular_distance(c.sample(t1 + 3), c.sample(t1)), tol);
+        EXPECT_EQ(norm(c.evaluate(t1 + 3).angular_velocity), T(0));
+        for (T d : {T(0.1), T(0.7), T(1.3)}) {
+            const T t = t0 + d;
+            EXPECT_LT(angular_distance(l.sample(t + len), l.sample(t)), tol) << int(mode);
+            EXPECT_LT(angular_distance(l.sample(t - 2 * len), l.sample(t)), tol) << int(mode);
+            EXPECT_LT(angular_distance(p.sample(t1 + d), p.sample(t1 - d)), tol) << int(mode);
+            EXPECT_LT(angular_distance(p.sample(t0 - d), p.sample(t0 + d)), tol) << int(mode);
+            EXPECT_LT(angular_distance(p.sample(t + 2 * len), p.sample(t)), tol) << int(mode);
+            // Backwards on the return leg: the angular velocity is reversed.
+            EXPECT_LT(norm(p.evaluate(t1 + d).angular_velocity + p.evaluate(t1 - d).angular_velocity), tol * 100)
+                << int(mode);
+        }
+    }
+}
+
+TYPED_TEST(TrackTest, CursorAndRandomAccessAgree) {
+    using T = TypeParam;
+    test::Random rng(122);
+    const auto k = random_keys<T>(rng, 30, false);
+    std::vector<T> forward;
+    for (T t = k.times.front() - 1; t < k.times.back() + 1; t += T(0.037)) forward.push_back(t);
+    std::vector<T> shuffled = forward;
+    std::shuffle(shuffled.begin(), shuffled.end(), rng.engine());
+    for (Interpolation mode : all_modes)
+        for (Extrapolation ex : {Extrapolation::clamp, Extrapolation::loop, Extrapolation::ping_pong}) {
+            const auto tr = *RotationTrack<T>::create(k.times, k.keys, mode, ex, k.vel);
+            std::vector<Quat<T>> batch(forward.size());
+            tr.sample(forward, batch);
+            std::size_t cursor = 0;
+            for (std::size_t i = 0; i < forward.size(); ++i) {
+                EXPECT_EQ(tr.evaluate(forward[i], cursor).rotation, batch[i]);
+                EXPECT_EQ(tr.sample(forward[i]), batch[i]);
+            }
+            std::size_t c2 = 0;
+            for (T t : shuffled) EXPECT_EQ(tr.evaluate(t, c2).rotation, tr.sample(t));
+        }
+}
+
+TYPED_TEST(TrackTest, BadKeysAreNamed) {
+    using T = TypeParam;
+    const auto id = Quat<T>::identity();
+    const std::vector<Quat<T>> three{id, id, id};
+    const auto unsorted = RotationTrack<T>::create(std::vector<T>{0, 2, 1}, three, Interpolation::linear);
+    ASSERT_FALSE(unsorted.ok());
+    EXPECT_NE(unsorted.error().message.find("key 2"), std::string::npos) << unsorted.error().message;
+    const auto dup = RotationTrack<T>::create(std::vector<T>{0, 1, 1}, three, Interpolation::squad);
+    ASSERT_FALSE(dup.ok());
+    EXPECT_NE(dup.error().message.find("key 2"), std::string::npos);
+    const T nan = std::numeric_limits<T>::quiet_NaN();
+    const auto nant = RotationTrack<T>::create(std::vector<T>{0, nan, 2}, three, Interpolation::linear);
+    ASSERT_FALSE(nant.ok());
+    EXPECT_NE(nant.error().message.find("key 1"), std::string::npos);
+    const std::vector<Quat<T>> zero{id, Quat<T>::from_wxyz(0, 0, 0, 0), id};
+    const auto z = RotationTrack<T>::create(std::vector<T>{0, 1, 2}, zero, Interpolation::step);
+    ASSERT_FALSE(z.ok());
+    EXPECT_NE(z.error().message.find("key 1: rotation is zero"), std::string::npos);
+    const std::vector<Quat<T>> one{id};
+    EXPECT_TRUE(RotationTrack<T>::create(std::vector<T>{0}, one, Interpolation::linear).ok());
+    EXPECT_FALSE(RotationTrack<T>::create(std::vector<T>{0}, one, Interpolation::spline).ok());
+    EXPECT_FALSE(RotationTrack<T>::create(std::vector<T>{0, 1, 2}, three, Interpolation::hermite).ok());
+    EXPECT_FALSE(RotationTrack<T>::create(std::vector<T>{0, 1}, three, Interpolation::linear).ok());
+    const auto single = *RotationTrack<T>::create(std::vector<T>{0}, one, Interpolation::linear, Extrapolation::loop);
+    EXPECT_EQ(single.sample(T(5)), id);
+    EXPECT_TRUE(std::isnan(single.sample(nan).w));
+}
