@@ -28,8 +28,8 @@ std::optional<Error> check_times(std::span<const T> times) {
     for (std::size_t i = 0; i < times.size(); ++i) {
         if (!std::isfinite(times[i])) return key_error(i, "time is not finite");
         if (i > 0 && !(times[i] > times[i - 1]))
-            return key_error(i, "time " + std::to_string(double(times[i])) + " does not increase on key " +
-                                    std::to_string(i - 1) + "'s " + std::to_string(double(times[i - 1])));
+            return key_error(i, "time " + detail::shortest(double(times[i])) + " is not after key " +
+                                    std::to_string(i - 1) + "'s " + detail::shortest(double(times[i - 1])));
     }
     return std::nullopt;
 }

@@ -130,12 +130,13 @@ Jet<C> dot(const QuatJet<C>& a, const QuatJet<C>& b) {
     return {dot(a.v, b.v), dot(a.d, b.v) + dot(a.v, b.d), dot(a.dd, b.v) + C(2) * dot(a.d, b.d) + dot(a.v, b.dd)};
 }
 
-// Slerp between moving unit quaternions at a moving parameter, on the shorter arc of the
-// endpoints' current values: the sine formula with ω = 2 atan2(|b − a|, |b + a|), written as
-// h·sinc(hω)/sinc(ω) so that coinciding endpoints stay smooth.
+// Slerp between moving unit quaternions at a moving parameter, along the great circle from a
+// to b as given — no hemisphere flip, which would make a curve jump where the moving endpoints'
+// dot product changes sign (callers align their fixed points once, at build time). The sine
+// formula with ω = 2 atan2(|b − a|, |b + a|), written as h·sinc(hω)/sinc(ω) so that coinciding
+// endpoints stay smooth.
 template <class C>
-QuatJet<C> slerp(const QuatJet<C>& a, const QuatJet<C>& b0, const Jet<C>& h) {
-    const QuatJet<C> b = dot(a.v, b0.v) < C(0) ? -b0 : b0;
+QuatJet<C> slerp(const QuatJet<C>& a, const QuatJet<C>& b, const Jet<C>& h) {
     const QuatJet<C> dm = b - a, dp = b + a;
     const Jet<C> nm2 = dot(dm, dm), np2 = dot(dp, dp);
     // |b − a| is not differentiable where it vanishes; there ω is 0 to first order and the

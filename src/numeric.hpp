@@ -2,8 +2,10 @@
 // Private numeric helpers shared by the sources: constants split for exact argument
 // reduction, sinc with its series, and the explicit-instantiation macro.
 
+#include <charconv>
 #include <cmath>
 #include <concepts>
+#include <string>
 #include <limits>
 #include <numbers>
 #include <type_traits>
@@ -65,6 +67,12 @@ template <std::floating_point T>
 Wider<T> wide_norm(T x, T y, T z) noexcept {
     using W = Wider<T>;
     return std::sqrt(W(x) * W(x) + W(y) * W(y) + W(z) * W(z));
+}
+
+/// The shortest text that reads back to `v`, for error messages.
+inline std::string shortest(double v) {
+    char b[32];
+    return std::string(b, std::to_chars(b, b + sizeof b, v).ptr);
 }
 
 /// Below this |x|, `1 − x²/6 + x⁴/120` is sin(x)/x to within the rounding of T

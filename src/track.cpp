@@ -40,8 +40,8 @@ Result<RotationTrack<T>> RotationTrack<T>::create(std::span<const T> times, std:
     for (std::size_t i = 0; i < keys.size(); ++i) {
         if (!std::isfinite(times[i])) return key_error(i, "time is not finite");
         if (i > 0 && !(times[i] > times[i - 1]))
-            return key_error(i, "time " + std::to_string(double(times[i])) + " is not after key " +
-                                    std::to_string(i - 1) + "'s " + std::to_string(double(times[i - 1])));
+            return key_error(i, "time " + detail::shortest(double(times[i])) + " is not after key " +
+                                    std::to_string(i - 1) + "'s " + detail::shortest(double(times[i - 1])));
         auto q = try_normalize(keys[i]);
         if (!q) return key_error(i, "rotation is zero or not finite");
         if (!r.keys_.empty() && dot(r.keys_.back(), *q) < T(0)) *q = -*q;

@@ -286,3 +286,60 @@ TEST(Cli, DocumentedExamplesAreTrue) {
     }
     EXPECT_GE(checked, 8);
 }
+
+TEST(Cli, InterpolateSamplesEveryMethodAndDrawsThePicture) {
+    const std::string keys =
+        "# time w x y z\n0 1 0 0 0\n1 0.7071 0 0.7071 0\n2 0.5 0.5 0.5 0.5\n3 0 0 0.7071 0.7071\n";
+    for (const char* m : {"slerp", "nlerp", "squad", "bezier", "spline"}) {
+        const Outcome r = run(std::string("interpolate --method ") + m + " --keys - --at 0,1,1.5,3", keys);
+        ASSERT_EQ(r.status, 0) << m << r.err;
+        const auto out = lines(r.out);
+        ASSERT_EQ(out.size(), 4u) << m;
+        const auto v0 = numbers(out[0]), v1 = numbers(out[1]);
+        ASSERT_EQ(v0.size(), 11u);  // t, wxyz, angular velocity, angular acceleration
+        EXPECT_EQ(v0[0], 0);
+        EXPECT_NEAR(v0[1], 1, 1e-12) << m;  // passes through the first key
+        EXPECT_NEAR(std::fabs(v1[1]), 0.7071 / std::hypot(0.7071, 0.7071), 1e-9) << m;
+    }
+    // bspline (evenly spaced controls), hermite (velocities per key), --times, --json.
+    const Outcome b = run("interpolate --method bspline --keys - --samples 5", keys);
+    ASSERT_EQ(b.status, 0) << b.err;
+    EXPECT_EQ(lines(b.out).size(), 5u);
+    const Outcome h = run("interpolate --method hermite --keys - --times 0,2 --at 0,1,2 --json",
+                          "1 0 0 0 0 0 1\n0.7071 0 0.7071 0 0 1 0\n");
+    ASSERT_EQ(h.status, 0) << h.err;
+    const auto first = nlohmann::json::parse(lines(h.out)[0]);
+    EXPECT_NEAR(first["angular_velocity"][2].get<double>(), 1, 1e-12);  // the given velocity at key 0
+    // The picture: written whole, replacing an old file only when complete.
+    const auto svg = std::filesystem::temp_directory_path() / ("orient_test_" + std::to_string(::getpid()) + ".svg");
+    const Outcome s = run("interpolate --method squad --keys - --svg '" + svg.string() + "'", keys);
+    ASSERT_EQ(s.status, 0) << s.err;
+    const std::string doc = slurp(svg);
+    EXPECT_EQ(doc.rfind("<svg", 0), 0u);
+    EXPECT_NE(doc.find("</svg>"), std::string::npos);
+    EXPECT_NE(doc.find("angular speed"), std::string::npos);
+    const Outcome bad = run("interpolate --method squad --keys - --svg '" + svg.string() + "'", "0 1 0 0 0\n0 0 1 0 0\n");
+    EXPECT_EQ(bad.status, 2);
+    EXPECT_NE(bad.err.find("key 1: time 0 is not after key 0's 0"), std::string::npos) << bad.err;
+    EXPECT_EQ(slurp(svg), doc);  // untouched on failure
+    std::filesystem::remove(svg);
+}
+
+TEST(Cli, InterpolateRejectsBadKeyFiles) {
+    const Outcome m = run("interpolate --method cubic --keys -", "0 1 0 0 0\n");
+    EXPECT_EQ(m.status, 2);
+    EXPECT_NE(m.err.find("unknown method 'cubic'"), std::string::npos);
+    const Outcome z = run("interpolate --method slerp --keys -", "0 1 0 0 0\n1 0 0 0 0\n");
+    EXPECT_EQ(z.status, 2);
+    EXPECT_NE(z.err.find("<stdin>:2:3: error: quaternion (0 0 0 0) has zero norm"), std::string::npos) << z.err;
+    EXPECT_TRUE(z.out.empty());  // nothing is printed when reading failed
+    const Outcome c = run("interpolate --method slerp --keys -", "0 1 0 0\n");
+    EXPECT_EQ(c.status, 2);
+    EXPECT_NE(c.err.find("expected 5 numbers (time, wxyz), got 4"), std::string::npos) << c.err;
+    const Outcome f = run("interpolate --method slerp --keys /nonexistent/keys.txt");
+    EXPECT_EQ(f.status, 2);
+    EXPECT_NE(f.err.find("cannot open"), std::string::npos);
+    const Outcome u = run("interpolate --method bspline --keys -", "0 1 0 0 0\n1 1 0 0 0\n3 1 0 0 0\n4 1 0 0 0\n");
+    EXPECT_EQ(u.status, 2);
+    EXPECT_NE(u.err.find("evenly spaced"), std::string::npos);
+}

@@ -418,3 +418,28 @@ TYPED_TEST(CurveTest, InterpolatingSplineKnownCaseAndErrors) {
     const std::vector<Quat<T>> half{id, Quat<T>::from_wxyz(0, 1, 0, 0)};
     EXPECT_FALSE(InterpolatingSpline<T>::create(half, std::vector<T>{0, 1}).ok());
 }
+
+TYPED_TEST(CurveTest, NoJumpsForWidelySpreadKeys) {
+    using T = TypeParam;
+    test::Random rng(110);
+    // Keys up to 2.6 rad apart: the inner slerps of squad and de Casteljau then see endpoints
+    // more than 90° apart; the curves must still be continuous (no hemisphere flips inside).
+    for (int n = 0; n < 20; ++n) {
+        const auto keys = random_controls<T>(rng, 6, 2.6);
+        const auto sq = *Squad<T>::create(keys);
+        const auto bs = *BezierSpline<T>::create(keys);
+        const auto bc = *BezierCurve<T>::create(keys, T(0), T(5));
+        const int steps = 2000;
+        for (const auto* name : {"squad", "bezier spline", "bezier curve"}) {
+            T worst = 0;
+            Quat<T> prev = Quat<T>::identity();
+            for (int k = 0; k <= steps; ++k) {
+                const T t = T(5) * T(k) / T(steps);
+                const Quat<T> q = name[0] == 's' ? sq.value(t) : (name[7] == 's' ? bs.value(t) : bc.value(t));
+                if (k) worst = std::max(worst, angular_distance(prev, q));
+                prev = q;
+            }
+            EXPECT_LT(worst, T(0.2)) << name;  // a jump would be of order 1
+        }
+    }
+}

@@ -1,6 +1,7 @@
 // orient: the command-line tool. Subcommands live in their own files.
 #include "convert.hpp"
 #include "demo.hpp"
+#include "interpolate.hpp"
 
 #include <orient/version.hpp>
 
@@ -34,6 +35,23 @@ int main(int argc, char** argv) {
                         "Largest accepted entry of |M^T M - I| for input matrices (default 1e-6)");
     convert->add_option("values", conv.values, "The numbers of one rotation (otherwise read from standard input)");
 
+    orient::cli::InterpolateOptions interp;
+    auto* interpolate = app.add_subcommand(
+        "interpolate", "Sample a curve through (or near) key rotations: rotation, angular velocity and acceleration");
+    interpolate->add_option("--method", interp.method, "slerp, nlerp, squad, bezier, bspline, spline or hermite")
+        ->required();
+    interpolate->add_option("--keys", interp.keys,
+                            "Key file, one key per line: [time] rotation [angular velocity for hermite]; - for "
+                            "standard input")
+        ->required();
+    interpolate->add_option("--from", interp.from, "Representation of the keys (as for convert; default wxyz)");
+    interpolate->add_option("--times", interp.times, "Key times T0,T1,... (otherwise a leading time column)");
+    auto* at = interpolate->add_option("--at", interp.at, "Sample times T,T,...");
+    interpolate->add_option("--samples", interp.samples, "Number of evenly spaced samples (default 11)")->excludes(at);
+    interpolate->add_flag("--degrees", interp.degrees, "Angles and angular rates in degrees");
+    interpolate->add_flag("--json", interp.json, "One JSON object per sample");
+    interpolate->add_option("--svg", interp.svg, "Draw the path of the body x axis and the angular speed to this file");
+
     try {
         app.parse(argc, argv);
     } catch (const CLI::ParseError& e) {
@@ -42,5 +60,6 @@ int main(int argc, char** argv) {
     }
     if (demo->parsed()) return orient::cli::run_demo(stdout);
     if (convert->parsed()) return orient::cli::run_convert(conv, stdin, stdout, stderr);
+    if (interpolate->parsed()) return orient::cli::run_interpolate(interp, stdin, stdout, stderr);
     return 2;
 }

@@ -1,0 +1,241 @@
+#include "interpolate.hpp"
+
+#include "numbers.hpp"
+#include "representation.hpp"
+#include "svg.hpp"
+
+#include <orient/orient.hpp>
+
+#include <nlohmann/json.hpp>
+
+#include <cmath>
+#include <cstdlib>
+#include <fstream>
+#include <functional>
+#include <numbers>
+#include <optional>
+
+namespace orient::cli {
+
+namespace {
+
+constexpr double deg = std::numbers::pi / 180;
+
+void report(std::FILE* err, const std::string& where, const std::string& message) {
+    std::fprintf(err, "%s: error: %s\n", where.c_str(), message.c_str());
+}
+
+// "1,2,3" → numbers; false with the problem on failure.
+bool parse_list(const std::string& text, std::vector<double>& out, std::string& problem) {
+    std::vector<Field> f;
+    std::size_t col = 0;
+    if (!split_numbers(text, f, problem, col)) return false;
+    out.clear();
+    for (const Field& x : f) out.push_back(x.value);
+    return true;
+}
+
+struct Keyed {
+    std::vector<double> times;
+    std::vector<Quat<double>> keys;
+    std::vector<Vec3<double>> velocities;  // hermite only
+};
+
+}  // namespace
+
+int run_interpolate(const InterpolateOptions& opt, std::FILE* in, std::FILE* out, std::FILE* err) {
+    static const char* methods[] = {"slerp", "nlerp", "squad", "bezier", "bspline", "spline", "hermite"};
+    if (std::find_if(std::begin(methods), std::end(methods), [&](const char* m) { return opt.method == m; }) ==
+        std::end(methods)) {
+        report(err, "--method", "unknown method '" + opt.method + "': use slerp, nlerp, squad, bezier, bspline, spline or hermite");
+        return 2;
+    }
+    auto rep = parse_representation(opt.from);
+    if (!rep) {
+        report(err, "--from", rep.error().message);
+        return 2;
+    }
+    std::vector<double> given_times;
+    std::string problem;
+    if (!opt.times.empty() && !parse_list(opt.times, given_times, problem)) {
+        report(err, "--times", problem);
+        return 2;
+    }
+    const bool hermite = opt.method == "hermite";
+
+    // Read the keys: [time] rotation [ωx ωy ωz for hermite], one per line.
+    std::FILE* f = in;
+    const std::string name = opt.keys == "-" ? "<stdin>" : opt.keys;
+    if (opt.keys != "-") {
+        f = std::fopen(opt.keys.c_str(), "rb");
+        if (!f) {
+            report(err, opt.keys, "cannot open the keys file");
+            return 2;
+        }
+    }
+    Keyed k;
+    ReadOptions read{opt.degrees, false, 1e-6};
+    const std::size_t want = rep->count() + (given_times.empty() ? 1 : 0) + (hermite ? 3 : 0);
+    char* line = nullptr;
+    std::size_t cap = 0, line_no = 0;
+    ssize_t len;
+    int status = 0;
+    std::vector<Field> fields;
+    std::size_t col = 0;
+    while ((len = ::getline(&line, &cap, f)) >= 0) {
+        ++line_no;
+        std::string_view text(line, static_cast<std::size_t>(len));
+        while (!text.empty() && (text.back() == '\n' || text.back() == '\r')) text.remove_suffix(1);
+        const std::size_t start = text.find_first_not_of(" \t");
+        if (start == std::string_view::npos || text[start] == '#') continue;
+        const std::string where = name + ":" + std::to_string(line_no);
+        if (!split_numbers(text, fields, problem, col)) {
+            report(err, where + ":" + std::to_string(col), problem);
+            status = 2;
+            continue;
+        }
+        if (fields.size() != want) {
+            report(err, where + ":1",
+                   "expected " + std::to_string(want) + " numbers (" + (given_times.empty() ? "time, " : "") +
+                       rep->name() + (hermite ? ", angular velocity" : "") + "), got " + std::to_string(fields.size()));
+            status = 2;
+            continue;
+        }
+        std::size_t o = 0;
+        if (given_times.empty()) k.times.push_back(fields[o++].value);
+        std::vector<double> v;
+        for (std::size_t i = 0; i < rep->count(); ++i) v.push_back(fields[o++].value);
+        auto q = to_rotation(*rep, v, read);
+        if (!q) {
+            // The number to blame, or the rotation's first number.
+            const std::size_t first = o - rep->count();
+            const std::size_t c = fields[first + (q.error().column ? q.error().column - 1 : 0)].column;
+            report(err, where + ":" + std::to_string(c), q.error().message);
+            status = 2;
+            continue;
+        }
+        k.keys.push_back(*q);
+        if (hermite) {
+            const double u = opt.degrees ? deg : 1.0;
+            k.velocities.push_back({fields[o].value * u, fields[o + 1].value * u, fields[o + 2].value * u});
+        }
+    }
+    std::free(line);
+    if (f != in) std::fclose(f);
+    if (status) return status;  // nothing is written when reading failed
+    if (!given_times.empty()) {
+        if (given_times.size() != k.keys.size()) {
+            report(err, "--times", std::to_string(given_times.size()) + " times for " + std::to_string(k.keys.size()) + " keys");
+            return 2;
+        }
+        k.times = given_times;
+    }
+    if (k.keys.empty()) {
+        report(err, name, "no keys");
+        return 2;
+    }
+
+    // Build the curve: a track for the interpolating methods, the B-spline on its own.
+    std::function<CurvePoint<double>(double)> curve;
+    std::optional<RotationTrack<double>> track;
+    std::optional<CumulativeBSpline<double>> bspline;
+    if (opt.method == "bspline") {
+        const double dt = k.times.size() > 1 ? k.times[1] - k.times[0] : 1.0;
+        for (std::size_t i = 1; i < k.times.size(); ++i)
+            if (!(std::fabs((k.times[i] - k.times[i - 1]) - dt) <= 1e-9 * std::max(1.0, std::fabs(dt)))) {
+                report(err, name, "bspline needs evenly spaced key times; key " + std::to_string(i) + " breaks the spacing");
+                return 2;
+            }
+        // Control i sits at time t_i: the curve covers [t_1, t_{n−2}].
+        auto b = CumulativeBSpline<double>::create(k.keys, k.times.empty() ? 0.0 : k.times[0] + dt, dt);
+        if (!b) {
+            report(err, name, b.error().message);
+            return 2;
+        }
+        bspline = std::move(b).value();
+        curve = [&](double t) { return bspline->evaluate(t); };
+    } else {
+        const Interpolation mode = opt.method == "slerp"  ? Interpolation::linear
+                                   : opt.method == "nlerp"  ? Interpolation::nlerp
+                                   : opt.method == "squad"  ? Interpolation::squad
+                                   : opt.method == "bezier" ? Interpolation::bezier
+                                   : opt.method == "spline" ? Interpolation::spline
+                                                            : Interpolation::hermite;
+        auto t = RotationTrack<double>::create(k.times, k.keys, mode, Extrapolation::clamp, k.velocities);
+        if (!t) {
+            report(err, name, t.error().message);
+            return 2;
+        }
+        track = std::move(t).value();
+        curve = [&](double s) { return track->evaluate(s); };
+    }
+    const double t0 = bspline ? bspline->start_time() : track->start_time();
+    const double t1 = bspline ? bspline->end_time() : track->end_time();
+
+    std::vector<double> at;
+    if (!opt.at.empty()) {
+        if (!parse_list(opt.at, at, problem)) {
+            report(err, "--at", problem);
+            return 2;
+        }
+    } else {
+        const int n = opt.samples > 0 ? opt.samples : 11;
+        for (int i = 0; i < n; ++i) at.push_back(n == 1 ? t0 : t0 + (t1 - t0) * i / (n - 1));
+    }
+
+    const double unit = opt.degrees ? 1 / deg : 1.0;
+    std::string buf;
+    std::vector<CurvePoint<double>> points;
+    for (double t : at) {
+        const CurvePoint<double> p = curve(t);
+        points.push_back(p);
+        const double nums[] = {t,
+                               p.rotation.w,
+                               p.rotation.x,
+                               p.rotation.y,
+                               p.rotation.z,
+                               p.angular_velocity.x * unit,
+                               p.angular_velocity.y * unit,
+                               p.angular_velocity.z * unit,
+                               p.angular_acceleration.x * unit,
+                               p.angular_acceleration.y * unit,
+                               p.angular_acceleration.z * unit};
+        if (opt.json) {
+            nlohmann::ordered_json j;
+            j["t"] = nums[0];
+            j["wxyz"] = {nums[1], nums[2], nums[3], nums[4]};
+            j["angular_velocity"] = {nums[5], nums[6], nums[7]};
+            j["angular_acceleration"] = {nums[8], nums[9], nums[10]};
+            buf += j.dump() + "\n";
+        } else {
+            for (std::size_t i = 0; i < 11; ++i) {
+                if (i) buf += ' ';
+                append_number(buf, nums[i]);
+            }
+            buf += '\n';
+        }
+    }
+    std::fwrite(buf.data(), 1, buf.size(), out);
+
+    if (!opt.svg.empty()) {
+        // A dense sampling for the picture, whatever was asked to print.
+        SvgFigure fig;
+        fig.title = "orient interpolate --method " + opt.method + " (" + std::to_string(k.keys.size()) + " keys)";
+        for (int i = 0; i <= 400; ++i) {
+            const double t = t0 + (t1 - t0) * i / 400.0;
+            const CurvePoint<double> p = curve(t);
+            fig.path.push_back(rotate(p.rotation, Vec3<double>{1, 0, 0}));
+            fig.times.push_back(t);
+            fig.speeds.push_back(norm(p.angular_velocity) * unit);
+        }
+        for (const auto& q : k.keys) fig.keys.push_back(rotate(q, Vec3<double>{1, 0, 0}));
+        fig.speed_unit = opt.degrees ? "°/s" : "rad/s";
+        if (auto e = write_svg_atomically(opt.svg, fig)) {
+            report(err, opt.svg, *e);
+            return 2;
+        }
+    }
+    return 0;
+}
+
+}  // namespace orient::cli
