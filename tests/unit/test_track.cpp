@@ -101,8 +101,9 @@ TYPED_TEST(TrackTest, Extrapolation) {
         const auto l = *RotationTrack<T>::create(k.times, k.keys, mode, Extrapolation::loop, k.vel);
         const auto p = *RotationTrack<T>::create(k.times, k.keys, mode, Extrapolation::ping_pong, k.vel);
         // Held at the end keys themselves.
-        EXPECT_LT(angular_distance(c.sample(t0 - 3), normalize(k.keys.front())), 2 * eps<T>);
-        EXPECT_LT(angular_distance(c.sample(t1 + 3), normalize(k.keys.back())), 2 * eps<T>);
+        // (The track normalises with scaling first, so components may differ by an ulp.)
+        EXPECT_LE(test::quat_diff(c.sample(t0 - 3), normalize(k.keys.front())), 2 * eps<T>);
+        EXPECT_LE(test::quat_diff(c.sample(t1 + 3), normalize(k.keys.back())), 2 * eps<T>);
         EXPECT_LT(angular_distance(c.sample(t1 + 3), c.sample(t1)), tol);
         EXPECT_EQ(norm(c.evaluate(t1 + 3).angular_velocity), T(0));
         for (T d : {T(0.1), T(0.7), T(1.3)}) {
