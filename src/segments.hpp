@@ -9,16 +9,19 @@
 
 namespace orient::detail {
 
-/// Segment i (0 ≤ i < times.size() − 1) with times[i] ≤ t ≤ times[i + 1] after clamping t into
-/// [times.front(), times.back()]; NaN gives 0. `cursor` is the segment of the previous call
-/// and is updated. Requires at least two strictly increasing times.
+/// Segment i (0 ≤ i < times.size() − 1) with times[i] ≤ t < times[i + 1] after clamping t into
+/// [times.front(), times.back()] (the last segment also takes t = times.back()), so that a
+/// key's own time starts its segment and the key is hit exactly; NaN gives 0. `cursor` is the
+/// segment of the previous call and is updated. Requires at least two strictly increasing
+/// times.
 template <class T>
 std::size_t find_segment(const std::vector<T>& times, T t, std::size_t& cursor) {
     const std::size_t n = times.size() - 1;
     if (std::isnan(t)) return cursor = 0;
     if (cursor >= n) cursor = 0;
-    if (times[cursor] <= t && t <= times[cursor + 1]) return cursor;
-    if (cursor + 2 <= n && times[cursor + 1] <= t && t <= times[cursor + 2]) return ++cursor;
+    const auto inside = [&](std::size_t i) { return times[i] <= t && (t < times[i + 1] || (i + 1 == n && t <= times[n])); };
+    if (inside(cursor)) return cursor;
+    if (cursor + 1 < n && inside(cursor + 1)) return ++cursor;
     const T tc = std::clamp(t, times.front(), times.back());
     std::size_t i = static_cast<std::size_t>(std::upper_bound(times.begin(), times.end(), tc) - times.begin());
     i = i == 0 ? 0 : std::min(i - 1, n - 1);
