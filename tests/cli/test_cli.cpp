@@ -241,6 +241,8 @@ TEST(Cli, DemoShowsEveryConventionAndGimbalLock) {
     for (const auto& o : euler_order::all) EXPECT_NE(r.out.find("  " + to_string(o) + "  "), std::string::npos) << to_string(o);
     EXPECT_NE(r.out.find("gimbal_lock = true"), std::string::npos);
     EXPECT_NE(r.out.find("rotation matrix"), std::string::npos);
+    EXPECT_NE(r.out.find("Interpolating through keys"), std::string::npos);
+    EXPECT_NE(r.out.find("spline  "), std::string::npos);
 }
 
 TEST(Cli, VersionAndHelp) {

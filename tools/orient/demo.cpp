@@ -7,6 +7,7 @@
 
 #include <numbers>
 #include <string>
+#include <vector>
 
 namespace orient::cli {
 
@@ -97,6 +98,38 @@ int run_demo(std::FILE* out) {
     s += "    lerp_euler at t = 0.5: yaw " + format_number(mid.angles[0] / deg, 6) + "°\n";
     s += "    slerp at t = 0.5:      yaw " + format_number(to_euler(mid_q, euler_order::ZYX).euler.angles[0] / deg, 6) +
          "° (20° of turning in all, never 340°)\n";
+    s += "\nInterpolating through keys\n--------------------------\n";
+    // Four keys one second apart, and what each method makes between them.
+    const std::vector<Quat<double>> keys = {
+        Quat<double>::identity(), to_quat(EulerAngles<double>{{90 * deg, 0, 0}, euler_order::ZYX}),
+        to_quat(EulerAngles<double>{{90 * deg, 45 * deg, 0}, euler_order::ZYX}),
+        to_quat(EulerAngles<double>{{0, 45 * deg, 60 * deg}, euler_order::ZYX})};
+    const std::vector<double> times = {0, 1, 2, 3};
+    s += "Keys at t = 0, 1, 2, 3 s: identity, yaw 90°, then pitch 45°, then yaw back and roll 60° (ZYX).\n";
+    s += "Angular speed |ω| (°/s) just before and after t = 1, and the path length (°):\n";
+    const std::pair<const char*, Interpolation> modes[] = {{"slerp ", Interpolation::linear},
+                                                           {"squad ", Interpolation::squad},
+                                                           {"bezier", Interpolation::bezier},
+                                                           {"spline", Interpolation::spline}};
+    for (const auto& [name, mode] : modes) {
+        const auto track = RotationTrack<double>::create(times, keys, mode);
+        if (!track) return 1;
+        const double before = norm(track->evaluate(1 - 1e-6).angular_velocity) / deg;
+        const double after = norm(track->evaluate(1 + 1e-6).angular_velocity) / deg;
+        double length = 0;
+        Quat<double> prev = track->sample(0);
+        for (int k = 1; k <= 3000; ++k) {
+            const Quat<double> next = track->sample(3.0 * k / 3000);
+            length += angular_distance(prev, next);
+            prev = next;
+        }
+        s += "    " + std::string(name) + "  " + format_number(before, 4) + " → " + format_number(after, 4) +
+             "    path " + format_number(length / deg, 4) + "\n";
+    }
+    s += "slerp takes the shortest arcs but its speed jumps at every key; squad and the Bézier spline\n"
+         "keep the speed continuous (C¹); the C² spline keeps the angular acceleration continuous too.\n"
+         "See docs/interpolation.md, and draw any of them: orient interpolate --method spline --keys K --svg out.svg\n";
+
     s += "\nTry: orient convert --from euler:ZYX --to wxyz,matrix --degrees 30 20 10\n";
     std::fputs(s.c_str(), out);
     return std::ferror(out) ? 1 : 0;
