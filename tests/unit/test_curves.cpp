@@ -367,7 +367,7 @@ TYPED_TEST(CurveTest, InterpolatingSplineIsC2ThroughKeysWithChosenEnds) {
         const auto s = InterpolatingSpline<T>::create(keys, times, ends);
         ASSERT_TRUE(s.ok()) << s.error().message;
         for (std::size_t i = 0; i < count; ++i)
-            EXPECT_LE(test::quat_diff(s->value(times[i]), normalize(keys[i])), 8 * eps<T>) << "key " << i;
+            EXPECT_LE(test::quat_diff(s->value(times[i]), normalize(keys[i])), 4 * eps<T>) << "key " << i;
         // C²: one-sided limits of velocity and acceleration agree at the inner keys.
         const T d = sizeof(T) == 4 ? T(1e-3) : T(1e-6);
         for (std::size_t i = 1; i + 1 < count; ++i) {
@@ -440,6 +440,78 @@ TYPED_TEST(CurveTest, NoJumpsForWidelySpreadKeys) {
                 prev = q;
             }
             EXPECT_LT(worst, T(0.2)) << name;  // a jump would be of order 1
+        }
+    }
+}
+
+TYPED_TEST(CurveTest, TimeReversalAndRightInvariance) {
+    using T = TypeParam;
+    test::Random rng(111);
+    const T tol = sizeof(T) == 4 ? T(5e-5) : T(1e-11);
+    for (int n = 0; n < 10; ++n) {
+        const std::size_t count = 3 + std::size_t(n % 5);
+        const auto keys = random_controls<T>(rng, count, 1.3);
+        std::vector<T> times{T(0)};
+        for (std::size_t i = 1; i < count; ++i) times.push_back(times.back() + T(rng.uniform(0.3, 1.5)));
+        std::vector<Vec3<T>> vel;
+        for (std::size_t i = 0; i < count; ++i) vel.push_back(T(rng.uniform(0, 1.5)) * rng.unit_vec<T>());
+        // The same keys backwards in time: t ↦ T − t (and velocities negated for Hermite).
+        std::vector<Quat<T>> rk(keys.rbegin(), keys.rend());
+        std::vector<T> rt;
+        for (auto it = times.rbegin(); it != times.rend(); ++it) rt.push_back(times.back() - *it);
+        std::vector<Vec3<T>> rv;
+        for (auto it = vel.rbegin(); it != vel.rend(); ++it) rv.push_back(-*it);
+        const Quat<T> r = rng.unit_quat<T>();
+        std::vector<Quat<T>> right;
+        for (const auto& k : keys) right.push_back(k * r);
+        const T len = times.back();
+        // `reversible`: the curve through the reversed keys is the reversed curve (up to rounding).
+        const auto check = [&](const char* name, auto&& fwd, auto&& back, auto&& rot, T span, bool reversible) {
+            for (int k = 0; k < 24; ++k) {
+                const T t = span * (T(k) + T(0.37)) / T(24);  // off the knots, where α may jump
+                const auto p = fwd(t);
+                // Time reversal: same rotations, opposite angular velocity, same acceleration.
+                if (reversible) {
+                    EXPECT_LT(angular_distance(back(span - t).rotation, p.rotation), tol) << name << " t " << t;
+                    EXPECT_LT(norm(back(span - t).angular_velocity + p.angular_velocity), tol * 10) << name;
+                    EXPECT_LT(norm(back(span - t).angular_acceleration - p.angular_acceleration), tol * 100) << name;
+                }
+                // Right-invariance: keys·r gives curve·r, with the same world angular velocity.
+                EXPECT_LT(angular_distance(rot(t).rotation, p.rotation * r), tol) << name;
+                EXPECT_LT(norm(rot(t).angular_velocity - p.angular_velocity), tol * 10) << name;
+            }
+        };
+        {
+            const auto f = *Squad<T>::create(keys), b = *Squad<T>::create(rk), g = *Squad<T>::create(right);
+            check("squad", [&](T t) { return f.evaluate(t); }, [&](T t) { return b.evaluate(t); },
+                  [&](T t) { return g.evaluate(t); }, T(count - 1), true);
+        }
+        {
+            const auto f = *BezierSpline<T>::create(keys), b = *BezierSpline<T>::create(rk),
+                       g = *BezierSpline<T>::create(right);
+            check("bezier spline", [&](T t) { return f.evaluate(t); }, [&](T t) { return b.evaluate(t); },
+                  [&](T t) { return g.evaluate(t); }, T(count - 1), true);
+        }
+        {
+            const auto f = *BezierCurve<T>::create(keys), b = *BezierCurve<T>::create(rk),
+                       g = *BezierCurve<T>::create(right);
+            check("bezier curve", [&](T t) { return f.evaluate(t); }, [&](T t) { return b.evaluate(t); },
+                  [&](T t) { return g.evaluate(t); }, T(1), true);
+        }
+        {
+            const auto f = *InterpolatingSpline<T>::create(keys, times), b = *InterpolatingSpline<T>::create(rk, rt),
+                       g = *InterpolatingSpline<T>::create(right, times);
+            // Exponential coordinates centred on each segment's first key: not reversal-symmetric
+            // (up to ~3e-2 rad for keys 1.3 rad apart; docs/interpolation.md). Nor is the
+            // cumulative Hermite form. Right-invariance holds for both.
+            check("C2 spline", [&](T t) { return f.evaluate(t); }, [&](T t) { return b.evaluate(t); },
+                  [&](T t) { return g.evaluate(t); }, len, false);
+        }
+        {
+            const auto f = *HermiteSpline<T>::create(keys, times, vel), b = *HermiteSpline<T>::create(rk, rt, rv),
+                       g = *HermiteSpline<T>::create(right, times, vel);
+            check("hermite", [&](T t) { return f.evaluate(t); }, [&](T t) { return b.evaluate(t); },
+                  [&](T t) { return g.evaluate(t); }, len, false);
         }
     }
 }
