@@ -4,6 +4,7 @@
 #include <orient/interpolate.hpp>
 
 #include "jet.hpp"
+#include "keys.hpp"
 #include "numeric.hpp"
 
 #include <cmath>
@@ -12,25 +13,6 @@
 namespace orient {
 
 namespace {
-
-// Normalised copies of `in`, each flipped into the hemisphere of the one before; an error
-// naming the first zero or non-finite one.
-template <std::floating_point T>
-std::optional<Error> short_way(std::span<const Quat<T>> in, std::vector<Quat<T>>& out, const char* what) {
-    out.clear();
-    for (std::size_t i = 0; i < in.size(); ++i) {
-        auto n = try_normalize(in[i]);
-        if (!n) return Error{ErrorCode::invalid_argument, std::string(what) + " " + std::to_string(i) + " is zero or not finite", 0, 0};
-        if (!out.empty() && dot(out.back(), *n) < T(0)) *n = -*n;
-        out.push_back(*n);
-    }
-    return std::nullopt;
-}
-
-template <class C, std::floating_point T>
-Quat<C> up(const Quat<T>& q) {
-    return Quat<C>::from_xyzw(C(q.x), C(q.y), C(q.z), C(q.w));
-}
 
 // Parameter and segment for time t on n uniform segments from t0, clamped; NaN stays NaN.
 template <class C>
@@ -47,7 +29,7 @@ template <class C, std::floating_point T>
 detail::QuatJet<C> de_casteljau(std::span<const Quat<T>> controls, C u) {
     std::vector<detail::QuatJet<C>> p;
     p.reserve(controls.size());
-    for (const auto& q : controls) p.push_back(detail::QuatJet<C>::constant(up<C>(q)));
+    for (const auto& q : controls) p.push_back(detail::QuatJet<C>::constant(detail::widen<C>(q)));
     const auto h = detail::Jet<C>::variable(u);
     for (std::size_t level = p.size() - 1; level > 0; --level)
         for (std::size_t k = 0; k < level; ++k) p[k] = detail::slerp(p[k], p[k + 1], h);
@@ -74,7 +56,7 @@ Result<BezierCurve<T>> BezierCurve<T>::create(std::span<const Quat<T>> controls,
     if (!std::isfinite(t0) || !std::isfinite(t1) || !(t0 < t1))
         return Error{ErrorCode::invalid_argument, "the time range must be finite with start < end", 0, 0};
     BezierCurve c;
-    if (auto e = short_way(controls, c.controls_, "control rotation")) return *e;
+    if (auto e = detail::aligned_keys(controls, c.controls_, "control rotation")) return *e;
     c.t0_ = t0;
     c.t1_ = t1;
     return c;
@@ -97,7 +79,7 @@ Result<BezierSpline<T>> BezierSpline<T>::create(std::span<const Quat<T>> keys, T
     if (!(dt > T(0)) || !std::isfinite(dt))
         return Error{ErrorCode::invalid_argument, "key spacing must be positive and finite", 0, 0};
     std::vector<Quat<T>> q;
-    if (auto e = short_way(keys, q, "key")) return *e;
+    if (auto e = detail::aligned_keys(keys, q)) return *e;
     const std::size_t n = q.size();
     // a[i]: the control leaving key i; b[i]: the control arriving at key i.
     std::vector<Quat<T>> a(n), b(n);
@@ -141,7 +123,7 @@ Result<Squad<T>> Squad<T>::create(std::span<const Quat<T>> keys, T t0, T dt) {
     if (!(dt > T(0)) || !std::isfinite(dt))
         return Error{ErrorCode::invalid_argument, "key spacing must be positive and finite", 0, 0};
     Squad s;
-    if (auto e = short_way(keys, s.keys_, "key")) return *e;
+    if (auto e = detail::aligned_keys(keys, s.keys_)) return *e;
     s.t0_ = t0;
     s.dt_ = dt;
     const std::size_t n = s.keys_.size();
@@ -166,8 +148,8 @@ CurvePoint<T> Squad<T>::evaluate(T t) const noexcept {
     using QJ = detail::QuatJet<C>;
     const auto [i, u] = locate(C(t), C(t0_), C(dt_), segments());
     const J h = J::variable(u);
-    const QJ outer = detail::slerp(QJ::constant(up<C>(keys_[i])), QJ::constant(up<C>(keys_[i + 1])), h);
-    const QJ inner = detail::slerp(QJ::constant(up<C>(inner_[i])), QJ::constant(up<C>(inner_[i + 1])), h);
+    const QJ outer = detail::slerp(QJ::constant(detail::widen<C>(keys_[i])), QJ::constant(detail::widen<C>(keys_[i + 1])), h);
+    const QJ inner = detail::slerp(QJ::constant(detail::widen<C>(inner_[i])), QJ::constant(detail::widen<C>(inner_[i + 1])), h);
     const J g = C(2) * h * (J::constant(C(1)) - h);
     return detail::curve_point<T>(detail::slerp(outer, inner, g), C(1) / C(dt_));
 }

@@ -3,6 +3,7 @@
 #include <orient/curves.hpp>
 
 #include "jet.hpp"
+#include "keys.hpp"
 #include "numeric.hpp"
 
 #include <cmath>
@@ -22,13 +23,7 @@ Result<CumulativeBSpline<T>> CumulativeBSpline<T>::create(std::span<const Quat<T
     CumulativeBSpline s;
     s.t0_ = t0;
     s.dt_ = dt;
-    for (std::size_t i = 0; i < controls.size(); ++i) {
-        const auto n = try_normalize(controls[i]);
-        if (!n)
-            return Error{ErrorCode::invalid_argument,
-                         "control rotation " + std::to_string(i) + " is zero or not finite", 0, 0};
-        s.controls_.push_back(*n);
-    }
+    if (auto e = detail::aligned_keys(controls, s.controls_, "control rotation")) return *e;
     for (std::size_t i = 0; i + 1 < s.controls_.size(); ++i) {
         // The short way: canonical relative rotation (w ≥ 0), so control signs do not matter.
         Quat<T> l = log(canonical(conjugate(s.controls_[i]) * s.controls_[i + 1]));
@@ -42,7 +37,6 @@ template <std::floating_point T>
 CurvePoint<T> CumulativeBSpline<T>::evaluate(T t) const noexcept {
     using C = detail::Compute<T>;
     using Q = Quat<C>;
-    const auto up = [](const Quat<T>& q) { return Q::from_xyzw(C(q.x), C(q.y), C(q.z), C(q.w)); };
 
     // Segment and local parameter u ∈ [0, 1].
     const C s = (C(t) - C(t0_)) / C(dt_);
@@ -61,9 +55,9 @@ CurvePoint<T> CumulativeBSpline<T>::evaluate(T t) const noexcept {
 
     // A_j = exp(B̃_j Ω_j) with A_j' = B̃_j' Ω_j A_j and A_j'' = (B̃_j'' Ω_j + B̃_j'² Ω_j²) A_j
     // (Ω_j commutes with its own exponential); the product rule does the rest.
-    auto q = detail::QuatJet<C>::constant(up(controls_[i]));
+    auto q = detail::QuatJet<C>::constant(detail::widen<C>(controls_[i]));
     for (std::size_t j = 0; j < 3; ++j) {
-        const Q om = up(logs_[i + j]);
+        const Q om = detail::widen<C>(logs_[i + j]);
         const Q a = exp(b[j] * om);
         q = q * detail::QuatJet<C>{a, (d1[j] * om) * a, (d2[j] * om + (d1[j] * d1[j]) * (om * om)) * a};
     }

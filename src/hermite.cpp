@@ -3,6 +3,7 @@
 #include <orient/curves.hpp>
 
 #include "jet.hpp"
+#include "keys.hpp"
 #include "numeric.hpp"
 #include "segments.hpp"
 
@@ -13,26 +14,6 @@
 namespace orient {
 
 namespace {
-
-template <class C, std::floating_point T>
-Quat<C> up(const Quat<T>& q) {
-    return Quat<C>::from_xyzw(C(q.x), C(q.y), C(q.z), C(q.w));
-}
-
-Error key_error(std::size_t i, const std::string& what) {
-    return Error{ErrorCode::invalid_argument, "key " + std::to_string(i) + ": " + what, 0, 0};
-}
-
-template <std::floating_point T>
-std::optional<Error> check_times(std::span<const T> times) {
-    for (std::size_t i = 0; i < times.size(); ++i) {
-        if (!std::isfinite(times[i])) return key_error(i, "time is not finite");
-        if (i > 0 && !(times[i] > times[i - 1]))
-            return key_error(i, "time " + detail::shortest(double(times[i])) + " is not after key " +
-                                    std::to_string(i - 1) + "'s " + detail::shortest(double(times[i - 1])));
-    }
-    return std::nullopt;
-}
 
 // Segment of t (clamped) and u ∈ [0, 1] within it, through the cursor.
 template <std::floating_point T, class C>
@@ -57,21 +38,18 @@ Result<HermiteSpline<T>> HermiteSpline<T>::create(std::span<const Quat<T>> keys,
                          std::to_string(times.size()) + " times, " + std::to_string(velocities.size()) +
                          " velocities",
                      0, 0};
-    if (auto e = check_times(times)) return *e;
+    if (auto e = detail::check_times(times)) return *e;
     HermiteSpline s;
+    if (auto e = detail::aligned_keys(keys, s.keys_)) return *e;
     for (std::size_t i = 0; i < keys.size(); ++i) {
-        auto n = try_normalize(keys[i]);
-        if (!n) return key_error(i, "rotation is zero or not finite");
         const Vec3<T>& w = velocities[i];
-        if (!std::isfinite(w.x + w.y + w.z)) return key_error(i, "angular velocity is not finite");
-        if (!s.keys_.empty() && dot(s.keys_.back(), *n) < T(0)) *n = -*n;
-        s.keys_.push_back(*n);
+        if (!std::isfinite(w.x + w.y + w.z)) return detail::key_error(i, "angular velocity is not finite");
     }
     s.times_.assign(times.begin(), times.end());
     using C = detail::Compute<T>;
     for (std::size_t i = 0; i + 1 < keys.size(); ++i) {
         const C dt = C(s.times_[i + 1]) - C(s.times_[i]);
-        const Quat<C> qa = up<C>(s.keys_[i]), qb = up<C>(s.keys_[i + 1]);
+        const Quat<C> qa = detail::widen<C>(s.keys_[i]), qb = detail::widen<C>(s.keys_[i + 1]);
         // Body-frame velocities at the two ends, as pure quaternions Ω = (dt/6) ω_body.
         const auto body = [&](const Quat<C>& q, const Vec3<T>& w) {
             const Vec3<C> b = rotate(conjugate(q), Vec3<C>{C(w.x), C(w.y), C(w.z)});
@@ -95,9 +73,9 @@ CurvePoint<T> HermiteSpline<T>::evaluate(T t, std::size_t& cursor) const noexcep
     const C b[3] = {C(1) - v * v * v, u * u * (C(3) - C(2) * u), u * u * u};
     const C d1[3] = {C(3) * v * v, C(6) * u * v, C(3) * u * u};
     const C d2[3] = {C(-6) * v, C(6) - C(12) * u, C(6) * u};
-    auto q = detail::QuatJet<C>::constant(up<C>(keys_[i]));
+    auto q = detail::QuatJet<C>::constant(detail::widen<C>(keys_[i]));
     for (std::size_t j = 0; j < 3; ++j) {
-        const Q om = up<C>(omega_[3 * i + j]);
+        const Q om = detail::widen<C>(omega_[3 * i + j]);
         const Q a = exp(b[j] * om);
         q = q * detail::QuatJet<C>{a, (d1[j] * om) * a, (d2[j] * om + (d1[j] * d1[j]) * (om * om)) * a};
     }
@@ -114,11 +92,11 @@ Result<GltfCubicSpline<T>> GltfCubicSpline<T>::create(std::span<const T> times, 
     if (times.size() != values.size() || in.size() != values.size() || out.size() != values.size())
         return Error{ErrorCode::invalid_argument,
                      "CUBICSPLINE needs an in-tangent, a value and an out-tangent per keyframe time", 0, 0};
-    if (auto e = check_times(times)) return *e;
+    if (auto e = detail::check_times(times)) return *e;
     for (std::size_t i = 0; i < values.size(); ++i) {
         const auto finite = [](const Quat<T>& q) { return std::isfinite(q.x + q.y + q.z + q.w); };
-        if (!finite(values[i]) || squared_norm(values[i]) == T(0)) return key_error(i, "value is zero or not finite");
-        if (!finite(in[i]) || !finite(out[i])) return key_error(i, "tangent is not finite");
+        if (!finite(values[i]) || squared_norm(values[i]) == T(0)) return detail::key_error(i, "value is zero or not finite");
+        if (!finite(in[i]) || !finite(out[i])) return detail::key_error(i, "tangent is not finite");
     }
     GltfCubicSpline s;
     s.times_.assign(times.begin(), times.end());
@@ -139,8 +117,8 @@ CurvePoint<T> GltfCubicSpline<T>::evaluate(T t, std::size_t& cursor) const noexc
     const J x2 = x * x, x3 = x2 * x;
     const J h00 = C(2) * x3 - C(3) * x2 + one, h10 = x3 - C(2) * x2 + x;
     const J h01 = C(3) * x2 - C(2) * x3, h11 = x3 - x2;
-    const QJ p = h00 * QJ::constant(up<C>(values_[k])) + (td * h10) * QJ::constant(up<C>(out_[k])) +
-                 h01 * QJ::constant(up<C>(values_[k + 1])) + (td * h11) * QJ::constant(up<C>(in_[k + 1]));
+    const QJ p = h00 * QJ::constant(detail::widen<C>(values_[k])) + (td * h10) * QJ::constant(detail::widen<C>(out_[k])) +
+                 h01 * QJ::constant(detail::widen<C>(values_[k + 1])) + (td * h11) * QJ::constant(detail::widen<C>(in_[k + 1]));
     const J inv = one / sqrt(dot(p, p));
     return detail::curve_point<T>(inv * p, C(1) / td);
 }

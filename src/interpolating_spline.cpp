@@ -5,6 +5,7 @@
 #include <orient/curves.hpp>
 
 #include "jet.hpp"
+#include "keys.hpp"
 #include "numeric.hpp"
 #include "segments.hpp"
 
@@ -87,10 +88,6 @@ V<C> jacobian_rate_times(const V<C>& p, const V<C>& pd) {
     return (-k.da * thd) * pxpd + (k.db * thd) * cross(p, pxpd) + k.b * cross(pd, pxpd);
 }
 
-Error key_error(std::size_t i, const std::string& what) {
-    return Error{ErrorCode::invalid_argument, "key " + std::to_string(i) + ": " + what, 0, 0};
-}
-
 }  // namespace
 
 template <std::floating_point T>
@@ -104,14 +101,8 @@ Result<InterpolatingSpline<T>> InterpolatingSpline<T>::create(std::span<const Qu
         return Error{ErrorCode::invalid_argument,
                      std::to_string(n) + " keys but " + std::to_string(times.size()) + " times", 0, 0};
     InterpolatingSpline s;
-    for (std::size_t i = 0; i < n; ++i) {
-        if (!std::isfinite(times[i])) return key_error(i, "time is not finite");
-        if (i > 0 && !(times[i] > times[i - 1])) return key_error(i, "time does not increase on the previous key's");
-        auto q = try_normalize(keys[i]);
-        if (!q) return key_error(i, "rotation is zero or not finite");
-        if (!s.keys_.empty() && dot(s.keys_.back(), *q) < T(0)) *q = -*q;
-        s.keys_.push_back(*q);
-    }
+    if (auto e = detail::check_times(times)) return *e;
+    if (auto e = detail::aligned_keys(keys, s.keys_)) return *e;
     for (const auto& w : {ends.start_velocity, ends.end_velocity})
         if (w && !std::isfinite(w->x + w->y + w->z))
             return Error{ErrorCode::invalid_argument, "end angular velocity is not finite", 0, 0};
@@ -127,7 +118,7 @@ Result<InterpolatingSpline<T>> InterpolatingSpline<T>::create(std::span<const Qu
             Quat<C>::from_xyzw(C(s.keys_[i + 1].x), C(s.keys_[i + 1].y), C(s.keys_[i + 1].z), C(s.keys_[i + 1].w));
         r[i] = to_rotation_vector(canonical(conjugate(qa) * qb)).vector;
         if (!(norm(r[i]) < std::numbers::pi_v<C> * C(0.999)))
-            return key_error(i + 1, "turns by π or more from the previous key: the shorter way is undefined");
+            return detail::key_error(i + 1, "turns by π or more from the previous key: the shorter way is undefined");
         dt[i] = C(s.times_[i + 1]) - C(s.times_[i]);
         J[i] = jacobian(r[i]);
         Jinv[i] = jacobian_inverse(r[i]);

@@ -2,6 +2,8 @@
 // Private numeric helpers shared by the sources: constants split for exact argument
 // reduction, sinc with its series, and the explicit-instantiation macro.
 
+#include <orient/quat.hpp>
+
 #include <charconv>
 #include <cmath>
 #include <concepts>
@@ -61,6 +63,12 @@ using Wider = typename WiderT<T>::type;
 /// type to compute a float result in; double and long double compute in themselves.
 template <std::floating_point T>
 using Compute = std::conditional_t<sizeof(T) <= 4, double, T>;
+
+/// `q` converted to the type `C` (a compute or wider type).
+template <class C, std::floating_point T>
+Quat<C> widen(const Quat<T>& q) noexcept {
+    return Quat<C>::from_xyzw(C(q.x), C(q.y), C(q.z), C(q.w));
+}
 
 /// |v| computed in the wider type, then rounded once: within ½ ulp (plus a hair).
 template <std::floating_point T>

@@ -4,6 +4,7 @@
 #include <orient/track.hpp>
 
 #include "jet.hpp"
+#include "keys.hpp"
 #include "numeric.hpp"
 #include "segments.hpp"
 
@@ -12,11 +13,6 @@
 
 namespace orient {
 
-namespace {
-Error key_error(std::size_t i, const std::string& what) {
-    return Error{ErrorCode::invalid_argument, "key " + std::to_string(i) + ": " + what, 0, 0};
-}
-}  // namespace
 
 template <std::floating_point T>
 Result<RotationTrack<T>> RotationTrack<T>::create(std::span<const T> times, std::span<const Quat<T>> keys,
@@ -37,16 +33,8 @@ Result<RotationTrack<T>> RotationTrack<T>::create(std::span<const T> times, std:
     RotationTrack r;
     r.mode_ = mode;
     r.extrapolation_ = extrapolation;
-    for (std::size_t i = 0; i < keys.size(); ++i) {
-        if (!std::isfinite(times[i])) return key_error(i, "time is not finite");
-        if (i > 0 && !(times[i] > times[i - 1]))
-            return key_error(i, "time " + detail::shortest(double(times[i])) + " is not after key " +
-                                    std::to_string(i - 1) + "'s " + detail::shortest(double(times[i - 1])));
-        auto q = try_normalize(keys[i]);
-        if (!q) return key_error(i, "rotation is zero or not finite");
-        if (!r.keys_.empty() && dot(r.keys_.back(), *q) < T(0)) *q = -*q;
-        r.keys_.push_back(*q);
-    }
+    if (auto e = detail::check_times(times)) return *e;
+    if (auto e = detail::aligned_keys(keys, r.keys_)) return *e;
     r.times_.assign(times.begin(), times.end());
     const auto pass = [](auto result) -> std::optional<Error> {
         return result.ok() ? std::nullopt : std::optional<Error>(result.error());
@@ -102,7 +90,6 @@ CurvePoint<T> RotationTrack<T>::evaluate(T t, std::size_t& cursor) const noexcep
         }
     }
     const std::size_t i = keys_.size() == 1 ? 0 : detail::find_segment(times_, t, cursor);
-    const auto up = [](const Quat<T>& q) { return Quat<C>::from_xyzw(C(q.x), C(q.y), C(q.z), C(q.w)); };
     const C dt = keys_.size() == 1 ? C(1) : C(times_[i + 1]) - C(times_[i]);
     const C u = keys_.size() == 1 ? C(0) : std::clamp((C(t) - C(times_[i])) / dt, C(0), C(1));
     switch (held ? Interpolation::step : mode_) {
@@ -112,7 +99,7 @@ CurvePoint<T> RotationTrack<T>::evaluate(T t, std::size_t& cursor) const noexcep
         case Interpolation::linear: {
             using QJ = detail::QuatJet<C>;
             p = detail::curve_point<T>(
-                detail::slerp(QJ::constant(up(keys_[i])), QJ::constant(up(keys_[i + 1])), detail::Jet<C>::variable(u)),
+                detail::slerp(QJ::constant(detail::widen<C>(keys_[i])), QJ::constant(detail::widen<C>(keys_[i + 1])), detail::Jet<C>::variable(u)),
                 C(1) / dt);
             break;
         }
@@ -120,7 +107,7 @@ CurvePoint<T> RotationTrack<T>::evaluate(T t, std::size_t& cursor) const noexcep
             using QJ = detail::QuatJet<C>;
             using J = detail::Jet<C>;
             const J h = J::variable(u);
-            const QJ l = (J::constant(C(1)) - h) * QJ::constant(up(keys_[i])) + h * QJ::constant(up(keys_[i + 1]));
+            const QJ l = (J::constant(C(1)) - h) * QJ::constant(detail::widen<C>(keys_[i])) + h * QJ::constant(detail::widen<C>(keys_[i + 1]));
             p = detail::curve_point<T>(J::constant(C(1)) / detail::sqrt(dot(l, l)) * l, C(1) / dt);
             break;
         }

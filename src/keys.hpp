@@ -1,0 +1,48 @@
+#pragma once
+// Validation shared by everything built from keys (curves, tracks): errors that name the key,
+// strictly increasing finite times, and normalised keys aligned into one hemisphere.
+
+#include <orient/quat.hpp>
+#include <orient/result.hpp>
+
+#include "numeric.hpp"
+
+#include <cmath>
+#include <optional>
+#include <span>
+#include <string>
+#include <vector>
+
+namespace orient::detail {
+
+inline Error key_error(std::size_t i, const std::string& what, const char* noun = "key") {
+    return Error{ErrorCode::invalid_argument, std::string(noun) + " " + std::to_string(i) + ": " + what, 0, 0};
+}
+
+/// The first time that is not finite or not after the one before, as an error naming its key.
+template <std::floating_point T>
+std::optional<Error> check_times(std::span<const T> times) {
+    for (std::size_t i = 0; i < times.size(); ++i) {
+        if (!std::isfinite(times[i])) return key_error(i, "time is not finite");
+        if (i > 0 && !(times[i] > times[i - 1]))
+            return key_error(i, "time " + shortest(double(times[i])) + " is not after key " + std::to_string(i - 1) +
+                                    "'s " + shortest(double(times[i - 1])));
+    }
+    return std::nullopt;
+}
+
+/// `in` normalised into `out`, each flipped into the hemisphere of the one before, or an error
+/// naming the first zero or non-finite one (`noun` says what they are called).
+template <std::floating_point T>
+std::optional<Error> aligned_keys(std::span<const Quat<T>> in, std::vector<Quat<T>>& out, const char* noun = "key") {
+    out.clear();
+    for (std::size_t i = 0; i < in.size(); ++i) {
+        auto n = try_normalize(in[i]);
+        if (!n) return key_error(i, "rotation is zero or not finite", noun);
+        if (!out.empty() && dot(out.back(), *n) < T(0)) *n = -*n;
+        out.push_back(*n);
+    }
+    return std::nullopt;
+}
+
+}  // namespace orient::detail
