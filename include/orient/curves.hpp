@@ -35,6 +35,19 @@ struct CurvePoint {
     }
 };
 
+/// What every curve offers besides `evaluate(t)`: the rotation, angular velocity and angular
+/// acceleration (world frame) at one time, each taken from `evaluate`.
+template <class Curve, std::floating_point T>
+class CurveAccessors {
+public:
+    [[nodiscard]] Quat<T> value(T t) const noexcept { return self().evaluate(t).rotation; }
+    [[nodiscard]] Vec3<T> angular_velocity(T t) const noexcept { return self().evaluate(t).angular_velocity; }
+    [[nodiscard]] Vec3<T> angular_acceleration(T t) const noexcept { return self().evaluate(t).angular_acceleration; }
+
+private:
+    [[nodiscard]] const Curve& self() const noexcept { return static_cast<const Curve&>(*this); }
+};
+
 /// Cumulative cubic B-spline on the unit quaternions (Kim, Kim & Shin, "A general
 /// construction scheme for unit quaternion curves with simple high order derivatives",
 /// SIGGRAPH 1995): `q(t) = c_i · Π_{j=1..3} exp(B̃_j(u) Ω_{i+j})` with `Ω_k = log(c_{k−1}⁻¹ c_k)`
@@ -46,7 +59,7 @@ struct CurvePoint {
 /// controls i … i + 3, so n controls give n − 3 segments; times outside are clamped to the
 /// curve's range.
 template <std::floating_point T>
-class CumulativeBSpline {
+class CumulativeBSpline : public CurveAccessors<CumulativeBSpline<T>, T> {
 public:
     /// Validates and builds: at least 4 controls, each finite and non-zero (normalised here),
     /// `dt` positive and finite, `t0` finite. The error names the offending control.
@@ -58,9 +71,6 @@ public:
 
     /// Rotation, angular velocity and angular acceleration at time `t` (clamped to the range).
     [[nodiscard]] CurvePoint<T> evaluate(T t) const noexcept;
-    [[nodiscard]] Quat<T> value(T t) const noexcept { return evaluate(t).rotation; }
-    [[nodiscard]] Vec3<T> angular_velocity(T t) const noexcept { return evaluate(t).angular_velocity; }
-    [[nodiscard]] Vec3<T> angular_acceleration(T t) const noexcept { return evaluate(t).angular_acceleration; }
 
 private:
     CumulativeBSpline() = default;
@@ -77,7 +87,7 @@ private:
 /// Defined on `[t0, t1]`; times outside are clamped. Angular velocity and acceleration are
 /// exact derivatives of the de Casteljau recursion (forward-mode, no finite differences).
 template <std::floating_point T>
-class BezierCurve {
+class BezierCurve : public CurveAccessors<BezierCurve<T>, T> {
 public:
     /// At least 2 controls, each finite and non-zero (normalised here); `t0 < t1`, finite.
     static Result<BezierCurve> create(std::span<const Quat<T>> controls, T t0 = T(0), T t1 = T(1));
@@ -86,9 +96,6 @@ public:
     [[nodiscard]] T start_time() const noexcept { return t0_; }
     [[nodiscard]] T end_time() const noexcept { return t1_; }
     [[nodiscard]] CurvePoint<T> evaluate(T t) const noexcept;
-    [[nodiscard]] Quat<T> value(T t) const noexcept { return evaluate(t).rotation; }
-    [[nodiscard]] Vec3<T> angular_velocity(T t) const noexcept { return evaluate(t).angular_velocity; }
-    [[nodiscard]] Vec3<T> angular_acceleration(T t) const noexcept { return evaluate(t).angular_acceleration; }
 
 private:
     BezierCurve() = default;
@@ -104,7 +111,7 @@ private:
 /// key with a continuous tangent (C¹). At the two end keys the inner control lies a third of
 /// the way towards the neighbour. Keys are flipped to the short way; times are clamped.
 template <std::floating_point T>
-class BezierSpline {
+class BezierSpline : public CurveAccessors<BezierSpline<T>, T> {
 public:
     /// At least 2 keys, each finite and non-zero (normalised here); `dt` positive, `t0` finite.
     static Result<BezierSpline> create(std::span<const Quat<T>> keys, T t0 = T(0), T dt = T(1));
@@ -113,9 +120,6 @@ public:
     [[nodiscard]] T start_time() const noexcept { return t0_; }
     [[nodiscard]] T end_time() const noexcept { return t0_ + T(segments()) * dt_; }
     [[nodiscard]] CurvePoint<T> evaluate(T t) const noexcept;
-    [[nodiscard]] Quat<T> value(T t) const noexcept { return evaluate(t).rotation; }
-    [[nodiscard]] Vec3<T> angular_velocity(T t) const noexcept { return evaluate(t).angular_velocity; }
-    [[nodiscard]] Vec3<T> angular_acceleration(T t) const noexcept { return evaluate(t).angular_acceleration; }
 
 private:
     BezierSpline() = default;
@@ -130,7 +134,7 @@ private:
 /// through every key, C¹ (angular velocity continuous at the keys, acceleration not). Keys
 /// are flipped to the short way at build time. Times outside the range are clamped.
 template <std::floating_point T>
-class Squad {
+class Squad : public CurveAccessors<Squad<T>, T> {
 public:
     /// At least 2 keys, each finite and non-zero (normalised here); `dt` positive, `t0` finite.
     static Result<Squad> create(std::span<const Quat<T>> keys, T t0 = T(0), T dt = T(1));
@@ -139,9 +143,6 @@ public:
     [[nodiscard]] T start_time() const noexcept { return t0_; }
     [[nodiscard]] T end_time() const noexcept { return t0_ + T(segments()) * dt_; }
     [[nodiscard]] CurvePoint<T> evaluate(T t) const noexcept;
-    [[nodiscard]] Quat<T> value(T t) const noexcept { return evaluate(t).rotation; }
-    [[nodiscard]] Vec3<T> angular_velocity(T t) const noexcept { return evaluate(t).angular_velocity; }
-    [[nodiscard]] Vec3<T> angular_acceleration(T t) const noexcept { return evaluate(t).angular_acceleration; }
 
 private:
     Squad() = default;
@@ -157,7 +158,7 @@ private:
 /// segment ends on the next key. Passes through every key with exactly the given angular
 /// velocity there (C¹). Keys are flipped to the short way; times outside are clamped.
 template <std::floating_point T>
-class HermiteSpline {
+class HermiteSpline : public CurveAccessors<HermiteSpline<T>, T> {
 public:
     /// Validates and builds: at least 2 keys, as many times and velocities, times finite and
     /// strictly increasing, keys finite and non-zero (normalised here), velocities finite. The
@@ -175,9 +176,6 @@ public:
         std::size_t cursor = 0;
         return evaluate(t, cursor);
     }
-    [[nodiscard]] Quat<T> value(T t) const noexcept { return evaluate(t).rotation; }
-    [[nodiscard]] Vec3<T> angular_velocity(T t) const noexcept { return evaluate(t).angular_velocity; }
-    [[nodiscard]] Vec3<T> angular_acceleration(T t) const noexcept { return evaluate(t).angular_acceleration; }
 
 private:
     HermiteSpline() = default;
@@ -194,7 +192,7 @@ private:
 /// is normalised. No hemisphere flipping (the file's values are taken as they are); the first
 /// in-tangent and the last out-tangent are unused, as in the specification.
 template <std::floating_point T>
-class GltfCubicSpline {
+class GltfCubicSpline : public CurveAccessors<GltfCubicSpline<T>, T> {
 public:
     /// `in_tangents`, `values`, `out_tangents` and `times` all of one length ≥ 2; times finite
     /// and strictly increasing; values finite and non-zero; tangents finite.
@@ -211,9 +209,6 @@ public:
         std::size_t cursor = 0;
         return evaluate(t, cursor);
     }
-    [[nodiscard]] Quat<T> value(T t) const noexcept { return evaluate(t).rotation; }
-    [[nodiscard]] Vec3<T> angular_velocity(T t) const noexcept { return evaluate(t).angular_velocity; }
-    [[nodiscard]] Vec3<T> angular_acceleration(T t) const noexcept { return evaluate(t).angular_acceleration; }
 
 private:
     GltfCubicSpline() = default;
@@ -238,7 +233,7 @@ struct SplineEnds {
 /// quadratic in the velocities). Passes through every key (C² everywhere). Consecutive keys
 /// must be less than π apart. Keys are flipped to the short way; times outside are clamped.
 template <std::floating_point T>
-class InterpolatingSpline {
+class InterpolatingSpline : public CurveAccessors<InterpolatingSpline<T>, T> {
 public:
     /// At least 2 keys with as many times (finite, strictly increasing); keys finite and
     /// non-zero (normalised here); given end velocities finite. Errors name the offending key.
@@ -255,9 +250,6 @@ public:
         std::size_t cursor = 0;
         return evaluate(t, cursor);
     }
-    [[nodiscard]] Quat<T> value(T t) const noexcept { return evaluate(t).rotation; }
-    [[nodiscard]] Vec3<T> angular_velocity(T t) const noexcept { return evaluate(t).angular_velocity; }
-    [[nodiscard]] Vec3<T> angular_acceleration(T t) const noexcept { return evaluate(t).angular_acceleration; }
 
 private:
     InterpolatingSpline() = default;
