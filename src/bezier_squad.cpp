@@ -6,34 +6,21 @@
 #include "jet.hpp"
 #include "keys.hpp"
 #include "numeric.hpp"
+#include "segments.hpp"
 
 #include <cmath>
+#include <optional>
 #include <string>
 
 namespace orient {
 
 namespace {
 
-// Parameter and segment for time t on n uniform segments from t0, clamped; NaN stays NaN.
+// The parameter u ∈ [0, 1] of time t on [t0, t0 + dt], clamped; NaN stays NaN.
 template <class C>
-std::pair<std::size_t, C> locate(C t, C t0, C dt, std::size_t n) {
+C unit_parameter(C t, C t0, C dt) {
     const C s = (t - t0) / dt;
-    if (std::isnan(s)) return {0, s};
-    const C sc = std::fmin(std::fmax(s, C(0)), C(n));
-    const std::size_t i = sc >= C(n) ? n - 1 : static_cast<std::size_t>(sc);
-    return {i, sc - C(i)};
-}
-
-// de Casteljau with slerp on `controls` at parameter u, as a jet in u.
-template <class C, std::floating_point T>
-detail::QuatJet<C> de_casteljau(std::span<const Quat<T>> controls, C u) {
-    std::vector<detail::QuatJet<C>> p;
-    p.reserve(controls.size());
-    for (const auto& q : controls) p.push_back(detail::QuatJet<C>::constant(detail::widen<C>(q)));
-    const auto h = detail::Jet<C>::variable(u);
-    for (std::size_t level = p.size() - 1; level > 0; --level)
-        for (std::size_t k = 0; k < level; ++k) p[k] = detail::slerp(p[k], p[k + 1], h);
-    return p[0];
+    return std::isnan(s) ? s : std::fmin(std::fmax(s, C(0)), C(1));
 }
 
 // Shoemake's "double" (p reflected through q on the great circle) and "bisect".
@@ -65,76 +52,98 @@ Result<BezierCurve<T>> BezierCurve<T>::create(std::span<const Quat<T>> controls,
 template <std::floating_point T>
 CurvePoint<T> BezierCurve<T>::evaluate(T t) const noexcept {
     using C = detail::Compute<T>;
-    const auto [seg, u] = locate(C(t), C(t0_), C(t1_) - C(t0_), 1);
-    (void)seg;
-    return detail::curve_point<T>(de_casteljau<C, T>(controls_, u), C(1) / (C(t1_) - C(t0_)));
+    const C u = unit_parameter(C(t), C(t0_), C(t1_) - C(t0_));
+    return detail::curve_point<T>(detail::de_casteljau<C, T>(controls_, u), C(1) / (C(t1_) - C(t0_)));
 }
 
-template <std::floating_point T>
-Result<BezierSpline<T>> BezierSpline<T>::create(std::span<const Quat<T>> keys, T t0, T dt) {
-    if (keys.size() < 2)
-        return Error{ErrorCode::invalid_argument,
-                     "a Bézier spline needs at least 2 keys, got " + std::to_string(keys.size()), 0, 0};
+namespace {
+
+// A curve of keys at t0, t0 + dt, …, built by its create(keys, times).
+template <class Curve, std::floating_point T>
+Result<Curve> create_uniform(std::span<const Quat<T>> keys, T t0, T dt) {
     if (!std::isfinite(t0)) return Error{ErrorCode::invalid_argument, "start time is not finite", 0, 0};
     if (!(dt > T(0)) || !std::isfinite(dt))
         return Error{ErrorCode::invalid_argument, "key spacing must be positive and finite", 0, 0};
+    const std::vector<T> times = detail::uniform_times(t0, dt, keys.size());
+    return Curve::create(keys, times);
+}
+
+}  // namespace
+
+template <std::floating_point T>
+Result<BezierSpline<T>> BezierSpline<T>::create(std::span<const Quat<T>> keys, T t0, T dt) {
+    return create_uniform<BezierSpline<T>>(keys, t0, dt);
+}
+
+template <std::floating_point T>
+Result<BezierSpline<T>> BezierSpline<T>::create(std::span<const Quat<T>> keys, std::span<const T> times) {
     std::vector<Quat<T>> q;
-    if (auto e = detail::aligned_keys(keys, q)) return *e;
+    if (auto e = detail::check_keyed("a Bézier spline", keys, times, q)) return *e;
     const std::size_t n = q.size();
     // a[i]: the control leaving key i; b[i]: the control arriving at key i.
     std::vector<Quat<T>> a(n), b(n);
     for (std::size_t i = 0; i < n; ++i) {
-        if (i == 0) {
-            a[i] = slerp(q[0], q[1], T(1) / T(3));
-        } else if (i + 1 == n) {
-            b[i] = slerp(q[i], q[i - 1], T(1) / T(3));
-        } else {
-            const Quat<T> mid = bisect(reflect_through(q[i - 1], q[i]), q[i + 1]);
-            a[i] = slerp(q[i], mid, T(1) / T(3));
-            b[i] = reflect_through(a[i], q[i]);
+        if (i == 0 || i + 1 == n) {  // the end keys: a third of the way towards the neighbour
+            (i == 0 ? a[i] : b[i]) = slerp(q[i], q[i == 0 ? 1 : i - 1], T(1) / T(3));
+            continue;
+        }
+        const Quat<T> mid = bisect(reflect_through(q[i - 1], q[i]), q[i + 1]);
+        a[i] = slerp(q[i], mid, T(1) / T(3));
+        b[i] = reflect_through(a[i], q[i]);
+        const T h0 = times[i] - times[i - 1], h1 = times[i + 1] - times[i];
+        if (h0 != h1) {
+            // Shoemake's tangent τ = log(q_i⁻¹ a_i) is per unit key parameter. Taken per unit
+            // time over the mean of the two adjacent intervals, with each leg scaled to its own
+            // segment's length, the velocity is the same on both sides of the key: C¹ in time.
+            using C = detail::Compute<T>;
+            const Quat<C> qc = detail::widen<C>(q[i]);
+            Quat<C> tau = log(conjugate(qc) * detail::widen<C>(a[i]));
+            tau.w = C(0);
+            const C mean = (C(h0) + C(h1)) / C(2);
+            const auto narrow = [](const Quat<C>& c) { return normalize(Quat<T>::from_xyzw(T(c.x), T(c.y), T(c.z), T(c.w))); };
+            a[i] = narrow(qc * exp((C(h1) / mean) * tau));
+            b[i] = narrow(qc * exp((-C(h0) / mean) * tau));
         }
     }
     BezierSpline s;
-    s.t0_ = t0;
-    s.dt_ = dt;
-    for (std::size_t i = 0; i + 1 < n; ++i) {
-        s.controls_.push_back(q[i]);
-        s.controls_.push_back(a[i]);
-        s.controls_.push_back(b[i + 1]);
-        s.controls_.push_back(q[i + 1]);
-    }
+    s.times_.assign(times.begin(), times.end());
+    for (std::size_t i = 0; i + 1 < n; ++i)
+        for (const Quat<T>& c : {q[i], a[i], b[i + 1], q[i + 1]}) s.controls_.push_back(c);
     return s;
 }
 
 template <std::floating_point T>
-CurvePoint<T> BezierSpline<T>::evaluate(T t) const noexcept {
+CurvePoint<T> BezierSpline<T>::evaluate(T t, std::size_t& cursor) const noexcept {
     using C = detail::Compute<T>;
-    const auto [i, u] = locate(C(t), C(t0_), C(dt_), segments());
+    const auto [i, u] = detail::locate<C>(times_, t, cursor);
     const std::span<const Quat<T>> seg(controls_.data() + 4 * i, 4);
-    return detail::curve_point<T>(de_casteljau<C, T>(seg, u), C(1) / C(dt_));
+    return detail::curve_point<T>(detail::de_casteljau<C, T>(seg, u), C(1) / (C(times_[i + 1]) - C(times_[i])));
 }
 
 template <std::floating_point T>
 Result<Squad<T>> Squad<T>::create(std::span<const Quat<T>> keys, T t0, T dt) {
-    if (keys.size() < 2)
-        return Error{ErrorCode::invalid_argument, "squad needs at least 2 keys, got " + std::to_string(keys.size()), 0,
-                     0};
-    if (!std::isfinite(t0)) return Error{ErrorCode::invalid_argument, "start time is not finite", 0, 0};
-    if (!(dt > T(0)) || !std::isfinite(dt))
-        return Error{ErrorCode::invalid_argument, "key spacing must be positive and finite", 0, 0};
+    return create_uniform<Squad<T>>(keys, t0, dt);
+}
+
+template <std::floating_point T>
+Result<Squad<T>> Squad<T>::create(std::span<const Quat<T>> keys, std::span<const T> times) {
     Squad s;
-    if (auto e = detail::aligned_keys(keys, s.keys_)) return *e;
-    s.t0_ = t0;
-    s.dt_ = dt;
+    if (auto e = detail::check_keyed("squad", keys, times, s.keys_)) return *e;
+    s.times_.assign(times.begin(), times.end());
     const std::size_t n = s.keys_.size();
     for (std::size_t i = 0; i < n; ++i) {
         if (i == 0 || i + 1 == n) {
             s.inner_.push_back(s.keys_[i]);
             continue;
         }
+        // With L± = log(q_i⁻¹ q_{i±1}), squad leaves key i at q_i (L₊ + 2S) per unit parameter
+        // and arrives at q_i (−L₋ − 2S), S = log(q_i⁻¹ s_i). Equal velocities per unit time,
+        // (L₊ + 2S)/h₁ = (−L₋ − 2S)/h₀, give S = −(h₀ L₊ + h₁ L₋) / (2 (h₀ + h₁)), which for even
+        // spacing is Shoemake's −(L₊ + L₋)/4.
+        const T h0 = times[i] - times[i - 1], h1 = times[i + 1] - times[i];
         const Quat<T> inv = conjugate(s.keys_[i]);
-        Quat<T> l = log(inv * s.keys_[i + 1]) + log(inv * s.keys_[i - 1]);
-        l = T(-0.25) * l;
+        Quat<T> l = h0 * log(inv * s.keys_[i + 1]) + h1 * log(inv * s.keys_[i - 1]);
+        l = (T(-1) / (T(2) * (h0 + h1))) * l;
         l.w = T(0);
         s.inner_.push_back(normalize(s.keys_[i] * exp(l)));
     }
@@ -142,16 +151,16 @@ Result<Squad<T>> Squad<T>::create(std::span<const Quat<T>> keys, T t0, T dt) {
 }
 
 template <std::floating_point T>
-CurvePoint<T> Squad<T>::evaluate(T t) const noexcept {
+CurvePoint<T> Squad<T>::evaluate(T t, std::size_t& cursor) const noexcept {
     using C = detail::Compute<T>;
     using J = detail::Jet<C>;
     using QJ = detail::QuatJet<C>;
-    const auto [i, u] = locate(C(t), C(t0_), C(dt_), segments());
+    const auto [i, u] = detail::locate<C>(times_, t, cursor);
     const J h = J::variable(u);
     const QJ outer = detail::slerp(QJ::constant(detail::widen<C>(keys_[i])), QJ::constant(detail::widen<C>(keys_[i + 1])), h);
     const QJ inner = detail::slerp(QJ::constant(detail::widen<C>(inner_[i])), QJ::constant(detail::widen<C>(inner_[i + 1])), h);
     const J g = C(2) * h * (J::constant(C(1)) - h);
-    return detail::curve_point<T>(detail::slerp(outer, inner, g), C(1) / C(dt_));
+    return detail::curve_point<T>(detail::slerp(outer, inner, g), C(1) / (C(times_[i + 1]) - C(times_[i])));
 }
 
 template class BezierCurve<float>;

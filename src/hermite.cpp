@@ -1,5 +1,6 @@
-// Hermite interpolation on S³ with given angular velocities (cumulative form of Kim, Kim &
-// Shin 1995), and the glTF 2.0 CUBICSPLINE rotation track; derivatives by forward-mode jets.
+// Hermite interpolation on S³ with given angular velocities (each segment a cubic Bézier curve
+// by de Casteljau with slerp, Shoemake 1985, its inner controls a third of the way along the
+// key tangents), and the glTF 2.0 CUBICSPLINE rotation track; derivatives by forward-mode jets.
 #include <orient/curves.hpp>
 
 #include "jet.hpp"
@@ -9,38 +10,21 @@
 
 #include <algorithm>
 #include <cmath>
+#include <numbers>
+#include <optional>
 #include <string>
 
 namespace orient {
 
-namespace {
-
-// Segment of t (clamped) and u ∈ [0, 1] within it, through the cursor.
-template <std::floating_point T, class C>
-std::pair<std::size_t, C> locate(const std::vector<T>& times, T t, std::size_t& cursor) {
-    const std::size_t i = detail::find_segment(times, t, cursor);
-    if (std::isnan(t)) return {0, C(t)};
-    const C tc = std::clamp(C(t), C(times.front()), C(times.back()));
-    return {i, (tc - C(times[i])) / (C(times[i + 1]) - C(times[i]))};
-}
-
-}  // namespace
-
 template <std::floating_point T>
 Result<HermiteSpline<T>> HermiteSpline<T>::create(std::span<const Quat<T>> keys, std::span<const T> times,
                                                   std::span<const Vec3<T>> velocities) {
-    if (keys.size() < 2)
-        return Error{ErrorCode::invalid_argument, "Hermite interpolation needs at least 2 keys, got " +
-                                                      std::to_string(keys.size()), 0, 0};
-    if (times.size() != keys.size() || velocities.size() != keys.size())
-        return Error{ErrorCode::invalid_argument,
-                     "need one time and one angular velocity per key: " + std::to_string(keys.size()) + " keys, " +
-                         std::to_string(times.size()) + " times, " + std::to_string(velocities.size()) +
-                         " velocities",
-                     0, 0};
-    if (auto e = detail::check_times(times)) return *e;
     HermiteSpline s;
-    if (auto e = detail::aligned_keys(keys, s.keys_)) return *e;
+    std::vector<Quat<T>> aligned;
+    if (auto e = detail::check_keyed("Hermite interpolation", keys, times, aligned)) return *e;
+    if (velocities.size() != keys.size())
+        return Error{ErrorCode::invalid_argument,
+                     std::to_string(keys.size()) + " keys but " + std::to_string(velocities.size()) + " angular velocities", 0, 0};
     for (std::size_t i = 0; i < keys.size(); ++i) {
         const Vec3<T>& w = velocities[i];
         if (!std::isfinite(w.x + w.y + w.z)) return detail::key_error(i, "angular velocity is not finite");
@@ -49,16 +33,25 @@ Result<HermiteSpline<T>> HermiteSpline<T>::create(std::span<const Quat<T>> keys,
     using C = detail::Compute<T>;
     for (std::size_t i = 0; i + 1 < keys.size(); ++i) {
         const C dt = C(s.times_[i + 1]) - C(s.times_[i]);
-        const Quat<C> qa = detail::widen<C>(s.keys_[i]), qb = detail::widen<C>(s.keys_[i + 1]);
-        // Body-frame velocities at the two ends, as pure quaternions Ω = (dt/6) ω_body.
-        const auto body = [&](const Quat<C>& q, const Vec3<T>& w) {
-            const Vec3<C> b = rotate(conjugate(q), Vec3<C>{C(w.x), C(w.y), C(w.z)});
-            return Quat<C>::from_scalar_vector(C(0), (dt / C(6)) * b);
+        // A cubic Bézier curve leaves its first control with derivative 3 log(c0⁻¹ c1) c0 in its
+        // parameter, and q̇ = ½ q ω_body; so c1 = q_i exp(ω_body,i dt/6), and symmetrically
+        // c2 = q_{i+1} exp(−ω_body,i+1 dt/6). Read backwards in time (velocities negated) the
+        // controls come in reverse order, and de Casteljau gives the same curve backwards.
+        const auto control = [&](std::size_t k, C sign) -> std::optional<Quat<T>> {
+            const Quat<C> q = detail::widen<C>(aligned[k]);
+            const Vec3<T>& w = velocities[k];
+            const Vec3<C> b = (sign * dt / C(6)) * rotate(conjugate(q), Vec3<C>{C(w.x), C(w.y), C(w.z)});
+            // The leg from the key to its control is the arc of angle |b| on S³, which slerp
+            // can follow only while it is less than π (a turn of 2π in a third of the segment).
+            if (!(norm(b) < std::numbers::pi_v<C> * C(0.999))) return std::nullopt;
+            const Quat<C> c = q * exp(Quat<C>::from_scalar_vector(C(0), b));
+            return normalize(Quat<T>::from_xyzw(T(c.x), T(c.y), T(c.z), T(c.w)));
         };
-        const Quat<C> o1 = body(qa, velocities[i]), o3 = body(qb, velocities[i + 1]);
-        Quat<C> o2 = log(exp(-o1) * canonical(conjugate(qa) * qb) * exp(-o3));
-        o2.w = C(0);
-        for (const Quat<C>& o : {o1, o2, o3}) s.omega_.push_back(Quat<T>::from_xyzw(T(o.x), T(o.y), T(o.z), T(0)));
+        const auto c1 = control(i, C(1)), c2 = control(i + 1, C(-1));
+        if (!c1 || !c2)
+            return detail::key_error(c1 ? i + 1 : i, "angular velocity too fast for the segment (it turns by 2π or "
+                                                     "more in a third of the segment's time)");
+        for (const Quat<T>& c : {aligned[i], *c1, *c2, aligned[i + 1]}) s.controls_.push_back(c);
     }
     return s;
 }
@@ -66,20 +59,9 @@ Result<HermiteSpline<T>> HermiteSpline<T>::create(std::span<const Quat<T>> keys,
 template <std::floating_point T>
 CurvePoint<T> HermiteSpline<T>::evaluate(T t, std::size_t& cursor) const noexcept {
     using C = detail::Compute<T>;
-    using Q = Quat<C>;
-    const auto [i, u] = locate<T, C>(times_, t, cursor);
-    const C v = C(1) - u;
-    // Cumulative Hermite basis and derivatives in u.
-    const C b[3] = {C(1) - v * v * v, u * u * (C(3) - C(2) * u), u * u * u};
-    const C d1[3] = {C(3) * v * v, C(6) * u * v, C(3) * u * u};
-    const C d2[3] = {C(-6) * v, C(6) - C(12) * u, C(6) * u};
-    auto q = detail::QuatJet<C>::constant(detail::widen<C>(keys_[i]));
-    for (std::size_t j = 0; j < 3; ++j) {
-        const Q om = detail::widen<C>(omega_[3 * i + j]);
-        const Q a = exp(b[j] * om);
-        q = q * detail::QuatJet<C>{a, (d1[j] * om) * a, (d2[j] * om + (d1[j] * d1[j]) * (om * om)) * a};
-    }
-    return detail::curve_point<T>(q, C(1) / (C(times_[i + 1]) - C(times_[i])));
+    const auto [i, u] = detail::locate<C>(times_, t, cursor);
+    const std::span<const Quat<T>> seg(controls_.data() + 4 * i, 4);
+    return detail::curve_point<T>(detail::de_casteljau<C, T>(seg, u), C(1) / (C(times_[i + 1]) - C(times_[i])));
 }
 
 template <std::floating_point T>
@@ -111,7 +93,7 @@ CurvePoint<T> GltfCubicSpline<T>::evaluate(T t, std::size_t& cursor) const noexc
     using C = detail::Compute<T>;
     using J = detail::Jet<C>;
     using QJ = detail::QuatJet<C>;
-    const auto [k, s] = locate<T, C>(times_, t, cursor);
+    const auto [k, s] = detail::locate<C>(times_, t, cursor);
     const C td = C(times_[k + 1]) - C(times_[k]);
     const J x = J::variable(s), one = J::constant(C(1));
     const J x2 = x * x, x3 = x2 * x;

@@ -1,6 +1,6 @@
 // C² interpolating spline on SO(3) through keys at non-uniform times: cubic polynomials in
-// rotation vectors per segment, with key angular velocities solved for continuity of the
-// angular acceleration. Evaluation and derivatives through forward-mode jets.
+// rotation vectors per segment, centred on the segment's geodesic midpoint, with key angular
+// velocities solved for continuity of the angular acceleration. Evaluation and derivatives through forward-mode jets.
 #include <orient/axis_angle.hpp>
 #include <orient/curves.hpp>
 
@@ -95,72 +95,71 @@ Result<InterpolatingSpline<T>> InterpolatingSpline<T>::create(std::span<const Qu
                                                               const SplineEnds<T>& ends) {
     using C = detail::Compute<T>;
     const std::size_t n = keys.size();
-    if (n < 2)
-        return Error{ErrorCode::invalid_argument, "a spline needs at least 2 keys, got " + std::to_string(n), 0, 0};
-    if (times.size() != n)
-        return Error{ErrorCode::invalid_argument,
-                     std::to_string(n) + " keys but " + std::to_string(times.size()) + " times", 0, 0};
     InterpolatingSpline s;
-    if (auto e = detail::check_times(times)) return *e;
-    if (auto e = detail::aligned_keys(keys, s.keys_)) return *e;
+    if (auto e = detail::check_keyed("a spline", keys, times, s.keys_)) return *e;
     for (const auto& w : {ends.start_velocity, ends.end_velocity})
         if (w && !std::isfinite(w->x + w->y + w->z))
             return Error{ErrorCode::invalid_argument, "end angular velocity is not finite", 0, 0};
     s.times_.assign(times.begin(), times.end());
 
-    // Relative rotation vectors r_i (|r| < π), segment lengths, Jacobians.
-    std::vector<V<C>> r(n - 1);
+    // Segment i is centred on the geodesic midpoint M_i of its two keys (the normalised sum of
+    // the aligned quaternions), in exponential coordinates that run from p0_i = log(M_i⁻¹ R_i)
+    // to p1_i = log(M_i⁻¹ R_{i+1}) = −p0_i. Centring on the midpoint rather than on the first key
+    // makes the construction the same read forwards or backwards in time (time reversal swaps p0
+    // and p1 and negates the velocities; every equation below maps onto itself).
+    std::vector<V<C>> p0(n - 1), p1(n - 1);
     std::vector<C> dt(n - 1);
-    std::vector<M<C>> J(n - 1), Jinv(n - 1);
+    std::vector<M<C>> J0(n - 1), J1(n - 1), Jinv0(n - 1), Jinv1(n - 1);
     for (std::size_t i = 0; i + 1 < n; ++i) {
-        const Quat<C> qa = Quat<C>::from_xyzw(C(s.keys_[i].x), C(s.keys_[i].y), C(s.keys_[i].z), C(s.keys_[i].w));
-        const Quat<C> qb =
-            Quat<C>::from_xyzw(C(s.keys_[i + 1].x), C(s.keys_[i + 1].y), C(s.keys_[i + 1].z), C(s.keys_[i + 1].w));
-        r[i] = to_rotation_vector(canonical(conjugate(qa) * qb)).vector;
-        if (!(norm(r[i]) < std::numbers::pi_v<C> * C(0.999)))
+        const Quat<C> qa = detail::widen<C>(s.keys_[i]), qb = detail::widen<C>(s.keys_[i + 1]);
+        if (!(norm(to_rotation_vector(canonical(conjugate(qa) * qb)).vector) < std::numbers::pi_v<C> * C(0.999)))
             return detail::key_error(i + 1, "turns by π or more from the previous key: the shorter way is undefined");
+        const Quat<C> mw = normalize(qa + qb);
+        const Quat<T> mid = normalize(Quat<T>::from_xyzw(T(mw.x), T(mw.y), T(mw.z), T(mw.w)));
+        s.mid_.push_back(mid);
+        const Quat<C> mc = detail::widen<C>(mid);
+        p0[i] = to_rotation_vector(canonical(conjugate(mc) * qa)).vector;
+        p1[i] = to_rotation_vector(canonical(conjugate(mc) * qb)).vector;
         dt[i] = C(s.times_[i + 1]) - C(s.times_[i]);
-        J[i] = jacobian(r[i]);
-        Jinv[i] = jacobian_inverse(r[i]);
+        J0[i] = jacobian(p0[i]), J1[i] = jacobian(p1[i]);
+        Jinv0[i] = jacobian_inverse(p0[i]), Jinv1[i] = jacobian_inverse(p1[i]);
     }
     const auto body = [&](std::size_t i, const Vec3<T>& w) {
-        const Quat<C> q = Quat<C>::from_xyzw(C(s.keys_[i].x), C(s.keys_[i].y), C(s.keys_[i].z), C(s.keys_[i].w));
-        return rotate(conjugate(q), V<C>{C(w.x), C(w.y), C(w.z)});
+        return rotate(conjugate(detail::widen<C>(s.keys_[i])), V<C>{C(w.x), C(w.y), C(w.z)});
     };
 
-    // Unknown body velocities ω_i. Row i of the block-tridiagonal system L_i ω_{i−1} + D_i ω_i
-    // + U_i ω_{i+1} = rhs_i: continuity of angular acceleration at inner keys, the end
-    // conditions in the first and last rows. The term c = (d/dt J) ṗ at segment ends depends
-    // on ω and is iterated.
-    std::vector<V<C>> w(n, V<C>{}), c(n - 1, V<C>{});
+    // Unknown body velocities ω_i; on segment i the cubic p has end slopes a_i = J(p0_i)⁻¹ ω_i
+    // and b_i = J(p1_i)⁻¹ ω_{i+1}, so its body angular accelerations at the two ends are
+    //   α_start_i = (6/h²) J(p0) d − (4/h) ω_i − (2/h) J(p0) J(p1)⁻¹ ω_{i+1} + c_start_i,
+    //   α_end_i   = −(6/h²) J(p1) d + (2/h) J(p1) J(p0)⁻¹ ω_i + (4/h) ω_{i+1} + c_end_i,
+    // with d = p1 − p0 and c = (d/dt J(p)) ṗ at the ends. Row i of the block-tridiagonal system
+    // L_i ω_{i−1} + D_i ω_i + U_i ω_{i+1} = rhs_i: α_end_{i−1} = α_start_i at inner keys, the end
+    // conditions in the first and last rows. The c terms are quadratic in ω and are iterated.
+    std::vector<V<C>> w(n, V<C>{}), c0(n - 1, V<C>{}), c1(n - 1, V<C>{});
     const bool fixed0 = ends.start_velocity.has_value(), fixed1 = ends.end_velocity.has_value();
     std::vector<M<C>> L(n), D(n), U(n);
     std::vector<V<C>> rhs(n);
     const M<C> I = M<C>::identity(), Z{};
     for (int iter = 0; iter < 100; ++iter) {
         for (std::size_t i = 0; i < n; ++i) {
-            L[i] = Z, U[i] = Z;
-            if (i == 0) {
-                if (fixed0) {
-                    D[i] = I, rhs[i] = body(0, *ends.start_velocity);
-                } else {  // natural: p̈_0(0) = 0
-                    D[i] = scaled(I, C(4) / dt[0]), U[i] = scaled(Jinv[0], C(2) / dt[0]);
-                    rhs[i] = (C(6) / (dt[0] * dt[0])) * r[0];
-                }
-            } else if (i + 1 == n) {
-                if (fixed1) {
-                    D[i] = I, rhs[i] = body(n - 1, *ends.end_velocity);
-                } else {  // natural: J p̈(Δ) + c = 0
-                    const C h = dt[i - 1];
-                    L[i] = scaled(J[i - 1], C(2) / h), D[i] = scaled(I, C(4) / h);
-                    rhs[i] = (C(6) / (h * h)) * r[i - 1] - c[i - 1];
-                }
-            } else {
-                const C h0 = dt[i - 1], h1 = dt[i];
-                L[i] = scaled(J[i - 1], C(2) / h0);
-                D[i] = scaled(I, C(4) / h0 + C(4) / h1);
-                U[i] = scaled(Jinv[i], C(2) / h1);
-                rhs[i] = (C(6) / (h0 * h0)) * r[i - 1] + (C(6) / (h1 * h1)) * r[i] - c[i - 1];
+            L[i] = Z, U[i] = Z, D[i] = Z, rhs[i] = V<C>{};
+            if (i > 0) {  // the end of segment i − 1
+                const std::size_t k = i - 1;
+                const C h = dt[k];
+                L[i] = scaled(J1[k] * Jinv0[k], C(2) / h);
+                D[i] = scaled(I, C(4) / h);
+                rhs[i] = (C(6) / (h * h)) * (J1[k] * (p1[k] - p0[k])) - c1[k];
+            }
+            if (i + 1 < n) {  // the start of segment i
+                const C h = dt[i];
+                U[i] = scaled(J0[i] * Jinv1[i], C(2) / h);
+                D[i] = plus(D[i], scaled(I, C(4) / h));
+                rhs[i] = rhs[i] + (C(6) / (h * h)) * (J0[i] * (p1[i] - p0[i])) + c0[i];
+            }
+            // Natural ends (α = 0 there) are the one-sided rows above; given velocities replace them.
+            if ((i == 0 && fixed0) || (i + 1 == n && fixed1)) {
+                L[i] = Z, U[i] = Z, D[i] = I;
+                rhs[i] = body(i, i == 0 ? *ends.start_velocity : *ends.end_velocity);
             }
         }
         // Block Thomas algorithm.
@@ -180,17 +179,19 @@ Result<InterpolatingSpline<T>> InterpolatingSpline<T>::create(std::span<const Qu
         C change = 0, scale = 1;
         for (std::size_t i = 0; i < n; ++i) change = std::max(change, norm(next[i] - w[i])), scale = std::max(scale, norm(next[i]));
         w = next;
-        for (std::size_t i = 0; i + 1 < n; ++i) c[i] = jacobian_rate_times(r[i], Jinv[i] * w[i + 1]);
+        for (std::size_t i = 0; i + 1 < n; ++i) {
+            c0[i] = jacobian_rate_times(p0[i], Jinv0[i] * w[i]);
+            c1[i] = jacobian_rate_times(p1[i], Jinv1[i] * w[i + 1]);
+        }
         if (!std::isfinite(change)) return Error{ErrorCode::invalid_argument, "the spline equations have no solution", 0, 0};
         if (change <= C(8) * std::numeric_limits<C>::epsilon() * scale && iter > 0) break;
     }
-    // Per segment: p(s) = a s + e s² + f s³ with a = ω_i, b = J⁻¹ ω_{i+1}.
+    // Per segment, the cubic in Hermite form over u ∈ [0, 1]: its end values p0, p1 and end
+    // slopes in u, h·a and h·b (the basis is exactly 1 and 0 at the ends, so the keys are hit
+    // to the rounding of Exp).
     for (std::size_t i = 0; i + 1 < n; ++i) {
-        const C h = dt[i];
-        const V<C> a = w[i], b = Jinv[i] * w[i + 1];
-        const V<C> e = (C(3) / (h * h)) * r[i] - (C(2) * a + b) / h;
-        const V<C> f = (C(-2) / (h * h * h)) * r[i] + (a + b) / (h * h);
-        for (const V<C>& v : {a, e, f}) s.coef_.push_back(Vec3<T>{T(v.x), T(v.y), T(v.z)});
+        const V<C> ha = dt[i] * (Jinv0[i] * w[i]), hb = dt[i] * (Jinv1[i] * w[i + 1]);
+        for (const V<C>& v : {p0[i], p1[i], ha, hb}) s.coef_.push_back(Vec3<T>{T(v.x), T(v.y), T(v.z)});
     }
     return s;
 }
@@ -200,18 +201,18 @@ CurvePoint<T> InterpolatingSpline<T>::evaluate(T t, std::size_t& cursor) const n
     using C = detail::Compute<T>;
     using J = detail::Jet<C>;
     const std::size_t i = detail::find_segment(times_, t, cursor);
-    const C sloc = std::isnan(t) ? C(t) : C(std::clamp(t, times_.front(), times_.back())) - C(times_[i]);
-    const J s = J::variable(sloc);
-    const J s2 = s * s, s3 = s2 * s;
-    const Vec3<T>& a = coef_[3 * i];
-    const Vec3<T>& e = coef_[3 * i + 1];
-    const Vec3<T>& f = coef_[3 * i + 2];
-    const J p[3] = {C(a.x) * s + C(e.x) * s2 + C(f.x) * s3, C(a.y) * s + C(e.y) * s2 + C(f.y) * s3,
-                    C(a.z) * s + C(e.z) * s2 + C(f.z) * s3};
-    const Quat<T>& k = keys_[i];
-    const auto q = detail::QuatJet<C>::constant(Quat<C>::from_xyzw(C(k.x), C(k.y), C(k.z), C(k.w))) *
-                   detail::exp_rotation_vector(p);
-    return detail::curve_point<T>(q, C(1));
+    const C h = C(times_[i + 1]) - C(times_[i]);
+    const C uloc = std::isnan(t) ? C(t) : (C(std::clamp(t, times_.front(), times_.back())) - C(times_[i])) / h;
+    const J u = J::variable(uloc), one = J::constant(C(1));
+    const J u2 = u * u, u3 = u2 * u;
+    const J basis[4] = {C(2) * u3 - C(3) * u2 + one, C(3) * u2 - C(2) * u3, u3 - C(2) * u2 + u, u3 - u2};
+    const Vec3<T>* k = &coef_[4 * i];  // p0, p1, h·a, h·b
+    const auto poly = [&](T Vec3<T>::*c) {
+        return C(k[0].*c) * basis[0] + C(k[1].*c) * basis[1] + C(k[2].*c) * basis[2] + C(k[3].*c) * basis[3];
+    };
+    const J p[3] = {poly(&Vec3<T>::x), poly(&Vec3<T>::y), poly(&Vec3<T>::z)};
+    const auto q = detail::QuatJet<C>::constant(detail::widen<C>(mid_[i])) * detail::exp_rotation_vector(p);
+    return detail::curve_point<T>(q, C(1) / h);
 }
 
 template class InterpolatingSpline<float>;

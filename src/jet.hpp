@@ -8,7 +8,11 @@
 #include <orient/curves.hpp>
 #include <orient/quat.hpp>
 
+#include "numeric.hpp"
+
 #include <cmath>
+#include <span>
+#include <vector>
 
 namespace orient::detail {
 
@@ -146,6 +150,25 @@ QuatJet<C> slerp(const QuatJet<C>& a, const QuatJet<C>& b, const Jet<C>& h) {
     const Jet<C> s = sinc(omega);
     const Jet<C> wa = u * sinc(u * omega) / s, wb = h * sinc(h * omega) / s;
     return wa * a + wb * b;
+}
+
+// de Casteljau's algorithm with slerp in place of lerp (Shoemake 1985) on `controls` at
+// parameter u, as a jet in u. No allocation up to degree 7.
+template <class C, std::floating_point T>
+QuatJet<C> de_casteljau(std::span<const Quat<T>> controls, C u) {
+    constexpr std::size_t inline_size = 8;
+    QuatJet<C> buffer[inline_size];
+    std::vector<QuatJet<C>> heap;
+    QuatJet<C>* p = buffer;
+    if (controls.size() > inline_size) {
+        heap.resize(controls.size());
+        p = heap.data();
+    }
+    for (std::size_t k = 0; k < controls.size(); ++k) p[k] = QuatJet<C>::constant(widen<C>(controls[k]));
+    const auto h = Jet<C>::variable(u);
+    for (std::size_t level = controls.size() - 1; level > 0; --level)
+        for (std::size_t k = 0; k < level; ++k) p[k] = slerp(p[k], p[k + 1], h);
+    return p[0];
 }
 
 }  // namespace orient::detail

@@ -45,4 +45,19 @@ std::optional<Error> aligned_keys(std::span<const Quat<T>> in, std::vector<Quat<
     return std::nullopt;
 }
 
+/// At least 2 keys with as many times, strictly increasing, and the keys normalised and aligned
+/// into `aligned`; or the error (`what` names the curve: "squad needs at least 2 keys").
+template <std::floating_point T>
+std::optional<Error> check_keyed(const char* what, std::span<const Quat<T>> keys, std::span<const T> times,
+                                 std::vector<Quat<T>>& aligned) {
+    if (keys.size() < 2)
+        return Error{ErrorCode::invalid_argument,
+                     std::string(what) + " needs at least 2 keys, got " + std::to_string(keys.size()), 0, 0};
+    if (times.size() != keys.size())
+        return Error{ErrorCode::invalid_argument,
+                     std::to_string(keys.size()) + " keys but " + std::to_string(times.size()) + " times", 0, 0};
+    if (auto e = check_times(times)) return e;
+    return aligned_keys(keys, aligned);
+}
+
 }  // namespace orient::detail

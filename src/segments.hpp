@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstddef>
+#include <utility>
 #include <vector>
 
 namespace orient::detail {
@@ -26,6 +27,24 @@ std::size_t find_segment(const std::vector<T>& times, T t, std::size_t& cursor) 
     std::size_t i = static_cast<std::size_t>(std::upper_bound(times.begin(), times.end(), tc) - times.begin());
     i = i == 0 ? 0 : std::min(i - 1, n - 1);
     return cursor = i;
+}
+
+/// The segment of t (clamped into the knots' range) and the fraction u ∈ [0, 1] of the way
+/// through it, computed in C; NaN gives segment 0 and u NaN.
+template <class C, class T>
+std::pair<std::size_t, C> locate(const std::vector<T>& times, T t, std::size_t& cursor) {
+    const std::size_t i = find_segment(times, t, cursor);
+    if (std::isnan(t)) return {0, C(t)};
+    const C tc = std::clamp(C(t), C(times.front()), C(times.back()));
+    return {i, (tc - C(times[i])) / (C(times[i + 1]) - C(times[i]))};
+}
+
+/// The n knot times t0, t0 + dt, t0 + 2 dt, …
+template <class T>
+std::vector<T> uniform_times(T t0, T dt, std::size_t n) {
+    std::vector<T> t(n);
+    for (std::size_t i = 0; i < n; ++i) t[i] = t0 + T(i) * dt;
+    return t;
 }
 
 }  // namespace orient::detail

@@ -40,12 +40,11 @@ Result<RotationTrack<T>> RotationTrack<T>::create(std::span<const T> times, std:
         return result.ok() ? std::nullopt : std::optional<Error>(result.error());
     };
     std::optional<Error> e;
-    // Squad and the Bézier spline run on the key index as parameter; evaluate maps time to it.
     if (mode == Interpolation::squad) {
-        auto c = Squad<T>::create(r.keys_);
+        auto c = Squad<T>::create(r.keys_, r.times_);
         if (!(e = pass(c))) r.squad_ = std::move(c).value();
     } else if (mode == Interpolation::bezier) {
-        auto c = BezierSpline<T>::create(r.keys_);
+        auto c = BezierSpline<T>::create(r.keys_, r.times_);
         if (!(e = pass(c))) r.bezier_ = std::move(c).value();
     } else if (mode == Interpolation::spline) {
         auto c = InterpolatingSpline<T>::create(r.keys_, r.times_);
@@ -111,15 +110,8 @@ CurvePoint<T> RotationTrack<T>::evaluate(T t, std::size_t& cursor) const noexcep
             p = detail::curve_point<T>(J::constant(C(1)) / detail::sqrt(dot(l, l)) * l, C(1) / dt);
             break;
         }
-        case Interpolation::squad:
-        case Interpolation::bezier: {
-            // Parameter = key index + u; derivatives per unit parameter → per unit time.
-            const T s = T(i) + T(u);
-            p = squad_ ? squad_->evaluate(s) : bezier_->evaluate(s);
-            p.angular_velocity = T(C(1) / dt) * p.angular_velocity;
-            p.angular_acceleration = T(C(1) / (dt * dt)) * p.angular_acceleration;
-            break;
-        }
+        case Interpolation::squad: p = squad_->evaluate(t, cursor); break;
+        case Interpolation::bezier: p = bezier_->evaluate(t, cursor); break;
         case Interpolation::spline: p = spline_->evaluate(t, cursor); break;
         case Interpolation::hermite: p = hermite_->evaluate(t, cursor); break;
     }

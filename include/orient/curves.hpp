@@ -2,8 +2,9 @@
 /// \file curves.hpp
 /// Smooth curves of orientations, built once from control rotations and evaluated many times.
 /// Each evaluation gives the rotation with its angular velocity and acceleration, in
-/// closed form. (More curves — Bézier, squad, interpolating splines, Hermite — and keyframe
-/// tracks follow.)
+/// closed form. The curves keyed at arbitrary times also take a cursor in `evaluate(t, cursor)`
+/// (start it at 0): it remembers the segment between calls, so samples moving forward cost
+/// O(1) and random access O(log n).
 
 #include <orient/quat.hpp>
 #include <orient/result.hpp>
@@ -46,6 +47,23 @@ public:
 
 private:
     [[nodiscard]] const Curve& self() const noexcept { return static_cast<const Curve&>(*this); }
+};
+
+/// What every curve through keys at given times offers besides `evaluate(t, cursor)`: its time
+/// range and segments, and `evaluate(t)` without a cursor (an O(log n) lookup).
+template <class Curve, std::floating_point T>
+class KeyedCurve : public CurveAccessors<Curve, T> {
+public:
+    [[nodiscard]] std::size_t segments() const noexcept { return times_.size() - 1; }
+    [[nodiscard]] T start_time() const noexcept { return times_.front(); }
+    [[nodiscard]] T end_time() const noexcept { return times_.back(); }
+    [[nodiscard]] CurvePoint<T> evaluate(T t) const noexcept {
+        std::size_t cursor = 0;
+        return static_cast<const Curve&>(*this).evaluate(t, cursor);
+    }
+
+protected:
+    std::vector<T> times_;  // at least two, strictly increasing
 };
 
 /// Cumulative cubic B-spline on the unit quaternions (Kim, Kim & Shin, "A general
@@ -103,85 +121,85 @@ private:
     T t0_ = T(0), t1_ = T(1);
 };
 
-/// Smooth interpolation through keys at uniform times `t0 + i·dt` by cubic Bézier segments on
-/// the unit quaternions (Shoemake 1985): segment i is the Bézier curve `q_i, a_i, b_{i+1},
-/// q_{i+1}` with the inner controls built from the neighbouring keys — `a_i` is a third of the
-/// way from `q_i` towards the bisector of `q_{i+1}` and the reflection of `q_{i−1}` through
-/// `q_i`, and `b_i` is `a_i` reflected through `q_i` — so that the curve passes through every
-/// key with a continuous tangent (C¹). At the two end keys the inner control lies a third of
-/// the way towards the neighbour. Keys are flipped to the short way; times are clamped.
+/// Smooth interpolation through keys by cubic Bézier segments on the unit quaternions
+/// (Shoemake 1985): segment i is the Bézier curve `q_i, a_i, b_{i+1}, q_{i+1}` with the inner
+/// controls built from the neighbouring keys — `a_i` is a third of the way from `q_i` towards
+/// the bisector of `q_{i+1}` and the reflection of `q_{i−1}` through `q_i`, and `b_i` is `a_i`
+/// reflected through `q_i` — so that the curve passes through every key with a continuous
+/// tangent (C¹). At the two end keys the inner control lies a third of the way towards the
+/// neighbour. For unevenly spaced times the tangent at a key is taken per unit time over the
+/// mean of its two intervals, and each leg scaled to its segment, so the angular velocity stays
+/// continuous in time (for even spacing this is Shoemake's construction exactly). Keys are
+/// flipped to the short way; times outside are clamped.
 template <std::floating_point T>
-class BezierSpline : public CurveAccessors<BezierSpline<T>, T> {
+class BezierSpline : public KeyedCurve<BezierSpline<T>, T> {
 public:
-    /// At least 2 keys, each finite and non-zero (normalised here); `dt` positive, `t0` finite.
+    /// Keys at times `t0 + i·dt`: at least 2 keys, each finite and non-zero (normalised here);
+    /// `dt` positive, `t0` finite.
     static Result<BezierSpline> create(std::span<const Quat<T>> keys, T t0 = T(0), T dt = T(1));
+    /// Keys at the given times (as many, finite, strictly increasing). Errors name the key.
+    static Result<BezierSpline> create(std::span<const Quat<T>> keys, std::span<const T> times);
 
-    [[nodiscard]] std::size_t segments() const noexcept { return controls_.size() / 4; }
-    [[nodiscard]] T start_time() const noexcept { return t0_; }
-    [[nodiscard]] T end_time() const noexcept { return t0_ + T(segments()) * dt_; }
-    [[nodiscard]] CurvePoint<T> evaluate(T t) const noexcept;
+    [[nodiscard]] CurvePoint<T> evaluate(T t, std::size_t& cursor) const noexcept;
+    using KeyedCurve<BezierSpline<T>, T>::evaluate;
 
 private:
     BezierSpline() = default;
+    using KeyedCurve<BezierSpline<T>, T>::times_;
     std::vector<Quat<T>> controls_;  // four per segment
-    T t0_ = T(0), dt_ = T(1);
 };
 
-/// Squad through keys at uniform times `t0 + i·dt` (Shoemake, "Quaternion calculus and fast
-/// animation", SIGGRAPH course notes, 1987): on segment i,
-/// `slerp(slerp(q_i, q_{i+1}, h), slerp(s_i, s_{i+1}, h), 2h(1 − h))` with the inner points
-/// `s_i = q_i exp(−(log(q_i⁻¹ q_{i+1}) + log(q_i⁻¹ q_{i−1}))/4)` (`s = q` at the ends). Passes
-/// through every key, C¹ (angular velocity continuous at the keys, acceleration not). Keys
-/// are flipped to the short way at build time. Times outside the range are clamped.
+/// Squad through keys (Shoemake, "Quaternion calculus and fast animation", SIGGRAPH course
+/// notes, 1987): on segment i, `slerp(slerp(q_i, q_{i+1}, h), slerp(s_i, s_{i+1}, h), 2h(1 − h))`
+/// with the inner points `s_i = q_i exp(−(h₀ L₊ + h₁ L₋) / (2 (h₀ + h₁)))`, where
+/// `L± = log(q_i⁻¹ q_{i±1})` and h₀, h₁ are the intervals before and after key i (`s = q` at the
+/// ends). For even spacing that is Shoemake's `−(L₊ + L₋)/4`; for uneven spacing the weights make
+/// the angular velocity continuous in time. Passes through every key, C¹ (angular velocity
+/// continuous at the keys, acceleration not). Keys are flipped to the short way at build time.
+/// Times outside the range are clamped.
 template <std::floating_point T>
-class Squad : public CurveAccessors<Squad<T>, T> {
+class Squad : public KeyedCurve<Squad<T>, T> {
 public:
-    /// At least 2 keys, each finite and non-zero (normalised here); `dt` positive, `t0` finite.
+    /// Keys at times `t0 + i·dt`: at least 2 keys, each finite and non-zero (normalised here);
+    /// `dt` positive, `t0` finite.
     static Result<Squad> create(std::span<const Quat<T>> keys, T t0 = T(0), T dt = T(1));
+    /// Keys at the given times (as many, finite, strictly increasing). Errors name the key.
+    static Result<Squad> create(std::span<const Quat<T>> keys, std::span<const T> times);
 
-    [[nodiscard]] std::size_t segments() const noexcept { return keys_.size() - 1; }
-    [[nodiscard]] T start_time() const noexcept { return t0_; }
-    [[nodiscard]] T end_time() const noexcept { return t0_ + T(segments()) * dt_; }
-    [[nodiscard]] CurvePoint<T> evaluate(T t) const noexcept;
+    [[nodiscard]] CurvePoint<T> evaluate(T t, std::size_t& cursor) const noexcept;
+    using KeyedCurve<Squad<T>, T>::evaluate;
 
 private:
     Squad() = default;
+    using KeyedCurve<Squad<T>, T>::times_;
     std::vector<Quat<T>> keys_, inner_;
-    T t0_ = T(0), dt_ = T(1);
 };
 
 /// Hermite interpolation through keys at strictly increasing times with a given angular
-/// velocity (world frame) at every key: on each segment the cumulative Hermite form of Kim,
-/// Kim & Shin (1995), `q_i exp(β̃1(u) Ω1) exp(β̃2(u) Ω2) exp(β̃3(u) Ω3)` with
-/// β̃1 = 1 − (1 − u)³, β̃2 = 3u² − 2u³, β̃3 = u³, the end terms Ω1, Ω3 set by the body-frame
-/// velocities at the two keys (times the segment length over 6) and the middle one so that the
-/// segment ends on the next key. Passes through every key with exactly the given angular
-/// velocity there (C¹). Keys are flipped to the short way; times outside are clamped.
+/// velocity (world frame) at every key: each segment is a cubic Bézier curve on S³ evaluated by
+/// de Casteljau with slerp (Shoemake 1985), `q_i, q_i exp(ω̂_i Δ/6), q_{i+1} exp(−ω̂_{i+1} Δ/6),
+/// q_{i+1}` with ω̂ the body-frame velocities (pure quaternions) and Δ the segment's length — the
+/// construction that makes a Bézier curve's end tangents the given ones. Passes through every
+/// key with exactly the given angular velocity there (C¹); symmetric in time (the keys read
+/// backwards with negated velocities give the same curve backwards). Keys are flipped to the
+/// short way; times outside are clamped.
 template <std::floating_point T>
-class HermiteSpline : public CurveAccessors<HermiteSpline<T>, T> {
+class HermiteSpline : public KeyedCurve<HermiteSpline<T>, T> {
 public:
     /// Validates and builds: at least 2 keys, as many times and velocities, times finite and
-    /// strictly increasing, keys finite and non-zero (normalised here), velocities finite. The
-    /// error names the offending key.
+    /// strictly increasing, keys finite and non-zero (normalised here), velocities finite and
+    /// turning by less than 2π in a third of each adjacent segment. The error names the
+    /// offending key.
     static Result<HermiteSpline> create(std::span<const Quat<T>> keys, std::span<const T> times,
                                         std::span<const Vec3<T>> angular_velocities);
 
-    [[nodiscard]] std::size_t segments() const noexcept { return times_.size() - 1; }
-    [[nodiscard]] T start_time() const noexcept { return times_.front(); }
-    [[nodiscard]] T end_time() const noexcept { return times_.back(); }
-    /// As `evaluate(t)`, with `cursor` remembering the segment between calls: O(1) per sample
-    /// when times move forward, O(log n) otherwise. Start a cursor at 0.
     [[nodiscard]] CurvePoint<T> evaluate(T t, std::size_t& cursor) const noexcept;
-    [[nodiscard]] CurvePoint<T> evaluate(T t) const noexcept {
-        std::size_t cursor = 0;
-        return evaluate(t, cursor);
-    }
+    using KeyedCurve<HermiteSpline<T>, T>::evaluate;
 
 private:
     HermiteSpline() = default;
-    std::vector<Quat<T>> keys_;
-    std::vector<T> times_;
-    std::vector<Quat<T>> omega_;  // three pure quaternions (Ω1, Ω2, Ω3) per segment
+    using KeyedCurve<HermiteSpline<T>, T>::times_;
+    std::vector<Quat<T>> controls_;  // four Bézier controls per segment
 };
 
 /// A glTF 2.0 CUBICSPLINE rotation track, exactly as the specification defines it (glTF 2.0,
@@ -192,27 +210,22 @@ private:
 /// is normalised. No hemisphere flipping (the file's values are taken as they are); the first
 /// in-tangent and the last out-tangent are unused, as in the specification.
 template <std::floating_point T>
-class GltfCubicSpline : public CurveAccessors<GltfCubicSpline<T>, T> {
+class GltfCubicSpline : public KeyedCurve<GltfCubicSpline<T>, T> {
 public:
     /// `in_tangents`, `values`, `out_tangents` and `times` all of one length ≥ 2; times finite
     /// and strictly increasing; values finite and non-zero; tangents finite.
     static Result<GltfCubicSpline> create(std::span<const T> times, std::span<const Quat<T>> in_tangents,
                                           std::span<const Quat<T>> values, std::span<const Quat<T>> out_tangents);
 
-    [[nodiscard]] T start_time() const noexcept { return times_.front(); }
-    [[nodiscard]] T end_time() const noexcept { return times_.back(); }
     /// The normalised polynomial and its exact derivatives. Where the polynomial passes
     /// through zero (possible only with tangents far out of scale with the values) the result
-    /// is NaN. With a `cursor`, as for `HermiteSpline`.
+    /// is NaN.
     [[nodiscard]] CurvePoint<T> evaluate(T t, std::size_t& cursor) const noexcept;
-    [[nodiscard]] CurvePoint<T> evaluate(T t) const noexcept {
-        std::size_t cursor = 0;
-        return evaluate(t, cursor);
-    }
+    using KeyedCurve<GltfCubicSpline<T>, T>::evaluate;
 
 private:
     GltfCubicSpline() = default;
-    std::vector<T> times_;
+    using KeyedCurve<GltfCubicSpline<T>, T>::times_;
     std::vector<Quat<T>> in_, values_, out_;
 };
 
@@ -226,36 +239,31 @@ struct SplineEnds {
 
 /// A C² interpolating spline through keys at strictly increasing, non-uniform times, in the
 /// spirit of scipy's `RotationSpline` but with end conditions the caller chooses. On segment i,
-/// `R(t) = R_i Exp(p_i(t − t_i))` with p_i a cubic vector polynomial from 0 to the rotation
-/// vector of `R_i⁻¹ R_{i+1}`; its end slopes are set by the body-frame angular velocities at the
-/// keys, which are solved for so that the angular acceleration is continuous at every inner
-/// key (a block-tridiagonal linear system, iterated to convergence on the one term that is
-/// quadratic in the velocities). Passes through every key (C² everywhere). Consecutive keys
-/// must be less than π apart. Keys are flipped to the short way; times outside are clamped.
+/// `R(t) = M_i Exp(p_i(t − t_i))` with M_i the geodesic midpoint of `R_i` and `R_{i+1}` and p_i
+/// a cubic vector polynomial from the rotation vector of `M_i⁻¹ R_i` to that of `M_i⁻¹ R_{i+1}`;
+/// its end slopes are set by the body-frame angular velocities at the keys, which are solved
+/// for so that the angular acceleration is continuous at every inner key (a block-tridiagonal
+/// linear system, iterated to convergence on the one term that is quadratic in the
+/// velocities). Passes through every key (C² everywhere). Centring each segment on its
+/// midpoint makes the spline symmetric in time: the keys read backwards give the same curve
+/// backwards. Consecutive keys must be less than π apart. Keys are flipped to the short way;
+/// times outside are clamped.
 template <std::floating_point T>
-class InterpolatingSpline : public CurveAccessors<InterpolatingSpline<T>, T> {
+class InterpolatingSpline : public KeyedCurve<InterpolatingSpline<T>, T> {
 public:
     /// At least 2 keys with as many times (finite, strictly increasing); keys finite and
     /// non-zero (normalised here); given end velocities finite. Errors name the offending key.
     static Result<InterpolatingSpline> create(std::span<const Quat<T>> keys, std::span<const T> times,
                                               const SplineEnds<T>& ends = {});
 
-    [[nodiscard]] std::size_t segments() const noexcept { return times_.size() - 1; }
-    [[nodiscard]] T start_time() const noexcept { return times_.front(); }
-    [[nodiscard]] T end_time() const noexcept { return times_.back(); }
-    /// As `evaluate(t)`, with `cursor` remembering the segment between calls: O(1) per sample
-    /// when times move forward, O(log n) otherwise. Start a cursor at 0.
     [[nodiscard]] CurvePoint<T> evaluate(T t, std::size_t& cursor) const noexcept;
-    [[nodiscard]] CurvePoint<T> evaluate(T t) const noexcept {
-        std::size_t cursor = 0;
-        return evaluate(t, cursor);
-    }
+    using KeyedCurve<InterpolatingSpline<T>, T>::evaluate;
 
 private:
     InterpolatingSpline() = default;
-    std::vector<Quat<T>> keys_;
-    std::vector<T> times_;
-    std::vector<Vec3<T>> coef_;  // per segment: the s, s², s³ coefficients of p_i
+    using KeyedCurve<InterpolatingSpline<T>, T>::times_;
+    std::vector<Quat<T>> keys_, mid_;  // mid_: the segments' geodesic midpoints M_i
+    std::vector<Vec3<T>> coef_;  // per segment: p_i's end values and end slopes (Hermite form)
 };
 
 }  // namespace orient

@@ -19,8 +19,8 @@ enum class Interpolation : unsigned char {
     step,     ///< the earlier key until the next one (angular velocity 0)
     linear,   ///< slerp: constant angular velocity on each segment
     nlerp,    ///< normalised lerp (cheaper, speed varies within a segment)
-    squad,    ///< Shoemake's squad, C¹ for evenly spaced keys
-    bezier,   ///< cubic Bézier segments through the keys (Shoemake), C¹ for evenly spaced keys
+    squad,    ///< Shoemake's squad, weighted for uneven spacing; C¹
+    bezier,   ///< cubic Bézier segments through the keys (Shoemake), tangents per unit time; C¹
     spline,   ///< the C² interpolating spline (natural ends), any spacing
     hermite,  ///< Hermite with the given angular velocity (world frame) at every key, C¹
 };

@@ -167,6 +167,48 @@ TYPED_TEST(CurveTest, SquadPassesThroughKeysAndIsC1) {
     EXPECT_FALSE(BezierCurve<T>::create(keys, T(1), T(1)).ok());
 }
 
+// Unevenly spaced keys: squad and the Bézier spline stay C¹ in time (the velocity is the same
+// on both sides of every key), hit the keys, and their derivatives are exact.
+TYPED_TEST(CurveTest, SquadAndBezierSplineAreC1InTimeForUnevenKeys) {
+    using T = TypeParam;
+    test::Random rng(107);
+    for (int n = 0; n < 10; ++n) {
+        const auto keys = random_controls<T>(rng, 3 + std::size_t(n % 5), 1.2);
+        std::vector<T> times{T(rng.uniform(-1, 1))};
+        while (times.size() < keys.size()) times.push_back(times.back() + T(rng.uniform(0.2, 2.5)));
+        const auto squad = Squad<T>::create(keys, times);
+        const auto bezier = BezierSpline<T>::create(keys, times);
+        ASSERT_TRUE(squad.ok() && bezier.ok());
+        const T d = sizeof(T) == 4 ? T(1e-3) : T(1e-7);
+        const auto c1 = [&](const auto& curve, const char* name) {
+            for (std::size_t i = 0; i < keys.size(); ++i)
+                EXPECT_LE(test::quat_diff(curve.value(times[i]), normalize(keys[i])), 4 * eps<T>) << name << " key " << i;
+            for (std::size_t k = 1; k + 1 < keys.size(); ++k) {
+                const auto l = curve.evaluate(times[k] - d), r = curve.evaluate(times[k] + d);
+                // Either side differs from the key's velocity by at most |α| d; a jump would be O(1).
+                const T bound = 4 * d * std::max({T(1), norm(l.angular_acceleration), norm(r.angular_acceleration)});
+                EXPECT_LT(vdiff(l.angular_velocity, r.angular_velocity), bound) << name << " key " << k;
+            }
+            check_derivatives(curve, rng, times);
+        };
+        c1(*squad, "squad");
+        c1(*bezier, "bezier spline");
+        // Even spacing given as times is the uniform construction.
+        std::vector<T> even;
+        for (std::size_t i = 0; i < keys.size(); ++i) even.push_back(T(0.5) * T(i));
+        const auto su = *Squad<T>::create(keys, T(0), T(0.5)), st = *Squad<T>::create(keys, even);
+        const auto bu = *BezierSpline<T>::create(keys, T(0), T(0.5)), bt = *BezierSpline<T>::create(keys, even);
+        for (T t = 0; t <= even.back(); t += T(0.07)) {
+            EXPECT_LE(test::quat_diff(su.value(t), st.value(t)), 8 * eps<T>);
+            EXPECT_LE(test::quat_diff(bu.value(t), bt.value(t)), 8 * eps<T>);
+        }
+    }
+    const std::vector<Quat<T>> two{Quat<T>::identity(), Quat<T>::identity()};
+    const std::vector<T> same{T(1), T(1)}, one{T(1)};
+    EXPECT_NE(Squad<T>::create(two, same).error().message.find("key 1"), std::string::npos);
+    EXPECT_FALSE(BezierSpline<T>::create(two, one).ok());
+}
+
 TYPED_TEST(CurveTest, BSplineDerivativesMatchFiniteDifferences) {
     using T = TypeParam;
     test::Random rng(100);
@@ -465,17 +507,15 @@ TYPED_TEST(CurveTest, TimeReversalAndRightInvariance) {
         std::vector<Quat<T>> right;
         for (const auto& k : keys) right.push_back(k * r);
         const T len = times.back();
-        // `reversible`: the curve through the reversed keys is the reversed curve (up to rounding).
-        const auto check = [&](const char* name, auto&& fwd, auto&& back, auto&& rot, T span, bool reversible) {
+        const auto check = [&](const char* name, auto&& fwd, auto&& back, auto&& rot, T span) {
             for (int k = 0; k < 24; ++k) {
                 const T t = span * (T(k) + T(0.37)) / T(24);  // off the knots, where α may jump
                 const auto p = fwd(t);
-                // Time reversal: same rotations, opposite angular velocity, same acceleration.
-                if (reversible) {
-                    EXPECT_LT(angular_distance(back(span - t).rotation, p.rotation), tol) << name << " t " << t;
-                    EXPECT_LT(norm(back(span - t).angular_velocity + p.angular_velocity), tol * 10) << name;
-                    EXPECT_LT(norm(back(span - t).angular_acceleration - p.angular_acceleration), tol * 100) << name;
-                }
+                // Time reversal: the curve through the reversed keys is this curve backwards — same
+                // rotations, opposite angular velocity, same acceleration.
+                EXPECT_LT(angular_distance(back(span - t).rotation, p.rotation), tol) << name << " t " << t;
+                EXPECT_LT(norm(back(span - t).angular_velocity + p.angular_velocity), tol * 10) << name;
+                EXPECT_LT(norm(back(span - t).angular_acceleration - p.angular_acceleration), tol * 100) << name;
                 // Right-invariance: keys·r gives curve·r, with the same world angular velocity.
                 EXPECT_LT(angular_distance(rot(t).rotation, p.rotation * r), tol) << name;
                 EXPECT_LT(norm(rot(t).angular_velocity - p.angular_velocity), tol * 10) << name;
@@ -484,34 +524,31 @@ TYPED_TEST(CurveTest, TimeReversalAndRightInvariance) {
         {
             const auto f = *Squad<T>::create(keys), b = *Squad<T>::create(rk), g = *Squad<T>::create(right);
             check("squad", [&](T t) { return f.evaluate(t); }, [&](T t) { return b.evaluate(t); },
-                  [&](T t) { return g.evaluate(t); }, T(count - 1), true);
+                  [&](T t) { return g.evaluate(t); }, T(count - 1));
         }
         {
             const auto f = *BezierSpline<T>::create(keys), b = *BezierSpline<T>::create(rk),
                        g = *BezierSpline<T>::create(right);
             check("bezier spline", [&](T t) { return f.evaluate(t); }, [&](T t) { return b.evaluate(t); },
-                  [&](T t) { return g.evaluate(t); }, T(count - 1), true);
+                  [&](T t) { return g.evaluate(t); }, T(count - 1));
         }
         {
             const auto f = *BezierCurve<T>::create(keys), b = *BezierCurve<T>::create(rk),
                        g = *BezierCurve<T>::create(right);
             check("bezier curve", [&](T t) { return f.evaluate(t); }, [&](T t) { return b.evaluate(t); },
-                  [&](T t) { return g.evaluate(t); }, T(1), true);
+                  [&](T t) { return g.evaluate(t); }, T(1));
         }
         {
             const auto f = *InterpolatingSpline<T>::create(keys, times), b = *InterpolatingSpline<T>::create(rk, rt),
                        g = *InterpolatingSpline<T>::create(right, times);
-            // Exponential coordinates centred on each segment's first key: not reversal-symmetric
-            // (up to ~3e-2 rad for keys 1.3 rad apart; docs/interpolation.md). Nor is the
-            // cumulative Hermite form. Right-invariance holds for both.
             check("C2 spline", [&](T t) { return f.evaluate(t); }, [&](T t) { return b.evaluate(t); },
-                  [&](T t) { return g.evaluate(t); }, len, false);
+                  [&](T t) { return g.evaluate(t); }, len);
         }
         {
             const auto f = *HermiteSpline<T>::create(keys, times, vel), b = *HermiteSpline<T>::create(rk, rt, rv),
                        g = *HermiteSpline<T>::create(right, times, vel);
             check("hermite", [&](T t) { return f.evaluate(t); }, [&](T t) { return b.evaluate(t); },
-                  [&](T t) { return g.evaluate(t); }, len, false);
+                  [&](T t) { return g.evaluate(t); }, len);
         }
     }
 }

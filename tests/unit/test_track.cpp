@@ -66,6 +66,12 @@ TYPED_TEST(TrackTest, EveryModePassesThroughItsKeysAndMatchesItsCurve) {
             case Interpolation::hermite:
                 EXPECT_LT(angular_distance(tr->sample(mid), HermiteSpline<T>::create(k.keys, k.times, k.vel)->value(mid)), tol);
                 break;
+            case Interpolation::squad:
+                EXPECT_LT(angular_distance(tr->sample(mid), Squad<T>::create(k.keys, k.times)->value(mid)), tol);
+                break;
+            case Interpolation::bezier:
+                EXPECT_LT(angular_distance(tr->sample(mid), BezierSpline<T>::create(k.keys, k.times)->value(mid)), tol);
+                break;
             default: break;
         }
         // Squad and Bézier tracks with evenly spaced keys are the curves on those times.
