@@ -140,7 +140,9 @@ Result<InterpolatingSpline<T>> InterpolatingSpline<T>::create(std::span<const Qu
     std::vector<M<C>> L(n), D(n), U(n);
     std::vector<V<C>> rhs(n);
     const M<C> I = M<C>::identity(), Z{};
-    for (int iter = 0; iter < 100; ++iter) {
+    constexpr int max_iterations = 200;  // convergence is linear; ~10–25 steps for keys ≤ 1.5 rad apart
+    bool converged = false;
+    for (int iter = 0; iter < max_iterations && !converged; ++iter) {
         for (std::size_t i = 0; i < n; ++i) {
             L[i] = Z, U[i] = Z, D[i] = Z, rhs[i] = V<C>{};
             if (i > 0) {  // the end of segment i − 1
@@ -184,8 +186,11 @@ Result<InterpolatingSpline<T>> InterpolatingSpline<T>::create(std::span<const Qu
             c1[i] = jacobian_rate_times(p1[i], Jinv1[i] * w[i + 1]);
         }
         if (!std::isfinite(change)) return Error{ErrorCode::invalid_argument, "the spline equations have no solution", 0, 0};
-        if (change <= C(8) * std::numeric_limits<C>::epsilon() * scale && iter > 0) break;
+        converged = change <= C(8) * std::numeric_limits<C>::epsilon() * scale && iter > 0;
     }
+    if (!converged)
+        return Error{ErrorCode::invalid_argument,
+                     "the spline equations did not converge: consecutive keys turn too far (near π) for a C² spline", 0, 0};
     // Per segment, the cubic in Hermite form over u ∈ [0, 1]: its end values p0, p1 and end
     // slopes in u, h·a and h·b (the basis is exactly 1 and 0 at the ends, so the keys are hit
     // to the rounding of Exp).
