@@ -27,6 +27,9 @@ target_compile_options(orient_warnings INTERFACE
 configure_file(cmake/version.hpp.in ${PROJECT_BINARY_DIR}/include/orient/version.hpp @ONLY)
 
 add_library(orient
+  src/anim/blend.cpp
+  src/anim/clip.cpp
+  src/anim/skeleton.cpp
   src/average.cpp
   src/axis_angle.cpp
   src/bezier_squad.cpp
@@ -37,6 +40,8 @@ add_library(orient
   src/hermite.cpp
   src/interpolate.cpp
   src/interpolating_spline.cpp
+  src/io/bvh_read.cpp
+  src/io/bvh_write.cpp
   src/quat.cpp
   src/rotation_matrix.cpp
   src/track.cpp)

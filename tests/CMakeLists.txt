@@ -17,6 +17,18 @@ endif()
 target_link_libraries(orient_unit_tests PRIVATE orient_test_support orient_warnings Eigen3::Eigen glm::glm)
 gtest_discover_tests(orient_unit_tests DISCOVERY_TIMEOUT 60)
 
+# Animation: its own binary, since it counts allocations with a replaced operator new.
+add_executable(orient_anim_tests unit/anim/test_anim.cpp)
+target_link_libraries(orient_anim_tests PRIVATE orient_test_support orient_warnings)
+gtest_discover_tests(orient_anim_tests DISCOVERY_TIMEOUT 60)
+
+# File formats: fixtures in data/, and the real files in ../shared/data/bvh when present.
+add_executable(orient_io_tests io/test_bvh.cpp)
+target_link_libraries(orient_io_tests PRIVATE orient_test_support orient_warnings)
+target_compile_definitions(orient_io_tests PRIVATE ORIENT_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+  ORIENT_SHARED_BVH_DIR="${PROJECT_SOURCE_DIR}/../shared/data/bvh")
+gtest_discover_tests(orient_io_tests DISCOVERY_TIMEOUT 60)
+
 add_executable(orient_property_tests property/test_properties.cpp)
 target_link_libraries(orient_property_tests PRIVATE orient_test_support orient_warnings rapidcheck rapidcheck_gtest)
 # A fixed seed, so that runs are reproducible; run the binary with RC_PARAMS="seed=N" for others.

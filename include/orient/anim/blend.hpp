@@ -1,0 +1,61 @@
+#pragma once
+/// \file anim/blend.hpp
+/// Blending poses: a weighted blend of N poses with optional per-joint weight masks, additive
+/// layers, and the crossfade between two clips. Rotations are blended as quaternions (each
+/// aligned to the hemisphere of the first contributing one, then the normalised weighted sum),
+/// translations and scalars linearly. None of these allocate.
+
+#include <orient/anim/clip.hpp>
+#include <orient/anim/skeleton.hpp>
+
+#include <span>
+
+namespace orient::anim {
+
+/// One input of `blend`: a pose, its weight, and optionally a per-joint mask that multiplies
+/// the weight joint by joint (empty: 1 everywhere; otherwise one value per joint).
+template <std::floating_point T>
+struct BlendLayer {
+    const Pose<T>* pose = nullptr;
+    T weight = T(1);
+    std::span<const T> mask = {};
+};
+
+/// `out` = the weighted blend of the layers, joint by joint. Where the weights of a joint sum
+/// to zero (every layer masked out), `out` keeps what it had there — so pre-filling `out` with
+/// a base pose makes masked joints fall back to it. Every pose, `out` included, has the same
+/// joint and scalar counts (precondition). Scalars use the unmasked weights.
+template <std::floating_point T>
+void blend(std::span<const BlendLayer<T>> layers, Pose<T>& out) noexcept;
+
+/// The additive difference of `pose` from `reference`: rotations `reference⁻¹ · pose`,
+/// translations and scalars `pose − reference`.
+template <std::floating_point T>
+void difference(const Pose<T>& pose, const Pose<T>& reference, Pose<T>& out) noexcept;
+
+/// `out` = `base` with the additive layer `delta` applied at `weight` (0: base, 1: the full
+/// difference): rotations `base · slerp(1, delta, weight)`, translations and scalars
+/// `base + weight · delta`. `out` may be `base`.
+template <std::floating_point T>
+void apply_additive(const Pose<T>& base, const Pose<T>& delta, T weight, Pose<T>& out) noexcept;
+
+/// A crossfade from clip `a` to clip `b`: before `start` it is `a`, after `start + duration`
+/// it is `b`, and in between the blend with b's weight rising smoothly (smoothstep, so the
+/// motion has no velocity kink at either end of the window). Both clips sampled at the same
+/// time. Construct once (allocates its scratch pose and cursors); `sample` does not allocate.
+template <std::floating_point T>
+class Crossfade {
+public:
+    Crossfade(const Skeleton<T>& skeleton, const Clip<T>& a, const Clip<T>& b, T start, T duration);
+    /// b's weight at time `t`.
+    [[nodiscard]] T weight(T t) const noexcept;
+    /// `out` must have the skeleton's joint count and the clips' scalar count.
+    void sample(T t, Pose<T>& out) noexcept;
+
+private:
+    ClipSampler<T> a_, b_;
+    Pose<T> scratch_;
+    T start_, duration_;
+};
+
+}  // namespace orient::anim

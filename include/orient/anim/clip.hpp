@@ -1,0 +1,125 @@
+#pragma once
+/// \file anim/clip.hpp
+/// Animation clips: per-joint rotation tracks (any `Interpolation` mode of `RotationTrack`) and
+/// translation tracks, named scalar tracks, a duration and looping; sampling into a
+/// caller-provided pose without allocation; resampling at a new frame rate.
+
+#include <orient/anim/skeleton.hpp>
+#include <orient/track.hpp>
+
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace orient::anim {
+
+/// How a value (translation, scalar) track interpolates.
+enum class ValueInterpolation : unsigned char {
+    step,    ///< the earlier key until the next one
+    linear,  ///< straight lines between keys
+    cubic,   ///< C¹ cubic Hermite with tangents from central differences weighted by the intervals
+};
+
+/// The value interpolation that goes with a rotation mode: step → step, linear and nlerp →
+/// linear, the smooth modes → cubic.
+[[nodiscard]] ValueInterpolation value_interpolation(Interpolation mode) noexcept;
+
+/// Keys of a value `V` (a `T` or a `Vec3<T>`) at strictly increasing times; times outside are
+/// clamped (a clip maps its time into range first).
+template <std::floating_point T, class V>
+class ValueTrack {
+public:
+    /// At least 1 key, as many times (finite, strictly increasing) as values (finite).
+    static Result<ValueTrack> create(std::span<const T> times, std::span<const V> values,
+                                     ValueInterpolation mode = ValueInterpolation::linear);
+
+    [[nodiscard]] std::size_t size() const noexcept { return values_.size(); }
+    [[nodiscard]] T start_time() const noexcept { return times_.front(); }
+    [[nodiscard]] T end_time() const noexcept { return times_.back(); }
+    [[nodiscard]] ValueInterpolation interpolation() const noexcept { return mode_; }
+    /// The value at `t`; `cursor` (start at 0) makes forward playback O(1).
+    [[nodiscard]] V evaluate(T t, std::size_t& cursor) const noexcept;
+    [[nodiscard]] V evaluate(T t) const noexcept {
+        std::size_t cursor = 0;
+        return evaluate(t, cursor);
+    }
+
+private:
+    ValueTrack() = default;
+    std::vector<T> times_;
+    std::vector<V> values_, tangents_;  // tangents: per unit time, for cubic
+    ValueInterpolation mode_ = ValueInterpolation::linear;
+};
+
+template <std::floating_point T>
+using TranslationTrack = ValueTrack<T, Vec3<T>>;
+template <std::floating_point T>
+using ScalarTrack = ValueTrack<T, T>;
+
+/// The tracks of one joint; a joint without a track keeps its rest value.
+template <std::floating_point T>
+struct JointTracks {
+    std::optional<RotationTrack<T>> rotation;
+    std::optional<TranslationTrack<T>> translation;
+};
+
+/// A named scalar channel.
+template <std::floating_point T>
+struct NamedScalarTrack {
+    std::string name;
+    ScalarTrack<T> track;
+};
+
+/// An immutable clip for one skeleton: tracks per joint, scalar channels, the duration (time
+/// runs over [0, duration]) and whether it loops. Built by `create` and sampled by a
+/// `ClipSampler`.
+template <std::floating_point T>
+class Clip {
+public:
+    /// `joints` has one entry per joint of `skeleton`; `duration` finite and ≥ 0; scalar names
+    /// unique and non-empty. Errors name the joint or channel.
+    static Result<Clip> create(const Skeleton<T>& skeleton, T duration, std::vector<JointTracks<T>> joints,
+                               std::vector<NamedScalarTrack<T>> scalars = {}, bool looping = false);
+
+    [[nodiscard]] T duration() const noexcept { return duration_; }
+    [[nodiscard]] bool looping() const noexcept { return looping_; }
+    [[nodiscard]] std::size_t joint_count() const noexcept { return joints_.size(); }
+    [[nodiscard]] const JointTracks<T>& joint(std::size_t j) const noexcept { return joints_[j]; }
+    [[nodiscard]] const std::vector<NamedScalarTrack<T>>& scalars() const noexcept { return scalars_; }
+    [[nodiscard]] const Transform<T>& rest(std::size_t j) const noexcept { return rest_[j]; }
+    /// The clip's time for an outside time: wrapped into [0, duration] when looping, clamped
+    /// otherwise.
+    [[nodiscard]] T clip_time(T t) const noexcept;
+
+private:
+    Clip() = default;
+    std::vector<JointTracks<T>> joints_;
+    std::vector<Transform<T>> rest_;
+    std::vector<NamedScalarTrack<T>> scalars_;
+    T duration_ = T(0);
+    bool looping_ = false;
+};
+
+/// Samples one clip, remembering a cursor per track so that forward playback costs O(1) per
+/// track. Construct once (it allocates its cursors); `sample` never allocates.
+template <std::floating_point T>
+class ClipSampler {
+public:
+    explicit ClipSampler(const Clip<T>& clip);
+    /// Writes every joint's local rotation and translation, and every scalar, at time `t`
+    /// into `out`, which must already have the clip's joint and scalar counts (e.g. from
+    /// `Pose<T>::rest`); un-animated joints get their rest values.
+    void sample(T t, Pose<T>& out) noexcept;
+
+private:
+    const Clip<T>* clip_;
+    std::vector<std::size_t> rotation_cursors_, translation_cursors_, scalar_cursors_;
+};
+
+/// The clip sampled at `fps` frames per second, frames at k/fps for k = 0 … ⌊duration·fps⌋,
+/// as linear (slerp) tracks — what a BVH or a LINEAR glTF channel stores. The new duration is
+/// the last frame's time. `fps` must be positive and finite.
+template <std::floating_point T>
+[[nodiscard]] Result<Clip<T>> resample(const Skeleton<T>& skeleton, const Clip<T>& clip, T fps);
+
+}  // namespace orient::anim

@@ -1,0 +1,97 @@
+// Pose blending, additive layers and crossfades.
+#include <orient/anim/blend.hpp>
+#include <orient/interpolate.hpp>
+
+#include <algorithm>
+#include <cmath>
+
+namespace orient::anim {
+
+template <std::floating_point T>
+void blend(std::span<const BlendLayer<T>> layers, Pose<T>& out) noexcept {
+    const std::size_t joints = out.size();
+    for (std::size_t j = 0; j < joints; ++j) {
+        Quat<T> sum = Quat<T>::from_xyzw(T(0), T(0), T(0), T(0));
+        Vec3<T> tsum{};
+        T wsum = T(0);
+        const Quat<T>* first = nullptr;
+        for (const BlendLayer<T>& l : layers) {
+            const T w = l.mask.empty() ? l.weight : l.weight * l.mask[j];
+            if (w == T(0)) continue;
+            const Quat<T>& q = l.pose->rotations[j];
+            if (!first) first = &q;
+            // Align to the first contributing rotation: q and −q are the same rotation.
+            sum = sum + (dot(*first, q) < T(0) ? -w : w) * q;
+            tsum = tsum + w * l.pose->translations[j];
+            wsum += w;
+        }
+        if (wsum == T(0)) continue;
+        const auto n = try_normalize(sum);
+        out.rotations[j] = n ? *n : *first;  // a zero sum needs opposite rotations at equal weights
+        out.translations[j] = (T(1) / wsum) * tsum;
+    }
+    for (std::size_t k = 0; k < out.scalars.size(); ++k) {
+        T s = T(0), wsum = T(0);
+        for (const BlendLayer<T>& l : layers) s += l.weight * l.pose->scalars[k], wsum += l.weight;
+        if (wsum != T(0)) out.scalars[k] = s / wsum;
+    }
+}
+
+template <std::floating_point T>
+void difference(const Pose<T>& pose, const Pose<T>& reference, Pose<T>& out) noexcept {
+    for (std::size_t j = 0; j < pose.size(); ++j) {
+        out.rotations[j] = conjugate(reference.rotations[j]) * pose.rotations[j];
+        out.translations[j] = pose.translations[j] - reference.translations[j];
+    }
+    for (std::size_t k = 0; k < pose.scalars.size(); ++k) out.scalars[k] = pose.scalars[k] - reference.scalars[k];
+}
+
+template <std::floating_point T>
+void apply_additive(const Pose<T>& base, const Pose<T>& delta, T weight, Pose<T>& out) noexcept {
+    if (weight == T(0)) {  // exactly the base
+        if (&out != &base) out = base;
+        return;
+    }
+    for (std::size_t j = 0; j < base.size(); ++j) {
+        const Quat<T> d = weight == T(1) ? delta.rotations[j] : slerp(Quat<T>::identity(), delta.rotations[j], weight);
+        out.rotations[j] = base.rotations[j] * d;
+        out.translations[j] = base.translations[j] + weight * delta.translations[j];
+    }
+    for (std::size_t k = 0; k < base.scalars.size(); ++k) out.scalars[k] = base.scalars[k] + weight * delta.scalars[k];
+}
+
+template <std::floating_point T>
+Crossfade<T>::Crossfade(const Skeleton<T>& skeleton, const Clip<T>& a, const Clip<T>& b, T start, T duration)
+    : a_(a), b_(b), scratch_(Pose<T>::rest(skeleton, b.scalars().size())), start_(start), duration_(duration) {}
+
+template <std::floating_point T>
+T Crossfade<T>::weight(T t) const noexcept {
+    if (!(duration_ > T(0))) return t >= start_ ? T(1) : T(0);
+    const T u = std::clamp((t - start_) / duration_, T(0), T(1));
+    return u * u * (T(3) - T(2) * u);
+}
+
+template <std::floating_point T>
+void Crossfade<T>::sample(T t, Pose<T>& out) noexcept {
+    const T w = weight(t);
+    if (w < T(1)) a_.sample(t, out);
+    if (w == T(0)) return;
+    b_.sample(t, scratch_);
+    if (w == T(1)) {
+        out = scratch_;  // same sizes: copies without allocating
+        return;
+    }
+    const BlendLayer<T> layers[2] = {{&out, T(1) - w, {}}, {&scratch_, w, {}}};
+    blend<T>(layers, out);
+}
+
+#define ORIENT_ANIM_BLEND(T)                                                                \
+    template void blend(std::span<const BlendLayer<T>>, Pose<T>&) noexcept;                 \
+    template void difference(const Pose<T>&, const Pose<T>&, Pose<T>&) noexcept;            \
+    template void apply_additive(const Pose<T>&, const Pose<T>&, T, Pose<T>&) noexcept;     \
+    template class Crossfade<T>;
+ORIENT_ANIM_BLEND(float)
+ORIENT_ANIM_BLEND(double)
+#undef ORIENT_ANIM_BLEND
+
+}  // namespace orient::anim

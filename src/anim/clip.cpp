@@ -1,0 +1,187 @@
+// Value tracks, clips, clip sampling and resampling.
+#include <orient/anim/clip.hpp>
+
+#include "../keys.hpp"
+#include "../segments.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+namespace orient::anim {
+
+namespace {
+template <std::floating_point T>
+bool finite(T v) { return std::isfinite(v); }
+template <std::floating_point T>
+bool finite(const Vec3<T>& v) { return std::isfinite(v.x + v.y + v.z); }
+}  // namespace
+
+ValueInterpolation value_interpolation(Interpolation mode) noexcept {
+    switch (mode) {
+        case Interpolation::step: return ValueInterpolation::step;
+        case Interpolation::linear:
+        case Interpolation::nlerp: return ValueInterpolation::linear;
+        default: return ValueInterpolation::cubic;
+    }
+}
+
+template <std::floating_point T, class V>
+Result<ValueTrack<T, V>> ValueTrack<T, V>::create(std::span<const T> times, std::span<const V> values,
+                                                  ValueInterpolation mode) {
+    if (values.empty()) return Error{ErrorCode::invalid_argument, "a track needs at least 1 key", 0, 0};
+    if (times.size() != values.size())
+        return Error{ErrorCode::invalid_argument,
+                     std::to_string(values.size()) + " values but " + std::to_string(times.size()) + " times", 0, 0};
+    if (auto e = detail::check_times(times)) return *e;
+    for (std::size_t i = 0; i < values.size(); ++i)
+        if (!finite(values[i])) return detail::key_error(i, "value is not finite");
+    ValueTrack r;
+    r.times_.assign(times.begin(), times.end());
+    r.values_.assign(values.begin(), values.end());
+    r.mode_ = mode;
+    if (mode == ValueInterpolation::cubic) {
+        // Tangents per unit time: one-sided at the ends, inside the interval-weighted mean of
+        // the two neighbouring slopes (exact for quadratics, any spacing).
+        const std::size_t n = values.size();
+        r.tangents_.assign(n, V{});
+        for (std::size_t i = 0; i + 1 < n; ++i) {
+            const V slope = (T(1) / (times[i + 1] - times[i])) * (values[i + 1] - values[i]);
+            if (i == 0) r.tangents_[0] = slope;
+            if (i + 2 == n) r.tangents_[n - 1] = slope;
+        }
+        for (std::size_t i = 1; i + 1 < n; ++i) {
+            const T h0 = times[i] - times[i - 1], h1 = times[i + 1] - times[i];
+            const V s0 = (T(1) / h0) * (values[i] - values[i - 1]), s1 = (T(1) / h1) * (values[i + 1] - values[i]);
+            r.tangents_[i] = (T(1) / (h0 + h1)) * (h1 * s0 + h0 * s1);
+        }
+    }
+    return r;
+}
+
+template <std::floating_point T, class V>
+V ValueTrack<T, V>::evaluate(T t, std::size_t& cursor) const noexcept {
+    if (values_.size() == 1) return values_[0];
+    if (std::isnan(t)) return T(t) * values_[0];
+    const std::size_t i = detail::find_segment(times_, t, cursor);
+    const T tc = std::clamp(t, times_.front(), times_.back());
+    const T h = times_[i + 1] - times_[i], u = (tc - times_[i]) / h;
+    switch (mode_) {
+        case ValueInterpolation::step: return tc >= times_[i + 1] ? values_[i + 1] : values_[i];
+        case ValueInterpolation::linear: return values_[i] + u * (values_[i + 1] - values_[i]);
+        case ValueInterpolation::cubic: break;
+    }
+    const T u2 = u * u, u3 = u2 * u;
+    const T h00 = T(2) * u3 - T(3) * u2 + T(1), h01 = T(3) * u2 - T(2) * u3;
+    const T h10 = u3 - T(2) * u2 + u, h11 = u3 - u2;
+    return h00 * values_[i] + h01 * values_[i + 1] + (h * h10) * tangents_[i] + (h * h11) * tangents_[i + 1];
+}
+
+template <std::floating_point T>
+Result<Clip<T>> Clip<T>::create(const Skeleton<T>& skeleton, T duration, std::vector<JointTracks<T>> joints,
+                                std::vector<NamedScalarTrack<T>> scalars, bool looping) {
+    if (joints.size() != skeleton.size())
+        return Error{ErrorCode::invalid_argument,
+                     "the clip has tracks for " + std::to_string(joints.size()) + " joints, the skeleton has " +
+                         std::to_string(skeleton.size()),
+                     0, 0};
+    if (!std::isfinite(duration) || duration < T(0))
+        return Error{ErrorCode::invalid_argument, "the clip's duration must be finite and not negative", 0, 0};
+    for (std::size_t i = 0; i < scalars.size(); ++i) {
+        if (scalars[i].name.empty())
+            return Error{ErrorCode::invalid_argument, "scalar channel " + std::to_string(i) + " has no name", 0, 0};
+        for (std::size_t k = 0; k < i; ++k)
+            if (scalars[k].name == scalars[i].name)
+                return Error{ErrorCode::invalid_argument, "scalar channel name '" + scalars[i].name + "' is used twice", 0, 0};
+    }
+    Clip c;
+    c.joints_ = std::move(joints);
+    c.scalars_ = std::move(scalars);
+    for (std::size_t j = 0; j < skeleton.size(); ++j) c.rest_.push_back(skeleton.rest(j));
+    c.duration_ = duration;
+    c.looping_ = looping;
+    return c;
+}
+
+template <std::floating_point T>
+T Clip<T>::clip_time(T t) const noexcept {
+    if (std::isnan(t) || duration_ == T(0)) return std::isnan(t) ? t : T(0);
+    if (looping_) {
+        T u = std::fmod(t, duration_);
+        if (u < T(0)) u += duration_;
+        return u;
+    }
+    return std::clamp(t, T(0), duration_);
+}
+
+template <std::floating_point T>
+ClipSampler<T>::ClipSampler(const Clip<T>& clip)
+    : clip_(&clip),
+      rotation_cursors_(clip.joint_count(), 0),
+      translation_cursors_(clip.joint_count(), 0),
+      scalar_cursors_(clip.scalars().size(), 0) {}
+
+template <std::floating_point T>
+void ClipSampler<T>::sample(T t, Pose<T>& out) noexcept {
+    const Clip<T>& c = *clip_;
+    const T ct = c.clip_time(t);
+    for (std::size_t j = 0; j < c.joint_count(); ++j) {
+        const JointTracks<T>& jt = c.joint(j);
+        out.rotations[j] = jt.rotation ? jt.rotation->evaluate(ct, rotation_cursors_[j]).rotation : c.rest(j).rotation;
+        out.translations[j] = jt.translation ? jt.translation->evaluate(ct, translation_cursors_[j]) : c.rest(j).translation;
+    }
+    for (std::size_t k = 0; k < c.scalars().size(); ++k) out.scalars[k] = c.scalars()[k].track.evaluate(ct, scalar_cursors_[k]);
+}
+
+template <std::floating_point T>
+Result<Clip<T>> resample(const Skeleton<T>& skeleton, const Clip<T>& clip, T fps) {
+    if (!(fps > T(0)) || !std::isfinite(fps))
+        return Error{ErrorCode::invalid_argument, "the frame rate must be positive and finite", 0, 0};
+    // Frames k/fps up to the duration (allowing for the rounding of a duration that is a whole
+    // number of frames).
+    const T frames_f = std::floor(clip.duration() * fps * (T(1) + T(16) * std::numeric_limits<T>::epsilon()));
+    if (!(frames_f < T(1e8))) return Error{ErrorCode::invalid_argument, "too many frames at this rate", 0, 0};
+    const std::size_t frames = static_cast<std::size_t>(frames_f) + 1;
+    std::vector<T> times(frames);
+    for (std::size_t k = 0; k < frames; ++k) times[k] = T(k) / fps;
+    std::vector<JointTracks<T>> joints(clip.joint_count());
+    std::vector<Quat<T>> q(frames);
+    std::vector<Vec3<T>> v(frames);
+    for (std::size_t j = 0; j < clip.joint_count(); ++j) {
+        const JointTracks<T>& src = clip.joint(j);
+        if (src.rotation) {
+            src.rotation->sample(times, q);
+            auto r = RotationTrack<T>::create(times, q, Interpolation::linear);
+            if (!r) return r.error();
+            joints[j].rotation = std::move(r).value();
+        }
+        if (src.translation) {
+            std::size_t cursor = 0;
+            for (std::size_t k = 0; k < frames; ++k) v[k] = src.translation->evaluate(times[k], cursor);
+            auto r = TranslationTrack<T>::create(times, v, ValueInterpolation::linear);
+            if (!r) return r.error();
+            joints[j].translation = std::move(r).value();
+        }
+    }
+    std::vector<NamedScalarTrack<T>> scalars;
+    std::vector<T> s(frames);
+    for (const auto& sc : clip.scalars()) {
+        std::size_t cursor = 0;
+        for (std::size_t k = 0; k < frames; ++k) s[k] = sc.track.evaluate(times[k], cursor);
+        auto r = ScalarTrack<T>::create(times, s, ValueInterpolation::linear);
+        if (!r) return r.error();
+        scalars.push_back({sc.name, std::move(r).value()});
+    }
+    return Clip<T>::create(skeleton, times.back(), std::move(joints), std::move(scalars), clip.looping());
+}
+
+#define ORIENT_ANIM_CLIP(T)            \
+    template class ValueTrack<T, T>;       \
+    template class ValueTrack<T, Vec3<T>>; \
+    template class Clip<T>;                \
+    template class ClipSampler<T>;         \
+    template Result<Clip<T>> resample(const Skeleton<T>&, const Clip<T>&, T);
+ORIENT_ANIM_CLIP(float)
+ORIENT_ANIM_CLIP(double)
+#undef ORIENT_ANIM_CLIP
+
+}  // namespace orient::anim
