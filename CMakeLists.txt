@@ -41,6 +41,7 @@ add_library(orient
   src/interpolate.cpp
   src/interpolating_spline.cpp
   src/io/bvh_read.cpp
+  src/io/bvh_report.cpp
   src/io/bvh_write.cpp
   src/quat.cpp
   src/rotation_matrix.cpp

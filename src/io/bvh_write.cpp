@@ -182,6 +182,11 @@ Result<Bvh> to_bvh(const Bvh& like, const anim::Clip<T>& clip, const BvhFromClip
         return Error{ErrorCode::invalid_argument, "the frame rate must be positive and finite", 0, 0};
     if (options.order && !options.order->is_valid())
         return Error{ErrorCode::invalid_argument, "invalid rotation order", 0, 0};
+    if (options.order && options.order->is_proper())
+        return Error{ErrorCode::invalid_argument,
+                     "BVH names each rotation channel once, so a proper Euler order (" + to_string(*options.order) +
+                         ") cannot be written; use a Tait–Bryan order such as ZXY",
+                     0, 0};
     Bvh out;
     out.frame_time = 1.0 / options.fps;
     out.frames = static_cast<std::size_t>(std::floor(double(clip.duration()) * options.fps * (1 + 1e-12))) + 1;

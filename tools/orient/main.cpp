@@ -1,4 +1,5 @@
 // orient: the command-line tool. Subcommands live in their own files.
+#include "bvh.hpp"
 #include "convert.hpp"
 #include "demo.hpp"
 #include "interpolate.hpp"
@@ -52,6 +53,44 @@ int main(int argc, char** argv) {
     interpolate->add_flag("--json", interp.json, "One JSON object per sample");
     interpolate->add_option("--svg", interp.svg, "Draw the path of the body x axis and the angular speed to this file");
 
+    orient::cli::BvhOptions bvh;
+    auto* bvh_cmd = app.add_subcommand("bvh", "Motion-capture (BVH) files: report, convert, blend, pose");
+    bvh_cmd->require_subcommand(1);
+    auto* bvh_info = bvh_cmd->add_subcommand(
+        "info", "Joints, hierarchy, channel orders, frames, frame time, and per joint: frames near gimbal lock and "
+                "Euler discontinuities");
+    bvh_info->add_option("FILE", bvh.input, "The BVH file")->required();
+    bvh_info->add_flag("--json", bvh.json, "One JSON document");
+    bvh_info->add_option("--lock-degrees", bvh.lock_degrees,
+                         "Count a frame as near gimbal lock within this many degrees of the singularity (default 1)");
+    auto* bvh_convert = bvh_cmd->add_subcommand(
+        "convert", "Rewrite a BVH: another rotation order, another frame rate, continuous Euler angles");
+    bvh_convert->add_option("IN", bvh.input, "The BVH file to read")->required();
+    bvh_convert->add_option("OUT", bvh.output, "The BVH file to write (replaced only once complete)")->required();
+    bvh_convert->add_option("--order", bvh.order, "Rotation order for every joint, e.g. ZXY (default: keep each joint's)");
+    bvh_convert->add_option("--fps", bvh.fps, "Frame rate of the output (default: the input's)");
+    bvh_convert->add_option("--method", bvh.method,
+                            "Interpolation when resampling: step, slerp, nlerp, squad, bezier or spline (default slerp)");
+    bvh_convert->add_flag("--filter-euler", bvh.filter_euler, "Make every joint's Euler angles continuous over time");
+    bvh_convert->add_option("--precision", bvh.precision, "Significant digits (default: shortest exact)");
+    auto* bvh_blend = bvh_cmd->add_subcommand("blend", "Blend two clips of the same skeleton, frame by frame");
+    bvh_blend->add_option("A", bvh.input, "The base clip")->required();
+    bvh_blend->add_option("B", bvh.input2, "The clip blended in")->required();
+    bvh_blend->add_option("OUT", bvh.output, "The BVH file to write")->required();
+    bvh_blend->add_option("--weight", bvh.weight, "B's weight, 0 to 1")->required();
+    bvh_blend->add_option("--mask", bvh.mask, "Blend only these joints (comma-separated) and the joints below them");
+    bvh_blend->add_option("--method", bvh.method, "Interpolation of each clip between its frames (default slerp)");
+    bvh_blend->add_option("--precision", bvh.precision, "Significant digits (default: shortest exact)");
+    auto* bvh_positions =
+        bvh_cmd->add_subcommand("positions", "World-space joint positions by forward kinematics");
+    bvh_positions->add_option("FILE", bvh.input, "The BVH file")->required();
+    auto* frame_opt = bvh_positions->add_option("--frame", bvh.frame, "The frame (default 0)");
+    bvh_positions->add_flag("--all", bvh.all, "Every frame")->excludes(frame_opt);
+    bvh_positions->add_flag("--json", bvh.json, "One JSON document");
+    bvh_positions->add_option("--precision", bvh.precision, "Significant digits (default: shortest exact)");
+    for (auto* c : {bvh_info, bvh_convert, bvh_blend, bvh_positions})
+        c->add_flag("--lenient", bvh.lenient, "Accept a Frames: count that disagrees with the data (with a warning)");
+
     try {
         app.parse(argc, argv);
     } catch (const CLI::ParseError& e) {
@@ -61,5 +100,9 @@ int main(int argc, char** argv) {
     if (demo->parsed()) return orient::cli::run_demo(stdout);
     if (convert->parsed()) return orient::cli::run_convert(conv, stdin, stdout, stderr);
     if (interpolate->parsed()) return orient::cli::run_interpolate(interp, stdin, stdout, stderr);
+    if (bvh_info->parsed()) return orient::cli::run_bvh_info(bvh, stdout, stderr);
+    if (bvh_convert->parsed()) return orient::cli::run_bvh_convert(bvh, stdout, stderr);
+    if (bvh_blend->parsed()) return orient::cli::run_bvh_blend(bvh, stdout, stderr);
+    if (bvh_positions->parsed()) return orient::cli::run_bvh_positions(bvh, stdout, stderr);
     return 2;
 }

@@ -1,5 +1,7 @@
 #include "svg.hpp"
 
+#include "files.hpp"
+
 #include "numbers.hpp"
 
 #include <algorithm>
@@ -143,25 +145,7 @@ std::string render_svg(const SvgFigure& fig) {
 }
 
 std::optional<std::string> write_svg_atomically(const std::string& path, const SvgFigure& fig) {
-    const std::string doc = render_svg(fig);
-    const std::string tmp = path + ".tmp-orient";
-    {
-        std::ofstream o(tmp, std::ios::binary | std::ios::trunc);
-        if (!o) return "cannot write the picture (" + std::string(std::strerror(errno)) + ")";
-        o << doc;
-        o.close();
-        if (!o) {
-            std::remove(tmp.c_str());
-            return "cannot write the picture";
-        }
-    }
-    std::error_code ec;
-    std::filesystem::rename(tmp, path, ec);
-    if (ec) {
-        std::remove(tmp.c_str());
-        return "cannot replace the file: " + ec.message();
-    }
-    return std::nullopt;
+    return write_file_atomically(path, render_svg(fig));
 }
 
 }  // namespace orient::cli

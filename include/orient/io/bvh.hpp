@@ -86,6 +86,23 @@ struct BvhWriteOptions {
 /// forming a valid sequence (`ZXY`, or a proper one such as `ZXZ`); otherwise none.
 [[nodiscard]] std::optional<EulerOrder> rotation_order(const BvhJoint& joint) noexcept;
 
+/// What `orient bvh info` reports for one joint's rotation channels.
+struct BvhJointReport {
+    std::optional<EulerOrder> order;  ///< none unless exactly three rotation channels in a valid order
+    /// Frames whose middle angle lies within the threshold of its singularity (±90° for
+    /// Tait–Bryan orders, 0° or 180° for proper ones), where Euler curves turn unstable.
+    std::size_t near_lock_frames = 0;
+    std::optional<std::size_t> first_near_lock;
+    double closest_to_lock_degrees = 180;  ///< over all frames
+    /// Frames where the Euler angles jump to another representation of nearby rotations (a
+    /// ±360° wrap or the sequence's alternate solution): where `euler_filter` changes them.
+    std::size_t discontinuities = 0;
+    std::optional<std::size_t> first_discontinuity;
+};
+
+/// One report per joint (in joint order); `lock_degrees` is the near-lock threshold.
+[[nodiscard]] std::vector<BvhJointReport> analyze(const Bvh& bvh, double lock_degrees = 1.0);
+
 /// A skeleton with a clip, as converted from a BVH file.
 template <std::floating_point T>
 struct Animation {
@@ -102,11 +119,11 @@ template <std::floating_point T>
 [[nodiscard]] Result<Animation<T>> to_animation(const Bvh& bvh, Interpolation mode = Interpolation::linear);
 
 struct BvhFromClipOptions {
-    /// Frames per second of the written motion (default: the clip's own keys' rate is not
-    /// known, so 30 unless given).
+    /// Frames per second of the written motion.
     double fps = 30.0;
-    /// Rotation order for every joint (intrinsic); unset: keep each joint's order from `like`,
-    /// or ZXY for joints without one.
+    /// Rotation order for every joint (intrinsic, Tait–Bryan: BVH names each axis's channel
+    /// once, so `ZXZ` cannot be written); unset: keep each joint's order from `like`, or ZXY
+    /// for joints without one.
     std::optional<EulerOrder> order;
     /// Make each joint's Euler angles continuous over time (`euler_filter`).
     bool filter_euler = true;
