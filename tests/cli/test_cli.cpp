@@ -1,5 +1,7 @@
 // The orient command line, run as a user runs it: arguments, standard input, exit status,
 // standard output and error. Outputs are checked against the library's own results.
+#include <orient/anim/blend.hpp>
+#include <orient/io/bvh.hpp>
 #include <orient/orient.hpp>
 
 #include <gtest/gtest.h>
@@ -344,4 +346,118 @@ TEST(Cli, InterpolateRejectsBadKeyFiles) {
     const Outcome u = run("interpolate --method bspline --keys -", "0 1 0 0 0\n1 1 0 0 0\n3 1 0 0 0\n4 1 0 0 0\n");
     EXPECT_EQ(u.status, 2);
     EXPECT_NE(u.err.find("evenly spaced"), std::string::npos);
+}
+
+// ---- orient bvh ---------------------------------------------------------------------------
+
+namespace {
+std::string data(const std::string& name) { return std::string(ORIENT_SOURCE_DIR) + "/data/bvh/" + name; }
+std::filesystem::path scratch(const std::string& name) {
+    const auto dir = std::filesystem::temp_directory_path() / ("orient_bvh_test_" + std::to_string(::getpid()));
+    std::filesystem::create_directories(dir);
+    return dir / name;
+}
+}  // namespace
+
+TEST(CliBvh, InfoReportsHierarchyOrdersAndJumps) {
+    const auto r = run("bvh info '" + data("walk01.bvh") + "'");
+    ASSERT_EQ(r.status, 0) << r.err;
+    EXPECT_NE(r.out.find("19 joints, 60 channels, 101 frames at 24 fps"), std::string::npos) << r.out;
+    EXPECT_NE(r.out.find("\n      RightFoot "), std::string::npos);  // indented by depth
+    EXPECT_NE(r.out.find("0 joint-frames near gimbal lock, 0 Euler discontinuities"), std::string::npos);
+    // The CMU walk rewritten in YZX order without the filter jumps; with it, it does not.
+    const auto raw = scratch("yzx.bvh"), filtered = scratch("yzx_filtered.bvh");
+    ASSERT_EQ(run("bvh convert '" + data("cmu_walk.bvh") + "' '" + raw.string() + "' --order YZX").status, 0);
+    ASSERT_EQ(run("bvh convert '" + data("cmu_walk.bvh") + "' '" + filtered.string() + "' --order YZX --filter-euler").status, 0);
+    const auto j1 = nlohmann::json::parse(run("bvh info --json '" + raw.string() + "'").out);
+    const auto j2 = nlohmann::json::parse(run("bvh info --json '" + filtered.string() + "'").out);
+    std::size_t jumps1 = 0, jumps2 = 0;
+    for (const auto& j : j1["hierarchy"]) {
+        EXPECT_EQ(j["rotation_order"], "YZX");
+        jumps1 += j["euler_discontinuities"].get<std::size_t>();
+    }
+    for (const auto& j : j2["hierarchy"]) jumps2 += j["euler_discontinuities"].get<std::size_t>();
+    EXPECT_GT(jumps1, 0u);
+    EXPECT_EQ(jumps2, 0u);
+    EXPECT_EQ(j1["frames"], 344);
+}
+
+TEST(CliBvh, ConvertKeepsTheMotionAndNeverLeavesAPartialFile) {
+    const auto out = scratch("converted.bvh");
+    auto r = run("bvh convert '" + data("mixed_orders.bvh") + "' '" + out.string() + "' --order zyx --fps 60 --method spline");
+    ASSERT_EQ(r.status, 0) << r.err;
+    const auto in = orient::io::read_bvh_file(data("mixed_orders.bvh"));
+    const auto back = orient::io::read_bvh_file(out.string());
+    ASSERT_TRUE(in.ok() && back.ok());
+    EXPECT_EQ(back->bvh.frames, 4u);  // 2 frame times of 0.0333333 s hold 3.99999 frames at 60 fps: 0 … 3
+    EXPECT_EQ(orient::to_string(*orient::io::rotation_order(back->bvh.joints[1])), "XYZ");  // extrinsic zyx
+    // At the input's frame times the rotations are the input's.
+    const auto a = *orient::io::to_animation<double>(in->bvh), b = *orient::io::to_animation<double>(back->bvh);
+    for (std::size_t j = 0; j < 4; ++j)
+        EXPECT_LT(orient::angular_distance(a.clip.joint(j).rotation->sample(0.0), b.clip.joint(j).rotation->sample(0.0)), 1e-12);
+    // A bad input leaves an existing output untouched.
+    const std::string before = slurp(out);
+    r = run("bvh convert '" + data("bad_number.bvh") + "' '" + out.string() + "'");
+    EXPECT_EQ(r.status, 1);
+    EXPECT_NE(r.err.find("bad_number.bvh:123:64: error: expected a motion value, found '1.2.3'"), std::string::npos) << r.err;
+    EXPECT_EQ(slurp(out), before);
+    r = run("bvh convert '" + data("walk01.bvh") + "' '" + out.string() + "' --order XXY");
+    EXPECT_EQ(r.status, 2);
+    EXPECT_NE(r.err.find("--order: error:"), std::string::npos) << r.err;
+    EXPECT_EQ(slurp(out), before);
+    EXPECT_FALSE(std::filesystem::exists(out.string() + ".tmp-orient"));
+    r = run("bvh info '" + data("short_motion.bvh") + "' --lenient");
+    EXPECT_EQ(r.status, 0);
+    EXPECT_NE(r.err.find(":121: warning: 'Frames: 3' but the file has 2 motion lines; using 2"), std::string::npos) << r.err;
+    EXPECT_EQ(run("bvh info '" + data("short_motion.bvh") + "'").status, 1);
+    EXPECT_EQ(run("bvh info /no/such/file.bvh").status, 1);
+}
+
+TEST(CliBvh, BlendWeightsAndMasks) {
+    const auto other = scratch("other.bvh"), out = scratch("blend.bvh");
+    // B: walk01 shifted by half its length, so that it differs from A at every frame.
+    ASSERT_EQ(run("bvh convert '" + data("walk01.bvh") + "' '" + other.string() + "' --order XYZ").status, 0);
+    const auto a = *orient::io::to_animation<double>(orient::io::read_bvh_file(data("walk01.bvh"))->bvh);
+    for (double w : {0.0, 1.0}) {
+        const auto r = run("bvh blend '" + data("walk01.bvh") + "' '" + other.string() + "' '" + out.string() +
+                           "' --weight " + std::to_string(w));
+        ASSERT_EQ(r.status, 0) << r.err;
+        // XYZ-rewritten walk01 is the same motion: either weight gives walk01 back.
+        const auto m = *orient::io::to_animation<double>(orient::io::read_bvh_file(out.string())->bvh);
+        for (std::size_t j = 0; j < 19; ++j)
+            for (double t : {0.0, 1.0, 2.5})
+                EXPECT_LT(orient::angular_distance(m.clip.joint(j).rotation->sample(t), a.clip.joint(j).rotation->sample(t)),
+                          1e-9);
+    }
+    EXPECT_EQ(run("bvh blend '" + data("walk01.bvh") + "' '" + other.string() + "' '" + out.string() +
+                  "' --weight 0.5 --mask Nope").status,
+              2);
+    EXPECT_EQ(run("bvh blend '" + data("walk01.bvh") + "' '" + data("mixed_orders.bvh") + "' '" + out.string() +
+                  "' --weight 0.5").status,
+              1);
+    EXPECT_EQ(run("bvh blend '" + data("walk01.bvh") + "' '" + other.string() + "' '" + out.string() + "' --weight 2").status, 2);
+}
+
+TEST(CliBvh, PositionsAreForwardKinematics) {
+    const auto r = run("bvh positions '" + data("walk01.bvh") + "' --frame 7 --json");
+    ASSERT_EQ(r.status, 0) << r.err;
+    const auto doc = nlohmann::json::parse(r.out);
+    const auto bvh = orient::io::read_bvh_file(data("walk01.bvh"))->bvh;
+    const auto a = *orient::io::to_animation<double>(bvh);
+    orient::anim::ClipSampler<double> s(a.clip);
+    auto pose = orient::anim::Pose<double>::rest(a.skeleton);
+    s.sample(7 * bvh.frame_time, pose);
+    std::vector<orient::anim::Transform<double>> model(a.skeleton.size());
+    orient::anim::local_to_model(a.skeleton, pose, std::span<orient::anim::Transform<double>>(model));
+    ASSERT_EQ(doc.size(), 1u);
+    const auto& head = doc[0]["positions"]["Head"];
+    const auto h = model[*a.skeleton.find("Head")].translation;
+    EXPECT_EQ(head[0].get<double>(), h.x);
+    EXPECT_EQ(head[1].get<double>(), h.y);
+    EXPECT_EQ(head[2].get<double>(), h.z);
+    // The root's position is its channels' values.
+    EXPECT_EQ(doc[0]["positions"]["Hips"][1].get<double>(), bvh.value(7, 1));
+    const auto all = run("bvh positions '" + data("walk01.bvh") + "' --all");
+    EXPECT_EQ(lines(all.out).size(), 1u + 101u * 19u);
+    EXPECT_EQ(run("bvh positions '" + data("walk01.bvh") + "' --frame 101").status, 2);
 }
