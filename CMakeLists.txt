@@ -57,6 +57,17 @@ target_compile_definitions(orient PUBLIC $<$<BOOL:${ORIENT_CHECKED}>:ORIENT_CHEC
 set_target_properties(orient PROPERTIES VERSION ${PROJECT_VERSION} SOVERSION ${PROJECT_VERSION_MAJOR}
                                         POSITION_INDEPENDENT_CODE ON)
 
+# glTF import and export: a library of its own, so that the core needs nothing but the standard
+# library. tinygltf (Debian's libtinygltf-dev) stays private to it.
+find_package(TinyGLTF REQUIRED)
+find_package(nlohmann_json 3 REQUIRED)
+add_library(orient_gltf src/io/gltf.cpp)
+add_library(orient::gltf ALIAS orient_gltf)
+target_link_libraries(orient_gltf PUBLIC orient PRIVATE TinyGLTF::TinyGLTF nlohmann_json::nlohmann_json
+                                                        $<BUILD_INTERFACE:orient_warnings>)
+set_target_properties(orient_gltf PROPERTIES VERSION ${PROJECT_VERSION} SOVERSION ${PROJECT_VERSION_MAJOR}
+                                             POSITION_INDEPENDENT_CODE ON)
+
 if(ORIENT_BUILD_TESTS)
   enable_testing()  # before the examples, which register themselves as tests
 endif()
@@ -71,7 +82,7 @@ if(ORIENT_BUILD_TESTS)
 endif()
 
 # Installation and the CMake package: find_package(orient CONFIG REQUIRED) → orient::orient.
-install(TARGETS orient EXPORT orientTargets
+install(TARGETS orient orient_gltf EXPORT orientTargets
   ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
   LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}
   RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

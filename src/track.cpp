@@ -19,6 +19,8 @@ Result<RotationTrack<T>> RotationTrack<T>::create(std::span<const T> times, std:
                                                   Interpolation mode, Extrapolation extrapolation,
                                                   std::span<const Vec3<T>> velocities) {
     if (keys.empty()) return Error{ErrorCode::invalid_argument, "a track needs at least 1 key", 0, 0};
+    if (mode == Interpolation::cubic_spline)
+        return Error{ErrorCode::invalid_argument, "a cubic_spline track takes tangents: use create_cubic_spline", 0, 0};
     if (times.size() != keys.size())
         return Error{ErrorCode::invalid_argument,
                      std::to_string(keys.size()) + " keys but " + std::to_string(times.size()) + " times", 0, 0};
@@ -54,6 +56,23 @@ Result<RotationTrack<T>> RotationTrack<T>::create(std::span<const T> times, std:
         if (!(e = pass(c))) r.hermite_ = std::move(c).value();
     }
     if (e) return *e;
+    return r;
+}
+
+template <std::floating_point T>
+Result<RotationTrack<T>> RotationTrack<T>::create_cubic_spline(std::span<const T> times,
+                                                               std::span<const Quat<T>> in_tangents,
+                                                               std::span<const Quat<T>> values,
+                                                               std::span<const Quat<T>> out_tangents,
+                                                               Extrapolation extrapolation) {
+    auto c = GltfCubicSpline<T>::create(times, in_tangents, values, out_tangents);
+    if (!c) return c.error();
+    RotationTrack r;
+    r.mode_ = Interpolation::cubic_spline;
+    r.extrapolation_ = extrapolation;
+    r.times_.assign(times.begin(), times.end());
+    for (const Quat<T>& v : values) r.keys_.push_back(normalize(v));
+    r.gltf_ = std::move(c).value();
     return r;
 }
 
@@ -114,6 +133,7 @@ CurvePoint<T> RotationTrack<T>::evaluate(T t, std::size_t& cursor) const noexcep
         case Interpolation::bezier: p = bezier_->evaluate(t, cursor); break;
         case Interpolation::spline: p = spline_->evaluate(t, cursor); break;
         case Interpolation::hermite: p = hermite_->evaluate(t, cursor); break;
+        case Interpolation::cubic_spline: p = gltf_->evaluate(t, cursor); break;
     }
     p.angular_velocity = sign * p.angular_velocity;
     return p;

@@ -29,6 +29,16 @@ target_compile_definitions(orient_io_tests PRIVATE ORIENT_SOURCE_DIR="${PROJECT_
   ORIENT_SHARED_BVH_DIR="${PROJECT_SOURCE_DIR}/../shared/data/bvh")
 gtest_discover_tests(orient_io_tests DISCOVERY_TIMEOUT 60)
 
+# glTF: exported files are checked with the Khronos glTF-Validator, which scripts/test.sh
+# installs from npm into the build directory.
+find_package(TinyGLTF REQUIRED)
+add_executable(orient_gltf_tests io/test_gltf.cpp)
+target_link_libraries(orient_gltf_tests PRIVATE orient_test_support orient_warnings orient::gltf TinyGLTF::TinyGLTF)
+target_compile_definitions(orient_gltf_tests PRIVATE ORIENT_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+  ORIENT_SHARED_BVH_DIR="${PROJECT_SOURCE_DIR}/../shared/data/bvh"
+  ORIENT_GLTF_VALIDATOR_DIR="${PROJECT_BINARY_DIR}/gltf-validator")
+gtest_discover_tests(orient_gltf_tests DISCOVERY_TIMEOUT 60)
+
 add_executable(orient_property_tests property/test_properties.cpp)
 target_link_libraries(orient_property_tests PRIVATE orient_test_support orient_warnings rapidcheck rapidcheck_gtest)
 # A fixed seed, so that runs are reproducible; run the binary with RC_PARAMS="seed=N" for others.

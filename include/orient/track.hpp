@@ -23,6 +23,7 @@ enum class Interpolation : unsigned char {
     bezier,   ///< cubic Bézier segments through the keys (Shoemake), tangents per unit time; C¹
     spline,   ///< the C² interpolating spline (natural ends), any spacing
     hermite,  ///< Hermite with the given angular velocity (world frame) at every key, C¹
+    cubic_spline,  ///< glTF 2.0 CUBICSPLINE with the file's tangents (`create_cubic_spline`)
 };
 
 /// What a track does before its first key and after its last.
@@ -43,6 +44,13 @@ public:
     static Result<RotationTrack> create(std::span<const T> times, std::span<const Quat<T>> keys, Interpolation mode,
                                         Extrapolation extrapolation = Extrapolation::clamp,
                                         std::span<const Vec3<T>> angular_velocities = {});
+
+    /// A glTF CUBICSPLINE track (`Interpolation::cubic_spline`): an in-tangent, a value and an
+    /// out-tangent per key, exactly as `GltfCubicSpline` (values taken as given, not flipped).
+    static Result<RotationTrack> create_cubic_spline(std::span<const T> times, std::span<const Quat<T>> in_tangents,
+                                                     std::span<const Quat<T>> values,
+                                                     std::span<const Quat<T>> out_tangents,
+                                                     Extrapolation extrapolation = Extrapolation::clamp);
 
     [[nodiscard]] T start_time() const noexcept { return times_.front(); }
     [[nodiscard]] T end_time() const noexcept { return times_.back(); }
@@ -72,6 +80,7 @@ private:
     std::optional<BezierSpline<T>> bezier_;
     std::optional<InterpolatingSpline<T>> spline_;
     std::optional<HermiteSpline<T>> hermite_;
+    std::optional<GltfCubicSpline<T>> gltf_;
 };
 
 }  // namespace orient

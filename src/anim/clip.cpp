@@ -29,6 +29,8 @@ template <std::floating_point T, class V>
 Result<ValueTrack<T, V>> ValueTrack<T, V>::create(std::span<const T> times, std::span<const V> values,
                                                   ValueInterpolation mode) {
     if (values.empty()) return Error{ErrorCode::invalid_argument, "a track needs at least 1 key", 0, 0};
+    if (mode == ValueInterpolation::cubic_spline)
+        return Error{ErrorCode::invalid_argument, "a cubic_spline track takes tangents: use create_cubic_spline", 0, 0};
     if (times.size() != values.size())
         return Error{ErrorCode::invalid_argument,
                      std::to_string(values.size()) + " values but " + std::to_string(times.size()) + " times", 0, 0};
@@ -43,19 +45,38 @@ Result<ValueTrack<T, V>> ValueTrack<T, V>::create(std::span<const T> times, std:
         // Tangents per unit time: one-sided at the ends, inside the interval-weighted mean of
         // the two neighbouring slopes (exact for quadratics, any spacing).
         const std::size_t n = values.size();
-        r.tangents_.assign(n, V{});
+        r.out_.assign(n, V{});
         for (std::size_t i = 0; i + 1 < n; ++i) {
             const V slope = (T(1) / (times[i + 1] - times[i])) * (values[i + 1] - values[i]);
-            if (i == 0) r.tangents_[0] = slope;
-            if (i + 2 == n) r.tangents_[n - 1] = slope;
+            if (i == 0) r.out_[0] = slope;
+            if (i + 2 == n) r.out_[n - 1] = slope;
         }
         for (std::size_t i = 1; i + 1 < n; ++i) {
             const T h0 = times[i] - times[i - 1], h1 = times[i + 1] - times[i];
             const V s0 = (T(1) / h0) * (values[i] - values[i - 1]), s1 = (T(1) / h1) * (values[i + 1] - values[i]);
-            r.tangents_[i] = (T(1) / (h0 + h1)) * (h1 * s0 + h0 * s1);
+            r.out_[i] = (T(1) / (h0 + h1)) * (h1 * s0 + h0 * s1);
         }
+        r.in_ = r.out_;
     }
     return r;
+}
+
+template <std::floating_point T, class V>
+Result<ValueTrack<T, V>> ValueTrack<T, V>::create_cubic_spline(std::span<const T> times, std::span<const V> in_tangents,
+                                                               std::span<const V> values,
+                                                               std::span<const V> out_tangents) {
+    if (in_tangents.size() != values.size() || out_tangents.size() != values.size())
+        return Error{ErrorCode::invalid_argument, "CUBICSPLINE needs an in-tangent, a value and an out-tangent per key",
+                     0, 0};
+    auto r = create(times, values, ValueInterpolation::linear);
+    if (!r) return r;
+    for (std::size_t i = 0; i < values.size(); ++i)
+        if (!finite(in_tangents[i]) || !finite(out_tangents[i])) return detail::key_error(i, "tangent is not finite");
+    ValueTrack v = std::move(r).value();
+    v.mode_ = ValueInterpolation::cubic_spline;
+    v.in_.assign(in_tangents.begin(), in_tangents.end());
+    v.out_.assign(out_tangents.begin(), out_tangents.end());
+    return v;
 }
 
 template <std::floating_point T, class V>
@@ -68,12 +89,13 @@ V ValueTrack<T, V>::evaluate(T t, std::size_t& cursor) const noexcept {
     switch (mode_) {
         case ValueInterpolation::step: return tc >= times_[i + 1] ? values_[i + 1] : values_[i];
         case ValueInterpolation::linear: return values_[i] + u * (values_[i + 1] - values_[i]);
-        case ValueInterpolation::cubic: break;
+        case ValueInterpolation::cubic:
+        case ValueInterpolation::cubic_spline: break;
     }
     const T u2 = u * u, u3 = u2 * u;
     const T h00 = T(2) * u3 - T(3) * u2 + T(1), h01 = T(3) * u2 - T(2) * u3;
     const T h10 = u3 - T(2) * u2 + u, h11 = u3 - u2;
-    return h00 * values_[i] + h01 * values_[i + 1] + (h * h10) * tangents_[i] + (h * h11) * tangents_[i + 1];
+    return h00 * values_[i] + h01 * values_[i + 1] + (h * h10) * out_[i] + (h * h11) * in_[i + 1];
 }
 
 template <std::floating_point T>

@@ -231,6 +231,7 @@ Result<Bvh> to_bvh(const Bvh& like, const anim::Clip<T>& clip, const BvhFromClip
                 angles[j].push_back(to_euler(rd, orders[j]).euler);
             }
         }
+        if (options.progress) options.progress(double(f + 1) / double(out.frames));
     }
     for (std::size_t j = 0; j < out.joints.size(); ++j) {
         if (angles[j].empty()) continue;

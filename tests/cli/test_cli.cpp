@@ -461,3 +461,27 @@ TEST(CliBvh, PositionsAreForwardKinematics) {
     EXPECT_EQ(lines(all.out).size(), 1u + 101u * 19u);
     EXPECT_EQ(run("bvh positions '" + data("walk01.bvh") + "' --frame 101").status, 2);
 }
+
+TEST(CliBvh, ToGltfWritesBothFilesOrNothing) {
+    const auto gltf = scratch("walk.gltf"), bin = scratch("walk.bin"), glb = scratch("walk.glb");
+    auto r = run("bvh to-gltf '" + data("walk01.bvh") + "' '" + gltf.string() + "' --scale 0.01");
+    ASSERT_EQ(r.status, 0) << r.err;
+    ASSERT_TRUE(std::filesystem::exists(bin));
+    const auto doc = nlohmann::json::parse(slurp(gltf));
+    EXPECT_EQ(doc["nodes"].size(), 19u);
+    EXPECT_EQ(doc["nodes"][0]["name"], "Hips");
+    EXPECT_EQ(doc["buffers"][0]["uri"], "walk.bin");
+    EXPECT_EQ(doc["buffers"][0]["byteLength"].get<std::size_t>(), std::filesystem::file_size(bin));
+    EXPECT_EQ(doc["animations"][0]["channels"].size(), 20u);  // 19 rotations and the root's translation
+    EXPECT_EQ(doc["animations"][0]["samplers"][0]["interpolation"], "LINEAR");
+    r = run("bvh to-gltf '" + data("walk01.bvh") + "' '" + glb.string() + "' --fps 12");
+    ASSERT_EQ(r.status, 0) << r.err;
+    EXPECT_EQ(slurp(glb).substr(0, 4), "glTF");
+    // Failure writes nothing and keeps what was there.
+    const std::string before = slurp(gltf);
+    std::filesystem::remove(glb);
+    EXPECT_EQ(run("bvh to-gltf '" + data("truncated_hierarchy.bvh") + "' '" + glb.string() + "'").status, 1);
+    EXPECT_FALSE(std::filesystem::exists(glb));
+    EXPECT_EQ(run("bvh to-gltf '" + data("walk01.bvh") + "' '" + gltf.string() + "' --scale -1").status, 2);
+    EXPECT_EQ(slurp(gltf), before);
+}

@@ -5,6 +5,7 @@
 
 #include <orient/anim/blend.hpp>
 #include <orient/io/bvh.hpp>
+#include <orient/io/gltf.hpp>
 
 #include <nlohmann/json.hpp>
 
@@ -179,6 +180,8 @@ int run_bvh_convert(const BvhOptions& o, std::FILE* out, std::FILE* err) {
     if (!a) return 1;
     co.fps = rate(o, *b);
     co.filter_euler = o.filter_euler;
+    Progress progress("converting");
+    co.progress = [&](double f) { progress.update(f); };
     auto result = io::to_bvh(*b, a->clip, co);
     if (!result) {
         report(err, o.input, result.error());
@@ -318,6 +321,39 @@ int run_bvh_positions(const BvhOptions& o, std::FILE* out, std::FILE* err) {
         if (o.json) doc.push_back(frame);
     }
     if (o.json) std::fprintf(out, "%s\n", doc.dump(2).c_str());
+    return 0;
+}
+
+int run_bvh_to_gltf(const BvhOptions& o, std::FILE* out, std::FILE* err) {
+    if (!check_fps(o, err)) return 2;
+    if (!(o.scale > 0) || !std::isfinite(o.scale)) {
+        report(err, "--scale", "the scale must be positive, got " + format_number(o.scale));
+        return 2;
+    }
+    const auto b = load(o, o.input, err);
+    if (!b) return 1;
+    const auto a = animate(o, *b, o.input, err);
+    if (!a) return 1;
+    io::GltfExportOptions go;
+    go.fps = rate(o, *b);
+    go.scale = o.scale;
+    Progress progress("exporting");
+    go.progress = [&](double f) { progress.update(f); };
+    auto files = io::to_gltf(a->skeleton, a->clip, o.output, go);
+    if (!files) {
+        report(err, o.output, files.error());
+        return 1;
+    }
+    std::vector<std::pair<std::string, std::string>> named;
+    for (auto& f : *files) named.emplace_back(f.path, f.bytes);
+    if (auto e = write_files_atomically(named)) {
+        report(err, o.output, *e);
+        return 1;
+    }
+    std::string list;
+    for (const auto& f : named) list += (list.empty() ? "" : " and ") + f.first;
+    std::fprintf(out, "wrote %s: %zu joints, %s s at %s fps\n", list.c_str(), a->skeleton.size(),
+                 format_number(double(a->clip.duration()), 6).c_str(), format_number(go.fps, 6).c_str());
     return 0;
 }
 

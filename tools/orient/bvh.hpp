@@ -28,5 +28,6 @@ int run_bvh_info(const BvhOptions& o, std::FILE* out, std::FILE* err);
 int run_bvh_convert(const BvhOptions& o, std::FILE* out, std::FILE* err);
 int run_bvh_blend(const BvhOptions& o, std::FILE* out, std::FILE* err);
 int run_bvh_positions(const BvhOptions& o, std::FILE* out, std::FILE* err);
+int run_bvh_to_gltf(const BvhOptions& o, std::FILE* out, std::FILE* err);
 
 }  // namespace orient::cli

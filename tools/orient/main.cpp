@@ -88,7 +88,13 @@ int main(int argc, char** argv) {
     bvh_positions->add_flag("--all", bvh.all, "Every frame")->excludes(frame_opt);
     bvh_positions->add_flag("--json", bvh.json, "One JSON document");
     bvh_positions->add_option("--precision", bvh.precision, "Significant digits (default: shortest exact)");
-    for (auto* c : {bvh_info, bvh_convert, bvh_blend, bvh_positions})
+    auto* bvh_gltf = bvh_cmd->add_subcommand("to-gltf", "Export the skeleton and motion to glTF 2.0 (.gltf + .bin, or .glb)");
+    bvh_gltf->add_option("IN", bvh.input, "The BVH file to read")->required();
+    bvh_gltf->add_option("OUT", bvh.output, "OUT.gltf (with OUT.bin beside it) or OUT.glb")->required();
+    bvh_gltf->add_option("--fps", bvh.fps, "Frame rate of the exported keys (default: the input's)");
+    bvh_gltf->add_option("--method", bvh.method, "Interpolation when resampling (default slerp)");
+    bvh_gltf->add_option("--scale", bvh.scale, "Multiply lengths by this (glTF is in metres: 0.01 for centimetres)");
+    for (auto* c : {bvh_info, bvh_convert, bvh_blend, bvh_positions, bvh_gltf})
         c->add_flag("--lenient", bvh.lenient, "Accept a Frames: count that disagrees with the data (with a warning)");
 
     try {
@@ -104,5 +110,6 @@ int main(int argc, char** argv) {
     if (bvh_convert->parsed()) return orient::cli::run_bvh_convert(bvh, stdout, stderr);
     if (bvh_blend->parsed()) return orient::cli::run_bvh_blend(bvh, stdout, stderr);
     if (bvh_positions->parsed()) return orient::cli::run_bvh_positions(bvh, stdout, stderr);
+    if (bvh_gltf->parsed()) return orient::cli::run_bvh_to_gltf(bvh, stdout, stderr);
     return 2;
 }

@@ -18,10 +18,11 @@ enum class ValueInterpolation : unsigned char {
     step,    ///< the earlier key until the next one
     linear,  ///< straight lines between keys
     cubic,   ///< C¹ cubic Hermite with tangents from central differences weighted by the intervals
+    cubic_spline,  ///< glTF CUBICSPLINE: cubic Hermite with given in- and out-tangents per key
 };
 
 /// The value interpolation that goes with a rotation mode: step → step, linear and nlerp →
-/// linear, the smooth modes → cubic.
+/// linear, the smooth modes (and cubic_spline, which needs tangents of its own) → cubic.
 [[nodiscard]] ValueInterpolation value_interpolation(Interpolation mode) noexcept;
 
 /// Keys of a value `V` (a `T` or a `Vec3<T>`) at strictly increasing times; times outside are
@@ -32,6 +33,11 @@ public:
     /// At least 1 key, as many times (finite, strictly increasing) as values (finite).
     static Result<ValueTrack> create(std::span<const T> times, std::span<const V> values,
                                      ValueInterpolation mode = ValueInterpolation::linear);
+    /// glTF CUBICSPLINE (`ValueInterpolation::cubic_spline`): between keys k and k + 1, with
+    /// t_d their distance and s ∈ [0, 1], `(2s³ − 3s² + 1) v_k + t_d (s³ − 2s² + s) b_k +
+    /// (−2s³ + 3s²) v_{k+1} + t_d (s³ − s²) a_{k+1}` for in-tangents a and out-tangents b.
+    static Result<ValueTrack> create_cubic_spline(std::span<const T> times, std::span<const V> in_tangents,
+                                                  std::span<const V> values, std::span<const V> out_tangents);
 
     [[nodiscard]] std::size_t size() const noexcept { return values_.size(); }
     [[nodiscard]] T start_time() const noexcept { return times_.front(); }
@@ -47,7 +53,7 @@ public:
 private:
     ValueTrack() = default;
     std::vector<T> times_;
-    std::vector<V> values_, tangents_;  // tangents: per unit time, for cubic
+    std::vector<V> values_, in_, out_;  // tangents per unit time (cubic modes)
     ValueInterpolation mode_ = ValueInterpolation::linear;
 };
 

@@ -16,6 +16,7 @@
 #include <orient/result.hpp>
 #include <orient/vec3.hpp>
 
+#include <functional>
 #include <optional>
 #include <string>
 #include <string_view>
@@ -127,6 +128,8 @@ struct BvhFromClipOptions {
     std::optional<EulerOrder> order;
     /// Make each joint's Euler angles continuous over time (`euler_filter`).
     bool filter_euler = true;
+    /// Called with the fraction of frames done, if set (a progress bar).
+    std::function<void(double)> progress;
 };
 
 /// A BVH with the hierarchy of `like` (names, offsets, End Sites, which joints have position

@@ -1,0 +1,214 @@
+// glTF: export of real clips checked by the Khronos glTF-Validator (no errors), imported back
+// with the rotations and translations of the BVH at its frames; import of STEP, LINEAR and
+// CUBICSPLINE tracks exactly as the specification defines them; bad files.
+#include <orient/io/bvh.hpp>
+#include <orient/io/gltf.hpp>
+
+#include <tiny_gltf.h>
+
+#include <gtest/gtest.h>
+
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+
+#include "support/support.hpp"
+
+using namespace orient;
+using namespace orient::io;
+namespace fs = std::filesystem;
+
+namespace {
+
+fs::path scratch() {
+    const auto d = fs::temp_directory_path() / ("orient_gltf_test_" + std::to_string(::getpid()));
+    fs::create_directories(d);
+    return d;
+}
+
+void write(const std::vector<GltfFile>& files) {
+    for (const auto& f : files) std::ofstream(f.path, std::ios::binary) << f.bytes;
+}
+
+// Runs the validator on the files; returns its exit status and output.
+std::pair<int, std::string> validate(const std::vector<std::string>& files) {
+    const fs::path out = scratch() / "validator.txt";
+    std::string cmd = "node '" + std::string(ORIENT_SOURCE_DIR) + "/tests/gltf/validate.cjs' '" + ORIENT_GLTF_VALIDATOR_DIR + "'";
+    for (const auto& f : files) cmd += " '" + f + "'";
+    cmd += " > '" + out.string() + "' 2>&1";
+    const int rc = std::system(cmd.c_str());
+    std::ifstream in(out);
+    std::stringstream ss;
+    ss << in.rdbuf();
+    return {WIFEXITED(rc) ? WEXITSTATUS(rc) : -1, ss.str()};
+}
+
+std::vector<std::string> clips() {
+    std::vector<std::string> v{std::string(ORIENT_SOURCE_DIR) + "/data/bvh/walk01.bvh",
+                               std::string(ORIENT_SOURCE_DIR) + "/data/bvh/cmu_walk.bvh",
+                               std::string(ORIENT_SOURCE_DIR) + "/data/bvh/mixed_orders.bvh"};
+    const fs::path shared(ORIENT_SHARED_BVH_DIR);
+    if (fs::is_directory(shared))
+        for (const auto& e : fs::directory_iterator(shared))
+            if (e.path().extension() == ".bvh") v.push_back(e.path().string());
+    return v;
+}
+
+}  // namespace
+
+TEST(Gltf, ValidatorIsInstalled) {
+    ASSERT_TRUE(fs::exists(fs::path(ORIENT_GLTF_VALIDATOR_DIR) / "node_modules" / "gltf-validator"))
+        << "the glTF-Validator is missing from " << ORIENT_GLTF_VALIDATOR_DIR << "; scripts/test.sh installs it";
+}
+
+TEST(Gltf, ExportedClipsAreValidAndReadBackAsTheBvh) {
+    if (!fs::is_directory(ORIENT_SHARED_BVH_DIR))
+        std::printf("[orient] ../shared/data/bvh is absent: checking the clips in data/bvh only\n");
+    const fs::path dir = scratch();
+    for (const std::string& path : clips()) {
+        SCOPED_TRACE(path);
+        const auto bvh = read_bvh_file(path);
+        ASSERT_TRUE(bvh.ok()) << bvh.error().message;
+        const auto a = to_animation<double>(bvh->bvh);
+        ASSERT_TRUE(a.ok()) << a.error().message;
+        GltfExportOptions o;
+        o.fps = 1 / bvh->bvh.frame_time;
+        o.scale = 0.01;
+        const std::string stem = (dir / fs::path(path).stem()).string();
+        for (const std::string& out : {stem + ".gltf", stem + ".glb"}) {
+            const auto files = to_gltf(a->skeleton, a->clip, out, o);
+            ASSERT_TRUE(files.ok()) << files.error().message;
+            EXPECT_EQ(files->size(), out.ends_with(".glb") ? 1u : 2u);
+            if (!out.ends_with(".glb")) EXPECT_EQ(files->front().bytes.find("data:"), std::string::npos);  // the .bin holds the data
+            write(*files);
+            const auto [rc, report] = validate({out});
+            EXPECT_EQ(rc, 0) << report;
+            EXPECT_NE(report.find(": 0 errors"), std::string::npos) << report;
+
+            const auto back = read_gltf<double>(out);
+            ASSERT_TRUE(back.ok()) << back.error().message;
+            ASSERT_EQ(back->skeleton.size(), a->skeleton.size());
+            double worst_r = 0, worst_t = 0;
+            for (std::size_t j = 0; j < a->skeleton.size(); ++j) {
+                EXPECT_EQ(back->skeleton.name(j), a->skeleton.name(j));
+                EXPECT_EQ(back->skeleton.parent(j), a->skeleton.parent(j));
+                for (std::size_t f = 0; f < bvh->bvh.frames; ++f) {
+                    const double t = double(f) * bvh->bvh.frame_time;
+                    if (a->clip.joint(j).rotation) {
+                        ASSERT_TRUE(back->clip.joint(j).rotation.has_value());
+                        worst_r = std::max(worst_r, angular_distance(a->clip.joint(j).rotation->sample(t),
+                                                                     back->clip.joint(j).rotation->sample(t)));
+                    }
+                    if (a->clip.joint(j).translation) {
+                        const auto p = a->clip.joint(j).translation->evaluate(t);
+                        const auto q = back->clip.joint(j).translation->evaluate(t);
+                        worst_t = std::max(worst_t, norm(0.01 * p - q) / std::max(1.0, 0.01 * norm(p)));
+                    }
+                }
+            }
+            // Float storage: quaternion components to 6e-8, times to float's rounding.
+            EXPECT_LT(worst_r, 2e-5) << out;
+            EXPECT_LT(worst_t, 2e-5) << out;
+        }
+    }
+}
+
+TEST(Gltf, ImportsStepLinearAndCubicSplineExactly) {
+    test::Random rng(301);
+    tinygltf::Model m;
+    m.asset.version = "2.0";
+    m.buffers.resize(1);
+    const auto add = [&](const std::vector<float>& v, int type, std::size_t count, bool minmax) {
+        auto& b = m.buffers[0].data;
+        tinygltf::BufferView view;
+        view.buffer = 0;
+        view.byteOffset = b.size();
+        view.byteLength = v.size() * 4;
+        const auto* p = reinterpret_cast<const unsigned char*>(v.data());
+        b.insert(b.end(), p, p + view.byteLength);
+        m.bufferViews.push_back(view);
+        tinygltf::Accessor a;
+        a.bufferView = int(m.bufferViews.size() - 1);
+        a.componentType = TINYGLTF_COMPONENT_TYPE_FLOAT;
+        a.type = type;
+        a.count = count;
+        if (minmax) a.minValues = {double(*std::min_element(v.begin(), v.end()))}, a.maxValues = {double(*std::max_element(v.begin(), v.end()))};
+        m.accessors.push_back(a);
+        return int(m.accessors.size() - 1);
+    };
+    const std::vector<float> times{0.25f, 0.5f, 1.25f, 2.0f};
+    std::vector<float> cubic_rot, cubic_pos, step_rot;
+    std::vector<Quat<double>> in, val, out;
+    std::vector<Vec3<double>> pin, pval, pout;
+    for (std::size_t k = 0; k < times.size(); ++k) {
+        const auto q = rng.unit_quat<float>();
+        const auto a = Quat<float>::from_xyzw(float(rng.uniform(-1, 1)), float(rng.uniform(-1, 1)), float(rng.uniform(-1, 1)), float(rng.uniform(-1, 1)));
+        const auto b = Quat<float>::from_xyzw(float(rng.uniform(-1, 1)), float(rng.uniform(-1, 1)), float(rng.uniform(-1, 1)), float(rng.uniform(-1, 1)));
+        for (const auto& x : {a, q, b}) cubic_rot.insert(cubic_rot.end(), {x.x, x.y, x.z, x.w});
+        in.push_back(Quat<double>::from_xyzw(a.x, a.y, a.z, a.w));
+        val.push_back(Quat<double>::from_xyzw(q.x, q.y, q.z, q.w));
+        out.push_back(Quat<double>::from_xyzw(b.x, b.y, b.z, b.w));
+        const Vec3<float> pa{float(k), 1.5f, -2}, pv{float(k * k), 0.5f, 3}, pb{-1, float(k), 0.25f};
+        for (const auto& x : {pa, pv, pb}) cubic_pos.insert(cubic_pos.end(), {x.x, x.y, x.z});
+        pin.push_back({pa.x, pa.y, pa.z}), pval.push_back({pv.x, pv.y, pv.z}), pout.push_back({pb.x, pb.y, pb.z});
+        step_rot.insert(step_rot.end(), {q.x, q.y, q.z, q.w});
+    }
+    const int input = add(times, TINYGLTF_TYPE_SCALAR, times.size(), true);
+    tinygltf::Node root, child;
+    root.name = "root";
+    root.children = {1};
+    child.name = "child";
+    child.translation = {0, 1, 0};
+    m.nodes = {root, child};
+    m.scenes.resize(1);
+    m.scenes[0].nodes = {0};
+    tinygltf::Animation an;
+    const auto sampler = [&](int output, const char* interp, int node, const char* pathname) {
+        tinygltf::AnimationSampler s;
+        s.input = input, s.output = output, s.interpolation = interp;
+        an.samplers.push_back(s);
+        tinygltf::AnimationChannel c;
+        c.sampler = int(an.samplers.size() - 1), c.target_node = node, c.target_path = pathname;
+        an.channels.push_back(c);
+    };
+    sampler(add(cubic_rot, TINYGLTF_TYPE_VEC4, 3 * times.size(), false), "CUBICSPLINE", 0, "rotation");
+    sampler(add(cubic_pos, TINYGLTF_TYPE_VEC3, 3 * times.size(), false), "CUBICSPLINE", 0, "translation");
+    sampler(add(step_rot, TINYGLTF_TYPE_VEC4, times.size(), false), "STEP", 1, "rotation");
+    m.animations = {an};
+    const std::string file = (scratch() / "cubic.glb").string();
+    tinygltf::TinyGLTF w;
+    ASSERT_TRUE(w.WriteGltfSceneToFile(&m, file, true, true, false, true));
+
+    const auto g = read_gltf<double>(file);
+    ASSERT_TRUE(g.ok()) << g.error().message;
+    ASSERT_EQ(g->skeleton.size(), 2u);
+    EXPECT_EQ(g->skeleton.rest(1).translation, (Vec3<double>{0, 1, 0}));
+    EXPECT_EQ(g->clip.duration(), 2.0);
+    std::vector<double> td(times.begin(), times.end());
+    const auto ref = *GltfCubicSpline<double>::create(td, in, val, out);
+    for (double t = 0.25; t <= 2.0; t += 0.03125) {
+        EXPECT_LT(angular_distance(g->clip.joint(0).rotation->sample(t), ref.value(t)), 1e-15) << t;
+        // The specification's polynomial for the translation, written out here.
+        std::size_t k = 0;
+        while (k + 2 < td.size() && t >= td[k + 1]) ++k;
+        const double d = td[k + 1] - td[k], s = (t - td[k]) / d, s2 = s * s, s3 = s2 * s;
+        const Vec3<double> p = (2 * s3 - 3 * s2 + 1) * pval[k] + d * (s3 - 2 * s2 + s) * pout[k] +
+                               (-2 * s3 + 3 * s2) * pval[k + 1] + d * (s3 - s2) * pin[k + 1];
+        EXPECT_LT(norm(g->clip.joint(0).translation->evaluate(t) - p), 1e-12) << t;
+        // STEP holds each key until the next.
+        const auto held = normalize(val[std::min(k + (t >= td[k + 1] ? 1 : 0), td.size() - 1)]);
+        EXPECT_LT(angular_distance(g->clip.joint(1).rotation->sample(t), held), 1e-15) << t;
+    }
+}
+
+TEST(Gltf, BadFilesAreErrors) {
+    const fs::path dir = scratch();
+    std::ofstream(dir / "junk.gltf") << "{ this is not json";
+    std::ofstream(dir / "junk.glb") << "glTF but not really";
+    for (const char* name : {"junk.gltf", "junk.glb", "missing.gltf"}) {
+        const auto r = read_gltf<float>((dir / name).string());
+        ASSERT_FALSE(r.ok()) << name;
+        EXPECT_EQ(r.error().code, ErrorCode::parse_error);
+        EXPECT_NE(r.error().message.find("not a readable glTF file"), std::string::npos) << r.error().message;
+    }
+}
