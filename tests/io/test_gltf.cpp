@@ -79,7 +79,9 @@ TEST(Gltf, ExportedClipsAreValidAndReadBackAsTheBvh) {
             const auto files = to_gltf(a->skeleton, a->clip, out, o);
             ASSERT_TRUE(files.ok()) << files.error().message;
             EXPECT_EQ(files->size(), out.ends_with(".glb") ? 1u : 2u);
-            if (!out.ends_with(".glb")) EXPECT_EQ(files->front().bytes.find("data:"), std::string::npos);  // the .bin holds the data
+            if (!out.ends_with(".glb")) {
+                EXPECT_EQ(files->front().bytes.find("data:"), std::string::npos);  // the .bin holds the data
+            }
             write(*files);
             const auto [rc, report] = validate({out});
             EXPECT_EQ(rc, 0) << report;
