@@ -10,6 +10,7 @@ option(ORIENT_BUILD_TOOLS "Build the orient command-line tool" ${PROJECT_IS_TOP_
 option(ORIENT_BUILD_EXAMPLES "Build the examples" ${PROJECT_IS_TOP_LEVEL})
 option(ORIENT_WERROR "Treat warnings in orient's own code as errors" OFF)
 option(ORIENT_CHECKED "Check documented preconditions with ORIENT_ASSERT" OFF)
+option(ORIENT_FUZZ "Build the libFuzzer targets (Clang) and run a short fuzz session as a test" OFF)
 
 if(NOT CMAKE_CXX_STANDARD)
   set(CMAKE_CXX_STANDARD 20)

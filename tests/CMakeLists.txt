@@ -50,3 +50,19 @@ if(ORIENT_BUILD_TOOLS)
   add_subdirectory(cli)
 endif()
 add_subdirectory(package)
+
+# A short libFuzzer run over the BVH reader (Clang presets), seeded with the fixtures in
+# data/bvh; new inputs go to a corpus in the build directory, never into the source tree.
+if(ORIENT_FUZZ)
+  add_executable(fuzz_bvh fuzz/fuzz_bvh.cpp)
+  target_compile_options(fuzz_bvh PRIVATE -fsanitize=fuzzer,address,undefined -fno-sanitize-recover=all)
+  target_link_options(fuzz_bvh PRIVATE -fsanitize=fuzzer,address,undefined)
+  # The library itself instrumented too, so that coverage guides the search through the reader.
+  target_sources(fuzz_bvh PRIVATE ${PROJECT_SOURCE_DIR}/src/io/bvh_read.cpp ${PROJECT_SOURCE_DIR}/src/io/bvh_write.cpp
+                                  ${PROJECT_SOURCE_DIR}/src/io/bvh_report.cpp)
+  target_link_libraries(fuzz_bvh PRIVATE orient::orient)
+  add_test(NAME fuzz_bvh_short
+           COMMAND ${CMAKE_COMMAND} -E env ASAN_OPTIONS=detect_leaks=1
+                   sh -c "mkdir -p '${CMAKE_CURRENT_BINARY_DIR}/fuzz_corpus' && exec '$<TARGET_FILE:fuzz_bvh>' -max_total_time=30 -max_len=65536 -rss_limit_mb=2048 -timeout=10 -print_final_stats=1 '${CMAKE_CURRENT_BINARY_DIR}/fuzz_corpus' '${PROJECT_SOURCE_DIR}/data/bvh'")
+  set_tests_properties(fuzz_bvh_short PROPERTIES TIMEOUT 120)
+endif()

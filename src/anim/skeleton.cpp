@@ -60,8 +60,8 @@ Result<Skeleton<T>> Skeleton<T>::create(std::span<const RawJoint<T>> joints) {
 template <std::floating_point T>
 std::optional<std::size_t> Skeleton<T>::find(std::string_view name) const {
     const auto it = std::lower_bound(by_name_.begin(), by_name_.end(), name,
-                                     [&](std::size_t j, std::string_view v) { return names_[j] < v; });
-    if (it == by_name_.end() || names_[*it] != name) return std::nullopt;
+                                     [&](std::size_t j, std::string_view v) { return std::string_view(names_[j]) < v; });
+    if (it == by_name_.end() || std::string_view(names_[*it]) != name) return std::nullopt;
     return *it;
 }
 

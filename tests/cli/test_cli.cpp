@@ -238,8 +238,23 @@ TEST(Cli, BadMatricesSequencesAndRepresentations) {
 }
 
 TEST(Cli, DemoShowsEveryConventionAndGimbalLock) {
-    const Outcome r = run("demo");
+    const auto dir = std::filesystem::temp_directory_path() / ("orient_demo_" + std::to_string(::getpid()));
+    const Outcome r = run("demo --out '" + dir.string() + "'");
     ASSERT_EQ(r.status, 0) << r.err;
+    // The motion-capture tour: the skeleton with its orders, lock and jumps, resampling, glTF.
+    EXPECT_NE(r.out.find("31 joints, 96 channels, 344 frames at 120 fps"), std::string::npos) << r.out;
+    EXPECT_NE(r.out.find("      LeftUpLeg ZYX\n"), std::string::npos);
+    EXPECT_NE(r.out.find("YZX with the Euler filter: 7 joint-frames near lock, 0 jumps"), std::string::npos);
+    EXPECT_NE(r.out.find("C² spline: max"), std::string::npos);
+    EXPECT_NE(r.out.find("Wrote to " + dir.string()), std::string::npos);
+    for (const char* f : {"yzx.bvh", "yzx_filtered.bvh", "30fps.bvh", "clip.gltf", "clip.bin", "clip.glb"})
+        EXPECT_GT(std::filesystem::file_size(dir / f), 1000u) << f;
+    // What it wrote reads back, and the filtered rewrite has no jumps.
+    const auto filtered = orient::io::read_bvh_file((dir / "yzx_filtered.bvh").string());
+    ASSERT_TRUE(filtered.ok());
+    for (const auto& j : orient::io::analyze(filtered->bvh)) EXPECT_EQ(j.discontinuities, 0u);
+    std::filesystem::remove_all(dir);
+    EXPECT_EQ(run("demo --clip /no/such.bvh --out '" + dir.string() + "'").status, 1);
     for (const auto& o : euler_order::all) EXPECT_NE(r.out.find("  " + to_string(o) + "  "), std::string::npos) << to_string(o);
     EXPECT_NE(r.out.find("gimbal_lock = true"), std::string::npos);
     EXPECT_NE(r.out.find("rotation matrix"), std::string::npos);

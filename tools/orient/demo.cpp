@@ -30,8 +30,9 @@ std::string angles_deg(const EulerAngles<double>& e) {
 
 }  // namespace
 
-int run_demo(std::FILE* out) {
+int run_demo(const DemoOptions& options, std::FILE* out, std::FILE* err) {
     std::string s;
+    if (const int rc = run_mocap_tour(options, s, err)) return rc;
     s += "orient demo — one orientation, every representation\n";
     s += "====================================================\n\n";
     s += "Conventions (docs/conventions.md): Hamilton quaternions, active rotations of column\n"

@@ -15,7 +15,13 @@ int main(int argc, char** argv) {
     app.set_version_flag("--version", std::string("orient ") + ORIENT_VERSION_STRING);
     app.require_subcommand(1);
 
-    auto* demo = app.add_subcommand("demo", "Show one orientation in every representation and a gimbal-lock case");
+    orient::cli::DemoOptions demo_opt;
+    demo_opt.clip = ORIENT_DEMO_CLIP;
+    auto* demo = app.add_subcommand(
+        "demo", "A tour: a motion-capture clip end to end (outputs in a folder), then every representation, "
+                "gimbal lock and interpolation");
+    demo->add_option("--clip", demo_opt.clip, "The BVH clip to tour (default: the bundled CMU walk)");
+    demo->add_option("--out", demo_opt.out, "The folder for the outputs (default: orient-demo)");
 
     orient::cli::ConvertOptions conv;
     auto* convert = app.add_subcommand(
@@ -103,7 +109,7 @@ int main(int argc, char** argv) {
         const int code = app.exit(e);
         return code == 0 ? 0 : 2;
     }
-    if (demo->parsed()) return orient::cli::run_demo(stdout);
+    if (demo->parsed()) return orient::cli::run_demo(demo_opt, stdout, stderr);
     if (convert->parsed()) return orient::cli::run_convert(conv, stdin, stdout, stderr);
     if (interpolate->parsed()) return orient::cli::run_interpolate(interp, stdin, stdout, stderr);
     if (bvh_info->parsed()) return orient::cli::run_bvh_info(bvh, stdout, stderr);
