@@ -10,6 +10,7 @@ option(ORIENT_BUILD_TOOLS "Build the orient command-line tool" ${PROJECT_IS_TOP_
 option(ORIENT_BUILD_EXAMPLES "Build the examples" ${PROJECT_IS_TOP_LEVEL})
 option(ORIENT_WERROR "Treat warnings in orient's own code as errors" OFF)
 option(ORIENT_CHECKED "Check documented preconditions with ORIENT_ASSERT" OFF)
+option(ORIENT_BUILD_BENCHMARKS "Build the benchmarks (Google Benchmark)" OFF)
 option(ORIENT_FUZZ "Build the libFuzzer targets (Clang) and run a short fuzz session as a test" OFF)
 
 if(NOT CMAKE_CXX_STANDARD)
@@ -80,6 +81,9 @@ if(ORIENT_BUILD_EXAMPLES)
 endif()
 if(ORIENT_BUILD_TESTS)
   add_subdirectory(tests)
+endif()
+if(ORIENT_BUILD_BENCHMARKS)
+  add_subdirectory(bench)
 endif()
 
 # Installation and the CMake package: find_package(orient CONFIG REQUIRED) → orient::orient.
