@@ -85,7 +85,7 @@ TEST(Gltf, ExportedClipsAreValidAndReadBackAsTheBvh) {
             write(*files);
             const auto [rc, report] = validate({out});
             EXPECT_EQ(rc, 0) << report;
-            EXPECT_NE(report.find(": 0 errors"), std::string::npos) << report;
+            EXPECT_NE(report.find(": 0 errors, 0 warnings"), std::string::npos) << report;
 
             const auto back = read_gltf<double>(out);
             ASSERT_TRUE(back.ok()) << back.error().message;

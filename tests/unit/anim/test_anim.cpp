@@ -165,12 +165,16 @@ TYPED_TEST(AnimTest, ClipSamplingLoopingAndResampling) {
     ClipSampler<T> sampler(clip);
     Pose<T> pose = Pose<T>::rest(s, 1);
     const T tol = sizeof(T) == 4 ? T(2e-6) : T(1e-14);
+    std::vector<Transform<T>> model(s.size());
     allocations = 0;
     counting = true;
-    for (T t = T(0); t < T(3); t += T(0.05)) sampler.sample(t, pose);
+    for (T t = T(0); t < T(3); t += T(0.05)) {
+        sampler.sample(t, pose);
+        local_to_model(s, pose, std::span<Transform<T>>(model));
+    }
     sampler.sample(T(0.25), pose);
     counting = false;
-    EXPECT_EQ(allocations.load(), 0) << "sampling allocated";
+    EXPECT_EQ(allocations.load(), 0) << "sampling or forward kinematics allocated";
     EXPECT_LT(angular_distance(pose.rotations[1], tracks[1].rotation->sample(T(0.25))), tol);
     EXPECT_LT(norm(pose.translations[2] - Vec3<T>{T(0.25), T(0.5), T(-1)}), tol);
     EXPECT_NEAR(pose.scalars[0], T(1.5), tol);
