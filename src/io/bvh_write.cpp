@@ -180,13 +180,23 @@ Result<Bvh> to_bvh(const Bvh& like, const anim::Clip<T>& clip, const BvhFromClip
                      0, 0};
     if (!(options.fps > 0) || !std::isfinite(options.fps))
         return Error{ErrorCode::invalid_argument, "the frame rate must be positive and finite", 0, 0};
-    if (options.order && !options.order->is_valid())
-        return Error{ErrorCode::invalid_argument, "invalid rotation order", 0, 0};
-    if (options.order && options.order->is_proper())
+    if (!options.joint_orders.empty() && options.joint_orders.size() != like.joints.size())
         return Error{ErrorCode::invalid_argument,
-                     "BVH names each rotation channel once, so a proper Euler order (" + to_string(*options.order) +
-                         ") cannot be written; use a Tait–Bryan order such as ZXY",
+                     std::to_string(options.joint_orders.size()) + " joint orders for " +
+                         std::to_string(like.joints.size()) + " joints",
                      0, 0};
+    const auto order_of = [&](std::size_t j) -> std::optional<EulerOrder> {
+        if (!options.joint_orders.empty() && options.joint_orders[j]) return options.joint_orders[j];
+        return options.order;
+    };
+    for (std::size_t j = 0; j < like.joints.size(); ++j) {
+        const auto o = order_of(j);
+        if (o && (!o->is_valid() || o->is_proper() || o->frame != Frame::intrinsic))
+            return Error{ErrorCode::invalid_argument,
+                         "joint '" + like.joints[j].name + "': BVH channels take an intrinsic Tait–Bryan order (such as ZXY), not " +
+                             to_string(*o) + (o->is_proper() ? " (BVH names each axis's channel once)" : ""),
+                         0, 0};
+    }
     Bvh out;
     out.frame_time = 1.0 / options.fps;
     out.frames = static_cast<std::size_t>(std::floor(double(clip.duration()) * options.fps * (1 + 1e-12))) + 1;
@@ -199,7 +209,7 @@ Result<Bvh> to_bvh(const Bvh& like, const anim::Clip<T>& clip, const BvhFromClip
         for (BvhChannel ch : b.channels) (is_rotation(ch) ? rotates : moves) = true;
         if (moves) n.channels = {BvhChannel::x_position, BvhChannel::y_position, BvhChannel::z_position};
         if (rotates) {
-            const EulerOrder o = options.order ? *options.order : rotation_order(b).value_or(euler_order::ZXY);
+            const EulerOrder o = order_of(j).value_or(rotation_order(b).value_or(euler_order::ZXY));
             orders[j] = o;
             for (int k = 0; k < 3; ++k)
                 n.channels.push_back(static_cast<BvhChannel>(int(BvhChannel::x_rotation) + int(o.axis(k))));

@@ -406,6 +406,14 @@ TEST(CliBvh, ConvertKeepsTheMotionAndNeverLeavesAPartialFile) {
     ASSERT_TRUE(in.ok() && back.ok());
     EXPECT_EQ(back->bvh.frames, 4u);  // 2 frame times of 0.0333333 s hold 3.99999 frames at 60 fps: 0 … 3
     EXPECT_EQ(orient::to_string(*orient::io::rotation_order(back->bvh.joints[1])), "XYZ");  // extrinsic zyx
+    const auto mixed = scratch("mixed.bvh");
+    ASSERT_EQ(run("bvh convert '" + data("walk01.bvh") + "' '" + mixed.string() + "' --order 'YZX,Head=xzy,Hips=ZYX'").status, 0);
+    const auto m = orient::io::read_bvh_file(mixed.string());
+    ASSERT_TRUE(m.ok());
+    EXPECT_EQ(orient::to_string(*orient::io::rotation_order(m->bvh.joints[0])), "ZYX");
+    EXPECT_EQ(orient::to_string(*orient::io::rotation_order(m->bvh.joints[10])), "YZX");  // Head: extrinsic xzy
+    EXPECT_EQ(m->bvh.joints[10].name, "Head");
+    EXPECT_EQ(orient::to_string(*orient::io::rotation_order(m->bvh.joints[1])), "YZX");
     // At the input's frame times the rotations are the input's.
     const auto a = *orient::io::to_animation<double>(in->bvh), b = *orient::io::to_animation<double>(back->bvh);
     for (std::size_t j = 0; j < 4; ++j)
@@ -416,6 +424,9 @@ TEST(CliBvh, ConvertKeepsTheMotionAndNeverLeavesAPartialFile) {
     EXPECT_EQ(r.status, 1);
     EXPECT_NE(r.err.find("bad_number.bvh:123:64: error: expected a motion value, found '1.2.3'"), std::string::npos) << r.err;
     EXPECT_EQ(slurp(out), before);
+    r = run("bvh convert '" + data("walk01.bvh") + "' '" + out.string() + "' --order Nobody=ZXY");
+    EXPECT_EQ(r.status, 2);
+    EXPECT_NE(r.err.find("--order: error: no joint called 'Nobody'"), std::string::npos) << r.err;
     r = run("bvh convert '" + data("walk01.bvh") + "' '" + out.string() + "' --order XXY");
     EXPECT_EQ(r.status, 2);
     EXPECT_NE(r.err.find("--order: error:"), std::string::npos) << r.err;

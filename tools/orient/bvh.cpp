@@ -164,18 +164,38 @@ int run_bvh_info(const BvhOptions& o, std::FILE* out, std::FILE* err) {
 
 int run_bvh_convert(const BvhOptions& o, std::FILE* out, std::FILE* err) {
     if (!check_fps(o, err)) return 2;
+    const auto b = load(o, o.input, err);
+    if (!b) return 1;
+    // --order SEQ for every joint, and/or JOINT=SEQ for single joints, comma-separated.
     io::BvhFromClipOptions co;
-    if (!o.order.empty()) {
-        auto p = parse_euler_order(o.order);
+    std::size_t start = 0;
+    while (!o.order.empty() && start <= o.order.size()) {
+        const std::size_t end = std::min(o.order.find(',', start), o.order.size());
+        const std::string item = o.order.substr(start, end - start);
+        start = end + 1;
+        const std::size_t eq = item.rfind('=');
+        const std::string seq = eq == std::string::npos ? item : item.substr(eq + 1);
+        auto p = parse_euler_order(seq);
         if (!p) {
-            report(err, "--order", p.error().message);
+            report(err, "--order", "'" + printable(item) + "': " + p.error().message);
             return 2;
         }
         // Channels are intrinsic; an extrinsic order names the same rotations reversed.
-        co.order = p->frame == Frame::intrinsic ? *p : reversed(*p);
+        const EulerOrder intrinsic = p->frame == Frame::intrinsic ? *p : reversed(*p);
+        if (eq == std::string::npos) {
+            co.order = intrinsic;
+            continue;
+        }
+        const std::string joint = item.substr(0, eq);
+        std::size_t j = 0;
+        while (j < b->joints.size() && b->joints[j].name != joint) ++j;
+        if (j == b->joints.size()) {
+            report(err, "--order", "no joint called '" + printable(joint) + "' in " + o.input);
+            return 2;
+        }
+        co.joint_orders.resize(b->joints.size());
+        co.joint_orders[j] = intrinsic;
     }
-    const auto b = load(o, o.input, err);
-    if (!b) return 1;
     const auto a = animate(o, *b, o.input, err);
     if (!a) return 1;
     co.fps = rate(o, *b);

@@ -73,7 +73,7 @@ int main(int argc, char** argv) {
         "convert", "Rewrite a BVH: another rotation order, another frame rate, continuous Euler angles");
     bvh_convert->add_option("IN", bvh.input, "The BVH file to read")->required();
     bvh_convert->add_option("OUT", bvh.output, "The BVH file to write (replaced only once complete)")->required();
-    bvh_convert->add_option("--order", bvh.order, "Rotation order for every joint, e.g. ZXY (default: keep each joint's)");
+    bvh_convert->add_option("--order", bvh.order, "Rotation order for every joint (ZXY), and/or for single joints (Hips=ZYX,LeftArm=XZY); default: keep each joint's");
     bvh_convert->add_option("--fps", bvh.fps, "Frame rate of the output (default: the input's)");
     bvh_convert->add_option("--method", bvh.method,
                             "Interpolation when resampling: step, slerp, nlerp, squad, bezier or spline (default slerp)");

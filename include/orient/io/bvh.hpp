@@ -89,7 +89,10 @@ struct BvhWriteOptions {
 
 /// What `orient bvh info` reports for one joint's rotation channels.
 struct BvhJointReport {
-    std::optional<EulerOrder> order;  ///< none unless exactly three rotation channels in a valid order
+    std::optional<EulerOrder> order;
+    /// Per-joint orders (one entry per joint, or empty): where set, they take precedence over
+    /// `order` for that joint.
+    std::vector<std::optional<EulerOrder>> joint_orders;  ///< none unless exactly three rotation channels in a valid order
     /// Frames whose middle angle lies within the threshold of its singularity (±90° for
     /// Tait–Bryan orders, 0° or 180° for proper ones), where Euler curves turn unstable.
     std::size_t near_lock_frames = 0;
@@ -126,6 +129,9 @@ struct BvhFromClipOptions {
     /// once, so `ZXZ` cannot be written); unset: keep each joint's order from `like`, or ZXY
     /// for joints without one.
     std::optional<EulerOrder> order;
+    /// Per-joint orders (one entry per joint, or empty): where set, they take precedence over
+    /// `order` for that joint.
+    std::vector<std::optional<EulerOrder>> joint_orders;
     /// Make each joint's Euler angles continuous over time (`euler_filter`).
     bool filter_euler = true;
     /// Called with the fraction of frames done, if set (a progress bar).
