@@ -199,7 +199,13 @@ Result<Bvh> to_bvh(const Bvh& like, const anim::Clip<T>& clip, const BvhFromClip
     }
     Bvh out;
     out.frame_time = 1.0 / options.fps;
-    out.frames = static_cast<std::size_t>(std::floor(double(clip.duration()) * options.fps * (1 + 1e-12))) + 1;
+    bool animated = false;
+    for (std::size_t j = 0; j < clip.joint_count(); ++j)
+        animated = animated || clip.joint(j).rotation || clip.joint(j).translation;
+    // A clip with nothing animated and no duration (a hierarchy-only file) has no frames.
+    out.frames = !animated && clip.duration() == T(0)
+                     ? 0
+                     : static_cast<std::size_t>(std::floor(double(clip.duration()) * options.fps * (1 + 1e-12))) + 1;
     std::size_t channel = 0;
     std::vector<EulerOrder> orders(like.joints.size());
     for (std::size_t j = 0; j < like.joints.size(); ++j) {

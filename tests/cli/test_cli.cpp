@@ -255,6 +255,7 @@ TEST(Cli, DemoShowsEveryConventionAndGimbalLock) {
     for (const auto& j : orient::io::analyze(filtered->bvh)) EXPECT_EQ(j.discontinuities, 0u);
     std::filesystem::remove_all(dir);
     EXPECT_EQ(run("demo --clip /no/such.bvh --out '" + dir.string() + "'").status, 1);
+    EXPECT_EQ(run("demo --clip '" + std::string(ORIENT_SOURCE_DIR) + "/data/bvh/zero_frames.bvh' --out '" + dir.string() + "'").status, 1);
     for (const auto& o : euler_order::all) EXPECT_NE(r.out.find("  " + to_string(o) + "  "), std::string::npos) << to_string(o);
     EXPECT_NE(r.out.find("gimbal_lock = true"), std::string::npos);
     EXPECT_NE(r.out.find("rotation matrix"), std::string::npos);

@@ -182,6 +182,9 @@ TEST(Bvh, ZeroFramesAndEmptyMotion) {
     const auto anim = to_animation<float>(r->bvh);
     ASSERT_TRUE(anim.ok()) << anim.error().message;
     EXPECT_EQ(anim->clip.duration(), 0.0f);
+    const auto rewritten = to_bvh(r->bvh, anim->clip);  // nothing animated, no duration: no frames
+    ASSERT_TRUE(rewritten.ok());
+    EXPECT_EQ(rewritten->frames, 0u);
     const auto again = read_bvh(write_bvh(r->bvh));
     ASSERT_TRUE(again.ok());
     expect_same(r->bvh, again->bvh);

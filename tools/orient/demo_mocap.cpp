@@ -42,6 +42,11 @@ int run_mocap_tour(const DemoOptions& o, std::string& s, std::FILE* err) {
         return 1;
     }
     const io::Bvh& bvh = read->bvh;
+    if (bvh.frames < 2 || !(bvh.frame_time > 0)) {
+        std::fprintf(err, "%s: error: the demo needs a clip of at least 2 frames with a positive frame time\n",
+                     o.clip.c_str());
+        return 1;
+    }
     std::error_code ec;
     fs::create_directories(o.out, ec);
     if (ec) {
@@ -125,7 +130,7 @@ int run_mocap_tour(const DemoOptions& o, std::string& s, std::FILE* err) {
         const std::size_t first = static_cast<std::size_t>(std::ceil(fps / 30));
         s += "\nResampled to 30 fps (" + std::to_string(b30->frames) + " frames), then played back at the recorded " +
              format_number(fps, 4) + " fps frames\n(angle from the recording, frames " + std::to_string(first) +
-             " on; frame 0 of this file is the zero pose):\n";
+             " on: the first 30-fps\ninterval is skipped, as frame 0 of the bundled walk is its zero pose, 89° from frame 1):\n";
         for (const auto& [label, mode] : {std::pair{"slerp    ", Interpolation::linear}, std::pair{"C² spline", Interpolation::spline}}) {
             const auto a30 = io::to_animation<double>(*b30, mode);
             if (!a30) {
@@ -143,6 +148,10 @@ int run_mocap_tour(const DemoOptions& o, std::string& s, std::FILE* err) {
                             angular_distance(clip.joint(j).rotation->sample(t), a30->clip.joint(j).rotation->sample(t));
                         worst = std::max(worst, d), sum += d * d, ++n;
                     }
+            if (n == 0) {
+                s += "  " + std::string(label) + ": the clip is too short to compare\n";
+                continue;
+            }
             s += "  " + std::string(label) + ": max " + format_number(worst / deg, 3) + "°, RMS " +
                  format_number(std::sqrt(sum / double(n)) / deg, 3) + "° over " + std::to_string(n) + " joint-frames\n";
         }

@@ -139,7 +139,8 @@ struct BvhFromClipOptions {
 };
 
 /// A BVH with the hierarchy of `like` (names, offsets, End Sites, which joints have position
-/// channels) and the motion of `clip` sampled at `options.fps`, with rotations written as
+/// channels) and the motion of `clip` sampled at `options.fps` (frames k/fps up to its
+/// duration; none for a clip with nothing animated and no duration), with rotations written as
 /// Euler angles in the chosen order (intrinsic; three rotation channels per joint).
 template <std::floating_point T>
 [[nodiscard]] Result<Bvh> to_bvh(const Bvh& like, const anim::Clip<T>& clip, const BvhFromClipOptions& options = {});
