@@ -297,9 +297,10 @@ TEST(Bvh, WriteThenReadIsIdentityAndPrecisionIsKept) {
 TEST(Bvh, RealFiles) {
     std::vector<std::string> files = shared_files();
     if (files.empty())
-        GTEST_SKIP() << "../shared/data/bvh is absent (" << ORIENT_SHARED_BVH_DIR
-                     << "); the real-file checks ran only on data/bvh/walk01.bvh";
+        std::printf("[orient] %s is absent: the real-file checks run on the clips in data/bvh only\n",
+                    ORIENT_SHARED_BVH_DIR);
     files.push_back(fixture("walk01.bvh"));
+    files.push_back(fixture("cmu_walk.bvh"));
     for (const std::string& path : files) {
         SCOPED_TRACE(path);
         const auto r = read_bvh_file(path);
