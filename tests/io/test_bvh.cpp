@@ -312,7 +312,10 @@ TEST(Bvh, RealFiles) {
         ASSERT_TRUE(back.ok()) << back.error().message;
         expect_same(b, back->bvh);
         const double scale = scale_of(b);
-        EXPECT_LT(fk_error(b), 1e-12 * scale * double(b.joints.size()));
+        const double fk = fk_error(b);
+        EXPECT_LT(fk, 1e-12 * scale * double(b.joints.size()));
+        std::printf("[orient] %s: %zu joints, %zu frames; forward kinematics vs the matrix chain: %.2g (units of %.3g)\n",
+                    fs::path(path).filename().c_str(), b.joints.size(), b.frames, fk, scale);
 
         // Another order for every joint, then back to a clip: the same rotations at the frames.
         const auto anim = *to_animation<double>(b);
@@ -342,6 +345,8 @@ TEST(Bvh, RealFiles) {
             }
             EXPECT_LT(worst, 1e-12) << order;
             EXPECT_LT(jump, 180.0) << order;
+            std::printf("[orient]   rewritten in %s (filtered): rotations within %.2g rad, largest step %.3g°\n", order, worst,
+                        jump);
         }
     }
 }
