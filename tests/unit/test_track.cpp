@@ -176,3 +176,27 @@ TYPED_TEST(TrackTest, BadKeysAreNamed) {
     EXPECT_EQ(single.sample(T(5)), id);
     EXPECT_TRUE(std::isnan(single.sample(nan).w));
 }
+
+// A glTF CUBICSPLINE track is the GltfCubicSpline of its keys, with the track's extrapolation;
+// the plain factory refuses the mode (it needs tangents).
+TYPED_TEST(TrackTest, CubicSplineTrackIsTheGltfCurve) {
+    using T = TypeParam;
+    test::Random rng(125);
+    const std::vector<T> times{T(0), T(0.5), T(1.5)};
+    std::vector<Quat<T>> in, v, out;
+    for (int k = 0; k < 3; ++k) {
+        v.push_back(rng.unit_quat<T>());
+        in.push_back(T(0.3) * rng.unit_quat<T>());
+        out.push_back(T(0.3) * rng.unit_quat<T>());
+    }
+    EXPECT_FALSE(RotationTrack<T>::create(times, v, Interpolation::cubic_spline).ok());
+    const auto tr = RotationTrack<T>::create_cubic_spline(times, in, v, out, Extrapolation::loop);
+    ASSERT_TRUE(tr.ok()) << tr.error().message;
+    EXPECT_EQ(tr->interpolation(), Interpolation::cubic_spline);
+    const auto curve = *GltfCubicSpline<T>::create(times, in, v, out);
+    for (T t = T(0); t <= T(1.5); t += T(0.125)) EXPECT_EQ(tr->sample(t), curve.value(t)) << t;
+    for (T t = T(0.125); t < T(1.5); t += T(0.125))  // one period later: the same (loop)
+        EXPECT_LT(angular_distance(tr->sample(t + T(1.5)), curve.value(t)), sizeof(T) == 4 ? T(1e-5) : T(1e-12)) << t;
+    const std::vector<Quat<T>> two(2, Quat<T>::identity());
+    EXPECT_FALSE(RotationTrack<T>::create_cubic_spline(times, two, v, out).ok());
+}
