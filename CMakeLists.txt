@@ -70,6 +70,16 @@ target_link_libraries(orient_gltf PUBLIC orient PRIVATE TinyGLTF::TinyGLTF nlohm
 set_target_properties(orient_gltf PROPERTIES VERSION ${PROJECT_VERSION} SOVERSION ${PROJECT_VERSION_MAJOR}
                                              POSITION_INDEPENDENT_CODE ON)
 
+# Batched SIMD kernels (Google Highway, dynamic dispatch): a library of their own; Highway stays
+# private to it (DESIGN.md §3: SIMD only in src/batch/, behind a plain span API).
+find_package(hwy REQUIRED)
+add_library(orient_batch src/batch/kernels.cpp)
+add_library(orient::batch ALIAS orient_batch)
+target_include_directories(orient_batch PRIVATE ${PROJECT_SOURCE_DIR}/src)  # for HWY_TARGET_INCLUDE
+target_link_libraries(orient_batch PUBLIC orient PRIVATE hwy::hwy $<BUILD_INTERFACE:orient_warnings>)
+set_target_properties(orient_batch PROPERTIES VERSION ${PROJECT_VERSION} SOVERSION ${PROJECT_VERSION_MAJOR}
+                                              POSITION_INDEPENDENT_CODE ON)
+
 if(ORIENT_BUILD_TESTS)
   enable_testing()  # before the examples, which register themselves as tests
 endif()
@@ -87,7 +97,7 @@ if(ORIENT_BUILD_BENCHMARKS)
 endif()
 
 # Installation and the CMake package: find_package(orient CONFIG REQUIRED) → orient::orient.
-install(TARGETS orient orient_gltf EXPORT orientTargets
+install(TARGETS orient orient_gltf orient_batch EXPORT orientTargets
   ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
   LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}
   RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

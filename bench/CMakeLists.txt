@@ -1,5 +1,8 @@
 # Benchmarks (Google Benchmark). Built with the release preset so that they keep compiling;
 # never run as tests (tests do not time things).
 find_package(benchmark REQUIRED)
-add_executable(orient_bench bench_fk.cpp)
-target_link_libraries(orient_bench PRIVATE orient::orient orient_warnings benchmark::benchmark)
+find_package(Eigen3 3.4 REQUIRED NO_MODULE)
+find_package(glm REQUIRED)
+add_executable(orient_bench bench_fk.cpp bench_batch.cpp)
+target_link_libraries(orient_bench PRIVATE orient::orient orient::batch orient_warnings benchmark::benchmark
+                                           Eigen3::Eigen glm::glm)

@@ -39,6 +39,11 @@ target_compile_definitions(orient_gltf_tests PRIVATE ORIENT_SOURCE_DIR="${PROJEC
   ORIENT_GLTF_VALIDATOR_DIR="${PROJECT_BINARY_DIR}/gltf-validator")
 gtest_discover_tests(orient_gltf_tests DISCOVERY_TIMEOUT 60)
 
+# Batch kernels on every SIMD target this machine supports.
+add_executable(orient_batch_tests batch/test_batch.cpp)
+target_link_libraries(orient_batch_tests PRIVATE orient_test_support orient_warnings orient::batch hwy::hwy)
+gtest_discover_tests(orient_batch_tests DISCOVERY_TIMEOUT 60)
+
 add_executable(orient_property_tests property/test_properties.cpp)
 target_link_libraries(orient_property_tests PRIVATE orient_test_support orient_warnings rapidcheck rapidcheck_gtest)
 # A fixed seed, so that runs are reproducible; run the binary with RC_PARAMS="seed=N" for others.
