@@ -2,6 +2,7 @@
 // batch (structure of arrays), orient scalar (one Quat at a time), Eigen 3.4 and GLM (their
 // quaternion types, arrays of structures). N = 1024 (in cache) and N = 4·10⁶ (memory).
 #include <orient/batch.hpp>
+#include <orient/interpolate.hpp>
 #include <orient/quat.hpp>
 #include <orient/rotation_matrix.hpp>
 
@@ -35,7 +36,7 @@ struct Soa {
     batch::Quats<T> out() { return {ox, oy, oz, ow}; }
 };
 
-enum class Op { multiply, rotate, to_matrix, normalize };
+enum class Op { multiply, rotate, to_matrix, normalize, nlerp_shared };
 
 template <class T>
 void set_items(benchmark::State& s, std::size_t n) {
@@ -50,6 +51,7 @@ void orient_batch(benchmark::State& s) {
         if constexpr (op == Op::multiply) batch::multiply(d.q(), d.q(), d.out());
         if constexpr (op == Op::rotate) batch::rotate(d.q(), batch::ConstVecs<T>{d.vx, d.vy, d.vz}, batch::Vecs<T>{d.ox, d.oy, d.oz});
         if constexpr (op == Op::normalize) batch::normalize(d.q(), d.out());
+        if constexpr (op == Op::nlerp_shared) batch::nlerp(d.q(), batch::ConstQuats<T>{d.w, d.z, d.y, d.x}, T(0.3), d.out());
         if constexpr (op == Op::to_matrix) {
             batch::Mats<T> m;
             for (unsigned k = 0; k < 9; ++k) m.m[k] = d.m[k];
@@ -74,6 +76,7 @@ void orient_scalar(benchmark::State& s) {
             if constexpr (op == Op::multiply) o[i] = q[i] * q[i];
             if constexpr (op == Op::rotate) ov[i] = rotate(q[i], v[i]);
             if constexpr (op == Op::normalize) o[i] = normalize(q[i]);
+            if constexpr (op == Op::nlerp_shared) o[i] = nlerp(q[i], q[n - 1 - i], T(0.3));
             if constexpr (op == Op::to_matrix) m[i] = to_matrix(q[i]);
         }
         benchmark::ClobberMemory();
@@ -96,6 +99,10 @@ void eigen(benchmark::State& s) {
             if constexpr (op == Op::multiply) o[i] = q[i] * q[i];
             if constexpr (op == Op::rotate) ov[i] = q[i] * v[i];
             if constexpr (op == Op::normalize) o[i] = q[i].normalized();
+            if constexpr (op == Op::nlerp_shared) {
+                const Q& b = q[n - 1 - i];
+                o[i] = Q((q[i].coeffs() * T(0.7) + (q[i].dot(b) < 0 ? -b.coeffs() : b.coeffs()) * T(0.3)).normalized());
+            }
             if constexpr (op == Op::to_matrix) m[i] = q[i].toRotationMatrix();
         }
         benchmark::ClobberMemory();
@@ -118,6 +125,10 @@ void glm_(benchmark::State& s) {
             if constexpr (op == Op::multiply) o[i] = q[i] * q[i];
             if constexpr (op == Op::rotate) ov[i] = q[i] * v[i];
             if constexpr (op == Op::normalize) o[i] = glm::normalize(q[i]);
+            if constexpr (op == Op::nlerp_shared) {
+                const Q& b = q[n - 1 - i];
+                o[i] = glm::normalize(glm::lerp(q[i], glm::dot(q[i], b) < 0 ? -b : b, T(0.3)));
+            }
             if constexpr (op == Op::to_matrix) m[i] = glm::mat3_cast(q[i]);
         }
         benchmark::ClobberMemory();
@@ -138,5 +149,7 @@ ORIENT_PEERS(float, to_matrix, "quat_to_matrix")
 ORIENT_PEERS(double, to_matrix, "quat_to_matrix")
 ORIENT_PEERS(float, normalize, "normalize")
 ORIENT_PEERS(double, normalize, "normalize")
+ORIENT_PEERS(float, nlerp_shared, "nlerp_shared_t")
+ORIENT_PEERS(double, nlerp_shared, "nlerp_shared_t")
 
 }  // namespace

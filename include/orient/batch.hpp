@@ -80,6 +80,13 @@ void rotate(ConstQuats<double> q, ConstVecs<double> v, Vecs<double> out) noexcep
 void to_matrix(ConstQuats<float> q, Mats<float> out) noexcept;
 void to_matrix(ConstQuats<double> q, Mats<double> out) noexcept;
 
+/// `nlerp(a, b, t)` per element: b flipped to a's hemisphere, linear blend, normalised. With
+/// one `t` per element, or one shared `t`. Within 3 ε (components) of `nlerp`.
+void nlerp(ConstQuats<float> a, ConstQuats<float> b, std::span<const float> t, Quats<float> out) noexcept;
+void nlerp(ConstQuats<double> a, ConstQuats<double> b, std::span<const double> t, Quats<double> out) noexcept;
+void nlerp(ConstQuats<float> a, ConstQuats<float> b, float t, Quats<float> out) noexcept;
+void nlerp(ConstQuats<double> a, ConstQuats<double> b, double t, Quats<double> out) noexcept;
+
 /// Which implementation the batch functions use.
 enum class Path : unsigned char {
     best,    ///< the best SIMD target this CPU supports (default)

@@ -9,6 +9,7 @@
 #include <hwy/highway.h>
 
 #include <orient/batch.hpp>
+#include <orient/interpolate.hpp>
 #include <orient/quat.hpp>
 #include <orient/rotation_matrix.hpp>
 
@@ -141,6 +142,40 @@ void ToMatrix(const T* qx, const T* qy, const T* qz, const T* qw, T* const* m, s
     }
 }
 
+// nlerp with the per-element t at `t` (stride 1), or the shared t[0] when `shared`.
+template <class T>
+void Nlerp(const T* ax, const T* ay, const T* az, const T* aw, const T* bx, const T* by, const T* bz, const T* bw,
+           const T* t, bool shared, T* ox, T* oy, T* oz, T* ow, std::size_t n) {
+    const hn::ScalableTag<T> d;
+    const std::size_t N = hn::Lanes(d);
+    const auto one = hn::Set(d, T(1)), zero = hn::Zero(d);
+    const auto ts = hn::Set(d, t[0]);
+    std::size_t i = 0;
+    for (; i + N <= n; i += N) {
+        const auto x1 = hn::LoadU(d, ax + i), y1 = hn::LoadU(d, ay + i), z1 = hn::LoadU(d, az + i), w1 = hn::LoadU(d, aw + i);
+        auto x2 = hn::LoadU(d, bx + i), y2 = hn::LoadU(d, by + i), z2 = hn::LoadU(d, bz + i), w2 = hn::LoadU(d, bw + i);
+        const auto tv = shared ? ts : hn::LoadU(d, t + i);
+        // b into a's hemisphere: negate where a·b < 0 (as the scalar nlerp).
+        const auto dotv = hn::MulAdd(w1, w2, hn::MulAdd(z1, z2, hn::MulAdd(y1, y2, hn::Mul(x1, x2))));
+        const auto flip = hn::Lt(dotv, zero);
+        x2 = hn::IfThenElse(flip, hn::Neg(x2), x2), y2 = hn::IfThenElse(flip, hn::Neg(y2), y2);
+        z2 = hn::IfThenElse(flip, hn::Neg(z2), z2), w2 = hn::IfThenElse(flip, hn::Neg(w2), w2);
+        const auto u = hn::Sub(one, tv);
+        const auto x = hn::MulAdd(tv, x2, hn::Mul(u, x1)), y = hn::MulAdd(tv, y2, hn::Mul(u, y1));
+        const auto z = hn::MulAdd(tv, z2, hn::Mul(u, z1)), w = hn::MulAdd(tv, w2, hn::Mul(u, w1));
+        const auto inv = hn::Div(one, hn::Sqrt(hn::MulAdd(w, w, hn::MulAdd(z, z, hn::MulAdd(y, y, hn::Mul(x, x))))));
+        hn::StoreU(hn::Mul(x, inv), d, ox + i);
+        hn::StoreU(hn::Mul(y, inv), d, oy + i);
+        hn::StoreU(hn::Mul(z, inv), d, oz + i);
+        hn::StoreU(hn::Mul(w, inv), d, ow + i);
+    }
+    for (; i < n; ++i) {
+        const Quat<T> q = nlerp(Quat<T>::from_xyzw(ax[i], ay[i], az[i], aw[i]), Quat<T>::from_xyzw(bx[i], by[i], bz[i], bw[i]),
+                                shared ? t[0] : t[i]);
+        ox[i] = q.x, oy[i] = q.y, oz[i] = q.z, ow[i] = q.w;
+    }
+}
+
 // Non-template entry points, one per type, for the dispatch tables.
 #define ORIENT_BATCH_ENTRIES(T, S)                                                                              \
     void Normalize##S(const T* x, const T* y, const T* z, const T* w, T* ox, T* oy, T* oz, T* ow, std::size_t n) { \
@@ -159,6 +194,10 @@ void ToMatrix(const T* qx, const T* qy, const T* qz, const T* qw, T* const* m, s
     }                                                                                                          \
     void ToMatrix##S(const T* qx, const T* qy, const T* qz, const T* qw, T* const* m, std::size_t n) {           \
         ToMatrix(qx, qy, qz, qw, m, n);                                                                        \
+    }                                                                                                          \
+    void Nlerp##S(const T* ax, const T* ay, const T* az, const T* aw, const T* bx, const T* by, const T* bz,      \
+                  const T* bw, const T* t, bool shared, T* ox, T* oy, T* oz, T* ow, std::size_t n) {          \
+        Nlerp(ax, ay, az, aw, bx, by, bz, bw, t, shared, ox, oy, oz, ow, n);                                  \
     }
 // The target this copy was compiled for (for target_name()).
 std::int64_t CompiledTarget() { return HWY_TARGET; }
@@ -184,6 +223,8 @@ HWY_EXPORT(RotateF32);
 HWY_EXPORT(RotateF64);
 HWY_EXPORT(ToMatrixF32);
 HWY_EXPORT(ToMatrixF64);
+HWY_EXPORT(NlerpF32);
+HWY_EXPORT(NlerpF64);
 
 namespace {
 std::atomic<Path> current_path{Path::best};
@@ -291,12 +332,36 @@ void to_matrix_impl(ConstQuats<T> q, Mats<T> out) noexcept {
         HWY_DYNAMIC_DISPATCH(ToMatrixF64)(q.x.data(), q.y.data(), q.z.data(), q.w.data(), m, n);
 }
 
+template <std::floating_point T>
+void nlerp_impl(ConstQuats<T> a, ConstQuats<T> b, const T* t, bool shared, std::size_t tsize, Quats<T> out) noexcept {
+    const std::size_t n = out.size();
+    ORIENT_CHECK_SIZES(a.x.size() >= n && a.y.size() >= n && a.z.size() >= n && a.w.size() >= n && b.x.size() >= n &&
+                       b.y.size() >= n && b.z.size() >= n && b.w.size() >= n && (shared || tsize >= n));
+    (void)tsize;
+    if (scalar()) {
+        for (std::size_t i = 0; i < n; ++i) {
+            const Quat<T> r = orient::nlerp(Quat<T>::from_xyzw(a.x[i], a.y[i], a.z[i], a.w[i]),
+                                            Quat<T>::from_xyzw(b.x[i], b.y[i], b.z[i], b.w[i]), shared ? t[0] : t[i]);
+            out.x[i] = r.x, out.y[i] = r.y, out.z[i] = r.z, out.w[i] = r.w;
+        }
+        return;
+    }
+    if constexpr (sizeof(T) == 4)
+        HWY_DYNAMIC_DISPATCH(NlerpF32)(a.x.data(), a.y.data(), a.z.data(), a.w.data(), b.x.data(), b.y.data(), b.z.data(), b.w.data(), t, shared, out.x.data(), out.y.data(), out.z.data(), out.w.data(), n);
+    else
+        HWY_DYNAMIC_DISPATCH(NlerpF64)(a.x.data(), a.y.data(), a.z.data(), a.w.data(), b.x.data(), b.y.data(), b.z.data(), b.w.data(), t, shared, out.x.data(), out.y.data(), out.z.data(), out.w.data(), n);
+}
+
 #define ORIENT_BATCH_INSTANTIATE(T)                                                                                \
     void normalize(ConstQuats<T> q, Quats<T> out) noexcept { normalize_impl<T>(q, out); }                          \
     void conjugate(ConstQuats<T> q, Quats<T> out) noexcept { conjugate_impl<T>(q, out); }                          \
     void multiply(ConstQuats<T> a, ConstQuats<T> b, Quats<T> out) noexcept { multiply_impl<T>(a, b, out); }        \
     void rotate(ConstQuats<T> q, ConstVecs<T> v, Vecs<T> out) noexcept { rotate_impl<T>(q, v, out); }              \
-    void to_matrix(ConstQuats<T> q, Mats<T> out) noexcept { to_matrix_impl<T>(q, out); }
+    void to_matrix(ConstQuats<T> q, Mats<T> out) noexcept { to_matrix_impl<T>(q, out); }                          \
+    void nlerp(ConstQuats<T> a, ConstQuats<T> b, std::span<const T> t, Quats<T> out) noexcept {                    \
+        nlerp_impl<T>(a, b, t.data(), false, t.size(), out);                                                       \
+    }                                                                                                              \
+    void nlerp(ConstQuats<T> a, ConstQuats<T> b, T t, Quats<T> out) noexcept { nlerp_impl<T>(a, b, &t, true, 1, out); }
 ORIENT_BATCH_INSTANTIATE(float)
 ORIENT_BATCH_INSTANTIATE(double)
 

@@ -2,6 +2,7 @@
 // functions: every length from 0 to well past 3 × the widest vector, unaligned spans, NaN
 // lanes, in-place use, and the forced scalar path (identical to the scalar functions).
 #include <orient/batch.hpp>
+#include <orient/interpolate.hpp>
 #include <orient/quat.hpp>
 #include <orient/rotation_matrix.hpp>
 
@@ -90,6 +91,17 @@ void check_all(test::Random& rng, std::size_t n, const std::string& where) {
             EXPECT_LE(std::max({std::fabs(ox[i + 1] - r.x), std::fabs(oy[i + 1] - r.y), std::fabs(oz[i + 1] - r.z)}), tol) << i;
         }
         EXPECT_EQ(ox[0], T(-7));
+    }
+    {
+        std::vector<T> t(n + 1);
+        for (auto& v : t) v = T(rng.uniform(-0.25, 1.25));
+        QuatOut<T> o(n), os(n);
+        batch::nlerp(u.q(), b.q(), std::span<const T>(t).subspan(1), o.span(n));
+        batch::nlerp(u.q(), b.q(), T(0.3), os.span(n));
+        for (std::size_t i = 0; i < n; ++i) {
+            EXPECT_LE(qdiff(o.at(i), nlerp(u.quat(i), b.quat(i), t[i + 1])), 3 * eps<T>) << i;
+            EXPECT_LE(qdiff(os.at(i), nlerp(u.quat(i), b.quat(i), T(0.3))), 3 * eps<T>) << i;
+        }
     }
     {
         std::vector<std::vector<T>> m(9, std::vector<T>(n + 1, T(-7)));
