@@ -149,7 +149,7 @@ void Nlerp(const T* ax, const T* ay, const T* az, const T* aw, const T* bx, cons
     const hn::ScalableTag<T> d;
     const std::size_t N = hn::Lanes(d);
     const auto one = hn::Set(d, T(1)), zero = hn::Zero(d);
-    const auto ts = hn::Set(d, t[0]);
+    const auto ts = hn::Set(d, shared ? t[0] : T(0));  // t[0] exists only when shared (or n > 0)
     std::size_t i = 0;
     for (; i + N <= n; i += N) {
         const auto x1 = hn::LoadU(d, ax + i), y1 = hn::LoadU(d, ay + i), z1 = hn::LoadU(d, az + i), w1 = hn::LoadU(d, aw + i);
@@ -338,6 +338,7 @@ void nlerp_impl(ConstQuats<T> a, ConstQuats<T> b, const T* t, bool shared, std::
     ORIENT_CHECK_SIZES(a.x.size() >= n && a.y.size() >= n && a.z.size() >= n && a.w.size() >= n && b.x.size() >= n &&
                        b.y.size() >= n && b.z.size() >= n && b.w.size() >= n && (shared || tsize >= n));
     (void)tsize;
+    if (n == 0) return;
     if (scalar()) {
         for (std::size_t i = 0; i < n; ++i) {
             const Quat<T> r = orient::nlerp(Quat<T>::from_xyzw(a.x[i], a.y[i], a.z[i], a.w[i]),
