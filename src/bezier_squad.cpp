@@ -96,13 +96,12 @@ Result<BezierSpline<T>> BezierSpline<T>::create(std::span<const Quat<T>> keys, s
             // time over the mean of the two adjacent intervals, with each leg scaled to its own
             // segment's length, the velocity is the same on both sides of the key: C¹ in time.
             using C = detail::Compute<T>;
-            const Quat<C> qc = detail::widen<C>(q[i]);
-            Quat<C> tau = log(conjugate(qc) * detail::widen<C>(a[i]));
+            const Quat<C> qc = detail::convert<C>(q[i]);
+            Quat<C> tau = log(conjugate(qc) * detail::convert<C>(a[i]));
             tau.w = C(0);
             const C mean = (C(h0) + C(h1)) / C(2);
-            const auto narrow = [](const Quat<C>& c) { return normalize(Quat<T>::from_xyzw(T(c.x), T(c.y), T(c.z), T(c.w))); };
-            a[i] = narrow(qc * exp((C(h1) / mean) * tau));
-            b[i] = narrow(qc * exp((-C(h0) / mean) * tau));
+            a[i] = normalize(detail::convert<T>(qc * exp((C(h1) / mean) * tau)));
+            b[i] = normalize(detail::convert<T>(qc * exp((-C(h0) / mean) * tau)));
         }
     }
     BezierSpline s;
@@ -157,8 +156,8 @@ CurvePoint<T> Squad<T>::evaluate(T t, std::size_t& cursor) const noexcept {
     using QJ = detail::QuatJet<C>;
     const auto [i, u] = detail::locate<C>(times_, t, cursor);
     const J h = J::variable(u);
-    const QJ outer = detail::slerp(QJ::constant(detail::widen<C>(keys_[i])), QJ::constant(detail::widen<C>(keys_[i + 1])), h);
-    const QJ inner = detail::slerp(QJ::constant(detail::widen<C>(inner_[i])), QJ::constant(detail::widen<C>(inner_[i + 1])), h);
+    const QJ outer = detail::slerp(QJ::constant(detail::convert<C>(keys_[i])), QJ::constant(detail::convert<C>(keys_[i + 1])), h);
+    const QJ inner = detail::slerp(QJ::constant(detail::convert<C>(inner_[i])), QJ::constant(detail::convert<C>(inner_[i + 1])), h);
     const J g = C(2) * h * (J::constant(C(1)) - h);
     return detail::curve_point<T>(detail::slerp(outer, inner, g), C(1) / (C(times_[i + 1]) - C(times_[i])));
 }

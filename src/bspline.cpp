@@ -55,9 +55,9 @@ CurvePoint<T> CumulativeBSpline<T>::evaluate(T t) const noexcept {
 
     // A_j = exp(B̃_j Ω_j) with A_j' = B̃_j' Ω_j A_j and A_j'' = (B̃_j'' Ω_j + B̃_j'² Ω_j²) A_j
     // (Ω_j commutes with its own exponential); the product rule does the rest.
-    auto q = detail::QuatJet<C>::constant(detail::widen<C>(controls_[i]));
+    auto q = detail::QuatJet<C>::constant(detail::convert<C>(controls_[i]));
     for (std::size_t j = 0; j < 3; ++j) {
-        const Q om = detail::widen<C>(logs_[i + j]);
+        const Q om = detail::convert<C>(logs_[i + j]);
         const Q a = exp(b[j] * om);
         q = q * detail::QuatJet<C>{a, (d1[j] * om) * a, (d2[j] * om + (d1[j] * d1[j]) * (om * om)) * a};
     }

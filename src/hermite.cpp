@@ -38,14 +38,14 @@ Result<HermiteSpline<T>> HermiteSpline<T>::create(std::span<const Quat<T>> keys,
         // c2 = q_{i+1} exp(−ω_body,i+1 dt/6). Read backwards in time (velocities negated) the
         // controls come in reverse order, and de Casteljau gives the same curve backwards.
         const auto control = [&](std::size_t k, C sign) -> std::optional<Quat<T>> {
-            const Quat<C> q = detail::widen<C>(aligned[k]);
+            const Quat<C> q = detail::convert<C>(aligned[k]);
             const Vec3<T>& w = velocities[k];
             const Vec3<C> b = (sign * dt / C(6)) * rotate(conjugate(q), Vec3<C>{C(w.x), C(w.y), C(w.z)});
             // The leg from the key to its control is the arc of angle |b| on S³, which slerp
             // can follow only while it is less than π (a turn of 2π in a third of the segment).
             if (!(norm(b) < std::numbers::pi_v<C> * C(0.999))) return std::nullopt;
             const Quat<C> c = q * exp(Quat<C>::from_scalar_vector(C(0), b));
-            return normalize(Quat<T>::from_xyzw(T(c.x), T(c.y), T(c.z), T(c.w)));
+            return normalize(detail::convert<T>(c));
         };
         const auto c1 = control(i, C(1)), c2 = control(i + 1, C(-1));
         if (!c1 || !c2)
@@ -99,8 +99,8 @@ CurvePoint<T> GltfCubicSpline<T>::evaluate(T t, std::size_t& cursor) const noexc
     const J x2 = x * x, x3 = x2 * x;
     const J h00 = C(2) * x3 - C(3) * x2 + one, h10 = x3 - C(2) * x2 + x;
     const J h01 = C(3) * x2 - C(2) * x3, h11 = x3 - x2;
-    const QJ p = h00 * QJ::constant(detail::widen<C>(values_[k])) + (td * h10) * QJ::constant(detail::widen<C>(out_[k])) +
-                 h01 * QJ::constant(detail::widen<C>(values_[k + 1])) + (td * h11) * QJ::constant(detail::widen<C>(in_[k + 1]));
+    const QJ p = h00 * QJ::constant(detail::convert<C>(values_[k])) + (td * h10) * QJ::constant(detail::convert<C>(out_[k])) +
+                 h01 * QJ::constant(detail::convert<C>(values_[k + 1])) + (td * h11) * QJ::constant(detail::convert<C>(in_[k + 1]));
     const J inv = one / sqrt(dot(p, p));
     return detail::curve_point<T>(inv * p, C(1) / td);
 }

@@ -54,8 +54,8 @@ Quat<T> slerp(const Quat<T>& a, const Quat<T>& b, T t, Path path) noexcept {
     ORIENT_ASSERT(detail::unit_or_nan(a) && detail::unit_or_nan(b), "slerp: inputs must be unit quaternions");
     // float is computed in double: as fast, and the error drops from ~2 ε to ~½ ε.
     using C = detail::Compute<T>;
-    const Quat<C> r = slerp_in(detail::widen<C>(a), detail::widen<C>(b), C(t), path);
-    return Quat<T>::from_xyzw(T(r.x), T(r.y), T(r.z), T(r.w));
+    const Quat<C> r = slerp_in(detail::convert<C>(a), detail::convert<C>(b), C(t), path);
+    return detail::convert<T>(r);
 }
 
 template <std::floating_point T>

@@ -111,13 +111,13 @@ Result<InterpolatingSpline<T>> InterpolatingSpline<T>::create(std::span<const Qu
     std::vector<C> dt(n - 1);
     std::vector<M<C>> J0(n - 1), J1(n - 1), Jinv0(n - 1), Jinv1(n - 1);
     for (std::size_t i = 0; i + 1 < n; ++i) {
-        const Quat<C> qa = detail::widen<C>(s.keys_[i]), qb = detail::widen<C>(s.keys_[i + 1]);
+        const Quat<C> qa = detail::convert<C>(s.keys_[i]), qb = detail::convert<C>(s.keys_[i + 1]);
         if (!(norm(to_rotation_vector(canonical(conjugate(qa) * qb)).vector) < std::numbers::pi_v<C> * C(0.999)))
             return detail::key_error(i + 1, "turns by π or more from the previous key: the shorter way is undefined");
         const Quat<C> mw = normalize(qa + qb);
-        const Quat<T> mid = normalize(Quat<T>::from_xyzw(T(mw.x), T(mw.y), T(mw.z), T(mw.w)));
+        const Quat<T> mid = normalize(detail::convert<T>(mw));
         s.mid_.push_back(mid);
-        const Quat<C> mc = detail::widen<C>(mid);
+        const Quat<C> mc = detail::convert<C>(mid);
         p0[i] = to_rotation_vector(canonical(conjugate(mc) * qa)).vector;
         p1[i] = to_rotation_vector(canonical(conjugate(mc) * qb)).vector;
         dt[i] = C(s.times_[i + 1]) - C(s.times_[i]);
@@ -125,7 +125,7 @@ Result<InterpolatingSpline<T>> InterpolatingSpline<T>::create(std::span<const Qu
         Jinv0[i] = jacobian_inverse(p0[i]), Jinv1[i] = jacobian_inverse(p1[i]);
     }
     const auto body = [&](std::size_t i, const Vec3<T>& w) {
-        return rotate(conjugate(detail::widen<C>(s.keys_[i])), V<C>{C(w.x), C(w.y), C(w.z)});
+        return rotate(conjugate(detail::convert<C>(s.keys_[i])), V<C>{C(w.x), C(w.y), C(w.z)});
     };
 
     // Unknown body velocities ω_i; on segment i the cubic p has end slopes a_i = J(p0_i)⁻¹ ω_i
@@ -205,9 +205,8 @@ template <std::floating_point T>
 CurvePoint<T> InterpolatingSpline<T>::evaluate(T t, std::size_t& cursor) const noexcept {
     using C = detail::Compute<T>;
     using J = detail::Jet<C>;
-    const std::size_t i = detail::find_segment(times_, t, cursor);
+    const auto [i, uloc] = detail::locate<C>(times_, t, cursor);
     const C h = C(times_[i + 1]) - C(times_[i]);
-    const C uloc = std::isnan(t) ? C(t) : (C(std::clamp(t, times_.front(), times_.back())) - C(times_[i])) / h;
     const J u = J::variable(uloc), one = J::constant(C(1));
     const J u2 = u * u, u3 = u2 * u;
     const J basis[4] = {C(2) * u3 - C(3) * u2 + one, C(3) * u2 - C(2) * u3, u3 - C(2) * u2 + u, u3 - u2};
@@ -216,7 +215,7 @@ CurvePoint<T> InterpolatingSpline<T>::evaluate(T t, std::size_t& cursor) const n
         return C(k[0].*c) * basis[0] + C(k[1].*c) * basis[1] + C(k[2].*c) * basis[2] + C(k[3].*c) * basis[3];
     };
     const J p[3] = {poly(&Vec3<T>::x), poly(&Vec3<T>::y), poly(&Vec3<T>::z)};
-    const auto q = detail::QuatJet<C>::constant(detail::widen<C>(mid_[i])) * detail::exp_rotation_vector(p);
+    const auto q = detail::QuatJet<C>::constant(detail::convert<C>(mid_[i])) * detail::exp_rotation_vector(p);
     return detail::curve_point<T>(q, C(1) / h);
 }
 

@@ -164,7 +164,7 @@ QuatJet<C> de_casteljau(std::span<const Quat<T>> controls, C u) {
         heap.resize(controls.size());
         p = heap.data();
     }
-    for (std::size_t k = 0; k < controls.size(); ++k) p[k] = QuatJet<C>::constant(widen<C>(controls[k]));
+    for (std::size_t k = 0; k < controls.size(); ++k) p[k] = QuatJet<C>::constant(convert<C>(controls[k]));
     const auto h = Jet<C>::variable(u);
     for (std::size_t level = controls.size() - 1; level > 0; --level)
         for (std::size_t k = 0; k < level; ++k) p[k] = slerp(p[k], p[k + 1], h);
@@ -184,7 +184,7 @@ CurvePoint<T> curve_point(const QuatJet<C>& j, C rate) {
     const Quat<C> w = C(2) * (qd * conjugate(j.v));
     const Quat<C> a = C(2) * (qdd * conjugate(j.v) + qd * conjugate(qd));
     CurvePoint<T> p;
-    p.rotation = Quat<T>::from_xyzw(T(j.v.x), T(j.v.y), T(j.v.z), T(j.v.w));
+    p.rotation = convert<T>(j.v);
     p.angular_velocity = {T(w.x), T(w.y), T(w.z)};
     p.angular_acceleration = {T(a.x), T(a.y), T(a.z)};
     return p;

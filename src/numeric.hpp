@@ -64,9 +64,10 @@ using Wider = typename WiderT<T>::type;
 template <std::floating_point T>
 using Compute = std::conditional_t<sizeof(T) <= 4, double, T>;
 
-/// `q` converted to the type `C` (a compute or wider type).
+/// `q` converted component by component to the type `C`: widened into a compute type, or
+/// rounded back to the caller's type.
 template <class C, std::floating_point T>
-Quat<C> widen(const Quat<T>& q) noexcept {
+Quat<C> convert(const Quat<T>& q) noexcept {
     return Quat<C>::from_xyzw(C(q.x), C(q.y), C(q.z), C(q.w));
 }
 

@@ -107,33 +107,36 @@ CurvePoint<T> RotationTrack<T>::evaluate(T t, std::size_t& cursor) const noexcep
             t = t0 + u;
         }
     }
-    const std::size_t i = keys_.size() == 1 ? 0 : detail::find_segment(times_, t, cursor);
-    const C dt = keys_.size() == 1 ? C(1) : C(times_[i + 1]) - C(times_[i]);
-    const C u = keys_.size() == 1 ? C(0) : std::clamp((C(t) - C(times_[i])) / dt, C(0), C(1));
     switch (held ? Interpolation::step : mode_) {
-        case Interpolation::step:  // the later key from its own time on
-            p.rotation = keys_.size() > 1 && t >= times_[i + 1] ? keys_[i + 1] : keys_[i];
-            break;
-        case Interpolation::linear: {
-            using QJ = detail::QuatJet<C>;
-            p = detail::curve_point<T>(
-                detail::slerp(QJ::constant(detail::widen<C>(keys_[i])), QJ::constant(detail::widen<C>(keys_[i + 1])), detail::Jet<C>::variable(u)),
-                C(1) / dt);
-            break;
-        }
-        case Interpolation::nlerp: {
-            using QJ = detail::QuatJet<C>;
-            using J = detail::Jet<C>;
-            const J h = J::variable(u);
-            const QJ l = (J::constant(C(1)) - h) * QJ::constant(detail::widen<C>(keys_[i])) + h * QJ::constant(detail::widen<C>(keys_[i + 1]));
-            p = detail::curve_point<T>(J::constant(C(1)) / detail::sqrt(dot(l, l)) * l, C(1) / dt);
-            break;
-        }
+        // The smooth modes find their segment themselves, through the same cursor.
         case Interpolation::squad: p = squad_->evaluate(t, cursor); break;
         case Interpolation::bezier: p = bezier_->evaluate(t, cursor); break;
         case Interpolation::spline: p = spline_->evaluate(t, cursor); break;
         case Interpolation::hermite: p = hermite_->evaluate(t, cursor); break;
         case Interpolation::cubic_spline: p = gltf_->evaluate(t, cursor); break;
+        case Interpolation::step:
+        case Interpolation::linear:
+        case Interpolation::nlerp: {
+            if (keys_.size() == 1) {
+                p.rotation = keys_[0];
+                break;
+            }
+            const auto [i, u] = detail::locate<C>(times_, t, cursor);
+            const C rate = C(1) / (C(times_[i + 1]) - C(times_[i]));
+            using QJ = detail::QuatJet<C>;
+            using J = detail::Jet<C>;
+            const QJ a = QJ::constant(detail::convert<C>(keys_[i])), b = QJ::constant(detail::convert<C>(keys_[i + 1]));
+            if (held || mode_ == Interpolation::step) {  // the later key from its own time on
+                p.rotation = t >= times_[i + 1] ? keys_[i + 1] : keys_[i];
+            } else if (mode_ == Interpolation::linear) {
+                p = detail::curve_point<T>(detail::slerp(a, b, J::variable(u)), rate);
+            } else {
+                const J h = J::variable(u);
+                const QJ l = (J::constant(C(1)) - h) * a + h * b;
+                p = detail::curve_point<T>(J::constant(C(1)) / detail::sqrt(dot(l, l)) * l, rate);
+            }
+            break;
+        }
     }
     p.angular_velocity = sign * p.angular_velocity;
     return p;

@@ -158,11 +158,9 @@ template <std::floating_point T>
 Result<Clip<T>> resample(const Skeleton<T>& skeleton, const Clip<T>& clip, T fps) {
     if (!(fps > T(0)) || !std::isfinite(fps))
         return Error{ErrorCode::invalid_argument, "the frame rate must be positive and finite", 0, 0};
-    // Frames k/fps up to the duration (allowing for the rounding of a duration that is a whole
-    // number of frames).
-    const T frames_f = std::floor(clip.duration() * fps * (T(1) + T(16) * std::numeric_limits<T>::epsilon()));
-    if (!(frames_f < T(1e8))) return Error{ErrorCode::invalid_argument, "too many frames at this rate", 0, 0};
-    const std::size_t frames = static_cast<std::size_t>(frames_f) + 1;
+    const auto count = frame_count(clip.duration(), double(fps));
+    if (!count) return Error{ErrorCode::invalid_argument, "too many frames at this rate", 0, 0};
+    const std::size_t frames = *count;
     std::vector<T> times(frames);
     for (std::size_t k = 0; k < frames; ++k) times[k] = T(k) / fps;
     std::vector<JointTracks<T>> joints(clip.joint_count());

@@ -17,19 +17,60 @@
 #include <cstddef>
 #include <cstdint>
 
+// The scalar loops, written once (this file is compiled once per target, the guard keeps one
+// copy): from element i to n, orient's scalar functions. They finish each SIMD kernel's last
+// n mod lanes elements and are the whole of the forced scalar path.
+#ifndef ORIENT_BATCH_SCALAR_LOOPS
+#define ORIENT_BATCH_SCALAR_LOOPS
+namespace orient::batch::loops {
+template <class T>
+Quat<T> quat(const T* x, const T* y, const T* z, const T* w, std::size_t i) {
+    return Quat<T>::from_xyzw(x[i], y[i], z[i], w[i]);
+}
+template <class T>
+void store(const Quat<T>& q, T* x, T* y, T* z, T* w, std::size_t i) {
+    x[i] = q.x, y[i] = q.y, z[i] = q.z, w[i] = q.w;
+}
+template <class T>
+void normalize(const T* x, const T* y, const T* z, const T* w, T* ox, T* oy, T* oz, T* ow, std::size_t i, std::size_t n) {
+    for (; i < n; ++i) store(orient::normalize(quat(x, y, z, w, i)), ox, oy, oz, ow, i);
+}
+template <class T>
+void conjugate(const T* x, const T* y, const T* z, const T* w, T* ox, T* oy, T* oz, T* ow, std::size_t i, std::size_t n) {
+    for (; i < n; ++i) store(orient::conjugate(quat(x, y, z, w, i)), ox, oy, oz, ow, i);
+}
+template <class T>
+void multiply(const T* ax, const T* ay, const T* az, const T* aw, const T* bx, const T* by, const T* bz, const T* bw,
+              T* ox, T* oy, T* oz, T* ow, std::size_t i, std::size_t n) {
+    for (; i < n; ++i) store(quat(ax, ay, az, aw, i) * quat(bx, by, bz, bw, i), ox, oy, oz, ow, i);
+}
+template <class T>
+void rotate(const T* qx, const T* qy, const T* qz, const T* qw, const T* vx, const T* vy, const T* vz, T* ox, T* oy,
+            T* oz, std::size_t i, std::size_t n) {
+    for (; i < n; ++i) {
+        const Vec3<T> r = orient::rotate(quat(qx, qy, qz, qw, i), Vec3<T>{vx[i], vy[i], vz[i]});
+        ox[i] = r.x, oy[i] = r.y, oz[i] = r.z;
+    }
+}
+template <class T>
+void to_matrix(const T* qx, const T* qy, const T* qz, const T* qw, T* const* m, std::size_t i, std::size_t n) {
+    for (; i < n; ++i) {
+        const Mat3<T> r = orient::to_matrix(quat(qx, qy, qz, qw, i));
+        for (unsigned k = 0; k < 9; ++k) m[k][i] = r.data[k];
+    }
+}
+template <class T>
+void nlerp(const T* ax, const T* ay, const T* az, const T* aw, const T* bx, const T* by, const T* bz, const T* bw,
+           const T* t, bool shared, T* ox, T* oy, T* oz, T* ow, std::size_t i, std::size_t n) {
+    for (; i < n; ++i)
+        store(orient::nlerp(quat(ax, ay, az, aw, i), quat(bx, by, bz, bw, i), shared ? t[0] : t[i]), ox, oy, oz, ow, i);
+}
+}  // namespace orient::batch::loops
+#endif  // ORIENT_BATCH_SCALAR_LOOPS
+
 HWY_BEFORE_NAMESPACE();
 namespace orient::batch::HWY_NAMESPACE {
 namespace hn = hwy::HWY_NAMESPACE;
-
-// The scalar tail (and the scalar path), element by element.
-template <class T>
-void normalize_tail(const T* x, const T* y, const T* z, const T* w, T* ox, T* oy, T* oz, T* ow, std::size_t i,
-                    std::size_t n) {
-    for (; i < n; ++i) {
-        const Quat<T> q = normalize(Quat<T>::from_xyzw(x[i], y[i], z[i], w[i]));
-        ox[i] = q.x, oy[i] = q.y, oz[i] = q.z, ow[i] = q.w;
-    }
-}
 
 template <class T>
 void Normalize(const T* HWY_RESTRICT x, const T* HWY_RESTRICT y, const T* HWY_RESTRICT z, const T* HWY_RESTRICT w,
@@ -47,7 +88,7 @@ void Normalize(const T* HWY_RESTRICT x, const T* HWY_RESTRICT y, const T* HWY_RE
         hn::StoreU(hn::Mul(vz, inv), d, oz + i);
         hn::StoreU(hn::Mul(vw, inv), d, ow + i);
     }
-    normalize_tail(x, y, z, w, ox, oy, oz, ow, i, n);
+    loops::normalize(x, y, z, w, ox, oy, oz, ow, i, n);
 }
 
 template <class T>
@@ -61,7 +102,7 @@ void Conjugate(const T* x, const T* y, const T* z, const T* w, T* ox, T* oy, T* 
         hn::StoreU(hn::Neg(hn::LoadU(d, z + i)), d, oz + i);
         hn::StoreU(hn::LoadU(d, w + i), d, ow + i);
     }
-    for (; i < n; ++i) ox[i] = -x[i], oy[i] = -y[i], oz[i] = -z[i], ow[i] = w[i];
+    loops::conjugate(x, y, z, w, ox, oy, oz, ow, i, n);
 }
 
 template <class T>
@@ -83,10 +124,7 @@ void Multiply(const T* ax, const T* ay, const T* az, const T* aw, const T* bx, c
         hn::StoreU(z, d, oz + i);
         hn::StoreU(w, d, ow + i);
     }
-    for (; i < n; ++i) {
-        const Quat<T> q = Quat<T>::from_xyzw(ax[i], ay[i], az[i], aw[i]) * Quat<T>::from_xyzw(bx[i], by[i], bz[i], bw[i]);
-        ox[i] = q.x, oy[i] = q.y, oz[i] = q.z, ow[i] = q.w;
-    }
+    loops::multiply(ax, ay, az, aw, bx, by, bz, bw, ox, oy, oz, ow, i, n);
 }
 
 template <class T>
@@ -107,10 +145,7 @@ void Rotate(const T* qx, const T* qy, const T* qz, const T* qw, const T* vx, con
         hn::StoreU(hn::Add(hn::MulAdd(w, ty, y), hn::MulSub(uz, tx, hn::Mul(ux, tz))), d, oy + i);
         hn::StoreU(hn::Add(hn::MulAdd(w, tz, z), hn::MulSub(ux, ty, hn::Mul(uy, tx))), d, oz + i);
     }
-    for (; i < n; ++i) {
-        const Vec3<T> r = rotate(Quat<T>::from_xyzw(qx[i], qy[i], qz[i], qw[i]), Vec3<T>{vx[i], vy[i], vz[i]});
-        ox[i] = r.x, oy[i] = r.y, oz[i] = r.z;
-    }
+    loops::rotate(qx, qy, qz, qw, vx, vy, vz, ox, oy, oz, i, n);
 }
 
 template <class T>
@@ -136,10 +171,7 @@ void ToMatrix(const T* qx, const T* qy, const T* qz, const T* qw, T* const* m, s
         hn::StoreU(hn::Add(yz, wx), d, m[7] + i);
         hn::StoreU(hn::Sub(one, hn::Add(xx, yy)), d, m[8] + i);
     }
-    for (; i < n; ++i) {
-        const Mat3<T> r = to_matrix(Quat<T>::from_xyzw(qx[i], qy[i], qz[i], qw[i]));
-        for (unsigned k = 0; k < 9; ++k) m[k][i] = r.data[k];
-    }
+    loops::to_matrix(qx, qy, qz, qw, m, i, n);
 }
 
 // nlerp with the per-element t at `t` (stride 1), or the shared t[0] when `shared`.
@@ -169,11 +201,7 @@ void Nlerp(const T* ax, const T* ay, const T* az, const T* aw, const T* bx, cons
         hn::StoreU(hn::Mul(z, inv), d, oz + i);
         hn::StoreU(hn::Mul(w, inv), d, ow + i);
     }
-    for (; i < n; ++i) {
-        const Quat<T> q = nlerp(Quat<T>::from_xyzw(ax[i], ay[i], az[i], aw[i]), Quat<T>::from_xyzw(bx[i], by[i], bz[i], bw[i]),
-                                shared ? t[0] : t[i]);
-        ox[i] = q.x, oy[i] = q.y, oz[i] = q.z, ow[i] = q.w;
-    }
+    loops::nlerp(ax, ay, az, aw, bx, by, bz, bw, t, shared, ox, oy, oz, ow, i, n);
 }
 
 // Non-template entry points, one per type, for the dispatch tables.
@@ -229,15 +257,6 @@ HWY_EXPORT(NlerpF64);
 namespace {
 std::atomic<Path> current_path{Path::best};
 bool scalar() noexcept { return current_path.load(std::memory_order_relaxed) == Path::scalar; }
-
-// The scalar path: the tails of the SIMD kernels cover every element.
-template <class T>
-void scalar_normalize(ConstQuats<T> q, Quats<T> o, std::size_t n) {
-    for (std::size_t i = 0; i < n; ++i) {
-        const Quat<T> r = normalize(Quat<T>::from_xyzw(q.x[i], q.y[i], q.z[i], q.w[i]));
-        o.x[i] = r.x, o.y[i] = r.y, o.z[i] = r.z, o.w[i] = r.w;
-    }
-}
 }  // namespace
 
 void set_path(Path p) noexcept { current_path.store(p, std::memory_order_relaxed); }
@@ -253,7 +272,7 @@ template <std::floating_point T>
 void normalize_impl(ConstQuats<T> q, Quats<T> out) noexcept {
     const std::size_t n = out.size();
     ORIENT_CHECK_SIZES(q.x.size() >= n && q.y.size() >= n && q.z.size() >= n && q.w.size() >= n);
-    if (scalar()) return scalar_normalize(q, out, n);
+    if (scalar()) return loops::normalize(q.x.data(), q.y.data(), q.z.data(), q.w.data(), out.x.data(), out.y.data(), out.z.data(), out.w.data(), 0, n);
     if constexpr (sizeof(T) == 4)
         HWY_DYNAMIC_DISPATCH(NormalizeF32)(q.x.data(), q.y.data(), q.z.data(), q.w.data(), out.x.data(), out.y.data(), out.z.data(), out.w.data(), n);
     else
@@ -264,10 +283,7 @@ template <std::floating_point T>
 void conjugate_impl(ConstQuats<T> q, Quats<T> out) noexcept {
     const std::size_t n = out.size();
     ORIENT_CHECK_SIZES(q.x.size() >= n && q.y.size() >= n && q.z.size() >= n && q.w.size() >= n);
-    if (scalar()) {
-        for (std::size_t i = 0; i < n; ++i) out.x[i] = -q.x[i], out.y[i] = -q.y[i], out.z[i] = -q.z[i], out.w[i] = q.w[i];
-        return;
-    }
+    if (scalar()) return loops::conjugate(q.x.data(), q.y.data(), q.z.data(), q.w.data(), out.x.data(), out.y.data(), out.z.data(), out.w.data(), 0, n);
     if constexpr (sizeof(T) == 4)
         HWY_DYNAMIC_DISPATCH(ConjugateF32)(q.x.data(), q.y.data(), q.z.data(), q.w.data(), out.x.data(), out.y.data(), out.z.data(), out.w.data(), n);
     else
@@ -279,13 +295,8 @@ void multiply_impl(ConstQuats<T> a, ConstQuats<T> b, Quats<T> out) noexcept {
     const std::size_t n = out.size();
     ORIENT_CHECK_SIZES(a.x.size() >= n && a.y.size() >= n && a.z.size() >= n && a.w.size() >= n && b.x.size() >= n &&
                        b.y.size() >= n && b.z.size() >= n && b.w.size() >= n);
-    if (scalar()) {
-        for (std::size_t i = 0; i < n; ++i) {
-            const Quat<T> r = Quat<T>::from_xyzw(a.x[i], a.y[i], a.z[i], a.w[i]) * Quat<T>::from_xyzw(b.x[i], b.y[i], b.z[i], b.w[i]);
-            out.x[i] = r.x, out.y[i] = r.y, out.z[i] = r.z, out.w[i] = r.w;
-        }
-        return;
-    }
+    if (scalar())
+        return loops::multiply(a.x.data(), a.y.data(), a.z.data(), a.w.data(), b.x.data(), b.y.data(), b.z.data(), b.w.data(), out.x.data(), out.y.data(), out.z.data(), out.w.data(), 0, n);
     if constexpr (sizeof(T) == 4)
         HWY_DYNAMIC_DISPATCH(MultiplyF32)(a.x.data(), a.y.data(), a.z.data(), a.w.data(), b.x.data(), b.y.data(), b.z.data(), b.w.data(), out.x.data(), out.y.data(), out.z.data(), out.w.data(), n);
     else
@@ -297,13 +308,8 @@ void rotate_impl(ConstQuats<T> q, ConstVecs<T> v, Vecs<T> out) noexcept {
     const std::size_t n = out.size();
     ORIENT_CHECK_SIZES(q.x.size() >= n && q.y.size() >= n && q.z.size() >= n && q.w.size() >= n && v.x.size() >= n &&
                        v.y.size() >= n && v.z.size() >= n);
-    if (scalar()) {
-        for (std::size_t i = 0; i < n; ++i) {
-            const Vec3<T> r = orient::rotate(Quat<T>::from_xyzw(q.x[i], q.y[i], q.z[i], q.w[i]), Vec3<T>{v.x[i], v.y[i], v.z[i]});
-            out.x[i] = r.x, out.y[i] = r.y, out.z[i] = r.z;
-        }
-        return;
-    }
+    if (scalar())
+        return loops::rotate(q.x.data(), q.y.data(), q.z.data(), q.w.data(), v.x.data(), v.y.data(), v.z.data(), out.x.data(), out.y.data(), out.z.data(), 0, n);
     if constexpr (sizeof(T) == 4)
         HWY_DYNAMIC_DISPATCH(RotateF32)(q.x.data(), q.y.data(), q.z.data(), q.w.data(), v.x.data(), v.y.data(), v.z.data(), out.x.data(), out.y.data(), out.z.data(), n);
     else
@@ -319,13 +325,7 @@ void to_matrix_impl(ConstQuats<T> q, Mats<T> out) noexcept {
         ORIENT_CHECK_SIZES(out.m[k].size() >= n);
         m[k] = out.m[k].data();
     }
-    if (scalar()) {
-        for (std::size_t i = 0; i < n; ++i) {
-            const Mat3<T> r = orient::to_matrix(Quat<T>::from_xyzw(q.x[i], q.y[i], q.z[i], q.w[i]));
-            for (unsigned k = 0; k < 9; ++k) m[k][i] = r.data[k];
-        }
-        return;
-    }
+    if (scalar()) return loops::to_matrix(q.x.data(), q.y.data(), q.z.data(), q.w.data(), m, 0, n);
     if constexpr (sizeof(T) == 4)
         HWY_DYNAMIC_DISPATCH(ToMatrixF32)(q.x.data(), q.y.data(), q.z.data(), q.w.data(), m, n);
     else
@@ -339,14 +339,8 @@ void nlerp_impl(ConstQuats<T> a, ConstQuats<T> b, const T* t, bool shared, std::
                        b.y.size() >= n && b.z.size() >= n && b.w.size() >= n && (shared || tsize >= n));
     (void)tsize;
     if (n == 0) return;
-    if (scalar()) {
-        for (std::size_t i = 0; i < n; ++i) {
-            const Quat<T> r = orient::nlerp(Quat<T>::from_xyzw(a.x[i], a.y[i], a.z[i], a.w[i]),
-                                            Quat<T>::from_xyzw(b.x[i], b.y[i], b.z[i], b.w[i]), shared ? t[0] : t[i]);
-            out.x[i] = r.x, out.y[i] = r.y, out.z[i] = r.z, out.w[i] = r.w;
-        }
-        return;
-    }
+    if (scalar())
+        return loops::nlerp(a.x.data(), a.y.data(), a.z.data(), a.w.data(), b.x.data(), b.y.data(), b.z.data(), b.w.data(), t, shared, out.x.data(), out.y.data(), out.z.data(), out.w.data(), 0, n);
     if constexpr (sizeof(T) == 4)
         HWY_DYNAMIC_DISPATCH(NlerpF32)(a.x.data(), a.y.data(), a.z.data(), a.w.data(), b.x.data(), b.y.data(), b.z.data(), b.w.data(), t, shared, out.x.data(), out.y.data(), out.z.data(), out.w.data(), n);
     else

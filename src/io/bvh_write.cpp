@@ -61,7 +61,6 @@ struct Writer {
     }
 };
 
-template <class T>
 Quat<double> axis_rotation(BvhChannel c, double degrees) {
     const double h = degrees * (std::numbers::pi / 360.0), s = std::sin(h), w = std::cos(h);
     switch (c) {
@@ -148,7 +147,7 @@ Result<Animation<T>> to_animation(const Bvh& bvh, Interpolation mode) {
                     case BvhChannel::x_position: t.x = v; break;
                     case BvhChannel::y_position: t.y = v; break;
                     case BvhChannel::z_position: t.z = v; break;
-                    default: r = r * axis_rotation<T>(b.channels[k], v); break;
+                    default: r = r * axis_rotation(b.channels[k], v); break;
                 }
             }
             q[f] = Quat<T>::from_xyzw(T(r.x), T(r.y), T(r.z), T(r.w));
@@ -178,8 +177,9 @@ Result<Bvh> to_bvh(const Bvh& like, const anim::Clip<T>& clip, const BvhFromClip
                      "the clip has " + std::to_string(clip.joint_count()) + " joints, the hierarchy " +
                          std::to_string(like.joints.size()),
                      0, 0};
-    if (!(options.fps > 0) || !std::isfinite(options.fps))
-        return Error{ErrorCode::invalid_argument, "the frame rate must be positive and finite", 0, 0};
+    const auto count = anim::frame_count(clip.duration(), options.fps);
+    if (!count)
+        return Error{ErrorCode::invalid_argument, "the frame rate must be positive and finite, for at most 10⁸ frames", 0, 0};
     if (!options.joint_orders.empty() && options.joint_orders.size() != like.joints.size())
         return Error{ErrorCode::invalid_argument,
                      std::to_string(options.joint_orders.size()) + " joint orders for " +
@@ -203,9 +203,7 @@ Result<Bvh> to_bvh(const Bvh& like, const anim::Clip<T>& clip, const BvhFromClip
     for (std::size_t j = 0; j < clip.joint_count(); ++j)
         animated = animated || clip.joint(j).rotation || clip.joint(j).translation;
     // A clip with nothing animated and no duration (a hierarchy-only file) has no frames.
-    out.frames = !animated && clip.duration() == T(0)
-                     ? 0
-                     : static_cast<std::size_t>(std::floor(double(clip.duration()) * options.fps * (1 + 1e-12))) + 1;
+    out.frames = !animated && clip.duration() == T(0) ? 0 : *count;
     std::size_t channel = 0;
     std::vector<EulerOrder> orders(like.joints.size());
     for (std::size_t j = 0; j < like.joints.size(); ++j) {

@@ -56,8 +56,9 @@ int add_accessor(tinygltf::Model& m, const std::vector<float>& data, int type, s
 template <std::floating_point T>
 Result<std::vector<GltfFile>> to_gltf(const anim::Skeleton<T>& skeleton, const anim::Clip<T>& clip,
                                       const std::string& path, const GltfExportOptions& options) {
-    if (!(options.fps > 0) || !std::isfinite(options.fps))
-        return Error{ErrorCode::invalid_argument, "the frame rate must be positive and finite", 0, 0};
+    const auto count = anim::frame_count(clip.duration(), options.fps);
+    if (!count)
+        return Error{ErrorCode::invalid_argument, "the frame rate must be positive and finite, for at most 10⁸ frames", 0, 0};
     if (!(options.scale > 0) || !std::isfinite(options.scale))
         return Error{ErrorCode::invalid_argument, "the scale must be positive and finite", 0, 0};
     if (clip.joint_count() != skeleton.size())
@@ -89,8 +90,7 @@ Result<std::vector<GltfFile>> to_gltf(const anim::Skeleton<T>& skeleton, const a
     m.scenes.push_back(scene);
     m.defaultScene = 0;
 
-    const std::size_t frames =
-        static_cast<std::size_t>(std::floor(double(clip.duration()) * options.fps * (1 + 1e-12))) + 1;
+    const std::size_t frames = *count;
     std::vector<float> times(frames);
     for (std::size_t f = 0; f < frames; ++f) times[f] = float(double(f) / options.fps);
     anim::ClipSampler<T> sampler(clip);
@@ -219,9 +219,8 @@ Result<GltfAnimation<T>> read_gltf(const std::string& path, std::size_t animatio
     const bool ok = ends_with(path, ".glb") ? loader.LoadBinaryFromFile(&m, &err, &warn, path)
                                            : loader.LoadASCIIFromFile(&m, &err, &warn, path);
     if (!ok) return Error{ErrorCode::parse_error, "not a readable glTF file: " + (err.empty() ? warn : err), 0, 0};
-    GltfAnimation<T> result{*anim::Skeleton<T>::create(std::vector<anim::RawJoint<T>>{}), *anim::Clip<T>::create(
-        *anim::Skeleton<T>::create(std::vector<anim::RawJoint<T>>{}), T(0), {}), {}};
-    if (!warn.empty()) result.warnings.push_back(warn);
+    std::vector<std::string> warnings;
+    if (!warn.empty()) warnings.push_back(warn);
     // The hierarchy, depth first from the scene's roots.
     std::vector<int> roots;
     if (!m.scenes.empty()) {
@@ -289,12 +288,12 @@ Result<GltfAnimation<T>> read_gltf(const std::string& path, std::size_t animatio
             const auto& ch = a.channels[ci];
             const std::string where = "animation " + std::to_string(animation) + " channel " + std::to_string(ci) + ": ";
             if (ch.target_path != "rotation" && ch.target_path != "translation") {
-                result.warnings.push_back(where + "'" + ch.target_path + "' channels are not read");
+                warnings.push_back(where + "'" + ch.target_path + "' channels are not read");
                 continue;
             }
             if (ch.target_node < 0 || std::size_t(ch.target_node) >= m.nodes.size() ||
                 joint_of[std::size_t(ch.target_node)] < 0) {
-                result.warnings.push_back(where + "targets a node outside the scene");
+                warnings.push_back(where + "targets a node outside the scene");
                 continue;
             }
             if (ch.sampler < 0 || std::size_t(ch.sampler) >= a.samplers.size())
@@ -358,9 +357,7 @@ Result<GltfAnimation<T>> read_gltf(const std::string& path, std::size_t animatio
     }
     auto clip = anim::Clip<T>::create(*skeleton, duration, std::move(tracks));
     if (!clip) return clip.error();
-    result.skeleton = std::move(skeleton).value();
-    result.clip = std::move(clip).value();
-    return result;
+    return GltfAnimation<T>{std::move(skeleton).value(), std::move(clip).value(), std::move(warnings)};
 }
 
 template Result<std::vector<GltfFile>> to_gltf(const anim::Skeleton<float>&, const anim::Clip<float>&,

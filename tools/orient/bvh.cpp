@@ -261,8 +261,12 @@ int run_bvh_blend(const BvhOptions& o, std::FILE* out, std::FILE* err) {
     }
     // Sample both at A's rate over A's duration, blend, and write with A's hierarchy.
     const double fps = rate(o, *a);
-    const double duration = double(aa->clip.duration());
-    const std::size_t frames = static_cast<std::size_t>(std::floor(duration * fps * (1 + 1e-12))) + 1;
+    const auto count = anim::frame_count(aa->clip.duration(), fps);
+    if (!count) {
+        report(err, "--fps", "too many frames at " + format_number(fps) + " fps");
+        return 2;
+    }
+    const std::size_t frames = *count;
     anim::ClipSampler<double> sa(aa->clip), sb(ab->clip);
     anim::Pose<double> pa = anim::Pose<double>::rest(aa->skeleton), pb = pa, mixed = pa;
     std::vector<double> times(frames);

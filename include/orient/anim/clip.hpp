@@ -7,6 +7,8 @@
 #include <orient/anim/skeleton.hpp>
 #include <orient/track.hpp>
 
+#include <cmath>
+#include <limits>
 #include <optional>
 #include <string>
 #include <vector>
@@ -121,6 +123,17 @@ private:
     const Clip<T>* clip_;
     std::vector<std::size_t> rotation_cursors_, translation_cursors_, scalar_cursors_;
 };
+
+/// The number of frames at k/fps, k = 0 … ⌊duration·fps⌋, in `duration` (a duration that is a
+/// whole number of frames up to the rounding of T keeps its last frame); none when `fps` is
+/// not positive and finite or there would be more than 10⁸ frames.
+template <std::floating_point T>
+[[nodiscard]] std::optional<std::size_t> frame_count(T duration, double fps) noexcept {
+    if (!(fps > 0) || !std::isfinite(fps) || !(duration >= T(0))) return std::nullopt;
+    const double frames = std::floor(double(duration) * fps * (1 + 16 * double(std::numeric_limits<T>::epsilon())));
+    if (!(frames < 1e8)) return std::nullopt;
+    return static_cast<std::size_t>(frames) + 1;
+}
 
 /// The clip sampled at `fps` frames per second, frames at k/fps for k = 0 … ⌊duration·fps⌋,
 /// as linear (slerp) tracks — what a BVH or a LINEAR glTF channel stores. The new duration is
