@@ -7,12 +7,16 @@
 /// `orient::batch` library; nothing of Highway in this header.
 ///
 /// Each function (overloaded for float and double, so that `Quats` pass where `ConstQuats` are
-/// taken) processes `n = out.size()` elements; every input span must have at least
+/// taken) processes `n = out.size()` elements (of the first output span); every input span must have at least
 /// that many (precondition, checked by `ORIENT_ASSERT` in checked builds). Spans need no
 /// particular alignment and may not overlap unless an input is the very same span as the
 /// output (in-place use). Bounds against the scalar functions of `quat.hpp` and
 /// `rotation_matrix.hpp` are stated per function (ε = machine epsilon of T) and tested on
 /// every compiled target; NaN lanes give NaN and leave other lanes alone.
+
+#include <orient/euler.hpp>
+#include <orient/quat.hpp>
+#include <orient/vec3.hpp>
 
 #include <concepts>
 #include <cstddef>
@@ -58,6 +62,29 @@ struct Mats {
     [[nodiscard]] std::size_t size() const noexcept { return m[0].size(); }
 };
 
+/// 3×3 matrices as nine read-only arrays.
+template <std::floating_point T>
+struct ConstMats {
+    std::span<const T> m[9];
+    ConstMats() = default;
+    ConstMats(const Mats<T>& a) {  // NOLINT: implicit by design
+        for (unsigned k = 0; k < 9; ++k) m[k] = a.m[k];
+    }
+    [[nodiscard]] std::size_t size() const noexcept { return m[0].size(); }
+};
+
+/// The float variants of the conversions and interpolations come in two kinds. `accurate`
+/// computes in double lanes and rounds once, as the scalar functions do for float, so it keeps
+/// their accuracy (within 1 ulp of them); `fast` computes in float lanes, about twice the
+/// throughput, within the bound stated per function. For double the two are the same, except
+/// matrix → quaternion (`fast` is Shepperd's method, as `to_quat_fast`).
+///
+/// Bounds against the scalar function, in ε of T relative to max(1, |value|), tested on every
+/// target: accurate float, 1 ulp (it rounds the same double result); fast float and double,
+/// 6 ε for quaternion and matrix components, 8 ε for angles and rotation vectors. Measured
+/// (tests/batch/test_batch_convert.cpp prints them): ≤ 0.5 ε accurate float, ≤ 4 ε otherwise.
+enum class Accuracy : unsigned char { accurate, fast };
+
 /// `q / |q|`, per element. Within 2 ε (components) of `normalize(q)`. Zero gives NaN, as there.
 void normalize(ConstQuats<float> q, Quats<float> out) noexcept;
 void normalize(ConstQuats<double> q, Quats<double> out) noexcept;
@@ -75,10 +102,48 @@ void multiply(ConstQuats<double> a, ConstQuats<double> b, Quats<double> out) noe
 void rotate(ConstQuats<float> q, ConstVecs<float> v, Vecs<float> out) noexcept;
 void rotate(ConstQuats<double> q, ConstVecs<double> v, Vecs<double> out) noexcept;
 
-/// The rotation matrix of q (scaled by 2/|q|², as `to_matrix`), per element. Within 4 ε of
-/// `to_matrix(q)` (which computes float in double; the float kernel computes in float).
-void to_matrix(ConstQuats<float> q, Mats<float> out) noexcept;
-void to_matrix(ConstQuats<double> q, Mats<double> out) noexcept;
+/// The rotation matrix of q (scaled by 2/|q|², as `to_matrix`), per element.
+void to_matrix(ConstQuats<float> q, Mats<float> out, Accuracy accuracy = Accuracy::accurate) noexcept;
+void to_matrix(ConstQuats<double> q, Mats<double> out, Accuracy accuracy = Accuracy::accurate) noexcept;
+
+/// The unit quaternion (w ≥ 0) of each rotation matrix. Accurate: the method of
+/// `to_quat(const Mat3&)` (Sarabandi & Thomas); fast: the method of `to_quat_fast`.
+void to_quat(ConstMats<float> m, Quats<float> out, Accuracy accuracy = Accuracy::accurate) noexcept;
+void to_quat(ConstMats<double> m, Quats<double> out, Accuracy accuracy = Accuracy::accurate) noexcept;
+
+/// Euler angles → unit quaternion in any of the 24 conventions: `angles.x` holds the angle
+/// about `order.first`, `angles.y` the second, `angles.z` the third (radians). Lanes with an
+/// angle beyond ±39 000 rad (the range of the vector sine) go through the scalar function.
+void to_quat(ConstVecs<float> angles, EulerOrder order, Quats<float> out, Accuracy accuracy = Accuracy::accurate) noexcept;
+void to_quat(ConstVecs<double> angles, EulerOrder order, Quats<double> out, Accuracy accuracy = Accuracy::accurate) noexcept;
+
+/// Unit quaternion → Euler angles (`to_euler`, Bernardes & Viollet; `GimbalZero::third`),
+/// the angles into `angles.x/y/z` as above. `gimbal_lock`, when not empty, receives 1 where
+/// the middle angle sits on its singularity and 0 elsewhere. Lanes within a few ε of the lock
+/// may decide the flag differently from the scalar function; both answers then give the
+/// same rotation back within 16 ε.
+void to_euler(ConstQuats<float> q, EulerOrder order, Vecs<float> angles, std::span<float> gimbal_lock = {},
+              Accuracy accuracy = Accuracy::accurate) noexcept;
+void to_euler(ConstQuats<double> q, EulerOrder order, Vecs<double> angles, std::span<double> gimbal_lock = {},
+              Accuracy accuracy = Accuracy::accurate) noexcept;
+
+/// Rotation vector (exponential coordinates) → unit quaternion, and back (`to_quat` and
+/// `to_rotation_vector` of axis_angle.hpp). Vectors longer than 78 000 rad go through the
+/// scalar function.
+void from_rotation_vector(ConstVecs<float> r, Quats<float> out, Accuracy accuracy = Accuracy::accurate) noexcept;
+void from_rotation_vector(ConstVecs<double> r, Quats<double> out, Accuracy accuracy = Accuracy::accurate) noexcept;
+void to_rotation_vector(ConstQuats<float> q, Vecs<float> out, Accuracy accuracy = Accuracy::accurate) noexcept;
+void to_rotation_vector(ConstQuats<double> q, Vecs<double> out, Accuracy accuracy = Accuracy::accurate) noexcept;
+
+/// Axis–angle → unit quaternion (unit axes), and back (angle in [0, π], identity about x), as
+/// axis_angle.hpp.
+void from_axis_angle(ConstVecs<float> axis, std::span<const float> angle, Quats<float> out,
+                     Accuracy accuracy = Accuracy::accurate) noexcept;
+void from_axis_angle(ConstVecs<double> axis, std::span<const double> angle, Quats<double> out,
+                     Accuracy accuracy = Accuracy::accurate) noexcept;
+void to_axis_angle(ConstQuats<float> q, Vecs<float> axis, std::span<float> angle, Accuracy accuracy = Accuracy::accurate) noexcept;
+void to_axis_angle(ConstQuats<double> q, Vecs<double> axis, std::span<double> angle,
+                   Accuracy accuracy = Accuracy::accurate) noexcept;
 
 /// `nlerp(a, b, t)` per element: b flipped to a's hemisphere, linear blend, normalised. With
 /// one `t` per element, or one shared `t`. Within 3 ε (components) of `nlerp`.
@@ -86,6 +151,35 @@ void nlerp(ConstQuats<float> a, ConstQuats<float> b, std::span<const float> t, Q
 void nlerp(ConstQuats<double> a, ConstQuats<double> b, std::span<const double> t, Quats<double> out) noexcept;
 void nlerp(ConstQuats<float> a, ConstQuats<float> b, float t, Quats<float> out) noexcept;
 void nlerp(ConstQuats<double> a, ConstQuats<double> b, double t, Quats<double> out) noexcept;
+
+/// `slerp(a, b, t)` (shortest path) per element, with one `t` per element or one shared `t`.
+/// Unit inputs; lanes with |t| > 39 000 go through the scalar function.
+void slerp(ConstQuats<float> a, ConstQuats<float> b, std::span<const float> t, Quats<float> out,
+           Accuracy accuracy = Accuracy::accurate) noexcept;
+void slerp(ConstQuats<double> a, ConstQuats<double> b, std::span<const double> t, Quats<double> out,
+           Accuracy accuracy = Accuracy::accurate) noexcept;
+void slerp(ConstQuats<float> a, ConstQuats<float> b, float t, Quats<float> out, Accuracy accuracy = Accuracy::accurate) noexcept;
+void slerp(ConstQuats<double> a, ConstQuats<double> b, double t, Quats<double> out,
+           Accuracy accuracy = Accuracy::accurate) noexcept;
+
+/// `angular_distance(a, b)` per element (radians, [0, π]). Accurate float: within 3 ε (the
+/// scalar function computes float in float).
+void angular_distance(ConstQuats<float> a, ConstQuats<float> b, std::span<float> out,
+                      Accuracy accuracy = Accuracy::accurate) noexcept;
+void angular_distance(ConstQuats<double> a, ConstQuats<double> b, std::span<double> out,
+                      Accuracy accuracy = Accuracy::accurate) noexcept;
+
+/// Array of structures ↔ structure of arrays: `Quat`s (x, y, z, w in memory) into four
+/// arrays and back, `Vec3`s into three. One pass with interleaved loads or stores, at about
+/// the speed of a copy of the same bytes (docs/performance.md).
+void to_soa(std::span<const Quat<float>> q, Quats<float> out) noexcept;
+void to_soa(std::span<const Quat<double>> q, Quats<double> out) noexcept;
+void to_aos(ConstQuats<float> q, std::span<Quat<float>> out) noexcept;
+void to_aos(ConstQuats<double> q, std::span<Quat<double>> out) noexcept;
+void to_soa(std::span<const Vec3<float>> v, Vecs<float> out) noexcept;
+void to_soa(std::span<const Vec3<double>> v, Vecs<double> out) noexcept;
+void to_aos(ConstVecs<float> v, std::span<Vec3<float>> out) noexcept;
+void to_aos(ConstVecs<double> v, std::span<Vec3<double>> out) noexcept;
 
 /// Which implementation the batch functions use.
 enum class Path : unsigned char {

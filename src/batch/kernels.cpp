@@ -1,364 +1,525 @@
-// Batched quaternion kernels over structure-of-arrays spans, compiled once per SIMD target by
-// Google Highway (foreach_target) and chosen at run time (HWY_DYNAMIC_DISPATCH). Full vectors
-// go through the SIMD body; the last n mod lanes elements go through the scalar functions, so
-// every length and alignment is handled. The scalar functions are also the forced path and
-// the tests' oracle.
+// The batch operations as SIMD kernels, compiled once per target by Google Highway
+// (foreach_target) and chosen at run time (HWY_DYNAMIC_DISPATCH). Each operation is a small
+// struct that maps one vector of each input component to one vector of each output
+// component; driver-inl.h runs it over the arrays (tails, broadcast inputs, float computed
+// in double lanes for the accurate variants, non-temporal stores for large outputs). The
+// formulas are the scalar functions' own, cited there; only the selection of branches by
+// masks is new here.
 #undef HWY_TARGET_INCLUDE
 #define HWY_TARGET_INCLUDE "batch/kernels.cpp"
 #include <hwy/foreach_target.h>  // must come before highway.h
 #include <hwy/highway.h>
 
-#include <orient/batch.hpp>
-#include <orient/interpolate.hpp>
-#include <orient/quat.hpp>
-#include <orient/rotation_matrix.hpp>
+#include "batch/driver-inl.h"
+#include "numeric.hpp"
 
-#include <atomic>
-#include <cstddef>
 #include <cstdint>
-
-// The scalar loops, written once (this file is compiled once per target, the guard keeps one
-// copy): from element i to n, orient's scalar functions. They finish each SIMD kernel's last
-// n mod lanes elements and are the whole of the forced scalar path.
-#ifndef ORIENT_BATCH_SCALAR_LOOPS
-#define ORIENT_BATCH_SCALAR_LOOPS
-namespace orient::batch::loops {
-template <class T>
-Quat<T> quat(const T* x, const T* y, const T* z, const T* w, std::size_t i) {
-    return Quat<T>::from_xyzw(x[i], y[i], z[i], w[i]);
-}
-template <class T>
-void store(const Quat<T>& q, T* x, T* y, T* z, T* w, std::size_t i) {
-    x[i] = q.x, y[i] = q.y, z[i] = q.z, w[i] = q.w;
-}
-template <class T>
-void normalize(const T* x, const T* y, const T* z, const T* w, T* ox, T* oy, T* oz, T* ow, std::size_t i, std::size_t n) {
-    for (; i < n; ++i) store(orient::normalize(quat(x, y, z, w, i)), ox, oy, oz, ow, i);
-}
-template <class T>
-void conjugate(const T* x, const T* y, const T* z, const T* w, T* ox, T* oy, T* oz, T* ow, std::size_t i, std::size_t n) {
-    for (; i < n; ++i) store(orient::conjugate(quat(x, y, z, w, i)), ox, oy, oz, ow, i);
-}
-template <class T>
-void multiply(const T* ax, const T* ay, const T* az, const T* aw, const T* bx, const T* by, const T* bz, const T* bw,
-              T* ox, T* oy, T* oz, T* ow, std::size_t i, std::size_t n) {
-    for (; i < n; ++i) store(quat(ax, ay, az, aw, i) * quat(bx, by, bz, bw, i), ox, oy, oz, ow, i);
-}
-template <class T>
-void rotate(const T* qx, const T* qy, const T* qz, const T* qw, const T* vx, const T* vy, const T* vz, T* ox, T* oy,
-            T* oz, std::size_t i, std::size_t n) {
-    for (; i < n; ++i) {
-        const Vec3<T> r = orient::rotate(quat(qx, qy, qz, qw, i), Vec3<T>{vx[i], vy[i], vz[i]});
-        ox[i] = r.x, oy[i] = r.y, oz[i] = r.z;
-    }
-}
-template <class T>
-void to_matrix(const T* qx, const T* qy, const T* qz, const T* qw, T* const* m, std::size_t i, std::size_t n) {
-    for (; i < n; ++i) {
-        const Mat3<T> r = orient::to_matrix(quat(qx, qy, qz, qw, i));
-        for (unsigned k = 0; k < 9; ++k) m[k][i] = r.data[k];
-    }
-}
-template <class T>
-void nlerp(const T* ax, const T* ay, const T* az, const T* aw, const T* bx, const T* by, const T* bz, const T* bw,
-           const T* t, bool shared, T* ox, T* oy, T* oz, T* ow, std::size_t i, std::size_t n) {
-    for (; i < n; ++i)
-        store(orient::nlerp(quat(ax, ay, az, aw, i), quat(bx, by, bz, bw, i), shared ? t[0] : t[i]), ox, oy, oz, ow, i);
-}
-}  // namespace orient::batch::loops
-#endif  // ORIENT_BATCH_SCALAR_LOOPS
+#include <limits>
+#include <numbers>
 
 HWY_BEFORE_NAMESPACE();
 namespace orient::batch::HWY_NAMESPACE {
-namespace hn = hwy::HWY_NAMESPACE;
+namespace {
 
-template <class T>
-void Normalize(const T* HWY_RESTRICT x, const T* HWY_RESTRICT y, const T* HWY_RESTRICT z, const T* HWY_RESTRICT w,
-               T* ox, T* oy, T* oz, T* ow, std::size_t n) {
-    const hn::ScalableTag<T> d;
-    const std::size_t N = hn::Lanes(d);
-    const auto one = hn::Set(d, T(1));
-    std::size_t i = 0;
-    for (; i + N <= n; i += N) {
-        const auto vx = hn::LoadU(d, x + i), vy = hn::LoadU(d, y + i), vz = hn::LoadU(d, z + i), vw = hn::LoadU(d, w + i);
-        const auto s = hn::MulAdd(vw, vw, hn::MulAdd(vz, vz, hn::MulAdd(vy, vy, hn::Mul(vx, vx))));
-        const auto inv = hn::Div(one, hn::Sqrt(s));
-        hn::StoreU(hn::Mul(vx, inv), d, ox + i);
-        hn::StoreU(hn::Mul(vy, inv), d, oy + i);
-        hn::StoreU(hn::Mul(vz, inv), d, oz + i);
-        hn::StoreU(hn::Mul(vw, inv), d, ow + i);
-    }
-    loops::normalize(x, y, z, w, ox, oy, oz, ow, i, n);
+using detail::Op;
+
+template <class D>
+struct Q {
+    V<D> x, y, z, w;
+};
+template <class D>
+HWY_INLINE Q<D> LoadQ(const V<D>* a) {
+    return {a[0], a[1], a[2], a[3]};
+}
+template <class D>
+HWY_INLINE void StoreQ(const Q<D>& q, V<D>* r) {
+    r[0] = q.x, r[1] = q.y, r[2] = q.z, r[3] = q.w;
+}
+template <class D>
+HWY_INLINE V<D> Dot(const Q<D>& a, const Q<D>& b) {
+    return hn::MulAdd(a.w, b.w, hn::MulAdd(a.z, b.z, hn::MulAdd(a.y, b.y, hn::Mul(a.x, b.x))));
+}
+template <class D>
+HWY_INLINE Q<D> Scale(V<D> s, const Q<D>& q) {
+    return {hn::Mul(s, q.x), hn::Mul(s, q.y), hn::Mul(s, q.z), hn::Mul(s, q.w)};
+}
+// The Hamilton product: w = w1w2 − v1·v2, v = w1v2 + w2v1 + v1 × v2.
+template <class D>
+HWY_INLINE Q<D> Mul(const Q<D>& a, const Q<D>& b) {
+    return {hn::NegMulAdd(a.z, b.y, hn::MulAdd(a.y, b.z, hn::MulAdd(a.x, b.w, hn::Mul(a.w, b.x)))),
+            hn::MulAdd(a.z, b.x, hn::MulAdd(a.y, b.w, hn::NegMulAdd(a.x, b.z, hn::Mul(a.w, b.y)))),
+            hn::MulAdd(a.z, b.w, hn::NegMulAdd(a.y, b.x, hn::MulAdd(a.x, b.y, hn::Mul(a.w, b.z)))),
+            hn::NegMulAdd(a.z, b.z, hn::NegMulAdd(a.y, b.y, hn::NegMulAdd(a.x, b.x, hn::Mul(a.w, b.w))))};
+}
+// b, negated where a·b < 0: into a's hemisphere.
+template <class D>
+HWY_INLINE Q<D> Align(D d, const Q<D>& a, const Q<D>& b) {
+    const auto flip = hn::Lt(Dot(a, b), hn::Zero(d));
+    const auto f = [&](V<D> v) { return hn::IfThenElse(flip, hn::Neg(v), v); };
+    return {f(b.x), f(b.y), f(b.z), f(b.w)};
+}
+template <class D>
+HWY_INLINE V<D> Norm4(V<D> x, V<D> y, V<D> z, V<D> w) {
+    return hn::Sqrt(hn::MulAdd(w, w, hn::MulAdd(z, z, hn::MulAdd(y, y, hn::Mul(x, x)))));
+}
+template <class D>
+HWY_INLINE V<D> Norm3(V<D> x, V<D> y, V<D> z) {
+    return hn::Sqrt(hn::MulAdd(z, z, hn::MulAdd(y, y, hn::Mul(x, x))));
 }
 
-template <class T>
-void Conjugate(const T* x, const T* y, const T* z, const T* w, T* ox, T* oy, T* oz, T* ow, std::size_t n) {
-    const hn::ScalableTag<T> d;
-    const std::size_t N = hn::Lanes(d);
-    std::size_t i = 0;
-    for (; i + N <= n; i += N) {
-        hn::StoreU(hn::Neg(hn::LoadU(d, x + i)), d, ox + i);
-        hn::StoreU(hn::Neg(hn::LoadU(d, y + i)), d, oy + i);
-        hn::StoreU(hn::Neg(hn::LoadU(d, z + i)), d, oz + i);
-        hn::StoreU(hn::LoadU(d, w + i), d, ow + i);
+struct Normalize : OpBase {
+    static constexpr Op id = Op::normalize;
+    template <class D>
+    HWY_INLINE void operator()(D d, const V<D>* a, V<D>* r) const {
+        using T = hn::TFromD<D>;
+        StoreQ(Scale(hn::Div(hn::Set(d, T(1)), Norm4<D>(a[0], a[1], a[2], a[3])), LoadQ<D>(a)), r);
     }
-    loops::conjugate(x, y, z, w, ox, oy, oz, ow, i, n);
-}
+};
 
-template <class T>
-void Multiply(const T* ax, const T* ay, const T* az, const T* aw, const T* bx, const T* by, const T* bz, const T* bw,
-              T* ox, T* oy, T* oz, T* ow, std::size_t n) {
-    const hn::ScalableTag<T> d;
-    const std::size_t N = hn::Lanes(d);
-    std::size_t i = 0;
-    for (; i + N <= n; i += N) {
-        const auto x1 = hn::LoadU(d, ax + i), y1 = hn::LoadU(d, ay + i), z1 = hn::LoadU(d, az + i), w1 = hn::LoadU(d, aw + i);
-        const auto x2 = hn::LoadU(d, bx + i), y2 = hn::LoadU(d, by + i), z2 = hn::LoadU(d, bz + i), w2 = hn::LoadU(d, bw + i);
-        // w = w1w2 − x1x2 − y1y2 − z1z2, x = w1x2 + x1w2 + y1z2 − z1y2, …
-        const auto w = hn::NegMulAdd(z1, z2, hn::NegMulAdd(y1, y2, hn::NegMulAdd(x1, x2, hn::Mul(w1, w2))));
-        const auto x = hn::NegMulAdd(z1, y2, hn::MulAdd(y1, z2, hn::MulAdd(x1, w2, hn::Mul(w1, x2))));
-        const auto y = hn::MulAdd(z1, x2, hn::MulAdd(y1, w2, hn::NegMulAdd(x1, z2, hn::Mul(w1, y2))));
-        const auto z = hn::MulAdd(z1, w2, hn::NegMulAdd(y1, x2, hn::MulAdd(x1, y2, hn::Mul(w1, z2))));
-        hn::StoreU(x, d, ox + i);
-        hn::StoreU(y, d, oy + i);
-        hn::StoreU(z, d, oz + i);
-        hn::StoreU(w, d, ow + i);
+struct Conjugate : OpBase {
+    static constexpr Op id = Op::conjugate;
+    template <class D>
+    HWY_INLINE void operator()(D, const V<D>* a, V<D>* r) const {
+        r[0] = hn::Neg(a[0]), r[1] = hn::Neg(a[1]), r[2] = hn::Neg(a[2]), r[3] = a[3];
     }
-    loops::multiply(ax, ay, az, aw, bx, by, bz, bw, ox, oy, oz, ow, i, n);
-}
+};
 
-template <class T>
-void Rotate(const T* qx, const T* qy, const T* qz, const T* qw, const T* vx, const T* vy, const T* vz, T* ox, T* oy,
-            T* oz, std::size_t n) {
-    const hn::ScalableTag<T> d;
-    const std::size_t N = hn::Lanes(d);
-    const auto two = hn::Set(d, T(2));
-    std::size_t i = 0;
-    for (; i + N <= n; i += N) {
-        const auto ux = hn::LoadU(d, qx + i), uy = hn::LoadU(d, qy + i), uz = hn::LoadU(d, qz + i), w = hn::LoadU(d, qw + i);
-        const auto x = hn::LoadU(d, vx + i), y = hn::LoadU(d, vy + i), z = hn::LoadU(d, vz + i);
+struct Multiply : OpBase {
+    static constexpr Op id = Op::multiply;
+    template <class D>
+    HWY_INLINE void operator()(D, const V<D>* a, V<D>* r) const {
+        StoreQ(Mul(LoadQ<D>(a), LoadQ<D>(a + 4)), r);
+    }
+};
+
+struct Rotate : OpBase {
+    static constexpr Op id = Op::rotate;
+    template <class D>
+    HWY_INLINE void operator()(D d, const V<D>* a, V<D>* r) const {
+        using T = hn::TFromD<D>;
+        const auto two = hn::Set(d, T(2));
+        const auto ux = a[0], uy = a[1], uz = a[2], w = a[3], x = a[4], y = a[5], z = a[6];
         // t = 2 u × v; v' = v + w t + u × t (as the scalar rotate).
         const auto tx = hn::Mul(two, hn::MulSub(uy, z, hn::Mul(uz, y)));
         const auto ty = hn::Mul(two, hn::MulSub(uz, x, hn::Mul(ux, z)));
         const auto tz = hn::Mul(two, hn::MulSub(ux, y, hn::Mul(uy, x)));
-        hn::StoreU(hn::Add(hn::MulAdd(w, tx, x), hn::MulSub(uy, tz, hn::Mul(uz, ty))), d, ox + i);
-        hn::StoreU(hn::Add(hn::MulAdd(w, ty, y), hn::MulSub(uz, tx, hn::Mul(ux, tz))), d, oy + i);
-        hn::StoreU(hn::Add(hn::MulAdd(w, tz, z), hn::MulSub(ux, ty, hn::Mul(uy, tx))), d, oz + i);
+        r[0] = hn::Add(hn::MulAdd(w, tx, x), hn::MulSub(uy, tz, hn::Mul(uz, ty)));
+        r[1] = hn::Add(hn::MulAdd(w, ty, y), hn::MulSub(uz, tx, hn::Mul(ux, tz)));
+        r[2] = hn::Add(hn::MulAdd(w, tz, z), hn::MulSub(ux, ty, hn::Mul(uy, tx)));
     }
-    loops::rotate(qx, qy, qz, qw, vx, vy, vz, ox, oy, oz, i, n);
-}
+};
 
-template <class T>
-void ToMatrix(const T* qx, const T* qy, const T* qz, const T* qw, T* const* m, std::size_t n) {
-    const hn::ScalableTag<T> d;
-    const std::size_t N = hn::Lanes(d);
-    const auto one = hn::Set(d, T(1)), two = hn::Set(d, T(2));
-    std::size_t i = 0;
-    for (; i + N <= n; i += N) {
-        const auto x = hn::LoadU(d, qx + i), y = hn::LoadU(d, qy + i), z = hn::LoadU(d, qz + i), w = hn::LoadU(d, qw + i);
-        const auto s = hn::Div(two, hn::MulAdd(w, w, hn::MulAdd(z, z, hn::MulAdd(y, y, hn::Mul(x, x)))));
+struct ToMatrix : OpBase {
+    static constexpr Op id = Op::to_matrix;
+    template <class D>
+    HWY_INLINE void operator()(D d, const V<D>* a, V<D>* m) const {
+        using T = hn::TFromD<D>;
+        const auto one = hn::Set(d, T(1));
+        const auto x = a[0], y = a[1], z = a[2], w = a[3];
+        const auto s = hn::Div(hn::Set(d, T(2)), hn::MulAdd(w, w, hn::MulAdd(z, z, hn::MulAdd(y, y, hn::Mul(x, x)))));
         const auto x2 = hn::Mul(x, s), y2 = hn::Mul(y, s), z2 = hn::Mul(z, s);
         const auto xx = hn::Mul(x, x2), yy = hn::Mul(y, y2), zz = hn::Mul(z, z2);
         const auto xy = hn::Mul(x, y2), xz = hn::Mul(x, z2), yz = hn::Mul(y, z2);
         const auto wx = hn::Mul(w, x2), wy = hn::Mul(w, y2), wz = hn::Mul(w, z2);
-        hn::StoreU(hn::Sub(one, hn::Add(yy, zz)), d, m[0] + i);
-        hn::StoreU(hn::Sub(xy, wz), d, m[1] + i);
-        hn::StoreU(hn::Add(xz, wy), d, m[2] + i);
-        hn::StoreU(hn::Add(xy, wz), d, m[3] + i);
-        hn::StoreU(hn::Sub(one, hn::Add(xx, zz)), d, m[4] + i);
-        hn::StoreU(hn::Sub(yz, wx), d, m[5] + i);
-        hn::StoreU(hn::Sub(xz, wy), d, m[6] + i);
-        hn::StoreU(hn::Add(yz, wx), d, m[7] + i);
-        hn::StoreU(hn::Sub(one, hn::Add(xx, yy)), d, m[8] + i);
+        m[0] = hn::Sub(one, hn::Add(yy, zz)), m[1] = hn::Sub(xy, wz), m[2] = hn::Add(xz, wy);
+        m[3] = hn::Add(xy, wz), m[4] = hn::Sub(one, hn::Add(xx, zz)), m[5] = hn::Sub(yz, wx);
+        m[6] = hn::Sub(xz, wy), m[7] = hn::Add(yz, wx), m[8] = hn::Sub(one, hn::Add(xx, yy));
     }
-    loops::to_matrix(qx, qy, qz, qw, m, i, n);
+};
+
+// Matrix → quaternion, accurate: Sarabandi & Thomas (2018) magnitudes with η = −½, signs
+// from the largest component (Shepperd), as the scalar to_quat.
+struct FromMatrix : OpBase {
+    static constexpr Op id = Op::from_matrix;
+    template <class D>
+    HWY_INLINE void operator()(D d, const V<D>* m, V<D>* r) const {
+        using T = hn::TFromD<D>;
+        const auto half = hn::Set(d, T(0.5)), one = hn::Set(d, T(1)), three = hn::Set(d, T(3));
+        const auto eta = hn::Set(d, T(-0.5));
+        const auto r11 = m[0], r22 = m[4], r33 = m[8];
+        const auto d32 = hn::Sub(m[7], m[5]), d13 = hn::Sub(m[2], m[6]), d21 = hn::Sub(m[3], m[1]);
+        const auto s12 = hn::Add(m[1], m[3]), s13 = hn::Add(m[2], m[6]), s23 = hn::Add(m[5], m[7]);
+        const auto sq3 = [](V<D> p, V<D> q, V<D> s) { return hn::MulAdd(s, s, hn::MulAdd(q, q, hn::Mul(p, p))); };
+        const auto magnitude = [&](V<D> t, V<D> n) {
+            return hn::Mul(half, hn::Sqrt(hn::IfThenElse(hn::Gt(t, eta), hn::Add(one, t), hn::Div(n, hn::Sub(three, t)))));
+        };
+        auto w = magnitude(hn::Add(hn::Add(r11, r22), r33), sq3(d32, d13, d21));
+        auto x = magnitude(hn::Sub(hn::Sub(r11, r22), r33), sq3(d32, s12, s13));
+        auto y = magnitude(hn::Sub(hn::Sub(r22, r11), r33), sq3(d13, s12, s23));
+        auto z = magnitude(hn::Sub(hn::Sub(r33, r11), r22), sq3(d21, s13, s23));
+        const auto pw = hn::And(hn::Ge(w, x), hn::And(hn::Ge(w, y), hn::Ge(w, z)));
+        const auto px = hn::AndNot(pw, hn::And(hn::Ge(x, y), hn::Ge(x, z)));
+        const auto py = hn::AndNot(hn::Or(pw, px), hn::Ge(y, z));
+        const auto pz = hn::Not(hn::Or(hn::Or(pw, px), py));
+        // The sign of each component: that of the term equal to 4·pivot·component, or + for
+        // the pivot itself.
+        const auto pick = [&](V<D> on_w, V<D> on_x, V<D> on_y, V<D> on_z) {
+            return hn::IfThenElse(pw, on_w, hn::IfThenElse(px, on_x, hn::IfThenElse(py, on_y, on_z)));
+        };
+        w = hn::CopySign(w, pick(one, d32, d13, d21));
+        x = hn::CopySign(x, pick(d32, one, s12, s13));
+        y = hn::CopySign(y, pick(d13, s12, one, s23));
+        z = hn::CopySign(z, pick(d21, s13, s23, one));
+        (void)pz;
+        const auto s = hn::CopySign(one, w);  // w ≥ 0 (−0 too, as std::signbit)
+        r[0] = hn::Mul(s, x), r[1] = hn::Mul(s, y), r[2] = hn::Mul(s, z), r[3] = hn::Mul(s, w);
+    }
+};
+
+// Matrix → quaternion, fast: Shepperd's four cases by the largest of the trace and the
+// diagonal, unnormalised components, one normalisation (as the scalar to_quat_fast).
+struct FromMatrixFast : OpBase {
+    static constexpr Op id = Op::from_matrix_fast;
+    template <class D>
+    HWY_INLINE void operator()(D d, const V<D>* m, V<D>* r) const {
+        using T = hn::TFromD<D>;
+        const auto one = hn::Set(d, T(1));
+        const auto r11 = m[0], r22 = m[4], r33 = m[8];
+        const auto tr = hn::Add(hn::Add(r11, r22), r33);
+        const auto d32 = hn::Sub(m[7], m[5]), d13 = hn::Sub(m[2], m[6]), d21 = hn::Sub(m[3], m[1]);
+        const auto s12 = hn::Add(m[1], m[3]), s13 = hn::Add(m[2], m[6]), s23 = hn::Add(m[5], m[7]);
+        const auto cw = hn::And(hn::Ge(tr, r11), hn::And(hn::Ge(tr, r22), hn::Ge(tr, r33)));
+        const auto cx = hn::AndNot(cw, hn::And(hn::Ge(r11, r22), hn::Ge(r11, r33)));
+        const auto cy = hn::AndNot(hn::Or(cw, cx), hn::Ge(r22, r33));
+        const auto pick = [&](V<D> on_w, V<D> on_x, V<D> on_y, V<D> on_z) {
+            return hn::IfThenElse(cw, on_w, hn::IfThenElse(cx, on_x, hn::IfThenElse(cy, on_y, on_z)));
+        };
+        const auto w = pick(hn::Add(one, tr), d32, d13, d21);
+        const auto x = pick(d32, hn::Sub(hn::Sub(hn::Add(one, r11), r22), r33), s12, s13);
+        const auto y = pick(d13, s12, hn::Sub(hn::Add(hn::Sub(one, r11), r22), r33), s23);
+        const auto z = pick(d21, s13, s23, hn::Add(hn::Sub(hn::Sub(one, r11), r22), r33));
+        const auto inv = hn::Div(one, Norm4<D>(x, y, z, w));
+        const auto s = hn::CopySign(inv, w);
+        r[0] = hn::Mul(s, x), r[1] = hn::Mul(s, y), r[2] = hn::Mul(s, z), r[3] = hn::Mul(s, w);
+    }
+};
+
+// Highway's sine and cosine hold their 3-ulp bound for |x| ≤ 39 000; lanes beyond go to the
+// scalar functions.
+template <class D>
+HWY_INLINE auto InTrigRange(D d, V<D> angle) {
+    using T = hn::TFromD<D>;
+    return hn::Le(hn::Abs(angle), hn::Set(d, T(39000)));
 }
 
-// nlerp with the per-element t at `t` (stride 1), or the shared t[0] when `shared`.
+// Euler angles → quaternion: the product of the three half-angle axis quaternions, in the
+// order the convention says (as the scalar to_quat).
+struct FromEuler : OpBase {
+    static constexpr Op id = Op::from_euler;
+    EulerOrder order;
+    template <class D>
+    HWY_INLINE auto Valid(D d, const V<D>* a) const {
+        return hn::And(InTrigRange(d, a[0]), hn::And(InTrigRange(d, a[1]), InTrigRange(d, a[2])));
+    }
+    template <class D>
+    HWY_INLINE Q<D> AxisQuat(D d, Axis axis, V<D> angle) const {
+        using T = hn::TFromD<D>;
+        const auto h = hn::Mul(angle, hn::Set(d, T(0.5)));
+        const auto s = hn::Sin(d, h), c = hn::Cos(d, h), zero = hn::Zero(d);
+        switch (axis) {
+            case Axis::x: return {s, zero, zero, c};
+            case Axis::y: return {zero, s, zero, c};
+            default: return {zero, zero, s, c};
+        }
+    }
+    template <class D>
+    HWY_INLINE void operator()(D d, const V<D>* a, V<D>* r) const {
+        const Q<D> q1 = AxisQuat(d, order.first, a[0]), q2 = AxisQuat(d, order.second, a[1]);
+        const Q<D> q3 = AxisQuat(d, order.third, a[2]);
+        StoreQ(order.frame == Frame::intrinsic ? Mul(Mul(q1, q2), q3) : Mul(Mul(q3, q2), q1), r);
+    }
+};
+
+// Quaternion → Euler angles by Bernardes & Viollet's direct method, step for step as the
+// scalar euler_from_quat (which explains each step); the gimbal-lock branches are computed
+// only when a lane needs them.
+struct ToEuler : OpBase {
+    static constexpr Op id = Op::to_euler;
+    EulerOrder order;
+    double lock_tol;  // ε of the caller's type, as the scalar function
+    template <class D>
+    HWY_INLINE void operator()(D d, const V<D>* q, V<D>* r) const {
+        using T = hn::TFromD<D>;
+        constexpr T pi = std::numbers::pi_v<T>;
+        const auto zero = hn::Zero(d), two = hn::Set(d, T(2));
+        const bool intrinsic = order.frame == Frame::intrinsic;
+        const int i = static_cast<int>(intrinsic ? order.third : order.first);
+        const int j = static_cast<int>(order.second);
+        int k = static_cast<int>(intrinsic ? order.first : order.third);
+        const bool proper = i == k;
+        if (proper) k = 3 - i - j;
+        const int parity = (i - j) * (j - k) * (k - i) / 2;
+        const auto sign = hn::Set(d, T(parity));
+        const auto w = q[3], vi = q[i], vj = q[j], vk = hn::Mul(q[k], sign);
+        V<D> a, b, c, e;  // the paper's a, b, c, d
+        if (proper) {
+            a = w, b = vi, c = vj, e = vk;
+        } else {
+            a = hn::Sub(w, vj), b = hn::Add(vi, vk), c = hn::Add(vj, w), e = hn::Sub(vk, vi);
+        }
+        const auto nab = hn::Sqrt(hn::MulAdd(a, a, hn::Mul(b, b))), ncd = hn::Sqrt(hn::MulAdd(c, c, hn::Mul(e, e)));
+        auto t2 = hn::Mul(two, Atan2Positive(d, ncd, nab));
+        auto t1 = Atan2(d, hn::MulSub(b, c, hn::Mul(a, e)), hn::MulAdd(a, c, hn::Mul(b, e)));
+        auto t3 = Atan2(d, hn::MulAdd(b, c, hn::Mul(a, e)), hn::MulSub(a, c, hn::Mul(b, e)));
+        if (!proper) t2 = Atan2(d, hn::Mul(two, hn::MulSub(w, vj, hn::Mul(sign, hn::Mul(vi, q[k])))), hn::Mul(nab, ncd));
+        const auto tol = hn::Set(d, T(lock_tol));
+        const auto at_zero = hn::Le(ncd, hn::Mul(tol, nab)), at_pi = hn::Le(nab, hn::Mul(tol, ncd));
+        const auto locked = hn::Or(at_zero, at_pi);
+        if (!hn::AllFalse(d, locked)) {
+            const bool zero_first_slot = intrinsic;  // GimbalZero::third
+            const auto sum = Wrap(d, hn::Mul(two, Atan2(d, b, a)));
+            const auto diff = Wrap(d, hn::Mul(two, Atan2(d, e, c)));
+            const auto l1 = zero_first_slot ? zero : hn::IfThenElse(at_zero, sum, hn::Neg(diff));
+            const auto l3 = zero_first_slot ? hn::IfThenElse(at_zero, sum, diff) : zero;
+            t1 = hn::IfThenElse(locked, l1, t1);
+            t3 = hn::IfThenElse(locked, l3, t3);
+            const auto singular = proper ? hn::IfThenElse(at_zero, zero, hn::Set(d, pi))
+                                         : hn::IfThenElse(at_zero, hn::Set(d, -pi / T(2)), hn::Set(d, pi / T(2)));
+            t2 = hn::IfThenElse(locked, singular, t2);
+        }
+        if (!proper && parity < 0) t3 = hn::Neg(t3);
+        t1 = ToRange(d, hn::Add(t1, zero));  // + 0 turns −0 into +0
+        t3 = ToRange(d, hn::Add(t3, zero));
+        r[0] = intrinsic ? t3 : t1, r[1] = t2, r[2] = intrinsic ? t1 : t3;
+        r[3] = hn::IfThenElseZero(locked, hn::Set(d, T(1)));
+    }
+    // (−2π, 2π] → (−π, π], with the split 2π.
+    template <class D>
+    static HWY_INLINE V<D> Wrap(D d, V<D> x) {
+        using T = hn::TFromD<D>;
+        constexpr T pi = std::numbers::pi_v<T>;
+        const auto hi = hn::Set(d, orient::detail::TwoPi<T>::hi), lo = hn::Set(d, orient::detail::TwoPi<T>::lo);
+        const auto down = hn::Sub(hn::Sub(x, hi), lo), up = hn::Add(hn::Add(x, hi), lo);
+        return hn::IfThenElse(hn::Gt(x, hn::Set(d, pi)), down, hn::IfThenElse(hn::Le(x, hn::Set(d, -pi)), up, x));
+    }
+    template <class D>
+    static HWY_INLINE V<D> ToRange(D d, V<D> x) {
+        using T = hn::TFromD<D>;
+        constexpr T pi = std::numbers::pi_v<T>;
+        return hn::IfThenElse(hn::Eq(x, hn::Set(d, -pi)), hn::Set(d, pi), x);
+    }
+    // Float results computed in double: −π may appear only after rounding to float.
+    template <class DT, class VT>
+    HWY_INLINE VT Narrow(DT dt, VT v, unsigned k) const {
+        return k == 0 || k == 2 ? ToRange(dt, v) : v;
+    }
+};
+
+// Rotation vector → quaternion: (cos θ, sinc θ · r/2), θ = |r|/2.
+struct FromRotvec : OpBase {
+    static constexpr Op id = Op::from_rotvec;
+    template <class D>
+    HWY_INLINE auto Valid(D d, const V<D>* a) const {
+        return InTrigRange(d, Norm3<D>(a[0], a[1], a[2]));
+    }
+    template <class D>
+    HWY_INLINE void operator()(D d, const V<D>* a, V<D>* r) const {
+        using T = hn::TFromD<D>;
+        const auto half = hn::Set(d, T(0.5));
+        const auto hx = hn::Mul(a[0], half), hy = hn::Mul(a[1], half), hz = hn::Mul(a[2], half);
+        const auto theta = Norm3<D>(hx, hy, hz);
+        const auto k = Sinc(d, theta);
+        r[0] = hn::Mul(k, hx), r[1] = hn::Mul(k, hy), r[2] = hn::Mul(k, hz), r[3] = hn::Cos(d, theta);
+    }
+};
+
+// Quaternion → rotation vector: 2 atan2(|v|, |w|)/|v| · v, its sign that of w.
+struct ToRotvec : OpBase {
+    static constexpr Op id = Op::to_rotvec;
+    template <class D>
+    HWY_INLINE void operator()(D d, const V<D>* q, V<D>* r) const {
+        using T = hn::TFromD<D>;
+        const auto zero = hn::Zero(d), two = hn::Set(d, T(2));
+        const auto s = Norm3<D>(q[0], q[1], q[2]), aw = hn::Abs(q[3]);
+        const auto k0 = hn::IfThenElse(hn::Eq(s, zero), hn::Div(two, aw), hn::Div(hn::Mul(two, Atan2Positive(d, s, aw)), s));
+        const auto k = hn::IfThenElse(hn::Lt(q[3], zero), hn::Neg(k0), k0);
+        r[0] = hn::Mul(k, q[0]), r[1] = hn::Mul(k, q[1]), r[2] = hn::Mul(k, q[2]);
+    }
+};
+
+struct FromAxisAngle : OpBase {
+    static constexpr Op id = Op::from_axis_angle;
+    template <class D>
+    HWY_INLINE auto Valid(D d, const V<D>* a) const {
+        return InTrigRange(d, a[3]);
+    }
+    template <class D>
+    HWY_INLINE void operator()(D d, const V<D>* a, V<D>* r) const {
+        using T = hn::TFromD<D>;
+        const auto h = hn::Mul(a[3], hn::Set(d, T(0.5)));
+        const auto s = hn::Sin(d, h);
+        r[0] = hn::Mul(s, a[0]), r[1] = hn::Mul(s, a[1]), r[2] = hn::Mul(s, a[2]), r[3] = hn::Cos(d, h);
+    }
+};
+
+// Axis v/±|v| (sign of w folded in) and angle 2 atan2(|v|, |w|) ∈ [0, π]; identity: x, 0.
+struct ToAxisAngle : OpBase {
+    static constexpr Op id = Op::to_axis_angle;
+    template <class D>
+    HWY_INLINE void operator()(D d, const V<D>* q, V<D>* r) const {
+        using T = hn::TFromD<D>;
+        const auto zero = hn::Zero(d), one = hn::Set(d, T(1));
+        const auto s = Norm3<D>(q[0], q[1], q[2]);
+        const auto none = hn::Eq(s, zero);
+        const auto sg = hn::IfThenElse(none, one, hn::IfThenElse(hn::Lt(q[3], zero), hn::Neg(s), s));
+        r[0] = hn::IfThenElse(none, one, hn::Div(q[0], sg));
+        r[1] = hn::IfThenElseZero(hn::Not(none), hn::Div(q[1], sg));
+        r[2] = hn::IfThenElseZero(hn::Not(none), hn::Div(q[2], sg));
+        r[3] = hn::Mul(hn::Set(d, T(2)), Atan2Positive(d, s, hn::Abs(q[3])));
+    }
+};
+
+struct Nlerp : OpBase {
+    static constexpr Op id = Op::nlerp;
+    template <class D>
+    HWY_INLINE void operator()(D d, const V<D>* in, V<D>* r) const {
+        using T = hn::TFromD<D>;
+        const auto one = hn::Set(d, T(1)), t = in[8], u = hn::Sub(one, t);
+        const Q<D> a = LoadQ<D>(in), b = Align(d, a, LoadQ<D>(in + 4));
+        const Q<D> m{hn::MulAdd(t, b.x, hn::Mul(u, a.x)), hn::MulAdd(t, b.y, hn::Mul(u, a.y)),
+                     hn::MulAdd(t, b.z, hn::Mul(u, a.z)), hn::MulAdd(t, b.w, hn::Mul(u, a.w))};
+        StoreQ(Scale(hn::Div(one, Norm4<D>(m.x, m.y, m.z, m.w)), m), r);
+    }
+};
+
+// Slerp, shortest path, as the scalar slerp: the angle from the half chords h = |b − a|/2 and
+// g = |b + a|/2 (ω = 2 atan2(h, g)), weights sin(uω)/sin ω and sin(tω)/sin ω with sin ω = 2hg,
+// sinc ratios near ω = 0, one Newton step to unit length.
+struct Slerp : OpBase {
+    static constexpr Op id = Op::slerp;
+    template <class D>
+    HWY_INLINE auto Valid(D d, const V<D>* in) const {
+        return InTrigRange(d, in[8]);
+    }
+    template <class D>
+    HWY_INLINE void operator()(D d, const V<D>* in, V<D>* r) const {
+        using T = hn::TFromD<D>;
+        const auto one = hn::Set(d, T(1)), half = hn::Set(d, T(0.5)), t = in[8], u = hn::Sub(one, t);
+        const Q<D> a = LoadQ<D>(in), b = Align(d, a, LoadQ<D>(in + 4));
+        const auto h = hn::Mul(half, Norm4<D>(hn::Sub(b.x, a.x), hn::Sub(b.y, a.y), hn::Sub(b.z, a.z), hn::Sub(b.w, a.w)));
+        const auto g = hn::Mul(half, Norm4<D>(hn::Add(b.x, a.x), hn::Add(b.y, a.y), hn::Add(b.z, a.z), hn::Add(b.w, a.w)));
+        const auto omega = hn::Mul(hn::Set(d, T(2)), Atan2Positive(d, h, g));
+        const auto small = hn::Lt(omega, hn::Set(d, kSincSeries<T>));
+        const auto inv = hn::Div(one, hn::Mul(hn::Set(d, T(2)), hn::Mul(h, g)));
+        const auto inv_sinc = hn::Div(one, SincSeries(d, omega));
+        const auto ua = hn::Mul(u, omega), tb = hn::Mul(t, omega);
+        const auto wa = hn::IfThenElse(small, hn::Mul(hn::Mul(u, SincSeries(d, ua)), inv_sinc), hn::Mul(hn::Sin(d, ua), inv));
+        const auto wb = hn::IfThenElse(small, hn::Mul(hn::Mul(t, SincSeries(d, tb)), inv_sinc), hn::Mul(hn::Sin(d, tb), inv));
+        const Q<D> q{hn::MulAdd(wb, b.x, hn::Mul(wa, a.x)), hn::MulAdd(wb, b.y, hn::Mul(wa, a.y)),
+                     hn::MulAdd(wb, b.z, hn::Mul(wa, a.z)), hn::MulAdd(wb, b.w, hn::Mul(wa, a.w))};
+        const auto k = hn::Mul(half, hn::Sub(hn::Set(d, T(3)), Dot(q, q)));
+        StoreQ(Scale(k, q), r);
+    }
+};
+
+// 4 atan2(|a − b'|, |a + b'|), b' = ±b on a's side.
+struct AngularDistance : OpBase {
+    static constexpr Op id = Op::angular_distance;
+    template <class D>
+    HWY_INLINE void operator()(D d, const V<D>* in, V<D>* r) const {
+        using T = hn::TFromD<D>;
+        const Q<D> a = LoadQ<D>(in), b = Align(d, a, LoadQ<D>(in + 4));
+        const auto minus = Norm4<D>(hn::Sub(a.x, b.x), hn::Sub(a.y, b.y), hn::Sub(a.z, b.z), hn::Sub(a.w, b.w));
+        const auto plus = Norm4<D>(hn::Add(a.x, b.x), hn::Add(a.y, b.y), hn::Add(a.z, b.z), hn::Add(a.w, b.w));
+        r[0] = hn::Mul(hn::Set(d, T(4)), Atan2Positive(d, minus, plus));
+    }
+};
+
+template <class T, class OpT>
+void Run(const OpT& op, const detail::Call<T>& c) {
+    if constexpr (sizeof(T) == 4) {
+        if (c.in_double) return Drive<double>(op, c);
+    }
+    Drive<T>(op, c);
+}
+
 template <class T>
-void Nlerp(const T* ax, const T* ay, const T* az, const T* aw, const T* bx, const T* by, const T* bz, const T* bw,
-           const T* t, bool shared, T* ox, T* oy, T* oz, T* ow, std::size_t n) {
+void RunAny(Op op, const detail::Call<T>& c) {
+    switch (op) {
+        case Op::normalize: return Run(Normalize{}, c);
+        case Op::conjugate: return Run(Conjugate{}, c);
+        case Op::multiply: return Run(Multiply{}, c);
+        case Op::rotate: return Run(Rotate{}, c);
+        case Op::to_matrix: return Run(ToMatrix{}, c);
+        case Op::from_matrix: return Run(FromMatrix{}, c);
+        case Op::from_matrix_fast: return Run(FromMatrixFast{}, c);
+        case Op::from_euler: return Run(FromEuler{{}, c.order}, c);
+        case Op::to_euler: return Run(ToEuler{{}, c.order, double(std::numeric_limits<T>::epsilon())}, c);
+        case Op::from_rotvec: return Run(FromRotvec{}, c);
+        case Op::to_rotvec: return Run(ToRotvec{}, c);
+        case Op::from_axis_angle: return Run(FromAxisAngle{}, c);
+        case Op::to_axis_angle: return Run(ToAxisAngle{}, c);
+        case Op::nlerp: return Run(Nlerp{}, c);
+        case Op::slerp: return Run(Slerp{}, c);
+        case Op::angular_distance: return Run(AngularDistance{}, c);
+    }
+}
+
+// Array of structures (`width` = 3 or 4 interleaved components) to and from structure of
+// arrays, with Highway's interleaved loads and stores.
+template <class T>
+void Layout(unsigned width, bool to_aos, T* aos, T* const* soa, std::size_t n) {
     const hn::ScalableTag<T> d;
     const std::size_t N = hn::Lanes(d);
-    const auto one = hn::Set(d, T(1)), zero = hn::Zero(d);
-    const auto ts = hn::Set(d, shared ? t[0] : T(0));  // t[0] exists only when shared (or n > 0)
     std::size_t i = 0;
     for (; i + N <= n; i += N) {
-        const auto x1 = hn::LoadU(d, ax + i), y1 = hn::LoadU(d, ay + i), z1 = hn::LoadU(d, az + i), w1 = hn::LoadU(d, aw + i);
-        auto x2 = hn::LoadU(d, bx + i), y2 = hn::LoadU(d, by + i), z2 = hn::LoadU(d, bz + i), w2 = hn::LoadU(d, bw + i);
-        const auto tv = shared ? ts : hn::LoadU(d, t + i);
-        // b into a's hemisphere: negate where a·b < 0 (as the scalar nlerp).
-        const auto dotv = hn::MulAdd(w1, w2, hn::MulAdd(z1, z2, hn::MulAdd(y1, y2, hn::Mul(x1, x2))));
-        const auto flip = hn::Lt(dotv, zero);
-        x2 = hn::IfThenElse(flip, hn::Neg(x2), x2), y2 = hn::IfThenElse(flip, hn::Neg(y2), y2);
-        z2 = hn::IfThenElse(flip, hn::Neg(z2), z2), w2 = hn::IfThenElse(flip, hn::Neg(w2), w2);
-        const auto u = hn::Sub(one, tv);
-        const auto x = hn::MulAdd(tv, x2, hn::Mul(u, x1)), y = hn::MulAdd(tv, y2, hn::Mul(u, y1));
-        const auto z = hn::MulAdd(tv, z2, hn::Mul(u, z1)), w = hn::MulAdd(tv, w2, hn::Mul(u, w1));
-        const auto inv = hn::Div(one, hn::Sqrt(hn::MulAdd(w, w, hn::MulAdd(z, z, hn::MulAdd(y, y, hn::Mul(x, x))))));
-        hn::StoreU(hn::Mul(x, inv), d, ox + i);
-        hn::StoreU(hn::Mul(y, inv), d, oy + i);
-        hn::StoreU(hn::Mul(z, inv), d, oz + i);
-        hn::StoreU(hn::Mul(w, inv), d, ow + i);
+        T* p = aos + width * i;
+        if (width == 4) {
+            if (to_aos) {
+                hn::StoreInterleaved4(hn::LoadU(d, soa[0] + i), hn::LoadU(d, soa[1] + i), hn::LoadU(d, soa[2] + i),
+                                      hn::LoadU(d, soa[3] + i), d, p);
+            } else {
+                V<decltype(d)> a, b, c, e;
+                hn::LoadInterleaved4(d, p, a, b, c, e);
+                hn::StoreU(a, d, soa[0] + i), hn::StoreU(b, d, soa[1] + i), hn::StoreU(c, d, soa[2] + i), hn::StoreU(e, d, soa[3] + i);
+            }
+        } else if (to_aos) {
+            hn::StoreInterleaved3(hn::LoadU(d, soa[0] + i), hn::LoadU(d, soa[1] + i), hn::LoadU(d, soa[2] + i), d, p);
+        } else {
+            V<decltype(d)> a, b, c;
+            hn::LoadInterleaved3(d, p, a, b, c);
+            hn::StoreU(a, d, soa[0] + i), hn::StoreU(b, d, soa[1] + i), hn::StoreU(c, d, soa[2] + i);
+        }
     }
-    loops::nlerp(ax, ay, az, aw, bx, by, bz, bw, t, shared, ox, oy, oz, ow, i, n);
+    for (; i < n; ++i)
+        for (unsigned k = 0; k < width; ++k) {
+            if (to_aos)
+                aos[width * i + k] = soa[k][i];
+            else
+                soa[k][i] = aos[width * i + k];
+        }
 }
 
-// Non-template entry points, one per type, for the dispatch tables.
-#define ORIENT_BATCH_ENTRIES(T, S)                                                                              \
-    void Normalize##S(const T* x, const T* y, const T* z, const T* w, T* ox, T* oy, T* oz, T* ow, std::size_t n) { \
-        Normalize(x, y, z, w, ox, oy, oz, ow, n);                                                              \
-    }                                                                                                          \
-    void Conjugate##S(const T* x, const T* y, const T* z, const T* w, T* ox, T* oy, T* oz, T* ow, std::size_t n) { \
-        Conjugate(x, y, z, w, ox, oy, oz, ow, n);                                                              \
-    }                                                                                                          \
-    void Multiply##S(const T* ax, const T* ay, const T* az, const T* aw, const T* bx, const T* by, const T* bz,   \
-                     const T* bw, T* ox, T* oy, T* oz, T* ow, std::size_t n) {                                  \
-        Multiply(ax, ay, az, aw, bx, by, bz, bw, ox, oy, oz, ow, n);                                           \
-    }                                                                                                          \
-    void Rotate##S(const T* qx, const T* qy, const T* qz, const T* qw, const T* vx, const T* vy, const T* vz,     \
-                   T* ox, T* oy, T* oz, std::size_t n) {                                                        \
-        Rotate(qx, qy, qz, qw, vx, vy, vz, ox, oy, oz, n);                                                     \
-    }                                                                                                          \
-    void ToMatrix##S(const T* qx, const T* qy, const T* qz, const T* qw, T* const* m, std::size_t n) {           \
-        ToMatrix(qx, qy, qz, qw, m, n);                                                                        \
-    }                                                                                                          \
-    void Nlerp##S(const T* ax, const T* ay, const T* az, const T* aw, const T* bx, const T* by, const T* bz,      \
-                  const T* bw, const T* t, bool shared, T* ox, T* oy, T* oz, T* ow, std::size_t n) {          \
-        Nlerp(ax, ay, az, aw, bx, by, bz, bw, t, shared, ox, oy, oz, ow, n);                                  \
-    }
+}  // namespace
+
+void LayoutF32(unsigned width, bool to_aos, float* aos, float* const* soa, std::size_t n) { Layout(width, to_aos, aos, soa, n); }
+void LayoutF64(unsigned width, bool to_aos, double* aos, double* const* soa, std::size_t n) { Layout(width, to_aos, aos, soa, n); }
+void RunF32(Op op, const detail::Call<float>& c) { RunAny(op, c); }
+void RunF64(Op op, const detail::Call<double>& c) { RunAny(op, c); }
 // The target this copy was compiled for (for target_name()).
 std::int64_t CompiledTarget() { return HWY_TARGET; }
-
-ORIENT_BATCH_ENTRIES(float, F32)
-ORIENT_BATCH_ENTRIES(double, F64)
-#undef ORIENT_BATCH_ENTRIES
 
 }  // namespace orient::batch::HWY_NAMESPACE
 HWY_AFTER_NAMESPACE();
 
 #if HWY_ONCE
-namespace orient::batch {
+namespace orient::batch::detail {
 
 HWY_EXPORT(CompiledTarget);
-HWY_EXPORT(NormalizeF32);
-HWY_EXPORT(NormalizeF64);
-HWY_EXPORT(ConjugateF32);
-HWY_EXPORT(ConjugateF64);
-HWY_EXPORT(MultiplyF32);
-HWY_EXPORT(MultiplyF64);
-HWY_EXPORT(RotateF32);
-HWY_EXPORT(RotateF64);
-HWY_EXPORT(ToMatrixF32);
-HWY_EXPORT(ToMatrixF64);
-HWY_EXPORT(NlerpF32);
-HWY_EXPORT(NlerpF64);
+HWY_EXPORT(RunF32);
+HWY_EXPORT(RunF64);
+HWY_EXPORT(LayoutF32);
+HWY_EXPORT(LayoutF64);
 
-namespace {
-std::atomic<Path> current_path{Path::best};
-bool scalar() noexcept { return current_path.load(std::memory_order_relaxed) == Path::scalar; }
-}  // namespace
-
-void set_path(Path p) noexcept { current_path.store(p, std::memory_order_relaxed); }
-Path path() noexcept { return current_path.load(std::memory_order_relaxed); }
-const char* target_name() noexcept {
-    if (scalar()) return "scalar";
-    return hwy::TargetName(HWY_DYNAMIC_DISPATCH(CompiledTarget)());
+void run_simd(Op op, const Call<float>& c) { HWY_DYNAMIC_DISPATCH(RunF32)(op, c); }
+void run_simd(Op op, const Call<double>& c) { HWY_DYNAMIC_DISPATCH(RunF64)(op, c); }
+void layout(unsigned width, bool to_aos, float* aos, float* const* soa, std::size_t n) {
+    HWY_DYNAMIC_DISPATCH(LayoutF32)(width, to_aos, aos, soa, n);
 }
-
-#define ORIENT_CHECK_SIZES(cond) ORIENT_ASSERT(cond, "batch: an input span is shorter than the output")
-
-template <std::floating_point T>
-void normalize_impl(ConstQuats<T> q, Quats<T> out) noexcept {
-    const std::size_t n = out.size();
-    ORIENT_CHECK_SIZES(q.x.size() >= n && q.y.size() >= n && q.z.size() >= n && q.w.size() >= n);
-    if (scalar()) return loops::normalize(q.x.data(), q.y.data(), q.z.data(), q.w.data(), out.x.data(), out.y.data(), out.z.data(), out.w.data(), 0, n);
-    if constexpr (sizeof(T) == 4)
-        HWY_DYNAMIC_DISPATCH(NormalizeF32)(q.x.data(), q.y.data(), q.z.data(), q.w.data(), out.x.data(), out.y.data(), out.z.data(), out.w.data(), n);
-    else
-        HWY_DYNAMIC_DISPATCH(NormalizeF64)(q.x.data(), q.y.data(), q.z.data(), q.w.data(), out.x.data(), out.y.data(), out.z.data(), out.w.data(), n);
+void layout(unsigned width, bool to_aos, double* aos, double* const* soa, std::size_t n) {
+    HWY_DYNAMIC_DISPATCH(LayoutF64)(width, to_aos, aos, soa, n);
 }
+const char* simd_target_name() { return hwy::TargetName(HWY_DYNAMIC_DISPATCH(CompiledTarget)()); }
 
-template <std::floating_point T>
-void conjugate_impl(ConstQuats<T> q, Quats<T> out) noexcept {
-    const std::size_t n = out.size();
-    ORIENT_CHECK_SIZES(q.x.size() >= n && q.y.size() >= n && q.z.size() >= n && q.w.size() >= n);
-    if (scalar()) return loops::conjugate(q.x.data(), q.y.data(), q.z.data(), q.w.data(), out.x.data(), out.y.data(), out.z.data(), out.w.data(), 0, n);
-    if constexpr (sizeof(T) == 4)
-        HWY_DYNAMIC_DISPATCH(ConjugateF32)(q.x.data(), q.y.data(), q.z.data(), q.w.data(), out.x.data(), out.y.data(), out.z.data(), out.w.data(), n);
-    else
-        HWY_DYNAMIC_DISPATCH(ConjugateF64)(q.x.data(), q.y.data(), q.z.data(), q.w.data(), out.x.data(), out.y.data(), out.z.data(), out.w.data(), n);
-}
-
-template <std::floating_point T>
-void multiply_impl(ConstQuats<T> a, ConstQuats<T> b, Quats<T> out) noexcept {
-    const std::size_t n = out.size();
-    ORIENT_CHECK_SIZES(a.x.size() >= n && a.y.size() >= n && a.z.size() >= n && a.w.size() >= n && b.x.size() >= n &&
-                       b.y.size() >= n && b.z.size() >= n && b.w.size() >= n);
-    if (scalar())
-        return loops::multiply(a.x.data(), a.y.data(), a.z.data(), a.w.data(), b.x.data(), b.y.data(), b.z.data(), b.w.data(), out.x.data(), out.y.data(), out.z.data(), out.w.data(), 0, n);
-    if constexpr (sizeof(T) == 4)
-        HWY_DYNAMIC_DISPATCH(MultiplyF32)(a.x.data(), a.y.data(), a.z.data(), a.w.data(), b.x.data(), b.y.data(), b.z.data(), b.w.data(), out.x.data(), out.y.data(), out.z.data(), out.w.data(), n);
-    else
-        HWY_DYNAMIC_DISPATCH(MultiplyF64)(a.x.data(), a.y.data(), a.z.data(), a.w.data(), b.x.data(), b.y.data(), b.z.data(), b.w.data(), out.x.data(), out.y.data(), out.z.data(), out.w.data(), n);
-}
-
-template <std::floating_point T>
-void rotate_impl(ConstQuats<T> q, ConstVecs<T> v, Vecs<T> out) noexcept {
-    const std::size_t n = out.size();
-    ORIENT_CHECK_SIZES(q.x.size() >= n && q.y.size() >= n && q.z.size() >= n && q.w.size() >= n && v.x.size() >= n &&
-                       v.y.size() >= n && v.z.size() >= n);
-    if (scalar())
-        return loops::rotate(q.x.data(), q.y.data(), q.z.data(), q.w.data(), v.x.data(), v.y.data(), v.z.data(), out.x.data(), out.y.data(), out.z.data(), 0, n);
-    if constexpr (sizeof(T) == 4)
-        HWY_DYNAMIC_DISPATCH(RotateF32)(q.x.data(), q.y.data(), q.z.data(), q.w.data(), v.x.data(), v.y.data(), v.z.data(), out.x.data(), out.y.data(), out.z.data(), n);
-    else
-        HWY_DYNAMIC_DISPATCH(RotateF64)(q.x.data(), q.y.data(), q.z.data(), q.w.data(), v.x.data(), v.y.data(), v.z.data(), out.x.data(), out.y.data(), out.z.data(), n);
-}
-
-template <std::floating_point T>
-void to_matrix_impl(ConstQuats<T> q, Mats<T> out) noexcept {
-    const std::size_t n = out.size();
-    ORIENT_CHECK_SIZES(q.x.size() >= n && q.y.size() >= n && q.z.size() >= n && q.w.size() >= n);
-    T* m[9];
-    for (unsigned k = 0; k < 9; ++k) {
-        ORIENT_CHECK_SIZES(out.m[k].size() >= n);
-        m[k] = out.m[k].data();
-    }
-    if (scalar()) return loops::to_matrix(q.x.data(), q.y.data(), q.z.data(), q.w.data(), m, 0, n);
-    if constexpr (sizeof(T) == 4)
-        HWY_DYNAMIC_DISPATCH(ToMatrixF32)(q.x.data(), q.y.data(), q.z.data(), q.w.data(), m, n);
-    else
-        HWY_DYNAMIC_DISPATCH(ToMatrixF64)(q.x.data(), q.y.data(), q.z.data(), q.w.data(), m, n);
-}
-
-template <std::floating_point T>
-void nlerp_impl(ConstQuats<T> a, ConstQuats<T> b, const T* t, bool shared, std::size_t tsize, Quats<T> out) noexcept {
-    const std::size_t n = out.size();
-    ORIENT_CHECK_SIZES(a.x.size() >= n && a.y.size() >= n && a.z.size() >= n && a.w.size() >= n && b.x.size() >= n &&
-                       b.y.size() >= n && b.z.size() >= n && b.w.size() >= n && (shared || tsize >= n));
-    (void)tsize;
-    if (n == 0) return;
-    if (scalar())
-        return loops::nlerp(a.x.data(), a.y.data(), a.z.data(), a.w.data(), b.x.data(), b.y.data(), b.z.data(), b.w.data(), t, shared, out.x.data(), out.y.data(), out.z.data(), out.w.data(), 0, n);
-    if constexpr (sizeof(T) == 4)
-        HWY_DYNAMIC_DISPATCH(NlerpF32)(a.x.data(), a.y.data(), a.z.data(), a.w.data(), b.x.data(), b.y.data(), b.z.data(), b.w.data(), t, shared, out.x.data(), out.y.data(), out.z.data(), out.w.data(), n);
-    else
-        HWY_DYNAMIC_DISPATCH(NlerpF64)(a.x.data(), a.y.data(), a.z.data(), a.w.data(), b.x.data(), b.y.data(), b.z.data(), b.w.data(), t, shared, out.x.data(), out.y.data(), out.z.data(), out.w.data(), n);
-}
-
-#define ORIENT_BATCH_INSTANTIATE(T)                                                                                \
-    void normalize(ConstQuats<T> q, Quats<T> out) noexcept { normalize_impl<T>(q, out); }                          \
-    void conjugate(ConstQuats<T> q, Quats<T> out) noexcept { conjugate_impl<T>(q, out); }                          \
-    void multiply(ConstQuats<T> a, ConstQuats<T> b, Quats<T> out) noexcept { multiply_impl<T>(a, b, out); }        \
-    void rotate(ConstQuats<T> q, ConstVecs<T> v, Vecs<T> out) noexcept { rotate_impl<T>(q, v, out); }              \
-    void to_matrix(ConstQuats<T> q, Mats<T> out) noexcept { to_matrix_impl<T>(q, out); }                          \
-    void nlerp(ConstQuats<T> a, ConstQuats<T> b, std::span<const T> t, Quats<T> out) noexcept {                    \
-        nlerp_impl<T>(a, b, t.data(), false, t.size(), out);                                                       \
-    }                                                                                                              \
-    void nlerp(ConstQuats<T> a, ConstQuats<T> b, T t, Quats<T> out) noexcept { nlerp_impl<T>(a, b, &t, true, 1, out); }
-ORIENT_BATCH_INSTANTIATE(float)
-ORIENT_BATCH_INSTANTIATE(double)
-
-}  // namespace orient::batch
+}  // namespace orient::batch::detail
 #endif  // HWY_ONCE

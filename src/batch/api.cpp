@@ -1,0 +1,186 @@
+// The batch API (orient/batch.hpp): each function checks its spans, describes itself as one
+// Call (arrays in, arrays out, parameters) and hands it to the SIMD kernels or, when forced,
+// to the scalar reference. No Highway here; kernels.cpp holds all of it.
+#include <orient/batch.hpp>
+
+#include "batch/call.hpp"
+
+#include <atomic>
+#include <initializer_list>
+
+namespace orient::batch {
+
+namespace detail {
+void run_simd(Op op, const Call<float>& c);
+void run_simd(Op op, const Call<double>& c);
+void layout(unsigned width, bool to_aos, float* aos, float* const* soa, std::size_t n);
+void layout(unsigned width, bool to_aos, double* aos, double* const* soa, std::size_t n);
+const char* simd_target_name();
+}  // namespace detail
+
+namespace {
+
+using detail::Call;
+using detail::Op;
+
+std::atomic<Path> current_path{Path::best};
+bool forced_scalar() noexcept { return current_path.load(std::memory_order_relaxed) == Path::scalar; }
+
+#define ORIENT_CHECK_SIZE(cond) ORIENT_ASSERT(cond, "batch: an input span is shorter than the output")
+
+// Builds a call from the spans (in order), checks their lengths against n, and runs it.
+template <class T>
+class Builder {
+public:
+    explicit Builder(std::size_t n) { c_.n = n; }
+    Builder& in(std::span<const T> s) {
+        ORIENT_CHECK_SIZE(s.size() >= c_.n);
+        c_.in[nin_++] = s.data();
+        return *this;
+    }
+    Builder& in(ConstQuats<T> q) { return in(q.x).in(q.y).in(q.z).in(q.w); }
+    Builder& in(ConstVecs<T> v) { return in(v.x).in(v.y).in(v.z); }
+    Builder& in(const ConstMats<T>& m) {
+        for (const auto& s : m.m) in(s);
+        return *this;
+    }
+    Builder& shared(const T* value) {
+        c_.broadcast |= 1u << nin_;
+        c_.in[nin_++] = value;
+        return *this;
+    }
+    Builder& out(std::span<T> s) {
+        ORIENT_ASSERT(s.size() >= c_.n, "batch: an output span is shorter than the first");
+        c_.out[nout_++] = s.data();
+        return *this;
+    }
+    Builder& optional_out(std::span<T> s) {
+        ORIENT_ASSERT(s.empty() || s.size() >= c_.n, "batch: an output span is shorter than the first");
+        c_.out[nout_++] = s.empty() ? nullptr : s.data();
+        return *this;
+    }
+    Builder& out(Quats<T> q) { return out(q.x).out(q.y).out(q.z).out(q.w); }
+    Builder& out(Vecs<T> v) { return out(v.x).out(v.y).out(v.z); }
+    Builder& out(const Mats<T>& m) {
+        for (const auto& s : m.m) out(s);
+        return *this;
+    }
+    Builder& order(EulerOrder o) {
+        ORIENT_ASSERT(o.is_valid(), "batch: invalid Euler order (consecutive axes must differ)");
+        c_.order = o;
+        return *this;
+    }
+    // Float's accurate variant computes in double lanes (double: no difference).
+    Builder& accuracy(Accuracy a) {
+        c_.in_double = sizeof(T) == 4 && a == Accuracy::accurate;
+        return *this;
+    }
+    void run(Op op) {
+        ORIENT_ASSERT(nin_ == detail::arity(op).in && nout_ == detail::arity(op).out, "batch: internal arity mismatch");
+        if (c_.n == 0) return;
+        if (forced_scalar()) return detail::run_scalar(op, c_, 0, c_.n);
+        detail::run_simd(op, c_);
+    }
+
+private:
+    Call<T> c_;
+    unsigned nin_ = 0, nout_ = 0;
+};
+
+template <class T>
+void layout(unsigned width, bool to_aos, const T* aos, std::initializer_list<std::span<T>> soa, std::size_t n) {
+    T* p[4]{};
+    unsigned k = 0;
+    for (const auto& s : soa) {
+        ORIENT_CHECK_SIZE(s.size() >= n);
+        p[k++] = s.data();
+    }
+    T* a = const_cast<T*>(aos);  // read only unless to_aos
+    if (forced_scalar()) {
+        for (std::size_t i = 0; i < n; ++i)
+            for (unsigned j = 0; j < width; ++j) (to_aos ? a[width * i + j] : p[j][i]) = (to_aos ? p[j][i] : a[width * i + j]);
+        return;
+    }
+    detail::layout(width, to_aos, a, p, n);
+}
+
+template <class T>
+std::span<T> mutable_span(std::span<const T> s) {
+    return {const_cast<T*>(s.data()), s.size()};
+}
+
+}  // namespace
+
+void set_path(Path p) noexcept { current_path.store(p, std::memory_order_relaxed); }
+Path path() noexcept { return current_path.load(std::memory_order_relaxed); }
+const char* target_name() noexcept { return forced_scalar() ? "scalar" : detail::simd_target_name(); }
+
+#define ORIENT_BATCH_API(T)                                                                                         \
+    void normalize(ConstQuats<T> q, Quats<T> o) noexcept { Builder<T>(o.size()).in(q).out(o).run(Op::normalize); }  \
+    void conjugate(ConstQuats<T> q, Quats<T> o) noexcept { Builder<T>(o.size()).in(q).out(o).run(Op::conjugate); }  \
+    void multiply(ConstQuats<T> a, ConstQuats<T> b, Quats<T> o) noexcept {                                          \
+        Builder<T>(o.size()).in(a).in(b).out(o).run(Op::multiply);                                                  \
+    }                                                                                                               \
+    void rotate(ConstQuats<T> q, ConstVecs<T> v, Vecs<T> o) noexcept {                                              \
+        Builder<T>(o.size()).in(q).in(v).out(o).run(Op::rotate);                                                    \
+    }                                                                                                               \
+    void to_matrix(ConstQuats<T> q, Mats<T> o, Accuracy a) noexcept {                                               \
+        Builder<T>(o.size()).in(q).out(o).accuracy(a).run(Op::to_matrix);                                           \
+    }                                                                                                               \
+    void to_quat(ConstMats<T> m, Quats<T> o, Accuracy a) noexcept {                                                 \
+        Builder<T>(o.size()).in(m).out(o).accuracy(a).run(a == Accuracy::fast ? Op::from_matrix_fast : Op::from_matrix); \
+    }                                                                                                               \
+    void to_quat(ConstVecs<T> e, EulerOrder order, Quats<T> o, Accuracy a) noexcept {                               \
+        Builder<T>(o.size()).in(e).out(o).order(order).accuracy(a).run(Op::from_euler);                             \
+    }                                                                                                               \
+    void to_euler(ConstQuats<T> q, EulerOrder order, Vecs<T> e, std::span<T> lock, Accuracy a) noexcept {           \
+        Builder<T>(e.size()).in(q).out(e).optional_out(lock).order(order).accuracy(a).run(Op::to_euler);            \
+    }                                                                                                               \
+    void from_rotation_vector(ConstVecs<T> r, Quats<T> o, Accuracy a) noexcept {                                    \
+        Builder<T>(o.size()).in(r).out(o).accuracy(a).run(Op::from_rotvec);                                         \
+    }                                                                                                               \
+    void to_rotation_vector(ConstQuats<T> q, Vecs<T> o, Accuracy a) noexcept {                                      \
+        Builder<T>(o.size()).in(q).out(o).accuracy(a).run(Op::to_rotvec);                                           \
+    }                                                                                                               \
+    void from_axis_angle(ConstVecs<T> axis, std::span<const T> angle, Quats<T> o, Accuracy a) noexcept {            \
+        Builder<T>(o.size()).in(axis).in(angle).out(o).accuracy(a).run(Op::from_axis_angle);                        \
+    }                                                                                                               \
+    void to_axis_angle(ConstQuats<T> q, Vecs<T> axis, std::span<T> angle, Accuracy a) noexcept {                    \
+        Builder<T>(axis.size()).in(q).out(axis).out(angle).accuracy(a).run(Op::to_axis_angle);                      \
+    }                                                                                                               \
+    void nlerp(ConstQuats<T> a, ConstQuats<T> b, std::span<const T> t, Quats<T> o) noexcept {                       \
+        Builder<T>(o.size()).in(a).in(b).in(t).out(o).run(Op::nlerp);                                               \
+    }                                                                                                               \
+    void nlerp(ConstQuats<T> a, ConstQuats<T> b, T t, Quats<T> o) noexcept {                                        \
+        Builder<T>(o.size()).in(a).in(b).shared(&t).out(o).run(Op::nlerp);                                          \
+    }                                                                                                               \
+    void slerp(ConstQuats<T> a, ConstQuats<T> b, std::span<const T> t, Quats<T> o, Accuracy acc) noexcept {         \
+        Builder<T>(o.size()).in(a).in(b).in(t).out(o).accuracy(acc).run(Op::slerp);                                 \
+    }                                                                                                               \
+    void slerp(ConstQuats<T> a, ConstQuats<T> b, T t, Quats<T> o, Accuracy acc) noexcept {                          \
+        Builder<T>(o.size()).in(a).in(b).shared(&t).out(o).accuracy(acc).run(Op::slerp);                            \
+    }                                                                                                               \
+    void angular_distance(ConstQuats<T> a, ConstQuats<T> b, std::span<T> o, Accuracy acc) noexcept {                \
+        Builder<T>(o.size()).in(a).in(b).out(o).accuracy(acc).run(Op::angular_distance);                            \
+    }                                                                                                               \
+    void to_soa(std::span<const Quat<T>> q, Quats<T> o) noexcept {                                                  \
+        layout<T>(4, false, reinterpret_cast<const T*>(q.data()), {o.x, o.y, o.z, o.w}, q.size());                                         \
+    }                                                                                                               \
+    void to_aos(ConstQuats<T> q, std::span<Quat<T>> o) noexcept {                                                   \
+        layout<T>(4, true, reinterpret_cast<T*>(o.data()), {mutable_span(q.x), mutable_span(q.y), mutable_span(q.z), mutable_span(q.w)}, \
+                  o.size());                                                                                        \
+    }                                                                                                               \
+    void to_soa(std::span<const Vec3<T>> v, Vecs<T> o) noexcept {                                                   \
+        layout<T>(3, false, reinterpret_cast<const T*>(v.data()), {o.x, o.y, o.z}, v.size());                                               \
+    }                                                                                                               \
+    void to_aos(ConstVecs<T> v, std::span<Vec3<T>> o) noexcept {                                                    \
+        layout<T>(3, true, reinterpret_cast<T*>(o.data()), {mutable_span(v.x), mutable_span(v.y), mutable_span(v.z)}, o.size());      \
+    }
+ORIENT_BATCH_API(float)
+ORIENT_BATCH_API(double)
+#undef ORIENT_BATCH_API
+
+static_assert(sizeof(Quat<float>) == 4 * sizeof(float) && sizeof(Vec3<double>) == 3 * sizeof(double),
+              "AoS conversion assumes packed components");
+
+}  // namespace orient::batch

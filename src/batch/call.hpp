@@ -1,0 +1,125 @@
+#pragma once
+// One batch call, whatever the operation: component arrays in and out, the length, and the
+// few parameters some operations take. The public functions (api.cpp) fill it in, the SIMD
+// driver (driver-inl.h) and the scalar reference below consume it. Not part of the API.
+#include <orient/axis_angle.hpp>
+#include <orient/euler.hpp>
+#include <orient/interpolate.hpp>
+#include <orient/quat.hpp>
+#include <orient/rotation_matrix.hpp>
+
+#include <cstddef>
+#include <cstdint>
+
+namespace orient::batch::detail {
+
+enum class Op : unsigned char {
+    normalize,          // q(4) → q(4)
+    conjugate,          // q(4) → q(4)
+    multiply,           // a(4) b(4) → q(4)
+    rotate,             // q(4) v(3) → v(3)
+    to_matrix,          // q(4) → m(9)
+    from_matrix,        // m(9) → q(4)
+    from_matrix_fast,   // m(9) → q(4)
+    from_euler,         // angles(3) → q(4)
+    to_euler,           // q(4) → angles(3), lock(1)
+    from_rotvec,        // r(3) → q(4)
+    to_rotvec,          // q(4) → r(3)
+    from_axis_angle,    // axis(3) angle(1) → q(4)
+    to_axis_angle,      // q(4) → axis(3) angle(1)
+    nlerp,              // a(4) b(4) t(1) → q(4)
+    slerp,              // a(4) b(4) t(1) → q(4)
+    angular_distance,   // a(4) b(4) → angle(1)
+};
+
+template <class T>
+struct Call {
+    const T* in[13]{};       // component arrays, each of n elements (or one, see `broadcast`)
+    T* out[9]{};             // component arrays of n elements
+    std::size_t n = 0;
+    std::uint32_t broadcast = 0;  // bit k set: in[k] is one value shared by every element
+    EulerOrder order{};      // from_euler, to_euler
+    bool in_double = false;  // float only: compute in double lanes (the accurate variants)
+
+    [[nodiscard]] T input(unsigned k, std::size_t i) const noexcept { return in[k][(broadcast >> k & 1u) ? 0 : i]; }
+};
+
+/// Inputs and outputs per element of each operation.
+struct Arity {
+    unsigned in, out;
+};
+constexpr Arity arity(Op op) noexcept {
+    switch (op) {
+        case Op::normalize: case Op::conjugate: return {4, 4};
+        case Op::multiply: return {8, 4};
+        case Op::rotate: return {7, 3};
+        case Op::to_matrix: return {4, 9};
+        case Op::from_matrix: case Op::from_matrix_fast: return {9, 4};
+        case Op::from_euler: return {3, 4};
+        case Op::to_euler: return {4, 4};
+        case Op::from_rotvec: return {3, 4};
+        case Op::to_rotvec: return {4, 3};
+        case Op::from_axis_angle: return {4, 4};
+        case Op::to_axis_angle: return {4, 4};
+        case Op::nlerp: case Op::slerp: return {9, 4};
+        case Op::angular_distance: return {8, 1};
+    }
+    return {0, 0};
+}
+
+/// The scalar reference: orient's one-at-a-time functions for elements [begin, end). This is
+/// the forced scalar path, the tail of every SIMD kernel, and what the tests compare with.
+template <class T>
+void run_scalar(Op op, const Call<T>& c, std::size_t begin, std::size_t end) noexcept {
+    const auto quat = [&c](unsigned k, std::size_t i) {
+        return Quat<T>::from_xyzw(c.input(k, i), c.input(k + 1, i), c.input(k + 2, i), c.input(k + 3, i));
+    };
+    const auto vec = [&c](unsigned k, std::size_t i) { return Vec3<T>{c.input(k, i), c.input(k + 1, i), c.input(k + 2, i)}; };
+    const auto put_quat = [&c](const Quat<T>& q, std::size_t i) {
+        c.out[0][i] = q.x, c.out[1][i] = q.y, c.out[2][i] = q.z, c.out[3][i] = q.w;
+    };
+    const auto put_vec = [&c](const Vec3<T>& v, std::size_t i) { c.out[0][i] = v.x, c.out[1][i] = v.y, c.out[2][i] = v.z; };
+    for (std::size_t i = begin; i < end; ++i) {
+        switch (op) {
+            case Op::normalize: put_quat(orient::normalize(quat(0, i)), i); break;
+            case Op::conjugate: put_quat(orient::conjugate(quat(0, i)), i); break;
+            case Op::multiply: put_quat(quat(0, i) * quat(4, i), i); break;
+            case Op::rotate: put_vec(orient::rotate(quat(0, i), vec(4, i)), i); break;
+            case Op::to_matrix: {
+                const Mat3<T> m = orient::to_matrix(quat(0, i));
+                for (unsigned k = 0; k < 9; ++k) c.out[k][i] = m.data[k];
+                break;
+            }
+            case Op::from_matrix:
+            case Op::from_matrix_fast: {
+                Mat3<T> m;
+                for (unsigned k = 0; k < 9; ++k) m.data[k] = c.input(k, i);
+                put_quat(op == Op::from_matrix ? orient::to_quat(m) : orient::to_quat_fast(m), i);
+                break;
+            }
+            case Op::from_euler:
+                put_quat(orient::to_quat(EulerAngles<T>{{c.input(0, i), c.input(1, i), c.input(2, i)}, c.order}), i);
+                break;
+            case Op::to_euler: {
+                const EulerResult<T> e = orient::to_euler(quat(0, i), c.order);
+                put_vec({e.euler.angles[0], e.euler.angles[1], e.euler.angles[2]}, i);
+                if (c.out[3]) c.out[3][i] = e.gimbal_lock ? T(1) : T(0);
+                break;
+            }
+            case Op::from_rotvec: put_quat(orient::to_quat(RotationVector<T>{vec(0, i)}), i); break;
+            case Op::to_rotvec: put_vec(orient::to_rotation_vector(quat(0, i)).vector, i); break;
+            case Op::from_axis_angle: put_quat(orient::to_quat(AxisAngle<T>{vec(0, i), c.input(3, i)}), i); break;
+            case Op::to_axis_angle: {
+                const AxisAngle<T> aa = orient::to_axis_angle(quat(0, i));
+                put_vec(aa.axis, i);
+                c.out[3][i] = aa.angle;
+                break;
+            }
+            case Op::nlerp: put_quat(orient::nlerp(quat(0, i), quat(4, i), c.input(8, i)), i); break;
+            case Op::slerp: put_quat(orient::slerp(quat(0, i), quat(4, i), c.input(8, i)), i); break;
+            case Op::angular_distance: c.out[0][i] = orient::angular_distance(quat(0, i), quat(4, i)); break;
+        }
+    }
+}
+
+}  // namespace orient::batch::detail
