@@ -1,7 +1,12 @@
-// Batch kernels against the scalar path and the peers, on the same data in one run: orient
-// batch (structure of arrays), orient scalar (one Quat at a time), Eigen 3.4 and GLM (their
-// quaternion types, arrays of structures). N = 1024 (in cache) and N = 4·10⁶ (memory).
+// Every batch operation against the scalar path and the peers, on the same data in one run:
+// orient batch (structure of arrays; float both accurate and fast), orient scalar (one value
+// at a time), Eigen 3.4 and GLM (their own types, arrays of structures), and a non-temporal
+// copy moving the same bytes (the memory floor). N = 1024 (in cache) and N = 4·10⁶ (memory).
+// Names are operation/type/implementation/N; scripts/performance.py turns the JSON into
+// docs/performance.md.
+#include <orient/axis_angle.hpp>
 #include <orient/batch.hpp>
+#include <orient/euler.hpp>
 #include <orient/interpolate.hpp>
 #include <orient/quat.hpp>
 #include <orient/rotation_matrix.hpp>
@@ -9,147 +14,368 @@
 #include <Eigen/Geometry>
 #include <benchmark/benchmark.h>
 #define GLM_FORCE_XYZW_ONLY
+#define GLM_ENABLE_EXPERIMENTAL
 #include <glm/gtc/quaternion.hpp>
+#include <glm/gtx/quaternion.hpp>
 
+#if defined(__SSE2__)
+#include <emmintrin.h>
+#endif
+
+#include <cstring>
+#include <map>
+#include <memory>
 #include <random>
 #include <vector>
+
+// GCC 12 reports a "potential null pointer dereference" inside std::vector<glm::qua>::resize
+// (a false positive of its inliner, not of this code).
+#if defined(__GNUC__) && !defined(__clang__)
+#pragma GCC diagnostic ignored "-Wnull-dereference"
+#endif
 
 namespace {
 
 using namespace orient;
 
+enum class Op {
+    multiply, rotate, normalize, quat_to_matrix, matrix_to_quat, euler_to_quat, quat_to_euler,
+    rotvec_to_quat, quat_to_rotvec, nlerp, nlerp_shared_t, slerp, slerp_shared_t, angular_distance
+};
+constexpr EulerOrder kOrder = euler_order::ZYX;  // intrinsic z–y–x: what Eigen and GLM compute below
+constexpr double kSharedT = 0.3;
+
+// Per element: bytes read and written by the operation in SoA (for the copy floor).
+struct Bytes { unsigned in, out; };
+constexpr Bytes components(Op op) {
+    switch (op) {
+        case Op::multiply: return {8, 4};
+        case Op::rotate: return {7, 3};
+        case Op::normalize: return {4, 4};
+        case Op::quat_to_matrix: return {4, 9};
+        case Op::matrix_to_quat: return {9, 4};
+        case Op::euler_to_quat: return {3, 4};
+        case Op::quat_to_euler: return {4, 3};
+        case Op::rotvec_to_quat: return {3, 4};
+        case Op::quat_to_rotvec: return {4, 3};
+        case Op::nlerp: case Op::slerp: return {9, 4};
+        case Op::nlerp_shared_t: case Op::slerp_shared_t: return {8, 4};
+        case Op::angular_distance: return {8, 1};
+    }
+    return {0, 0};
+}
+
+// The same inputs for everyone: unit quaternions a and b, vectors, matrices of a, Euler angles
+// of a, rotation vectors, t in [0, 1]. Built once per (type, N) and kept.
 template <class T>
-struct Soa {
-    std::vector<T> x, y, z, w, vx, vy, vz, ox, oy, oz, ow;
-    std::vector<std::vector<T>> m;
-    explicit Soa(std::size_t n) : m(9, std::vector<T>(n)) {
+struct Data {
+    std::vector<T> a[4], b[4], v[3], m[9], e[3], r[3], t, out[9];
+    std::vector<Quat<T>> qa, qb, qo;
+    std::vector<Vec3<T>> vv, ve, vr, vo;
+    std::vector<Mat3<T>> mm, mo;
+    explicit Data(std::size_t n) {
         std::mt19937_64 g(11);
         std::normal_distribution<double> nd;
-        for (auto* a : {&x, &y, &z, &w, &vx, &vy, &vz, &ox, &oy, &oz, &ow}) a->resize(n);
+        std::uniform_real_distribution<double> ud(0, 1);
+        for (auto& x : a) x.resize(n);
+        for (auto& x : b) x.resize(n);
+        for (auto& x : v) x.resize(n);
+        for (auto& x : m) x.resize(n);
+        for (auto& x : e) x.resize(n);
+        for (auto& x : r) x.resize(n);
+        for (auto& x : out) x.resize(n);
+        t.resize(n);
+        qa.resize(n), qb.resize(n), qo.resize(n), vv.resize(n), ve.resize(n), vr.resize(n), vo.resize(n), mm.resize(n), mo.resize(n);
         for (std::size_t i = 0; i < n; ++i) {
-            const Quat<T> q = normalize(Quat<T>::from_xyzw(T(nd(g)), T(nd(g)), T(nd(g)), T(nd(g))));
-            x[i] = q.x, y[i] = q.y, z[i] = q.z, w[i] = q.w;
-            vx[i] = T(nd(g)), vy[i] = T(nd(g)), vz[i] = T(nd(g));
+            const auto unit = [&] { return normalize(Quat<T>::from_xyzw(T(nd(g)), T(nd(g)), T(nd(g)), T(nd(g)))); };
+            const Quat<T> p = unit(), q = unit();
+            qa[i] = p, qb[i] = q;
+            a[0][i] = p.x, a[1][i] = p.y, a[2][i] = p.z, a[3][i] = p.w;
+            b[0][i] = q.x, b[1][i] = q.y, b[2][i] = q.z, b[3][i] = q.w;
+            vv[i] = {T(nd(g)), T(nd(g)), T(nd(g))};
+            v[0][i] = vv[i].x, v[1][i] = vv[i].y, v[2][i] = vv[i].z;
+            mm[i] = to_matrix(p);
+            for (unsigned k = 0; k < 9; ++k) m[k][i] = mm[i].data[k];
+            const auto ang = to_euler(p, kOrder).euler.angles;
+            ve[i] = {ang[0], ang[1], ang[2]};
+            e[0][i] = ang[0], e[1][i] = ang[1], e[2][i] = ang[2];
+            vr[i] = to_rotation_vector(p).vector;
+            r[0][i] = vr[i].x, r[1][i] = vr[i].y, r[2][i] = vr[i].z;
+            t[i] = T(ud(g));
         }
     }
-    batch::ConstQuats<T> q() const { return {x, y, z, w}; }
-    batch::Quats<T> out() { return {ox, oy, oz, ow}; }
+    static Data& get(std::size_t n) {
+        static std::map<std::size_t, std::unique_ptr<Data>> cache;
+        auto& p = cache[n];
+        if (!p) p = std::make_unique<Data>(n);
+        return *p;
+    }
+    batch::ConstQuats<T> A() const { return {a[0], a[1], a[2], a[3]}; }
+    batch::ConstQuats<T> B() const { return {b[0], b[1], b[2], b[3]}; }
+    batch::Quats<T> Oq() { return {out[0], out[1], out[2], out[3]}; }
+    batch::Vecs<T> Ov() { return {out[0], out[1], out[2]}; }
+    batch::Mats<T> Om() {
+        batch::Mats<T> o;
+        for (unsigned k = 0; k < 9; ++k) o.m[k] = out[k];
+        return o;
+    }
+    batch::ConstMats<T> M() const {
+        batch::ConstMats<T> o;
+        for (unsigned k = 0; k < 9; ++k) o.m[k] = m[k];
+        return o;
+    }
 };
 
-enum class Op { multiply, rotate, to_matrix, normalize, nlerp_shared };
-
-template <class T>
-void set_items(benchmark::State& s, std::size_t n) {
+void finish(benchmark::State& s, std::size_t n) {
     s.SetItemsProcessed(s.iterations() * static_cast<benchmark::IterationCount>(n));
 }
 
 template <class T, Op op>
-void orient_batch(benchmark::State& s) {
+void orient_batch(benchmark::State& s, batch::Accuracy acc) {
     const auto n = static_cast<std::size_t>(s.range(0));
-    Soa<T> d(n);
+    Data<T>& d = Data<T>::get(n);
     for (auto _ : s) {
-        if constexpr (op == Op::multiply) batch::multiply(d.q(), d.q(), d.out());
-        if constexpr (op == Op::rotate) batch::rotate(d.q(), batch::ConstVecs<T>{d.vx, d.vy, d.vz}, batch::Vecs<T>{d.ox, d.oy, d.oz});
-        if constexpr (op == Op::normalize) batch::normalize(d.q(), d.out());
-        if constexpr (op == Op::nlerp_shared) batch::nlerp(d.q(), batch::ConstQuats<T>{d.w, d.z, d.y, d.x}, T(0.3), d.out());
-        if constexpr (op == Op::to_matrix) {
-            batch::Mats<T> m;
-            for (unsigned k = 0; k < 9; ++k) m.m[k] = d.m[k];
-            batch::to_matrix(d.q(), m);
-        }
+        if constexpr (op == Op::multiply) batch::multiply(d.A(), d.B(), d.Oq());
+        if constexpr (op == Op::rotate) batch::rotate(d.A(), batch::ConstVecs<T>{d.v[0], d.v[1], d.v[2]}, d.Ov());
+        if constexpr (op == Op::normalize) batch::normalize(d.A(), d.Oq());
+        if constexpr (op == Op::quat_to_matrix) batch::to_matrix(d.A(), d.Om(), acc);
+        if constexpr (op == Op::matrix_to_quat) batch::to_quat(d.M(), d.Oq(), acc);
+        if constexpr (op == Op::euler_to_quat) batch::to_quat(batch::ConstVecs<T>{d.e[0], d.e[1], d.e[2]}, kOrder, d.Oq(), acc);
+        if constexpr (op == Op::quat_to_euler) batch::to_euler(d.A(), kOrder, d.Ov(), {}, acc);
+        if constexpr (op == Op::rotvec_to_quat) batch::from_rotation_vector(batch::ConstVecs<T>{d.r[0], d.r[1], d.r[2]}, d.Oq(), acc);
+        if constexpr (op == Op::quat_to_rotvec) batch::to_rotation_vector(d.A(), d.Ov(), acc);
+        if constexpr (op == Op::nlerp) batch::nlerp(d.A(), d.B(), std::span<const T>(d.t), d.Oq());
+        if constexpr (op == Op::nlerp_shared_t) batch::nlerp(d.A(), d.B(), T(kSharedT), d.Oq());
+        if constexpr (op == Op::slerp) batch::slerp(d.A(), d.B(), std::span<const T>(d.t), d.Oq(), acc);
+        if constexpr (op == Op::slerp_shared_t) batch::slerp(d.A(), d.B(), T(kSharedT), d.Oq(), acc);
+        if constexpr (op == Op::angular_distance) batch::angular_distance(d.A(), d.B(), std::span<T>(d.out[0]), acc);
         benchmark::ClobberMemory();
     }
-    set_items<T>(s, n);
+    finish(s, n);
     s.SetLabel(batch::target_name());
 }
 
 template <class T, Op op>
+void orient_batch_accurate(benchmark::State& s) { orient_batch<T, op>(s, batch::Accuracy::accurate); }
+template <class T, Op op>
+void orient_batch_fast(benchmark::State& s) { orient_batch<T, op>(s, batch::Accuracy::fast); }
+
+template <class T, Op op>
 void orient_scalar(benchmark::State& s) {
     const auto n = static_cast<std::size_t>(s.range(0));
-    Soa<T> d(n);
-    std::vector<Quat<T>> q(n), o(n);
-    std::vector<Vec3<T>> v(n), ov(n);
-    std::vector<Mat3<T>> m(n);
-    for (std::size_t i = 0; i < n; ++i) q[i] = Quat<T>::from_xyzw(d.x[i], d.y[i], d.z[i], d.w[i]), v[i] = {d.vx[i], d.vy[i], d.vz[i]};
+    Data<T>& d = Data<T>::get(n);
     for (auto _ : s) {
         for (std::size_t i = 0; i < n; ++i) {
-            if constexpr (op == Op::multiply) o[i] = q[i] * q[i];
-            if constexpr (op == Op::rotate) ov[i] = rotate(q[i], v[i]);
-            if constexpr (op == Op::normalize) o[i] = normalize(q[i]);
-            if constexpr (op == Op::nlerp_shared) o[i] = nlerp(q[i], q[n - 1 - i], T(0.3));
-            if constexpr (op == Op::to_matrix) m[i] = to_matrix(q[i]);
+            if constexpr (op == Op::multiply) d.qo[i] = d.qa[i] * d.qb[i];
+            if constexpr (op == Op::rotate) d.vo[i] = rotate(d.qa[i], d.vv[i]);
+            if constexpr (op == Op::normalize) d.qo[i] = normalize(d.qa[i]);
+            if constexpr (op == Op::quat_to_matrix) d.mo[i] = to_matrix(d.qa[i]);
+            if constexpr (op == Op::matrix_to_quat) d.qo[i] = to_quat(d.mm[i]);
+            if constexpr (op == Op::euler_to_quat) d.qo[i] = to_quat(EulerAngles<T>{{d.ve[i].x, d.ve[i].y, d.ve[i].z}, kOrder});
+            if constexpr (op == Op::quat_to_euler) {
+                const auto a = to_euler(d.qa[i], kOrder).euler.angles;
+                d.vo[i] = {a[0], a[1], a[2]};
+            }
+            if constexpr (op == Op::rotvec_to_quat) d.qo[i] = to_quat(RotationVector<T>{d.vr[i]});
+            if constexpr (op == Op::quat_to_rotvec) d.vo[i] = to_rotation_vector(d.qa[i]).vector;
+            if constexpr (op == Op::nlerp) d.qo[i] = nlerp(d.qa[i], d.qb[i], d.t[i]);
+            if constexpr (op == Op::nlerp_shared_t) d.qo[i] = nlerp(d.qa[i], d.qb[i], T(kSharedT));
+            if constexpr (op == Op::slerp) d.qo[i] = slerp(d.qa[i], d.qb[i], d.t[i]);
+            if constexpr (op == Op::slerp_shared_t) d.qo[i] = slerp(d.qa[i], d.qb[i], T(kSharedT));
+            if constexpr (op == Op::angular_distance) d.out[0][i] = angular_distance(d.qa[i], d.qb[i]);
         }
         benchmark::ClobberMemory();
     }
-    set_items<T>(s, n);
+    finish(s, n);
 }
+
+template <class T>
+struct EigenData {
+    using Q = Eigen::Quaternion<T>;
+    using V = Eigen::Matrix<T, 3, 1>;
+    using M = Eigen::Matrix<T, 3, 3>;
+    std::vector<Q, Eigen::aligned_allocator<Q>> a, b, o;
+    std::vector<V, Eigen::aligned_allocator<V>> v, e, r, vo;
+    std::vector<M, Eigen::aligned_allocator<M>> m, mo;
+    std::vector<T> t, s;
+    explicit EigenData(const Data<T>& d) {
+        const std::size_t n = d.qa.size();
+        a.resize(n), b.resize(n), o.resize(n), v.resize(n), e.resize(n), r.resize(n), vo.resize(n), m.resize(n), mo.resize(n);
+        t = d.t, s.resize(n);
+        for (std::size_t i = 0; i < n; ++i) {
+            a[i] = Q(d.qa[i].w, d.qa[i].x, d.qa[i].y, d.qa[i].z), b[i] = Q(d.qb[i].w, d.qb[i].x, d.qb[i].y, d.qb[i].z);
+            v[i] = V(d.vv[i].x, d.vv[i].y, d.vv[i].z), e[i] = V(d.ve[i].x, d.ve[i].y, d.ve[i].z);
+            r[i] = V(d.vr[i].x, d.vr[i].y, d.vr[i].z);
+            for (int j = 0; j < 3; ++j)
+                for (int k = 0; k < 3; ++k) m[i](j, k) = d.mm[i](j, k);
+        }
+    }
+    static EigenData& get(std::size_t n) {
+        static std::map<std::size_t, std::unique_ptr<EigenData>> cache;
+        auto& p = cache[n];
+        if (!p) p = std::make_unique<EigenData>(Data<T>::get(n));
+        return *p;
+    }
+};
 
 template <class T, Op op>
 void eigen(benchmark::State& s) {
     const auto n = static_cast<std::size_t>(s.range(0));
-    Soa<T> d(n);
-    using Q = Eigen::Quaternion<T>;
-    using V = Eigen::Matrix<T, 3, 1>;
-    std::vector<Q, Eigen::aligned_allocator<Q>> q(n), o(n);
-    std::vector<V, Eigen::aligned_allocator<V>> v(n), ov(n);
-    std::vector<Eigen::Matrix<T, 3, 3>, Eigen::aligned_allocator<Eigen::Matrix<T, 3, 3>>> m(n);
-    for (std::size_t i = 0; i < n; ++i) q[i] = Q(d.w[i], d.x[i], d.y[i], d.z[i]), v[i] = V(d.vx[i], d.vy[i], d.vz[i]);
+    auto& d = EigenData<T>::get(n);
+    using Q = typename EigenData<T>::Q;
+    using V = typename EigenData<T>::V;
+    using AA = Eigen::AngleAxis<T>;
     for (auto _ : s) {
         for (std::size_t i = 0; i < n; ++i) {
-            if constexpr (op == Op::multiply) o[i] = q[i] * q[i];
-            if constexpr (op == Op::rotate) ov[i] = q[i] * v[i];
-            if constexpr (op == Op::normalize) o[i] = q[i].normalized();
-            if constexpr (op == Op::nlerp_shared) {
-                const Q& b = q[n - 1 - i];
-                o[i] = Q((q[i].coeffs() * T(0.7) + (q[i].dot(b) < 0 ? -b.coeffs() : b.coeffs()) * T(0.3)).normalized());
+            if constexpr (op == Op::multiply) d.o[i] = d.a[i] * d.b[i];
+            if constexpr (op == Op::rotate) d.vo[i] = d.a[i] * d.v[i];
+            if constexpr (op == Op::normalize) d.o[i] = d.a[i].normalized();
+            if constexpr (op == Op::quat_to_matrix) d.mo[i] = d.a[i].toRotationMatrix();
+            if constexpr (op == Op::matrix_to_quat) d.o[i] = Q(d.m[i]);
+            if constexpr (op == Op::euler_to_quat)
+                d.o[i] = AA(d.e[i].x(), V::UnitZ()) * AA(d.e[i].y(), V::UnitY()) * AA(d.e[i].z(), V::UnitX());
+            if constexpr (op == Op::quat_to_euler) d.vo[i] = d.a[i].toRotationMatrix().eulerAngles(2, 1, 0);
+            if constexpr (op == Op::rotvec_to_quat) {
+                const T angle = d.r[i].norm();
+                d.o[i] = angle > T(0) ? Q(AA(angle, d.r[i] / angle)) : Q::Identity();
             }
-            if constexpr (op == Op::to_matrix) m[i] = q[i].toRotationMatrix();
+            if constexpr (op == Op::quat_to_rotvec) {
+                const AA aa(d.a[i]);
+                d.vo[i] = aa.angle() * aa.axis();
+            }
+            if constexpr (op == Op::nlerp || op == Op::nlerp_shared_t) {
+                const T t = op == Op::nlerp ? d.t[i] : T(kSharedT);
+                const Q& b = d.b[i];
+                d.o[i] = Q((d.a[i].coeffs() * (T(1) - t) + (d.a[i].dot(b) < 0 ? -b.coeffs() : b.coeffs()) * t).normalized());
+            }
+            if constexpr (op == Op::slerp) d.o[i] = d.a[i].slerp(d.t[i], d.b[i]);
+            if constexpr (op == Op::slerp_shared_t) d.o[i] = d.a[i].slerp(T(kSharedT), d.b[i]);
+            if constexpr (op == Op::angular_distance) d.s[i] = d.a[i].angularDistance(d.b[i]);
         }
         benchmark::ClobberMemory();
     }
-    set_items<T>(s, n);
+    finish(s, n);
 }
+
+template <class T>
+struct GlmData {
+    using Q = glm::qua<T, glm::defaultp>;
+    using V = glm::vec<3, T, glm::defaultp>;
+    using M = glm::mat<3, 3, T, glm::defaultp>;
+    std::vector<Q> a, b, o;
+    std::vector<V> v, e, r, vo;
+    std::vector<M> m, mo;
+    std::vector<T> t, s;
+    explicit GlmData(const Data<T>& d) {
+        const std::size_t n = d.qa.size();
+        a.resize(n), b.resize(n), o.resize(n), v.resize(n), e.resize(n), r.resize(n), vo.resize(n), m.resize(n), mo.resize(n);
+        t = d.t, s.resize(n);
+        for (std::size_t i = 0; i < n; ++i) {
+            a[i] = Q(d.qa[i].w, d.qa[i].x, d.qa[i].y, d.qa[i].z), b[i] = Q(d.qb[i].w, d.qb[i].x, d.qb[i].y, d.qb[i].z);
+            v[i] = V(d.vv[i].x, d.vv[i].y, d.vv[i].z);
+            // GLM's Euler constructor takes (x, y, z) angles and composes qz·qy·qx: intrinsic ZYX.
+            e[i] = V(d.ve[i].z, d.ve[i].y, d.ve[i].x);
+            r[i] = V(d.vr[i].x, d.vr[i].y, d.vr[i].z);
+            for (int j = 0; j < 3; ++j)
+                for (int k = 0; k < 3; ++k) m[i][k][j] = d.mm[i](j, k);  // column-major
+        }
+    }
+    static GlmData& get(std::size_t n) {
+        static std::map<std::size_t, std::unique_ptr<GlmData>> cache;
+        auto& p = cache[n];
+        if (!p) p = std::make_unique<GlmData>(Data<T>::get(n));
+        return *p;
+    }
+};
 
 template <class T, Op op>
 void glm_(benchmark::State& s) {
     const auto n = static_cast<std::size_t>(s.range(0));
-    Soa<T> d(n);
-    using Q = glm::qua<T, glm::defaultp>;
-    using V = glm::vec<3, T, glm::defaultp>;
-    std::vector<Q> q(n), o(n);
-    std::vector<V> v(n), ov(n);
-    std::vector<glm::mat<3, 3, T, glm::defaultp>> m(n);
-    for (std::size_t i = 0; i < n; ++i) q[i] = Q(d.w[i], d.x[i], d.y[i], d.z[i]), v[i] = V(d.vx[i], d.vy[i], d.vz[i]);
+    auto& d = GlmData<T>::get(n);
+    using Q = typename GlmData<T>::Q;
     for (auto _ : s) {
         for (std::size_t i = 0; i < n; ++i) {
-            if constexpr (op == Op::multiply) o[i] = q[i] * q[i];
-            if constexpr (op == Op::rotate) ov[i] = q[i] * v[i];
-            if constexpr (op == Op::normalize) o[i] = glm::normalize(q[i]);
-            if constexpr (op == Op::nlerp_shared) {
-                const Q& b = q[n - 1 - i];
-                o[i] = glm::normalize(glm::lerp(q[i], glm::dot(q[i], b) < 0 ? -b : b, T(0.3)));
+            if constexpr (op == Op::multiply) d.o[i] = d.a[i] * d.b[i];
+            if constexpr (op == Op::rotate) d.vo[i] = d.a[i] * d.v[i];
+            if constexpr (op == Op::normalize) d.o[i] = glm::normalize(d.a[i]);
+            if constexpr (op == Op::quat_to_matrix) d.mo[i] = glm::mat3_cast(d.a[i]);
+            if constexpr (op == Op::matrix_to_quat) d.o[i] = glm::quat_cast(d.m[i]);
+            if constexpr (op == Op::euler_to_quat) d.o[i] = Q(d.e[i]);
+            if constexpr (op == Op::quat_to_euler) d.vo[i] = glm::eulerAngles(d.a[i]);
+            if constexpr (op == Op::rotvec_to_quat) {
+                const T angle = glm::length(d.r[i]);
+                d.o[i] = angle > T(0) ? glm::angleAxis(angle, d.r[i] / angle) : Q(1, 0, 0, 0);
             }
-            if constexpr (op == Op::to_matrix) m[i] = glm::mat3_cast(q[i]);
+            if constexpr (op == Op::quat_to_rotvec) d.vo[i] = glm::angle(d.a[i]) * glm::axis(d.a[i]);
+            if constexpr (op == Op::nlerp || op == Op::nlerp_shared_t) {
+                const T t = op == Op::nlerp ? d.t[i] : T(kSharedT);
+                const Q& b = d.b[i];
+                d.o[i] = glm::normalize(glm::lerp(d.a[i], glm::dot(d.a[i], b) < 0 ? -b : b, t));
+            }
+            if constexpr (op == Op::slerp) d.o[i] = glm::slerp(d.a[i], d.b[i], d.t[i]);
+            if constexpr (op == Op::slerp_shared_t) d.o[i] = glm::slerp(d.a[i], d.b[i], T(kSharedT));
+            if constexpr (op == Op::angular_distance) d.s[i] = glm::angle(glm::inverse(d.a[i]) * d.b[i]);
         }
         benchmark::ClobberMemory();
     }
-    set_items<T>(s, n);
+    finish(s, n);
 }
 
-#define ORIENT_PEERS(T, OP, NAME)                                                                                 \
-    BENCHMARK(orient_batch<T, Op::OP>)->Name(NAME "/" #T "/orient_batch")->Arg(1024)->Arg(4000000);              \
-    BENCHMARK(orient_scalar<T, Op::OP>)->Name(NAME "/" #T "/orient_scalar")->Arg(1024)->Arg(4000000);            \
-    BENCHMARK(eigen<T, Op::OP>)->Name(NAME "/" #T "/eigen")->Arg(1024)->Arg(4000000);                            \
-    BENCHMARK(glm_<T, Op::OP>)->Name(NAME "/" #T "/glm")->Arg(1024)->Arg(4000000);
-ORIENT_PEERS(float, multiply, "multiply")
-ORIENT_PEERS(double, multiply, "multiply")
-ORIENT_PEERS(float, rotate, "rotate")
-ORIENT_PEERS(double, rotate, "rotate")
-ORIENT_PEERS(float, to_matrix, "quat_to_matrix")
-ORIENT_PEERS(double, to_matrix, "quat_to_matrix")
-ORIENT_PEERS(float, normalize, "normalize")
-ORIENT_PEERS(double, normalize, "normalize")
-ORIENT_PEERS(float, nlerp_shared, "nlerp_shared_t")
-ORIENT_PEERS(double, nlerp_shared, "nlerp_shared_t")
+// The memory floor: reading the operation's input bytes and writing its output bytes, as a
+// copy with non-temporal stores of (in + out)/2 components per element (the same traffic, no
+// read for ownership of the destination).
+template <class T, Op op>
+void nt_copy(benchmark::State& s) {
+    const auto n = static_cast<std::size_t>(s.range(0));
+    const Bytes b = components(op);
+    const std::size_t bytes = n * sizeof(T) * (b.in + b.out) / 2;
+    static std::map<std::size_t, std::pair<std::vector<float>, std::vector<float>>> buffers;
+    auto& [src, dst] = buffers[bytes];
+    if (src.empty()) src.assign(bytes / sizeof(float) + 16, 1.0f), dst.assign(bytes / sizeof(float) + 16, 0.0f);
+    for (auto _ : s) {
+#if defined(__SSE2__)
+        float* d = dst.data() + (16 - reinterpret_cast<std::uintptr_t>(dst.data()) % 64 / sizeof(float)) % 16;
+        const float* p = src.data();
+        const std::size_t count = bytes / sizeof(float) / 16 * 16;
+        for (std::size_t i = 0; i < count; i += 16) {
+            _mm_stream_ps(d + i, _mm_loadu_ps(p + i));
+            _mm_stream_ps(d + i + 4, _mm_loadu_ps(p + i + 4));
+            _mm_stream_ps(d + i + 8, _mm_loadu_ps(p + i + 8));
+            _mm_stream_ps(d + i + 12, _mm_loadu_ps(p + i + 12));
+        }
+        _mm_sfence();
+#else
+        std::memcpy(dst.data(), src.data(), bytes);
+#endif
+        benchmark::ClobberMemory();
+    }
+    finish(s, n);
+}
+
+#define ORIENT_BENCH_TYPE(T, OP)                                                                                      \
+    BENCHMARK(orient_batch_accurate<T, Op::OP>)->Name(#OP "/" #T "/orient_batch")->Arg(1024)->Arg(4000000);                                                 \
+    BENCHMARK(orient_scalar<T, Op::OP>)->Name(#OP "/" #T "/orient_scalar")->Arg(1024)->Arg(4000000);                 \
+    BENCHMARK(eigen<T, Op::OP>)->Name(#OP "/" #T "/eigen")->Arg(1024)->Arg(4000000);                                 \
+    BENCHMARK(glm_<T, Op::OP>)->Name(#OP "/" #T "/glm")->Arg(1024)->Arg(4000000);                                    \
+    BENCHMARK(nt_copy<T, Op::OP>)->Name(#OP "/" #T "/nt_copy")->Arg(4000000);
+#define ORIENT_BENCH(OP)                                                                                              \
+    ORIENT_BENCH_TYPE(float, OP)                                                                                      \
+    ORIENT_BENCH_TYPE(double, OP)                                                                                     \
+    BENCHMARK(orient_batch_fast<float, Op::OP>)->Name(#OP "/float/orient_batch_fast")->Arg(1024)->Arg(4000000);
+
+ORIENT_BENCH(multiply)
+ORIENT_BENCH(rotate)
+ORIENT_BENCH(normalize)
+ORIENT_BENCH(quat_to_matrix)
+ORIENT_BENCH(matrix_to_quat)
+ORIENT_BENCH(euler_to_quat)
+ORIENT_BENCH(quat_to_euler)
+ORIENT_BENCH(rotvec_to_quat)
+ORIENT_BENCH(quat_to_rotvec)
+ORIENT_BENCH(nlerp)
+ORIENT_BENCH(nlerp_shared_t)
+ORIENT_BENCH(slerp)
+ORIENT_BENCH(slerp_shared_t)
+ORIENT_BENCH(angular_distance)
 
 }  // namespace
