@@ -113,7 +113,7 @@ void to_quat(ConstMats<double> m, Quats<double> out, Accuracy accuracy = Accurac
 
 /// Euler angles → unit quaternion in any of the 24 conventions: `angles.x` holds the angle
 /// about `order.first`, `angles.y` the second, `angles.z` the third (radians). Lanes with an
-/// angle beyond ±39 000 rad (the range of the vector sine) go through the scalar function.
+/// angle beyond ±6 000 rad (float) or 10⁸ rad (double), the range of the vector sine, go through the scalar function.
 void to_quat(ConstVecs<float> angles, EulerOrder order, Quats<float> out, Accuracy accuracy = Accuracy::accurate) noexcept;
 void to_quat(ConstVecs<double> angles, EulerOrder order, Quats<double> out, Accuracy accuracy = Accuracy::accurate) noexcept;
 
@@ -128,7 +128,7 @@ void to_euler(ConstQuats<double> q, EulerOrder order, Vecs<double> angles, std::
               Accuracy accuracy = Accuracy::accurate) noexcept;
 
 /// Rotation vector (exponential coordinates) → unit quaternion, and back (`to_quat` and
-/// `to_rotation_vector` of axis_angle.hpp). Vectors longer than 78 000 rad go through the
+/// `to_rotation_vector` of axis_angle.hpp). Vectors longer than 4π (two turns) go through the
 /// scalar function.
 void from_rotation_vector(ConstVecs<float> r, Quats<float> out, Accuracy accuracy = Accuracy::accurate) noexcept;
 void from_rotation_vector(ConstVecs<double> r, Quats<double> out, Accuracy accuracy = Accuracy::accurate) noexcept;
@@ -153,7 +153,7 @@ void nlerp(ConstQuats<float> a, ConstQuats<float> b, float t, Quats<float> out) 
 void nlerp(ConstQuats<double> a, ConstQuats<double> b, double t, Quats<double> out) noexcept;
 
 /// `slerp(a, b, t)` (shortest path) per element, with one `t` per element or one shared `t`.
-/// Unit inputs; lanes with |t| > 39 000 go through the scalar function.
+/// Unit inputs; lanes with |t| > 6 000 (float) or 10⁸ (double) go through the scalar function.
 void slerp(ConstQuats<float> a, ConstQuats<float> b, std::span<const float> t, Quats<float> out,
            Accuracy accuracy = Accuracy::accurate) noexcept;
 void slerp(ConstQuats<double> a, ConstQuats<double> b, std::span<const double> t, Quats<double> out,

@@ -25,14 +25,15 @@ namespace hn = hwy::HWY_NAMESPACE;
 template <class D>
 using V = hn::Vec<D>;
 
-/// atan2(y, x) for y, x ≥ 0, in [0, π/2]: Highway's atan (3 ulp) of the ratio ≤ 1, so that the
-/// argument never overflows and the result is well conditioned; atan2(0, 0) = 0.
+/// atan2(y, x) for y, x ≥ 0, in [0, π/2]: Highway's atan polynomial for [0, 1] (the core of its
+/// 3-ulp Atan) on the ratio min/max, so that the argument never exceeds 1 and one division
+/// serves; atan2(0, 0) = 0.
 template <class D>
 HWY_INLINE V<D> Atan2Positive(D d, V<D> y, V<D> x) {
     using T = hn::TFromD<D>;
     const auto lo = hn::Min(y, x), hi = hn::Max(y, x);
-    const auto zero = hn::Zero(d);
-    const auto a = hn::Atan(d, hn::Div(lo, hn::IfThenElse(hn::Eq(hi, zero), hn::Set(d, T(1)), hi)));
+    const auto ratio = hn::Div(lo, hn::IfThenElse(hn::Eq(hi, hn::Zero(d)), hn::Set(d, T(1)), hi));
+    const auto a = hn::impl::AtanImpl<T>().AtanPoly(d, ratio);
     return hn::IfThenElse(hn::Gt(y, x), hn::Sub(hn::Set(d, std::numbers::pi_v<T> / T(2)), a), a);
 }
 
@@ -48,6 +49,63 @@ HWY_INLINE V<D> Atan2(D d, V<D> y, V<D> x) {
     return hn::CopySign(folded, y);
 }
 
+/// π/2 in three parts for Cody & Waite's reduction: hi and mid have 12 (float) or 26 (double)
+/// significant bits, so k·hi and k·mid are exact for |k| < 2¹² or 2²⁶ (no fused multiply-add
+/// needed), and x − k·hi is exact near k·π/2 (Sterbenz); the sum leaves π/2 off by < 10⁻¹⁷.
+template <class T>
+struct HalfPi;
+template <>
+struct HalfPi<float> {
+    static constexpr float hi = 1.57080078125f, mid = -4.453584551811218e-06f, lo = -8.705515752716053e-10f;
+    static constexpr float range = 6000.0f;  // |x| below which |k| < 2¹²
+};
+template <>
+struct HalfPi<double> {
+    static constexpr double hi = 1.5707963407039642, mid = -1.3909067675399456e-08, lo = 6.123233995736766e-17;
+    static constexpr double range = 1e8;  // |k| < 2²⁶
+};
+
+/// |x| ≤ HalfPi<T>::range, where SinCos keeps its accuracy.
+template <class D>
+HWY_INLINE auto InTrigRange(D d, V<D> x) {
+    using T = hn::TFromD<D>;
+    return hn::Le(hn::Abs(x), hn::Set(d, HalfPi<T>::range));
+}
+
+/// sin x and cos x with one argument reduction: x = k·π/2 + r, |r| ≤ π/4, then the Taylor
+/// series of sin r and cos r (to r¹¹ and r¹² in float, r¹⁹ and r¹⁸ in double: the first
+/// omitted term is below ½ ulp on |r| ≤ π/4), and the quadrant k mod 4 swaps and negates them.
+/// Within about 1 ulp for |x| ≤ HalfPi<T>::range.
+template <class D>
+HWY_INLINE void SinCos(D d, V<D> x, V<D>& sin_out, V<D>& cos_out) {
+    using T = hn::TFromD<D>;
+    const auto k = hn::Round(hn::Mul(x, hn::Set(d, T(2) / std::numbers::pi_v<T>)));
+    auto r = hn::NegMulAdd(k, hn::Set(d, HalfPi<T>::hi), x);
+    r = hn::NegMulAdd(k, hn::Set(d, HalfPi<T>::mid), r);
+    r = hn::NegMulAdd(k, hn::Set(d, HalfPi<T>::lo), r);
+    const auto r2 = hn::Mul(r, r);
+    // Horner from the highest term: c[i] = ±1/n! for the odd (sin) and even (cos) powers.
+    constexpr int kTerms = sizeof(T) == 4 ? 6 : 10;  // sin: r, r³, …; cos: 1, r², …
+    auto ps = hn::Zero(d), pc = hn::Zero(d);
+    for (int i = kTerms - 1; i >= 0; --i) {
+        // sin coefficient of r^(2i+1) and cos coefficient of r^(2i).
+        double fs = 1.0, fc = 1.0;
+        for (int j = 2; j <= 2 * i + 1; ++j) fs *= j;
+        for (int j = 2; j <= 2 * i; ++j) fc *= j;
+        const T sgn = (i % 2 == 0) ? T(1) : T(-1);
+        ps = hn::MulAdd(ps, r2, hn::Set(d, T(sgn / fs)));
+        pc = hn::MulAdd(pc, r2, hn::Set(d, T(sgn / fc)));
+    }
+    const auto sr = hn::Mul(ps, r), cr = pc;
+    // k mod 4 in floating point (k is a whole number well inside the exact range).
+    const auto q = hn::NegMulAdd(hn::Set(d, T(4)), hn::Floor(hn::Mul(k, hn::Set(d, T(0.25)))), k);
+    const auto one = hn::Set(d, T(1)), two = hn::Set(d, T(2)), three = hn::Set(d, T(3));
+    const auto odd = hn::Or(hn::Eq(q, one), hn::Eq(q, three));
+    const auto s = hn::IfThenElse(odd, cr, sr), c = hn::IfThenElse(odd, sr, cr);
+    sin_out = hn::IfThenElse(hn::Ge(q, two), hn::Neg(s), s);
+    cos_out = hn::IfThenElse(hn::Or(hn::Eq(q, one), hn::Eq(q, two)), hn::Neg(c), c);
+}
+
 /// Below this |x| sinc uses its series (as the scalar detail::sinc).
 template <class T>
 inline constexpr T kSincSeries = sizeof(T) <= 4 ? T(0.05) : T(1e-3);
@@ -58,14 +116,6 @@ HWY_INLINE V<D> SincSeries(D d, V<D> x) {
     using T = hn::TFromD<D>;
     const auto x2 = hn::Mul(x, x);
     return hn::NegMulAdd(x2, hn::NegMulAdd(x2, hn::Set(d, T(1) / T(120)), hn::Set(d, T(1) / T(6))), hn::Set(d, T(1)));
-}
-
-/// sin(x)/x, 1 at 0.
-template <class D>
-HWY_INLINE V<D> Sinc(D d, V<D> x) {
-    using T = hn::TFromD<D>;
-    const auto small = hn::Lt(hn::Abs(x), hn::Set(d, kSincSeries<T>));
-    return hn::IfThenElse(small, SincSeries(d, x), hn::Div(hn::Sin(d, x), x));
 }
 
 /// Outputs at least this large (bytes) are written with non-temporal stores: they would not

@@ -194,14 +194,6 @@ struct FromMatrixFast : OpBase {
     }
 };
 
-// Highway's sine and cosine hold their 3-ulp bound for |x| ≤ 39 000; lanes beyond go to the
-// scalar functions.
-template <class D>
-HWY_INLINE auto InTrigRange(D d, V<D> angle) {
-    using T = hn::TFromD<D>;
-    return hn::Le(hn::Abs(angle), hn::Set(d, T(39000)));
-}
-
 // Euler angles → quaternion: the product of the three half-angle axis quaternions, in the
 // order the convention says (as the scalar to_quat).
 struct FromEuler : OpBase {
@@ -212,21 +204,36 @@ struct FromEuler : OpBase {
         return hn::And(InTrigRange(d, a[0]), hn::And(InTrigRange(d, a[1]), InTrigRange(d, a[2])));
     }
     template <class D>
-    HWY_INLINE Q<D> AxisQuat(D d, Axis axis, V<D> angle) const {
-        using T = hn::TFromD<D>;
-        const auto h = hn::Mul(angle, hn::Set(d, T(0.5)));
-        const auto s = hn::Sin(d, h), c = hn::Cos(d, h), zero = hn::Zero(d);
-        switch (axis) {
-            case Axis::x: return {s, zero, zero, c};
-            case Axis::y: return {zero, s, zero, c};
-            default: return {zero, zero, s, c};
-        }
-    }
-    template <class D>
     HWY_INLINE void operator()(D d, const V<D>* a, V<D>* r) const {
-        const Q<D> q1 = AxisQuat(d, order.first, a[0]), q2 = AxisQuat(d, order.second, a[1]);
-        const Q<D> q3 = AxisQuat(d, order.third, a[2]);
-        StoreQ(order.frame == Frame::intrinsic ? Mul(Mul(q1, q2), q3) : Mul(Mul(q3, q2), q1), r);
+        using T = hn::TFromD<D>;
+        const auto half = hn::Set(d, T(0.5));
+        V<D> s[3], c[3];
+        for (unsigned k = 0; k < 3; ++k) {
+            const auto h = hn::Mul(a[k], half);
+            SinCos(d, h, s[k], c[k]);
+        }
+        // Intrinsic: q1 q2 q3; extrinsic: q3 q2 q1. Built from the left, one axis at a time.
+        const bool intrinsic = order.frame == Frame::intrinsic;
+        const unsigned i0 = intrinsic ? 0 : 2, i2 = intrinsic ? 2 : 0;
+        const Axis axes[3] = {order.first, order.second, order.third};
+        const auto zero = hn::Zero(d);
+        V<D> q[4] = {zero, zero, zero, c[i0]};  // x, y, z, w
+        q[static_cast<int>(axes[i0])] = s[i0];
+        TimesAxis(q, axes[1], c[1], s[1]);
+        TimesAxis(q, axes[i2], c[i2], s[i2]);
+        r[0] = q[0], r[1] = q[1], r[2] = q[2], r[3] = q[3];
+    }
+    // q ← q (c + s e_axis): w' = c w − s v_a, v' = c v + s w e_a + s v × e_a. The product with
+    // the zeros of the axis quaternion left out (they are exact in the full product too).
+    template <class VT>
+    static HWY_INLINE void TimesAxis(VT* q, Axis axis, VT c, VT s) {
+        const int a = static_cast<int>(axis), b = (a + 1) % 3, e = (a + 2) % 3;
+        const VT w = q[3], va = q[a], vb = q[b], ve = q[e];
+        q[3] = hn::NegMulAdd(s, va, hn::Mul(c, w));
+        q[a] = hn::MulAdd(s, w, hn::Mul(c, va));
+        // (v × e_a)_b = v_e, (v × e_a)_e = −v_b for (a, b, e) cyclic.
+        q[b] = hn::MulAdd(s, ve, hn::Mul(c, vb));
+        q[e] = hn::NegMulAdd(s, vb, hn::Mul(c, ve));
     }
 };
 
@@ -310,7 +317,10 @@ struct FromRotvec : OpBase {
     static constexpr Op id = Op::from_rotvec;
     template <class D>
     HWY_INLINE auto Valid(D d, const V<D>* a) const {
-        return InTrigRange(d, Norm3<D>(a[0], a[1], a[2]));
+        // |r| ≤ 4π: the rounding of |r| (≈ |r| ε) enters sin and cos unscaled, so longer vectors
+        // (rare: two turns and more) go through the scalar function, which takes |r| wider.
+        using T = hn::TFromD<D>;
+        return hn::Le(Norm3<D>(a[0], a[1], a[2]), hn::Set(d, T(4) * std::numbers::pi_v<T>));
     }
     template <class D>
     HWY_INLINE void operator()(D d, const V<D>* a, V<D>* r) const {
@@ -318,8 +328,11 @@ struct FromRotvec : OpBase {
         const auto half = hn::Set(d, T(0.5));
         const auto hx = hn::Mul(a[0], half), hy = hn::Mul(a[1], half), hz = hn::Mul(a[2], half);
         const auto theta = Norm3<D>(hx, hy, hz);
-        const auto k = Sinc(d, theta);
-        r[0] = hn::Mul(k, hx), r[1] = hn::Mul(k, hy), r[2] = hn::Mul(k, hz), r[3] = hn::Cos(d, theta);
+        V<D> sin_theta, cos_theta;
+        SinCos(d, theta, sin_theta, cos_theta);
+        const auto small = hn::Lt(theta, hn::Set(d, kSincSeries<T>));
+        const auto k = hn::IfThenElse(small, SincSeries(d, theta), hn::Div(sin_theta, theta));
+        r[0] = hn::Mul(k, hx), r[1] = hn::Mul(k, hy), r[2] = hn::Mul(k, hz), r[3] = cos_theta;
     }
 };
 
@@ -346,9 +359,9 @@ struct FromAxisAngle : OpBase {
     template <class D>
     HWY_INLINE void operator()(D d, const V<D>* a, V<D>* r) const {
         using T = hn::TFromD<D>;
-        const auto h = hn::Mul(a[3], hn::Set(d, T(0.5)));
-        const auto s = hn::Sin(d, h);
-        r[0] = hn::Mul(s, a[0]), r[1] = hn::Mul(s, a[1]), r[2] = hn::Mul(s, a[2]), r[3] = hn::Cos(d, h);
+        V<D> s, c;
+        SinCos(d, hn::Mul(a[3], hn::Set(d, T(0.5))), s, c);
+        r[0] = hn::Mul(s, a[0]), r[1] = hn::Mul(s, a[1]), r[2] = hn::Mul(s, a[2]), r[3] = c;
     }
 };
 
