@@ -13,6 +13,7 @@
 
 #include "batch/call.hpp"
 
+#include <algorithm>
 #include <atomic>
 #include <cstdint>
 #include <numbers>
@@ -144,49 +145,69 @@ void Drive(const Op& op, const detail::Call<T>& c) {
 
     // Non-temporal stores need every output aligned to the vector: possible when all outputs
     // sit at the same offset within a vector (as large allocations do), after a scalar head.
-    const std::size_t align = N * sizeof(T);
-    bool stream = n * ar.out * sizeof(T) >= kStreamBytes;
+    // Non-temporal stores need every output aligned to the vector, and go fast only when each
+    // fills whole 64-byte lines: a write-combining buffer left part-filled when the next output
+    // array's store arrives is flushed as a slow partial write (measured here: 4× slower for
+    // nine arrays of 32-byte stores). So when streaming, every output starts a line after a
+    // scalar head (possible when all sit at the same offset within a line, as large allocations
+    // do), and each pass writes `unroll` consecutive vectors, one whole line, per array.
+    constexpr std::size_t kLine = 64;
+    constexpr unsigned kMaxUnroll = 4;
+    const std::size_t vector_bytes = N * sizeof(T);
+    bool stream = n * ar.out * sizeof(T) >= kStreamBytes && vector_bytes <= kLine && kLine % vector_bytes == 0 &&
+                  kLine / vector_bytes <= kMaxUnroll;
     std::size_t i = 0;
     if (stream) {
-        const auto offset = [&](unsigned k) { return reinterpret_cast<std::uintptr_t>(c.out[k]) % align; };
+        const auto offset = [&](unsigned k) { return reinterpret_cast<std::uintptr_t>(c.out[k]) % kLine; };
         for (unsigned k = 0; k < ar.out; ++k)
             stream = stream && c.out[k] && offset(k) == offset(0) && offset(k) % sizeof(T) == 0;
         if (stream) {
-            i = ((align - offset(0)) % align) / sizeof(T);
+            i = std::min(n, ((kLine - offset(0)) % kLine) / sizeof(T));
             detail::run_scalar(Op::id, c, 0, i);
         }
     }
-    for (; i + N <= n; i += N) {
-        V<decltype(dc)> in[ar.in], out[ar.out];
-        for (unsigned k = 0; k < ar.in; ++k) {
-            if (c.broadcast >> k & 1u) {
-                in[k] = fixed[k];
-            } else if constexpr (std::is_same_v<C, T>) {
-                in[k] = hn::LoadU(dc, c.in[k] + i);
-            } else {
-                in[k] = hn::PromoteTo(dc, hn::LoadU(dt, c.in[k] + i));
+    const unsigned unroll = stream ? static_cast<unsigned>(kLine / vector_bytes) : 1;
+    for (; i + unroll * N <= n; i += unroll * N) {
+        V<decltype(dc)> out[kMaxUnroll][ar.out];
+        bool done[kMaxUnroll] = {};  // computed by the scalar reference instead
+        for (unsigned u = 0; u < unroll; ++u) {
+            const std::size_t at = i + u * N;
+            V<decltype(dc)> in[ar.in];
+            for (unsigned k = 0; k < ar.in; ++k) {
+                if (c.broadcast >> k & 1u) {
+                    in[k] = fixed[k];
+                } else if constexpr (std::is_same_v<C, T>) {
+                    in[k] = hn::LoadU(dc, c.in[k] + at);
+                } else {
+                    in[k] = hn::PromoteTo(dc, hn::LoadU(dt, c.in[k] + at));
+                }
             }
-        }
-        if constexpr (HasValid<Op, decltype(dc)>) {
-            if (!hn::AllTrue(dc, op.Valid(dc, in))) {
-                detail::run_scalar(Op::id, c, i, i + N);
-                continue;
+            if constexpr (HasValid<Op, decltype(dc)>) {
+                if (!hn::AllTrue(dc, op.Valid(dc, in))) {
+                    detail::run_scalar(Op::id, c, at, at + N);
+                    done[u] = true;
+                    continue;
+                }
             }
+            op(dc, in, out[u]);
         }
-        op(dc, in, out);
         for (unsigned k = 0; k < ar.out; ++k) {
             if (!c.out[k]) continue;
-            if constexpr (std::is_same_v<C, T>) {
-                if (stream)
-                    hn::Stream(out[k], dc, c.out[k] + i);
-                else
-                    hn::StoreU(out[k], dc, c.out[k] + i);
-            } else {
-                const auto narrow = op.Narrow(dt, hn::DemoteTo(dt, out[k]), k);
-                if (stream)
-                    hn::Stream(narrow, dt, c.out[k] + i);
-                else
-                    hn::StoreU(narrow, dt, c.out[k] + i);
+            for (unsigned u = 0; u < unroll; ++u) {
+                if (done[u]) continue;
+                T* p = c.out[k] + i + u * N;
+                if constexpr (std::is_same_v<C, T>) {
+                    if (stream)
+                        hn::Stream(out[u][k], dc, p);
+                    else
+                        hn::StoreU(out[u][k], dc, p);
+                } else {
+                    const auto narrow = op.Narrow(dt, hn::DemoteTo(dt, out[u][k]), k);
+                    if (stream)
+                        hn::Stream(narrow, dt, p);
+                    else
+                        hn::StoreU(narrow, dt, p);
+                }
             }
         }
     }

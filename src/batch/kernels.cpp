@@ -140,13 +140,23 @@ struct FromMatrix : OpBase {
         const auto d32 = hn::Sub(m[7], m[5]), d13 = hn::Sub(m[2], m[6]), d21 = hn::Sub(m[3], m[1]);
         const auto s12 = hn::Add(m[1], m[3]), s13 = hn::Add(m[2], m[6]), s23 = hn::Add(m[5], m[7]);
         const auto sq3 = [](V<D> p, V<D> q, V<D> s) { return hn::MulAdd(s, s, hn::MulAdd(q, q, hn::Mul(p, p))); };
-        const auto magnitude = [&](V<D> t, V<D> n) {
-            return hn::Mul(half, hn::Sqrt(hn::IfThenElse(hn::Gt(t, eta), hn::Add(one, t), hn::Div(n, hn::Sub(three, t)))));
+        const auto tw = hn::Add(hn::Add(r11, r22), r33), tx = hn::Sub(hn::Sub(r11, r22), r33);
+        const auto ty = hn::Sub(hn::Sub(r22, r11), r33), tz = hn::Sub(hn::Sub(r33, r11), r22);
+        const auto dw = hn::Gt(tw, eta), dx = hn::Gt(tx, eta), dy = hn::Gt(ty, eta), dz = hn::Gt(tz, eta);
+        // The four divisions n/(3 − t) by one reciprocal of their product (each denominator is 1
+        // where the diagonal form is taken, else in [3.5, 4], so the product stays in [1, 256]).
+        const auto den = [&](auto diagonal, V<D> t) { return hn::IfThenElse(diagonal, one, hn::Sub(three, t)); };
+        const auto Dw = den(dw, tw), Dx = den(dx, tx), Dy = den(dy, ty), Dz = den(dz, tz);
+        const auto Dwx = hn::Mul(Dw, Dx), Dyz = hn::Mul(Dy, Dz);
+        const auto R = hn::Div(one, hn::Mul(Dwx, Dyz));
+        const auto Rwx = hn::Mul(R, Dyz), Ryz = hn::Mul(R, Dwx);
+        const auto magnitude = [&](auto diagonal, V<D> t, V<D> n, V<D> inv) {
+            return hn::Mul(half, hn::Sqrt(hn::IfThenElse(diagonal, hn::Add(one, t), hn::Mul(n, inv))));
         };
-        auto w = magnitude(hn::Add(hn::Add(r11, r22), r33), sq3(d32, d13, d21));
-        auto x = magnitude(hn::Sub(hn::Sub(r11, r22), r33), sq3(d32, s12, s13));
-        auto y = magnitude(hn::Sub(hn::Sub(r22, r11), r33), sq3(d13, s12, s23));
-        auto z = magnitude(hn::Sub(hn::Sub(r33, r11), r22), sq3(d21, s13, s23));
+        auto w = magnitude(dw, tw, sq3(d32, d13, d21), hn::Mul(Rwx, Dx));
+        auto x = magnitude(dx, tx, sq3(d32, s12, s13), hn::Mul(Rwx, Dw));
+        auto y = magnitude(dy, ty, sq3(d13, s12, s23), hn::Mul(Ryz, Dz));
+        auto z = magnitude(dz, tz, sq3(d21, s13, s23), hn::Mul(Ryz, Dy));
         const auto pw = hn::And(hn::Ge(w, x), hn::And(hn::Ge(w, y), hn::Ge(w, z)));
         const auto px = hn::AndNot(pw, hn::And(hn::Ge(x, y), hn::Ge(x, z)));
         const auto py = hn::AndNot(hn::Or(pw, px), hn::Ge(y, z));
