@@ -73,10 +73,11 @@ set_target_properties(orient_gltf PROPERTIES VERSION ${PROJECT_VERSION} SOVERSIO
 # Batched SIMD kernels (Google Highway, dynamic dispatch): a library of their own; Highway stays
 # private to it (DESIGN.md §3: SIMD only in src/batch/, behind a plain span API).
 find_package(hwy REQUIRED)
-add_library(orient_batch src/batch/api.cpp src/batch/kernels.cpp)
+find_package(Threads REQUIRED)
+add_library(orient_batch src/batch/api.cpp src/batch/kernels.cpp src/batch/crowd.cpp src/batch/crowd_kernels.cpp)
 add_library(orient::batch ALIAS orient_batch)
 target_include_directories(orient_batch PRIVATE ${PROJECT_SOURCE_DIR}/src)  # for HWY_TARGET_INCLUDE
-target_link_libraries(orient_batch PUBLIC orient PRIVATE hwy::hwy $<BUILD_INTERFACE:orient_warnings>)
+target_link_libraries(orient_batch PUBLIC orient Threads::Threads PRIVATE hwy::hwy $<BUILD_INTERFACE:orient_warnings>)
 set_target_properties(orient_batch PROPERTIES VERSION ${PROJECT_VERSION} SOVERSION ${PROJECT_VERSION_MAJOR}
                                               POSITION_INDEPENDENT_CODE ON)
 

@@ -1,0 +1,86 @@
+#pragma once
+/// \file anim/crowd.hpp
+/// Animation at scale: many characters of one skeleton, sampled from clips and taken from
+/// local to model space together, in float, by the SIMD kernels of `orient::batch` (part of
+/// that library). Characters go in blocks of 16, structure of arrays across the characters of
+/// a block (one lane per character), so that each joint of 16 characters is one short run of
+/// vector arithmetic: the hierarchy is walked once per block, parents before children, with
+/// no dependency between lanes. Nothing allocates after construction; `threads > 1` splits
+/// the blocks between that many threads (the calling one and workers started once).
+
+#include <orient/anim/clip.hpp>
+#include <orient/anim/skeleton.hpp>
+#include <orient/result.hpp>
+
+#include <cstddef>
+#include <memory>
+#include <span>
+#include <vector>
+
+namespace orient::anim {
+
+/// A clip prepared for crowd playback: every joint's rotation and translation at uniform
+/// frames k/fps (k = 0 … ⌊duration·fps⌋, as `resample`), stored per joint and component
+/// across frames. Between frames, playback interpolates rotations by nlerp (hemisphere
+/// aligned) and translations linearly; times outside [0, duration] are clamped.
+class CrowdClip {
+public:
+    /// Errors: a clip for another skeleton (joint count), or an `fps` that is not positive
+    /// and finite or gives more than 10⁸ frames.
+    static Result<CrowdClip> create(const Skeleton<float>& skeleton, const Clip<float>& clip, double fps);
+
+    [[nodiscard]] std::size_t joints() const noexcept { return joints_; }
+    [[nodiscard]] std::size_t frames() const noexcept { return frames_; }
+    [[nodiscard]] float fps() const noexcept { return fps_; }
+    [[nodiscard]] float duration() const noexcept { return float(frames_ - 1) / fps_; }
+    /// Component `k` (0–3: rotation x, y, z, w; 4–6: translation x, y, z) of `joint` at `frame`.
+    [[nodiscard]] float key(std::size_t joint, unsigned k, std::size_t frame) const noexcept {
+        return keys_[(joint * 7 + k) * frames_ + frame];
+    }
+    [[nodiscard]] const float* data() const noexcept { return keys_.data(); }
+
+private:
+    CrowdClip() = default;
+    std::vector<float> keys_;
+    std::size_t joints_ = 0, frames_ = 0;
+    float fps_ = 1;
+};
+
+class Crowd {
+public:
+    static constexpr std::size_t kBlock = 16;
+
+    /// `characters` characters of `skeleton`, all in the rest pose; `threads` ≥ 1.
+    Crowd(const Skeleton<float>& skeleton, std::size_t characters, unsigned threads = 1);
+    ~Crowd();
+    Crowd(const Crowd&) = delete;
+    Crowd& operator=(const Crowd&) = delete;
+
+    /// Samples `clip` at `times[c]` for every character c (local poses), then local → model.
+    /// `times` has one entry per character; the clip must be for this skeleton.
+    void update(const CrowdClip& clip, std::span<const float> times) noexcept;
+    /// Only the sampling step (local poses).
+    void sample(const CrowdClip& clip, std::span<const float> times) noexcept;
+    /// Only local → model, from the current local poses.
+    void local_to_model() noexcept;
+
+    [[nodiscard]] std::size_t size() const noexcept { return characters_; }
+    [[nodiscard]] std::size_t joints() const noexcept { return parents_.size(); }
+    [[nodiscard]] Transform<float> local(std::size_t character, std::size_t joint) const noexcept;
+    [[nodiscard]] Transform<float> model(std::size_t character, std::size_t joint) const noexcept;
+
+private:
+    struct Pool;
+    void run(int mode, const CrowdClip* clip, std::span<const float> times) noexcept;
+    [[nodiscard]] Transform<float> read(const float* base, std::size_t character, std::size_t joint) const noexcept;
+
+    std::vector<int> parents_;
+    std::size_t characters_ = 0, blocks_ = 0;
+    std::vector<float> storage_;  // local then model poses, 64-byte aligned inside
+    float* local_ = nullptr;
+    float* model_ = nullptr;
+    std::vector<float> padded_times_;  // the last block's times, padded to kBlock
+    std::unique_ptr<Pool> pool_;
+};
+
+}  // namespace orient::anim
