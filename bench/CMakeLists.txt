@@ -6,3 +6,7 @@ find_package(glm REQUIRED)
 add_executable(orient_bench bench_fk.cpp bench_batch.cpp bench_crowd.cpp)
 target_link_libraries(orient_bench PRIVATE orient::orient orient::batch orient_warnings benchmark::benchmark
                                            Eigen3::Eigen glm::glm)
+
+# Fixed work for instruction counting under callgrind (scripts/instructions.py).
+add_executable(orient_instructions instructions.cpp)
+target_link_libraries(orient_instructions PRIVATE orient::orient orient::batch orient_warnings)

@@ -14,6 +14,7 @@
 #include "batch/call.hpp"
 
 #include <algorithm>
+#include <array>
 #include <atomic>
 #include <cstdint>
 #include <numbers>
@@ -85,17 +86,23 @@ HWY_INLINE void SinCos(D d, V<D> x, V<D>& sin_out, V<D>& cos_out) {
     r = hn::NegMulAdd(k, hn::Set(d, HalfPi<T>::mid), r);
     r = hn::NegMulAdd(k, hn::Set(d, HalfPi<T>::lo), r);
     const auto r2 = hn::Mul(r, r);
-    // Horner from the highest term: c[i] = ±1/n! for the odd (sin) and even (cos) powers.
-    constexpr int kTerms = sizeof(T) == 4 ? 6 : 10;  // sin: r, r³, …; cos: 1, r², …
+    // Horner from the highest term, with the coefficients ±1/n! of the odd (sin) and even (cos)
+    // powers from a table built at compile time.
+    constexpr std::size_t kTerms = sizeof(T) == 4 ? 6 : 10;  // sin: r, r³, …; cos: 1, r², …
+    static constexpr auto kCoefficients = [] {
+        std::array<std::array<T, 2>, kTerms> c{};
+        double factorial = 1;  // (2i)!
+        for (std::size_t i = 0; i < kTerms; ++i) {
+            if (i > 0) factorial *= double(2 * i - 1) * double(2 * i);
+            const double sign = i % 2 == 0 ? 1.0 : -1.0;
+            c[i] = {T(sign / (factorial * double(2 * i + 1))), T(sign / factorial)};
+        }
+        return c;
+    }();
     auto ps = hn::Zero(d), pc = hn::Zero(d);
-    for (int i = kTerms - 1; i >= 0; --i) {
-        // sin coefficient of r^(2i+1) and cos coefficient of r^(2i).
-        double fs = 1.0, fc = 1.0;
-        for (int j = 2; j <= 2 * i + 1; ++j) fs *= j;
-        for (int j = 2; j <= 2 * i; ++j) fc *= j;
-        const T sgn = (i % 2 == 0) ? T(1) : T(-1);
-        ps = hn::MulAdd(ps, r2, hn::Set(d, T(sgn / fs)));
-        pc = hn::MulAdd(pc, r2, hn::Set(d, T(sgn / fc)));
+    for (std::size_t i = kTerms; i-- > 0;) {
+        ps = hn::MulAdd(ps, r2, hn::Set(d, kCoefficients[i][0]));
+        pc = hn::MulAdd(pc, r2, hn::Set(d, kCoefficients[i][1]));
     }
     const auto sr = hn::Mul(ps, r), cr = pc;
     // k mod 4 in floating point (k is a whole number well inside the exact range).
