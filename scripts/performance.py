@@ -1,89 +1,184 @@
 #!/usr/bin/env python3
-"""Runs the benchmark binary (or reads its JSON) and writes docs/performance.md: elements per
-second for orient's batch kernels, orient's scalar path, Eigen and GLM on the same data, and
-the ratio of the batch kernel to the faster peer.
+"""Writes docs/performance.md from the JSON of build/release/bench/orient_bench (Google
+Benchmark), of scripts/bench_scipy.py and, optionally, of scripts/instructions.py: elements per
+second of every batch operation for orient batch (accurate and fast), orient scalar, Eigen,
+GLM and scipy, the ratios against the faster peer, the memory-bound runs against a
+non-temporal copy of the same bytes, the crowd benchmark, and the issue's targets with what
+was measured. Run through scripts/performance.sh, which also runs the benchmarks.
 
-    python3 scripts/performance.py [--bench build/release/bench/orient_bench] [--json FILE] [--out docs/performance.md]
+    python3 scripts/performance.py --json bench.json [--scipy scipy.json] [--instructions i.json] [--out docs/performance.md]
 """
 import argparse
 import json
 import platform
-import subprocess
 import sys
 from collections import defaultdict
 
+OPS = ["multiply", "rotate", "normalize", "quat_to_matrix", "matrix_to_quat", "euler_to_quat", "quat_to_euler",
+       "rotvec_to_quat", "quat_to_rotvec", "nlerp", "nlerp_shared_t", "slerp", "slerp_shared_t", "angular_distance"]
+PEERS = ("eigen", "glm", "scipy")
+CACHE, MEMORY = 1024, 4000000
+MARKER = "<!-- Written by hand from here on; scripts/performance.py keeps it. -->"
 
-def run(bench):
-    out = subprocess.run([bench, "--benchmark_filter=^(multiply|rotate|quat_to_matrix|normalize|nlerp)",
-                          "--benchmark_format=json", "--benchmark_min_time=0.3",
-                          "--benchmark_repetitions=3", "--benchmark_report_aggregates_only=true"],
-                         check=True, capture_output=True, text=True).stdout
-    return json.loads(out)
+# The issue's targets: batch float in cache against the faster peer (using the variant named).
+RATIO_TARGETS = [("quat_to_matrix", 4), ("matrix_to_quat", 5), ("euler_to_quat", 8), ("quat_to_euler", 20),
+                 ("multiply", 2), ("rotate", 2), ("slerp", 10), ("slerp_shared_t", 30)]
+MEMORY_TARGETS = ["multiply", "quat_to_matrix", "matrix_to_quat", "rotate", "nlerp_shared_t", "slerp_shared_t"]
+
+
+def load(path):
+    rates, crowd, labels = defaultdict(dict), {}, {}
+    doc = json.load(open(path))
+    for b in doc["benchmarks"]:
+        if b.get("aggregate_name") not in (None, "median"):
+            continue
+        name = b.get("run_name", b["name"])
+        parts = name.split("/")
+        if parts[0] == "crowd":
+            crowd[name.replace("/real_time", "")] = b
+            continue
+        if parts[0] == "fk" or len(parts) < 4:
+            continue
+        op, typ, impl, n = parts[:4]
+        rates[(op, typ, int(n))][impl] = b["items_per_second"]
+        if b.get("label"):
+            labels["target"] = b["label"]
+    return rates, crowd, labels, doc.get("context", {})
 
 
 def fmt(v):
+    if v is None:
+        return "—"
     if v >= 1e9:
         return f"{v / 1e9:.2f} G/s"
-    return f"{v / 1e6:.0f} M/s"
+    if v >= 1e7:
+        return f"{v / 1e6:.0f} M/s"
+    return f"{v / 1e6:.2f} M/s"
+
+
+def ratio(a, b, digits=1):
+    return f"{a / b:.{digits}f}×" if a and b else "—"
 
 
 def main():
     p = argparse.ArgumentParser()
-    p.add_argument("--bench", default="build/release/bench/orient_bench")
-    p.add_argument("--json")
+    p.add_argument("--json", required=True)
+    p.add_argument("--scipy")
+    p.add_argument("--instructions")
     p.add_argument("--out", default="docs/performance.md")
     a = p.parse_args()
-    doc = json.load(open(a.json)) if a.json else run(a.bench)
-    rates = defaultdict(dict)  # (op, type, n) -> impl -> items/s
-    target = "?"
-    for b in doc["benchmarks"]:
-        if b.get("aggregate_name") not in (None, "median"):
-            continue
-        name = b["run_name"] if "run_name" in b else b["name"]
-        op, typ, impl, n = name.split("/")[:4]
-        rates[(op, typ, int(n))][impl] = b["items_per_second"]
-        if impl == "orient_batch" and b.get("label"):
-            target = b["label"]
-    ctx = doc.get("context", {})
-    lines = [
-        "# Performance",
-        "",
-        "Written by `scripts/performance.py` from `build/release/bench/orient_bench` (Google Benchmark;",
-        "median of 3 repetitions), which runs orient's batch kernels, orient's scalar functions in a",
-        "loop, Eigen 3.4 and GLM on the same random unit quaternions in one binary. Elements per",
-        "second; N = 1024 stays in cache, N = 4·10⁶ streams from memory. The last column is the batch",
-        "kernel's speed over the faster of Eigen and GLM.",
-        "",
-        f"Machine: {ctx.get('num_cpus', '?')} CPUs at {ctx.get('mhz_per_cpu', '?')} MHz, {platform.machine()};",
-        f"batch target chosen at run time: {target}.",
-        "",
-        "| operation | type | N | orient batch | orient scalar | Eigen | GLM | batch / faster peer | scalar / faster peer |",
-        "|---|---|---|---|---|---|---|---|---|",
-    ]
+    rates, crowd, labels, ctx = load(a.json)
+    scipy_lib = "not run"
+    if a.scipy:
+        sdoc = json.load(open(a.scipy))
+        scipy_lib = sdoc.get("context", {}).get("library", "scipy")
+        for b in sdoc["benchmarks"]:
+            op, typ, impl, n = b["name"].split("/")
+            rates[(op, typ, int(n))][impl] = b["items_per_second"]
+
+    def peer(r):
+        vals = [(r[k], k) for k in PEERS if r.get(k)]
+        return max(vals) if vals else (None, None)
+
+    L = ["# Performance", "",
+         "Written by `bash scripts/performance.sh` (which installs what is missing, builds the release",
+         "preset and runs everything below; `--callgrind` adds the instruction counts). One Google",
+         "Benchmark binary, `build/release/bench/orient_bench`, runs orient's batch kernels, orient's",
+         "scalar functions in a loop, Eigen 3.4 and GLM on the same random unit quaternions (and the",
+         "matrices, Euler angles and rotation vectors made from them) in one run; `scripts/bench_scipy.py`",
+         f"runs scipy's `Rotation` ({scipy_lib}) on the same operations, in double. Medians of the",
+         "repetitions, elements per second; N = 1024 stays in cache, N = 4·10⁶ streams from memory.",
+         "",
+         f"Machine: {ctx.get('num_cpus', '?')} CPUs at {ctx.get('mhz_per_cpu', '?')} MHz, {platform.machine()}; "
+         f"batch target chosen at run time: {labels.get('target', '?')}. The machine is a shared virtual",
+         "machine: repeated runs differ by up to ±30 % (more for the memory-bound ones), so ratios near a",
+         "threshold are within noise.", "",
+         "Columns: *batch* is the default (accurate) variant — for float computed in double lanes and",
+         "rounded once, as the scalar functions do; *fast* computes float in float lanes (bounds in",
+         "`orient/batch.hpp`). The ratios are against the fastest of Eigen, GLM and scipy.", ""]
+    for typ in ("float", "double"):
+        L += [f"## {typ}", "",
+              "| operation | N | batch | fast | scalar | Eigen | GLM | scipy | batch / peer | fast / peer | scalar / peer | batch / copy |",
+              "|---|---|---|---|---|---|---|---|---|---|---|---|"]
+        for op in OPS:
+            for n in (CACHE, MEMORY):
+                r = rates.get((op, typ, n))
+                if not r:
+                    continue
+                best, _ = peer(r)
+                fast = r.get("orient_batch_fast") if typ == "float" else None
+                copy = r.get("nt_copy")
+                L.append(f"| {op} | {n:,} | {fmt(r.get('orient_batch'))} | {fmt(fast)} | {fmt(r.get('orient_scalar'))} | "
+                         f"{fmt(r.get('eigen'))} | {fmt(r.get('glm'))} | {fmt(r.get('scipy'))} | "
+                         f"{ratio(r.get('orient_batch'), best)} | {ratio(fast, best)} | {ratio(r.get('orient_scalar'), best, 2)} | "
+                         f"{ratio(max(r.get('orient_batch') or 0, fast or 0), copy, 2) if copy else '—'} |")
+        L.append("")
+
+    L += ["## The targets, as measured in this run", "",
+          "| target | measured | met |", "|---|---|---|"]
+    for op, want in RATIO_TARGETS:
+        r = rates.get((op, "float", CACHE), {})
+        best, who = peer(r)
+        got = max(r.get("orient_batch") or 0, r.get("orient_batch_fast") or 0)
+        if best:
+            L.append(f"| {op}, float, in cache: ≥ {want}× the faster peer | {got / best:.1f}× ({who}) | "
+                     f"{'yes' if got / best >= want else 'no'} |")
+    for op in MEMORY_TARGETS:
+        r = rates.get((op, "float", MEMORY), {})
+        got = max(r.get("orient_batch") or 0, r.get("orient_batch_fast") or 0)
+        if r.get("nt_copy"):
+            L.append(f"| {op}, float, N = 4·10⁶: ≥ 85 % of the copy | {100 * got / r['nt_copy']:.0f} % | "
+                     f"{'yes' if got >= 0.85 * r['nt_copy'] else 'no'} |")
+    for op in OPS:
+        f, d = rates.get((op, "float", CACHE), {}), rates.get((op, "double", CACHE), {})
+        if f.get("orient_batch_fast") and d.get("orient_batch"):
+            share = d["orient_batch"] / max(f["orient_batch_fast"], f.get("orient_batch", 0))
+            L.append(f"| {op}, double ≥ ½ float (in cache) | {share:.2f} | {'yes' if share >= 0.5 else 'no'} |")
+    slower = []
     for (op, typ, n), r in sorted(rates.items()):
-        peer = max(r.get("eigen", 0), r.get("glm", 0))
-        cells = [fmt(r[k]) if k in r else "—" for k in ("orient_batch", "orient_scalar", "eigen", "glm")]
-        ratio = f"{r['orient_batch'] / peer:.1f}×" if peer and "orient_batch" in r else "—"
-        sratio = f"{r['orient_scalar'] / peer:.2f}×" if peer and "orient_scalar" in r else "—"
-        lines.append(f"| {op} | {typ} | {n:,} | " + " | ".join(cells) + f" | {ratio} | {sratio} |")
-    lines += [
-        "",
-        "## The kernels",
-        "",
-        "`src/batch/kernels.cpp` is compiled once per SIMD target by Google Highway (`foreach_target`),",
-        "and each call dispatches once to the best target this CPU supports; whole vectors go through",
-        "the SIMD body with unaligned loads and stores, and the last n mod lanes elements through",
-        "orient's scalar functions, so any length and alignment works. The arithmetic is the scalar",
-        "functions' own (the same formulas, with fused multiply-adds where the target has them), which",
-        "keeps each kernel within a few ε of them — the bounds are in `orient/batch.hpp` and tested on",
-        "every target (`tests/batch/`).",
-        "",
-        "These are the first kernels of the batch API; the remaining conversions, slerp and the",
-        "animation kernels, and the memory-bound comparison against a non-temporal copy, are still to",
-        "come.",
-        "",
-    ]
-    open(a.out, "w").write("\n".join(lines))
+        best, who = peer({k: v for k, v in r.items() if k in ("eigen", "glm")})
+        if n == CACHE and best and r.get("orient_scalar") and r["orient_scalar"] < best:
+            slower.append(f"{op} {typ} ({r['orient_scalar'] / best:.2f}× {who})")
+    L.append(f"| scalar never slower than the faster of Eigen and GLM (in cache) | slower in {len(slower)} cases | "
+             f"{'yes' if not slower else 'no'} |")
+    if slower:
+        L += ["", "Scalar cases slower than a peer: " + "; ".join(slower) + "."]
+    L.append("")
+
+    if crowd:
+        L += ["## Animation at scale", "",
+              "1000 characters of a 31-joint skeleton, each at its own time in a clip of 61 keys per track",
+              "(`bench/bench_crowd.cpp`, float): the crowd kernels of `orient/anim/crowd.hpp` and, for",
+              "reference, orient's scalar `ClipSampler` + `local_to_model` per character.", "",
+              "| step | threads | joints/s | ns per joint per frame |", "|---|---|---|---|"]
+        for name, b in sorted(crowd.items()):
+            parts = name.split("/")
+            threads = parts[2] if len(parts) > 2 else "1"
+            L.append(f"| {parts[1]} | {threads} | {b['joints/s'] / 1e6:.0f} M | {b['ns/joint'] * 1e9:.2f} |")
+        L += ["", "Targets: sampling + local → model ≥ 115 M joints/s on one core (2× ozz-animation 0.16's",
+              "58 M measured on this machine) and ≥ 200 M on both.", ""]
+
+    if a.instructions:
+        ins = json.load(open(a.instructions))
+        L += ["## Instruction counts", "",
+              f"Instructions per element under callgrind (`bash scripts/performance.sh --callgrind`), "
+              f"{ins['elements']:,} elements per operation, setup subtracted, on the {ins.get('target', '?')} target",
+              "(valgrind does not run AVX-512). Repeatable to the instruction: a change in these is a change",
+              "in the code.", "", "| operation | float | double |", "|---|---|---|"]
+        names = sorted({k.split("/")[0] for k in ins["ops"]}, key=lambda s: (s.replace("_fast", ""), s))
+        for op in names:
+            L.append(f"| {op} | {ins['ops'].get(op + '/float', 0):.1f} | {ins['ops'].get(op + '/double', 0):.1f} |")
+        L.append("")
+
+    # The hand-written part (the kernels' design and limits) follows the marker and is kept.
+    kept = ""
+    try:
+        old = open(a.out).read()
+        if MARKER in old:
+            kept = old[old.index(MARKER):]
+    except FileNotFoundError:
+        pass
+    open(a.out, "w").write("\n".join(L) + "\n" + (kept or MARKER + "\n"))
     print(f"wrote {a.out}", file=sys.stderr)
 
 

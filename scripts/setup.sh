@@ -16,6 +16,9 @@ packages=(cmake make g++ libcli11-dev nlohmann-json3-dev libtinygltf-dev libgtes
 [ "$ORIENT_PRESET" = clang ] && packages+=(clang libclang-rt-14-dev)  # libFuzzer for the fuzz test
 # The tests also run the Khronos glTF-Validator, an npm package, under Node.js.
 [ "${ORIENT_WITH_NODE:-0}" = 1 ] && ! command -v npm >/dev/null && packages+=(nodejs npm)
+# Whatever else a script needs (scripts/performance.sh: scipy, valgrind).
+# shellcheck disable=SC2206
+[ -n "${ORIENT_EXTRA_PACKAGES:-}" ] && packages+=($ORIENT_EXTRA_PACKAGES)
 
 missing=()
 for p in "${packages[@]}"; do

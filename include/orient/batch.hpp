@@ -102,7 +102,9 @@ void multiply(ConstQuats<double> a, ConstQuats<double> b, Quats<double> out) noe
 void rotate(ConstQuats<float> q, ConstVecs<float> v, Vecs<float> out) noexcept;
 void rotate(ConstQuats<double> q, ConstVecs<double> v, Vecs<double> out) noexcept;
 
-/// The rotation matrix of q (scaled by 2/|q|², as `to_matrix`), per element.
+/// The rotation matrix of q (scaled by 2/|q|², as `to_matrix`), per element. The fast float
+/// variant assumes |q|² within 2·10⁻⁴ of 1 (any normalised float quaternion; it replaces the
+/// division by a first-order expansion whose error is 2(|q|² − 1)²).
 void to_matrix(ConstQuats<float> q, Mats<float> out, Accuracy accuracy = Accuracy::accurate) noexcept;
 void to_matrix(ConstQuats<double> q, Mats<double> out, Accuracy accuracy = Accuracy::accurate) noexcept;
 
@@ -154,6 +156,10 @@ void nlerp(ConstQuats<double> a, ConstQuats<double> b, double t, Quats<double> o
 
 /// `slerp(a, b, t)` (shortest path) per element, with one `t` per element or one shared `t`.
 /// Unit inputs; lanes with |t| > 6 000 (float) or 10⁸ (double) go through the scalar function.
+/// The bounds above hold for t in [−0.25, 1.25]; extrapolating further amplifies the inputs'
+/// own rounding (unit only to within ε): within 12 ε for t = 2.5 (tested). A shared t in
+/// [−1, 2] takes a path without per-element trigonometry (Chebyshev interpolants of the two
+/// weights as functions of cos ω, see docs/performance.md).
 void slerp(ConstQuats<float> a, ConstQuats<float> b, std::span<const float> t, Quats<float> out,
            Accuracy accuracy = Accuracy::accurate) noexcept;
 void slerp(ConstQuats<double> a, ConstQuats<double> b, std::span<const double> t, Quats<double> out,

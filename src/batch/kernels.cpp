@@ -13,6 +13,7 @@
 #include "batch/driver-inl.h"
 #include "numeric.hpp"
 
+#include <cmath>
 #include <cstdint>
 #include <limits>
 #include <numbers>
@@ -109,14 +110,19 @@ struct Rotate : OpBase {
     }
 };
 
+// The scale 2/|q|² (as the scalar to_matrix); the fast float variant takes 2(2 − |q|²) instead,
+// no division, which is 2/|q|² to within 2(|q|² − 1)²: below rounding for |q|² within 2·10⁻⁴
+// of 1, as any normalised float quaternion is.
 struct ToMatrix : OpBase {
     static constexpr Op id = Op::to_matrix;
+    bool near_unit = false;
     template <class D>
     HWY_INLINE void operator()(D d, const V<D>* a, V<D>* m) const {
         using T = hn::TFromD<D>;
-        const auto one = hn::Set(d, T(1));
+        const auto one = hn::Set(d, T(1)), two = hn::Set(d, T(2));
         const auto x = a[0], y = a[1], z = a[2], w = a[3];
-        const auto s = hn::Div(hn::Set(d, T(2)), hn::MulAdd(w, w, hn::MulAdd(z, z, hn::MulAdd(y, y, hn::Mul(x, x)))));
+        const auto n = hn::MulAdd(w, w, hn::MulAdd(z, z, hn::MulAdd(y, y, hn::Mul(x, x))));
+        const auto s = near_unit ? hn::Mul(two, hn::Sub(two, n)) : hn::Div(two, n);
         const auto x2 = hn::Mul(x, s), y2 = hn::Mul(y, s), z2 = hn::Mul(z, s);
         const auto xx = hn::Mul(x, x2), yy = hn::Mul(y, y2), zz = hn::Mul(z, z2);
         const auto xy = hn::Mul(x, y2), xz = hn::Mul(x, z2), yz = hn::Mul(y, z2);
@@ -435,6 +441,83 @@ struct Slerp : OpBase {
     }
 };
 
+// Slerp with one t shared by all elements, without trigonometry per element. After the
+// hemisphere flip, c = a·b = cos ω ∈ [0, 1], and the weights sin((1 − t)ω)/sin ω and
+// sin(tω)/sin ω are analytic functions of c whose only singularity is at c = −1 (ω = π). Their
+// Chebyshev interpolants on c ∈ [0, 1] therefore converge by a factor 3 + 2√2 per degree
+// (the Bernstein ellipse through −1): degree 10 is within 2·10⁻⁹ and degree 22 within the
+// rounding of double, for t ∈ [−1, 2] (measured). The coefficients are computed once per
+// call from the weights at the Chebyshev nodes; each element then costs two Clenshaw
+// recurrences in x = 2c − 1 — no division, square root or sine.
+template <class C>
+struct SlerpShared : OpBase {
+    static constexpr Op id = Op::slerp;
+    static constexpr std::size_t kDegree = sizeof(C) == 4 ? 10 : 22;
+    static constexpr std::size_t kNodes = kDegree + 1;
+    C wa[kNodes]{}, wb[kNodes]{};  // Chebyshev coefficients of the two weights, in the lanes' type
+
+    static bool applies(double t) { return t >= -1.0 && t <= 2.0; }
+    // The nodes' angles and the cosine basis, computed once.
+    struct Tables {
+        double omega[kNodes], sin_omega[kNodes], cos_omega[kNodes], basis[kNodes][kNodes];
+        Tables() {
+            constexpr double pi = std::numbers::pi;
+            for (std::size_t k = 0; k < kNodes; ++k) {
+                const double x = std::cos(pi * (double(k) + 0.5) / double(kNodes));
+                omega[k] = std::acos((x + 1.0) / 2.0);  // ω ∈ (0.05, π/2): no 0/0 below
+                sin_omega[k] = std::sin(omega[k]), cos_omega[k] = std::cos(omega[k]);
+                for (std::size_t j = 0; j < kNodes; ++j)
+                    basis[j][k] = std::cos(pi * double(j) * (double(k) + 0.5) / double(kNodes)) * (j == 0 ? 1.0 : 2.0) / double(kNodes);
+            }
+        }
+    };
+    explicit SlerpShared(double t) {
+        static const Tables tables;
+        // sin tω and cos tω at the nodes, a vector at a time (t ∈ [−1, 2], so |tω| ≤ π).
+        const hn::ScalableTag<double> dd;
+        const std::size_t N = hn::Lanes(dd);
+        double st[kNodes + 8], ct[kNodes + 8], om[kNodes + 8] = {};
+        for (std::size_t k = 0; k < kNodes; ++k) om[k] = t * tables.omega[k];
+        std::size_t k0 = 0;
+        for (; k0 + N <= kNodes; k0 += N) {
+            V<decltype(dd)> vs, vc;
+            SinCos(dd, hn::LoadU(dd, om + k0), vs, vc);
+            hn::StoreU(vs, dd, st + k0), hn::StoreU(vc, dd, ct + k0);
+        }
+        for (; k0 < kNodes; ++k0) st[k0] = std::sin(om[k0]), ct[k0] = std::cos(om[k0]);
+        double fa[kNodes], fb[kNodes];
+        for (std::size_t k = 0; k < kNodes; ++k) {
+            fb[k] = st[k] / tables.sin_omega[k];
+            fa[k] = ct[k] - tables.cos_omega[k] * fb[k];  // sin((1 − t)ω)/sin ω
+        }
+        for (std::size_t j = 0; j < kNodes; ++j) {
+            double sa = 0, sb = 0;
+            for (std::size_t k = 0; k < kNodes; ++k) sa += fa[k] * tables.basis[j][k], sb += fb[k] * tables.basis[j][k];
+            wa[j] = C(sa), wb[j] = C(sb);
+        }
+    }
+    template <class D>
+    HWY_INLINE void operator()(D d, const V<D>* in, V<D>* r) const {
+        using T = hn::TFromD<D>;
+        const auto one = hn::Set(d, T(1));
+        const Q<D> a = LoadQ<D>(in), b = Align(d, a, LoadQ<D>(in + 4));
+        const auto x = hn::Min(hn::Max(hn::MulSub(hn::Set(d, T(2)), Dot(a, b), one), hn::Set(d, T(-1))), one);
+        const auto x2 = hn::Add(x, x);
+        auto a1 = hn::Zero(d), a2 = hn::Zero(d), b1 = hn::Zero(d), b2 = hn::Zero(d);
+        for (std::size_t k = kDegree; k >= 1; --k) {
+            const auto na = hn::MulAdd(x2, a1, hn::Sub(hn::Set(d, wa[k]), a2));
+            const auto nb = hn::MulAdd(x2, b1, hn::Sub(hn::Set(d, wb[k]), b2));
+            a2 = a1, a1 = na, b2 = b1, b1 = nb;
+        }
+        const auto ka = hn::MulAdd(x, a1, hn::Sub(hn::Set(d, wa[0]), a2));
+        const auto kb = hn::MulAdd(x, b1, hn::Sub(hn::Set(d, wb[0]), b2));
+        const Q<D> q{hn::MulAdd(kb, b.x, hn::Mul(ka, a.x)), hn::MulAdd(kb, b.y, hn::Mul(ka, a.y)),
+                     hn::MulAdd(kb, b.z, hn::Mul(ka, a.z)), hn::MulAdd(kb, b.w, hn::Mul(ka, a.w))};
+        // One Newton step towards unit length, as the scalar slerp.
+        StoreQ(Scale(hn::Mul(hn::Set(d, T(0.5)), hn::Sub(hn::Set(d, T(3)), Dot(q, q))), q), r);
+    }
+};
+
 // 4 atan2(|a − b'|, |a + b'|), b' = ±b on a's side.
 struct AngularDistance : OpBase {
     static constexpr Op id = Op::angular_distance;
@@ -463,7 +546,7 @@ void RunAny(Op op, const detail::Call<T>& c) {
         case Op::conjugate: return Run(Conjugate{}, c);
         case Op::multiply: return Run(Multiply{}, c);
         case Op::rotate: return Run(Rotate{}, c);
-        case Op::to_matrix: return Run(ToMatrix{}, c);
+        case Op::to_matrix: return Run(ToMatrix{{}, sizeof(T) == 4 && !c.in_double}, c);
         case Op::from_matrix: return Run(FromMatrix{}, c);
         case Op::from_matrix_fast: return Run(FromMatrixFast{}, c);
         case Op::from_euler: return Run(FromEuler{{}, c.order}, c);
@@ -473,7 +556,15 @@ void RunAny(Op op, const detail::Call<T>& c) {
         case Op::from_axis_angle: return Run(FromAxisAngle{}, c);
         case Op::to_axis_angle: return Run(ToAxisAngle{}, c);
         case Op::nlerp: return Run(Nlerp{}, c);
-        case Op::slerp: return Run(Slerp{}, c);
+        case Op::slerp:
+            if ((c.broadcast >> 8 & 1u) && SlerpShared<float>::applies(double(c.in[8][0]))) {
+                const double t = double(c.in[8][0]);
+                if constexpr (sizeof(T) == 4) {
+                    if (!c.in_double) return Drive<float>(SlerpShared<float>(t), c);
+                }
+                return Drive<double>(SlerpShared<double>(t), c);
+            }
+            return Run(Slerp{}, c);
         case Op::angular_distance: return Run(AngularDistance{}, c);
     }
 }

@@ -190,10 +190,14 @@ void check(test::Random& rng, std::size_t n, batch::Accuracy acc, const std::str
         for (std::size_t i = 0; i < n; i += 5) q.set(i, normalize(q.quat(i) + T(1e-3) * q.quat(i, 4)), 4);
         batch::slerp(q.cq(), q.cq(4), t.cs(0), o.q(), acc);
         batch::slerp(q.cq(), q.cq(4), T(0.375), os.q(), acc);
+        Arrays<T> ox(4, n);  // a shared t outside [−1, 2]: the per-element formula
+        batch::slerp(q.cq(), q.cq(4), T(2.5), ox.q(), acc);
         batch::angular_distance(q.cq(), q.cq(4), dist.s(0), acc);
         for (std::size_t i = 0; i < n; ++i) {
             expect_quat_near(tag + " slerp", o.quat(i), slerp(q.quat(i), q.quat(i, 4), t(0, i)), conv, i);
             expect_quat_near(tag + " slerp shared t", os.quat(i), slerp(q.quat(i), q.quat(i, 4), T(0.375)), conv, i);
+            // Extrapolation amplifies the inputs' own rounding (unit only to within ε): one bound for all.
+            expect_quat_near(tag + " slerp shared t = 2.5", ox.quat(i), slerp(q.quat(i), q.quat(i, 4), T(2.5)), 12.0, i);
             expect_near(tag + " angular_distance", dist(0, i), angular_distance(q.quat(i), q.quat(i, 4)), distance_bound, i);
         }
         EXPECT_TRUE(o.guards_intact() && os.guards_intact() && dist.guards_intact());

@@ -1,0 +1,35 @@
+#!/usr/bin/env bash
+# The performance table: installs what is missing (as scripts/setup.sh, plus Debian's scipy and
+# valgrind), builds the release preset with the benchmarks, runs orient_bench (orient batch,
+# orient scalar, Eigen, GLM, non-temporal copy), scipy's Rotation on the same operations and,
+# with --callgrind, the instruction counts; writes docs/performance.md.
+#
+#     bash scripts/performance.sh [--callgrind] [--quick]
+#
+# --quick: shorter runs (for trying the pipeline; the committed table comes from a full run).
+set -euo pipefail
+callgrind=0 quick=0
+for arg in "$@"; do
+  case "$arg" in
+    --callgrind) callgrind=1 ;;
+    --quick) quick=1 ;;
+    *) echo "performance.sh: unknown option '$arg' (--callgrind, --quick)" >&2; exit 2 ;;
+  esac
+done
+extra_packages="python3 python3-scipy"
+[ "$callgrind" = 1 ] && extra_packages+=" valgrind"
+export ORIENT_EXTRA_PACKAGES="$extra_packages"
+source "$(dirname "${BASH_SOURCE[0]}")/setup.sh"
+cmake --build --preset "$ORIENT_PRESET" --target orient_bench orient_instructions
+py=/usr/bin/python3  # Debian's, which has the scipy installed above
+min_time=0.3 reps=3
+[ "$quick" = 1 ] && min_time=0.05 reps=1
+"$ORIENT_BUILD/bench/orient_bench" --benchmark_format=json --benchmark_min_time="$min_time" \
+  --benchmark_repetitions="$reps" --benchmark_report_aggregates_only=true >"$ORIENT_BUILD/bench.json"
+"$py" scripts/bench_scipy.py --out "$ORIENT_BUILD/scipy.json" --min-time "$min_time"
+extra=()
+if [ "$callgrind" = 1 ]; then
+  "$py" scripts/instructions.py --bin "$ORIENT_BUILD/bench/orient_instructions" --json "$ORIENT_BUILD/instructions.json"
+  extra=(--instructions "$ORIENT_BUILD/instructions.json")
+fi
+"$py" scripts/performance.py --json "$ORIENT_BUILD/bench.json" --scipy "$ORIENT_BUILD/scipy.json" "${extra[@]}" --out docs/performance.md
