@@ -53,9 +53,9 @@ AxisAngle<T> to_axis_angle(const Mat3<T>& m) noexcept {
 template <std::floating_point T>
 Quat<T> to_quat(const RotationVector<T>& r) noexcept {
     const Vec3<T> h = r.vector / T(2);
-    const auto theta = detail::wide_norm(h.x, h.y, h.z);  // see exp()
-    const T k = T(detail::sinc(theta));
-    return Quat<T>::from_wxyz(T(std::cos(theta)), k * h.x, k * h.y, k * h.z);
+    T c, k;
+    detail::cos_sinc<T>(detail::wide_norm(h.x, h.y, h.z), c, k);  // see exp()
+    return Quat<T>::from_wxyz(c, k * h.x, k * h.y, k * h.z);
 }
 
 template <std::floating_point T>

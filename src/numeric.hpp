@@ -99,6 +99,24 @@ T sinc(T x) noexcept {
     return std::sin(x) / x;
 }
 
+/// cos θ and sinc θ, rounded to T, of an angle θ known in the wider type. For float, computed
+/// in double. For double, sin and cos of θ rounded to double, corrected to first order by the
+/// rounding δ = θ − double(θ) (the second-order term δ²/2 is below ε²): as accurate as the
+/// long double functions, at the cost of the double ones (x87 sine and cosine are ~10× slower).
+template <std::floating_point T>
+void cos_sinc(Wider<T> theta, T& cos_out, T& sinc_out) noexcept {
+    if constexpr (sizeof(T) <= 4 || std::is_same_v<T, Wider<T>>) {
+        cos_out = T(std::cos(theta));
+        sinc_out = T(sinc(theta));
+    } else {
+        const T t = T(theta);
+        const T delta = T(theta - Wider<T>(t));
+        const T s = std::sin(t), c = std::cos(t);
+        cos_out = c - s * delta;
+        sinc_out = t < sinc_series_limit<T> ? sinc(t) : (s + delta * (c - s / t)) / t;
+    }
+}
+
 }  // namespace orient::detail
 
 /// Explicitly instantiates `MACRO(T)` for float, double and long double.

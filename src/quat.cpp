@@ -11,10 +11,11 @@ template <std::floating_point T>
 Quat<T> exp(const Quat<T>& q) noexcept {
     const Vec3<T> v = q.vec();
     // |v| in the wider type: its rounding error, times sin|v|, would otherwise dominate cos|v|.
-    const auto r = detail::wide_norm(v.x, v.y, v.z);
+    T c, sinc;
+    detail::cos_sinc<T>(detail::wide_norm(v.x, v.y, v.z), c, sinc);
     const T e = std::exp(q.w);
-    const T k = e * T(detail::sinc(r));
-    return Quat<T>::from_wxyz(e * T(std::cos(r)), k * v.x, k * v.y, k * v.z);
+    const T k = e * sinc;
+    return Quat<T>::from_wxyz(e * c, k * v.x, k * v.y, k * v.z);
 }
 
 template <std::floating_point T>
