@@ -195,6 +195,12 @@ enum class Path : unsigned char {
 void set_path(Path path) noexcept;
 [[nodiscard]] Path path() noexcept;
 
+/// How many elements of the last call on this thread a SIMD kernel handed to the scalar
+/// function because a lane of their vector was outside the kernel's range (the limits stated
+/// above: large angles, long rotation vectors, large t). The tail of a call (its last
+/// n mod lanes elements) is not counted. 0 for in-range data; a diagnostic, and tested.
+[[nodiscard]] std::size_t scalar_fallbacks() noexcept;
+
 /// The name of the SIMD target the next call will use ("AVX3", "AVX2", "SSE4", …, or
 /// "scalar" when forced).
 [[nodiscard]] const char* target_name() noexcept;

@@ -77,6 +77,7 @@ public:
     }
     void run(Op op) {
         ORIENT_ASSERT(nin_ == detail::arity(op).in && nout_ == detail::arity(op).out, "batch: internal arity mismatch");
+        detail::fallback_elements = 0;
         if (c_.n == 0) return;
         if (forced_scalar()) return detail::run_scalar(op, c_, 0, c_.n);
         detail::run_simd(op, c_);
@@ -114,6 +115,7 @@ std::span<T> mutable_span(std::span<const T> s) {
 void set_path(Path p) noexcept { current_path.store(p, std::memory_order_relaxed); }
 Path path() noexcept { return current_path.load(std::memory_order_relaxed); }
 const char* target_name() noexcept { return forced_scalar() ? "scalar" : detail::simd_target_name(); }
+std::size_t scalar_fallbacks() noexcept { return detail::fallback_elements; }
 
 #define ORIENT_BATCH_API(T)                                                                                         \
     void normalize(ConstQuats<T> q, Quats<T> o) noexcept { Builder<T>(o.size()).in(q).out(o).run(Op::normalize); }  \

@@ -44,6 +44,10 @@ struct Call {
     [[nodiscard]] T input(unsigned k, std::size_t i) const noexcept { return in[k][(broadcast >> k & 1u) ? 0 : i]; }
 };
 
+/// Elements of the current call that a kernel sent to the scalar reference because a lane of
+/// their vector was outside its range (batch::scalar_fallbacks()).
+inline thread_local std::size_t fallback_elements = 0;
+
 /// Inputs and outputs per element of each operation.
 struct Arity {
     unsigned in, out;

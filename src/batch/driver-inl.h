@@ -192,6 +192,7 @@ void Drive(const Op& op, const detail::Call<T>& c) {
             if constexpr (HasValid<Op, decltype(dc)>) {
                 if (!hn::AllTrue(dc, op.Valid(dc, in))) {
                     detail::run_scalar(Op::id, c, at, at + N);
+                    detail::fallback_elements += N;
                     done[u] = true;
                     continue;
                 }

@@ -282,3 +282,39 @@ TYPED_TEST(BatchConvert, NaNLanesGiveNaNAndLeaveTheOthersAlone) {
     }
     hwy::SetSupportedTargetsForTest(0);
 }
+
+TYPED_TEST(BatchConvert, InRangeDataStaysOnTheSimdPathOutOfRangeLanesFallBack) {
+    // A kernel that silently sent everything to the scalar path would pass every accuracy test;
+    // this one checks that it does not (a double sine computing its coefficients at run time
+    // once did exactly that, unnoticed until the instruction counts).
+    using T = TypeParam;
+    test::Random rng(504);
+    const std::size_t n = 200;
+    for (const std::int64_t target : hwy::SupportedAndGeneratedTargets()) {
+        hwy::SetSupportedTargetsForTest(target);
+        SCOPED_TRACE(batch::target_name());
+        for (const auto acc : {batch::Accuracy::accurate, batch::Accuracy::fast}) {
+            Arrays<T> q(8, n), e(3, n), o(4, n), t(1, n), r(3, n);
+            for (std::size_t i = 0; i < n; ++i) {
+                q.set(i, rng.unit_quat<T>()), q.set(i, rng.unit_quat<T>(), 4);
+                const auto ang = rng.euler<T>(euler_order::ZXZ).angles;
+                for (unsigned k = 0; k < 3; ++k) e(k, i) = ang[k], r(k, i) = T(rng.uniform(-3, 3));
+                t(0, i) = T(rng.uniform(-0.25, 1.25));
+            }
+            batch::to_quat(e.cv(), euler_order::ZXZ, o.q(), acc);
+            EXPECT_EQ(batch::scalar_fallbacks(), 0u);
+            batch::from_rotation_vector(r.cv(), o.q(), acc);
+            EXPECT_EQ(batch::scalar_fallbacks(), 0u);
+            batch::slerp(q.cq(), q.cq(4), t.cs(0), o.q(), acc);
+            EXPECT_EQ(batch::scalar_fallbacks(), 0u);
+            // One lane far outside the sine's range: its vector, and only that one, falls back.
+            e(0, 17) = T(1e9);
+            batch::to_quat(e.cv(), euler_order::ZXZ, o.q(), acc);
+            const std::size_t fell = batch::scalar_fallbacks();
+            EXPECT_GT(fell, 0u);
+            EXPECT_LE(fell, 16u);
+            EXPECT_EQ(o.quat(17), to_quat(EulerAngles<T>{{e(0, 17), e(1, 17), e(2, 17)}, euler_order::ZXZ}));
+        }
+    }
+    hwy::SetSupportedTargetsForTest(0);
+}
