@@ -77,36 +77,53 @@ Result<RotationTrack<T>> RotationTrack<T>::create_cubic_spline(std::span<const T
 }
 
 template <std::floating_point T>
-CurvePoint<T> RotationTrack<T>::evaluate(T t, std::size_t& cursor) const noexcept {
+typename RotationTrack<T>::Mapped RotationTrack<T>::map_time(T t) const noexcept {
+    const T t0 = times_.front(), t1 = times_.back(), len = t1 - t0;
+    Mapped m{t, T(1), false};
+    if (keys_.size() == 1 || len == T(0)) {
+        m.held = true;
+    } else if (t < t0 || t > t1) {
+        if (extrapolation_ == Extrapolation::clamp) {
+            m.t = t < t0 ? t0 : t1;
+            m.held = true;
+        } else if (extrapolation_ == Extrapolation::loop) {
+            T u = std::fmod(t - t0, len);
+            if (u < T(0)) u += len;
+            m.t = t0 + u;
+        } else {
+            T u = std::fmod(t - t0, T(2) * len);
+            if (u < T(0)) u += T(2) * len;
+            if (u > len) u = T(2) * len - u, m.sign = T(-1);
+            m.t = t0 + u;
+        }
+    }
+    return m;
+}
+
+template <std::floating_point T>
+Quat<T> RotationTrack<T>::sample(T time, std::size_t& cursor) const noexcept {
+    const bool plain = mode_ == Interpolation::step || mode_ == Interpolation::linear || mode_ == Interpolation::nlerp;
+    if (std::isnan(time) || !plain) return evaluate(time, cursor).rotation;
+    const Mapped m = map_time(time);
+    if (keys_.size() == 1) return keys_[0];
+    const auto [i, u] = detail::locate<detail::Compute<T>>(times_, m.t, cursor);
+    if (m.held || mode_ == Interpolation::step) return m.t >= times_[i + 1] ? keys_[i + 1] : keys_[i];
+    return mode_ == Interpolation::linear ? slerp(keys_[i], keys_[i + 1], T(u)) : nlerp(keys_[i], keys_[i + 1], T(u));
+}
+
+template <std::floating_point T>
+CurvePoint<T> RotationTrack<T>::evaluate(T time, std::size_t& cursor) const noexcept {
     using C = detail::Compute<T>;
     CurvePoint<T> p;
-    const T t0 = times_.front(), t1 = times_.back(), len = t1 - t0;
-    // Extrapolation: map t into [t0, t1]; `sign` is −1 on the backward half of ping-pong.
-    T sign = T(1);
-    bool held = false;
-    if (std::isnan(t)) {
+    if (std::isnan(time)) {
         const T nan = std::numeric_limits<T>::quiet_NaN();
         p.rotation = Quat<T>::from_wxyz(nan, nan, nan, nan);
         p.angular_velocity = p.angular_acceleration = {nan, nan, nan};
         return p;
     }
-    if (keys_.size() == 1 || len == T(0)) {
-        held = true;
-    } else if (t < t0 || t > t1) {
-        if (extrapolation_ == Extrapolation::clamp) {
-            t = t < t0 ? t0 : t1;
-            held = true;
-        } else if (extrapolation_ == Extrapolation::loop) {
-            T u = std::fmod(t - t0, len);
-            if (u < T(0)) u += len;
-            t = t0 + u;
-        } else {
-            T u = std::fmod(t - t0, T(2) * len);
-            if (u < T(0)) u += T(2) * len;
-            if (u > len) u = T(2) * len - u, sign = T(-1);
-            t = t0 + u;
-        }
-    }
+    const Mapped m = map_time(time);
+    const T t = m.t, sign = m.sign;
+    const bool held = m.held;
     switch (held ? Interpolation::step : mode_) {
         // The smooth modes find their segment themselves, through the same cursor.
         case Interpolation::squad: p = squad_->evaluate(t, cursor); break;
@@ -146,7 +163,7 @@ template <std::floating_point T>
 void RotationTrack<T>::sample(std::span<const T> times, std::span<Quat<T>> out) const noexcept {
     ORIENT_ASSERT(times.size() == out.size(), "RotationTrack::sample: one output per time");
     std::size_t cursor = 0;
-    for (std::size_t k = 0; k < times.size() && k < out.size(); ++k) out[k] = evaluate(times[k], cursor).rotation;
+    for (std::size_t k = 0; k < times.size() && k < out.size(); ++k) out[k] = sample(times[k], cursor);
 }
 
 template class RotationTrack<float>;

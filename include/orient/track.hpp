@@ -66,12 +66,26 @@ public:
         std::size_t cursor = 0;
         return evaluate(t, cursor);
     }
-    [[nodiscard]] Quat<T> sample(T t) const noexcept { return evaluate(t).rotation; }
+    /// The rotation alone at `t` (what playback needs): as `evaluate(t, cursor).rotation`, to
+    /// rounding, but step, slerp and nlerp tracks skip the derivatives (about 5× cheaper).
+    [[nodiscard]] Quat<T> sample(T t, std::size_t& cursor) const noexcept;
+    [[nodiscard]] Quat<T> sample(T t) const noexcept {
+        std::size_t cursor = 0;
+        return sample(t, cursor);
+    }
     /// Samples `times` into `out` (same length, precondition), with one cursor throughout.
     void sample(std::span<const T> times, std::span<Quat<T>> out) const noexcept;
 
 private:
     RotationTrack() = default;
+    // `t` mapped into the keys' span by the extrapolation rule: `sign` −1 on the backward half
+    // of ping-pong, `held` when a key is simply held (one key, zero length, clamped).
+    struct Mapped {
+        T t;
+        T sign;
+        bool held;
+    };
+    [[nodiscard]] Mapped map_time(T t) const noexcept;
     std::vector<T> times_;
     std::vector<Quat<T>> keys_;  // normalised, each in the hemisphere of the one before
     Interpolation mode_ = Interpolation::linear;

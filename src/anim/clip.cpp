@@ -148,7 +148,7 @@ void ClipSampler<T>::sample(T t, Pose<T>& out) noexcept {
     const T ct = c.clip_time(t);
     for (std::size_t j = 0; j < c.joint_count(); ++j) {
         const JointTracks<T>& jt = c.joint(j);
-        out.rotations[j] = jt.rotation ? jt.rotation->evaluate(ct, rotation_cursors_[j]).rotation : c.rest(j).rotation;
+        out.rotations[j] = jt.rotation ? jt.rotation->sample(ct, rotation_cursors_[j]) : c.rest(j).rotation;
         out.translations[j] = jt.translation ? jt.translation->evaluate(ct, translation_cursors_[j]) : c.rest(j).translation;
     }
     for (std::size_t k = 0; k < c.scalars().size(); ++k) out.scalars[k] = c.scalars()[k].track.evaluate(ct, scalar_cursors_[k]);

@@ -139,13 +139,18 @@ TYPED_TEST(TrackTest, CursorAndRandomAccessAgree) {
             const auto tr = *RotationTrack<T>::create(k.times, k.keys, mode, ex, k.vel);
             std::vector<Quat<T>> batch(forward.size());
             tr.sample(forward, batch);
-            std::size_t cursor = 0;
+            std::size_t cursor = 0, c1 = 0;
             for (std::size_t i = 0; i < forward.size(); ++i) {
-                EXPECT_EQ(tr.evaluate(forward[i], cursor).rotation, batch[i]);
+                // sample() skips the derivatives of evaluate(): the same rotation to rounding.
+                EXPECT_LE(test::quat_diff(tr.evaluate(forward[i], cursor).rotation, batch[i]), 4 * eps<T>) << int(mode);
+                EXPECT_EQ(tr.sample(forward[i], c1), batch[i]);
                 EXPECT_EQ(tr.sample(forward[i]), batch[i]);
             }
-            std::size_t c2 = 0;
-            for (T t : shuffled) EXPECT_EQ(tr.evaluate(t, c2).rotation, tr.sample(t));
+            std::size_t c2 = 0, c3 = 0;
+            for (T t : shuffled) {
+                EXPECT_EQ(tr.evaluate(t, c2).rotation, tr.evaluate(t).rotation);
+                EXPECT_EQ(tr.sample(t, c3), tr.sample(t));
+            }
         }
 }
 
