@@ -224,10 +224,8 @@ struct FromEuler : OpBase {
         using T = hn::TFromD<D>;
         const auto half = hn::Set(d, T(0.5));
         V<D> s[3], c[3];
-        for (unsigned k = 0; k < 3; ++k) {
-            const auto h = hn::Mul(a[k], half);
-            SinCos(d, h, s[k], c[k]);
-        }
+        // Angles in [−π, π] (the usual case) need no argument reduction.
+        for (unsigned k = 0; k < 3; ++k) SinCosAny(d, hn::Mul(a[k], half), s[k], c[k]);
         // Intrinsic: q1 q2 q3; extrinsic: q3 q2 q1. Built from the left, one axis at a time.
         const bool intrinsic = order.frame == Frame::intrinsic;
         const unsigned i0 = intrinsic ? 0 : 2, i2 = intrinsic ? 2 : 0;
@@ -345,7 +343,7 @@ struct FromRotvec : OpBase {
         const auto hx = hn::Mul(a[0], half), hy = hn::Mul(a[1], half), hz = hn::Mul(a[2], half);
         const auto theta = Norm3<D>(hx, hy, hz);
         V<D> sin_theta, cos_theta;
-        SinCos(d, theta, sin_theta, cos_theta);
+        SinCosAny(d, theta, sin_theta, cos_theta);
         const auto small = hn::Lt(theta, hn::Set(d, kSincSeries<T>));
         const auto k = hn::IfThenElse(small, SincSeries(d, theta), hn::Div(sin_theta, theta));
         r[0] = hn::Mul(k, hx), r[1] = hn::Mul(k, hy), r[2] = hn::Mul(k, hz), r[3] = cos_theta;
@@ -376,7 +374,7 @@ struct FromAxisAngle : OpBase {
     HWY_INLINE void operator()(D d, const V<D>* a, V<D>* r) const {
         using T = hn::TFromD<D>;
         V<D> s, c;
-        SinCos(d, hn::Mul(a[3], hn::Set(d, T(0.5))), s, c);
+        SinCosAny(d, hn::Mul(a[3], hn::Set(d, T(0.5))), s, c);
         r[0] = hn::Mul(s, a[0]), r[1] = hn::Mul(s, a[1]), r[2] = hn::Mul(s, a[2]), r[3] = c;
     }
 };
@@ -432,8 +430,11 @@ struct Slerp : OpBase {
         const auto inv = hn::Div(one, hn::Mul(hn::Set(d, T(2)), hn::Mul(h, g)));
         const auto inv_sinc = hn::Div(one, SincSeries(d, omega));
         const auto ua = hn::Mul(u, omega), tb = hn::Mul(t, omega);
-        const auto wa = hn::IfThenElse(small, hn::Mul(hn::Mul(u, SincSeries(d, ua)), inv_sinc), hn::Mul(hn::Sin(d, ua), inv));
-        const auto wb = hn::IfThenElse(small, hn::Mul(hn::Mul(t, SincSeries(d, tb)), inv_sinc), hn::Mul(hn::Sin(d, tb), inv));
+        V<D> sa, sb, unused;
+        SinCosAny(d, ua, sa, unused);
+        SinCosAny(d, tb, sb, unused);
+        const auto wa = hn::IfThenElse(small, hn::Mul(hn::Mul(u, SincSeries(d, ua)), inv_sinc), hn::Mul(sa, inv));
+        const auto wb = hn::IfThenElse(small, hn::Mul(hn::Mul(t, SincSeries(d, tb)), inv_sinc), hn::Mul(sb, inv));
         const Q<D> q{hn::MulAdd(wb, b.x, hn::Mul(wa, a.x)), hn::MulAdd(wb, b.y, hn::Mul(wa, a.y)),
                      hn::MulAdd(wb, b.z, hn::Mul(wa, a.z)), hn::MulAdd(wb, b.w, hn::Mul(wa, a.w))};
         const auto k = hn::Mul(half, hn::Sub(hn::Set(d, T(3)), Dot(q, q)));
