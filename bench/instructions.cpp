@@ -1,7 +1,7 @@
 // A repeatable figure for regressions: runs one batch operation (or the crowd update) a fixed
 // number of times on fixed data, so that `valgrind --tool=callgrind` counts the same
-// instructions on every run (timings vary; instruction counts do not). The operation "none"
-// only builds the data: scripts/instructions.py subtracts it.
+// instructions on every run (timings vary; instruction counts do not). scripts/instructions.py
+// counts only inside orient::batch; the operation "none" only builds the data.
 //
 //     orient_instructions OP [float|double]      OP: see the table below
 #include <orient/anim/crowd.hpp>

@@ -1,7 +1,8 @@
 #!/usr/bin/env python3
 """Instruction counts per element of the batch operations, by callgrind: each operation runs a
-fixed 200 × 1024 elements (bench/instructions.cpp) and the count of the "none" run (setup
-only) is subtracted. Valgrind does not emulate AVX-512, so the kernels run on the best target
+fixed 200 × 1024 elements (bench/instructions.cpp), and only instructions inside orient::batch
+functions are counted (--toggle-collect), which makes the count identical from run to run (the
+whole program's count is not: it varied by ~10 % here). Valgrind does not emulate AVX-512, so the kernels run on the best target
 it does emulate (AVX2 here); the figures are for catching regressions, not for speed.
 
     python3 scripts/instructions.py [--bin build/release/bench/orient_instructions] [--json FILE]
@@ -21,7 +22,8 @@ ELEMENTS = 200 * 1024
 
 def count(binary, op, typ):
     with tempfile.NamedTemporaryFile(suffix=".out") as f:
-        r = subprocess.run(["valgrind", "--tool=callgrind", f"--callgrind-out-file={f.name}", binary, op, typ],
+        r = subprocess.run(["valgrind", "--tool=callgrind", "--toggle-collect=orient::batch::*",
+                            f"--callgrind-out-file={f.name}", binary, op, typ],
                            capture_output=True, text=True)
         if r.returncode != 0:
             sys.exit(f"instructions: {op} {typ} failed:\n{r.stderr}")
@@ -39,10 +41,9 @@ def main():
     a = p.parse_args()
     out = {"elements": ELEMENTS, "ops": {}}
     for typ in ("float", "double"):
-        base, _ = count(a.bin, "none", typ)
         for op in OPS:
             n, target = count(a.bin, op, typ)
-            per = (n - base) / ELEMENTS
+            per = n / ELEMENTS
             out["ops"][f"{op}/{typ}"] = per
             out["target"] = target
             print(f"{op:22s} {typ:6s} {per:8.2f} instructions/element ({target})", file=sys.stderr)

@@ -162,9 +162,9 @@ def main():
         ins = json.load(open(a.instructions))
         L += ["## Instruction counts", "",
               f"Instructions per element under callgrind (`bash scripts/performance.sh --callgrind`), "
-              f"{ins['elements']:,} elements per operation, setup subtracted, on the {ins.get('target', '?')} target",
-              "(valgrind does not run AVX-512). Repeatable to the instruction: a change in these is a change",
-              "in the code.", "", "| operation | float | double |", "|---|---|---|"]
+              f"{ins['elements']:,} elements per operation, counting only inside `orient::batch`, on the",
+              f"{ins.get('target', '?')} target (valgrind does not run AVX-512). Identical from run to run: a change",
+              "in these is a change in the code.", "", "| operation | float | double |", "|---|---|---|"]
         names = sorted({k.split("/")[0] for k in ins["ops"]}, key=lambda s: (s.replace("_fast", ""), s))
         for op in names:
             L.append(f"| {op} | {ins['ops'].get(op + '/float', 0):.1f} | {ins['ops'].get(op + '/double', 0):.1f} |")
