@@ -80,9 +80,10 @@ struct ConstMats {
 /// matrix → quaternion (`fast` is Shepperd's method, as `to_quat_fast`).
 ///
 /// Bounds against the scalar function, in ε of T relative to max(1, |value|), tested on every
-/// target: accurate float, 1 ulp (it rounds the same double result); fast float and double,
-/// 6 ε for quaternion and matrix components, 8 ε for angles and rotation vectors. Measured
-/// (tests/batch/test_batch_convert.cpp prints them): ≤ 0.5 ε accurate float, ≤ 4 ε otherwise.
+/// target: accurate float, 1 ulp (it rounds the same double result; angular distance 3 ε,
+/// see there); fast float and double, 6 ε for quaternion and matrix components, 8 ε for
+/// angles and rotation vectors. Measured (tests/batch/test_batch_convert.cpp prints them):
+/// ≤ 0.5 ε accurate float (angular distance 1.9 ε), ≤ 4 ε otherwise.
 enum class Accuracy : unsigned char { accurate, fast };
 
 /// `q / |q|`, per element. Within 2 ε (components) of `normalize(q)`. Zero gives NaN, as there.
