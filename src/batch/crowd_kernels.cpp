@@ -9,6 +9,7 @@
 #include <hwy/highway.h>
 
 #include "batch/crowd_job.hpp"
+#include "batch/driver-inl.h"  // the quaternion arithmetic shared with the batch kernels
 
 #include <cstdint>
 
@@ -73,21 +74,12 @@ void CrowdRun(const detail::CrowdJob& job, std::size_t block_begin, std::size_t 
                 const float* pm = job.model + crowd_index(J, b, std::size_t(p), 0) + s;
                 VF m[7];
                 for (unsigned k = 0; k < 7; ++k) m[k] = hn::Load(d, pm + k * detail::kCrowdBlock);
-                const auto x1 = m[0], y1 = m[1], z1 = m[2], w1 = m[3], x2 = c[0], y2 = c[1], z2 = c[2], w2 = c[3];
+                namespace hb = orient::batch::HWY_NAMESPACE;
                 VF r[7];
-                r[3] = hn::NegMulAdd(z1, z2, hn::NegMulAdd(y1, y2, hn::NegMulAdd(x1, x2, hn::Mul(w1, w2))));
-                r[0] = hn::NegMulAdd(z1, y2, hn::MulAdd(y1, z2, hn::MulAdd(x1, w2, hn::Mul(w1, x2))));
-                r[1] = hn::MulAdd(z1, x2, hn::MulAdd(y1, w2, hn::NegMulAdd(x1, z2, hn::Mul(w1, y2))));
-                r[2] = hn::MulAdd(z1, w2, hn::NegMulAdd(y1, x2, hn::MulAdd(x1, y2, hn::Mul(w1, z2))));
-                // t = 2 u × v; v' = v + w t + u × t, for the parent's rotation (u, w) and v = t_local.
-                const auto two = hn::Set(d, 2.0f);
-                const auto vx = c[4], vy = c[5], vz = c[6];
-                const auto tx = hn::Mul(two, hn::MulSub(y1, vz, hn::Mul(z1, vy)));
-                const auto ty = hn::Mul(two, hn::MulSub(z1, vx, hn::Mul(x1, vz)));
-                const auto tz = hn::Mul(two, hn::MulSub(x1, vy, hn::Mul(y1, vx)));
-                r[4] = hn::Add(m[4], hn::Add(hn::MulAdd(w1, tx, vx), hn::MulSub(y1, tz, hn::Mul(z1, ty))));
-                r[5] = hn::Add(m[5], hn::Add(hn::MulAdd(w1, ty, vy), hn::MulSub(z1, tx, hn::Mul(x1, tz))));
-                r[6] = hn::Add(m[6], hn::Add(hn::MulAdd(w1, tz, vz), hn::MulSub(x1, ty, hn::Mul(y1, tx))));
+                const hb::Q<decltype(d)> q = hb::Mul<decltype(d)>({m[0], m[1], m[2], m[3]}, {c[0], c[1], c[2], c[3]});
+                r[0] = q.x, r[1] = q.y, r[2] = q.z, r[3] = q.w;
+                hb::RotateVector(d, m[0], m[1], m[2], m[3], c[4], c[5], c[6], r + 4);
+                for (unsigned k = 4; k < 7; ++k) r[k] = hn::Add(m[k], r[k]);
                 for (unsigned k = 0; k < 7; ++k) hn::Store(r[k], d, model + k * detail::kCrowdBlock);
             }
         }

@@ -12,6 +12,7 @@
 #include <hwy/highway.h>
 
 #include "batch/call.hpp"
+#include "numeric.hpp"
 
 #include <algorithm>
 #include <array>
@@ -26,6 +27,57 @@ namespace hn = hwy::HWY_NAMESPACE;
 
 template <class D>
 using V = hn::Vec<D>;
+
+/// Quaternions as four vectors (x, y, z, w), and the arithmetic the kernels share.
+template <class D>
+struct Q {
+    V<D> x, y, z, w;
+};
+template <class D>
+HWY_INLINE Q<D> LoadQ(const V<D>* a) {
+    return {a[0], a[1], a[2], a[3]};
+}
+template <class D>
+HWY_INLINE void StoreQ(const Q<D>& q, V<D>* r) {
+    r[0] = q.x, r[1] = q.y, r[2] = q.z, r[3] = q.w;
+}
+template <class D>
+HWY_INLINE V<D> Dot(const Q<D>& a, const Q<D>& b) {
+    return hn::MulAdd(a.w, b.w, hn::MulAdd(a.z, b.z, hn::MulAdd(a.y, b.y, hn::Mul(a.x, b.x))));
+}
+template <class D>
+HWY_INLINE Q<D> Scale(V<D> s, const Q<D>& q) {
+    return {hn::Mul(s, q.x), hn::Mul(s, q.y), hn::Mul(s, q.z), hn::Mul(s, q.w)};
+}
+// The Hamilton product: w = w1w2 − v1·v2, v = w1v2 + w2v1 + v1 × v2.
+template <class D>
+HWY_INLINE Q<D> Mul(const Q<D>& a, const Q<D>& b) {
+    return {hn::NegMulAdd(a.z, b.y, hn::MulAdd(a.y, b.z, hn::MulAdd(a.x, b.w, hn::Mul(a.w, b.x)))),
+            hn::MulAdd(a.z, b.x, hn::MulAdd(a.y, b.w, hn::NegMulAdd(a.x, b.z, hn::Mul(a.w, b.y)))),
+            hn::MulAdd(a.z, b.w, hn::NegMulAdd(a.y, b.x, hn::MulAdd(a.x, b.y, hn::Mul(a.w, b.z)))),
+            hn::NegMulAdd(a.z, b.z, hn::NegMulAdd(a.y, b.y, hn::NegMulAdd(a.x, b.x, hn::Mul(a.w, b.w))))};
+}
+template <class D>
+HWY_INLINE V<D> Norm4(V<D> x, V<D> y, V<D> z, V<D> w) {
+    return hn::Sqrt(hn::MulAdd(w, w, hn::MulAdd(z, z, hn::MulAdd(y, y, hn::Mul(x, x)))));
+}
+template <class D>
+HWY_INLINE V<D> Norm3(V<D> x, V<D> y, V<D> z) {
+    return hn::Sqrt(hn::MulAdd(z, z, hn::MulAdd(y, y, hn::Mul(x, x))));
+}
+
+// q v q* for unit q = (u, w): t = 2 u × v, v' = v + w t + u × t (as the scalar rotate).
+template <class D>
+HWY_INLINE void RotateVector(D d, V<D> ux, V<D> uy, V<D> uz, V<D> w, V<D> x, V<D> y, V<D> z, V<D>* r) {
+    using T = hn::TFromD<D>;
+    const auto two = hn::Set(d, T(2));
+    const auto tx = hn::Mul(two, hn::MulSub(uy, z, hn::Mul(uz, y)));
+    const auto ty = hn::Mul(two, hn::MulSub(uz, x, hn::Mul(ux, z)));
+    const auto tz = hn::Mul(two, hn::MulSub(ux, y, hn::Mul(uy, x)));
+    r[0] = hn::Add(hn::MulAdd(w, tx, x), hn::MulSub(uy, tz, hn::Mul(uz, ty)));
+    r[1] = hn::Add(hn::MulAdd(w, ty, y), hn::MulSub(uz, tx, hn::Mul(ux, tz)));
+    r[2] = hn::Add(hn::MulAdd(w, tz, z), hn::MulSub(ux, ty, hn::Mul(uy, tx)));
+}
 
 /// atan2(y, x) for y, x ≥ 0, in [0, π/2]: Highway's atan polynomial for [0, 1] (the core of its
 /// 3-ulp Atan) on the ratio min/max, so that the argument never exceeds 1 and one division
@@ -50,6 +102,23 @@ HWY_INLINE V<D> Atan2(D d, V<D> y, V<D> x) {
     const auto folded = hn::IfThenElse(x_negative, hn::Sub(hn::Set(d, std::numbers::pi_v<T>), r), r);
     return hn::CopySign(folded, y);
 }
+
+/// The Taylor coefficients ±1/n! of sin (odd powers: c[i][0] for x^(2i+1)) and cos (even
+/// powers: c[i][1] for x^(2i)), built at compile time; both sine/cosine kernels below use them.
+template <class T>
+struct TaylorSinCos {
+    static constexpr std::size_t kTerms = 12;
+    static constexpr std::array<std::array<T, 2>, kTerms> c = [] {
+        std::array<std::array<T, 2>, kTerms> r{};
+        double factorial = 1;  // (2i)!
+        for (std::size_t i = 0; i < kTerms; ++i) {
+            if (i > 0) factorial *= double(2 * i - 1) * double(2 * i);
+            const double sign = i % 2 == 0 ? 1.0 : -1.0;
+            r[i] = {T(sign / (factorial * double(2 * i + 1))), T(sign / factorial)};
+        }
+        return r;
+    }();
+};
 
 /// π/2 in three parts for Cody & Waite's reduction: hi and mid have 12 (float) or 26 (double)
 /// significant bits, so k·hi and k·mid are exact for |k| < 2¹² or 2²⁶ (no fused multiply-add
@@ -86,19 +155,9 @@ HWY_INLINE void SinCos(D d, V<D> x, V<D>& sin_out, V<D>& cos_out) {
     r = hn::NegMulAdd(k, hn::Set(d, HalfPi<T>::mid), r);
     r = hn::NegMulAdd(k, hn::Set(d, HalfPi<T>::lo), r);
     const auto r2 = hn::Mul(r, r);
-    // Horner from the highest term, with the coefficients ±1/n! of the odd (sin) and even (cos)
-    // powers from a table built at compile time.
+    // Horner from the highest term, with the Taylor coefficients of TaylorSinCos.
     constexpr std::size_t kTerms = sizeof(T) == 4 ? 6 : 10;  // sin: r, r³, …; cos: 1, r², …
-    static constexpr auto kCoefficients = [] {
-        std::array<std::array<T, 2>, kTerms> c{};
-        double factorial = 1;  // (2i)!
-        for (std::size_t i = 0; i < kTerms; ++i) {
-            if (i > 0) factorial *= double(2 * i - 1) * double(2 * i);
-            const double sign = i % 2 == 0 ? 1.0 : -1.0;
-            c[i] = {T(sign / (factorial * double(2 * i + 1))), T(sign / factorial)};
-        }
-        return c;
-    }();
+    const auto& kCoefficients = TaylorSinCos<T>::c;
     auto ps = hn::Zero(d), pc = hn::Zero(d);
     for (std::size_t i = kTerms; i-- > 0;) {
         ps = hn::MulAdd(ps, r2, hn::Set(d, kCoefficients[i][0]));
@@ -122,16 +181,7 @@ template <class D>
 HWY_INLINE void SinCosHalfTurn(D d, V<D> x, V<D>& sin_out, V<D>& cos_out) {
     using T = hn::TFromD<D>;
     constexpr std::size_t kSin = sizeof(T) == 4 ? 7 : 11, kCos = sizeof(T) == 4 ? 7 : 12;
-    static constexpr auto kCoefficients = [] {
-        std::array<std::array<T, 2>, 12> c{};
-        double factorial = 1;  // (2i)!
-        for (std::size_t i = 0; i < 12; ++i) {
-            if (i > 0) factorial *= double(2 * i - 1) * double(2 * i);
-            const double sign = i % 2 == 0 ? 1.0 : -1.0;
-            c[i] = {T(sign / (factorial * double(2 * i + 1))), T(sign / factorial)};
-        }
-        return c;
-    }();
+    const auto& kCoefficients = TaylorSinCos<T>::c;
     const auto x2 = hn::Mul(x, x);
     auto ps = hn::Set(d, kCoefficients[kSin - 1][0]), pc = hn::Set(d, kCoefficients[kCos - 1][1]);
     for (std::size_t i = kSin - 1; i-- > 0;) ps = hn::MulAdd(ps, x2, hn::Set(d, kCoefficients[i][0]));
@@ -150,11 +200,7 @@ HWY_INLINE void SinCosAny(D d, V<D> x, V<D>& sin_out, V<D>& cos_out) {
         SinCos(d, x, sin_out, cos_out);
 }
 
-/// Below this |x| sinc uses its series (as the scalar detail::sinc).
-template <class T>
-inline constexpr T kSincSeries = sizeof(T) <= 4 ? T(0.05) : T(1e-3);
-
-/// sin(x)/x by the series 1 − x²/6 + x⁴/120, for |x| < kSincSeries.
+/// sin(x)/x by the series 1 − x²/6 + x⁴/120, for |x| < orient::detail::sinc_series_limit.
 template <class D>
 HWY_INLINE V<D> SincSeries(D d, V<D> x) {
     using T = hn::TFromD<D>;

@@ -24,34 +24,6 @@ namespace {
 
 using detail::Op;
 
-template <class D>
-struct Q {
-    V<D> x, y, z, w;
-};
-template <class D>
-HWY_INLINE Q<D> LoadQ(const V<D>* a) {
-    return {a[0], a[1], a[2], a[3]};
-}
-template <class D>
-HWY_INLINE void StoreQ(const Q<D>& q, V<D>* r) {
-    r[0] = q.x, r[1] = q.y, r[2] = q.z, r[3] = q.w;
-}
-template <class D>
-HWY_INLINE V<D> Dot(const Q<D>& a, const Q<D>& b) {
-    return hn::MulAdd(a.w, b.w, hn::MulAdd(a.z, b.z, hn::MulAdd(a.y, b.y, hn::Mul(a.x, b.x))));
-}
-template <class D>
-HWY_INLINE Q<D> Scale(V<D> s, const Q<D>& q) {
-    return {hn::Mul(s, q.x), hn::Mul(s, q.y), hn::Mul(s, q.z), hn::Mul(s, q.w)};
-}
-// The Hamilton product: w = w1w2 − v1·v2, v = w1v2 + w2v1 + v1 × v2.
-template <class D>
-HWY_INLINE Q<D> Mul(const Q<D>& a, const Q<D>& b) {
-    return {hn::NegMulAdd(a.z, b.y, hn::MulAdd(a.y, b.z, hn::MulAdd(a.x, b.w, hn::Mul(a.w, b.x)))),
-            hn::MulAdd(a.z, b.x, hn::MulAdd(a.y, b.w, hn::NegMulAdd(a.x, b.z, hn::Mul(a.w, b.y)))),
-            hn::MulAdd(a.z, b.w, hn::NegMulAdd(a.y, b.x, hn::MulAdd(a.x, b.y, hn::Mul(a.w, b.z)))),
-            hn::NegMulAdd(a.z, b.z, hn::NegMulAdd(a.y, b.y, hn::NegMulAdd(a.x, b.x, hn::Mul(a.w, b.w))))};
-}
 // b, negated where a·b < 0: into a's hemisphere.
 template <class D>
 HWY_INLINE Q<D> Align(D d, const Q<D>& a, const Q<D>& b) {
@@ -59,15 +31,6 @@ HWY_INLINE Q<D> Align(D d, const Q<D>& a, const Q<D>& b) {
     const auto f = [&](V<D> v) { return hn::IfThenElse(flip, hn::Neg(v), v); };
     return {f(b.x), f(b.y), f(b.z), f(b.w)};
 }
-template <class D>
-HWY_INLINE V<D> Norm4(V<D> x, V<D> y, V<D> z, V<D> w) {
-    return hn::Sqrt(hn::MulAdd(w, w, hn::MulAdd(z, z, hn::MulAdd(y, y, hn::Mul(x, x)))));
-}
-template <class D>
-HWY_INLINE V<D> Norm3(V<D> x, V<D> y, V<D> z) {
-    return hn::Sqrt(hn::MulAdd(z, z, hn::MulAdd(y, y, hn::Mul(x, x))));
-}
-
 struct Normalize : OpBase {
     static constexpr Op id = Op::normalize;
     template <class D>
@@ -97,22 +60,10 @@ struct Rotate : OpBase {
     static constexpr Op id = Op::rotate;
     template <class D>
     HWY_INLINE void operator()(D d, const V<D>* a, V<D>* r) const {
-        using T = hn::TFromD<D>;
-        const auto two = hn::Set(d, T(2));
-        const auto ux = a[0], uy = a[1], uz = a[2], w = a[3], x = a[4], y = a[5], z = a[6];
-        // t = 2 u × v; v' = v + w t + u × t (as the scalar rotate).
-        const auto tx = hn::Mul(two, hn::MulSub(uy, z, hn::Mul(uz, y)));
-        const auto ty = hn::Mul(two, hn::MulSub(uz, x, hn::Mul(ux, z)));
-        const auto tz = hn::Mul(two, hn::MulSub(ux, y, hn::Mul(uy, x)));
-        r[0] = hn::Add(hn::MulAdd(w, tx, x), hn::MulSub(uy, tz, hn::Mul(uz, ty)));
-        r[1] = hn::Add(hn::MulAdd(w, ty, y), hn::MulSub(uz, tx, hn::Mul(ux, tz)));
-        r[2] = hn::Add(hn::MulAdd(w, tz, z), hn::MulSub(ux, ty, hn::Mul(uy, tx)));
+        RotateVector(d, a[0], a[1], a[2], a[3], a[4], a[5], a[6], r);
     }
 };
 
-// The scale 2/|q|² (as the scalar to_matrix); the fast float variant takes 2(2 − |q|²) instead,
-// no division, which is 2/|q|² to within 2(|q|² − 1)²: below rounding for |q|² within 2·10⁻⁴
-// of 1, as any normalised float quaternion is.
 struct ToMatrix : OpBase {
     static constexpr Op id = Op::to_matrix;
     bool near_unit = false;
@@ -166,9 +117,8 @@ struct FromMatrix : OpBase {
         const auto pw = hn::And(hn::Ge(w, x), hn::And(hn::Ge(w, y), hn::Ge(w, z)));
         const auto px = hn::AndNot(pw, hn::And(hn::Ge(x, y), hn::Ge(x, z)));
         const auto py = hn::AndNot(hn::Or(pw, px), hn::Ge(y, z));
-        const auto pz = hn::Not(hn::Or(hn::Or(pw, px), py));
         // The sign of each component: that of the term equal to 4·pivot·component, or + for
-        // the pivot itself.
+        // the pivot itself (z is the pivot where none of w, x, y is).
         const auto pick = [&](V<D> on_w, V<D> on_x, V<D> on_y, V<D> on_z) {
             return hn::IfThenElse(pw, on_w, hn::IfThenElse(px, on_x, hn::IfThenElse(py, on_y, on_z)));
         };
@@ -176,7 +126,6 @@ struct FromMatrix : OpBase {
         x = hn::CopySign(x, pick(d32, one, s12, s13));
         y = hn::CopySign(y, pick(d13, s12, one, s23));
         z = hn::CopySign(z, pick(d21, s13, s23, one));
-        (void)pz;
         const auto s = hn::CopySign(one, w);  // w ≥ 0 (−0 too, as std::signbit)
         r[0] = hn::Mul(s, x), r[1] = hn::Mul(s, y), r[2] = hn::Mul(s, z), r[3] = hn::Mul(s, w);
     }
@@ -344,7 +293,7 @@ struct FromRotvec : OpBase {
         const auto theta = Norm3<D>(hx, hy, hz);
         V<D> sin_theta, cos_theta;
         SinCosAny(d, theta, sin_theta, cos_theta);
-        const auto small = hn::Lt(theta, hn::Set(d, kSincSeries<T>));
+        const auto small = hn::Lt(theta, hn::Set(d, orient::detail::sinc_series_limit<T>));
         const auto k = hn::IfThenElse(small, SincSeries(d, theta), hn::Div(sin_theta, theta));
         r[0] = hn::Mul(k, hx), r[1] = hn::Mul(k, hy), r[2] = hn::Mul(k, hz), r[3] = cos_theta;
     }
@@ -426,7 +375,7 @@ struct Slerp : OpBase {
         const auto h = hn::Mul(half, Norm4<D>(hn::Sub(b.x, a.x), hn::Sub(b.y, a.y), hn::Sub(b.z, a.z), hn::Sub(b.w, a.w)));
         const auto g = hn::Mul(half, Norm4<D>(hn::Add(b.x, a.x), hn::Add(b.y, a.y), hn::Add(b.z, a.z), hn::Add(b.w, a.w)));
         const auto omega = hn::Mul(hn::Set(d, T(2)), Atan2Positive(d, h, g));
-        const auto small = hn::Lt(omega, hn::Set(d, kSincSeries<T>));
+        const auto small = hn::Lt(omega, hn::Set(d, orient::detail::sinc_series_limit<T>));
         const auto inv = hn::Div(one, hn::Mul(hn::Set(d, T(2)), hn::Mul(h, g)));
         const auto inv_sinc = hn::Div(one, SincSeries(d, omega));
         const auto ua = hn::Mul(u, omega), tb = hn::Mul(t, omega);
