@@ -22,10 +22,12 @@
 #include <emmintrin.h>
 #endif
 
+#include <cstdint>
 #include <cstring>
 #include <map>
 #include <memory>
 #include <random>
+#include <span>
 #include <vector>
 
 // GCC 12 reports a "potential null pointer dereference" inside std::vector<glm::qua>::resize
@@ -65,26 +67,46 @@ constexpr Bytes components(Op op) {
     return {0, 0};
 }
 
+// Where the structure-of-arrays component arrays live. `arena`: each 64-byte aligned, with a
+// gap of 7 cache lines between consecutive arrays, so that at N = 1024 no two arrays of one
+// operation share their offset modulo 4 KiB (the loads of a later vector would otherwise wait on
+// the stores of an earlier one, "4K aliasing", and 13 arrays would compete for the same 12-way
+// L1 sets) — the placement docs/performance.md recommends. `vectors`: one std::vector per array,
+// as malloc places them (16-byte aligned, offsets modulo 4 KiB a multiple of 16 apart).
+enum class Placement { arena, vectors };
+
 // The same inputs for everyone: unit quaternions a and b, vectors, matrices of a, Euler angles
-// of a, rotation vectors, t in [0, 1]. Built once per (type, N) and kept.
+// of a, rotation vectors, t in [0, 1]. Built once per (type, N, placement) and kept.
 template <class T>
 struct Data {
-    std::vector<T> a[4], b[4], v[3], m[9], e[3], r[3], t, out[9];
+    std::span<T> a[4], b[4], v[3], m[9], e[3], r[3], t, out[9];
     std::vector<Quat<T>> qa, qb, qo;
     std::vector<Vec3<T>> vv, ve, vr, vo;
     std::vector<Mat3<T>> mm, mo;
-    explicit Data(std::size_t n) {
+    std::vector<std::vector<T>> vectors;
+    std::unique_ptr<T[]> arena;
+    Data(std::size_t n, Placement placement) {
+        std::vector<std::span<T>*> arrays;
+        for (auto* group : {&a, &b}) for (auto& x : *group) arrays.push_back(&x);
+        for (auto& x : v) arrays.push_back(&x);
+        for (auto& x : m) arrays.push_back(&x);
+        for (auto& x : e) arrays.push_back(&x);
+        for (auto& x : r) arrays.push_back(&x);
+        arrays.push_back(&t);
+        for (auto& x : out) arrays.push_back(&x);
+        constexpr std::size_t line = 64 / sizeof(T), gap = 7 * line;
+        if (placement == Placement::arena) {
+            const std::size_t stride = (n + line - 1) / line * line + gap;
+            arena.reset(new T[stride * arrays.size() + line]);
+            T* base = arena.get() + (line - reinterpret_cast<std::uintptr_t>(arena.get()) % 64 / sizeof(T)) % line;
+            for (std::size_t k = 0; k < arrays.size(); ++k) *arrays[k] = std::span<T>(base + k * stride, n);
+        } else {
+            vectors.resize(arrays.size());
+            for (std::size_t k = 0; k < arrays.size(); ++k) vectors[k].resize(n), *arrays[k] = vectors[k];
+        }
         std::mt19937_64 g(11);
         std::normal_distribution<double> nd;
         std::uniform_real_distribution<double> ud(0, 1);
-        for (auto& x : a) x.resize(n);
-        for (auto& x : b) x.resize(n);
-        for (auto& x : v) x.resize(n);
-        for (auto& x : m) x.resize(n);
-        for (auto& x : e) x.resize(n);
-        for (auto& x : r) x.resize(n);
-        for (auto& x : out) x.resize(n);
-        t.resize(n);
         qa.resize(n), qb.resize(n), qo.resize(n), vv.resize(n), ve.resize(n), vr.resize(n), vo.resize(n), mm.resize(n), mo.resize(n);
         for (std::size_t i = 0; i < n; ++i) {
             const auto unit = [&] { return normalize(Quat<T>::from_xyzw(T(nd(g)), T(nd(g)), T(nd(g)), T(nd(g)))); };
@@ -104,10 +126,10 @@ struct Data {
             t[i] = T(ud(g));
         }
     }
-    static Data& get(std::size_t n) {
-        static std::map<std::size_t, std::unique_ptr<Data>> cache;
-        auto& p = cache[n];
-        if (!p) p = std::make_unique<Data>(n);
+    static Data& get(std::size_t n, Placement placement = Placement::arena) {
+        static std::map<std::pair<std::size_t, Placement>, std::unique_ptr<Data>> cache;
+        auto& p = cache[{n, placement}];
+        if (!p) p = std::make_unique<Data>(n, placement);
         return *p;
     }
     batch::ConstQuats<T> A() const { return {a[0], a[1], a[2], a[3]}; }
@@ -131,9 +153,9 @@ void finish(benchmark::State& s, std::size_t n) {
 }
 
 template <class T, Op op>
-void orient_batch(benchmark::State& s, batch::Accuracy acc) {
+void orient_batch(benchmark::State& s, batch::Accuracy acc, Placement placement = Placement::arena) {
     const auto n = static_cast<std::size_t>(s.range(0));
-    Data<T>& d = Data<T>::get(n);
+    Data<T>& d = Data<T>::get(n, placement);
     for (auto _ : s) {
         if constexpr (op == Op::multiply) batch::multiply(d.A(), d.B(), d.Oq());
         if constexpr (op == Op::rotate) batch::rotate(d.A(), batch::ConstVecs<T>{d.v[0], d.v[1], d.v[2]}, d.Ov());
@@ -148,7 +170,7 @@ void orient_batch(benchmark::State& s, batch::Accuracy acc) {
         if constexpr (op == Op::nlerp_shared_t) batch::nlerp(d.A(), d.B(), T(kSharedT), d.Oq());
         if constexpr (op == Op::slerp) batch::slerp(d.A(), d.B(), std::span<const T>(d.t), d.Oq(), acc);
         if constexpr (op == Op::slerp_shared_t) batch::slerp(d.A(), d.B(), T(kSharedT), d.Oq(), acc);
-        if constexpr (op == Op::angular_distance) batch::angular_distance(d.A(), d.B(), std::span<T>(d.out[0]), acc);
+        if constexpr (op == Op::angular_distance) batch::angular_distance(d.A(), d.B(), d.out[0], acc);
         benchmark::ClobberMemory();
     }
     finish(s, n);
@@ -159,6 +181,9 @@ template <class T, Op op>
 void orient_batch_accurate(benchmark::State& s) { orient_batch<T, op>(s, batch::Accuracy::accurate); }
 template <class T, Op op>
 void orient_batch_fast(benchmark::State& s) { orient_batch<T, op>(s, batch::Accuracy::fast); }
+// The fast variant again, on arrays placed by std::vector (what placement costs).
+template <class T, Op op>
+void orient_batch_fast_vectors(benchmark::State& s) { orient_batch<T, op>(s, batch::Accuracy::fast, Placement::vectors); }
 
 template <class T, Op op>
 void orient_scalar(benchmark::State& s) {
@@ -201,7 +226,7 @@ struct EigenData {
     explicit EigenData(const Data<T>& d) {
         const std::size_t n = d.qa.size();
         a.resize(n), b.resize(n), o.resize(n), v.resize(n), e.resize(n), r.resize(n), vo.resize(n), m.resize(n), mo.resize(n);
-        t = d.t, s.resize(n);
+        t.assign(d.t.begin(), d.t.end()), s.resize(n);
         for (std::size_t i = 0; i < n; ++i) {
             a[i] = Q(d.qa[i].w, d.qa[i].x, d.qa[i].y, d.qa[i].z), b[i] = Q(d.qb[i].w, d.qb[i].x, d.qb[i].y, d.qb[i].z);
             v[i] = V(d.vv[i].x, d.vv[i].y, d.vv[i].z), e[i] = V(d.ve[i].x, d.ve[i].y, d.ve[i].z);
@@ -269,7 +294,7 @@ struct GlmData {
     explicit GlmData(const Data<T>& d) {
         const std::size_t n = d.qa.size();
         a.resize(n), b.resize(n), o.resize(n), v.resize(n), e.resize(n), r.resize(n), vo.resize(n), m.resize(n), mo.resize(n);
-        t = d.t, s.resize(n);
+        t.assign(d.t.begin(), d.t.end()), s.resize(n);
         for (std::size_t i = 0; i < n; ++i) {
             a[i] = Q(d.qa[i].w, d.qa[i].x, d.qa[i].y, d.qa[i].z), b[i] = Q(d.qb[i].w, d.qb[i].x, d.qb[i].y, d.qb[i].z);
             v[i] = V(d.vv[i].x, d.vv[i].y, d.vv[i].z);
@@ -361,7 +386,8 @@ void nt_copy(benchmark::State& s) {
 #define ORIENT_BENCH(OP)                                                                                              \
     ORIENT_BENCH_TYPE(float, OP)                                                                                      \
     ORIENT_BENCH_TYPE(double, OP)                                                                                     \
-    BENCHMARK(orient_batch_fast<float, Op::OP>)->Name(#OP "/float/orient_batch_fast")->Arg(1024)->Arg(4000000);
+    BENCHMARK(orient_batch_fast<float, Op::OP>)->Name(#OP "/float/orient_batch_fast")->Arg(1024)->Arg(4000000); \
+    BENCHMARK(orient_batch_fast_vectors<float, Op::OP>)->Name(#OP "/float/orient_batch_fast_vectors")->Arg(1024);
 
 ORIENT_BENCH(multiply)
 ORIENT_BENCH(rotate)

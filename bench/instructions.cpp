@@ -72,6 +72,7 @@ int run(const std::string& op) {
         {"slerp", [&] { batch::slerp(A, B, std::span<const T>(t), O); }},
         {"slerp_fast", [&] { batch::slerp(A, B, std::span<const T>(t), O, fast); }},
         {"slerp_shared_t", [&] { batch::slerp(A, B, T(0.3), O); }},
+        {"slerp_shared_t_fast", [&] { batch::slerp(A, B, T(0.3), O, fast); }},
         {"angular_distance", [&] { batch::angular_distance(A, B, std::span<T>(out[0])); }},
     };
     const auto it = ops.find(op);

@@ -114,6 +114,21 @@ def main():
                          f"{ratio(max(r.get('orient_batch') or 0, fast or 0), copy, 2) if copy else '—'} |")
         L.append("")
 
+    L += ["## Where the arrays live", "",
+          "The batch columns above use component arrays each aligned to 64 bytes with a gap of 7 cache",
+          "lines between consecutive arrays (`Placement::arena` in `bench/bench_batch.cpp`). Separate",
+          "`std::vector`s of 1024 floats are placed by malloc 16 bytes past a line and 4 KiB + 16 bytes",
+          "apart: every 64-byte vector access then straddles two lines, the arrays of one call share their",
+          "offset modulo 4 KiB (so a load can wait on an earlier store to a different address, and 13",
+          "arrays compete for the same 12-way L1 sets). The fast variant in both placements:", "",
+          "| operation | arena | std::vector | ratio |", "|---|---|---|---|"]
+    for op in OPS:
+        r = rates.get((op, "float", CACHE), {})
+        if r.get("orient_batch_fast") and r.get("orient_batch_fast_vectors"):
+            L.append(f"| {op} | {fmt(r['orient_batch_fast'])} | {fmt(r['orient_batch_fast_vectors'])} | "
+                     f"{ratio(r['orient_batch_fast'], r['orient_batch_fast_vectors'], 2)} |")
+    L.append("")
+
     L += ["## The targets, as measured in this run", "",
           "| target | measured | met |", "|---|---|---|"]
     for op, want in RATIO_TARGETS:

@@ -158,9 +158,9 @@ void nlerp(ConstQuats<double> a, ConstQuats<double> b, double t, Quats<double> o
 /// `slerp(a, b, t)` (shortest path) per element, with one `t` per element or one shared `t`.
 /// Unit inputs; lanes with |t| > 6 000 (float) or 10⁸ (double) go through the scalar function.
 /// The bounds above hold for t in [−0.25, 1.25]; extrapolating further amplifies the inputs'
-/// own rounding (unit only to within ε): within 12 ε for t = 2.5 (tested). A shared t in
-/// [−1, 2] takes a path without per-element trigonometry (Chebyshev interpolants of the two
-/// weights as functions of cos ω, see docs/performance.md).
+/// own rounding (unit only to within ε): within 12 ε for t in [−1, 2.5] (tested). A shared t
+/// in [−1, 2] (float) or [0, 1] (double) takes a path without per-element trigonometry
+/// (polynomial interpolants of the two weights as functions of cos ω, see docs/performance.md).
 void slerp(ConstQuats<float> a, ConstQuats<float> b, std::span<const float> t, Quats<float> out,
            Accuracy accuracy = Accuracy::accurate) noexcept;
 void slerp(ConstQuats<double> a, ConstQuats<double> b, std::span<const double> t, Quats<double> out,

@@ -216,61 +216,35 @@ inline constexpr std::size_t kStreamBytes = std::size_t(8) << 20;
 template <class Op, class D>
 concept HasValid = requires(const Op& op, D d, const V<D>* in) { op.Valid(d, in); };
 
-/// Runs `op` over the call: whole vectors through `op` in the compute type C (T itself, or
-/// double for float when the call asks for it), the rest through the scalar reference. Inputs
-/// marked `broadcast` are one value for all. An op may say that some lanes of a vector are
-/// outside its range (`Valid`): that vector goes through the scalar reference instead.
-template <class C, class T, class Op>
-void Drive(const Op& op, const detail::Call<T>& c) {
+/// Drive's loop over whole passes of kUnroll vectors from element i; returns where it stopped.
+/// Compile-time choices, so that the loop has no per-component branch and its vectors stay in
+/// registers: kShared, the last input is one value for every element (the t of nlerp/slerp);
+/// kStores, how many outputs are written (the last of to_euler is optional); kStream,
+/// non-temporal stores.
+template <class C, unsigned kUnroll, bool kStream, bool kShared, unsigned kStores, class T, class Op>
+HWY_INLINE std::size_t Pass(const Op& shared_op, const detail::Call<T>& c, std::size_t i) {
+    // A local copy: the compiler then knows that the output stores cannot change the op's
+    // parameters (polynomial coefficients, say), and keeps them out of the loop.
+    const Op op = shared_op;
     const hn::ScalableTag<C> dc;
     const hn::Rebind<T, decltype(dc)> dt;  // the same lanes, in the storage type
-    const std::size_t N = hn::Lanes(dc);
+    const std::size_t N = hn::Lanes(dc), n = c.n;
     constexpr detail::Arity ar = detail::arity(Op::id);
-    const std::size_t n = c.n;
-
-    V<decltype(dc)> fixed[ar.in];
-    for (unsigned k = 0; k < ar.in; ++k)
-        if (c.broadcast >> k & 1u) fixed[k] = hn::Set(dc, C(c.in[k][0]));
-
-    // Non-temporal stores need every output aligned to the vector: possible when all outputs
-    // sit at the same offset within a vector (as large allocations do), after a scalar head.
-    // Non-temporal stores need every output aligned to the vector, and go fast only when each
-    // fills whole 64-byte lines: a write-combining buffer left part-filled when the next output
-    // array's store arrives is flushed as a slow partial write (measured here: 4× slower for
-    // nine arrays of 32-byte stores). So when streaming, every output starts a line after a
-    // scalar head (possible when all sit at the same offset within a line, as large allocations
-    // do), and each pass writes `unroll` consecutive vectors, one whole line, per array.
-    constexpr std::size_t kLine = 64;
-    constexpr unsigned kMaxUnroll = 4;
-    const std::size_t vector_bytes = N * sizeof(T);
-    bool stream = n * ar.out * sizeof(T) >= kStreamBytes && vector_bytes <= kLine && kLine % vector_bytes == 0 &&
-                  kLine / vector_bytes <= kMaxUnroll;
-    std::size_t i = 0;
-    if (stream) {
-        const auto offset = [&](unsigned k) { return reinterpret_cast<std::uintptr_t>(c.out[k]) % kLine; };
-        for (unsigned k = 0; k < ar.out; ++k)
-            stream = stream && c.out[k] && offset(k) == offset(0) && offset(k) % sizeof(T) == 0;
-        if (stream) {
-            i = std::min(n, ((kLine - offset(0)) % kLine) / sizeof(T));
-            detail::run_scalar(Op::id, c, 0, i);
-        }
-    }
-    const unsigned unroll = stream ? static_cast<unsigned>(kLine / vector_bytes) : 1;
-    for (; i + unroll * N <= n; i += unroll * N) {
-        V<decltype(dc)> out[kMaxUnroll][ar.out];
-        bool done[kMaxUnroll] = {};  // computed by the scalar reference instead
-        for (unsigned u = 0; u < unroll; ++u) {
+    const auto load = [&](unsigned k, std::size_t at) {
+        if constexpr (std::is_same_v<C, T>)
+            return hn::LoadU(dc, c.in[k] + at);
+        else
+            return hn::PromoteTo(dc, hn::LoadU(dt, c.in[k] + at));
+    };
+    V<decltype(dc)> shared = hn::Zero(dc);
+    if constexpr (kShared) shared = hn::Set(dc, C(c.in[ar.in - 1][0]));
+    for (; i + kUnroll * N <= n; i += kUnroll * N) {
+        V<decltype(dc)> out[kUnroll][ar.out];
+        bool done[kUnroll] = {};  // computed by the scalar reference instead
+        for (unsigned u = 0; u < kUnroll; ++u) {
             const std::size_t at = i + u * N;
             V<decltype(dc)> in[ar.in];
-            for (unsigned k = 0; k < ar.in; ++k) {
-                if (c.broadcast >> k & 1u) {
-                    in[k] = fixed[k];
-                } else if constexpr (std::is_same_v<C, T>) {
-                    in[k] = hn::LoadU(dc, c.in[k] + at);
-                } else {
-                    in[k] = hn::PromoteTo(dc, hn::LoadU(dt, c.in[k] + at));
-                }
-            }
+            for (unsigned k = 0; k < ar.in; ++k) in[k] = kShared && k == ar.in - 1 ? shared : load(k, at);
             if constexpr (HasValid<Op, decltype(dc)>) {
                 if (!hn::AllTrue(dc, op.Valid(dc, in))) {
                     detail::run_scalar(Op::id, c, at, at + N);
@@ -281,25 +255,73 @@ void Drive(const Op& op, const detail::Call<T>& c) {
             }
             op(dc, in, out[u]);
         }
-        for (unsigned k = 0; k < ar.out; ++k) {
-            if (!c.out[k]) continue;
-            for (unsigned u = 0; u < unroll; ++u) {
+        for (unsigned k = 0; k < kStores; ++k) {
+            for (unsigned u = 0; u < kUnroll; ++u) {
                 if (done[u]) continue;
                 T* p = c.out[k] + i + u * N;
                 if constexpr (std::is_same_v<C, T>) {
-                    if (stream)
+                    if constexpr (kStream)
                         hn::Stream(out[u][k], dc, p);
                     else
                         hn::StoreU(out[u][k], dc, p);
                 } else {
                     const auto narrow = op.Narrow(dt, hn::DemoteTo(dt, out[u][k]), k);
-                    if (stream)
+                    if constexpr (kStream)
                         hn::Stream(narrow, dt, p);
                     else
                         hn::StoreU(narrow, dt, p);
                 }
             }
         }
+    }
+    return i;
+}
+
+/// Runs `op` over the call: whole vectors through `op` in the compute type C (T itself, or
+/// double for float when the call asks for it), the rest through the scalar reference. Inputs
+/// marked `broadcast` are one value for all (only the last input, the t of nlerp and slerp,
+/// can be: src/batch/api.cpp). An op may say that some lanes of a vector are outside its range
+/// (`Valid`): that vector goes through the scalar reference instead.
+template <class C, class T, class Op>
+void Drive(const Op& op, const detail::Call<T>& c) {
+    constexpr std::size_t kMaxLanes = hn::MaxLanes(hn::ScalableTag<C>());
+    const std::size_t N = hn::Lanes(hn::ScalableTag<C>());
+    constexpr detail::Arity ar = detail::arity(Op::id);
+    const std::size_t n = c.n;
+
+    // Non-temporal stores need every output aligned to the vector, and go fast only when each
+    // fills whole 64-byte lines: a write-combining buffer left part-filled when the next output
+    // array's store arrives is flushed as a slow partial write (measured here: 4× slower for
+    // nine arrays of 32-byte stores). So when streaming, every output starts a line after a
+    // scalar head (possible when all sit at the same offset within a line, as large allocations
+    // do), and each pass writes kUnroll consecutive vectors, one whole line, per array.
+    constexpr std::size_t kLine = 64, kVectorBytes = kMaxLanes * sizeof(T);
+    constexpr unsigned kUnroll = kVectorBytes <= kLine && kLine % kVectorBytes == 0 ? kLine / kVectorBytes : 0;
+    bool stream = kUnroll >= 1 && kUnroll <= 4 && N == kMaxLanes && n * ar.out * sizeof(T) >= kStreamBytes;
+    std::size_t i = 0;
+    if (stream) {
+        const auto offset = [&](unsigned k) { return reinterpret_cast<std::uintptr_t>(c.out[k]) % kLine; };
+        for (unsigned k = 0; k < ar.out; ++k)
+            stream = stream && c.out[k] && offset(k) == offset(0) && offset(k) % sizeof(T) == 0;
+        if (stream) {
+            i = std::min(n, ((kLine - offset(0)) % kLine) / sizeof(T));
+            detail::run_scalar(Op::id, c, 0, i);
+        }
+    }
+    const bool shared = c.broadcast != 0;
+    const bool all_outputs = c.out[ar.out - 1] != nullptr;
+    const auto run = [&]<bool kShared, unsigned kStores>() {
+        if constexpr (kUnroll >= 1 && kUnroll <= 4) {
+            if (stream) return Pass<C, kUnroll, true, kShared, kStores>(op, c, i);
+        }
+        return Pass<C, 1, false, kShared, kStores>(op, c, i);
+    };
+    if constexpr (Op::id == detail::Op::nlerp || Op::id == detail::Op::slerp) {
+        i = shared ? run.template operator()<true, ar.out>() : run.template operator()<false, ar.out>();
+    } else if constexpr (Op::id == detail::Op::to_euler) {
+        i = all_outputs ? run.template operator()<false, ar.out>() : run.template operator()<false, ar.out - 1>();
+    } else {
+        i = run.template operator()<false, ar.out>();
     }
     if (stream) std::atomic_thread_fence(std::memory_order_seq_cst);  // orders the streaming stores
     detail::run_scalar(Op::id, c, i, n);

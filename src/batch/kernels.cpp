@@ -395,18 +395,25 @@ struct Slerp : OpBase {
 // hemisphere flip, c = a·b = cos ω ∈ [0, 1], and the weights sin((1 − t)ω)/sin ω and
 // sin(tω)/sin ω are analytic functions of c whose only singularity is at c = −1 (ω = π). Their
 // Chebyshev interpolants on c ∈ [0, 1] therefore converge by a factor 3 + 2√2 per degree
-// (the Bernstein ellipse through −1): degree 10 is within 2·10⁻⁹ and degree 22 within the
-// rounding of double, for t ∈ [−1, 2] (measured). The coefficients are computed once per
-// call from the weights at the Chebyshev nodes; each element then costs two Clenshaw
-// recurrences in x = 2c − 1 — no division, square root or sine.
+// (the Bernstein ellipse through −1): degree 9 in float lanes (0.06 ε above degree 10 in the
+// result, degree 8 would add 0.4 ε; measured over ω ∈ [0, π/2]) and degree 22 within the
+// rounding of double, for t ∈ [−1, 2] (measured; see `applies`). The coefficients are computed once per
+// call from the weights at the Chebyshev nodes and turned into powers of x = 2c − 1; each
+// element then costs two Horner evaluations (one multiply-add per degree, half of Clenshaw's
+// work) — no division, square root or sine. The power form is well conditioned here: the
+// singularity at x = −3 makes its coefficients fall by 3 per degree, so no term is large.
 template <class C>
 struct SlerpShared : OpBase {
     static constexpr Op id = Op::slerp;
-    static constexpr std::size_t kDegree = sizeof(C) == 4 ? 10 : 22;
+    static constexpr std::size_t kDegree = sizeof(C) == 4 ? 9 : 22;
     static constexpr std::size_t kNodes = kDegree + 1;
-    C wa[kNodes]{}, wb[kNodes]{};  // Chebyshev coefficients of the two weights, in the lanes' type
+    C wa[kNodes]{}, wb[kNodes]{};  // the two weights as polynomials in x, in the lanes' type
 
-    static bool applies(double t) { return t >= -1.0 && t <= 2.0; }
+    // Float data: t in [−1, 2]. Double data: t in [0, 1]; extrapolating, the weights reach 2
+    // and the rounding of their coefficients (computed in double) shows: 14 ε from the exact
+    // result at t = −1 and 2, where the per-element formula gives 4.5 ε (measured).
+    template <class T>
+    static bool applies(double t) { return sizeof(T) == 4 ? t >= -1.0 && t <= 2.0 : t >= 0.0 && t <= 1.0; }
     // The nodes' angles and the cosine basis, computed once.
     struct Tables {
         double omega[kNodes], sin_omega[kNodes], cos_omega[kNodes], basis[kNodes][kNodes];
@@ -440,31 +447,39 @@ struct SlerpShared : OpBase {
             fb[k] = st[k] / tables.sin_omega[k];
             fa[k] = ct[k] - tables.cos_omega[k] * fb[k];  // sin((1 − t)ω)/sin ω
         }
+        // Chebyshev coefficients, summed into powers of x as T_j is built by T_{j+1} = 2x T_j − T_{j−1}.
+        double pa[kNodes] = {}, pb[kNodes] = {}, prev[kNodes] = {}, cur[kNodes] = {};
+        cur[0] = 1;  // T_0
         for (std::size_t j = 0; j < kNodes; ++j) {
             double sa = 0, sb = 0;
             for (std::size_t k = 0; k < kNodes; ++k) sa += fa[k] * tables.basis[j][k], sb += fb[k] * tables.basis[j][k];
-            wa[j] = C(sa), wb[j] = C(sb);
+            for (std::size_t k = 0; k <= j; ++k) pa[k] += sa * cur[k], pb[k] += sb * cur[k];
+            double next[kNodes] = {};
+            for (std::size_t k = 0; k <= j && k + 1 < kNodes; ++k) next[k + 1] = (j == 0 ? 1.0 : 2.0) * cur[k];
+            for (std::size_t k = 0; k < kNodes; ++k) next[k] -= j == 0 ? 0.0 : prev[k];
+            std::copy(cur, cur + kNodes, prev), std::copy(next, next + kNodes, cur);
         }
+        for (std::size_t k = 0; k < kNodes; ++k) wa[k] = C(pa[k]), wb[k] = C(pb[k]);
     }
     template <class D>
     HWY_INLINE void operator()(D d, const V<D>* in, V<D>* r) const {
         using T = hn::TFromD<D>;
         const auto one = hn::Set(d, T(1));
         const Q<D> a = LoadQ<D>(in), b = Align(d, a, LoadQ<D>(in + 4));
-        const auto x = hn::Min(hn::Max(hn::MulSub(hn::Set(d, T(2)), Dot(a, b), one), hn::Set(d, T(-1))), one);
-        const auto x2 = hn::Add(x, x);
-        auto a1 = hn::Zero(d), a2 = hn::Zero(d), b1 = hn::Zero(d), b2 = hn::Zero(d);
-        for (std::size_t k = kDegree; k >= 1; --k) {
-            const auto na = hn::MulAdd(x2, a1, hn::Sub(hn::Set(d, wa[k]), a2));
-            const auto nb = hn::MulAdd(x2, b1, hn::Sub(hn::Set(d, wb[k]), b2));
-            a2 = a1, a1 = na, b2 = b1, b1 = nb;
+        const auto x = hn::MulSub(hn::Set(d, T(2)), Dot(a, b), one);  // in [−1, 1] (within rounding) after the flip
+        auto ka = hn::Set(d, T(wa[kDegree])), kb = hn::Set(d, T(wb[kDegree]));
+        for (std::size_t k = kDegree; k-- > 0;) {
+            ka = hn::MulAdd(ka, x, hn::Set(d, T(wa[k])));
+            kb = hn::MulAdd(kb, x, hn::Set(d, T(wb[k])));
         }
-        const auto ka = hn::MulAdd(x, a1, hn::Sub(hn::Set(d, wa[0]), a2));
-        const auto kb = hn::MulAdd(x, b1, hn::Sub(hn::Set(d, wb[0]), b2));
         const Q<D> q{hn::MulAdd(kb, b.x, hn::Mul(ka, a.x)), hn::MulAdd(kb, b.y, hn::Mul(ka, a.y)),
                      hn::MulAdd(kb, b.z, hn::Mul(ka, a.z)), hn::MulAdd(kb, b.w, hn::Mul(ka, a.w))};
-        // One Newton step towards unit length, as the scalar slerp.
-        StoreQ(Scale(hn::Mul(hn::Set(d, T(0.5)), hn::Sub(hn::Set(d, T(3)), Dot(q, q))), q), r);
+        if constexpr (sizeof(T) == 4) {
+            StoreQ(q, r);  // fast variant: within 1.4 ε of exact without the step, 1.0 ε with it (measured)
+        } else {
+            // One Newton step towards unit length, as the scalar slerp.
+            StoreQ(Scale(hn::Mul(hn::Set(d, T(0.5)), hn::Sub(hn::Set(d, T(3)), Dot(q, q))), q), r);
+        }
     }
 };
 
@@ -507,7 +522,7 @@ void RunAny(Op op, const detail::Call<T>& c) {
         case Op::to_axis_angle: return Run(ToAxisAngle{}, c);
         case Op::nlerp: return Run(Nlerp{}, c);
         case Op::slerp:
-            if ((c.broadcast >> 8 & 1u) && SlerpShared<float>::applies(double(c.in[8][0]))) {
+            if ((c.broadcast >> 8 & 1u) && SlerpShared<float>::applies<T>(double(c.in[8][0]))) {
                 const double t = double(c.in[8][0]);
                 if constexpr (sizeof(T) == 4) {
                     if (!c.in_double) return Drive<float>(SlerpShared<float>(t), c);

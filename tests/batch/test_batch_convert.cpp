@@ -189,16 +189,20 @@ void check(test::Random& rng, std::size_t n, batch::Accuracy acc, const std::str
         // Close pairs exercise the series branch.
         for (std::size_t i = 0; i < n; i += 5) q.set(i, normalize(q.quat(i) + T(1e-3) * q.quat(i, 4)), 4);
         batch::slerp(q.cq(), q.cq(4), t.cs(0), o.q(), acc);
-        batch::slerp(q.cq(), q.cq(4), T(0.375), os.q(), acc);
-        Arrays<T> ox(4, n);  // a shared t outside [−1, 2]: the per-element formula
-        batch::slerp(q.cq(), q.cq(4), T(2.5), ox.q(), acc);
         batch::angular_distance(q.cq(), q.cq(4), dist.s(0), acc);
         for (std::size_t i = 0; i < n; ++i) {
             expect_quat_near(tag + " slerp", o.quat(i), slerp(q.quat(i), q.quat(i, 4), t(0, i)), conv, i);
-            expect_quat_near(tag + " slerp shared t", os.quat(i), slerp(q.quat(i), q.quat(i, 4), T(0.375)), conv, i);
-            // Extrapolation amplifies the inputs' own rounding (unit only to within ε): one bound for all.
-            expect_quat_near(tag + " slerp shared t = 2.5", ox.quat(i), slerp(q.quat(i), q.quat(i, 4), T(2.5)), 12.0, i);
             expect_near(tag + " angular_distance", dist(0, i), angular_distance(q.quat(i), q.quat(i, 4)), distance_bound, i);
+        }
+        // A shared t: polynomial weights for t in [−1, 2] (float) or [0, 1] (double), both ends
+        // and between; the per-element formula outside. Extrapolation amplifies the inputs' own rounding (unit only
+        // to within ε): one bound for every t outside [0, 1].
+        for (const double shared : {-1.0, -0.4, 0.0, 0.375, 0.8, 1.0, 1.6, 2.0, 2.5}) {
+            batch::slerp(q.cq(), q.cq(4), T(shared), os.q(), acc);
+            const std::string name = tag + " slerp shared t" + (shared >= 0 && shared <= 1 ? "" : " outside [0, 1]");
+            for (std::size_t i = 0; i < n; ++i)
+                expect_quat_near(name, os.quat(i), slerp(q.quat(i), q.quat(i, 4), T(shared)),
+                                 shared >= 0 && shared <= 1 ? conv : 12.0, i);
         }
         EXPECT_TRUE(o.guards_intact() && os.guards_intact() && dist.guards_intact());
     }
