@@ -24,7 +24,7 @@ AxisAngle<T> to_axis_angle(const Quat<T>& q) noexcept {
     if (s == C(0)) return {{T(1), T(0), T(0)}, T(0)};
     const C sg = q.w < T(0) ? C(-s) : s;  // fold the sign of w into the axis
     // Divide (one rounding), rather than multiply by a rounded 1/s.
-    return {{T(C(q.x) / sg), T(C(q.y) / sg), T(C(q.z) / sg)}, T(C(2) * std::atan2(s, C(std::fabs(q.w))))};
+    return {{T(C(q.x) / sg), T(C(q.y) / sg), T(C(q.z) / sg)}, T(C(2) * detail::atan2_for<T>(s, C(std::fabs(q.w))))};
 }
 
 template <std::floating_point T>
@@ -65,7 +65,7 @@ RotationVector<T> to_rotation_vector(const Quat<T>& q) noexcept {
     const C s = std::sqrt(C(q.x) * C(q.x) + C(q.y) * C(q.y) + C(q.z) * C(q.z));
     const C aw = std::fabs(C(q.w));
     // 2 atan2(s, |w|)/s → 2/|w| as s → 0 (and the vector part is then 0 anyway).
-    const C k0 = s == C(0) ? C(2) / aw : C(2) * std::atan2(s, aw) / s;
+    const C k0 = s == C(0) ? C(2) / aw : C(2) * detail::atan2_for<T>(s, aw) / s;
     const C k = q.w < T(0) ? -k0 : k0;
     return {{T(k * C(q.x)), T(k * C(q.y)), T(k * C(q.z))}};
 }

@@ -67,14 +67,15 @@ T wrap_angle(T angle) noexcept {
 
 namespace {
 
-template <std::floating_point T>
-Quat<T> axis_quat(Axis axis, T angle) noexcept {
-    const T h = angle / T(2);
-    const T s = std::sin(h), c = std::cos(h);
+// q ⊗ (c + s·e) (right) or (c + s·e) ⊗ q (left) for the unit axis quaternion e of `axis`:
+// eight multiplications instead of a full product with six zero terms.
+template <std::floating_point C>
+ORIENT_ALWAYS_INLINE Quat<C> times_axis(const Quat<C>& q, Axis axis, C c, C s, bool right) noexcept {
+    const C g = right ? s : -s;  // the sign of the terms that differ between the two sides
     switch (axis) {
-        case Axis::x: return Quat<T>::from_wxyz(c, s, T(0), T(0));
-        case Axis::y: return Quat<T>::from_wxyz(c, T(0), s, T(0));
-        default: return Quat<T>::from_wxyz(c, T(0), T(0), s);
+        case Axis::x: return Quat<C>::from_wxyz(c * q.w - s * q.x, c * q.x + s * q.w, c * q.y + g * q.z, c * q.z - g * q.y);
+        case Axis::y: return Quat<C>::from_wxyz(c * q.w - s * q.y, c * q.x - g * q.z, c * q.y + s * q.w, c * q.z + g * q.x);
+        default: return Quat<C>::from_wxyz(c * q.w - s * q.z, c * q.x + g * q.y, c * q.y - g * q.x, c * q.z + s * q.w);
     }
 }
 
@@ -117,9 +118,12 @@ EulerResult<T> euler_from_quat(const Quat<T>& qt, EulerOrder order, GimbalZero z
     } else {
         a = q.w - v[j], b = v[i] + v[k] * sign, c = v[j] + q.w, d = v[k] * sign - v[i];
     }
-    // Step 2: the middle angle, from the two half-norms (never from acos).
-    const C nab = std::hypot(a, b), ncd = std::hypot(c, d);
-    C t2 = C(2) * std::atan2(ncd, nab);
+    const auto atan2c = [](C y, C x) { return detail::atan2_for<T>(y, x); };
+    // Step 2: the middle angle, from the two half-norms (never from acos). |a|, |b|, |c|, |d|
+    // ≤ √2, so the squares can neither overflow nor (where it would matter: below the lock
+    // tolerance, the lock branch takes over) underflow, and hypot's scaling is not needed.
+    const C nab = std::sqrt(a * a + b * b), ncd = std::sqrt(c * c + d * d);
+    C t2 = C(2) * atan2c(ncd, nab);
 
     // Step 3: first and third angles, θ1 = θ+ − θ− and θ3 = θ+ + θ− with θ+ = atan2(b, a) and
     // θ− = atan2(d, c). Each is taken as one atan2 of the angle-difference and angle-sum
@@ -133,16 +137,16 @@ EulerResult<T> euler_from_quat(const Quat<T>& qt, EulerOrder order, GimbalZero z
     const bool zero_first_slot = intrinsic == (zero == GimbalZero::third);
     C t1, t3;
     if (at_zero) {
-        const C sum = wrap_angle(C(2) * std::atan2(b, a));
+        const C sum = wrap_angle(C(2) * atan2c(b, a));
         t1 = zero_first_slot ? C(0) : sum;
         t3 = zero_first_slot ? sum : C(0);
     } else if (at_pi) {
-        const C diff = wrap_angle(C(2) * std::atan2(d, c));
+        const C diff = wrap_angle(C(2) * atan2c(d, c));
         t1 = zero_first_slot ? C(0) : -diff;
         t3 = zero_first_slot ? diff : C(0);
     } else {
-        t1 = std::atan2(b * c - a * d, a * c + b * d);
-        t3 = std::atan2(b * c + a * d, a * c - b * d);
+        t1 = atan2c(b * c - a * d, a * c + b * d);
+        t3 = atan2c(b * c + a * d, a * c - b * d);
     }
     if (!proper) {
         if (sign < C(0)) t3 = -t3;
@@ -150,7 +154,7 @@ EulerResult<T> euler_from_quat(const Quat<T>& qt, EulerOrder order, GimbalZero z
         // 2|ab||cd|/N, and |cd|² − |ab|² = 4(w qj − sign qi qk) exactly in real arithmetic.
         // Computed from the products, the middle angle of a rotation about the first or
         // third axis alone comes out exactly 0, and no rounding of π/2 enters.
-        t2 = std::atan2(C(2) * (q.w * v[j] - sign * v[i] * v[k]), nab * ncd);
+        t2 = atan2c(C(2) * (q.w * v[j] - sign * v[i] * v[k]), nab * ncd);
     }
     // At the lock the middle angle is the singular value itself (it is within rounding of
     // it by the definition of the lock): 0 or π for proper sequences, ∓π/2 for Tait–Bryan.
@@ -177,10 +181,23 @@ template <std::floating_point T>
 Quat<T> to_quat(const EulerAngles<T>& e) noexcept {
     ORIENT_ASSERT(e.order.is_valid(), "to_quat: invalid Euler order (consecutive axes must differ)");
     using C = detail::Compute<T>;
-    const Quat<C> q1 = axis_quat(e.order.first, C(e.angles[0]));
-    const Quat<C> q2 = axis_quat(e.order.second, C(e.angles[1]));
-    const Quat<C> q3 = axis_quat(e.order.third, C(e.angles[2]));
-    const Quat<C> q = e.order.frame == Frame::intrinsic ? (q1 * q2) * q3 : (q3 * q2) * q1;
+    // Half-angle sines and cosines (for a float result, the series of numeric.hpp).
+    C s[3], c[3];
+    for (std::size_t i = 0; i < 3; ++i) {
+        const C h = C(e.angles[i]) / C(2);
+        if constexpr (sizeof(T) <= 4) {
+            detail::sin_cos_any_for_float(h, s[i], c[i]);
+        } else {
+            s[i] = std::sin(h), c[i] = std::cos(h);
+        }
+    }
+    // Intrinsic q1 ⊗ q2 ⊗ q3 multiplies each next axis on the right, extrinsic q3 ⊗ q2 ⊗ q1
+    // on the left.
+    const bool right = e.order.frame == Frame::intrinsic;
+    Quat<C> q = Quat<C>::identity();
+    q = times_axis(q, e.order.first, c[0], s[0], right);
+    q = times_axis(q, e.order.second, c[1], s[1], right);
+    q = times_axis(q, e.order.third, c[2], s[2], right);
     return Quat<T>::from_xyzw(T(q.x), T(q.y), T(q.z), T(q.w));
 }
 

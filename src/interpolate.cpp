@@ -9,7 +9,8 @@ namespace orient {
 
 namespace {
 
-template <std::floating_point T>
+// In the compute type T of a result of type R (sines by sin_for<R>).
+template <std::floating_point R, std::floating_point T>
 Quat<T> slerp_in(const Quat<T>& a, const Quat<T>& b, T t, Path path) noexcept {
     const T d = dot(a, b);
     const bool flip = path == Path::shortest ? d < T(0) : d > T(0);
@@ -38,8 +39,8 @@ Quat<T> slerp_in(const Quat<T>& a, const Quat<T>& b, T t, Path path) noexcept {
         wb = t * detail::sinc(t * omega) / s;
     } else {
         const T inv = T(1) / (T(2) * h * g);
-        wa = std::sin(u * omega) * inv;
-        wb = std::sin(t * omega) * inv;
+        wa = detail::sin_for<R>(u * omega) * inv;
+        wb = detail::sin_for<R>(t * omega) * inv;
     }
     // One Newton step towards unit length, k = (3 − |r|²)/2: removes the rounding of the
     // weights from the norm (|r| − 1 ≤ ~1 ε after it) at the cost of five multiplications.
@@ -54,7 +55,7 @@ Quat<T> slerp(const Quat<T>& a, const Quat<T>& b, T t, Path path) noexcept {
     ORIENT_ASSERT(detail::unit_or_nan(a) && detail::unit_or_nan(b), "slerp: inputs must be unit quaternions");
     // float is computed in double: as fast, and the error drops from ~2 ε to ~½ ε.
     using C = detail::Compute<T>;
-    const Quat<C> r = slerp_in(detail::convert<C>(a), detail::convert<C>(b), C(t), path);
+    const Quat<C> r = slerp_in<T>(detail::convert<C>(a), detail::convert<C>(b), C(t), path);
     return detail::convert<T>(r);
 }
 

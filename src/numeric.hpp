@@ -4,6 +4,7 @@
 
 #include <orient/quat.hpp>
 
+#include <algorithm>
 #include <charconv>
 #include <cmath>
 #include <concepts>
@@ -11,6 +12,11 @@
 #include <limits>
 #include <numbers>
 #include <type_traits>
+
+/// For small helpers that return a quaternion or matrix in double: inlined, their result stays
+/// in registers; called, it goes through memory, and the caller's wide reloads of the narrow
+/// stores stall (store forwarding fails; measured: Euler → quaternion 36 → 12 ns).
+#define ORIENT_ALWAYS_INLINE [[gnu::always_inline]] inline
 
 namespace orient::detail {
 
@@ -99,13 +105,94 @@ T sinc(T x) noexcept {
     return std::sin(x) / x;
 }
 
+// Elementary functions for float results computed in double. The double libm functions are
+// accurate to ½ ulp of double, 2²⁹ times more than a float result needs, and cost it: sine
+// plus cosine ~8 ns here, atan2 ~13 ns. The ones below are accurate to ~2⁻³⁰ relative: that
+// moves a float result by at most 2⁻⁶ ulp (when the exact value lies that close to a rounding
+// boundary), at a fraction of the cost. Double results keep the libm functions.
+
+/// sin x from its Taylor series to x¹³, given x², for |x| ≤ π/2 (truncation below
+/// (π/2)¹⁵/15! < 7·10⁻¹⁰).
+inline double sine_series(double x, double x2) noexcept {
+    return x * (1 + x2 * (-1.0 / 6 + x2 * (1.0 / 120 + x2 * (-1.0 / 5040 + x2 * (1.0 / 362880 +
+           x2 * (-1.0 / 39916800 + x2 * (1.0 / 6227020800)))))));
+}
+
+/// sin x and cos x for |x| ≤ π/2: the sine series above, the cosine's to x¹⁴ (truncation below
+/// (π/2)¹⁶/16! < 7·10⁻¹¹).
+inline void sin_cos_for_float(double x, double& s, double& c) noexcept {
+    const double x2 = x * x;
+    s = sine_series(x, x2);
+    c = 1 + x2 * (-1.0 / 2 + x2 * (1.0 / 24 + x2 * (-1.0 / 720 + x2 * (1.0 / 40320 + x2 * (-1.0 / 3628800 +
+        x2 * (1.0 / 479001600 + x2 * (-1.0 / 87178291200)))))));
+}
+
+/// sin x for |x| ≤ π/2 (the sine series above), libm beyond.
+inline double sin_for_float(double x) noexcept {
+    return std::fabs(x) <= std::numbers::pi / 2 ? sine_series(x, x * x) : std::sin(x);
+}
+
+/// sin x and cos x of any x: the series above for |x| ≤ π/2, libm beyond.
+inline void sin_cos_any_for_float(double x, double& s, double& c) noexcept {
+    if (std::fabs(x) <= std::numbers::pi / 2) return sin_cos_for_float(x, s, c);
+    s = std::sin(x), c = std::cos(x);
+}
+
+/// atan r for r in [0, 1]: r·P(r²), P the degree-10 polynomial of scripts/fit_atan.py
+/// (Chebyshev interpolant of atan(√s)/√s; relative error below 4.5·10⁻¹⁰).
+inline double atan_unit_for_float(double r) noexcept {
+    const double s = r * r;
+    return r * (0.9999999995535287 + s * (-0.33333322488815376 + s * (0.19999558098139281 +
+           s * (-0.14278576002319812 + s * (0.11050771151591994 + s * (-0.087850428678489259 +
+           s * (0.066852806456872513 + s * (-0.043928399077106987 + s * (0.021912936269555677 +
+           s * (-0.0070306650337773717 + s * 0.0010576065568867225))))))))));
+}
+
+/// atan2(y, x): atan of the smaller |·| over the larger (one division) with the octant
+/// restored; zeros, infinities and NaN go to std::atan2, so every IEEE special case is its.
+inline double atan2_for_float(double y, double x) noexcept {
+    const double ax = std::fabs(x), ay = std::fabs(y);
+    if (!(ax < std::numeric_limits<double>::infinity() && ay < std::numeric_limits<double>::infinity()) ||
+        (ax == 0 && ay == 0))
+        return std::atan2(y, x);
+    // Branch-free (the octant of random data is unpredictable): θ = offset + sign·atan(min/max).
+    constexpr double pi = std::numbers::pi;
+    static constexpr double offset[4] = {0, pi / 2, pi, pi / 2}, sign[4] = {1, -1, -1, 1};
+    const unsigned octant = unsigned(ay > ax) | unsigned(std::signbit(x)) << 1;
+    const double r = offset[octant] + sign[octant] * atan_unit_for_float(std::min(ax, ay) / std::max(ax, ay));
+    return std::copysign(r, y);
+}
+
+/// sin computed for a result of type R: the series above for float, libm otherwise.
+template <std::floating_point R, std::floating_point C>
+C sin_for(C x) noexcept {
+    if constexpr (sizeof(R) <= 4)
+        return C(sin_for_float(double(x)));
+    else
+        return std::sin(x);
+}
+
+/// atan2 computed for a result of type R: the faster one above for float, libm otherwise.
+template <std::floating_point R, std::floating_point C>
+C atan2_for(C y, C x) noexcept {
+    if constexpr (sizeof(R) <= 4)
+        return C(atan2_for_float(double(y), double(x)));
+    else
+        return std::atan2(y, x);
+}
+
 /// cos θ and sinc θ, rounded to T, of an angle θ known in the wider type. For float, computed
-/// in double. For double, sin and cos of θ rounded to double, corrected to first order by the
+/// in double (the series above up to |θ| = π/2). For double, sin and cos of θ rounded to double, corrected to first order by the
 /// rounding δ = θ − double(θ) (the second-order term δ²/2 is below ε²): as accurate as the
 /// long double functions, at the cost of the double ones (x87 sine and cosine are ~10× slower).
 template <std::floating_point T>
 void cos_sinc(Wider<T> theta, T& cos_out, T& sinc_out) noexcept {
-    if constexpr (sizeof(T) <= 4 || std::is_same_v<T, Wider<T>>) {
+    if constexpr (sizeof(T) <= 4) {
+        double s, c;
+        sin_cos_any_for_float(theta, s, c);
+        cos_out = T(c);
+        sinc_out = T(std::fabs(theta) < sinc_series_limit<double> ? sinc(theta) : s / theta);
+    } else if constexpr (std::is_same_v<T, Wider<T>>) {
         cos_out = T(std::cos(theta));
         sinc_out = T(sinc(theta));
     } else {

@@ -31,7 +31,7 @@ Quat<T> log(const Quat<T>& q) noexcept {
         return Quat<T>::from_wxyz(lnorm, T(0), T(0), T(0));
     }
     // atan2(|v|, w)/|v| and its products in the wider type, rounded once.
-    const W k = std::atan2(s, W(q.w)) / s;
+    const W k = detail::atan2_for<T>(s, W(q.w)) / s;
     return Quat<T>::from_wxyz(lnorm, T(k * v.x), T(k * v.y), T(k * v.z));
 }
 
@@ -45,8 +45,17 @@ Quat<T> pow(const Quat<T>& q, T t) noexcept {
 template <std::floating_point T>
 T angular_distance(const Quat<T>& a, const Quat<T>& b) noexcept {
     ORIENT_ASSERT(detail::unit_or_nan(a) && detail::unit_or_nan(b), "angular_distance: inputs must be unit quaternions");
-    const Quat<T> bb = dot(a, b) < T(0) ? -b : b;
-    return T(4) * std::atan2(norm(a - bb), norm(a + bb));
+    // float is computed in double (and rounded once). With b' on a's side, |a − b'| ≤ |a + b'|,
+    // so atan2(|a − b'|, |a + b'|) = atan(√(|a − b'|²/|a + b'|²)): one square root, and the
+    // argument is in [0, 1] (for a float result, atan_unit_for_float needs no octant).
+    using C = detail::Compute<T>;
+    const Quat<C> ac = detail::convert<C>(a), bc = detail::convert<C>(b);
+    const Quat<C> bb = dot(ac, bc) < C(0) ? -bc : bc;
+    const C r = std::sqrt(squared_norm(ac - bb) / squared_norm(ac + bb));
+    if constexpr (sizeof(T) <= 4)
+        return T(C(4) * detail::atan_unit_for_float(r > C(1) ? C(1) : r));  // NaN stays NaN
+    else
+        return C(4) * std::atan(r);
 }
 
 template <std::floating_point T>

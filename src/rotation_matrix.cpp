@@ -29,8 +29,18 @@ T magnitude(T t, T n) noexcept {
 
 template <std::floating_point T>
 Quat<T> to_quat(const Mat3<T>& mt) noexcept {
-    // float is computed in double (as fast); double and long double in themselves.
-    using C = detail::Compute<T>;
+    if constexpr (sizeof(T) <= 4) {
+        // float: Shepperd's method in double (one square root, one division), rounded once.
+        // A float rotation matrix is orthonormal only to within its rounding, and the methods
+        // differ in how that noise reaches the quaternion: measured (docs/accuracy.md) 0.42 ε
+        // against 0.35 ε for Sarabandi–Thomas in double, both within the 0.75 ε target, at a
+        // third of the cost (four square roots).
+        const Quat<double> q = to_quat_fast(Mat3<double>::from_rows(mt(0, 0), mt(0, 1), mt(0, 2), mt(1, 0), mt(1, 1),
+                                                                    mt(1, 2), mt(2, 0), mt(2, 1), mt(2, 2)));
+        return Quat<T>::from_xyzw(T(q.x), T(q.y), T(q.z), T(q.w));
+    }
+    // double and long double: computed in themselves.
+    using C = T;
     Mat3<C> m;
     for (unsigned i = 0; i < 9; ++i) m.data[i] = C(mt.data[i]);
     const C r11 = m(0, 0), r22 = m(1, 1), r33 = m(2, 2);

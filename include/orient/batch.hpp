@@ -80,10 +80,10 @@ struct ConstMats {
 /// matrix → quaternion (`fast` is Shepperd's method, as `to_quat_fast`).
 ///
 /// Bounds against the scalar function, in ε of T relative to max(1, |value|), tested on every
-/// target: accurate float, 1 ulp (it rounds the same double result; angular distance 3 ε,
-/// see there); fast float and double, 6 ε for quaternion and matrix components, 8 ε for
-/// angles and rotation vectors. Measured (tests/batch/test_batch_convert.cpp prints them):
-/// ≤ 0.5 ε accurate float (angular distance 1.9 ε), ≤ 4 ε otherwise.
+/// target: accurate float, 1 ulp (it rounds the same double result); fast float and double,
+/// 6 ε for quaternion and matrix components, 8 ε for angles and rotation vectors. Measured
+/// (tests/batch/test_batch_convert.cpp prints them): ≤ 0.5 ε accurate float (angular distance
+/// 0.9 ε: up to π, one ulp is 2 ε), ≤ 4 ε otherwise.
 enum class Accuracy : unsigned char { accurate, fast };
 
 /// `q / |q|`, per element. Within 2 ε (components) of `normalize(q)`. Zero gives NaN, as there.
@@ -169,8 +169,7 @@ void slerp(ConstQuats<float> a, ConstQuats<float> b, float t, Quats<float> out, 
 void slerp(ConstQuats<double> a, ConstQuats<double> b, double t, Quats<double> out,
            Accuracy accuracy = Accuracy::accurate) noexcept;
 
-/// `angular_distance(a, b)` per element (radians, [0, π]). Accurate float: within 3 ε (the
-/// scalar function computes float in float).
+/// `angular_distance(a, b)` per element (radians, [0, π]).
 void angular_distance(ConstQuats<float> a, ConstQuats<float> b, std::span<float> out,
                       Accuracy accuracy = Accuracy::accurate) noexcept;
 void angular_distance(ConstQuats<double> a, ConstQuats<double> b, std::span<double> out,

@@ -176,7 +176,7 @@ template <std::floating_point T>
 
 /// Angle in [0, π] of the rotation that takes `a` to `b` (`q` and `−q` are equal, so the
 /// angular distance between them is 0). Requires unit inputs. Computed as
-/// `4 atan2(|a − b'|, |a + b'|)` with `b' = ±b` on `a`'s side, accurate at 0 and at π.
+/// `4 atan(|a − b'| / |a + b'|)` with `b' = ±b` on `a`'s side (never acos), accurate at 0 and at π.
 template <std::floating_point T>
 [[nodiscard]] T angular_distance(const Quat<T>& a, const Quat<T>& b) noexcept;
 

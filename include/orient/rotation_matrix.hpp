@@ -19,7 +19,12 @@ template <std::floating_point T>
     // float is computed in double (as fast, and the result is then correctly rounded).
     using C = std::conditional_t<sizeof(T) <= 4, double, T>;
     const C x = qt.x, y = qt.y, z = qt.z, w = qt.w;
-    const C s = C(2) / (x * x + y * y + z * z + w * w);
+    // 2/|q|², as 2(1 − e) when |q|² = 1 + e is as close to 1 as a quaternion normalised in T
+    // is (|e| ≤ 2⁻¹⁶ for float, 2⁻²⁸ for double: the dropped 2e² is below 2⁻³² resp. 2⁻⁵⁶),
+    // which skips the division.
+    const C n = x * x + y * y + z * z + w * w, e = n - C(1);
+    constexpr C near = sizeof(T) <= 4 ? C(1) / C(65536) : C(1) / C(268435456);
+    const C s = (e < C(0) ? -e : e) <= near ? C(2) - C(2) * e : C(2) / n;
     const C x2 = x * s, y2 = y * s, z2 = z * s;
     const C xx = x * x2, yy = y * y2, zz = z * z2;
     const C xy = x * y2, xz = x * z2, yz = y * z2;

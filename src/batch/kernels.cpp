@@ -483,16 +483,20 @@ struct SlerpShared : OpBase {
     }
 };
 
-// 4 atan2(|a − b'|, |a + b'|), b' = ±b on a's side.
+// 4 atan(√(|a − b'|²/|a + b'|²)), b' = ±b on a's side, as the scalar function: the ratio is
+// in [0, 1] (within rounding), so the atan polynomial applies directly.
 struct AngularDistance : OpBase {
     static constexpr Op id = Op::angular_distance;
     template <class D>
     HWY_INLINE void operator()(D d, const V<D>* in, V<D>* r) const {
         using T = hn::TFromD<D>;
         const Q<D> a = LoadQ<D>(in), b = Align(d, a, LoadQ<D>(in + 4));
-        const auto minus = Norm4<D>(hn::Sub(a.x, b.x), hn::Sub(a.y, b.y), hn::Sub(a.z, b.z), hn::Sub(a.w, b.w));
-        const auto plus = Norm4<D>(hn::Add(a.x, b.x), hn::Add(a.y, b.y), hn::Add(a.z, b.z), hn::Add(a.w, b.w));
-        r[0] = hn::Mul(hn::Set(d, T(4)), Atan2Positive(d, minus, plus));
+        const auto minus = Dot(Q<D>{hn::Sub(a.x, b.x), hn::Sub(a.y, b.y), hn::Sub(a.z, b.z), hn::Sub(a.w, b.w)},
+                               Q<D>{hn::Sub(a.x, b.x), hn::Sub(a.y, b.y), hn::Sub(a.z, b.z), hn::Sub(a.w, b.w)});
+        const auto plus = Dot(Q<D>{hn::Add(a.x, b.x), hn::Add(a.y, b.y), hn::Add(a.z, b.z), hn::Add(a.w, b.w)},
+                              Q<D>{hn::Add(a.x, b.x), hn::Add(a.y, b.y), hn::Add(a.z, b.z), hn::Add(a.w, b.w)});
+        const auto ratio = hn::Sqrt(hn::Div(minus, plus));
+        r[0] = hn::Mul(hn::Set(d, T(4)), hn::impl::AtanImpl<T>().AtanPoly(d, ratio));
     }
 };
 

@@ -90,12 +90,11 @@ void check(test::Random& rng, std::size_t n, batch::Accuracy acc, const std::str
     const bool fast = acc == batch::Accuracy::fast && sizeof(T) == 4;
     const std::string tag = std::string(sizeof(T) == 4 ? "float" : "double") + (fast ? " fast" : " accurate");
     // The bounds of orient/batch.hpp, in ε of T relative to max(1, |value|). Accurate float
-    // computes in double and rounds once: 1 ulp; angular_distance's scalar reference computes
-    // float in float, hence its 3 ε.
+    // computes in double and rounds once: 1 ulp.
     const bool accurate_float = sizeof(T) == 4 && !fast;
     const double conv = accurate_float ? 1.0 : 6.0;
     const double angle_bound = accurate_float ? 1.0 : 8.0;
-    const double distance_bound = accurate_float ? 3.0 : 8.0;
+    const double distance_bound = angle_bound;
     SCOPED_TRACE(where + " " + tag + " n=" + std::to_string(n));
 
     Arrays<T> q(8, n);  // two sets of unit quaternions
