@@ -148,19 +148,18 @@ inline double atan_unit_for_float(double r) noexcept {
            s * (-0.0070306650337773717 + s * 0.0010576065568867225))))))))));
 }
 
-/// atan2(y, x): atan of the smaller |·| over the larger (one division) with the octant
-/// restored; zeros, infinities and NaN go to std::atan2, so every IEEE special case is its.
+/// atan2(y, x) for a float result: atan_unit_for_float(min(|x|, |y|) / max(|x|, |y|)) with the
+/// octant restored; zeros, infinities and NaN go to std::atan2, so every IEEE special case is
+/// its. Branch-free (the octant of random data is unpredictable).
 inline double atan2_for_float(double y, double x) noexcept {
     const double ax = std::fabs(x), ay = std::fabs(y);
     if (!(ax < std::numeric_limits<double>::infinity() && ay < std::numeric_limits<double>::infinity()) ||
         (ax == 0 && ay == 0))
         return std::atan2(y, x);
-    // Branch-free (the octant of random data is unpredictable): θ = offset + sign·atan(min/max).
     constexpr double pi = std::numbers::pi;
     static constexpr double offset[4] = {0, pi / 2, pi, pi / 2}, sign[4] = {1, -1, -1, 1};
     const unsigned octant = unsigned(ay > ax) | unsigned(std::signbit(x)) << 1;
-    const double r = offset[octant] + sign[octant] * atan_unit_for_float(std::min(ax, ay) / std::max(ax, ay));
-    return std::copysign(r, y);
+    return std::copysign(offset[octant] + sign[octant] * atan_unit_for_float(std::min(ax, ay) / std::max(ax, ay)), y);
 }
 
 /// sin computed for a result of type R: the series above for float, libm otherwise.
@@ -172,7 +171,9 @@ C sin_for(C x) noexcept {
         return std::sin(x);
 }
 
-/// atan2 computed for a result of type R: the faster one above for float, libm otherwise.
+/// atan2 computed in C for a result of type R: the one above for float, libm's otherwise.
+/// (libm's atan of the rounded ratio, even corrected for the ratio's rounding, made double
+/// rotation vectors and Euler angles measurably less accurate: 1.48 → 1.85 ε, 1.29 → 1.58 ε.)
 template <std::floating_point R, std::floating_point C>
 C atan2_for(C y, C x) noexcept {
     if constexpr (sizeof(R) <= 4)
