@@ -61,6 +61,19 @@ template <class D>
 HWY_INLINE V<D> Norm4(V<D> x, V<D> y, V<D> z, V<D> w) {
     return hn::Sqrt(hn::MulAdd(w, w, hn::MulAdd(z, z, hn::MulAdd(y, y, hn::Mul(x, x)))));
 }
+/// 1/√n: for float lanes the hardware estimate (14 bits on AVX-512, 12 on SSE/AVX2) and one
+/// Newton step, y(3 − n y²)/2, within 2 ulp (the fast variants); for double lanes, and on the
+/// emulated scalar target (whose estimate is a coarse bit trick), division and square root.
+template <class D>
+HWY_INLINE V<D> InvSqrt(D d, V<D> n) {
+    using T = hn::TFromD<D>;
+    if constexpr (sizeof(T) == 4 && HWY_TARGET != HWY_SCALAR) {
+        const auto y = hn::ApproximateReciprocalSqrt(n);
+        return hn::Mul(hn::Mul(hn::Set(d, T(0.5)), y), hn::NegMulAdd(hn::Mul(n, y), y, hn::Set(d, T(3))));
+    } else {
+        return hn::Div(hn::Set(d, T(1)), hn::Sqrt(n));
+    }
+}
 template <class D>
 HWY_INLINE V<D> Norm3(V<D> x, V<D> y, V<D> z) {
     return hn::Sqrt(hn::MulAdd(z, z, hn::MulAdd(y, y, hn::Mul(x, x))));

@@ -153,7 +153,7 @@ struct FromMatrixFast : OpBase {
         const auto x = pick(d32, hn::Sub(hn::Sub(hn::Add(one, r11), r22), r33), s12, s13);
         const auto y = pick(d13, s12, hn::Sub(hn::Add(hn::Sub(one, r11), r22), r33), s23);
         const auto z = pick(d21, s13, s23, hn::Add(hn::Sub(hn::Sub(one, r11), r22), r33));
-        const auto inv = hn::Div(one, Norm4<D>(x, y, z, w));
+        const auto inv = InvSqrt(d, hn::MulAdd(w, w, hn::MulAdd(z, z, hn::MulAdd(y, y, hn::Mul(x, x)))));
         const auto s = hn::CopySign(inv, w);
         r[0] = hn::Mul(s, x), r[1] = hn::Mul(s, y), r[2] = hn::Mul(s, z), r[3] = hn::Mul(s, w);
     }
@@ -372,18 +372,29 @@ struct Slerp : OpBase {
         using T = hn::TFromD<D>;
         const auto one = hn::Set(d, T(1)), half = hn::Set(d, T(0.5)), t = in[8], u = hn::Sub(one, t);
         const Q<D> a = LoadQ<D>(in), b = Align(d, a, LoadQ<D>(in + 4));
-        const auto h = hn::Mul(half, Norm4<D>(hn::Sub(b.x, a.x), hn::Sub(b.y, a.y), hn::Sub(b.z, a.z), hn::Sub(b.w, a.w)));
-        const auto g = hn::Mul(half, Norm4<D>(hn::Add(b.x, a.x), hn::Add(b.y, a.y), hn::Add(b.z, a.z), hn::Add(b.w, a.w)));
-        const auto omega = hn::Mul(hn::Set(d, T(2)), Atan2Positive(d, h, g));
-        const auto small = hn::Lt(omega, hn::Set(d, orient::detail::sinc_series_limit<T>));
-        const auto inv = hn::Div(one, hn::Mul(hn::Set(d, T(2)), hn::Mul(h, g)));
-        const auto inv_sinc = hn::Div(one, SincSeries(d, omega));
+        // Squared chords |b − a|² = 4h² and |b + a|² = 4g²; one inverse square root of their
+        // product gives both the ratio min(h, g)/max(h, g) for the atan and 1/sin ω = 1/(2hg)
+        // (no division; the guard keeps 0·∞ out when a = b).
+        const Q<D> m{hn::Sub(b.x, a.x), hn::Sub(b.y, a.y), hn::Sub(b.z, a.z), hn::Sub(b.w, a.w)};
+        const Q<D> p{hn::Add(b.x, a.x), hn::Add(b.y, a.y), hn::Add(b.z, a.z), hn::Add(b.w, a.w)};
+        const auto h2 = Dot(m, m), g2 = Dot(p, p);
+        const auto rs = InvSqrt(d, hn::Max(hn::Mul(h2, g2), hn::Set(d, std::numeric_limits<T>::min())));
+        const auto a0 = hn::impl::AtanImpl<T>().AtanPoly(d, hn::Mul(hn::Min(h2, g2), rs));
+        const auto half_omega = hn::IfThenElse(hn::Gt(h2, g2), hn::Sub(hn::Set(d, std::numbers::pi_v<T> / T(2)), a0), a0);
+        const auto omega = hn::Add(half_omega, half_omega);
+        const auto inv = hn::Mul(hn::Set(d, T(2)), rs);
         const auto ua = hn::Mul(u, omega), tb = hn::Mul(t, omega);
         V<D> sa, sb, unused;
         SinCosAny(d, ua, sa, unused);
         SinCosAny(d, tb, sb, unused);
-        const auto wa = hn::IfThenElse(small, hn::Mul(hn::Mul(u, SincSeries(d, ua)), inv_sinc), hn::Mul(sa, inv));
-        const auto wb = hn::IfThenElse(small, hn::Mul(hn::Mul(t, SincSeries(d, tb)), inv_sinc), hn::Mul(sb, inv));
+        auto wa = hn::Mul(sa, inv), wb = hn::Mul(sb, inv);
+        // Near ω = 0 (rare): weights u·sinc(uω)/sinc(ω) and t·sinc(tω)/sinc(ω), no 0/0.
+        const auto small = hn::Lt(omega, hn::Set(d, orient::detail::sinc_series_limit<T>));
+        if (!hn::AllFalse(d, small)) {
+            const auto inv_sinc = hn::Div(one, SincSeries(d, omega));
+            wa = hn::IfThenElse(small, hn::Mul(hn::Mul(u, SincSeries(d, ua)), inv_sinc), wa);
+            wb = hn::IfThenElse(small, hn::Mul(hn::Mul(t, SincSeries(d, tb)), inv_sinc), wb);
+        }
         const Q<D> q{hn::MulAdd(wb, b.x, hn::Mul(wa, a.x)), hn::MulAdd(wb, b.y, hn::Mul(wa, a.y)),
                      hn::MulAdd(wb, b.z, hn::Mul(wa, a.z)), hn::MulAdd(wb, b.w, hn::Mul(wa, a.w))};
         const auto k = hn::Mul(half, hn::Sub(hn::Set(d, T(3)), Dot(q, q)));
