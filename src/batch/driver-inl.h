@@ -62,17 +62,27 @@ HWY_INLINE V<D> Norm4(V<D> x, V<D> y, V<D> z, V<D> w) {
     return hn::Sqrt(hn::MulAdd(w, w, hn::MulAdd(z, z, hn::MulAdd(y, y, hn::Mul(x, x)))));
 }
 /// 1/√n: for float lanes the hardware estimate (14 bits on AVX-512, 12 on SSE/AVX2) and one
-/// Newton step, y(3 − n y²)/2, within 2 ulp (the fast variants); for double lanes, and on the
-/// emulated scalar target (whose estimate is a coarse bit trick), division and square root.
+/// Newton step, y(3 − n y²)/2, within 2 ulp; for double lanes on AVX-512 its estimate and two
+/// steps (below); otherwise, and on the emulated scalar target (whose estimate is a coarse bit
+/// trick), division and square root.
 template <class D>
 HWY_INLINE V<D> InvSqrt(D d, V<D> n) {
     using T = hn::TFromD<D>;
-    if constexpr (sizeof(T) == 4 && HWY_TARGET != HWY_SCALAR) {
-        const auto y = hn::ApproximateReciprocalSqrt(n);
+    const auto newton = [&](V<D> y) {
         return hn::Mul(hn::Mul(hn::Set(d, T(0.5)), y), hn::NegMulAdd(hn::Mul(n, y), y, hn::Set(d, T(3))));
-    } else {
-        return hn::Div(hn::Set(d, T(1)), hn::Sqrt(n));
+    };
+    if constexpr (sizeof(T) == 4 && HWY_TARGET != HWY_SCALAR) {
+        return newton(hn::ApproximateReciprocalSqrt(n));
     }
+#if HWY_ARCH_X86 && HWY_TARGET <= HWY_AVX3
+    // Double lanes on AVX-512: its 14-bit estimate (Highway 1.0 offers none for double) and
+    // two Newton steps (14 → 28 → 56 bits), within 2 ulp: vsqrtpd and vdivpd on 512 bits
+    // take ~16 cycles each, the estimate and steps a quarter of that.
+    if constexpr (sizeof(T) == 8 && hn::MaxLanes(D()) == 8) {
+        return newton(newton(V<D>{_mm512_rsqrt14_pd(n.raw)}));
+    }
+#endif
+    return hn::Div(hn::Set(d, T(1)), hn::Sqrt(n));
 }
 template <class D>
 HWY_INLINE V<D> Norm3(V<D> x, V<D> y, V<D> z) {
