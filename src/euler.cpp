@@ -97,7 +97,8 @@ template <std::floating_point T>
 EulerResult<T> euler_from_quat(const Quat<T>& qt, EulerOrder order, GimbalZero zero) noexcept {
     ORIENT_ASSERT(order.is_valid(), "to_euler: invalid Euler order (consecutive axes must differ)");
     ORIENT_ASSERT(detail::unit_or_nan(qt), "to_euler: q must be a unit quaternion");
-    // float is computed in double (free, and halves the error); the rest in T itself.
+    // float is computed in double (halves the error; atan2 sized for a float result, numeric.hpp);
+    // the rest in T itself.
     using C = detail::Compute<T>;
     const Quat<C> q = Quat<C>::from_xyzw(C(qt.x), C(qt.y), C(qt.z), C(qt.w));
     const bool intrinsic = order.frame == Frame::intrinsic;

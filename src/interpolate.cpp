@@ -53,7 +53,8 @@ Quat<T> slerp_in(const Quat<T>& a, const Quat<T>& b, T t, Path path) noexcept {
 template <std::floating_point T>
 Quat<T> slerp(const Quat<T>& a, const Quat<T>& b, T t, Path path) noexcept {
     ORIENT_ASSERT(detail::unit_or_nan(a) && detail::unit_or_nan(b), "slerp: inputs must be unit quaternions");
-    // float is computed in double: as fast, and the error drops from ~2 ε to ~½ ε.
+    // float is computed in double (sines sized for a float result, numeric.hpp): the error drops
+    // from ~2 ε to ~½ ε.
     using C = detail::Compute<T>;
     const Quat<C> r = slerp_in<T>(detail::convert<C>(a), detail::convert<C>(b), C(t), path);
     return detail::convert<T>(r);

@@ -10,11 +10,13 @@ target_link_libraries(orient_test_support INTERFACE orient::orient GTest::gtest 
 
 add_executable(orient_unit_tests
   unit/test_average.cpp unit/test_axis_angle.cpp unit/test_construct.cpp unit/test_curves.cpp unit/test_euler.cpp unit/test_euler_filter.cpp unit/test_interop.cpp unit/test_interpolate.cpp
-  unit/test_lecture.cpp unit/test_long_double.cpp unit/test_quat.cpp unit/test_rotation_matrix.cpp unit/test_track.cpp)
+  unit/test_lecture.cpp unit/test_long_double.cpp unit/test_numeric.cpp unit/test_quat.cpp unit/test_rotation_matrix.cpp unit/test_track.cpp)
 if(ORIENT_CHECKED)
   target_sources(orient_unit_tests PRIVATE unit/test_checked.cpp)
 endif()
 target_link_libraries(orient_unit_tests PRIVATE orient_test_support orient_warnings Eigen3::Eigen glm::glm)
+# test_numeric.cpp tests the private helpers of src/numeric.hpp.
+target_include_directories(orient_unit_tests PRIVATE ${PROJECT_SOURCE_DIR}/src)
 gtest_discover_tests(orient_unit_tests DISCOVERY_TIMEOUT 60)
 
 # Animation: its own binary, since it counts allocations with a replaced operator new.

@@ -16,7 +16,7 @@ namespace orient {
 /// and any non-zero `q` gives a rotation. Zero gives NaN.
 template <std::floating_point T>
 [[nodiscard]] constexpr Mat3<T> to_matrix(const Quat<T>& qt) noexcept {
-    // float is computed in double (as fast, and the result is then correctly rounded).
+    // float is computed in double (the result is then correctly rounded).
     using C = std::conditional_t<sizeof(T) <= 4, double, T>;
     const C x = qt.x, y = qt.y, z = qt.z, w = qt.w;
     // 2/|q|², as 2(1 − e) when |q|² = 1 + e is as close to 1 as a quaternion normalised in T

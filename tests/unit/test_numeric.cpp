@@ -1,0 +1,117 @@
+// The private elementary functions of src/numeric.hpp that float results are computed with:
+// their stated error bounds against long double, and IEEE special cases against libm.
+#include "numeric.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <limits>
+#include <numbers>
+#include <random>
+
+namespace {
+
+using namespace orient::detail;
+
+constexpr long double kPi = std::numbers::pi_v<long double>;
+
+TEST(NumericForFloat, SineAndCosineWithinTheirTruncationBounds) {
+    // Sine relative error below 7·10⁻¹⁰ (the series' truncation at π/2), cosine absolute
+    // below 7·10⁻¹¹, on a dense grid of [−π/2, π/2] and at its ends.
+    double worst_sin = 0, worst_cos = 0;
+    const int n = 400000;
+    for (int i = -n; i <= n; ++i) {
+        const double x = double(kPi / 2 * i / n);
+        double s, c;
+        sin_cos_for_float(x, s, c);
+        EXPECT_EQ(s, sin_for_float(x));
+        if (x != 0) worst_sin = std::max(worst_sin, double(std::fabs((s - sinl(x)) / sinl(x))));
+        worst_cos = std::max(worst_cos, double(std::fabs(c - cosl(x))));
+    }
+    std::printf("[orient] numeric: sine series largest relative error %.2e, cosine absolute %.2e\n", worst_sin,
+                worst_cos);
+    EXPECT_LT(worst_sin, 7e-10);
+    EXPECT_LT(worst_cos, 7e-11);
+    double s, c;
+    sin_cos_for_float(0.0, s, c);
+    EXPECT_EQ(s, 0.0);
+    EXPECT_EQ(c, 1.0);
+}
+
+TEST(NumericForFloat, BeyondHalfPiTheLibraryFunctionsAnswer) {
+    for (const double x : {1.5708, -1.6, 3.0, -3.14159, 100.0, 1e9}) {
+        double s, c;
+        sin_cos_any_for_float(x, s, c);
+        EXPECT_EQ(s, std::sin(x)) << x;
+        EXPECT_EQ(c, std::cos(x)) << x;
+        EXPECT_EQ(sin_for_float(x), std::sin(x)) << x;
+    }
+    double s, c;
+    sin_cos_any_for_float(std::numeric_limits<double>::quiet_NaN(), s, c);
+    EXPECT_TRUE(std::isnan(s) && std::isnan(c));
+}
+
+TEST(NumericForFloat, ArctangentOfTheUnitIntervalWithinItsFit) {
+    double worst = 0;
+    const int n = 400000;
+    for (int i = 1; i <= n; ++i) {
+        const double r = double(i) / n;
+        worst = std::max(worst, double(std::fabs((atan_unit_for_float(r) - atanl(r)) / atanl(r))));
+    }
+    std::printf("[orient] numeric: atan polynomial largest relative error %.2e\n", worst);
+    EXPECT_LT(worst, 4.5e-10);  // scripts/fit_atan.py
+    EXPECT_EQ(atan_unit_for_float(0.0), 0.0);
+}
+
+TEST(NumericForFloat, Atan2InEveryOctantAndScale) {
+    std::mt19937_64 g(7);
+    std::uniform_real_distribution<double> u(-1, 1);
+    std::uniform_int_distribution<int> e(-60, 60);
+    double worst = 0;
+    for (int i = 0; i < 200000; ++i) {
+        const double y = std::ldexp(u(g), e(g)), x = std::ldexp(u(g), e(g));
+        if (y == 0 && x == 0) continue;
+        const long double want = atan2l(y, x);
+        worst = std::max(worst, double(std::fabs((atan2_for_float(y, x) - want) / want)));
+    }
+    std::printf("[orient] numeric: atan2 largest relative error %.2e\n", worst);
+    EXPECT_LT(worst, 1e-9);
+    // On the axes exactly (the polynomial of 0 is 0); on the diagonal within the bound.
+    EXPECT_NEAR(atan2_for_float(1.0, 1.0), std::numbers::pi / 4, 1e-9);
+    EXPECT_NEAR(atan2_for_float(-2.0, -2.0), -3 * std::numbers::pi / 4, 3e-9);
+    EXPECT_EQ(atan2_for_float(1.0, 0.0), std::numbers::pi / 2);
+    EXPECT_EQ(atan2_for_float(0.0, -1.0), std::numbers::pi);
+    EXPECT_EQ(atan2_for_float(-0.0, -1.0), -std::numbers::pi);
+}
+
+TEST(NumericForFloat, Atan2SpecialCasesAreLibms) {
+    const double inf = std::numeric_limits<double>::infinity(), nan = std::numeric_limits<double>::quiet_NaN();
+    const double values[] = {0.0, -0.0, 1.0, -1.0, 1e-300, -1e300, inf, -inf, nan};
+    for (const double y : values)
+        for (const double x : values) {
+            const double got = atan2_for_float(y, x), want = std::atan2(y, x);
+            if (std::isnan(want)) {
+                EXPECT_TRUE(std::isnan(got)) << y << ", " << x;
+            } else {
+                // Finite, non-zero pairs are within the stated error; the rest are libm's exactly.
+                const bool special = !std::isfinite(y) || !std::isfinite(x) || (y == 0 && x == 0);
+                if (special) {
+                    EXPECT_EQ(got, want) << y << ", " << x;
+                } else {
+                    EXPECT_NEAR(got, want, 1e-9 * std::fabs(want)) << y << ", " << x;
+                }
+                EXPECT_EQ(std::signbit(got), std::signbit(want)) << y << ", " << x;
+            }
+        }
+}
+
+TEST(NumericForFloat, Atan2ForPicksByResultType) {
+    // Float results take the polynomial; double and long double results libm's atan2.
+    EXPECT_EQ(atan2_for<float>(0.3, 0.7), atan2_for_float(0.3, 0.7));
+    EXPECT_EQ(atan2_for<double>(0.3, 0.7), std::atan2(0.3, 0.7));
+    EXPECT_EQ(atan2_for<long double>(0.3L, 0.7L), std::atan2(0.3L, 0.7L));
+    EXPECT_EQ(sin_for<float>(0.3), sin_for_float(0.3));
+    EXPECT_EQ(sin_for<double>(0.3), std::sin(0.3));
+}
+
+}  // namespace
