@@ -425,51 +425,65 @@ struct SlerpShared : OpBase {
     // result at t = −1 and 2, where the per-element formula gives 4.5 ε (measured).
     template <class T>
     static bool applies(double t) { return sizeof(T) == 4 ? t >= -1.0 && t <= 2.0 : t >= 0.0 && t <= 1.0; }
-    // The nodes' angles and the cosine basis, computed once.
+    // Node arrays padded to whole vectors of doubles (up to 8 lanes).
+    static constexpr std::size_t kPadded = (kNodes + 7) / 8 * 8;
+    // Computed once: the nodes' angles, 1/sin and cos of them, the cosine transform from values
+    // at the nodes to Chebyshev coefficients, and the Chebyshev polynomials T_j in powers of x
+    // (T_{j+1} = 2x T_j − T_{j−1}), each stored so that a call's products are vector-wide. (One
+    // matrix for both steps would be cheaper but is ill conditioned: T_22 has coefficients near
+    // 2²¹, which only the decaying Chebyshev coefficients keep from cancelling.)
     struct Tables {
-        double omega[kNodes], sin_omega[kNodes], cos_omega[kNodes], basis[kNodes][kNodes];
+        double omega[kPadded]{}, inv_sin[kPadded]{}, cos_omega[kPadded]{};
+        double basis[kNodes][kPadded]{};  // [node][j]
+        double cheb[kNodes][kPadded]{};   // [j][power]
         Tables() {
             constexpr double pi = std::numbers::pi;
+            cheb[0][0] = 1;
+            if (kNodes > 1) cheb[1][1] = 1;
+            for (std::size_t j = 2; j < kNodes; ++j)
+                for (std::size_t m = 0; m < kNodes; ++m)
+                    cheb[j][m] = (m > 0 ? 2 * cheb[j - 1][m - 1] : 0.0) - cheb[j - 2][m];
             for (std::size_t k = 0; k < kNodes; ++k) {
                 const double x = std::cos(pi * (double(k) + 0.5) / double(kNodes));
                 omega[k] = std::acos((x + 1.0) / 2.0);  // ω ∈ (0.05, π/2): no 0/0 below
-                sin_omega[k] = std::sin(omega[k]), cos_omega[k] = std::cos(omega[k]);
+                inv_sin[k] = 1 / std::sin(omega[k]), cos_omega[k] = std::cos(omega[k]);
                 for (std::size_t j = 0; j < kNodes; ++j)
-                    basis[j][k] = std::cos(pi * double(j) * (double(k) + 0.5) / double(kNodes)) * (j == 0 ? 1.0 : 2.0) / double(kNodes);
+                    basis[k][j] = std::cos(pi * double(j) * (double(k) + 0.5) / double(kNodes)) * (j == 0 ? 1.0 : 2.0) /
+                                  double(kNodes);
             }
         }
     };
+    // out[0..kPadded) = Σ_k in[k] · rows[k][0..kPadded), a vector of outputs at a time.
+    static void Combine(const double (&rows)[kNodes][kPadded], const double* in_a, const double* in_b, double* out_a,
+                        double* out_b) {
+        const hn::ScalableTag<double> dd;
+        for (std::size_t m = 0; m < kPadded; m += hn::Lanes(dd)) {
+            auto sa = hn::Zero(dd), sb = hn::Zero(dd);
+            for (std::size_t k = 0; k < kNodes; ++k) {
+                const auto row = hn::Load(dd, rows[k] + m);
+                sa = hn::MulAdd(row, hn::Set(dd, in_a[k]), sa);
+                sb = hn::MulAdd(row, hn::Set(dd, in_b[k]), sb);
+            }
+            hn::Store(sa, dd, out_a + m), hn::Store(sb, dd, out_b + m);
+        }
+    }
     explicit SlerpShared(double t) {
         static const Tables tables;
-        // sin tω and cos tω at the nodes, a vector at a time (t ∈ [−1, 2], so |tω| ≤ π).
+        // The weights at the nodes, a vector at a time (t ∈ [−1, 2], so |tω| ≤ π):
+        // sin tω / sin ω and sin((1 − t)ω)/sin ω = cos tω − cos ω · sin tω / sin ω.
         const hn::ScalableTag<double> dd;
-        const std::size_t N = hn::Lanes(dd);
-        double st[kNodes + 8], ct[kNodes + 8], om[kNodes + 8] = {};
-        for (std::size_t k = 0; k < kNodes; ++k) om[k] = t * tables.omega[k];
-        std::size_t k0 = 0;
-        for (; k0 + N <= kNodes; k0 += N) {
-            V<decltype(dd)> vs, vc;
-            SinCos(dd, hn::LoadU(dd, om + k0), vs, vc);
-            hn::StoreU(vs, dd, st + k0), hn::StoreU(vc, dd, ct + k0);
+        HWY_ALIGN double fa[kPadded], fb[kPadded];
+        for (std::size_t k = 0; k < kPadded; k += hn::Lanes(dd)) {
+            V<decltype(dd)> st, ct;
+            SinCos(dd, hn::Mul(hn::Set(dd, t), hn::Load(dd, tables.omega + k)), st, ct);
+            const auto b = hn::Mul(st, hn::Load(dd, tables.inv_sin + k));
+            hn::Store(b, dd, fb + k);
+            hn::Store(hn::NegMulAdd(hn::Load(dd, tables.cos_omega + k), b, ct), dd, fa + k);
         }
-        for (; k0 < kNodes; ++k0) st[k0] = std::sin(om[k0]), ct[k0] = std::cos(om[k0]);
-        double fa[kNodes], fb[kNodes];
-        for (std::size_t k = 0; k < kNodes; ++k) {
-            fb[k] = st[k] / tables.sin_omega[k];
-            fa[k] = ct[k] - tables.cos_omega[k] * fb[k];  // sin((1 − t)ω)/sin ω
-        }
-        // Chebyshev coefficients, summed into powers of x as T_j is built by T_{j+1} = 2x T_j − T_{j−1}.
-        double pa[kNodes] = {}, pb[kNodes] = {}, prev[kNodes] = {}, cur[kNodes] = {};
-        cur[0] = 1;  // T_0
-        for (std::size_t j = 0; j < kNodes; ++j) {
-            double sa = 0, sb = 0;
-            for (std::size_t k = 0; k < kNodes; ++k) sa += fa[k] * tables.basis[j][k], sb += fb[k] * tables.basis[j][k];
-            for (std::size_t k = 0; k <= j; ++k) pa[k] += sa * cur[k], pb[k] += sb * cur[k];
-            double next[kNodes] = {};
-            for (std::size_t k = 0; k <= j && k + 1 < kNodes; ++k) next[k + 1] = (j == 0 ? 1.0 : 2.0) * cur[k];
-            for (std::size_t k = 0; k < kNodes; ++k) next[k] -= j == 0 ? 0.0 : prev[k];
-            std::copy(cur, cur + kNodes, prev), std::copy(next, next + kNodes, cur);
-        }
+        // Chebyshev coefficients, then the polynomials in powers of x.
+        HWY_ALIGN double ca[kPadded], cb[kPadded], pa[kPadded], pb[kPadded];
+        Combine(tables.basis, fa, fb, ca, cb);
+        Combine(tables.cheb, ca, cb, pa, pb);
         for (std::size_t k = 0; k < kNodes; ++k) wa[k] = C(pa[k]), wb[k] = C(pb[k]);
     }
     template <class D>
