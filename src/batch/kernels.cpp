@@ -490,13 +490,16 @@ struct SlerpShared : OpBase {
     HWY_INLINE void operator()(D d, const V<D>* in, V<D>* r) const {
         using T = hn::TFromD<D>;
         const auto one = hn::Set(d, T(1));
-        const Q<D> a = LoadQ<D>(in), b = Align(d, a, LoadQ<D>(in + 4));
-        const auto x = hn::MulSub(hn::Set(d, T(2)), Dot(a, b), one);  // in [−1, 1] (within rounding) after the flip
+        // The hemisphere flip of b folded into its weight: one dot product, no negated copy of b.
+        const Q<D> a = LoadQ<D>(in), b = LoadQ<D>(in + 4);
+        const auto c = Dot(a, b);
+        const auto x = hn::MulSub(hn::Set(d, T(2)), hn::Abs(c), one);  // in [−1, 1] (within rounding)
         auto ka = hn::Set(d, T(wa[kDegree])), kb = hn::Set(d, T(wb[kDegree]));
         for (std::size_t k = kDegree; k-- > 0;) {
             ka = hn::MulAdd(ka, x, hn::Set(d, T(wa[k])));
             kb = hn::MulAdd(kb, x, hn::Set(d, T(wb[k])));
         }
+        kb = hn::IfThenElse(hn::Lt(c, hn::Zero(d)), hn::Neg(kb), kb);
         const Q<D> q{hn::MulAdd(kb, b.x, hn::Mul(ka, a.x)), hn::MulAdd(kb, b.y, hn::Mul(ka, a.y)),
                      hn::MulAdd(kb, b.z, hn::Mul(ka, a.z)), hn::MulAdd(kb, b.w, hn::Mul(ka, a.w))};
         if constexpr (sizeof(T) == 4) {
