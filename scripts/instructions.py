@@ -16,7 +16,8 @@ import tempfile
 
 OPS = ["multiply", "rotate", "normalize", "quat_to_matrix", "quat_to_matrix_fast", "matrix_to_quat",
        "matrix_to_quat_fast", "euler_to_quat", "euler_to_quat_fast", "quat_to_euler", "quat_to_euler_fast",
-       "rotvec_to_quat", "quat_to_rotvec", "nlerp", "slerp", "slerp_fast", "slerp_shared_t", "angular_distance"]
+       "rotvec_to_quat", "quat_to_rotvec", "nlerp", "slerp", "slerp_fast", "slerp_shared_t", "slerp_shared_t_fast",
+       "angular_distance"]
 ELEMENTS = 200 * 1024
 
 
