@@ -433,9 +433,12 @@ struct SlerpShared : OpBase {
     // matrix for both steps would be cheaper but is ill conditioned: T_22 has coefficients near
     // 2²¹, which only the decaying Chebyshev coefficients keep from cancelling.)
     struct Tables {
-        double omega[kPadded]{}, inv_sin[kPadded]{}, cos_omega[kPadded]{};
-        double basis[kNodes][kPadded]{};  // [node][j]
-        double cheb[kNodes][kPadded]{};   // [j][power]
+        // Aligned for whole-vector loads (rows of kPadded doubles keep the alignment).
+        alignas(64) double omega[kPadded]{};
+        alignas(64) double inv_sin[kPadded]{};
+        alignas(64) double cos_omega[kPadded]{};
+        alignas(64) double basis[kNodes][kPadded]{};  // [node][j]
+        alignas(64) double cheb[kNodes][kPadded]{};   // [j][power]
         Tables() {
             constexpr double pi = std::numbers::pi;
             cheb[0][0] = 1;
