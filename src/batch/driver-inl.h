@@ -63,15 +63,15 @@ HWY_INLINE V<D> Norm4(V<D> x, V<D> y, V<D> z, V<D> w) {
 }
 /// 1/√n: for float lanes the hardware estimate (14 bits on AVX-512, 12 on SSE/AVX2) and one
 /// Newton step, y(3 − n y²)/2, within 2 ulp; for double lanes on AVX-512 its estimate and two
-/// steps (below); otherwise, and on the emulated scalar target (whose estimate is a coarse bit
-/// trick), division and square root.
+/// steps (below); otherwise, and on the emulated targets (HWY_SCALAR, HWY_EMU128: their estimate
+/// is a coarse bit trick), division and square root.
 template <class D>
 HWY_INLINE V<D> InvSqrt(D d, V<D> n) {
     using T = hn::TFromD<D>;
     const auto newton = [&](V<D> y) {
         return hn::Mul(hn::Mul(hn::Set(d, T(0.5)), y), hn::NegMulAdd(hn::Mul(n, y), y, hn::Set(d, T(3))));
     };
-    if constexpr (sizeof(T) == 4 && HWY_TARGET != HWY_SCALAR) {
+    if constexpr (sizeof(T) == 4 && HWY_TARGET != HWY_SCALAR && HWY_TARGET != HWY_EMU128) {
         return newton(hn::ApproximateReciprocalSqrt(n));
     }
 #if HWY_ARCH_X86 && HWY_TARGET <= HWY_AVX3
