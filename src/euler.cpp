@@ -184,14 +184,7 @@ Quat<T> to_quat(const EulerAngles<T>& e) noexcept {
     using C = detail::Compute<T>;
     // Half-angle sines and cosines (for a float result, the series of numeric.hpp).
     C s[3], c[3];
-    for (std::size_t i = 0; i < 3; ++i) {
-        const C h = C(e.angles[i]) / C(2);
-        if constexpr (sizeof(T) <= 4) {
-            detail::sin_cos_any_for_float(h, s[i], c[i]);
-        } else {
-            s[i] = std::sin(h), c[i] = std::cos(h);
-        }
-    }
+    for (std::size_t i = 0; i < 3; ++i) detail::sin_cos_for<T>(C(e.angles[i]) / C(2), s[i], c[i]);
     // Intrinsic q1 ⊗ q2 ⊗ q3 multiplies each next axis on the right, extrinsic q3 ⊗ q2 ⊗ q1
     // on the left.
     const bool right = e.order.frame == Frame::intrinsic;

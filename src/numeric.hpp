@@ -15,7 +15,7 @@
 
 /// For small helpers that return a quaternion or matrix in double: inlined, their result stays
 /// in registers; called, it goes through memory, and the caller's wide reloads of the narrow
-/// stores stall (store forwarding fails; measured: Euler → quaternion 36 → 12 ns).
+/// stores stall (store forwarding fails; measured: Euler → quaternion 36 → 23 ns).
 #define ORIENT_ALWAYS_INLINE [[gnu::always_inline]] inline
 
 namespace orient::detail {
@@ -171,6 +171,18 @@ C sin_for(C x) noexcept {
         return std::sin(x);
 }
 
+/// sin x and cos x computed for a result of type R: the series above for float, libm otherwise.
+template <std::floating_point R, std::floating_point C>
+void sin_cos_for(C x, C& s, C& c) noexcept {
+    if constexpr (sizeof(R) <= 4) {
+        double sd, cd;
+        sin_cos_any_for_float(double(x), sd, cd);
+        s = C(sd), c = C(cd);
+    } else {
+        s = std::sin(x), c = std::cos(x);
+    }
+}
+
 /// atan2 computed in C for a result of type R: the one above for float, libm's otherwise.
 /// (libm's atan of the rounded ratio, even corrected for the ratio's rounding, made double
 /// rotation vectors and Euler angles measurably less accurate: 1.48 → 1.85 ε, 1.29 → 1.58 ε.)
@@ -183,14 +195,14 @@ C atan2_for(C y, C x) noexcept {
 }
 
 /// cos θ and sinc θ, rounded to T, of an angle θ known in the wider type. For float, computed
-/// in double (the series above up to |θ| = π/2). For double, sin and cos of θ rounded to double, corrected to first order by the
-/// rounding δ = θ − double(θ) (the second-order term δ²/2 is below ε²): as accurate as the
+/// in double (the series above up to |θ| = π/2). For double, sin and cos of θ rounded to
+/// double, corrected to first order by the rounding δ = θ − double(θ) (the second-order term δ²/2 is below ε²): as accurate as the
 /// long double functions, at the cost of the double ones (x87 sine and cosine are ~10× slower).
 template <std::floating_point T>
 void cos_sinc(Wider<T> theta, T& cos_out, T& sinc_out) noexcept {
     if constexpr (sizeof(T) <= 4) {
         double s, c;
-        sin_cos_any_for_float(theta, s, c);
+        sin_cos_for<T>(theta, s, c);
         cos_out = T(c);
         sinc_out = T(std::fabs(theta) < sinc_series_limit<double> ? sinc(theta) : s / theta);
     } else if constexpr (std::is_same_v<T, Wider<T>>) {

@@ -62,8 +62,7 @@ Quat<T> to_quat(const Mat3<T>& mt) noexcept {
     }
     // double and long double: computed in themselves.
     using C = T;
-    Mat3<C> m;
-    for (unsigned i = 0; i < 9; ++i) m.data[i] = C(mt.data[i]);
+    const Mat3<C>& m = mt;
     const C r11 = m(0, 0), r22 = m(1, 1), r33 = m(2, 2);
     const C d32 = m(2, 1) - m(1, 2), d13 = m(0, 2) - m(2, 0), d21 = m(1, 0) - m(0, 1);
     const C s12 = m(0, 1) + m(1, 0), s13 = m(0, 2) + m(2, 0), s23 = m(1, 2) + m(2, 1);

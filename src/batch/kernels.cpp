@@ -31,6 +31,13 @@ HWY_INLINE Q<D> Align(D d, const Q<D>& a, const Q<D>& b) {
     const auto f = [&](V<D> v) { return hn::IfThenElse(flip, hn::Neg(v), v); };
     return {f(b.x), f(b.y), f(b.z), f(b.w)};
 }
+// The squared chords |b − a|² and |b + a|² (slerp's 4h² and 4g², the angular distance's ratio).
+template <class D>
+HWY_INLINE void SquaredChords(const Q<D>& a, const Q<D>& b, V<D>& minus, V<D>& plus) {
+    const Q<D> m{hn::Sub(b.x, a.x), hn::Sub(b.y, a.y), hn::Sub(b.z, a.z), hn::Sub(b.w, a.w)};
+    const Q<D> p{hn::Add(b.x, a.x), hn::Add(b.y, a.y), hn::Add(b.z, a.z), hn::Add(b.w, a.w)};
+    minus = Dot(m, m), plus = Dot(p, p);
+}
 struct Normalize : OpBase {
     static constexpr Op id = Op::normalize;
     template <class D>
@@ -375,9 +382,8 @@ struct Slerp : OpBase {
         // Squared chords |b − a|² = 4h² and |b + a|² = 4g²; one inverse square root of their
         // product gives both the ratio min(h, g)/max(h, g) for the atan and 1/sin ω = 1/(2hg)
         // (no division; the guard keeps 0·∞ out when a = b).
-        const Q<D> m{hn::Sub(b.x, a.x), hn::Sub(b.y, a.y), hn::Sub(b.z, a.z), hn::Sub(b.w, a.w)};
-        const Q<D> p{hn::Add(b.x, a.x), hn::Add(b.y, a.y), hn::Add(b.z, a.z), hn::Add(b.w, a.w)};
-        const auto h2 = Dot(m, m), g2 = Dot(p, p);
+        V<D> h2, g2;
+        SquaredChords(a, b, h2, g2);
         const auto rs = InvSqrt(d, hn::Max(hn::Mul(h2, g2), hn::Set(d, std::numeric_limits<T>::min())));
         const auto a0 = hn::impl::AtanImpl<T>().AtanPoly(d, hn::Mul(hn::Min(h2, g2), rs));
         const auto half_omega = hn::IfThenElse(hn::Gt(h2, g2), hn::Sub(hn::Set(d, std::numbers::pi_v<T> / T(2)), a0), a0);
@@ -522,10 +528,8 @@ struct AngularDistance : OpBase {
     HWY_INLINE void operator()(D d, const V<D>* in, V<D>* r) const {
         using T = hn::TFromD<D>;
         const Q<D> a = LoadQ<D>(in), b = Align(d, a, LoadQ<D>(in + 4));
-        const auto minus = Dot(Q<D>{hn::Sub(a.x, b.x), hn::Sub(a.y, b.y), hn::Sub(a.z, b.z), hn::Sub(a.w, b.w)},
-                               Q<D>{hn::Sub(a.x, b.x), hn::Sub(a.y, b.y), hn::Sub(a.z, b.z), hn::Sub(a.w, b.w)});
-        const auto plus = Dot(Q<D>{hn::Add(a.x, b.x), hn::Add(a.y, b.y), hn::Add(a.z, b.z), hn::Add(a.w, b.w)},
-                              Q<D>{hn::Add(a.x, b.x), hn::Add(a.y, b.y), hn::Add(a.z, b.z), hn::Add(a.w, b.w)});
+        V<D> minus, plus;
+        SquaredChords(a, b, minus, plus);
         const auto ratio = hn::Sqrt(hn::Div(minus, plus));
         r[0] = hn::Mul(hn::Set(d, T(4)), hn::impl::AtanImpl<T>().AtanPoly(d, ratio));
     }

@@ -112,6 +112,14 @@ TEST(NumericForFloat, Atan2ForPicksByResultType) {
     EXPECT_EQ(atan2_for<long double>(0.3L, 0.7L), std::atan2(0.3L, 0.7L));
     EXPECT_EQ(sin_for<float>(0.3), sin_for_float(0.3));
     EXPECT_EQ(sin_for<double>(0.3), std::sin(0.3));
+    double s, c, sf, cf;
+    sin_cos_for<double>(0.3, s, c);
+    EXPECT_EQ(s, std::sin(0.3));
+    EXPECT_EQ(c, std::cos(0.3));
+    sin_cos_for<float>(0.3, s, c);
+    sin_cos_for_float(0.3, sf, cf);
+    EXPECT_EQ(s, sf);
+    EXPECT_EQ(c, cf);
 }
 
 }  // namespace
