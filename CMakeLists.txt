@@ -12,6 +12,10 @@ option(ORIENT_WERROR "Treat warnings in orient's own code as errors" OFF)
 option(ORIENT_CHECKED "Check documented preconditions with ORIENT_ASSERT" OFF)
 option(ORIENT_BUILD_BENCHMARKS "Build the benchmarks (Google Benchmark)" OFF)
 option(ORIENT_FUZZ "Build the libFuzzer targets (Clang) and run a short fuzz session as a test" OFF)
+# Highway targets left out of the batch kernels, e.g. "HWY_SSSE3|HWY_SSE4" (default: none). The
+# sanitizer preset compiles fewer targets: each one is a full copy of the kernels, and under
+# ASan they dominate the build.
+set(ORIENT_BATCH_DISABLED_TARGETS "" CACHE STRING "Highway targets not compiled into orient_batch")
 
 if(NOT CMAKE_CXX_STANDARD)
   set(CMAKE_CXX_STANDARD 20)
@@ -77,6 +81,9 @@ find_package(Threads REQUIRED)
 add_library(orient_batch src/batch/api.cpp src/batch/kernels.cpp src/batch/crowd.cpp src/batch/crowd_kernels.cpp)
 add_library(orient::batch ALIAS orient_batch)
 target_include_directories(orient_batch PRIVATE ${PROJECT_SOURCE_DIR}/src)  # for HWY_TARGET_INCLUDE
+if(ORIENT_BATCH_DISABLED_TARGETS)
+  target_compile_definitions(orient_batch PRIVATE "HWY_DISABLED_TARGETS=(${ORIENT_BATCH_DISABLED_TARGETS})")
+endif()
 target_link_libraries(orient_batch PUBLIC orient Threads::Threads PRIVATE hwy::hwy $<BUILD_INTERFACE:orient_warnings>)
 set_target_properties(orient_batch PROPERTIES VERSION ${PROJECT_VERSION} SOVERSION ${PROJECT_VERSION_MAJOR}
                                               POSITION_INDEPENDENT_CODE ON)

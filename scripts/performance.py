@@ -32,6 +32,7 @@ def load(path):
     for b in doc["benchmarks"]:
         if b.get("aggregate_name") not in (None, "median"):
             continue
+        labels["repetitions"] = b.get("repetitions", 1)
         name = b.get("run_name", b["name"])
         parts = name.split("/")
         if parts[0] == "crowd":
@@ -86,8 +87,8 @@ def main():
          "Benchmark binary, `build/release/bench/orient_bench`, runs orient's batch kernels, orient's",
          "scalar functions in a loop, Eigen 3.4 and GLM on the same random unit quaternions (and the",
          "matrices, Euler angles and rotation vectors made from them) in one run; `scripts/bench_scipy.py`",
-         f"runs scipy's `Rotation` ({scipy_lib}) on the same operations, in double. Medians of the",
-         "repetitions, elements per second; N = 1024 stays in cache, N = 4·10⁶ streams from memory.",
+         f"runs scipy's `Rotation` ({scipy_lib}) on the same operations, in double. Medians of {labels.get('repetitions', 1)}",
+         "repetitions interleaved at random with every other benchmark's, elements per second; N = 1024 stays in cache, N = 4·10⁶ streams from memory.",
          "",
          f"Machine: {ctx.get('num_cpus', '?')} CPUs at {ctx.get('mhz_per_cpu', '?')} MHz, {platform.machine()}; "
          f"batch target chosen at run time: {labels.get('target', '?')}. The machine is a shared virtual",
