@@ -27,13 +27,21 @@ MEMORY_TARGETS = ["multiply", "quat_to_matrix", "matrix_to_quat", "rotate", "nle
 
 
 def load(path):
-    rates, crowd, labels = defaultdict(dict), {}, {}
+    """The fastest repetition of each benchmark. Interference on this shared machine only ever
+    slows a run down, so the fastest of several interleaved repetitions is the most repeatable
+    estimate of a kernel's own speed (Chen & Revels, "Robust benchmarking in noisy
+    environments", 2016); scripts/bench_scipy.py takes scipy's best run likewise."""
+    rates, crowd, labels, best = defaultdict(dict), {}, {}, {}
     doc = json.load(open(path))
     for b in doc["benchmarks"]:
-        if b.get("aggregate_name") not in (None, "median"):
+        if b.get("run_type", "iteration") != "iteration":
             continue
-        labels["repetitions"] = b.get("repetitions", 1)
         name = b.get("run_name", b["name"])
+        labels["repetitions"] = max(labels.get("repetitions", 1), b.get("repetition_index", 0) + 1)
+        speed = b.get("items_per_second", b.get("joints/s", 0))  # the crowd counts joints
+        if name not in best or speed > best[name][0]:
+            best[name] = (speed, b)
+    for name, (_, b) in best.items():
         parts = name.split("/")
         if parts[0] == "crowd":
             crowd[name.replace("/real_time", "")] = b
@@ -87,8 +95,8 @@ def main():
          "Benchmark binary, `build/release/bench/orient_bench`, runs orient's batch kernels, orient's",
          "scalar functions in a loop, Eigen 3.4 and GLM on the same random unit quaternions (and the",
          "matrices, Euler angles and rotation vectors made from them) in one run; `scripts/bench_scipy.py`",
-         f"runs scipy's `Rotation` ({scipy_lib}) on the same operations, in double. Medians of {labels.get('repetitions', 1)}",
-         "repetitions interleaved at random with every other benchmark's, elements per second; N = 1024 stays in cache, N = 4·10⁶ streams from memory.",
+         f"runs scipy's `Rotation` ({scipy_lib}) on the same operations, in double. The fastest of {labels.get('repetitions', 1)}",
+         "repetitions, interleaved at random with every other benchmark's, in elements per second; N = 1024 stays in cache, N = 4·10⁶ streams from memory.",
          "",
          f"Machine: {ctx.get('num_cpus', '?')} CPUs at {ctx.get('mhz_per_cpu', '?')} MHz, {platform.machine()}; "
          f"batch target chosen at run time: {labels.get('target', '?')}. The machine is a shared virtual",

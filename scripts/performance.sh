@@ -22,13 +22,12 @@ export ORIENT_EXTRA_PACKAGES="$extra_packages"
 source "$(dirname "${BASH_SOURCE[0]}")/setup.sh"
 cmake --build --preset "$ORIENT_PRESET" --target orient_bench orient_instructions
 py=/usr/bin/python3  # Debian's, which has the scipy installed above
-# Repetitions interleaved at random across all benchmarks: a slow spell of this shared machine
-# then spreads over orient and its peers alike instead of landing on one of them.
+# Repetitions interleaved at random across all benchmarks (a slow spell of this shared machine
+# then spreads over orient and its peers alike); performance.py reports each one's fastest.
 min_time=0.2 reps=5
 [ "$quick" = 1 ] && min_time=0.05 reps=1
 "$ORIENT_BUILD/bench/orient_bench" --benchmark_format=json --benchmark_min_time="$min_time" \
-  --benchmark_repetitions="$reps" --benchmark_enable_random_interleaving=true \
-  --benchmark_report_aggregates_only=true >"$ORIENT_BUILD/bench.json"
+  --benchmark_repetitions="$reps" --benchmark_enable_random_interleaving=true >"$ORIENT_BUILD/bench.json"
 "$py" scripts/bench_scipy.py --out "$ORIENT_BUILD/scipy.json" --min-time "$min_time"
 extra=()
 if [ "$callgrind" = 1 ]; then

@@ -54,7 +54,7 @@ template <std::floating_point T>
 Quat<T> to_quat(const RotationVector<T>& r) noexcept {
     const Vec3<T> h = r.vector / T(2);
     T c, k;
-    detail::cos_sinc<T>(detail::wide_norm(h.x, h.y, h.z), c, k);  // see exp()
+    detail::cos_sinc_of_length(h.x, h.y, h.z, c, k);
     return Quat<T>::from_wxyz(c, k * h.x, k * h.y, k * h.z);
 }
 
@@ -65,8 +65,13 @@ RotationVector<T> to_rotation_vector(const Quat<T>& q) noexcept {
     const C s = std::sqrt(C(q.x) * C(q.x) + C(q.y) * C(q.y) + C(q.z) * C(q.z));
     const C aw = std::fabs(C(q.w));
     // 2 atan2(s, |w|)/s → 2/|w| as s → 0 (and the vector part is then 0 anyway).
-    const C k0 = s == C(0) ? C(2) / aw : C(2) * detail::atan2_for<T>(s, aw) / s;
-    const C k = q.w < T(0) ? -k0 : k0;
+    C k0;
+    if constexpr (sizeof(T) <= 4)
+        k0 = 2 * detail::atan2_over_y_for_float(s, aw);
+    else
+        k0 = s == C(0) ? C(2) / aw : C(2) * detail::atan2_for<T>(s, aw) / s;
+    // The sign of w, without a branch (+0 for −0, which the addition gives).
+    const C k = std::copysign(k0, C(q.w) + C(0));
     return {{T(k * C(q.x)), T(k * C(q.y)), T(k * C(q.z))}};
 }
 

@@ -12,11 +12,13 @@ namespace {
 // In the compute type T of a result of type R (sines by sin_for<R>).
 template <std::floating_point R, std::floating_point T>
 Quat<T> slerp_in(const Quat<T>& a, const Quat<T>& b, T t, Path path) noexcept {
-    const T d = dot(a, b);
-    const bool flip = path == Path::shortest ? d < T(0) : d > T(0);
-    const Quat<T> bb = flip ? -b : b;
-    const T plus = norm(bb + a);
-    if (path == Path::longest && plus == T(0)) {
+    // b or −b, by a multiplication rather than a branch (the hemisphere of random pairs is
+    // unpredictable); d + 0 makes −0 count as +0.
+    const T d = dot(a, b) + T(0);
+    const T side = std::copysign(T(1), d);
+    const Quat<T> bb = (path == Path::shortest ? side : -side) * b;
+    const T plus2 = squared_norm(bb + a);
+    if (path == Path::longest && plus2 == T(0)) {
         // bb = −a: every great circle through a and −a is a longest path. Turn about the
         // axis of a's vector part: p = a·(0, u) is a unit quaternion orthogonal to a.
         const T s = norm(a.vec());
@@ -26,10 +28,23 @@ Quat<T> slerp_in(const Quat<T>& a, const Quat<T>& b, T t, Path path) noexcept {
         return std::cos(angle) * a + std::sin(angle) * p;
     }
     // ω, the angle between the 4-vectors, from the half chords h = |b − a|/2 = sin(ω/2) and
-    // g = |b + a|/2 = cos(ω/2): asin of the smaller one is well conditioned (argument ≤ 0.71),
-    // and sin ω = 2 h g needs no sine call. Never acos of a dot product.
-    const T h = norm(bb - a) / T(2), g = plus / T(2);
-    const T omega = h <= g ? T(2) * std::asin(h) : std::numbers::pi_v<T> - T(2) * std::asin(g > T(1) ? T(1) : g);
+    // g = |b + a|/2 = cos(ω/2), and sin ω = 2 h g (no sine call). Never acos of a dot product.
+    const T minus2 = squared_norm(bb - a);
+    T omega, inv;  // ω and 1/sin ω
+    if constexpr (sizeof(R) <= 4) {
+        // For a float result: ω/2 = atan(h/g) (or π/2 − atan(g/h)), with h/g = 4h²/√(4h²·4g²)
+        // and 1/sin ω = 2/√(4h²·4g²): one square root and one division.
+        const T q = std::sqrt(minus2 * plus2), qinv = T(1) / q;
+        const T z = q > T(0) ? (minus2 <= plus2 ? minus2 : plus2) * qinv : T(0);
+        const T half = T(detail::atan_unit_for_float(z));  // ω/2, or π/2 − ω/2
+        omega = minus2 <= plus2 ? T(2) * half : std::numbers::pi_v<T> - T(2) * half;
+        inv = T(2) * qinv;
+    } else {
+        // asin of the smaller half chord is well conditioned (argument ≤ 0.71).
+        const T h = std::sqrt(minus2) / T(2), g = std::sqrt(plus2) / T(2);
+        omega = h <= g ? T(2) * std::asin(h) : std::numbers::pi_v<T> - T(2) * std::asin(g > T(1) ? T(1) : g);
+        inv = T(1) / (T(2) * h * g);
+    }
     const T u = T(1) - t;
     T wa, wb;
     if (omega < detail::sinc_series_limit<T>) {
@@ -38,7 +53,6 @@ Quat<T> slerp_in(const Quat<T>& a, const Quat<T>& b, T t, Path path) noexcept {
         wa = u * detail::sinc(u * omega) / s;
         wb = t * detail::sinc(t * omega) / s;
     } else {
-        const T inv = T(1) / (T(2) * h * g);
         wa = detail::sin_for<R>(u * omega) * inv;
         wb = detail::sin_for<R>(t * omega) * inv;
     }

@@ -111,20 +111,38 @@ T sinc(T x) noexcept {
 // moves a float result by at most 2⁻⁶ ulp (when the exact value lies that close to a rounding
 // boundary), at a fraction of the cost. Double results keep the libm functions.
 
-/// sin x from its Taylor series to x¹³, given x², for |x| ≤ π/2 (truncation below
-/// (π/2)¹⁵/15! < 7·10⁻¹⁰).
-inline double sine_series(double x, double x2) noexcept {
-    return x * (1 + x2 * (-1.0 / 6 + x2 * (1.0 / 120 + x2 * (-1.0 / 5040 + x2 * (1.0 / 362880 +
-           x2 * (-1.0 / 39916800 + x2 * (1.0 / 6227020800)))))));
+// The polynomials below are evaluated by Estrin's scheme (pairs of terms, then pairs of pairs in
+// powers x², x⁴, x⁸): in scalar code without fused multiply–add a Horner step is a multiply then
+// an add, 8 cycles of latency each, and a loop over many values is bound by that chain;
+// Estrin's depth is logarithmic.
+
+/// sin x / x from its Taylor series to x¹², given x², for |x| ≤ π/2 (truncation below
+/// (π/2)¹⁴/15! = 4.3·10⁻¹⁰, relative to sinc(π/2) = 2/π below 7·10⁻¹⁰).
+inline double sinc_series(double x2) noexcept {
+    const double x4 = x2 * x2, x8 = x4 * x4;
+    const double p0 = 1 + x2 * (-1.0 / 6), p1 = 1.0 / 120 + x2 * (-1.0 / 5040), p2 = 1.0 / 362880 + x2 * (-1.0 / 39916800);
+    return (p0 + x4 * p1) + x8 * (p2 + x4 * (1.0 / 6227020800));
 }
 
-/// sin x and cos x for |x| ≤ π/2: the sine series above, the cosine's to x¹⁴ (truncation below
+/// sin x from the series above, given x and x² (truncation below (π/2)¹⁵/15! < 7·10⁻¹⁰).
+inline double sine_series(double x, double x2) noexcept {
+    return x * sinc_series(x2);
+}
+
+/// cos x from its Taylor series to x¹⁴, given x², for |x| ≤ π/2 (truncation below
 /// (π/2)¹⁶/16! < 7·10⁻¹¹).
+inline double cosine_series(double x2) noexcept {
+    const double x4 = x2 * x2, x8 = x4 * x4;
+    const double p0 = 1 + x2 * (-1.0 / 2), p1 = 1.0 / 24 + x2 * (-1.0 / 720), p2 = 1.0 / 40320 + x2 * (-1.0 / 3628800),
+                 p3 = 1.0 / 479001600 + x2 * (-1.0 / 87178291200);
+    return (p0 + x4 * p1) + x8 * (p2 + x4 * p3);
+}
+
+/// sin x and cos x for |x| ≤ π/2, from the series above.
 inline void sin_cos_for_float(double x, double& s, double& c) noexcept {
     const double x2 = x * x;
     s = sine_series(x, x2);
-    c = 1 + x2 * (-1.0 / 2 + x2 * (1.0 / 24 + x2 * (-1.0 / 720 + x2 * (1.0 / 40320 + x2 * (-1.0 / 3628800 +
-        x2 * (1.0 / 479001600 + x2 * (-1.0 / 87178291200)))))));
+    c = cosine_series(x2);
 }
 
 /// sin x for |x| ≤ π/2 (the sine series above), libm beyond.
@@ -138,14 +156,31 @@ inline void sin_cos_any_for_float(double x, double& s, double& c) noexcept {
     s = std::sin(x), c = std::cos(x);
 }
 
-/// atan r for r in [0, 1]: r·P(r²), P the degree-10 polynomial of scripts/fit_atan.py
+/// atan(r)/r for r in [0, 1], given s = r²: P(s), the degree-10 polynomial of scripts/fit_atan.py
 /// (Chebyshev interpolant of atan(√s)/√s; relative error below 4.5·10⁻¹⁰).
+inline double atan_ratio_for_float(double s) noexcept {
+    const double s2 = s * s, s4 = s2 * s2, s8 = s4 * s4;
+    const double p0 = 0.9999999995535287 + s * -0.33333322488815376, p1 = 0.19999558098139281 + s * -0.14278576002319812,
+                 p2 = 0.11050771151591994 + s * -0.087850428678489259, p3 = 0.066852806456872513 + s * -0.043928399077106987,
+                 p4 = 0.021912936269555677 + s * -0.0070306650337773717;
+    return ((p0 + s2 * p1) + s4 * (p2 + s2 * p3)) + s8 * (p4 + s2 * 0.0010576065568867225);
+}
+
+/// atan r for r in [0, 1]: r·P(r²) with P above.
 inline double atan_unit_for_float(double r) noexcept {
-    const double s = r * r;
-    return r * (0.9999999995535287 + s * (-0.33333322488815376 + s * (0.19999558098139281 +
-           s * (-0.14278576002319812 + s * (0.11050771151591994 + s * (-0.087850428678489259 +
-           s * (0.066852806456872513 + s * (-0.043928399077106987 + s * (0.021912936269555677 +
-           s * (-0.0070306650337773717 + s * 0.0010576065568867225))))))))));
+    return r * atan_ratio_for_float(r * r);
+}
+
+/// atan2(y, x)/y for x, y ≥ 0, not both 0 (1/x at y = 0), for a float result, with one division:
+/// with d = max(x, y) and r = min(x, y)/d, it is P(r²)/d when y ≤ x and (π/2 − r P(r²))/d
+/// otherwise. (A rotation vector's length over sin(θ/2).)
+inline double atan2_over_y_for_float(double y, double x) noexcept {
+    const double inv = 1 / std::max(x, y);
+    const double r = std::min(x, y) * inv;
+    const double p = atan_ratio_for_float(r * r);
+    // Without a branch (which side of the diagonal random rotations fall on is unpredictable):
+    // b = 0 gives p, b = 1 gives π/2 − r p (to within a rounding of double).
+    return (y <= x ? p : std::numbers::pi / 2 - r * p) * inv;
 }
 
 /// atan2(y, x) for a float result: atan_unit_for_float(min(|x|, |y|) / max(|x|, |y|)) with the
@@ -194,23 +229,34 @@ C atan2_for(C y, C x) noexcept {
         return std::atan2(y, x);
 }
 
-/// cos θ and sinc θ, rounded to T, of an angle θ known in the wider type. For float, computed
-/// in double (the series above up to |θ| = π/2). For double, sin and cos of θ rounded to
-/// double, corrected to first order by the rounding δ = θ − double(θ) (the second-order term δ²/2 is below ε²): as accurate as the
-/// long double functions, at the cost of the double ones (x87 sine and cosine are ~10× slower).
+/// cos θ and sinc θ, rounded to T, of the length θ = |(x, y, z)|, θ computed in the wider type
+/// (its rounding, times sin θ, would otherwise dominate cos θ). For float, in double: up to
+/// θ = π/2 (every principal rotation vector's half angle) from the series above in θ², with
+/// neither the square root nor a division; beyond, from θ. For double, sin and cos of θ rounded
+/// to double, corrected to first order by the rounding δ = θ − double(θ) (the second-order term
+/// δ²/2 is below ε²): as accurate as the long double functions, at the cost of the double ones
+/// (x87 sine and cosine are ~10× slower).
 template <std::floating_point T>
-void cos_sinc(Wider<T> theta, T& cos_out, T& sinc_out) noexcept {
+void cos_sinc_of_length(T x, T y, T z, T& cos_out, T& sinc_out) noexcept {
+    using W = Wider<T>;
+    const W theta2 = W(x) * W(x) + W(y) * W(y) + W(z) * W(z);
     if constexpr (sizeof(T) <= 4) {
+        if (theta2 <= std::numbers::pi * std::numbers::pi / 4) {
+            cos_out = T(cosine_series(theta2)), sinc_out = T(sinc_series(theta2));
+            return;
+        }
+        const double theta = std::sqrt(theta2);
         double s, c;
-        sin_cos_for<T>(theta, s, c);
-        cos_out = T(c);
-        sinc_out = T(std::fabs(theta) < sinc_series_limit<double> ? sinc(theta) : s / theta);
-    } else if constexpr (std::is_same_v<T, Wider<T>>) {
+        sin_cos_any_for_float(theta, s, c);
+        cos_out = T(c), sinc_out = T(s / theta);
+    } else if constexpr (std::is_same_v<T, W>) {
+        const W theta = std::sqrt(theta2);
         cos_out = T(std::cos(theta));
         sinc_out = T(sinc(theta));
     } else {
+        const W theta = std::sqrt(theta2);
         const T t = T(theta);
-        const T delta = T(theta - Wider<T>(t));
+        const T delta = T(theta - W(t));
         const T s = std::sin(t), c = std::cos(t);
         cos_out = c - s * delta;
         sinc_out = t < sinc_series_limit<T> ? sinc(t) : (s + delta * (c - s / t)) / t;

@@ -10,9 +10,8 @@ namespace orient {
 template <std::floating_point T>
 Quat<T> exp(const Quat<T>& q) noexcept {
     const Vec3<T> v = q.vec();
-    // |v| in the wider type: its rounding error, times sin|v|, would otherwise dominate cos|v|.
     T c, sinc;
-    detail::cos_sinc<T>(detail::wide_norm(v.x, v.y, v.z), c, sinc);
+    detail::cos_sinc_of_length(v.x, v.y, v.z, c, sinc);
     const T e = std::exp(q.w);
     const T k = e * sinc;
     return Quat<T>::from_wxyz(e * c, k * v.x, k * v.y, k * v.z);

@@ -24,7 +24,7 @@ template <std::floating_point T>
     // which skips the division.
     const C n = x * x + y * y + z * z + w * w, e = n - C(1);
     constexpr C near = sizeof(T) <= 4 ? C(1) / C(65536) : C(1) / C(268435456);
-    const C s = (e < C(0) ? -e : e) <= near ? C(2) - C(2) * e : C(2) / n;
+    const C s = e * e <= near * near ? C(2) - C(2) * e : C(2) / n;
     const C x2 = x * s, y2 = y * s, z2 = z * s;
     const C xx = x * x2, yy = y * y2, zz = z * z2;
     const C xy = x * y2, xz = x * z2, yz = y * z2;

@@ -38,6 +38,46 @@ TEST(NumericForFloat, SineAndCosineWithinTheirTruncationBounds) {
     EXPECT_EQ(c, 1.0);
 }
 
+TEST(NumericForFloat, SincSeriesWithinItsTruncationBound) {
+    // sin x / x from x² alone: relative error below 7·10⁻¹⁰ on [0, π/2] (the truncation,
+    // largest at π/2), exactly 1 at 0.
+    double worst = 0;
+    const int n = 400000;
+    for (int i = 1; i <= n; ++i) {
+        const long double x = kPi / 2 * i / n;
+        const double x2 = double(x * x);
+        worst = std::max(worst, double(std::fabs((sinc_series(x2) - sinl(x) / x) / (sinl(x) / x))));
+    }
+    std::printf("[orient] numeric: sinc series largest relative error %.2e\n", worst);
+    EXPECT_LT(worst, 7e-10);
+    EXPECT_EQ(sinc_series(0.0), 1.0);
+}
+
+TEST(NumericForFloat, CosineAndSincOfALengthOnBothSidesOfHalfPi) {
+    // Up to π/2 from the series in θ² (no square root), beyond from θ; float results within
+    // one rounding of the long double values either way, and 1, 1 at the zero vector.
+    std::mt19937_64 g(11);
+    std::normal_distribution<double> nd;
+    std::uniform_real_distribution<double> len(0, 3);
+    int beyond = 0;
+    for (int i = 0; i < 100000; ++i) {
+        const double a = nd(g), b = nd(g), c = nd(g), l = len(g) / std::sqrt(a * a + b * b + c * c);
+        const float x = float(a * l), y = float(b * l), z = float(c * l);
+        const long double lx = x, ly = y, lz = z, theta = sqrtl(lx * lx + ly * ly + lz * lz);
+        beyond += theta > kPi / 2;
+        float co, si;
+        cos_sinc_of_length(x, y, z, co, si);
+        const float eps = std::numeric_limits<float>::epsilon();
+        EXPECT_LE(std::fabs(co - cosl(theta)), 0.51 * eps) << theta;
+        EXPECT_LE(std::fabs(si - sinl(theta) / theta), 0.51 * eps * (sinl(theta) / theta)) << theta;
+    }
+    EXPECT_GT(beyond, 10000);
+    float co, si;
+    cos_sinc_of_length(0.f, 0.f, 0.f, co, si);
+    EXPECT_EQ(co, 1.f);
+    EXPECT_EQ(si, 1.f);
+}
+
 TEST(NumericForFloat, BeyondHalfPiTheLibraryFunctionsAnswer) {
     for (const double x : {1.5708, -1.6, 3.0, -3.14159, 100.0, 1e9}) {
         double s, c;
@@ -82,6 +122,28 @@ TEST(NumericForFloat, Atan2InEveryOctantAndScale) {
     EXPECT_EQ(atan2_for_float(1.0, 0.0), std::numbers::pi / 2);
     EXPECT_EQ(atan2_for_float(0.0, -1.0), std::numbers::pi);
     EXPECT_EQ(atan2_for_float(-0.0, -1.0), -std::numbers::pi);
+}
+
+TEST(NumericForFloat, Atan2OverItsFirstArgumentInTheFirstQuadrant) {
+    // atan2(y, x)/y for x, y ≥ 0 with one division: relative error below 10⁻⁹ across 120
+    // binades, on both sides of the diagonal, and 1/x at y = 0.
+    std::mt19937_64 g(8);
+    std::uniform_real_distribution<double> u(0, 1);
+    std::uniform_int_distribution<int> e(-60, 60);
+    double worst = 0;
+    int above = 0;
+    for (int i = 0; i < 200000; ++i) {
+        const double y = std::ldexp(u(g), e(g)), x = std::ldexp(u(g), e(g));
+        if (y == 0) continue;
+        above += y > x;
+        const long double want = atan2l(y, x) / y;
+        worst = std::max(worst, double(std::fabs((atan2_over_y_for_float(y, x) - want) / want)));
+    }
+    std::printf("[orient] numeric: atan2(y, x)/y largest relative error %.2e\n", worst);
+    EXPECT_LT(worst, 1e-9);
+    EXPECT_GT(above, 50000);
+    EXPECT_NEAR(atan2_over_y_for_float(0.0, 0.5), 2.0, 2e-9);
+    EXPECT_NEAR(atan2_over_y_for_float(1.0, 0.0), std::numbers::pi / 2, 1e-9);
 }
 
 TEST(NumericForFloat, Atan2SpecialCasesAreLibms) {
