@@ -175,6 +175,8 @@ void orient_batch(benchmark::State& s, batch::Accuracy acc, Placement placement 
     }
     finish(s, n);
     s.SetLabel(batch::target_name());
+    const Bytes b = components(op);  // the working set, for docs/performance.md's cache column
+    s.counters["bytes_per_element"] = double((b.in + b.out) * sizeof(T));
 }
 
 template <class T, Op op>
@@ -378,7 +380,7 @@ void nt_copy(benchmark::State& s) {
 }
 
 #define ORIENT_BENCH_TYPE(T, OP)                                                                                      \
-    BENCHMARK(orient_batch_accurate<T, Op::OP>)->Name(#OP "/" #T "/orient_batch")->Arg(1024)->Arg(4000000);                                                 \
+    BENCHMARK(orient_batch_accurate<T, Op::OP>)->Name(#OP "/" #T "/orient_batch")->Arg(256)->Arg(1024)->Arg(4000000); \
     BENCHMARK(orient_scalar<T, Op::OP>)->Name(#OP "/" #T "/orient_scalar")->Arg(1024)->Arg(4000000);                 \
     BENCHMARK(eigen<T, Op::OP>)->Name(#OP "/" #T "/eigen")->Arg(1024)->Arg(4000000);                                 \
     BENCHMARK(glm_<T, Op::OP>)->Name(#OP "/" #T "/glm")->Arg(1024)->Arg(4000000);                                    \
@@ -386,7 +388,7 @@ void nt_copy(benchmark::State& s) {
 #define ORIENT_BENCH(OP)                                                                                              \
     ORIENT_BENCH_TYPE(float, OP)                                                                                      \
     ORIENT_BENCH_TYPE(double, OP)                                                                                     \
-    BENCHMARK(orient_batch_fast<float, Op::OP>)->Name(#OP "/float/orient_batch_fast")->Arg(1024)->Arg(4000000); \
+    BENCHMARK(orient_batch_fast<float, Op::OP>)->Name(#OP "/float/orient_batch_fast")->Arg(256)->Arg(1024)->Arg(4000000); \
     BENCHMARK(orient_batch_fast_vectors<float, Op::OP>)->Name(#OP "/float/orient_batch_fast_vectors")->Arg(1024);
 
 ORIENT_BENCH(multiply)

@@ -17,7 +17,7 @@ from collections import defaultdict
 OPS = ["multiply", "rotate", "normalize", "quat_to_matrix", "matrix_to_quat", "euler_to_quat", "quat_to_euler",
        "rotvec_to_quat", "quat_to_rotvec", "nlerp", "nlerp_shared_t", "slerp", "slerp_shared_t", "angular_distance"]
 PEERS = ("eigen", "glm", "scipy")
-CACHE, MEMORY = 1024, 4000000
+CACHE, MEMORY, SMALL = 1024, 4000000, 256
 MARKER = "<!-- Written by hand from here on; scripts/performance.py keeps it. -->"
 
 # The issue's targets: batch float in cache against the faster peer (using the variant named).
@@ -50,6 +50,8 @@ def load(path):
             continue
         op, typ, impl, n = parts[:4]
         rates[(op, typ, int(n))][impl] = b["items_per_second"]
+        if "bytes_per_element" in b:
+            labels[("bytes", op, typ)] = b["bytes_per_element"]
         if b.get("label"):
             labels["target"] = b["label"]
     return rates, crowd, labels, doc.get("context", {})
@@ -153,11 +155,17 @@ def main():
         if r.get("nt_copy"):
             L.append(f"| {op}, float, N = 4·10⁶: ≥ 85 % of the copy | {100 * got / r['nt_copy']:.0f} % | "
                      f"{'yes' if got >= 0.85 * r['nt_copy'] else 'no'} |")
+    def shares(op, n):
+        """double's rate over the faster float variant's, and over the accurate float's."""
+        f, d = rates.get((op, "float", n), {}), rates.get((op, "double", n), {})
+        if not (f.get("orient_batch_fast") and f.get("orient_batch") and d.get("orient_batch")):
+            return None, None
+        return d["orient_batch"] / max(f["orient_batch_fast"], f["orient_batch"]), d["orient_batch"] / f["orient_batch"]
     for op in OPS:
-        f, d = rates.get((op, "float", CACHE), {}), rates.get((op, "double", CACHE), {})
-        if f.get("orient_batch_fast") and d.get("orient_batch"):
-            share = d["orient_batch"] / max(f["orient_batch_fast"], f.get("orient_batch", 0))
-            L.append(f"| {op}, double ≥ ½ float (in cache) | {share:.2f} | {'yes' if share >= 0.5 else 'no'} |")
+        best_share, acc_share = shares(op, CACHE)
+        if best_share:
+            L.append(f"| {op}, double ≥ ½ float (in cache) | {best_share:.2f} (of the accurate float: {acc_share:.2f}) | "
+                     f"{'yes' if best_share >= 0.5 else 'no'} |")
     slower = []
     for (op, typ, n), r in sorted(rates.items()):
         best, who = peer({k: v for k, v in r.items() if k in ("eigen", "glm")})
@@ -168,6 +176,22 @@ def main():
     if slower:
         L += ["", "Scalar cases slower than a peer: " + "; ".join(slower) + "."]
     L.append("")
+
+    if any(shares(op, SMALL)[0] for op in OPS):
+        L += ["## double against float", "",
+              f"The batch kernels at N = {SMALL} as well, where every operation's arrays fit this core's 48 KiB L1d",
+              "in both types, beside N = 1024. *accurate* is the default float variant (computed in double lanes",
+              "where float lanes would lose accuracy, and rounded once), *faster* the better of it and the float-lane *fast* one.", "",
+              "| operation | working set at 1024, float / double | double ÷ accurate float, 1024 | double ÷ faster float, 1024 "
+              f"| double ÷ accurate float, {SMALL} | double ÷ faster float, {SMALL} |", "|---|---|---|---|---|---|"]
+        for op in OPS:
+            b1, a1 = shares(op, CACHE)
+            b0, a0 = shares(op, SMALL)
+            if not b1 or not b0:
+                continue
+            kib = [labels.get(("bytes", op, t), 0) * CACHE / 1024 for t in ("float", "double")]
+            L.append(f"| {op} | {kib[0]:.0f} / {kib[1]:.0f} KiB | {a1:.2f} | {b1:.2f} | {a0:.2f} | {b0:.2f} |")
+        L.append("")
 
     if crowd:
         L += ["## Animation at scale", "",

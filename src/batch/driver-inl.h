@@ -58,8 +58,12 @@ HWY_INLINE Q<D> Mul(const Q<D>& a, const Q<D>& b) {
             hn::NegMulAdd(a.z, b.z, hn::NegMulAdd(a.y, b.y, hn::NegMulAdd(a.x, b.x, hn::Mul(a.w, b.w))))};
 }
 template <class D>
+HWY_INLINE V<D> SquaredNorm4(V<D> x, V<D> y, V<D> z, V<D> w) {
+    return hn::MulAdd(w, w, hn::MulAdd(z, z, hn::MulAdd(y, y, hn::Mul(x, x))));
+}
+template <class D>
 HWY_INLINE V<D> Norm4(V<D> x, V<D> y, V<D> z, V<D> w) {
-    return hn::Sqrt(hn::MulAdd(w, w, hn::MulAdd(z, z, hn::MulAdd(y, y, hn::Mul(x, x)))));
+    return hn::Sqrt(SquaredNorm4<D>(x, y, z, w));
 }
 /// 1/√n: for float lanes the hardware estimate (14 bits on AVX-512, 12 on SSE/AVX2) and one
 /// Newton step, y(3 − n y²)/2, within 2 ulp; for double lanes on AVX-512 its estimate and two
@@ -83,6 +87,17 @@ HWY_INLINE V<D> InvSqrt(D d, V<D> n) {
     }
 #endif
     return hn::Div(hn::Set(d, T(1)), hn::Sqrt(n));
+}
+/// 1/|q| for normalising: division by the square root, except for double lanes on AVX-512,
+/// where vsqrtpd and vdivpd are the kernel's bottleneck and InvSqrt's estimate and two
+/// Newton steps are as accurate (within the 2 ε that normalize states).
+template <class D>
+HWY_INLINE V<D> InvNorm4(D d, V<D> x, V<D> y, V<D> z, V<D> w) {
+    using T = hn::TFromD<D>;
+#if HWY_ARCH_X86 && HWY_TARGET <= HWY_AVX3
+    if constexpr (sizeof(T) == 8 && hn::MaxLanes(D()) == 8) return InvSqrt(d, SquaredNorm4<D>(x, y, z, w));
+#endif
+    return hn::Div(hn::Set(d, T(1)), Norm4<D>(x, y, z, w));
 }
 template <class D>
 HWY_INLINE V<D> Norm3(V<D> x, V<D> y, V<D> z) {

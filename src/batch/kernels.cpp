@@ -42,8 +42,7 @@ struct Normalize : OpBase {
     static constexpr Op id = Op::normalize;
     template <class D>
     HWY_INLINE void operator()(D d, const V<D>* a, V<D>* r) const {
-        using T = hn::TFromD<D>;
-        StoreQ(Scale(hn::Div(hn::Set(d, T(1)), Norm4<D>(a[0], a[1], a[2], a[3])), LoadQ<D>(a)), r);
+        StoreQ(Scale(InvNorm4(d, a[0], a[1], a[2], a[3]), LoadQ<D>(a)), r);
     }
 };
 
@@ -361,7 +360,7 @@ struct Nlerp : OpBase {
         const Q<D> a = LoadQ<D>(in), b = Align(d, a, LoadQ<D>(in + 4));
         const Q<D> m{hn::MulAdd(t, b.x, hn::Mul(u, a.x)), hn::MulAdd(t, b.y, hn::Mul(u, a.y)),
                      hn::MulAdd(t, b.z, hn::Mul(u, a.z)), hn::MulAdd(t, b.w, hn::Mul(u, a.w))};
-        StoreQ(Scale(hn::Div(one, Norm4<D>(m.x, m.y, m.z, m.w)), m), r);
+        StoreQ(Scale(InvNorm4(d, m.x, m.y, m.z, m.w), m), r);
     }
 };
 
