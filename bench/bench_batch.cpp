@@ -405,5 +405,7 @@ ORIENT_BENCH(nlerp_shared_t)
 ORIENT_BENCH(slerp)
 ORIENT_BENCH(slerp_shared_t)
 ORIENT_BENCH(angular_distance)
+// For double, the fast variant differs from the accurate one only here (Shepperd's method).
+BENCHMARK(orient_batch_fast<double, Op::matrix_to_quat>)->Name("matrix_to_quat/double/orient_batch_fast")->Arg(256)->Arg(1024)->Arg(4000000);
 
 }  // namespace

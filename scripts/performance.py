@@ -106,7 +106,8 @@ def main():
          "threshold are within noise.", "",
          "Columns: *batch* is the default (accurate) variant — for float computed in double lanes and",
          "rounded once, as the scalar functions do; *fast* computes float in float lanes (bounds in",
-         "`orient/batch.hpp`). The ratios are against the fastest of Eigen, GLM and scipy.", ""]
+         "`orient/batch.hpp`); for double only matrix → quaternion has a fast variant (Shepperd's method).",
+         "The ratios are against the fastest of Eigen, GLM and scipy.", ""]
     for typ in ("float", "double"):
         L += [f"## {typ}", "",
               "| operation | N | batch | fast | scalar | Eigen | GLM | scipy | batch / peer | fast / peer | scalar / peer | batch / copy |",
@@ -117,7 +118,7 @@ def main():
                 if not r:
                     continue
                 best, _ = peer(r)
-                fast = r.get("orient_batch_fast") if typ == "float" else None
+                fast = r.get("orient_batch_fast")  # double: matrix → quaternion only (the rest equal accurate)
                 copy = r.get("nt_copy")
                 L.append(f"| {op} | {n:,} | {fmt(r.get('orient_batch'))} | {fmt(fast)} | {fmt(r.get('orient_scalar'))} | "
                          f"{fmt(r.get('eigen'))} | {fmt(r.get('glm'))} | {fmt(r.get('scipy'))} | "
@@ -156,15 +157,16 @@ def main():
             L.append(f"| {op}, float, N = 4·10⁶: ≥ 85 % of the copy | {100 * got / r['nt_copy']:.0f} % | "
                      f"{'yes' if got >= 0.85 * r['nt_copy'] else 'no'} |")
     def shares(op, n):
-        """double's rate over the faster float variant's, and over the accurate float's."""
+        """double's faster variant over float's faster one, and accurate over accurate."""
         f, d = rates.get((op, "float", n), {}), rates.get((op, "double", n), {})
         if not (f.get("orient_batch_fast") and f.get("orient_batch") and d.get("orient_batch")):
             return None, None
-        return d["orient_batch"] / max(f["orient_batch_fast"], f["orient_batch"]), d["orient_batch"] / f["orient_batch"]
+        best = lambda r: max(r["orient_batch"], r.get("orient_batch_fast", 0))
+        return best(d) / best(f), d["orient_batch"] / f["orient_batch"]
     for op in OPS:
         best_share, acc_share = shares(op, CACHE)
         if best_share:
-            L.append(f"| {op}, double ≥ ½ float (in cache) | {best_share:.2f} (of the accurate float: {acc_share:.2f}) | "
+            L.append(f"| {op}, double ≥ ½ float (in cache) | {best_share:.2f} (accurate ÷ accurate: {acc_share:.2f}) | "
                      f"{'yes' if best_share >= 0.5 else 'no'} |")
     slower = []
     for (op, typ, n), r in sorted(rates.items()):
@@ -181,9 +183,10 @@ def main():
         L += ["## double against float", "",
               f"The batch kernels at N = {SMALL} as well, where every operation's arrays fit this core's 48 KiB L1d",
               "in both types, beside N = 1024. *accurate* is the default float variant (computed in double lanes",
-              "where float lanes would lose accuracy, and rounded once), *faster* the better of it and the float-lane *fast* one.", "",
-              "| operation | working set at 1024, float / double | double ÷ accurate float, 1024 | double ÷ faster float, 1024 "
-              f"| double ÷ accurate float, {SMALL} | double ÷ faster float, {SMALL} |", "|---|---|---|---|---|---|"]
+              "where float lanes would lose accuracy, and rounded once), *faster* the better of it and the *fast* one",
+              "(for double, fast differs only in matrix → quaternion). Each cell is double's rate over float's.", "",
+              "| operation | working set at 1024, float / double | accurate ÷ accurate, 1024 | faster ÷ faster, 1024 "
+              f"| accurate ÷ accurate, {SMALL} | faster ÷ faster, {SMALL} |", "|---|---|---|---|---|---|"]
         for op in OPS:
             b1, a1 = shares(op, CACHE)
             b0, a0 = shares(op, SMALL)
