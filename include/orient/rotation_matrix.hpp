@@ -25,13 +25,14 @@ template <std::floating_point T>
     const C n = x * x + y * y + z * z + w * w, e = n - C(1);
     constexpr C near = sizeof(T) <= 4 ? C(1) / C(65536) : C(1) / C(268435456);
     const C s = e * e <= near * near ? C(2) - C(2) * e : C(2) / n;
-    const C x2 = x * s, y2 = y * s, z2 = z * s;
-    const C xx = x * x2, yy = y * y2, zz = z * z2;
-    const C xy = x * y2, xz = x * z2, yz = y * z2;
-    const C wx = w * x2, wy = w * y2, wz = w * z2;
-    return Mat3<T>::from_rows(T(C(1) - (yy + zz)), T(xy - wz), T(xz + wy),  //
-                              T(xy + wz), T(C(1) - (xx + zz)), T(yz - wx),  //
-                              T(xz - wy), T(yz + wx), T(C(1) - (xx + yy)));
+    // The products do not wait for the scale; it is applied last (shorter dependency chains:
+    // a loop over many quaternions keeps more of them in flight).
+    const C xx = x * x, yy = y * y, zz = z * z;
+    const C xy = x * y, xz = x * z, yz = y * z;
+    const C wx = w * x, wy = w * y, wz = w * z;
+    return Mat3<T>::from_rows(T(C(1) - s * (yy + zz)), T(s * (xy - wz)), T(s * (xz + wy)),  //
+                              T(s * (xy + wz)), T(C(1) - s * (xx + zz)), T(s * (yz - wx)),  //
+                              T(s * (xz - wy)), T(s * (yz + wx)), T(C(1) - s * (xx + yy)));
 }
 
 /// Unit quaternion (with `w ≥ 0`) of rotation matrix `m`. Magnitudes of all four components
