@@ -40,6 +40,38 @@ namespace {
 
 using namespace orient;
 
+// The array-of-structures data of the scalar and peer loops, placed the way the arena below
+// places the component arrays: 64-byte aligned, each array 7 cache lines further round the
+// 4 KiB page than the one allocated before it. Left to malloc, equal-sized vectors land 4 KiB +
+// 16 bytes apart from wherever the heap happens to be, and whether a loop's loads alias its
+// stores modulo 4 KiB changed from run to run (the same binary measured orient's scalar float
+// nlerp at 293 M/s in one full run and 88 M/s in the next, GLM's at 244 and 121).
+void* spaced_allocate(std::size_t bytes) {
+    static std::size_t count = 0;
+    const std::size_t offset = count++ * 7 * 64 % 4096;
+    char* base = static_cast<char*>(::operator new(bytes + 4096 + 64, std::align_val_t{4096}));
+    char* p = base + 64 + offset;
+    std::memcpy(p - sizeof base, &base, sizeof base);  // for the deallocation
+    return p;
+}
+void spaced_deallocate(void* p) noexcept {
+    char* base;
+    std::memcpy(&base, static_cast<char*>(p) - sizeof base, sizeof base);
+    ::operator delete(base, std::align_val_t{4096});
+}
+template <class T>
+struct Spaced {
+    using value_type = T;
+    Spaced() = default;
+    template <class U>
+    Spaced(const Spaced<U>&) noexcept {}  // NOLINT: rebinding, implicit by design
+    T* allocate(std::size_t n) { return static_cast<T*>(spaced_allocate(n * sizeof(T))); }
+    void deallocate(T* p, std::size_t) noexcept { spaced_deallocate(p); }
+    friend bool operator==(const Spaced&, const Spaced&) noexcept { return true; }
+};
+template <class T>
+using Vector = std::vector<T, Spaced<T>>;
+
 enum class Op {
     multiply, rotate, normalize, quat_to_matrix, matrix_to_quat, euler_to_quat, quat_to_euler,
     rotvec_to_quat, quat_to_rotvec, nlerp, nlerp_shared_t, slerp, slerp_shared_t, angular_distance
@@ -80,9 +112,9 @@ enum class Placement { arena, vectors };
 template <class T>
 struct Data {
     std::span<T> a[4], b[4], v[3], m[9], e[3], r[3], t, out[9];
-    std::vector<Quat<T>> qa, qb, qo;
-    std::vector<Vec3<T>> vv, ve, vr, vo;
-    std::vector<Mat3<T>> mm, mo;
+    Vector<Quat<T>> qa, qb, qo;
+    Vector<Vec3<T>> vv, ve, vr, vo;
+    Vector<Mat3<T>> mm, mo;
     std::vector<std::vector<T>> vectors;
     std::unique_ptr<T[]> arena;
     Data(std::size_t n, Placement placement) {
@@ -221,10 +253,10 @@ struct EigenData {
     using Q = Eigen::Quaternion<T>;
     using V = Eigen::Matrix<T, 3, 1>;
     using M = Eigen::Matrix<T, 3, 3>;
-    std::vector<Q, Eigen::aligned_allocator<Q>> a, b, o;
-    std::vector<V, Eigen::aligned_allocator<V>> v, e, r, vo;
-    std::vector<M, Eigen::aligned_allocator<M>> m, mo;
-    std::vector<T> t, s;
+    Vector<Q> a, b, o;  // 64-byte aligned: more than Eigen's fixed-size types need
+    Vector<V> v, e, r, vo;
+    Vector<M> m, mo;
+    Vector<T> t, s;
     explicit EigenData(const Data<T>& d) {
         const std::size_t n = d.qa.size();
         a.resize(n), b.resize(n), o.resize(n), v.resize(n), e.resize(n), r.resize(n), vo.resize(n), m.resize(n), mo.resize(n);
@@ -289,10 +321,10 @@ struct GlmData {
     using Q = glm::qua<T, glm::defaultp>;
     using V = glm::vec<3, T, glm::defaultp>;
     using M = glm::mat<3, 3, T, glm::defaultp>;
-    std::vector<Q> a, b, o;
-    std::vector<V> v, e, r, vo;
-    std::vector<M> m, mo;
-    std::vector<T> t, s;
+    Vector<Q> a, b, o;
+    Vector<V> v, e, r, vo;
+    Vector<M> m, mo;
+    Vector<T> t, s;
     explicit GlmData(const Data<T>& d) {
         const std::size_t n = d.qa.size();
         a.resize(n), b.resize(n), o.resize(n), v.resize(n), e.resize(n), r.resize(n), vo.resize(n), m.resize(n), mo.resize(n);

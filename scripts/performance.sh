@@ -24,7 +24,7 @@ cmake --build --preset "$ORIENT_PRESET" --target orient_bench orient_instruction
 py=/usr/bin/python3  # Debian's, which has the scipy installed above
 # Repetitions interleaved at random across all benchmarks (a slow spell of this shared machine
 # then spreads over orient and its peers alike); performance.py reports each one's fastest.
-min_time=0.2 reps=5
+min_time=0.1 reps=9
 [ "$quick" = 1 ] && min_time=0.05 reps=1
 "$ORIENT_BUILD/bench/orient_bench" --benchmark_format=json --benchmark_min_time="$min_time" \
   --benchmark_repetitions="$reps" --benchmark_enable_random_interleaving=true >"$ORIENT_BUILD/bench.json"
