@@ -81,8 +81,9 @@ find_package(Threads REQUIRED)
 add_library(orient_batch src/batch/api.cpp src/batch/kernels.cpp src/batch/crowd.cpp src/batch/crowd_kernels.cpp)
 add_library(orient::batch ALIAS orient_batch)
 target_include_directories(orient_batch PRIVATE ${PROJECT_SOURCE_DIR}/src)  # for HWY_TARGET_INCLUDE
-if(ORIENT_BATCH_DISABLED_TARGETS)
-  target_compile_definitions(orient_batch PRIVATE "HWY_DISABLED_TARGETS=(${ORIENT_BATCH_DISABLED_TARGETS})")
+if(ORIENT_BATCH_DISABLED_TARGETS)  # PUBLIC in the build tree: the batch tests visit the same targets
+  target_compile_definitions(orient_batch PUBLIC
+    "$<BUILD_INTERFACE:HWY_DISABLED_TARGETS=(${ORIENT_BATCH_DISABLED_TARGETS})>")
 endif()
 target_link_libraries(orient_batch PUBLIC orient Threads::Threads PRIVATE hwy::hwy $<BUILD_INTERFACE:orient_warnings>)
 set_target_properties(orient_batch PROPERTIES VERSION ${PROJECT_VERSION} SOVERSION ${PROJECT_VERSION_MAJOR}

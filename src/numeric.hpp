@@ -178,8 +178,6 @@ inline double atan2_over_y_for_float(double y, double x) noexcept {
     const double inv = 1 / std::max(x, y);
     const double r = std::min(x, y) * inv;
     const double p = atan_ratio_for_float(r * r);
-    // Without a branch (which side of the diagonal random rotations fall on is unpredictable):
-    // b = 0 gives p, b = 1 gives π/2 − r p (to within a rounding of double).
     return (y <= x ? p : std::numbers::pi / 2 - r * p) * inv;
 }
 

@@ -44,9 +44,6 @@ gtest_discover_tests(orient_gltf_tests DISCOVERY_TIMEOUT 60)
 # Batch kernels on every SIMD target this machine supports.
 add_executable(orient_batch_tests batch/test_batch.cpp batch/test_batch_convert.cpp batch/test_crowd.cpp)
 target_link_libraries(orient_batch_tests PRIVATE orient_test_support orient_warnings orient::batch hwy::hwy)
-if(ORIENT_BATCH_DISABLED_TARGETS)  # the same list as the library's, so that the tests visit what it has
-  target_compile_definitions(orient_batch_tests PRIVATE "HWY_DISABLED_TARGETS=(${ORIENT_BATCH_DISABLED_TARGETS})")
-endif()
 gtest_discover_tests(orient_batch_tests DISCOVERY_TIMEOUT 60)
 
 add_executable(orient_property_tests property/test_properties.cpp)

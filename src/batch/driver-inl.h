@@ -65,10 +65,20 @@ template <class D>
 HWY_INLINE V<D> Norm4(V<D> x, V<D> y, V<D> z, V<D> w) {
     return hn::Sqrt(SquaredNorm4<D>(x, y, z, w));
 }
+/// Whether D is double lanes of AVX-512, the one double target with a 1/√x estimate (14 bits;
+/// Highway 1.0 offers none for double): vsqrtpd and vdivpd on 512 bits take ~16 cycles each,
+/// the estimate and two Newton steps a quarter of that.
+template <class D>
+constexpr bool kDoubleEstimate =
+#if HWY_ARCH_X86 && HWY_TARGET <= HWY_AVX3
+    sizeof(hn::TFromD<D>) == 8 && hn::MaxLanes(D()) == 8;
+#else
+    false;
+#endif
 /// 1/√n: for float lanes the hardware estimate (14 bits on AVX-512, 12 on SSE/AVX2) and one
-/// Newton step, y(3 − n y²)/2, within 2 ulp; for double lanes on AVX-512 its estimate and two
-/// steps (below); otherwise, and on the emulated targets (HWY_SCALAR, HWY_EMU128: their estimate
-/// is a coarse bit trick), division and square root.
+/// Newton step, y(3 − n y²)/2, within 2 ulp; for double lanes with kDoubleEstimate the estimate
+/// and two steps (14 → 28 → 56 bits), within 2 ulp; otherwise, and on the emulated targets
+/// (HWY_SCALAR, HWY_EMU128: their estimate is a coarse bit trick), division and square root.
 template <class D>
 HWY_INLINE V<D> InvSqrt(D d, V<D> n) {
     using T = hn::TFromD<D>;
@@ -79,24 +89,17 @@ HWY_INLINE V<D> InvSqrt(D d, V<D> n) {
         return newton(hn::ApproximateReciprocalSqrt(n));
     }
 #if HWY_ARCH_X86 && HWY_TARGET <= HWY_AVX3
-    // Double lanes on AVX-512: its 14-bit estimate (Highway 1.0 offers none for double) and
-    // two Newton steps (14 → 28 → 56 bits), within 2 ulp: vsqrtpd and vdivpd on 512 bits
-    // take ~16 cycles each, the estimate and steps a quarter of that.
-    if constexpr (sizeof(T) == 8 && hn::MaxLanes(D()) == 8) {
-        return newton(newton(V<D>{_mm512_rsqrt14_pd(n.raw)}));
-    }
+    if constexpr (kDoubleEstimate<D>) return newton(newton(V<D>{_mm512_rsqrt14_pd(n.raw)}));
 #endif
     return hn::Div(hn::Set(d, T(1)), hn::Sqrt(n));
 }
-/// 1/|q| for normalising: division by the square root, except for double lanes on AVX-512,
-/// where vsqrtpd and vdivpd are the kernel's bottleneck and InvSqrt's estimate and two
-/// Newton steps are as accurate (within the 2 ε that normalize states).
+/// 1/|q| for normalising: division by the square root (float lanes keep it: their one-step
+/// estimate would not stay within normalize's 2 ε), except with kDoubleEstimate, where vsqrtpd
+/// and vdivpd were the kernel's whole cost and InvSqrt is as accurate.
 template <class D>
 HWY_INLINE V<D> InvNorm4(D d, V<D> x, V<D> y, V<D> z, V<D> w) {
     using T = hn::TFromD<D>;
-#if HWY_ARCH_X86 && HWY_TARGET <= HWY_AVX3
-    if constexpr (sizeof(T) == 8 && hn::MaxLanes(D()) == 8) return InvSqrt(d, SquaredNorm4<D>(x, y, z, w));
-#endif
+    if constexpr (kDoubleEstimate<D>) return InvSqrt(d, SquaredNorm4<D>(x, y, z, w));
     return hn::Div(hn::Set(d, T(1)), Norm4<D>(x, y, z, w));
 }
 template <class D>
