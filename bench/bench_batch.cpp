@@ -219,12 +219,19 @@ void orient_batch_fast(benchmark::State& s) { orient_batch<T, op>(s, batch::Accu
 template <class T, Op op>
 void orient_batch_fast_vectors(benchmark::State& s) { orient_batch<T, op>(s, batch::Accuracy::fast, Placement::vectors); }
 
-template <class T, Op op>
+// The scalar functions in a loop. `fast`: the scalar fast variant, where there is one (matrix →
+// quaternion: `to_quat_fast`, Shepperd's method, the peers' algorithm).
+template <class T, Op op, bool fast = false>
 void orient_scalar(benchmark::State& s) {
     const auto n = static_cast<std::size_t>(s.range(0));
     Data<T>& d = Data<T>::get(n);
     for (auto _ : s) {
         for (std::size_t i = 0; i < n; ++i) {
+            if constexpr (fast) {
+                static_assert(op == Op::matrix_to_quat);
+                d.qo[i] = to_quat_fast(d.mm[i]);
+                continue;
+            }
             if constexpr (op == Op::multiply) d.qo[i] = d.qa[i] * d.qb[i];
             if constexpr (op == Op::rotate) d.vo[i] = rotate(d.qa[i], d.vv[i]);
             if constexpr (op == Op::normalize) d.qo[i] = normalize(d.qa[i]);
@@ -439,5 +446,7 @@ ORIENT_BENCH(slerp_shared_t)
 ORIENT_BENCH(angular_distance)
 // For double, the fast variant differs from the accurate one only here (Shepperd's method).
 BENCHMARK(orient_batch_fast<double, Op::matrix_to_quat>)->Name("matrix_to_quat/double/orient_batch_fast")->Arg(256)->Arg(1024)->Arg(4000000);
+BENCHMARK(orient_scalar<float, Op::matrix_to_quat, true>)->Name("matrix_to_quat/float/orient_scalar_fast")->Arg(1024)->Arg(4000000);
+BENCHMARK(orient_scalar<double, Op::matrix_to_quat, true>)->Name("matrix_to_quat/double/orient_scalar_fast")->Arg(1024)->Arg(4000000);
 
 }  // namespace

@@ -87,6 +87,10 @@ def main():
             op, typ, impl, n = b["name"].split("/")
             rates[(op, typ, int(n))][impl] = b["items_per_second"]
 
+    def best_scalar(r):
+        """The faster scalar variant (only matrix → quaternion has two: to_quat and to_quat_fast)."""
+        return max(r.get("orient_scalar") or 0, r.get("orient_scalar_fast") or 0) or None
+
     def peer(r):
         vals = [(r[k], k) for k in PEERS if r.get(k)]
         return max(vals) if vals else (None, None)
@@ -107,6 +111,8 @@ def main():
          "Columns: *batch* is the default (accurate) variant — for float computed in double lanes and",
          "rounded once, as the scalar functions do; *fast* computes float in float lanes (bounds in",
          "`orient/batch.hpp`); for double only matrix → quaternion has a fast variant (Shepperd's method).",
+         "*scalar* is orient's scalar function in a loop; for matrix → quaternion also its fast variant",
+         "`to_quat_fast` (Shepperd's method, as GLM and Eigen), and *scalar / peer* is the faster of the two.",
          "The ratios are against the fastest of Eigen, GLM and scipy.", ""]
     for typ in ("float", "double"):
         L += [f"## {typ}", "",
@@ -120,9 +126,12 @@ def main():
                 best, _ = peer(r)
                 fast = r.get("orient_batch_fast")  # double: matrix → quaternion only (the rest equal accurate)
                 copy = r.get("nt_copy")
-                L.append(f"| {op} | {n:,} | {fmt(r.get('orient_batch'))} | {fmt(fast)} | {fmt(r.get('orient_scalar'))} | "
+                scalar = fmt(r.get('orient_scalar'))
+                if r.get("orient_scalar_fast"):
+                    scalar += f" (fast {fmt(r['orient_scalar_fast'])})"
+                L.append(f"| {op} | {n:,} | {fmt(r.get('orient_batch'))} | {fmt(fast)} | {scalar} | "
                          f"{fmt(r.get('eigen'))} | {fmt(r.get('glm'))} | {fmt(r.get('scipy'))} | "
-                         f"{ratio(r.get('orient_batch'), best)} | {ratio(fast, best)} | {ratio(r.get('orient_scalar'), best, 2)} | "
+                         f"{ratio(r.get('orient_batch'), best)} | {ratio(fast, best)} | {ratio(best_scalar(r), best, 2)} | "
                          f"{ratio(max(r.get('orient_batch') or 0, fast or 0), copy, 2) if copy else '—'} |")
         L.append("")
 
@@ -171,8 +180,8 @@ def main():
     slower = []
     for (op, typ, n), r in sorted(rates.items()):
         best, who = peer({k: v for k, v in r.items() if k in ("eigen", "glm")})
-        if n == CACHE and best and r.get("orient_scalar") and r["orient_scalar"] < best:
-            slower.append(f"{op} {typ} ({r['orient_scalar'] / best:.2f}× {who})")
+        if n == CACHE and best and best_scalar(r) and best_scalar(r) < best:
+            slower.append(f"{op} {typ} ({best_scalar(r) / best:.2f}× {who})")
     L.append(f"| scalar never slower than the faster of Eigen and GLM (in cache) | slower in {len(slower)} cases | "
              f"{'yes' if not slower else 'no'} |")
     if slower:

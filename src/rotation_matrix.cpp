@@ -27,23 +27,28 @@ T magnitude(T t, T n) noexcept {
 
 // Shepperd's method: the largest of 4w², 4x², 4y², 4z² (less 1) from the diagonal, the other
 // components from the row of sums and differences that contains it, one normalisation. The
-// pivot is picked without branches: the four candidate rows are laid out in a table and the
-// pivot's index chosen by comparisons. (For random rotations a branch on the pivot is
-// unpredictable: measured over 10⁶ of them, 26 → 15 ns for float.)
+// pivot is picked without branches (for random rotations a branch on it is unpredictable:
+// measured over 10⁶ of them, 26 → 15 ns for float): its index k is found by comparisons and
+// each component read from its own four-entry table at k. (One 4×4 table of rows, read at
+// row k, cost double to_quat_fast 2.4× the time of to_quat: 36 against 87 M/s at N = 1024; the
+// column tables: 175 M/s, and float to_quat 109 → 140.)
 template <std::floating_point T>
 ORIENT_ALWAYS_INLINE Quat<T> shepperd(const Mat3<T>& m) noexcept {
     const T r11 = m(0, 0), r22 = m(1, 1), r33 = m(2, 2);
     const T d32 = m(2, 1) - m(1, 2), d13 = m(0, 2) - m(2, 0), d21 = m(1, 0) - m(0, 1);
     const T s12 = m(0, 1) + m(1, 0), s13 = m(0, 2) + m(2, 0), s23 = m(1, 2) + m(2, 1);
     const T p[4] = {T(1) + r11 + r22 + r33, T(1) + r11 - r22 - r33, T(1) - r11 + r22 - r33, T(1) - r11 - r22 + r33};
-    const T rows[4][4] = {{p[0], d32, d13, d21}, {d32, p[1], s12, s13}, {d13, s12, p[2], s23}, {d21, s13, s23, p[3]}};
     unsigned k = 0;
     k = p[1] > p[k] ? 1u : k;
     k = p[2] > p[k] ? 2u : k;
     k = p[3] > p[k] ? 3u : k;
-    const T* r = rows[k];  // w, x, y, z, up to a common factor 4·pivot
-    const T scale = (r[0] < T(0) ? T(-1) : T(1)) / std::sqrt(r[0] * r[0] + r[1] * r[1] + r[2] * r[2] + r[3] * r[3]);
-    return Quat<T>::from_wxyz(scale * r[0], scale * r[1], scale * r[2], scale * r[3]);
+    // Row k of the symmetric table {p0 d32 d13 d21; d32 p1 s12 s13; d13 s12 p2 s23; d21 s13 s23 p3}
+    // is (w, x, y, z) up to a common factor 4·pivot.
+    const T tw[4] = {p[0], d32, d13, d21}, tx[4] = {d32, p[1], s12, s13}, ty[4] = {d13, s12, p[2], s23},
+            tz[4] = {d21, s13, s23, p[3]};
+    const T w = tw[k], x = tx[k], y = ty[k], z = tz[k];
+    const T scale = (w < T(0) ? T(-1) : T(1)) / std::sqrt(w * w + x * x + y * y + z * z);
+    return Quat<T>::from_wxyz(scale * w, scale * x, scale * y, scale * z);
 }
 
 }  // namespace
