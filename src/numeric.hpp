@@ -4,7 +4,11 @@
 
 #include <orient/quat.hpp>
 
+#include "atan_table.hpp"
+
 #include <algorithm>
+#include <bit>
+#include <cstdint>
 #include <charconv>
 #include <cmath>
 #include <concepts>
@@ -109,7 +113,8 @@ T sinc(T x) noexcept {
 // accurate to ½ ulp of double, 2²⁹ times more than a float result needs, and cost it: sine
 // plus cosine ~8 ns here, atan2 ~13 ns. The ones below are accurate to ~2⁻³⁰ relative: that
 // moves a float result by at most 2⁻⁶ ulp (when the exact value lies that close to a rounding
-// boundary), at a fraction of the cost. Double results keep the libm functions.
+// boundary), at a fraction of the cost. Double results keep the libm sine and cosine; their
+// atan2 is atan2_double below (within 0.75 ulp, at ~⅔ of glibc's time).
 
 // The polynomials below are evaluated by Estrin's scheme (pairs of terms, then pairs of pairs in
 // powers x², x⁴, x⁸): in scalar code without fused multiply–add a Horner step is a multiply then
@@ -195,6 +200,65 @@ inline double atan2_for_float(double y, double x) noexcept {
     return std::copysign(offset[octant] + sign[octant] * atan_unit_for_float(std::min(ax, ay) / std::max(ax, ay)), y);
 }
 
+/// atan2(y, x) for double, within 0.75 ulp (tests/unit/test_numeric.cpp; glibc's is correctly
+/// rounded but takes ~13 ns here, this ~5). With the octant folded (0 ≤ r = n/d ≤ 1 for n, d the
+/// smaller and larger of |x|, |y|), atan r is a table entry plus a short series, as in fdlibm's
+/// atan but with a table fine enough that the series needs five terms: c is r truncated to five
+/// significant bits (16 values per binade for r in [2⁻⁸, 1], kAtanTable holds atan c as hi + lo),
+/// and atan r = atan c + atan u with u = (r − c)/(1 + r c) = (n − c d)/(d + c n) ∈ [0, 1/17].
+/// The numerator is formed exactly (c d split as c d_hi + c d_lo, Dekker's split of d: both
+/// products are exact, and n − c d_hi is exact by Sterbenz's lemma), so u's rounding (~2 ε
+/// relative) is weighted by |u|/atan r ≤ 1/13 in the result. Below r = 2⁻⁸ the quotient itself
+/// is the leading term, and its rounding is taken back exactly (Dekker's product, one division
+/// more): atan r = u + (n − u d)/d − u³/3 + …. The octant is restored by a two-sum with
+/// π/2 or π as hi + lo, so the last rounding is the only one of the result's size. Zeros,
+/// infinities, NaN and magnitudes outside [2⁻⁵⁰⁰, 2⁵⁰⁰] (where the splits could overflow or
+/// lose bits) go to std::atan2.
+inline double atan2_double(double y, double x) noexcept {
+    const double ax = std::fabs(x), ay = std::fabs(y);
+    const bool ordinary = ax <= 0x1p500 && ay <= 0x1p500 && (ax == 0 || ax >= 0x1p-500) &&
+                          (ay == 0 || ay >= 0x1p-500) && (ax != 0 || ay != 0);  // false for NaN
+    if (!ordinary) return std::atan2(y, x);
+    const bool swap = ay > ax;
+    const double n = std::min(ax, ay), d = std::max(ax, ay);
+    const double r = n / d;
+    constexpr double split = 134217729.0;  // 2²⁷ + 1: Dekker's split into 26 + 27 bits
+    const double ds = split * d, d_hi = ds - (ds - d), d_lo = d - d_hi;
+    // atan r = t_hi + t_lo + s: t_hi + t_lo known early (a table entry, or the quotient), s the
+    // series at the end of the longest chain, so the sums are ordered to leave s for last.
+    double t_hi, t_lo, s;
+    if (r >= 0x1p-8) {
+        const auto bits = std::bit_cast<std::uint64_t>(r);
+        const auto index = ((bits >> 52) - 1015) << 4 | (bits >> 48 & 15);
+        const double c = std::bit_cast<double>(bits & ~((std::uint64_t(1) << 48) - 1));
+        const double u = ((n - c * d_hi) - c * d_lo) / (d + c * n), u2 = u * u, u4 = u2 * u2;
+        const double q = (-1.0 / 3 + u2 * (1.0 / 5)) + u4 * ((-1.0 / 7 + u2 * (1.0 / 9)) + u4 * (-1.0 / 11));
+        t_hi = kAtanTable[index][0], t_lo = kAtanTable[index][1];
+        s = u + (u * u2) * q;  // atan u to u¹¹ (the next term is below 2⁻⁶⁰ of the result)
+    } else {
+        const double u2 = r * r;
+        const double q = (-1.0 / 3 + u2 * (1.0 / 5)) + (u2 * u2) * (-1.0 / 7 + u2 * (1.0 / 9));
+        t_lo = 0;  // (n − r d)/d, the quotient's rounding; below r = 2⁻²⁷, r³/3 < ulp/4 and it is not needed
+        if (r >= 0x1p-27) {
+            const double rs = split * r, r_hi = rs - (rs - r), r_lo = r - r_hi;
+            const double p = r * d;
+            const double perr = ((r_hi * d_hi - p) + r_hi * d_lo + r_lo * d_hi) + r_lo * d_lo;
+            t_lo = ((n - p) - perr) / d;
+        }
+        t_hi = r;
+        s = (r * u2) * q;
+    }
+    // Octant: atan2 = offset + sign·(t_hi + t_lo + s), offset 0, π/2 or π (as hi + lo); offset ≥
+    // t_hi, so the fast two-sum of offset and t_hi is exact.
+    static constexpr double offset_hi[4] = {0, 0x1.921fb54442d18p0, 0x1.921fb54442d18p1, 0x1.921fb54442d18p0};
+    static constexpr double offset_lo[4] = {0, 0x1.1a62633145c07p-54, 0x1.1a62633145c07p-53, 0x1.1a62633145c07p-54};
+    static constexpr double sign[4] = {1, -1, -1, 1};
+    const unsigned octant = unsigned(swap) | unsigned(std::signbit(x)) << 1;
+    const double g = sign[octant], hi = offset_hi[octant] + g * t_hi;
+    const double low = ((offset_hi[octant] - hi) + g * t_hi) + (offset_lo[octant] + g * t_lo);
+    return std::copysign(hi + (low + g * s), y);
+}
+
 /// sin computed for a result of type R: the series above for float, libm otherwise.
 template <std::floating_point R, std::floating_point C>
 C sin_for(C x) noexcept {
@@ -223,6 +287,8 @@ template <std::floating_point R, std::floating_point C>
 C atan2_for(C y, C x) noexcept {
     if constexpr (sizeof(R) <= 4)
         return C(atan2_for_float(double(y), double(x)));
+    else if constexpr (std::is_same_v<C, double>)
+        return atan2_double(y, x);
     else
         return std::atan2(y, x);
 }

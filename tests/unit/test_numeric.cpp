@@ -1,5 +1,5 @@
-// The private elementary functions of src/numeric.hpp that float results are computed with:
-// their stated error bounds against long double, and IEEE special cases against libm.
+// The private elementary functions of src/numeric.hpp that float results (and double atan2) are
+// computed with: their stated error bounds against long double, and IEEE special cases against libm.
 #include "numeric.hpp"
 
 #include <gtest/gtest.h>
@@ -167,10 +167,62 @@ TEST(NumericForFloat, Atan2SpecialCasesAreLibms) {
         }
 }
 
+// Error of a double against a long double reference, in ulps of the reference.
+double ulps(double got, long double want) {
+    int exponent;
+    std::frexp(double(want), &exponent);
+    return double(std::fabs(got - want) / std::ldexp(1.0L, exponent - 53));
+}
+
+TEST(NumericForDouble, Atan2WithinThreeQuartersOfAnUlp) {
+    // Every octant and scale; ratios on both sides of the table's edges (2⁻⁸ and 2⁻²⁷, where the
+    // method changes, and each entry's start) and near the diagonal, where the octant turns.
+    std::mt19937_64 g(9);
+    std::uniform_real_distribution<double> u(-1, 1);
+    std::uniform_int_distribution<int> e(-40, 40), small(0, 45);
+    double worst = 0, sum = 0;
+    int count = 0;
+    const auto check = [&](double y, double x) {
+        const double err = ulps(atan2_double(y, x), atan2l(y, x));
+        worst = std::max(worst, err), sum += err * err, ++count;
+    };
+    for (int i = 0; i < 400000; ++i) {
+        check(std::ldexp(u(g), e(g)), std::ldexp(u(g), e(g)));
+        const double x = u(g);
+        check(x * std::ldexp(u(g), -small(g)), x);                // small ratios
+        check(x * (1 + std::ldexp(u(g), -small(g))), x);          // near the diagonal
+        check(x, x * std::ldexp(1 + std::ldexp(u(g), -40), -(i % 9)));  // at 2⁻ᵏ, a table edge
+    }
+    std::printf("[orient] numeric: double atan2 largest error %.3f ulp, rms %.3f\n", worst, std::sqrt(sum / count));
+    EXPECT_LT(worst, 0.75);
+    // Exact where the value is a representable constant's rounding: the axes and the diagonal.
+    EXPECT_EQ(atan2_double(1.0, 0.0), std::numbers::pi / 2);
+    EXPECT_EQ(atan2_double(-3.0, 0.0), -std::numbers::pi / 2);
+    EXPECT_EQ(atan2_double(0.0, -1.0), std::numbers::pi);
+    EXPECT_EQ(atan2_double(-0.0, -1.0), -std::numbers::pi);
+    EXPECT_EQ(atan2_double(2.0, 2.0), std::numbers::pi / 4);
+    EXPECT_EQ(atan2_double(-2.0, -2.0), -3 * std::numbers::pi / 4);
+}
+
+TEST(NumericForDouble, Atan2SpecialCasesAndExtremeScalesAreLibms) {
+    const double inf = std::numeric_limits<double>::infinity(), nan = std::numeric_limits<double>::quiet_NaN();
+    const double values[] = {0.0, -0.0, 1.0, -1.0, 1e-300, -1e300, 4.9e-324, inf, -inf, nan};
+    for (const double y : values)
+        for (const double x : values) {
+            const double got = atan2_double(y, x), want = std::atan2(y, x);
+            if (std::isnan(want)) {
+                EXPECT_TRUE(std::isnan(got)) << y << ", " << x;
+            } else {
+                EXPECT_LT(ulps(got, atan2l(y, x)), 0.75) << y << ", " << x;
+                EXPECT_EQ(std::signbit(got), std::signbit(want)) << y << ", " << x;
+            }
+        }
+}
+
 TEST(NumericForFloat, Atan2ForPicksByResultType) {
-    // Float results take the polynomial; double and long double results libm's atan2.
+    // Float results take the polynomial, double results atan2_double, long double libm's atan2.
     EXPECT_EQ(atan2_for<float>(0.3, 0.7), atan2_for_float(0.3, 0.7));
-    EXPECT_EQ(atan2_for<double>(0.3, 0.7), std::atan2(0.3, 0.7));
+    EXPECT_EQ(atan2_for<double>(0.3, 0.7), atan2_double(0.3, 0.7));
     EXPECT_EQ(atan2_for<long double>(0.3L, 0.7L), std::atan2(0.3L, 0.7L));
     EXPECT_EQ(sin_for<float>(0.3), sin_for_float(0.3));
     EXPECT_EQ(sin_for<double>(0.3), std::sin(0.3));
