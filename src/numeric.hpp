@@ -4,7 +4,7 @@
 
 #include <orient/quat.hpp>
 
-#include "atan_table.hpp"
+#include "numeric_tables.hpp"
 
 #include <algorithm>
 #include <bit>
@@ -113,8 +113,8 @@ T sinc(T x) noexcept {
 // accurate to ½ ulp of double, 2²⁹ times more than a float result needs, and cost it: sine
 // plus cosine ~8 ns here, atan2 ~13 ns. The ones below are accurate to ~2⁻³⁰ relative: that
 // moves a float result by at most 2⁻⁶ ulp (when the exact value lies that close to a rounding
-// boundary), at a fraction of the cost. Double results keep the libm sine and cosine; their
-// atan2 is atan2_double below (within 0.75 ulp, at ~⅔ of glibc's time).
+// boundary), at a fraction of the cost. Double results use atan2_double and sin_cos_double
+// below (tables and short series, within 0.75 ulp resp. 0.55·2⁻⁵³), at ⅔ to ¾ of glibc's time.
 
 // The polynomials below are evaluated by Estrin's scheme (pairs of terms, then pairs of pairs in
 // powers x², x⁴, x⁸): in scalar code without fused multiply–add a Horner step is a multiply then
@@ -259,13 +259,45 @@ inline double atan2_double(double y, double x) noexcept {
     return std::copysign(hi + (low + g * s), y);
 }
 
+/// sin x and cos x for double, each within 0.55·2⁻⁵³ absolute: the last rounding (½·2⁻⁵³ for
+/// results in [½, 1)) and a few hundredths from the terms added before it; relative, sine within
+/// 1.35 ulp and cosine 0.62 ulp for |x| ≤ 1.5 (near its zero at π/2 only the absolute bound
+/// holds); tests/unit/test_numeric.cpp. For |x| ≤ 101.5/64 (past π/2 + 1/128: every half-angle of
+/// an angle in [−π, π]) the angle addition formulas from the nearest k/64, whose sine and cosine
+/// kSinCosTable holds as hi + lo, and δ = |x| − k/64 (exact by Sterbenz's lemma, |δ| ≤ 1/128),
+/// whose sine and cosine − 1 are four and three terms of their series. Beyond, and for NaN, libm.
+/// (glibc's sine and cosine together take ~6.6 ns here, this ~5: the loops that use it are bound
+/// by latency, and double Euler → quaternion went from 40 to 50 M/s.)
+inline void sin_cos_double(double x, double& s, double& c) noexcept {
+    const double ax = std::fabs(x);
+    if (!(ax <= 101.5 / 64)) {
+        s = std::sin(x), c = std::cos(x);
+        return;
+    }
+    // k = round(64|x|) by adding and subtracting 1.5·2⁵², which leaves k in the low bits (shorter
+    // than a conversion to an integer and back).
+    constexpr double shifter = 0x1.8p52;
+    const double kx = ax * 64 + shifter, k = kx - shifter;
+    const double d = ax - k * (1.0 / 64), d2 = d * d, d4 = d2 * d2;
+    const double sin_d = d + (d * d2) * ((-1.0 / 6 + d2 * (1.0 / 120)) + d4 * (-1.0 / 5040));
+    const double cos_d_minus_1 = d2 * ((-0.5 + d2 * (1.0 / 24)) + d4 * (-1.0 / 720));
+    const double* e = kSinCosTable[std::bit_cast<std::uint64_t>(kx) & 127];  // sin hi, sin lo, cos hi, cos lo of k/64
+    s = std::copysign(e[0] + (e[1] + (e[0] * cos_d_minus_1 + e[2] * sin_d)), x);
+    c = e[2] + (e[3] + (e[2] * cos_d_minus_1 - e[0] * sin_d));
+}
+
 /// sin computed for a result of type R: the series above for float, libm otherwise.
 template <std::floating_point R, std::floating_point C>
 C sin_for(C x) noexcept {
-    if constexpr (sizeof(R) <= 4)
+    if constexpr (sizeof(R) <= 4) {
         return C(sin_for_float(double(x)));
-    else
+    } else if constexpr (std::is_same_v<C, double>) {
+        double s, c;
+        sin_cos_double(x, s, c);
+        return s;
+    } else {
         return std::sin(x);
+    }
 }
 
 /// sin x and cos x computed for a result of type R: the series above for float, libm otherwise.
@@ -275,6 +307,8 @@ void sin_cos_for(C x, C& s, C& c) noexcept {
         double sd, cd;
         sin_cos_any_for_float(double(x), sd, cd);
         s = C(sd), c = C(cd);
+    } else if constexpr (std::is_same_v<C, double>) {
+        sin_cos_double(x, s, c);
     } else {
         s = std::sin(x), c = std::cos(x);
     }
@@ -321,9 +355,16 @@ void cos_sinc_of_length(T x, T y, T z, T& cos_out, T& sinc_out) noexcept {
         const W theta = std::sqrt(theta2);
         const T t = T(theta);
         const T delta = T(theta - W(t));
-        const T s = std::sin(t), c = std::cos(t);
+        T s, c;
+        if constexpr (std::is_same_v<T, double>)
+            sin_cos_double(t, s, c);
+        else
+            s = std::sin(t), c = std::cos(t);
         cos_out = c - s * delta;
-        sinc_out = t < sinc_series_limit<T> ? sinc(t) : (s + delta * (c - s / t)) / t;
+        // sin θ/θ = (s + δ (c − s/t))/t = s/t + δ (c − s/t)/t: two divisions that do not wait for
+        // each other, the second only for the small correction.
+        const T ratio = s / t, inv = T(1) / t;
+        sinc_out = t < sinc_series_limit<T> ? sinc(t) : ratio + delta * (c - ratio) * inv;
     }
 }
 

@@ -219,17 +219,64 @@ TEST(NumericForDouble, Atan2SpecialCasesAndExtremeScalesAreLibms) {
         }
 }
 
+TEST(NumericForDouble, SineAndCosineWithinTheirBounds) {
+    // Small arguments (the table's first entry, where the sine's relative error counts) and the
+    // whole range of the table, both signs.
+    std::mt19937_64 g(10);
+    std::uniform_real_distribution<double> u(-101.5 / 64, 101.5 / 64);
+    double sin_abs = 0, cos_abs = 0, sin_rel = 0, cos_rel = 0;
+    for (int i = 0; i < 1000000; ++i) {
+        const double x = i % 4 == 0 ? std::ldexp(u(g), -(i % 60)) : u(g);
+        double s, c;
+        sin_cos_double(x, s, c);
+        const long double want_s = sinl(x), want_c = cosl(x);
+        sin_abs = std::max(sin_abs, double(std::fabs(s - want_s) / 0x1p-53L));
+        cos_abs = std::max(cos_abs, double(std::fabs(c - want_c) / 0x1p-53L));
+        if (x != 0) sin_rel = std::max(sin_rel, ulps(s, want_s));
+        if (std::fabs(x) <= 1.5) cos_rel = std::max(cos_rel, ulps(c, want_c));
+        double s_neg, c_neg;
+        sin_cos_double(-x, s_neg, c_neg);
+        ASSERT_EQ(s_neg, -s) << x;  // odd and even exactly
+        ASSERT_EQ(c_neg, c) << x;
+    }
+    std::printf("[orient] numeric: double sine %.3f, cosine %.3f (2⁻⁵³ absolute); %.3f / %.3f ulp\n", sin_abs,
+                cos_abs, sin_rel, cos_rel);
+    EXPECT_LT(sin_abs, 0.55);
+    EXPECT_LT(cos_abs, 0.55);
+    EXPECT_LT(sin_rel, 1.4);
+    EXPECT_LT(cos_rel, 0.65);
+    double s, c;
+    sin_cos_double(0.0, s, c);
+    EXPECT_EQ(s, 0.0);
+    EXPECT_EQ(c, 1.0);
+    sin_cos_double(-0.0, s, c);
+    EXPECT_TRUE(std::signbit(s));
+    // Beyond the table, and NaN, libm's.
+    for (const double x : {1.6, -2.0, 100.0, std::numeric_limits<double>::infinity(), std::numeric_limits<double>::quiet_NaN()}) {
+        sin_cos_double(x, s, c);
+        if (std::isnan(x)) {
+            EXPECT_TRUE(std::isnan(s) && std::isnan(c));
+        } else if (std::isfinite(x)) {
+            EXPECT_EQ(s, std::sin(x)) << x;
+            EXPECT_EQ(c, std::cos(x)) << x;
+        }
+    }
+}
+
 TEST(NumericForFloat, Atan2ForPicksByResultType) {
-    // Float results take the polynomial, double results atan2_double, long double libm's atan2.
+    // Float results take the polynomials, double results atan2_double and sin_cos_double, long
+    // double libm's functions.
     EXPECT_EQ(atan2_for<float>(0.3, 0.7), atan2_for_float(0.3, 0.7));
     EXPECT_EQ(atan2_for<double>(0.3, 0.7), atan2_double(0.3, 0.7));
     EXPECT_EQ(atan2_for<long double>(0.3L, 0.7L), std::atan2(0.3L, 0.7L));
     EXPECT_EQ(sin_for<float>(0.3), sin_for_float(0.3));
-    EXPECT_EQ(sin_for<double>(0.3), std::sin(0.3));
-    double s, c, sf, cf;
+    double s, c, sf, cf, sd, cd;
+    sin_cos_double(0.3, sd, cd);
+    EXPECT_EQ(sin_for<double>(0.3), sd);
     sin_cos_for<double>(0.3, s, c);
-    EXPECT_EQ(s, std::sin(0.3));
-    EXPECT_EQ(c, std::cos(0.3));
+    EXPECT_EQ(s, sd);
+    EXPECT_EQ(c, cd);
+    EXPECT_EQ(sin_for<long double>(0.3L), std::sin(0.3L));
     sin_cos_for<float>(0.3, s, c);
     sin_cos_for_float(0.3, sf, cf);
     EXPECT_EQ(s, sf);
