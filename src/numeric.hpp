@@ -200,8 +200,8 @@ inline double atan2_for_float(double y, double x) noexcept {
     return std::copysign(offset[octant] + sign[octant] * atan_unit_for_float(std::min(ax, ay) / std::max(ax, ay)), y);
 }
 
-/// atan2(y, x) for double, within 0.75 ulp (tests/unit/test_numeric.cpp; glibc's is correctly
-/// rounded but takes ~13 ns here, this ~5). With the octant folded (0 ≤ r = n/d ≤ 1 for n, d the
+/// atan2(y, x) for double, within 0.75 ulp (tests/unit/test_numeric.cpp; measured 0.67, glibc's
+/// 0.52), in ~8.5 ns here against glibc's 11–13. With the octant folded (0 ≤ r = n/d ≤ 1 for n, d the
 /// smaller and larger of |x|, |y|), atan r is a table entry plus a short series, as in fdlibm's
 /// atan but with a table fine enough that the series needs five terms: c is r truncated to five
 /// significant bits (16 values per binade for r in [2⁻⁸, 1], kAtanTable holds atan c as hi + lo),
@@ -286,7 +286,8 @@ inline void sin_cos_double(double x, double& s, double& c) noexcept {
     c = e[2] + (e[3] + (e[2] * cos_d_minus_1 - e[0] * sin_d));
 }
 
-/// sin computed for a result of type R: the series above for float, libm otherwise.
+/// sin computed for a result of type R: the series above for float, sin_cos_double's sine for
+/// double (the cosine is not computed once inlined), libm for long double.
 template <std::floating_point R, std::floating_point C>
 C sin_for(C x) noexcept {
     if constexpr (sizeof(R) <= 4) {
@@ -300,7 +301,8 @@ C sin_for(C x) noexcept {
     }
 }
 
-/// sin x and cos x computed for a result of type R: the series above for float, libm otherwise.
+/// sin x and cos x computed for a result of type R: the series above for float, sin_cos_double
+/// for double, libm for long double.
 template <std::floating_point R, std::floating_point C>
 void sin_cos_for(C x, C& s, C& c) noexcept {
     if constexpr (sizeof(R) <= 4) {
@@ -314,9 +316,10 @@ void sin_cos_for(C x, C& s, C& c) noexcept {
     }
 }
 
-/// atan2 computed in C for a result of type R: the one above for float, libm's otherwise.
-/// (libm's atan of the rounded ratio, even corrected for the ratio's rounding, made double
-/// rotation vectors and Euler angles measurably less accurate: 1.48 → 1.85 ε, 1.29 → 1.58 ε.)
+/// atan2 computed in C for a result of type R: atan2_for_float for float, atan2_double for
+/// double, libm's for long double. (libm's atan of the rounded ratio, even corrected for the
+/// ratio's rounding, made double rotation vectors and Euler angles measurably less accurate:
+/// 1.48 → 1.85 ε, 1.29 → 1.58 ε; atan2_double keeps them at 1.48 and 1.30.)
 template <std::floating_point R, std::floating_point C>
 C atan2_for(C y, C x) noexcept {
     if constexpr (sizeof(R) <= 4)
@@ -356,15 +359,9 @@ void cos_sinc_of_length(T x, T y, T z, T& cos_out, T& sinc_out) noexcept {
         const T t = T(theta);
         const T delta = T(theta - W(t));
         T s, c;
-        if constexpr (std::is_same_v<T, double>)
-            sin_cos_double(t, s, c);
-        else
-            s = std::sin(t), c = std::cos(t);
+        sin_cos_for<T>(t, s, c);
         cos_out = c - s * delta;
-        // sin θ/θ = (s + δ (c − s/t))/t = s/t + δ (c − s/t)/t: two divisions that do not wait for
-        // each other, the second only for the small correction.
-        const T ratio = s / t, inv = T(1) / t;
-        sinc_out = t < sinc_series_limit<T> ? sinc(t) : ratio + delta * (c - ratio) * inv;
+        sinc_out = t < sinc_series_limit<T> ? sinc(t) : (s + delta * (c - s / t)) / t;
     }
 }
 

@@ -31,7 +31,7 @@ T magnitude(T t, T n) noexcept {
 // measured over 10⁶ of them, 26 → 15 ns for float): its index k is found by comparisons and
 // each component read from its own four-entry table at k. (One 4×4 table of rows, read at
 // row k, cost double to_quat_fast 2.4× the time of to_quat: 36 against 87 M/s at N = 1024; the
-// column tables: 175 M/s, and float to_quat 109 → 140.)
+// column tables: 146 M/s, and float to_quat 106 → 113.)
 template <std::floating_point T>
 ORIENT_ALWAYS_INLINE Quat<T> shepperd(const Mat3<T>& m) noexcept {
     const T r11 = m(0, 0), r22 = m(1, 1), r33 = m(2, 2);
