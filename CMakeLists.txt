@@ -12,6 +12,9 @@ option(ORIENT_WERROR "Treat warnings in orient's own code as errors" OFF)
 option(ORIENT_CHECKED "Check documented preconditions with ORIENT_ASSERT" OFF)
 option(ORIENT_BUILD_BENCHMARKS "Build the benchmarks (Google Benchmark)" OFF)
 option(ORIENT_FUZZ "Build the libFuzzer targets (Clang) and run a short fuzz session as a test" OFF)
+# The core library needs nothing but the standard library; these two need Debian packages.
+option(ORIENT_WITH_GLTF "Build orient::gltf (glTF import and export; needs tinygltf and nlohmann-json)" ON)
+option(ORIENT_WITH_BATCH "Build orient::batch (SIMD kernels and crowds; needs Google Highway)" ON)
 # Highway targets left out of the batch kernels, e.g. "HWY_SSSE3|HWY_SSE4" (default: none). The
 # sanitizer preset compiles fewer targets: each one is a full copy of the kernels, and under
 # ASan they dominate the build.
@@ -46,6 +49,8 @@ add_library(orient
   src/hermite.cpp
   src/interpolate.cpp
   src/interpolating_spline.cpp
+  src/io/bvh.cpp
+  src/io/bvh_animation.cpp
   src/io/bvh_read.cpp
   src/io/bvh_report.cpp
   src/io/bvh_write.cpp
@@ -63,31 +68,47 @@ target_compile_definitions(orient PUBLIC $<$<BOOL:${ORIENT_CHECKED}>:ORIENT_CHEC
 set_target_properties(orient PROPERTIES VERSION ${PROJECT_VERSION} SOVERSION ${PROJECT_VERSION_MAJOR}
                                         POSITION_INDEPENDENT_CODE ON)
 
+set(ORIENT_INSTALLED_TARGETS orient)
+
 # glTF import and export: a library of its own, so that the core needs nothing but the standard
 # library. tinygltf (Debian's libtinygltf-dev) stays private to it.
-find_package(TinyGLTF REQUIRED)
-find_package(nlohmann_json 3 REQUIRED)
-add_library(orient_gltf src/io/gltf.cpp)
-add_library(orient::gltf ALIAS orient_gltf)
-target_link_libraries(orient_gltf PUBLIC orient PRIVATE TinyGLTF::TinyGLTF nlohmann_json::nlohmann_json
-                                                        $<BUILD_INTERFACE:orient_warnings>)
-set_target_properties(orient_gltf PROPERTIES VERSION ${PROJECT_VERSION} SOVERSION ${PROJECT_VERSION_MAJOR}
-                                             POSITION_INDEPENDENT_CODE ON)
-
-# Batched SIMD kernels (Google Highway, dynamic dispatch): a library of their own; Highway stays
-# private to it (DESIGN.md §3: SIMD only in src/batch/, behind a plain span API).
-find_package(hwy REQUIRED)
-find_package(Threads REQUIRED)
-add_library(orient_batch src/batch/api.cpp src/batch/kernels.cpp src/batch/crowd.cpp src/batch/crowd_kernels.cpp)
-add_library(orient::batch ALIAS orient_batch)
-target_include_directories(orient_batch PRIVATE ${PROJECT_SOURCE_DIR}/src)  # for HWY_TARGET_INCLUDE
-if(ORIENT_BATCH_DISABLED_TARGETS)  # PUBLIC in the build tree: the batch tests visit the same targets
-  target_compile_definitions(orient_batch PUBLIC
-    "$<BUILD_INTERFACE:HWY_DISABLED_TARGETS=(${ORIENT_BATCH_DISABLED_TARGETS})>")
+if(ORIENT_WITH_GLTF)
+  find_package(TinyGLTF REQUIRED)
+  find_package(nlohmann_json 3 REQUIRED)
+  add_library(orient_gltf src/io/gltf.cpp)
+  add_library(orient::gltf ALIAS orient_gltf)
+  target_link_libraries(orient_gltf PUBLIC orient PRIVATE TinyGLTF::TinyGLTF nlohmann_json::nlohmann_json
+                                                          $<BUILD_INTERFACE:orient_warnings>)
+  set_target_properties(orient_gltf PROPERTIES EXPORT_NAME gltf VERSION ${PROJECT_VERSION}
+                                               SOVERSION ${PROJECT_VERSION_MAJOR} POSITION_INDEPENDENT_CODE ON)
+  list(APPEND ORIENT_INSTALLED_TARGETS orient_gltf)
 endif()
-target_link_libraries(orient_batch PUBLIC orient Threads::Threads PRIVATE hwy::hwy $<BUILD_INTERFACE:orient_warnings>)
-set_target_properties(orient_batch PROPERTIES VERSION ${PROJECT_VERSION} SOVERSION ${PROJECT_VERSION_MAJOR}
-                                              POSITION_INDEPENDENT_CODE ON)
+
+# Batched SIMD kernels (Google Highway, dynamic dispatch) and crowds: a library of their own;
+# Highway stays private to it (docs/design.md: SIMD only in src/batch/, behind a plain span API).
+if(ORIENT_WITH_BATCH)
+  find_package(hwy REQUIRED)
+  find_package(Threads REQUIRED)
+  add_library(orient_batch src/batch/api.cpp src/batch/kernels.cpp src/batch/crowd.cpp src/batch/crowd_kernels.cpp)
+  add_library(orient::batch ALIAS orient_batch)
+  target_include_directories(orient_batch PRIVATE ${PROJECT_SOURCE_DIR}/src)  # for HWY_TARGET_INCLUDE
+  if(ORIENT_BATCH_DISABLED_TARGETS)  # PUBLIC in the build tree: the batch tests visit the same targets
+    target_compile_definitions(orient_batch PUBLIC
+      "$<BUILD_INTERFACE:HWY_DISABLED_TARGETS=(${ORIENT_BATCH_DISABLED_TARGETS})>")
+  endif()
+  target_link_libraries(orient_batch PUBLIC orient Threads::Threads PRIVATE hwy::hwy $<BUILD_INTERFACE:orient_warnings>)
+  set_target_properties(orient_batch PROPERTIES EXPORT_NAME batch VERSION ${PROJECT_VERSION}
+                                                SOVERSION ${PROJECT_VERSION_MAJOR} POSITION_INDEPENDENT_CODE ON)
+  list(APPEND ORIENT_INSTALLED_TARGETS orient_batch)
+endif()
+
+if(ORIENT_BUILD_TOOLS AND NOT ORIENT_WITH_GLTF)
+  message(FATAL_ERROR "the orient tool exports glTF: configure with ORIENT_WITH_GLTF=ON or ORIENT_BUILD_TOOLS=OFF")
+endif()
+if((ORIENT_BUILD_TESTS OR ORIENT_BUILD_BENCHMARKS) AND NOT (ORIENT_WITH_GLTF AND ORIENT_WITH_BATCH))
+  message(FATAL_ERROR "the tests and benchmarks cover orient::gltf and orient::batch: configure with both "
+                      "ORIENT_WITH_GLTF and ORIENT_WITH_BATCH, or without tests and benchmarks")
+endif()
 
 if(ORIENT_BUILD_TESTS)
   enable_testing()  # before the examples, which register themselves as tests
@@ -105,12 +126,20 @@ if(ORIENT_BUILD_BENCHMARKS)
   add_subdirectory(bench)
 endif()
 
-# Installation and the CMake package: find_package(orient CONFIG REQUIRED) → orient::orient.
-install(TARGETS orient orient_gltf orient_batch EXPORT orientTargets
+# Installation and the CMake package: find_package(orient CONFIG REQUIRED) → orient::orient, and
+# orient::gltf and orient::batch where they were built (also as COMPONENTS gltf batch).
+install(TARGETS ${ORIENT_INSTALLED_TARGETS} EXPORT orientTargets
   ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
   LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}
   RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
-install(DIRECTORY include/orient DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+set(ORIENT_OPTIONAL_HEADERS "")
+if(NOT ORIENT_WITH_GLTF)
+  list(APPEND ORIENT_OPTIONAL_HEADERS PATTERN gltf.hpp EXCLUDE)
+endif()
+if(NOT ORIENT_WITH_BATCH)
+  list(APPEND ORIENT_OPTIONAL_HEADERS PATTERN batch.hpp EXCLUDE PATTERN batch EXCLUDE)
+endif()
+install(DIRECTORY include/orient DESTINATION ${CMAKE_INSTALL_INCLUDEDIR} ${ORIENT_OPTIONAL_HEADERS})
 install(FILES ${PROJECT_BINARY_DIR}/include/orient/version.hpp DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/orient)
 set(ORIENT_CMAKE_DIR ${CMAKE_INSTALL_LIBDIR}/cmake/orient)
 install(EXPORT orientTargets NAMESPACE orient:: DESTINATION ${ORIENT_CMAKE_DIR})

@@ -1,8 +1,8 @@
 // Animation at scale: 1000 characters of a 31-joint skeleton playing a clip of 61 keys per
-// track (1.2 s at 50 Hz), each at its own time. The crowd kernels (orient/anim/crowd.hpp):
+// track (1.2 s at 50 Hz), each at its own time. The crowd kernels (orient/batch/crowd.hpp):
 // sampling alone, local → model alone, both, and both on two threads; beside them orient's
 // scalar path (ClipSampler + local_to_model per character). Counters: joints/s and ns/joint.
-#include <orient/anim/crowd.hpp>
+#include <orient/batch/crowd.hpp>
 #include <orient/axis_angle.hpp>
 
 #include <benchmark/benchmark.h>

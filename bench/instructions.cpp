@@ -4,7 +4,7 @@
 // counts only inside orient::batch; the operation "none" only builds the data.
 //
 //     orient_instructions OP [float|double]      OP: see the table below
-#include <orient/anim/crowd.hpp>
+#include <orient/batch/crowd.hpp>
 #include <orient/axis_angle.hpp>
 #include <orient/batch.hpp>
 #include <orient/euler.hpp>

@@ -216,7 +216,7 @@ def main():
     if crowd:
         L += ["## Animation at scale", "",
               "1000 characters of a 31-joint skeleton, each at its own time in a clip of 61 keys per track",
-              "(`bench/bench_crowd.cpp`, float): the crowd kernels of `orient/anim/crowd.hpp` and, for",
+              "(`bench/bench_crowd.cpp`, float): the crowd kernels of `orient/batch/crowd.hpp` and, for",
               "reference, orient's scalar `ClipSampler` + `local_to_model` per character.", "",
               "| step | threads | joints/s | ns per joint per frame |", "|---|---|---|---|"]
         for name, b in sorted(crowd.items()):

@@ -20,7 +20,8 @@ target_include_directories(orient_unit_tests PRIVATE ${PROJECT_SOURCE_DIR}/src)
 gtest_discover_tests(orient_unit_tests DISCOVERY_TIMEOUT 60)
 
 # Animation: its own binary, since it counts allocations with a replaced operator new.
-add_executable(orient_anim_tests unit/anim/test_anim.cpp)
+add_executable(orient_anim_tests unit/anim/allocations.cpp unit/anim/test_blend.cpp unit/anim/test_clip.cpp
+                                 unit/anim/test_skeleton.cpp)
 target_link_libraries(orient_anim_tests PRIVATE orient_test_support orient_warnings)
 gtest_discover_tests(orient_anim_tests DISCOVERY_TIMEOUT 60)
 
@@ -65,7 +66,7 @@ if(ORIENT_FUZZ)
   target_compile_options(fuzz_bvh PRIVATE -fsanitize=fuzzer,address,undefined -fno-sanitize-recover=all)
   target_link_options(fuzz_bvh PRIVATE -fsanitize=fuzzer,address,undefined)
   # The library itself instrumented too, so that coverage guides the search through the reader.
-  target_sources(fuzz_bvh PRIVATE ${PROJECT_SOURCE_DIR}/src/io/bvh_read.cpp ${PROJECT_SOURCE_DIR}/src/io/bvh_write.cpp
+  target_sources(fuzz_bvh PRIVATE ${PROJECT_SOURCE_DIR}/src/io/bvh.cpp ${PROJECT_SOURCE_DIR}/src/io/bvh_read.cpp ${PROJECT_SOURCE_DIR}/src/io/bvh_write.cpp
                                   ${PROJECT_SOURCE_DIR}/src/io/bvh_report.cpp)
   target_link_libraries(fuzz_bvh PRIVATE orient::orient)
   add_test(NAME fuzz_bvh_short

@@ -6,6 +6,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 namespace orient::anim {
 
@@ -143,9 +144,8 @@ ClipSampler<T>::ClipSampler(const Clip<T>& clip)
       scalar_cursors_(clip.scalars().size(), 0) {}
 
 template <std::floating_point T>
-void ClipSampler<T>::sample(T t, Pose<T>& out) noexcept {
+void ClipSampler<T>::sample_clip_time(T ct, Pose<T>& out) noexcept {
     const Clip<T>& c = *clip_;
-    const T ct = c.clip_time(t);
     for (std::size_t j = 0; j < c.joint_count(); ++j) {
         const JointTracks<T>& jt = c.joint(j);
         out.rotations[j] = jt.rotation ? jt.rotation->sample(ct, rotation_cursors_[j]) : c.rest(j).rotation;
@@ -154,29 +154,85 @@ void ClipSampler<T>::sample(T t, Pose<T>& out) noexcept {
     for (std::size_t k = 0; k < c.scalars().size(); ++k) out.scalars[k] = c.scalars()[k].track.evaluate(ct, scalar_cursors_[k]);
 }
 
+std::optional<std::size_t> frame_count(double duration, double frame_time, double slack, std::size_t max_frames) noexcept {
+    if (!(frame_time > 0) || !std::isfinite(frame_time) || !(duration >= 0) || !std::isfinite(duration) ||
+        !(slack >= 0))
+        return std::nullopt;
+    const double n = duration / frame_time;
+    // The slack, in frames, plus the rounding of the division itself (a few ε of n), so that a
+    // duration of exactly K frames never gains a frame.
+    const double k = std::ceil(n - slack / frame_time - 8 * std::numeric_limits<double>::epsilon() * n);
+    if (!(k < double(max_frames))) return std::nullopt;
+    return static_cast<std::size_t>(std::max(k, 0.0)) + 1;
+}
+
 template <std::floating_point T>
-Result<Clip<T>> resample(const Skeleton<T>& skeleton, const Clip<T>& clip, T fps) {
-    if (!(fps > T(0)) || !std::isfinite(fps))
-        return Error{ErrorCode::invalid_argument, "the frame rate must be positive and finite", 0, 0};
-    const auto count = frame_count(clip.duration(), double(fps));
-    if (!count) return Error{ErrorCode::invalid_argument, "too many frames at this rate", 0, 0};
-    const std::size_t frames = *count;
+Result<BakedClip<T>> bake(const Clip<T>& clip, const BakeOptions& options) {
+    const double ft = options.frame_time;
+    if (!(ft > 0) || !std::isfinite(ft))
+        return Error{ErrorCode::invalid_argument, "the frame time must be positive and finite", 0, 0};
+    const std::size_t per_frame = 7 * clip.joint_count() + clip.scalars().size();
+    const std::size_t max_frames = std::max<std::size_t>(options.max_values / std::max<std::size_t>(per_frame, 1), 1);
+    // The duration is known to T's precision at best: a float duration of 1.2 s is 1.2000000477.
+    const double slack = options.duration_slack + 4 * double(std::numeric_limits<T>::epsilon()) * double(clip.duration());
+    const auto count = frame_count(double(clip.duration()), ft, slack, max_frames);
+    if (!count) {
+        const double frames = std::floor(double(clip.duration()) / ft) + 1;
+        return Error{ErrorCode::invalid_argument,
+                     "baking " + std::to_string(double(clip.duration())) + " s at " + std::to_string(1 / ft) +
+                         " frames per second makes " + std::to_string(frames) + " frames × " + std::to_string(per_frame) +
+                         " values, more than the limit of " + std::to_string(options.max_values) + " values",
+                     0, 0};
+    }
+    BakedClip<T> b;
+    b.frame_time = ft;
+    b.end_time = double(clip.duration());
+    b.frames = *count;
+    b.joints = clip.joint_count();
+    b.scalar_count = clip.scalars().size();
+    b.rotations.assign(b.frames * b.joints, Quat<T>::identity());
+    b.translations.assign(b.frames * b.joints, Vec3<T>{});
+    b.scalars.assign(b.frames * b.scalar_count, T(0));
+    ClipSampler<T> sampler(clip);
+    Pose<T> pose;
+    pose.rotations.assign(b.joints, Quat<T>::identity());
+    pose.translations.assign(b.joints, Vec3<T>{});
+    pose.scalars.assign(b.scalar_count, T(0));
+    for (std::size_t f = 0; f < b.frames; ++f) {
+        // The last frame is the clip's end; the others are at k · frame_time, the same product
+        // that a file's key times come from, so that keys at those times are met exactly.
+        sampler.sample_clip_time(f + 1 == b.frames ? clip.duration() : T(double(f) * ft), pose);
+        std::copy(pose.rotations.begin(), pose.rotations.end(), b.rotations.begin() + std::ptrdiff_t(f * b.joints));
+        std::copy(pose.translations.begin(), pose.translations.end(),
+                  b.translations.begin() + std::ptrdiff_t(f * b.joints));
+        std::copy(pose.scalars.begin(), pose.scalars.end(), b.scalars.begin() + std::ptrdiff_t(f * b.scalar_count));
+        if (options.progress) options.progress(double(f + 1) / double(b.frames));
+    }
+    return b;
+}
+
+template <std::floating_point T>
+Result<Clip<T>> resample(const Skeleton<T>& skeleton, const Clip<T>& clip, const BakeOptions& options) {
+    auto baked = bake(clip, options);
+    if (!baked) return baked.error();
+    const BakedClip<T>& b = *baked;
+    const std::size_t frames = b.frames;
     std::vector<T> times(frames);
-    for (std::size_t k = 0; k < frames; ++k) times[k] = T(k) / fps;
+    for (std::size_t k = 0; k < frames; ++k) times[k] = T(b.time(k));
+    if (frames > 1 && !(times[frames - 1] > times[frames - 2]))  // the end a hair past the last whole frame
+        times[frames - 2] = std::nextafter(times[frames - 1], T(0));
     std::vector<JointTracks<T>> joints(clip.joint_count());
     std::vector<Quat<T>> q(frames);
     std::vector<Vec3<T>> v(frames);
     for (std::size_t j = 0; j < clip.joint_count(); ++j) {
-        const JointTracks<T>& src = clip.joint(j);
-        if (src.rotation) {
-            src.rotation->sample(times, q);
+        if (clip.joint(j).rotation) {
+            for (std::size_t k = 0; k < frames; ++k) q[k] = b.rotation(k, j);
             auto r = RotationTrack<T>::create(times, q, Interpolation::linear);
             if (!r) return r.error();
             joints[j].rotation = std::move(r).value();
         }
-        if (src.translation) {
-            std::size_t cursor = 0;
-            for (std::size_t k = 0; k < frames; ++k) v[k] = src.translation->evaluate(times[k], cursor);
+        if (clip.joint(j).translation) {
+            for (std::size_t k = 0; k < frames; ++k) v[k] = b.translation(k, j);
             auto r = TranslationTrack<T>::create(times, v, ValueInterpolation::linear);
             if (!r) return r.error();
             joints[j].translation = std::move(r).value();
@@ -184,14 +240,13 @@ Result<Clip<T>> resample(const Skeleton<T>& skeleton, const Clip<T>& clip, T fps
     }
     std::vector<NamedScalarTrack<T>> scalars;
     std::vector<T> s(frames);
-    for (const auto& sc : clip.scalars()) {
-        std::size_t cursor = 0;
-        for (std::size_t k = 0; k < frames; ++k) s[k] = sc.track.evaluate(times[k], cursor);
+    for (std::size_t c = 0; c < b.scalar_count; ++c) {
+        for (std::size_t k = 0; k < frames; ++k) s[k] = b.scalar(k, c);
         auto r = ScalarTrack<T>::create(times, s, ValueInterpolation::linear);
         if (!r) return r.error();
-        scalars.push_back({sc.name, std::move(r).value()});
+        scalars.push_back({clip.scalars()[c].name, std::move(r).value()});
     }
-    return Clip<T>::create(skeleton, times.back(), std::move(joints), std::move(scalars), clip.looping());
+    return Clip<T>::create(skeleton, clip.duration(), std::move(joints), std::move(scalars), clip.looping());
 }
 
 #define ORIENT_ANIM_CLIP(T)            \
@@ -199,7 +254,9 @@ Result<Clip<T>> resample(const Skeleton<T>& skeleton, const Clip<T>& clip, T fps
     template class ValueTrack<T, Vec3<T>>; \
     template class Clip<T>;                \
     template class ClipSampler<T>;         \
-    template Result<Clip<T>> resample(const Skeleton<T>&, const Clip<T>&, T);
+    template struct BakedClip<T>;          \
+    template Result<BakedClip<T>> bake(const Clip<T>&, const BakeOptions&); \
+    template Result<Clip<T>> resample(const Skeleton<T>&, const Clip<T>&, const BakeOptions&);
 ORIENT_ANIM_CLIP(float)
 ORIENT_ANIM_CLIP(double)
 #undef ORIENT_ANIM_CLIP

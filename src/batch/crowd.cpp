@@ -1,6 +1,6 @@
-// Crowd playback (orient/anim/crowd.hpp): the clip's frame layout, the pose storage, and the
+// Crowd playback (orient/batch/crowd.hpp): the clip's frame layout, the pose storage, and the
 // worker threads that take a share of the blocks. The arithmetic is in crowd_kernels.cpp.
-#include <orient/anim/crowd.hpp>
+#include <orient/batch/crowd.hpp>
 
 #include "batch/crowd_job.hpp"
 
@@ -22,26 +22,22 @@ Result<CrowdClip> CrowdClip::create(const Skeleton<float>& skeleton, const Clip<
                      "crowd clip: the clip has " + std::to_string(clip.joint_count()) + " joints, the skeleton " +
                          std::to_string(skeleton.size()),
                      0, 0};
-    const auto frames = frame_count(clip.duration(), fps);
-    if (!frames)
-        return Error{ErrorCode::invalid_argument,
-                     "crowd clip: fps " + std::to_string(fps) + " must be positive and finite, at most 10^8 frames", 0, 0};
+    BakeOptions bo;
+    bo.frame_time = 1 / fps;
+    auto baked = bake(clip, bo);
+    if (!baked) return Error{ErrorCode::invalid_argument, "crowd clip: " + baked.error().message, 0, 0};
     CrowdClip c;
     c.joints_ = skeleton.size();
-    c.frames_ = *frames;
+    c.frames_ = baked->frames;
     c.fps_ = float(fps);
     c.keys_.assign(c.joints_ * kCrowdComponents * c.frames_, 0.0f);
-    ClipSampler<float> sampler(clip);
-    Pose<float> pose = Pose<float>::rest(skeleton, clip.scalars().size());
-    for (std::size_t f = 0; f < c.frames_; ++f) {
-        sampler.sample(float(double(f) / fps), pose);
+    for (std::size_t f = 0; f < c.frames_; ++f)
         for (std::size_t j = 0; j < c.joints_; ++j) {
-            const Quat<float>& q = pose.rotations[j];
-            const Vec3<float>& t = pose.translations[j];
+            const Quat<float>& q = baked->rotation(f, j);
+            const Vec3<float>& t = baked->translation(f, j);
             const float v[7] = {q.x, q.y, q.z, q.w, t.x, t.y, t.z};
             for (unsigned k = 0; k < kCrowdComponents; ++k) c.keys_[(j * kCrowdComponents + k) * c.frames_ + f] = v[k];
         }
-    }
     return c;
 }
 

@@ -4,7 +4,10 @@
 
 #include <algorithm>
 #include <charconv>
+#include <cerrno>
 #include <cmath>
+#include <cstring>
+#include <filesystem>
 #include <fstream>
 #include <sstream>
 
@@ -39,6 +42,22 @@ std::string shown(std::string_view t) {
     if (t.size() > 40) s += "…";
     s += "'";
     return s;
+}
+
+// Half a unit in the last digit of a decimal number as written ("0.033333" → 5e-7, "1e-2" →
+// 5e-3): how far the value it stands for may be from it, when it was rounded to that text.
+double half_unit_in_last_digit(std::string_view t) {
+    const std::size_t e = t.find_first_of("eE");
+    const std::string_view mantissa = t.substr(0, e);
+    const std::size_t dot = mantissa.find('.');
+    const long decimals = dot == std::string_view::npos ? 0 : long(mantissa.size() - dot - 1);
+    long exponent = 0;
+    if (e != std::string_view::npos) {
+        std::string_view x = t.substr(e + 1);
+        if (!x.empty() && x.front() == '+') x.remove_prefix(1);
+        std::from_chars(x.data(), x.data() + x.size(), exponent);
+    }
+    return 0.5 * std::pow(10.0, double(exponent - decimals));
 }
 
 struct Token {
@@ -175,14 +194,16 @@ private:
         j.first_channel = channel_count_;
         const std::size_t index = bvh_.joints.size();
         bvh_.joints.push_back(j);
-        {
-            const Token b = lex_.next();
-            if (b.text != "{") return error(b, "expected '{' after joint " + shown(name.text) + ", found " + found(b));
-        }
+        const Token open = lex_.next();
+        if (open.text != "{") return error(open, "expected '{' after joint " + shown(name.text) + ", found " + found(open));
         bool have_offset = false, have_channels = false;
         for (;;) {
             const Token t = lex_.next();
             if (t.text == "}") return std::nullopt;
+            if (t.text.empty() || iequals(t.text, "MOTION") || iequals(t.text, "ROOT"))
+                // Reported where the brace opened: that is where the reader must look.
+                return error(open, "the '{' of joint " + shown(name.text) + " is not closed: " + found(t) + " at line " +
+                                       std::to_string(t.line) + " comes first (a '}' is missing in this joint or in one inside it)");
             if (iequals(t.text, "OFFSET")) {
                 if (have_offset) return error(t, "second OFFSET in joint " + shown(name.text));
                 have_offset = true;
@@ -268,6 +289,7 @@ private:
         const Token ft = lex_.next();
         if (auto e = parse_number(ft, bvh_.frame_time, "the frame time")) return e;
         if (bvh_.frame_time < 0) return error(ft, "the frame time " + shown(ft.text) + " is negative");
+        bvh_.frame_time_resolution = half_unit_in_last_digit(ft.text);
 
         const std::size_t c = channel_count_;
         // Reserve by what the text can hold, not by what the header claims.
@@ -279,7 +301,7 @@ private:
                 if (!options_.lenient_frame_count)
                     return error(line.front(), "more motion lines than 'Frames: " + std::to_string(declared) +
                                                    "' declares (this would be frame " + std::to_string(frames + 1) +
-                                                   "; use the lenient option to accept them)");
+                                                   "; --lenient, or BvhReadOptions::lenient_frame_count, accepts them)");
             }
             if (line.size() != c) {
                 const Token& at = line.size() > c ? line[c] : line.back();
@@ -297,7 +319,8 @@ private:
             const std::string what = "'Frames: " + std::to_string(declared) + "' but the file has " +
                                      std::to_string(frames) + " motion lines";
             if (!options_.lenient_frame_count)
-                return error(count, what + " (truncated or extra lines; use the lenient option to accept them)");
+                return error(count, what + " (truncated or extra lines; --lenient, or BvhReadOptions::lenient_frame_count, "
+                                           "accepts them)");
             warnings_.push_back(std::string(source_) + ":" + std::to_string(count.line) + ": warning: " + what +
                                 "; using " + std::to_string(frames));
         }
@@ -316,23 +339,20 @@ private:
 
 }  // namespace
 
-std::string_view to_string(BvhChannel c) noexcept {
-    static constexpr std::string_view names[] = {"Xposition", "Yposition", "Zposition",
-                                                 "Xrotation", "Yrotation", "Zrotation"};
-    return names[static_cast<std::size_t>(c)];
-}
-
 Result<BvhReadResult> read_bvh(std::string_view text, std::string_view source, const BvhReadOptions& options) {
     Parser p(text, source, options);
     return p.run();
 }
 
 Result<BvhReadResult> read_bvh_file(const std::string& path, const BvhReadOptions& options) {
+    std::error_code ec;
+    if (std::filesystem::is_directory(path, ec))
+        return Error{ErrorCode::io_error, "cannot read the file: it is a directory", 0, 0};
     std::ifstream in(path, std::ios::binary);
-    if (!in) return Error{ErrorCode::io_error, "cannot open the file for reading", 0, 0};
+    if (!in) return Error{ErrorCode::io_error, "cannot open the file for reading (" + std::string(std::strerror(errno)) + ")", 0, 0};
     std::ostringstream ss;
     ss << in.rdbuf();
-    if (in.bad()) return Error{ErrorCode::io_error, "reading the file failed", 0, 0};
+    if (in.bad()) return Error{ErrorCode::io_error, "reading the file failed (" + std::string(std::strerror(errno)) + ")", 0, 0};
     const std::string text = ss.str();
     return read_bvh(text, path, options);
 }

@@ -1,7 +1,7 @@
 // Per-joint report on a BVH's Euler channels: closeness to gimbal lock, and discontinuities
 // (where the Euler filter would choose another representation).
 #include <orient/euler_filter.hpp>
-#include <orient/io/bvh.hpp>
+#include <orient/io/bvh_report.hpp>
 
 #include <cmath>
 #include <numbers>
@@ -11,7 +11,6 @@ namespace orient::io {
 std::vector<BvhJointReport> analyze(const Bvh& bvh, double lock_degrees) {
     constexpr double deg = std::numbers::pi / 180;
     std::vector<BvhJointReport> out(bvh.joints.size());
-    const std::size_t c = bvh.channel_count();
     for (std::size_t j = 0; j < bvh.joints.size(); ++j) {
         const BvhJoint& b = bvh.joints[j];
         BvhJointReport& r = out[j];
@@ -22,8 +21,7 @@ std::vector<BvhJointReport> analyze(const Bvh& bvh, double lock_degrees) {
             if (b.channels[i] >= BvhChannel::x_rotation) k[n++] = b.first_channel + i;
         std::vector<EulerAngles<double>> angles(bvh.frames), filtered(bvh.frames);
         for (std::size_t f = 0; f < bvh.frames; ++f) {
-            const EulerAngles<double> e{{bvh.motion[f * c + k[0]] * deg, bvh.motion[f * c + k[1]] * deg,
-                                         bvh.motion[f * c + k[2]] * deg},
+            const EulerAngles<double> e{{bvh.value(f, k[0]) * deg, bvh.value(f, k[1]) * deg, bvh.value(f, k[2]) * deg},
                                         *r.order};
             angles[f] = e;
             // Distance of the canonical middle angle from the singularity.

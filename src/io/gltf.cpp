@@ -7,8 +7,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <cstring>
-#include <sstream>
 
 namespace orient::io {
 
@@ -26,29 +26,52 @@ bool ends_with(const std::string& s, const char* suffix) {
                                        [](char a, char b) { return std::tolower(static_cast<unsigned char>(a)) == b; });
 }
 
-// Appends floats to the buffer as a new buffer view and accessor; returns the accessor index.
-int add_accessor(tinygltf::Model& m, const std::vector<float>& data, int type, std::size_t count, bool min_max) {
-    auto& buf = m.buffers[0].data;
-    while (buf.size() % 4) buf.push_back(0);
-    tinygltf::BufferView view;
-    view.buffer = 0;
-    view.byteOffset = buf.size();
-    view.byteLength = data.size() * sizeof(float);
-    const auto* bytes = reinterpret_cast<const unsigned char*>(data.data());
-    buf.insert(buf.end(), bytes, bytes + view.byteLength);
-    m.bufferViews.push_back(view);
-    tinygltf::Accessor a;
-    a.bufferView = static_cast<int>(m.bufferViews.size() - 1);
-    a.componentType = TINYGLTF_COMPONENT_TYPE_FLOAT;
-    a.count = count;
-    a.type = type;
-    if (min_max) {
-        const auto [lo, hi] = std::minmax_element(data.begin(), data.end());
-        a.minValues = {double(*lo)};
-        a.maxValues = {double(*hi)};
+// The glTF JSON document and its binary buffer as they are built: each float array becomes a
+// buffer view and an accessor.
+struct GltfBuilder {
+    nlohmann::ordered_json doc;
+    std::string bin;
+
+    int accessor(const std::vector<float>& data, const char* type, std::size_t count, bool min_max) {
+        while (bin.size() % 4) bin.push_back('\0');
+        auto& views = doc["bufferViews"];
+        views.push_back({{"buffer", 0}, {"byteOffset", bin.size()}, {"byteLength", data.size() * sizeof(float)}});
+        bin.append(reinterpret_cast<const char*>(data.data()), data.size() * sizeof(float));
+        nlohmann::ordered_json a = {{"bufferView", views.size() - 1}, {"componentType", 5126 /* FLOAT */},
+                                    {"count", count}, {"type", type}};
+        if (min_max) {
+            const auto [lo, hi] = std::minmax_element(data.begin(), data.end());
+            a["min"] = {double(*lo)};
+            a["max"] = {double(*hi)};
+        }
+        auto& accessors = doc["accessors"];
+        accessors.push_back(std::move(a));
+        return int(accessors.size() - 1);
     }
-    m.accessors.push_back(a);
-    return static_cast<int>(m.accessors.size() - 1);
+};
+
+void append_u32(std::string& s, std::uint32_t v) {
+    for (int k = 0; k < 4; ++k) s.push_back(char((v >> (8 * k)) & 0xff));
+}
+
+// The GLB container (glTF 2.0 § 4.4): a 12-byte header, the JSON chunk padded with spaces and
+// the BIN chunk padded with zeros, each to 4 bytes.
+std::string glb(std::string json, std::string bin) {
+    while (json.size() % 4) json.push_back(' ');
+    while (bin.size() % 4) bin.push_back('\0');
+    std::string out;
+    append_u32(out, 0x46546C67);  // "glTF"
+    append_u32(out, 2);
+    append_u32(out, std::uint32_t(12 + 8 + json.size() + (bin.empty() ? 0 : 8 + bin.size())));
+    append_u32(out, std::uint32_t(json.size()));
+    append_u32(out, 0x4E4F534A);  // "JSON"
+    out += json;
+    if (!bin.empty()) {
+        append_u32(out, std::uint32_t(bin.size()));
+        append_u32(out, 0x004E4942);  // "BIN\0"
+        out += bin;
+    }
+    return out;
 }
 
 }  // namespace
@@ -56,100 +79,85 @@ int add_accessor(tinygltf::Model& m, const std::vector<float>& data, int type, s
 template <std::floating_point T>
 Result<std::vector<GltfFile>> to_gltf(const anim::Skeleton<T>& skeleton, const anim::Clip<T>& clip,
                                       const std::string& path, const GltfExportOptions& options) {
-    const auto count = anim::frame_count(clip.duration(), options.fps);
-    if (!count)
-        return Error{ErrorCode::invalid_argument, "the frame rate must be positive and finite, for at most 10⁸ frames", 0, 0};
     if (!(options.scale > 0) || !std::isfinite(options.scale))
         return Error{ErrorCode::invalid_argument, "the scale must be positive and finite", 0, 0};
     if (clip.joint_count() != skeleton.size())
         return Error{ErrorCode::invalid_argument, "the clip and the skeleton have different joint counts", 0, 0};
     const bool binary = ends_with(path, ".glb");
-    const std::string bin_name = stem_of(path) + ".bin";
-    tinygltf::Model m;
-    m.asset.version = "2.0";
-    m.asset.generator = options.generator;
-    m.buffers.resize(1);
+    if (!binary && !ends_with(path, ".gltf"))
+        return Error{ErrorCode::invalid_argument, "the file name must end in .gltf or .glb: " + path, 0, 0};
+    auto baked = anim::bake(clip, options.bake);
+    if (!baked) return baked.error();
+    const anim::BakedClip<T>& b = *baked;
+
+    GltfBuilder g;
+    g.doc["asset"] = {{"version", "2.0"}, {"generator", options.generator}};
+    g.doc["scene"] = 0;
     const double s = options.scale;
+    auto& nodes = g.doc["nodes"] = nlohmann::ordered_json::array();
     for (std::size_t j = 0; j < skeleton.size(); ++j) {
-        tinygltf::Node n;
-        n.name = skeleton.name(j);
+        nlohmann::ordered_json n = {{"name", skeleton.name(j)}};
         const auto& rest = skeleton.rest(j);
         const Vec3<T>& t = rest.translation;
-        if (t.x != 0 || t.y != 0 || t.z != 0) n.translation = {double(t.x) * s, double(t.y) * s, double(t.z) * s};
+        if (t.x != 0 || t.y != 0 || t.z != 0) n["translation"] = {double(t.x) * s, double(t.y) * s, double(t.z) * s};
         const Quat<T>& r = rest.rotation;
-        if (r != Quat<T>::identity()) n.rotation = {double(r.x), double(r.y), double(r.z), double(r.w)};
-        m.nodes.push_back(n);
+        if (r != Quat<T>::identity()) n["rotation"] = {double(r.x), double(r.y), double(r.z), double(r.w)};
+        nodes.push_back(std::move(n));
     }
-    tinygltf::Scene scene;
-    scene.name = "skeleton";
+    auto roots = nlohmann::ordered_json::array();
     for (std::size_t j = 0; j < skeleton.size(); ++j) {
         const int p = skeleton.parent(j);
-        if (p < 0) scene.nodes.push_back(static_cast<int>(j));
-        else m.nodes[std::size_t(p)].children.push_back(static_cast<int>(j));
+        if (p < 0) roots.push_back(j);
+        else nodes[std::size_t(p)]["children"].push_back(j);
     }
-    m.scenes.push_back(scene);
-    m.defaultScene = 0;
+    g.doc["scenes"] = {{{"name", "skeleton"}, {"nodes", roots}}};
 
-    const std::size_t frames = *count;
-    std::vector<float> times(frames);
-    for (std::size_t f = 0; f < frames; ++f) times[f] = float(double(f) / options.fps);
-    anim::ClipSampler<T> sampler(clip);
-    anim::Pose<T> pose = anim::Pose<T>::rest(skeleton, clip.scalars().size());
-    std::vector<std::vector<float>> rot(skeleton.size()), pos(skeleton.size());
-    for (std::size_t f = 0; f < frames; ++f) {
-        sampler.sample(T(double(f) / options.fps), pose);
-        for (std::size_t j = 0; j < skeleton.size(); ++j) {
-            if (clip.joint(j).rotation) {
-                Quat<T> q = pose.rotations[j];
-                auto& v = rot[j];
-                if (f > 0 && double(v[v.size() - 4]) * double(q.x) + double(v[v.size() - 3]) * double(q.y) +
-                                     double(v[v.size() - 2]) * double(q.z) + double(v[v.size() - 1]) * double(q.w) <
-                                 0)
-                    q = -q;  // the hemisphere of the previous key: LINEAR slerps between them as stored
-                for (T c : {q.x, q.y, q.z, q.w}) v.push_back(float(c));
-            }
-            if (clip.joint(j).translation) {
-                const Vec3<T>& t = pose.translations[j];
-                for (T c : {t.x, t.y, t.z}) pos[j].push_back(float(double(c) * s));
-            }
-        }
-        if (options.progress) options.progress(double(f + 1) / double(frames));
-    }
-    tinygltf::Animation anim;
-    anim.name = "clip";
-    const int input = add_accessor(m, times, TINYGLTF_TYPE_SCALAR, frames, true);
-    const auto channel = [&](std::size_t j, const std::vector<float>& data, int type, const char* target) {
-        tinygltf::AnimationSampler smp;
-        smp.input = input;
-        smp.output = add_accessor(m, data, type, frames, false);
-        smp.interpolation = "LINEAR";
-        anim.samplers.push_back(smp);
-        tinygltf::AnimationChannel ch;
-        ch.sampler = static_cast<int>(anim.samplers.size() - 1);
-        ch.target_node = static_cast<int>(j);
-        ch.target_path = target;
-        anim.channels.push_back(ch);
+    std::vector<float> times(b.frames);
+    for (std::size_t f = 0; f < b.frames; ++f) times[f] = float(b.time(f));
+    auto samplers = nlohmann::ordered_json::array(), channels = nlohmann::ordered_json::array();
+    int input = -1;
+    std::vector<float> data;
+    const auto channel = [&](std::size_t j, const char* type, const char* target) {
+        if (input < 0) input = g.accessor(times, "SCALAR", b.frames, true);
+        samplers.push_back({{"input", input}, {"interpolation", "LINEAR"}, {"output", g.accessor(data, type, b.frames, false)}});
+        channels.push_back({{"sampler", samplers.size() - 1}, {"target", {{"node", j}, {"path", target}}}});
     };
     for (std::size_t j = 0; j < skeleton.size(); ++j) {
-        if (!rot[j].empty()) channel(j, rot[j], TINYGLTF_TYPE_VEC4, "rotation");
-        if (!pos[j].empty()) channel(j, pos[j], TINYGLTF_TYPE_VEC3, "translation");
+        if (clip.joint(j).rotation) {
+            data.clear();
+            Quat<T> prev = Quat<T>::identity();
+            for (std::size_t f = 0; f < b.frames; ++f) {
+                Quat<T> q = b.rotation(f, j);
+                // The hemisphere of the previous key: LINEAR slerps between them as stored.
+                if (f > 0 && double(prev.x) * double(q.x) + double(prev.y) * double(q.y) + double(prev.z) * double(q.z) +
+                                     double(prev.w) * double(q.w) < 0)
+                    q = -q;
+                prev = q;
+                for (T c : {q.x, q.y, q.z, q.w}) data.push_back(float(c));
+            }
+            channel(j, "VEC4", "rotation");
+        }
+        if (clip.joint(j).translation) {
+            data.clear();
+            for (std::size_t f = 0; f < b.frames; ++f) {
+                const Vec3<T>& t = b.translation(f, j);
+                for (T c : {t.x, t.y, t.z}) data.push_back(float(double(c) * s));
+            }
+            channel(j, "VEC3", "translation");
+        }
     }
-    if (!anim.channels.empty()) m.animations.push_back(anim);
-
-    // tinygltf embeds buffers as data URIs when writing to a stream; for .gltf the bytes go to
-    // the .bin instead, and the buffer entry is rewritten to point there.
-    std::vector<unsigned char> bin;
-    if (!binary) bin.swap(m.buffers[0].data);
-    tinygltf::TinyGLTF writer;
-    std::ostringstream out;
-    if (!writer.WriteGltfSceneToStream(&m, out, !binary, binary))
-        return Error{ErrorCode::io_error, "tinygltf could not serialise the model", 0, 0};
-    if (binary) return std::vector<GltfFile>{{path, out.str()}};
-    nlohmann::json doc = nlohmann::json::parse(out.str());
-    doc["buffers"][0] = {{"byteLength", bin.size()}, {"uri", bin_name}};
+    if (!channels.empty())
+        g.doc["animations"] = {{{"name", "clip"}, {"samplers", samplers}, {"channels", channels}}};
+    if (!g.bin.empty()) {
+        nlohmann::ordered_json buffer = {{"byteLength", g.bin.size()}};
+        if (!binary) buffer["uri"] = stem_of(path) + ".bin";
+        g.doc["buffers"] = {buffer};
+    }
+    if (binary) return std::vector<GltfFile>{{path, glb(g.doc.dump(), std::move(g.bin))}};
     const std::size_t slash = path.find_last_of('/');
     const std::string dir = slash == std::string::npos ? "" : path.substr(0, slash + 1);
-    std::vector<GltfFile> files{{path, doc.dump(2) + "\n"}, {dir + bin_name, std::string(bin.begin(), bin.end())}};
+    std::vector<GltfFile> files{{path, g.doc.dump(2) + "\n"}};
+    if (!g.bin.empty()) files.push_back({dir + stem_of(path) + ".bin", std::move(g.bin)});
     return files;
 }
 

@@ -1,7 +1,7 @@
 // Crowd playback on every SIMD target, one and two threads, against orient's scalar path: the
 // same frame pair and weight, nlerp of the rotation keys, lerp of the translations, and
 // local_to_model of the pose; and, at frame times, the clip's own sampler.
-#include <orient/anim/crowd.hpp>
+#include <orient/batch/crowd.hpp>
 #include <orient/axis_angle.hpp>
 #include <orient/interpolate.hpp>
 

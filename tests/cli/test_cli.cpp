@@ -2,6 +2,8 @@
 // standard output and error. Outputs are checked against the library's own results.
 #include <orient/anim/blend.hpp>
 #include <orient/io/bvh.hpp>
+#include <orient/io/bvh_animation.hpp>
+#include <orient/io/bvh_report.hpp>
 #include <orient/orient.hpp>
 
 #include <gtest/gtest.h>
@@ -405,7 +407,8 @@ TEST(CliBvh, ConvertKeepsTheMotionAndNeverLeavesAPartialFile) {
     const auto in = orient::io::read_bvh_file(data("mixed_orders.bvh"));
     const auto back = orient::io::read_bvh_file(out.string());
     ASSERT_TRUE(in.ok() && back.ok());
-    EXPECT_EQ(back->bvh.frames, 4u);  // 2 frame times of 0.0333333 s hold 3.99999 frames at 60 fps: 0 … 3
+    // 2 frame times of 0.0333333 s are 3.99999 frames at 60 fps: 0 … 4, the last at the end.
+    EXPECT_EQ(back->bvh.frames, 5u);
     EXPECT_EQ(orient::to_string(*orient::io::rotation_order(back->bvh.joints[1])), "XYZ");  // extrinsic zyx
     const auto mixed = scratch("mixed.bvh");
     ASSERT_EQ(run("bvh convert '" + data("walk01.bvh") + "' '" + mixed.string() + "' --order 'YZX,Head=xzy,Hips=ZYX'").status, 0);
@@ -511,4 +514,123 @@ TEST(CliBvh, ToGltfWritesBothFilesOrNothing) {
     EXPECT_FALSE(std::filesystem::exists(glb));
     EXPECT_EQ(run("bvh to-gltf '" + data("walk01.bvh") + "' '" + gltf.string() + "' --scale -1").status, 2);
     EXPECT_EQ(slurp(gltf), before);
+}
+
+// Issue 13's defects, each as a user met it.
+TEST(CliBvh, ResamplingKeepsTheWholeDurationAndTheOwnRateIsOneToOne) {
+    const auto out = scratch("resampled.bvh"), glb = scratch("resampled.glb");
+    const auto in = orient::io::read_bvh_file(data("mixed_orders.bvh"));
+    ASSERT_TRUE(in.ok());
+    // Frame Time .0333333 is 30 fps to the file's precision: the 3 frames stay, one to one.
+    for (const std::string fps : {"", " --fps 30"}) {
+        const auto r = run("bvh convert '" + data("mixed_orders.bvh") + "' '" + out.string() + "'" + fps);
+        ASSERT_EQ(r.status, 0) << r.err;
+        EXPECT_EQ(r.out, "wrote " + out.string() + ": 3 frames at 30 fps (the input's frames, one to one)\n");
+        const auto back = orient::io::read_bvh_file(out.string());
+        ASSERT_TRUE(back.ok());
+        ASSERT_EQ(back->bvh.frames, 3u) << fps;
+        EXPECT_EQ(back->bvh.frame_time, fps.empty() ? in->bvh.frame_time : 1.0 / 30);
+        for (std::size_t f = 0; f < 3; ++f)  // the same numbers, to the round trip through a quaternion
+            for (std::size_t c = 0; c < 3; ++c) EXPECT_NEAR(back->bvh.value(f, c), in->bvh.value(f, c), 1e-12);
+    }
+    // Another rate: frames over the whole 0.0666666 s, the last one the input's last frame.
+    auto r = run("bvh convert '" + data("mixed_orders.bvh") + "' '" + out.string() + "' --fps 24");
+    ASSERT_EQ(r.status, 0) << r.err;
+    const auto back = orient::io::read_bvh_file(out.string());
+    ASSERT_EQ(back->bvh.frames, 3u);  // 0, 1/24 and the end (1.6 frames at 24 fps)
+    for (std::size_t c = 0; c < 3; ++c) EXPECT_NEAR(back->bvh.value(2, c), in->bvh.value(2, c), 1e-9);
+    r = run("bvh to-gltf '" + data("mixed_orders.bvh") + "' '" + glb.string() + "' --fps 30");
+    ASSERT_EQ(r.status, 0) << r.err;
+    EXPECT_NE(r.out.find("3 frames at 30 fps"), std::string::npos) << r.out;
+}
+
+TEST(CliBvh, FpsIsCheckedAndTheOutputBounded) {
+    const auto out = scratch("fps.bvh");
+    for (const char* fps : {"0", "-5", "nan", "inf"}) {
+        const auto r = run("bvh convert '" + data("mixed_orders.bvh") + "' '" + out.string() + "' --fps " + fps);
+        EXPECT_EQ(r.status, 2) << fps;
+        EXPECT_EQ(r.err.rfind("--fps: error: the frame rate must be positive and finite, got ", 0), 0u) << r.err;
+        EXPECT_FALSE(std::filesystem::exists(out));
+    }
+    for (const char* cmd : {"convert", "to-gltf"}) {
+        const auto r = run(std::string("bvh ") + cmd + " '" + data("mixed_orders.bvh") + "' '" + out.string() +
+                           (std::string(cmd) == "convert" ? "" : ".glb") + "' --fps 1e9");
+        EXPECT_EQ(r.status, 2) << cmd;
+        EXPECT_NE(r.err.find("more than the limit of 1e+08 values"), std::string::npos) << r.err;
+    }
+}
+
+TEST(CliBvh, BadOptionsExitTwoAndNameTheOption) {
+    const auto out = scratch("options.bvh");
+    auto r = run("bvh convert '" + data("mixed_orders.bvh") + "' '" + out.string() + "' --order ZXZ");
+    EXPECT_EQ(r.status, 2);
+    EXPECT_EQ(r.err.rfind("--order: error: 'ZXZ': BVH channels take a Tait–Bryan order", 0), 0u) << r.err;
+    r = run("bvh convert '" + data("mixed_orders.bvh") + "' '" + out.string() + "' --method cubic");
+    EXPECT_EQ(r.status, 2);
+    EXPECT_EQ(r.err.rfind("--method: error: unknown method 'cubic'", 0), 0u) << r.err;
+    // The same file in and out, by another path: refused unless --force.
+    const auto copy = scratch("copy.bvh");
+    std::filesystem::copy_file(data("mixed_orders.bvh"), copy, std::filesystem::copy_options::overwrite_existing);
+    const std::string before = slurp(copy);
+    const std::string other_path = copy.parent_path().string() + "/./" + copy.filename().string();
+    r = run("bvh convert '" + copy.string() + "' '" + other_path + "' --order XYZ");
+    EXPECT_EQ(r.status, 2);
+    EXPECT_NE(r.err.find("refusing to write over it (--force to allow)"), std::string::npos) << r.err;
+    EXPECT_EQ(slurp(copy), before);
+    EXPECT_EQ(run("bvh convert '" + copy.string() + "' '" + copy.string() + "' --order XYZ --force").status, 0);
+    EXPECT_NE(slurp(copy), before);
+    r = run("bvh to-gltf '" + data("mixed_orders.bvh") + "' '" + scratch("x.gltx").string() + "'");
+    EXPECT_EQ(r.status, 2);
+    EXPECT_NE(r.err.find("the output must end in .gltf (with a .bin beside it) or .glb"), std::string::npos) << r.err;
+    // Files that cannot be read say why; the frame-count error names the option that accepts it.
+    r = run("demo --clip /no/such/clip.bvh --out '" + scratch("demo").string() + "'");
+    EXPECT_EQ(r.status, 1);
+    EXPECT_EQ(r.err, "/no/such/clip.bvh: error: cannot open the file for reading (No such file or directory)\n");
+    r = run("bvh info '" + data("short_motion.bvh") + "'");
+    EXPECT_EQ(r.status, 1);
+    EXPECT_NE(r.err.find("--lenient"), std::string::npos) << r.err;
+}
+
+TEST(CliBvh, TextOutputsSayWhatTheyAre) {
+    // Gimbal lock in text output: a note on stderr per line, unless --quiet-lock; JSON always
+    // carries the keys with an Euler output.
+    auto r = run("convert --from wxyz --to euler:ZYX", "1 0 0 0\n0.7071067811865476 0 0.7071067811865476 0\n");
+    ASSERT_EQ(r.status, 0);
+    EXPECT_EQ(lines(r.out).size(), 2u);
+    EXPECT_EQ(r.err.find("<stdin>:1:"), std::string::npos) << r.err;
+    EXPECT_EQ(r.err.rfind("<stdin>:2: note: gimbal lock in euler:ZYX", 0), 0u) << r.err;
+    EXPECT_EQ(lines(r.err).size(), 1u);
+    r = run("convert --from wxyz --to euler:ZYX --quiet-lock", "0.7071067811865476 0 0.7071067811865476 0\n");
+    EXPECT_EQ(r.err, "");
+    r = run("convert --from wxyz --to euler:ZYX,wxyz --json 1 0 0 0");
+    const auto j = nlohmann::json::parse(r.out);
+    EXPECT_EQ(j["gimbal_lock"], false);
+    EXPECT_EQ(j["gimbal_lock_in"], nlohmann::json::array());
+    // Joint names with spaces are quoted, so every line splits into frame, joint, x, y, z.
+    const auto spaced = scratch("spaced.bvh");
+    {
+        std::ofstream(spaced) << "HIERARCHY\nROOT Left Arm\n{\n OFFSET 0 0 0\n CHANNELS 3 Zrotation Xrotation Yrotation\n"
+                                 " JOINT Fore \"Arm\"\n {\n  OFFSET 0 1 0\n  CHANNELS 3 Zrotation Xrotation Yrotation\n }\n}\n"
+                                 "MOTION\nFrames: 1\nFrame Time: 0.1\n0 0 0 90 0 0\n";
+    }
+    r = run("bvh positions '" + spaced.string() + "'");
+    ASSERT_EQ(r.status, 0) << r.err;
+    const auto l = lines(r.out);
+    ASSERT_EQ(l.size(), 3u);
+    EXPECT_EQ(l[1].rfind("0 \"Left Arm\" 0 0 0", 0), 0u) << l[1];
+    EXPECT_EQ(l[2].rfind("0 \"Fore \\\"Arm\\\"\" ", 0), 0u) << l[2];
+    // "1 frame", not "1 frames".
+    r = run("bvh info '" + spaced.string() + "'");
+    EXPECT_NE(r.out.find("2 joints, 6 channels, 1 frame at 10 fps"), std::string::npos) << r.out;
+}
+
+TEST(CliBvh, DemoOfAnotherClipSaysNothingOfTheBundledOne) {
+    const auto r = run("demo --clip '" + data("mixed_orders.bvh") + "' --out '" + scratch("demo_other").string() + "'");
+    ASSERT_EQ(r.status, 0) << r.err;
+    EXPECT_NE(r.out.find("Clip: " + data("mixed_orders.bvh")), std::string::npos);
+    EXPECT_EQ(r.out.find("zero pose"), std::string::npos);
+    const auto bundled = run("demo --out '" + scratch("demo_bundled").string() + "'");
+    ASSERT_EQ(bundled.status, 0) << bundled.err;
+    EXPECT_NE(bundled.out.find("zero pose"), std::string::npos);
+    EXPECT_NE(bundled.out.find("share/orient/cmu_walk.bvh"), std::string::npos);  // beside bin/, not the source tree
 }

@@ -2,6 +2,8 @@
 // position, never a crash, hang or sanitizer report; what reads must write and read back to
 // the same data, convert to a clip, and be analysed.
 #include <orient/io/bvh.hpp>
+#include <orient/io/bvh_animation.hpp>
+#include <orient/io/bvh_report.hpp>
 
 #include <cstddef>
 #include <cstdint>

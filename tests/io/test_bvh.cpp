@@ -3,6 +3,8 @@
 // chain, rewriting in another rotation order), and malformed text of many kinds.
 #include <orient/anim/skeleton.hpp>
 #include <orient/io/bvh.hpp>
+#include <orient/io/bvh_animation.hpp>
+#include <orient/io/bvh_report.hpp>
 
 #include <gtest/gtest.h>
 
@@ -225,7 +227,10 @@ TEST(Bvh, MalformedFixturesAreReportedWithLineAndColumn) {
         for (std::size_t l = 1; l < r.error().line; ++l) pos = text.find('\n', pos) + 1;
         EXPECT_EQ(text.substr(pos + r.error().column - 1, 5), "1.2.3");
     }
-    EXPECT_EQ(read_bvh_file(fixture("no_such_file.bvh")).error().code, ErrorCode::io_error);
+    const auto missing = read_bvh_file(fixture("no_such_file.bvh"));
+    EXPECT_EQ(missing.error().code, ErrorCode::io_error);
+    EXPECT_EQ(missing.error().message, "cannot open the file for reading (No such file or directory)");
+    EXPECT_EQ(read_bvh_file(ORIENT_SOURCE_DIR).error().message, "cannot read the file: it is a directory");
 }
 
 TEST(Bvh, MalformedTextOfEveryKind) {
@@ -257,9 +262,23 @@ TEST(Bvh, MalformedTextOfEveryKind) {
     EXPECT_EQ(read_error(head + "MOTION\nFrames: 1\nFrame Time: 0.1\n1 1e999 3\n"),
               "10:3: a motion value '1e999' is out of range or not finite");
     EXPECT_EQ(read_error(head + "MOTION\nFrames: 1\nFrame Time: 0.1\n1 2 3\n4 5 6\n"),
-              "11:1: more motion lines than 'Frames: 1' declares (this would be frame 2; use the lenient option to "
-              "accept them)");
+              "11:1: more motion lines than 'Frames: 1' declares (this would be frame 2; --lenient, or "
+              "BvhReadOptions::lenient_frame_count, accepts them)");
     EXPECT_EQ(read_error(head + "MOTION\nFrames: 1\nFrame Time: 0.1\n1 - 3\n"), "10:3: expected a motion value, found '-'");
+    // A missing '}' is reported where the unclosed joint's '{' opened, not where MOTION is met.
+    EXPECT_EQ(read_error("HIERARCHY\nROOT a\n{\n OFFSET 0 0 0\n JOINT b\n {\n  OFFSET 0 1 0\n }\nMOTION\nFrames: 0\n"),
+              "3:1: the '{' of joint 'a' is not closed: 'MOTION' at line 9 comes first (a '}' is missing in this joint "
+              "or in one inside it)");
+    EXPECT_EQ(read_error("HIERARCHY\nROOT a\n{\n JOINT b\n {\n  OFFSET 0 1 0\n"),
+              "5:2: the '{' of joint 'b' is not closed: the end of the file at line 7 comes first (a '}' is missing in "
+              "this joint or in one inside it)");
+    // The frame time's resolution is what its text says: half a unit in its last digit.
+    for (const auto& [text, resolution] : std::vector<std::pair<std::string, double>>{
+             {"0.033333", 5e-7}, {".0083333", 5e-8}, {"1", 0.5}, {"4.16667e-2", 5e-8}, {"0.1", 0.05}}) {
+        const auto r = read_bvh(head + "MOTION\nFrames: 1\nFrame Time: " + text + "\n1 2 3\n");
+        ASSERT_TRUE(r.ok()) << text;
+        EXPECT_NEAR(r->bvh.frame_time_resolution, resolution, resolution * 1e-12) << text;
+    }
     EXPECT_EQ(read_error(std::string("HIERARCHY\nROOT a\n{\n OFFSET 0 0 0\n\x01\x7f")),
               "5:1: expected OFFSET, CHANNELS, JOINT, End Site or '}' in joint 'a', found '\\x01\\x7f'");
     // Deep nesting is an error, not a stack overflow; enormous declared frame counts reserve nothing.
@@ -321,8 +340,9 @@ TEST(Bvh, RealFiles) {
         const auto anim = *to_animation<double>(b);
         for (const char* order : {"XYZ", "YZX"}) {
             BvhFromClipOptions o;
-            o.fps = 1.0 / b.frame_time;
+            o.bake = anim.bake_options(b.frame_time);
             o.order = *parse_euler_order(order);
+            o.filter_euler = true;
             const auto rewritten = to_bvh(b, anim.clip, o);
             ASSERT_TRUE(rewritten.ok()) << rewritten.error().message;
             const auto reread = read_bvh(write_bvh(*rewritten));
@@ -358,7 +378,7 @@ TEST(Bvh, PerJointOrders) {
     const Bvh& b = r->bvh;
     const auto anim = *to_animation<double>(b);
     BvhFromClipOptions o;
-    o.fps = 1 / b.frame_time;
+    o.bake = anim.bake_options(b.frame_time);
     o.order = *parse_euler_order("YXZ");
     o.joint_orders.resize(b.joints.size());
     const char* orders[] = {"XYZ", "XZY", "YZX", "ZYX"};

@@ -2,6 +2,8 @@
 // with the rotations and translations of the BVH at its frames; import of STEP, LINEAR and
 // CUBICSPLINE tracks exactly as the specification defines them; bad files.
 #include <orient/io/bvh.hpp>
+#include <orient/io/bvh_animation.hpp>
+#include <orient/io/bvh_report.hpp>
 #include <orient/io/gltf.hpp>
 
 #include <tiny_gltf.h>
@@ -72,7 +74,7 @@ TEST(Gltf, ExportedClipsAreValidAndReadBackAsTheBvh) {
         const auto a = to_animation<double>(bvh->bvh);
         ASSERT_TRUE(a.ok()) << a.error().message;
         GltfExportOptions o;
-        o.fps = 1 / bvh->bvh.frame_time;
+        o.bake = a->bake_options(bvh->bvh.frame_time);
         o.scale = 0.01;
         const std::string stem = (dir / fs::path(path).stem()).string();
         for (const std::string& out : {stem + ".gltf", stem + ".glb"}) {

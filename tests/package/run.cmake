@@ -1,4 +1,7 @@
-# cmake -P script: install, configure the consumer against the prefix, build it, run it.
+# cmake -P script: install BUILD_DIR to a scratch prefix, configure the consumer against the
+# prefix (CONSUMER_ARGS, e.g. -DCORE_ONLY=ON), build it, run it. With SOURCE_DIR set, first
+# configures and builds a core-only orient (no glTF, no batch, no tests) into WORK_DIR and
+# installs that instead.
 file(REMOVE_RECURSE ${WORK_DIR})
 set(prefix ${WORK_DIR}/prefix)
 function(step)
@@ -8,11 +11,30 @@ function(step)
   endif()
   message("${out}")
 endfunction()
-step(${CMAKE_COMMAND} --install ${BUILD_DIR} --prefix ${prefix})
-if(NOT EXISTS ${prefix}/lib/cmake/orient/orientConfig.cmake OR NOT EXISTS ${prefix}/lib/cmake/orient/orientConfigVersion.cmake)
-  message(FATAL_ERROR "orientConfig.cmake / orientConfigVersion.cmake not installed")
+if(SOURCE_DIR)
+  set(BUILD_DIR ${WORK_DIR}/orient)
+  step(${CMAKE_COMMAND} -S ${SOURCE_DIR} -B ${BUILD_DIR} -DCMAKE_BUILD_TYPE=Release -DORIENT_WITH_GLTF=OFF
+       -DORIENT_WITH_BATCH=OFF -DORIENT_BUILD_TESTS=OFF -DORIENT_BUILD_TOOLS=OFF -DORIENT_BUILD_EXAMPLES=OFF
+       -DCMAKE_CXX_COMPILER=${CXX})
+  step(${CMAKE_COMMAND} --build ${BUILD_DIR} -j2)
 endif()
-step(${CMAKE_COMMAND} -S ${CONSUMER_DIR} -B ${WORK_DIR}/build -DCMAKE_PREFIX_PATH=${prefix}
+step(${CMAKE_COMMAND} --install ${BUILD_DIR} --prefix ${prefix})
+foreach(f orientConfig.cmake orientConfigVersion.cmake orientTargets.cmake)
+  if(NOT EXISTS ${prefix}/lib/cmake/orient/${f})
+    message(FATAL_ERROR "${f} not installed")
+  endif()
+endforeach()
+if(SOURCE_DIR AND (EXISTS ${prefix}/include/orient/io/gltf.hpp OR EXISTS ${prefix}/include/orient/batch.hpp))
+  message(FATAL_ERROR "a core-only install has the headers of orient::gltf or orient::batch")
+endif()
+step(${CMAKE_COMMAND} -S ${CONSUMER_DIR} -B ${WORK_DIR}/build -DCMAKE_PREFIX_PATH=${prefix} ${CONSUMER_ARGS}
      -DCMAKE_CXX_COMPILER=${CXX} "-DCMAKE_CXX_FLAGS=${CXX_FLAGS}" "-DCMAKE_EXE_LINKER_FLAGS=${LINK_FLAGS}")
 step(${CMAKE_COMMAND} --build ${WORK_DIR}/build)
 step(${WORK_DIR}/build/consumer)
+# The installed tool finds its bundled clip under share/orient/, wherever the prefix is.
+if(EXISTS ${prefix}/bin/orient)
+  step(${prefix}/bin/orient demo --out ${WORK_DIR}/demo)
+  if(NOT EXISTS ${prefix}/share/orient/cmu_walk.bvh OR NOT EXISTS ${WORK_DIR}/demo/clip.glb)
+    message(FATAL_ERROR "the installed orient demo did not find share/orient/cmu_walk.bvh or wrote nothing")
+  endif()
+endif()

@@ -1,38 +1,29 @@
 #include "bvh.hpp"
 
+#include "common.hpp"
 #include "files.hpp"
 #include "numbers.hpp"
 
 #include <orient/anim/blend.hpp>
-#include <orient/io/bvh.hpp>
+#include <orient/io/bvh_animation.hpp>
+#include <orient/io/bvh_report.hpp>
 #include <orient/io/gltf.hpp>
 
 #include <nlohmann/json.hpp>
 
 #include <cmath>
 #include <optional>
-#include <set>
 
 namespace orient::cli {
 
 namespace {
 
-void report(std::FILE* err, const std::string& where, const Error& e) {
-    if (e.line > 0)
-        std::fprintf(err, "%s:%zu:%zu: error: %s\n", where.c_str(), e.line, e.column, e.message.c_str());
-    else
-        std::fprintf(err, "%s: error: %s\n", where.c_str(), e.message.c_str());
-}
-void report(std::FILE* err, const std::string& where, const std::string& message) {
-    std::fprintf(err, "%s: error: %s\n", where.c_str(), message.c_str());
-}
-
-std::optional<io::Bvh> load(const BvhOptions& o, const std::string& path, std::FILE* err) {
+std::optional<io::Bvh> load(const BvhInput& in, std::FILE* err) {
     io::BvhReadOptions ro;
-    ro.lenient_frame_count = o.lenient;
-    auto r = io::read_bvh_file(path, ro);
+    ro.lenient_frame_count = in.lenient;
+    auto r = io::read_bvh_file(in.path, ro);
     if (!r) {
-        report(err, path, r.error());
+        report(err, in.path, r.error());
         return std::nullopt;
     }
     for (const std::string& w : r->warnings) std::fprintf(err, "%s\n", w.c_str());
@@ -58,10 +49,14 @@ std::string channel_list(const io::BvhJoint& j) {
     return s;
 }
 
-// The clip of `in` (interpolated by the method) resampled at --fps when given.
-std::optional<io::Animation<double>> animate(const BvhOptions& o, const io::Bvh& in, const std::string& path,
+std::string plural(std::size_t n, const char* one, const char* many) {
+    return std::to_string(n) + ' ' + (n == 1 ? one : many);
+}
+
+// The clip of `in`: keys at its frames, interpolated between them by the method.
+std::optional<io::Animation<double>> animate(const io::Bvh& in, const std::string& path, const std::string& how,
                                             std::FILE* err) {
-    const auto mode = method(o.method, err);
+    const auto mode = method(how, err);
     if (!mode) return std::nullopt;
     auto a = io::to_animation<double>(in, *mode);
     if (!a) {
@@ -71,28 +66,113 @@ std::optional<io::Animation<double>> animate(const BvhOptions& o, const io::Bvh&
     return std::move(a).value();
 }
 
-double rate(const BvhOptions& o, const io::Bvh& in) {
-    return o.fps > 0 ? o.fps : (in.frame_time > 0 ? 1.0 / in.frame_time : 30.0);
-}
-
-std::optional<std::string> write_bvh_file(const BvhOptions& o, const io::Bvh& b) {
-    io::BvhWriteOptions w;
-    w.precision = o.precision;
-    return write_file_atomically(o.output, io::write_bvh(b, w));
-}
-
-bool check_fps(const BvhOptions& o, std::FILE* err) {
-    if (o.fps < 0 || !std::isfinite(o.fps)) {
-        report(err, "--fps", "the frame rate must be positive, got " + format_number(o.fps));
+bool check_fps(const Resampling& r, std::FILE* err) {
+    if (r.fps && !(*r.fps > 0 && std::isfinite(*r.fps))) {
+        report(err, "--fps", "the frame rate must be positive and finite, got " + format_number(*r.fps));
         return false;
     }
     return true;
 }
 
+// Where the output frames fall: at the input's own frames, one to one, unless --fps asks for
+// another rate (a rate within the precision of the file's Frame Time is its own). Errors when
+// the output would be larger than baking allows.
+struct OutputRate {
+    anim::BakeOptions bake;
+    double frame_time = 0;  // written to the output
+    bool one_to_one = true;
+};
+
+std::optional<OutputRate> output_rate(const Resampling& r, const io::Bvh& in, const io::Animation<double>& a,
+                                      std::FILE* err) {
+    const double file_time = in.frame_time > 0 ? in.frame_time : 1.0 / 30;
+    OutputRate o;
+    o.frame_time = r.fps ? 1 / *r.fps : file_time;
+    o.one_to_one = !r.fps || std::abs(o.frame_time - file_time) <= in.frame_time_resolution;
+    o.bake = a.bake_options(o.one_to_one ? file_time : o.frame_time);
+    const std::size_t per_frame = 7 * a.clip.joint_count();
+    const std::size_t limit = o.bake.max_values / std::max<std::size_t>(per_frame, 1);
+    if (!anim::frame_count(a.clip.duration(), o.bake.frame_time, o.bake.duration_slack, limit)) {
+        const double frames = std::floor(a.clip.duration() / o.bake.frame_time) + 1;
+        report(err, "--fps",
+               format_number(1 / o.frame_time, 6) + " fps makes " + format_number(frames, 6) + " frames of " +
+                   format_number(a.clip.duration(), 6) + " s × " + std::to_string(per_frame) + " values (" +
+                   std::to_string(a.clip.joint_count()) + " joints), more than the limit of " +
+                   format_number(double(o.bake.max_values)) + " values");
+        return std::nullopt;
+    }
+    return o;
+}
+
+std::string rate_note(const OutputRate& r, std::size_t frames) {
+    return plural(frames, "frame", "frames") + " at " + format_number(1 / r.frame_time, 6) + " fps" +
+           (r.one_to_one ? " (the input's frames, one to one)" : "");
+}
+
+std::optional<std::string> write_bvh_file(const OutputFile& o, int precision, const io::Bvh& b) {
+    io::BvhWriteOptions w;
+    w.precision = precision;
+    return write_file_atomically(o.path, io::write_bvh(b, w));
+}
+
+bool check_output(const OutputFile& out, const std::vector<std::string>& inputs, std::FILE* err) {
+    const std::string why = refuse_overwrite(out.path, inputs, out.force);
+    if (!why.empty()) report(err, out.path, why);
+    return why.empty();
+}
+
+// "--order SEQ" for every joint and/or "JOINT=SEQ" for single joints, comma-separated, into
+// the conversion's orders; false after reporting a bad item.
+bool parse_orders(const std::string& list, const io::Bvh& b, io::BvhFromClipOptions& co, std::FILE* err) {
+    if (list.empty()) return true;
+    for (const std::string& item : split_list(list)) {
+        const std::size_t eq = item.rfind('=');
+        const std::string seq = eq == std::string::npos ? item : item.substr(eq + 1);
+        auto p = parse_euler_order(seq);
+        if (!p) {
+            report(err, "--order", "'" + printable(item) + "': " + p.error().message);
+            return false;
+        }
+        if (p->is_proper()) {
+            report(err, "--order", "'" + printable(item) + "': BVH channels take a Tait–Bryan order (such as ZXY): " +
+                                       "a file names each axis's channel once, so " + to_string(*p) + " cannot be written");
+            return false;
+        }
+        // Channels are intrinsic; an extrinsic order names the same rotations reversed.
+        const EulerOrder intrinsic = p->frame == Frame::intrinsic ? *p : reversed(*p);
+        if (eq == std::string::npos) {
+            co.order = intrinsic;
+            continue;
+        }
+        const std::string joint = item.substr(0, eq);
+        std::size_t j = 0;
+        while (j < b.joints.size() && b.joints[j].name != joint) ++j;
+        if (j == b.joints.size()) {
+            report(err, "--order", "no joint called '" + printable(joint) + "' in the input");
+            return false;
+        }
+        co.joint_orders.resize(b.joints.size());
+        co.joint_orders[j] = intrinsic;
+    }
+    return true;
+}
+
+// A joint name in the text output of `positions`: as is, or in double quotes (with \" and \\)
+// when it has white space, quotes or backslashes, so that a line always splits into 5 fields.
+std::string quoted_name(const std::string& name) {
+    if (!name.empty() && name.find_first_of(" \t\"\\") == std::string::npos) return name;
+    std::string s = "\"";
+    for (char c : name) {
+        if (c == '"' || c == '\\') s += '\\';
+        s += c;
+    }
+    return s + '"';
+}
+
 }  // namespace
 
-int run_bvh_info(const BvhOptions& o, std::FILE* out, std::FILE* err) {
-    const auto b = load(o, o.input, err);
+int run_bvh_info(const BvhInfoOptions& o, std::FILE* out, std::FILE* err) {
+    const auto b = load(o.input, err);
     if (!b) return 1;
     const auto reports = io::analyze(*b, o.lock_degrees);
     const double fps = b->frame_time > 0 ? 1 / b->frame_time : 0;
@@ -102,7 +182,7 @@ int run_bvh_info(const BvhOptions& o, std::FILE* out, std::FILE* err) {
         if (b->joints[j].parent >= 0) depth[j] = depth[std::size_t(b->joints[j].parent)] + 1;
     if (o.json) {
         nlohmann::ordered_json doc;
-        doc["file"] = o.input;
+        doc["file"] = o.input.path;
         doc["joints"] = b->joints.size();
         doc["channels"] = b->channel_count();
         doc["frames"] = b->frames;
@@ -134,8 +214,10 @@ int run_bvh_info(const BvhOptions& o, std::FILE* out, std::FILE* err) {
         std::fprintf(out, "%s\n", doc.dump(2).c_str());
         return 0;
     }
-    std::fprintf(out, "%s: %zu joints, %zu channels, %zu frames at %s fps (frame time %s s), %s s\n", o.input.c_str(),
-                 b->joints.size(), b->channel_count(), b->frames, format_number(fps, 6).c_str(),
+    std::fprintf(out, "%s: %s, %s, %s at %s fps (frame time %s s), %s s\n", o.input.path.c_str(),
+                 plural(b->joints.size(), "joint", "joints").c_str(),
+                 plural(b->channel_count(), "channel", "channels").c_str(),
+                 plural(b->frames, "frame", "frames").c_str(), format_number(fps, 6).c_str(),
                  format_number(b->frame_time).c_str(), format_number(duration, 6).c_str());
     std::fprintf(out, "near-lock: frames with the middle angle within %s° of its singularity; closest: the nearest it comes (degrees); jumps: a frame where the "
                       "Euler filter would change the angles\n\n",
@@ -157,157 +239,159 @@ int run_bvh_info(const BvhOptions& o, std::FILE* out, std::FILE* err) {
         locked += r.near_lock_frames;
         jumps += r.discontinuities;
     }
-    std::fprintf(out, "\n%zu joint-frames near gimbal lock, %zu Euler discontinuities%s\n", locked, jumps,
+    std::fprintf(out, "\n%s near gimbal lock, %s%s\n", plural(locked, "joint-frame", "joint-frames").c_str(),
+                 plural(jumps, "Euler discontinuity", "Euler discontinuities").c_str(),
                  jumps ? " (orient bvh convert --filter-euler removes them)" : "");
     return 0;
 }
 
-int run_bvh_convert(const BvhOptions& o, std::FILE* out, std::FILE* err) {
-    if (!check_fps(o, err)) return 2;
-    const auto b = load(o, o.input, err);
+int run_bvh_convert(const BvhConvertOptions& o, std::FILE* out, std::FILE* err) {
+    if (!check_fps(o.resampling, err) || !method(o.resampling.method, err)) return 2;
+    if (!check_output(o.output, {o.input.path}, err)) return 2;
+    const auto b = load(o.input, err);
     if (!b) return 1;
-    // --order SEQ for every joint, and/or JOINT=SEQ for single joints, comma-separated.
     io::BvhFromClipOptions co;
-    std::size_t start = 0;
-    while (!o.order.empty() && start <= o.order.size()) {
-        const std::size_t end = std::min(o.order.find(',', start), o.order.size());
-        const std::string item = o.order.substr(start, end - start);
-        start = end + 1;
-        const std::size_t eq = item.rfind('=');
-        const std::string seq = eq == std::string::npos ? item : item.substr(eq + 1);
-        auto p = parse_euler_order(seq);
-        if (!p) {
-            report(err, "--order", "'" + printable(item) + "': " + p.error().message);
-            return 2;
-        }
-        // Channels are intrinsic; an extrinsic order names the same rotations reversed.
-        const EulerOrder intrinsic = p->frame == Frame::intrinsic ? *p : reversed(*p);
-        if (eq == std::string::npos) {
-            co.order = intrinsic;
-            continue;
-        }
-        const std::string joint = item.substr(0, eq);
-        std::size_t j = 0;
-        while (j < b->joints.size() && b->joints[j].name != joint) ++j;
-        if (j == b->joints.size()) {
-            report(err, "--order", "no joint called '" + printable(joint) + "' in " + o.input);
-            return 2;
-        }
-        co.joint_orders.resize(b->joints.size());
-        co.joint_orders[j] = intrinsic;
-    }
-    const auto a = animate(o, *b, o.input, err);
+    if (!parse_orders(o.order, *b, co, err)) return 2;
+    const auto a = animate(*b, o.input.path, o.resampling.method, err);
     if (!a) return 1;
-    co.fps = rate(o, *b);
+    const auto rate = output_rate(o.resampling, *b, *a, err);
+    if (!rate) return 2;
+    co.bake = rate->bake;
     co.filter_euler = o.filter_euler;
     Progress progress("converting");
-    co.progress = [&](double f) { progress.update(f); };
+    co.bake.progress = [&](double f) { progress.update(f); };
     auto result = io::to_bvh(*b, a->clip, co);
+    progress.done();
     if (!result) {
-        report(err, o.input, result.error());
+        report(err, o.input.path, result.error());
         return 1;
     }
-    if (auto e = write_bvh_file(o, *result)) {
-        report(err, o.output, *e);
+    result.value().frame_time = rate->frame_time;
+    if (auto e = write_bvh_file(o.output, o.precision, *result)) {
+        report(err, o.output.path, *e);
         return 1;
     }
-    std::fprintf(out, "wrote %s: %zu frames at %s fps\n", o.output.c_str(), result->frames,
-                 format_number(co.fps, 6).c_str());
+    std::fprintf(out, "wrote %s: %s\n", o.output.path.c_str(), rate_note(*rate, result->frames).c_str());
     return 0;
 }
 
-int run_bvh_blend(const BvhOptions& o, std::FILE* out, std::FILE* err) {
+int run_bvh_blend(const BvhBlendOptions& o, std::FILE* out, std::FILE* err) {
     if (!(o.weight >= 0 && o.weight <= 1)) {
         report(err, "--weight", "the weight must be between 0 and 1, got " + format_number(o.weight));
         return 2;
     }
-    const auto a = load(o, o.input, err);
+    if (!method(o.method, err)) return 2;
+    if (!check_output(o.output, {o.a.path, o.b.path}, err)) return 2;
+    const auto a = load(o.a, err);
     if (!a) return 1;
-    const auto b = load(o, o.input2, err);
+    const auto b = load(o.b, err);
     if (!b) return 1;
     if (a->joints.size() != b->joints.size()) {
-        report(err, o.input2, "has " + std::to_string(b->joints.size()) + " joints, " + o.input + " has " +
+        report(err, o.b.path, "has " + std::to_string(b->joints.size()) + " joints, " + o.a.path + " has " +
                                   std::to_string(a->joints.size()) + ": the skeletons must match");
         return 1;
     }
     for (std::size_t j = 0; j < a->joints.size(); ++j)
         if (a->joints[j].name != b->joints[j].name || a->joints[j].parent != b->joints[j].parent) {
-            report(err, o.input2, "joint " + std::to_string(j) + " is '" + printable(b->joints[j].name) + "', in " +
-                                      o.input + " it is '" + printable(a->joints[j].name) +
+            report(err, o.b.path, "joint " + std::to_string(j) + " is '" + printable(b->joints[j].name) + "', in " +
+                                      o.a.path + " it is '" + printable(a->joints[j].name) +
                                       "' (or its parent differs): the skeletons must match");
             return 1;
         }
-    const auto aa = animate(o, *a, o.input, err);
+    const auto aa = animate(*a, o.a.path, o.method, err);
     if (!aa) return 1;
-    const auto ab = animate(o, *b, o.input2, err);
+    const auto ab = animate(*b, o.b.path, o.method, err);
     if (!ab) return 1;
     // The mask: the named joints and everything below them.
     std::vector<double> mask(a->joints.size(), o.mask.empty() ? 1.0 : 0.0);
     if (!o.mask.empty()) {
-        std::size_t start = 0;
-        while (start <= o.mask.size()) {
-            const std::size_t end = std::min(o.mask.find(',', start), o.mask.size());
-            const std::string name = o.mask.substr(start, end - start);
+        for (const std::string& name : split_list(o.mask)) {
             const auto j = aa->skeleton.find(name);
             if (!j) {
-                report(err, "--mask", "no joint called '" + printable(name) + "' in " + o.input);
+                report(err, "--mask", "no joint called '" + printable(name) + "' in " + o.a.path);
                 return 2;
             }
             mask[*j] = 1;
-            start = end + 1;
         }
         for (std::size_t j = 0; j < mask.size(); ++j)
             if (a->joints[j].parent >= 0 && mask[std::size_t(a->joints[j].parent)] == 1) mask[j] = 1;
     }
-    // Sample both at A's rate over A's duration, blend, and write with A's hierarchy.
-    const double fps = rate(o, *a);
-    const auto count = anim::frame_count(aa->clip.duration(), fps);
-    if (!count) {
-        report(err, "--fps", "too many frames at " + format_number(fps) + " fps");
-        return 2;
+    // Both baked at A's frames over A's duration, blended frame by frame into one clip.
+    const auto rate = output_rate(Resampling{}, *a, *aa, err);
+    if (!rate) return 2;
+    auto fa = anim::bake(aa->clip, rate->bake);
+    if (!fa) {
+        report(err, o.a.path, fa.error());
+        return 1;
     }
-    const std::size_t frames = *count;
-    anim::ClipSampler<double> sa(aa->clip), sb(ab->clip);
+    // B over A's frame times: a clip of A's duration, B's motion clamped where it is shorter.
+    auto clip_b = anim::Clip<double>::create(ab->skeleton, aa->clip.duration(),
+                                             [&] {
+                                                 std::vector<anim::JointTracks<double>> t;
+                                                 for (std::size_t j = 0; j < ab->clip.joint_count(); ++j)
+                                                     t.push_back(ab->clip.joint(j));
+                                                 return t;
+                                             }());
+    if (!clip_b) {
+        report(err, o.b.path, clip_b.error());
+        return 1;
+    }
+    auto fb = anim::bake(*clip_b, rate->bake);
+    if (!fb || fb->frames != fa->frames) {
+        report(err, o.b.path, fb ? Error{ErrorCode::invalid_argument, "baked to another frame count", 0, 0} : fb.error());
+        return 1;
+    }
+    const std::size_t frames = fa->frames, joints = a->joints.size();
     anim::Pose<double> pa = anim::Pose<double>::rest(aa->skeleton), pb = pa, mixed = pa;
     std::vector<double> times(frames);
-    std::vector<std::vector<Quat<double>>> rot(a->joints.size(), std::vector<Quat<double>>(frames));
-    std::vector<std::vector<Vec3<double>>> pos(a->joints.size(), std::vector<Vec3<double>>(frames));
-    Progress progress("blending");
+    std::vector<std::vector<Quat<double>>> rot(joints, std::vector<Quat<double>>(frames));
+    std::vector<std::vector<Vec3<double>>> pos(joints, std::vector<Vec3<double>>(frames));
     for (std::size_t f = 0; f < frames; ++f) {
-        times[f] = double(f) / fps;
-        sa.sample(times[f], pa);
-        sb.sample(times[f], pb);
-        mixed = pa;
+        times[f] = fa->time(f);
+        for (std::size_t j = 0; j < joints; ++j) {
+            pa.rotations[j] = fa->rotation(f, j), pa.translations[j] = fa->translation(f, j);
+            pb.rotations[j] = fb->rotation(f, j), pb.translations[j] = fb->translation(f, j);
+        }
         const anim::BlendLayer<double> layers[2] = {{&pa, 1 - o.weight, {}}, {&pb, o.weight, mask}};
         anim::blend<double>(layers, mixed);
-        for (std::size_t j = 0; j < a->joints.size(); ++j) rot[j][f] = mixed.rotations[j], pos[j][f] = mixed.translations[j];
-        progress.update(double(f + 1) / double(frames));
+        for (std::size_t j = 0; j < joints; ++j) rot[j][f] = mixed.rotations[j], pos[j][f] = mixed.translations[j];
     }
-    std::vector<anim::JointTracks<double>> tracks(a->joints.size());
-    for (std::size_t j = 0; j < a->joints.size(); ++j) {
-        tracks[j].rotation = *RotationTrack<double>::create(times, rot[j], Interpolation::linear);
-        tracks[j].translation = *anim::TranslationTrack<double>::create(times, pos[j], anim::ValueInterpolation::linear);
+    std::vector<anim::JointTracks<double>> tracks(joints);
+    for (std::size_t j = 0; j < joints; ++j) {
+        auto r = RotationTrack<double>::create(times, rot[j], Interpolation::linear);
+        auto t = anim::TranslationTrack<double>::create(times, pos[j], anim::ValueInterpolation::linear);
+        if (!r || !t) {
+            report(err, o.output.path, "joint '" + a->joints[j].name + "': " + (!r ? r.error() : t.error()).message);
+            return 1;
+        }
+        tracks[j].rotation = std::move(r).value();
+        tracks[j].translation = std::move(t).value();
     }
-    const auto clip = *anim::Clip<double>::create(aa->skeleton, times.back(), std::move(tracks));
+    auto clip = anim::Clip<double>::create(aa->skeleton, aa->clip.duration(), std::move(tracks));
+    if (!clip) {
+        report(err, o.output.path, clip.error());
+        return 1;
+    }
     io::BvhFromClipOptions co;
-    co.fps = fps;
-    co.filter_euler = true;
-    auto result = io::to_bvh(*a, clip, co);
+    co.bake = rate->bake;
+    co.filter_euler = o.filter_euler;
+    auto result = io::to_bvh(*a, *clip, co);
     if (!result) {
-        report(err, o.output, result.error());
+        report(err, o.output.path, result.error());
         return 1;
     }
-    if (auto e = write_bvh_file(o, *result)) {
-        report(err, o.output, *e);
+    if (auto e = write_bvh_file(o.output, o.precision, *result)) {
+        report(err, o.output.path, *e);
         return 1;
     }
-    std::fprintf(out, "wrote %s: %zu frames, %s of %s blended over %s\n", o.output.c_str(), result->frames,
-                 format_number(o.weight).c_str(), o.input2.c_str(), o.input.c_str());
+    std::fprintf(out, "wrote %s: %s, %s of %s blended over %s\n", o.output.path.c_str(),
+                 plural(result->frames, "frame", "frames").c_str(), format_number(o.weight).c_str(), o.b.path.c_str(),
+                 o.a.path.c_str());
     return 0;
 }
 
-int run_bvh_positions(const BvhOptions& o, std::FILE* out, std::FILE* err) {
-    const auto b = load(o, o.input, err);
+int run_bvh_positions(const BvhPositionsOptions& o, std::FILE* out, std::FILE* err) {
+    const auto b = load(o.input, err);
     if (!b) return 1;
     if (!o.all && (o.frame < 0 || std::size_t(o.frame) >= std::max<std::size_t>(b->frames, 1))) {
         report(err, "--frame", "frame " + std::to_string(o.frame) + " is not in the file (frames 0 to " +
@@ -316,7 +400,7 @@ int run_bvh_positions(const BvhOptions& o, std::FILE* out, std::FILE* err) {
     }
     auto a = io::to_animation<double>(*b, Interpolation::linear);
     if (!a) {
-        report(err, o.input, a.error());
+        report(err, o.input.path, a.error());
         return 1;
     }
     anim::ClipSampler<double> sampler(a->clip);
@@ -325,7 +409,8 @@ int run_bvh_positions(const BvhOptions& o, std::FILE* out, std::FILE* err) {
     const std::size_t first = o.all ? 0 : std::size_t(o.frame);
     const std::size_t last = o.all ? std::max<std::size_t>(b->frames, 1) : first + 1;
     nlohmann::ordered_json doc = nlohmann::ordered_json::array();
-    if (!o.json) std::fprintf(out, "# frame joint x y z (model space, the file's units)\n");
+    if (!o.json)
+        std::fprintf(out, "# frame joint x y z (model space, the file's units; a joint name with spaces in \"quotes\")\n");
     std::string line;
     for (std::size_t f = first; f < last; ++f) {
         sampler.sample(double(f) * b->frame_time, pose);
@@ -338,7 +423,7 @@ int run_bvh_positions(const BvhOptions& o, std::FILE* out, std::FILE* err) {
                 frame["positions"][b->joints[j].name] = {p.x, p.y, p.z};
                 continue;
             }
-            line = std::to_string(f) + ' ' + b->joints[j].name;
+            line = std::to_string(f) + ' ' + quoted_name(b->joints[j].name);
             for (double v : {p.x, p.y, p.z}) line += ' ', append_number(line, v, o.precision);
             std::fprintf(out, "%s\n", line.c_str());
         }
@@ -348,36 +433,50 @@ int run_bvh_positions(const BvhOptions& o, std::FILE* out, std::FILE* err) {
     return 0;
 }
 
-int run_bvh_to_gltf(const BvhOptions& o, std::FILE* out, std::FILE* err) {
-    if (!check_fps(o, err)) return 2;
+int run_bvh_to_gltf(const BvhToGltfOptions& o, std::FILE* out, std::FILE* err) {
+    if (!check_fps(o.resampling, err) || !method(o.resampling.method, err)) return 2;
     if (!(o.scale > 0) || !std::isfinite(o.scale)) {
         report(err, "--scale", "the scale must be positive, got " + format_number(o.scale));
         return 2;
     }
-    const auto b = load(o, o.input, err);
+    const std::string& path = o.output.path;
+    const std::string ext = path.substr(std::min(path.size(), path.find_last_of('.')));
+    if (ext != ".gltf" && ext != ".glb") {
+        report(err, path, "the output must end in .gltf (with a .bin beside it) or .glb");
+        return 2;
+    }
+    if (!check_output(o.output, {o.input.path}, err)) return 2;
+    const auto b = load(o.input, err);
     if (!b) return 1;
-    const auto a = animate(o, *b, o.input, err);
+    const auto a = animate(*b, o.input.path, o.resampling.method, err);
     if (!a) return 1;
+    const auto rate = output_rate(o.resampling, *b, *a, err);
+    if (!rate) return 2;
     io::GltfExportOptions go;
-    go.fps = rate(o, *b);
+    go.bake = rate->bake;
     go.scale = o.scale;
     Progress progress("exporting");
-    go.progress = [&](double f) { progress.update(f); };
-    auto files = io::to_gltf(a->skeleton, a->clip, o.output, go);
+    go.bake.progress = [&](double f) { progress.update(f); };
+    auto files = io::to_gltf(a->skeleton, a->clip, path, go);
+    progress.done();
     if (!files) {
-        report(err, o.output, files.error());
+        report(err, path, files.error());
         return 1;
     }
     std::vector<std::pair<std::string, std::string>> named;
-    for (auto& f : *files) named.emplace_back(f.path, f.bytes);
+    for (auto& f : *files) {
+        if (!check_output(OutputFile{f.path, o.output.force}, {o.input.path}, err)) return 2;
+        named.emplace_back(f.path, f.bytes);
+    }
     if (auto e = write_files_atomically(named)) {
-        report(err, o.output, *e);
+        report(err, path, *e);
         return 1;
     }
     std::string list;
     for (const auto& f : named) list += (list.empty() ? "" : " and ") + f.first;
-    std::fprintf(out, "wrote %s: %zu joints, %s s at %s fps\n", list.c_str(), a->skeleton.size(),
-                 format_number(double(a->clip.duration()), 6).c_str(), format_number(go.fps, 6).c_str());
+    std::fprintf(out, "wrote %s: %s, %s s, %s\n", list.c_str(), plural(a->skeleton.size(), "joint", "joints").c_str(),
+                 format_number(double(a->clip.duration()), 6).c_str(),
+                 rate_note(*rate, anim::frame_count(a->clip.duration(), rate->bake.frame_time, rate->bake.duration_slack).value_or(0)).c_str());
     return 0;
 }
 

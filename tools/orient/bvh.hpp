@@ -1,33 +1,77 @@
 #pragma once
-// `orient bvh`: reading, reporting on, converting, blending and posing motion-capture files.
+// `orient bvh`: reading, reporting on, converting, blending and posing motion-capture files,
+// and exporting them to glTF. One options struct per subcommand, built from shared parts.
 
 #include <cstdio>
+#include <optional>
 #include <string>
-#include <vector>
 
 namespace orient::cli {
 
-struct BvhOptions {
-    std::string input, input2, output;
-    bool json = false;
-    bool lenient = false;      // accept a Frames: count that disagrees with the data
-    double lock_degrees = 1;   // info: a frame is near gimbal lock within this of the singularity
-    std::string order;         // convert: rotation order for every joint
-    double fps = 0;            // 0: the input's rate
-    std::string method = "slerp";
-    bool filter_euler = false;
-    int precision = 0;
-    double weight = 0.5;       // blend
-    std::string mask;          // blend: comma-separated joints (with their descendants)
-    int frame = 0;             // positions
-    bool all = false;
-    double scale = 1;          // to-gltf: multiply lengths (e.g. 0.01 for centimetres to metres)
+/// A BVH file read by a subcommand.
+struct BvhInput {
+    std::string path;
+    bool lenient = false;  // accept a Frames: count that disagrees with the data
 };
 
-int run_bvh_info(const BvhOptions& o, std::FILE* out, std::FILE* err);
-int run_bvh_convert(const BvhOptions& o, std::FILE* out, std::FILE* err);
-int run_bvh_blend(const BvhOptions& o, std::FILE* out, std::FILE* err);
-int run_bvh_positions(const BvhOptions& o, std::FILE* out, std::FILE* err);
-int run_bvh_to_gltf(const BvhOptions& o, std::FILE* out, std::FILE* err);
+/// A file written by a subcommand (replaced only once complete; never one of the inputs
+/// unless `force`).
+struct OutputFile {
+    std::string path;
+    bool force = false;
+};
+
+/// How a clip is sampled for output: the rate (unset: the input's own frames, one to one)
+/// and the interpolation between the input's frames.
+struct Resampling {
+    std::optional<double> fps;
+    std::string method = "slerp";
+};
+
+struct BvhInfoOptions {
+    BvhInput input;
+    bool json = false;
+    double lock_degrees = 1;  // a frame is near gimbal lock within this of the singularity
+};
+
+struct BvhConvertOptions {
+    BvhInput input;
+    OutputFile output;
+    Resampling resampling;
+    std::string order;  // SEQ for every joint and/or JOINT=SEQ, comma-separated
+    bool filter_euler = false;
+    int precision = 0;
+};
+
+struct BvhBlendOptions {
+    BvhInput a, b;
+    OutputFile output;
+    std::string method = "slerp";
+    double weight = 0.5;  // b's weight
+    std::string mask;     // comma-separated joints (with their descendants)
+    bool filter_euler = false;
+    int precision = 0;
+};
+
+struct BvhPositionsOptions {
+    BvhInput input;
+    int frame = 0;
+    bool all = false;
+    bool json = false;
+    int precision = 0;
+};
+
+struct BvhToGltfOptions {
+    BvhInput input;
+    OutputFile output;
+    Resampling resampling;
+    double scale = 1;  // multiply lengths (e.g. 0.01 for centimetres to metres)
+};
+
+int run_bvh_info(const BvhInfoOptions& o, std::FILE* out, std::FILE* err);
+int run_bvh_convert(const BvhConvertOptions& o, std::FILE* out, std::FILE* err);
+int run_bvh_blend(const BvhBlendOptions& o, std::FILE* out, std::FILE* err);
+int run_bvh_positions(const BvhPositionsOptions& o, std::FILE* out, std::FILE* err);
+int run_bvh_to_gltf(const BvhToGltfOptions& o, std::FILE* out, std::FILE* err);
 
 }  // namespace orient::cli

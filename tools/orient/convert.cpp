@@ -1,5 +1,6 @@
 #include "convert.hpp"
 
+#include "common.hpp"
 #include "numbers.hpp"
 
 #include <nlohmann/json.hpp>
@@ -25,9 +26,13 @@ struct Converter {
     std::string buffer;  // text output, flushed in large blocks
     std::FILE* out;
 
-    // Converts one input; appends its output, or returns the error.
-    std::optional<Error> convert(const Representation& from, std::span<const double> values) {
-        auto q = to_rotation(from, values, read);
+    std::FILE* err;
+
+    // Converts one input (`where` names it in notes); appends its output, or returns the error
+    // with `field`, the 1-based index of the number to blame (0: none).
+    std::optional<Error> convert(const Representation& from, std::span<const double> values, const std::string& where,
+                                 std::size_t& field) {
+        auto q = to_rotation(from, values, read, &field);
         if (!q) return q.error();
         if (opt.json) {
             nlohmann::ordered_json j;
@@ -45,21 +50,33 @@ struct Converter {
                     if (lock) locked.push_back(rep.name());
                 }
             }
-            if (has_euler) {
+            if (has_euler) {  // both keys with every Euler output, locked or not
                 j["gimbal_lock"] = any_lock;
-                if (outputs.size() > 1 && any_lock) j["gimbal_lock_in"] = locked;
+                j["gimbal_lock_in"] = locked;
             }
             buffer += j.dump();
             buffer += '\n';
         } else {
             bool first = true;
-            for (const auto& rep : outputs)
-                for (double v : from_rotation(rep, *q, opt.degrees, opt.canonical)) {
+            std::string locked;
+            for (const auto& rep : outputs) {
+                bool lock = false;
+                for (double v : from_rotation(rep, *q, opt.degrees, opt.canonical, &lock)) {
                     if (!first) buffer += ' ';
                     first = false;
                     append_number(buffer, v, opt.precision);
                 }
+                if (lock) locked += (locked.empty() ? "" : ", ") + rep.name();
+            }
             buffer += '\n';
+            // On stderr, once per line: the angles printed are one choice among many.
+            if (!locked.empty() && !opt.quiet_lock) {
+                flush();
+                std::fprintf(err, "%s: note: gimbal lock in %s: the middle angle is at its singularity, only the sum or "
+                                  "difference of the other two is defined, and the third is set to 0 (--quiet-lock to "
+                                  "silence)\n",
+                             where.c_str(), locked.c_str());
+            }
         }
         if (buffer.size() > (1u << 16)) flush();
         return std::nullopt;
@@ -71,10 +88,6 @@ struct Converter {
     }
 };
 
-void report(std::FILE* err, const std::string& where, const std::string& message) {
-    std::fprintf(err, "%s: error: %s\n", where.c_str(), message.c_str());
-}
-
 }  // namespace
 
 int run_convert(const ConvertOptions& opt, std::FILE* in, std::FILE* out, std::FILE* err) {
@@ -83,19 +96,14 @@ int run_convert(const ConvertOptions& opt, std::FILE* in, std::FILE* out, std::F
         report(err, "--from", from.error().message);
         return 2;
     }
-    Converter conv{opt, {}, {opt.degrees, opt.orthonormalize, opt.tolerance}, {}, out};
-    std::string_view list = opt.to;
-    while (true) {
-        const auto comma = list.find(',');
-        const std::string_view item = list.substr(0, comma);
+    Converter conv{opt, {}, {opt.degrees, opt.orthonormalize, opt.tolerance}, {}, out, err};
+    for (const std::string& item : split_list(opt.to)) {
         auto rep = parse_representation(item);
         if (!rep) {
             report(err, "--to", rep.error().message);
             return 2;
         }
         conv.outputs.push_back(*rep);
-        if (comma == std::string_view::npos) break;
-        list.remove_prefix(comma + 1);
     }
     if (!(opt.tolerance > 0)) {
         report(err, "--tolerance", "must be positive, got " + format_number(opt.tolerance));
@@ -122,10 +130,9 @@ int run_convert(const ConvertOptions& opt, std::FILE* in, std::FILE* out, std::F
             }
             for (const Field& f : fields) values.push_back(f.value);
         }
-        if (auto e = conv.convert(*from, values)) {
-            std::string where = "input";
-            if (e->column) where += " value " + std::to_string(e->column);
-            report(err, where, e->message);
+        std::size_t field = 0;
+        if (auto e = conv.convert(*from, values, "input", field)) {
+            report(err, field ? "input value " + std::to_string(field) : std::string("input"), e->message);
             status = 2;
         }
         conv.flush();
@@ -151,10 +158,11 @@ int run_convert(const ConvertOptions& opt, std::FILE* in, std::FILE* out, std::F
         }
         values.clear();
         for (const Field& f : fields) values.push_back(f.value);
-        if (auto e = conv.convert(*from, values)) {
+        std::size_t field = 0;
+        if (auto e = conv.convert(*from, values, where, field)) {
             // Point at the number to blame, or at the line's first number.
             const std::size_t col =
-                e->column && e->column <= fields.size() ? fields[e->column - 1].column : (fields.empty() ? 1 : fields[0].column);
+                field && field <= fields.size() ? fields[field - 1].column : (fields.empty() ? 1 : fields[0].column);
             report(err, where + ":" + std::to_string(col), e->message);
             status = 2;
         }

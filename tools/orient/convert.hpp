@@ -19,6 +19,7 @@ struct ConvertOptions {
     bool canonical = false;
     bool orthonormalize = false;
     double tolerance = 1e-6;
+    bool quiet_lock = false;  // no stderr note for text output at gimbal lock
     std::vector<std::string> values;  // empty: read standard input
 };
 

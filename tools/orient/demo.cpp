@@ -1,5 +1,6 @@
 #include "demo.hpp"
 
+#include "common.hpp"
 #include "numbers.hpp"
 #include "representation.hpp"
 
@@ -114,7 +115,10 @@ int run_demo(const DemoOptions& options, std::FILE* out, std::FILE* err) {
                                                            {"spline", Interpolation::spline}};
     for (const auto& [name, mode] : modes) {
         const auto track = RotationTrack<double>::create(times, keys, mode);
-        if (!track) return 1;
+        if (!track) {
+            report(err, "demo", track.error());
+            return 1;
+        }
         const double before = norm(track->evaluate(1 - 1e-6).angular_velocity) / deg;
         const double after = norm(track->evaluate(1 + 1e-6).angular_velocity) / deg;
         double length = 0;

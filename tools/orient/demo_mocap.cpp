@@ -3,10 +3,12 @@
 // written to one folder.
 #include "demo.hpp"
 
+#include "common.hpp"
 #include "files.hpp"
 #include "numbers.hpp"
 
-#include <orient/io/bvh.hpp>
+#include <orient/io/bvh_animation.hpp>
+#include <orient/io/bvh_report.hpp>
 #include <orient/io/gltf.hpp>
 #include <orient/orient.hpp>
 
@@ -33,24 +35,32 @@ std::size_t total_near_lock(const std::vector<io::BvhJointReport>& r) {
 
 }  // namespace
 
-int run_mocap_tour(const DemoOptions& o, std::string& s, std::FILE* err) {
+std::string bundled_clip() {
     namespace fs = std::filesystem;
+    std::error_code ec;
+    const fs::path exe = fs::read_symlink("/proc/self/exe", ec);
+    return ((ec ? fs::path("bin") : exe.parent_path()) / ".." / "share" / "orient" / "cmu_walk.bvh").lexically_normal().string();
+}
+
+int run_mocap_tour(const DemoOptions& options, std::string& s, std::FILE* err) {
+    namespace fs = std::filesystem;
+    const bool bundled = options.clip.empty();
+    DemoOptions o = options;
+    if (bundled) o.clip = bundled_clip();
     const auto read = io::read_bvh_file(o.clip);
     if (!read) {
-        std::fprintf(err, "%s:%zu:%zu: error: %s\n", o.clip.c_str(), read.error().line, read.error().column,
-                     read.error().message.c_str());
+        report(err, o.clip, read.error());
         return 1;
     }
     const io::Bvh& bvh = read->bvh;
     if (bvh.frames < 2 || !(bvh.frame_time > 0)) {
-        std::fprintf(err, "%s: error: the demo needs a clip of at least 2 frames with a positive frame time\n",
-                     o.clip.c_str());
+        report(err, o.clip, "the demo needs a clip of at least 2 frames with a positive frame time");
         return 1;
     }
     std::error_code ec;
     fs::create_directories(o.out, ec);
     if (ec) {
-        std::fprintf(err, "%s: error: cannot create the output folder: %s\n", o.out.c_str(), ec.message().c_str());
+        report(err, o.out, "cannot create the output folder: " + ec.message());
         return 1;
     }
     std::vector<std::pair<std::string, std::string>> outputs;
@@ -80,7 +90,7 @@ int run_mocap_tour(const DemoOptions& o, std::string& s, std::FILE* err) {
     const auto analysis = io::analyze(bvh);
     auto animation = io::to_animation<double>(bvh, Interpolation::linear);
     if (!animation) {
-        std::fprintf(err, "%s: error: %s\n", o.clip.c_str(), animation.error().message.c_str());
+        report(err, o.clip, animation.error());
         return 1;
     }
     const auto& clip = animation->clip;
@@ -90,13 +100,17 @@ int run_mocap_tour(const DemoOptions& o, std::string& s, std::FILE* err) {
          "):            " + std::to_string(total_near_lock(analysis)) + " joint-frames near lock, " +
          std::to_string(total_jumps(analysis)) + " jumps\n";
     io::BvhFromClipOptions yzx;
-    yzx.fps = fps;
+    yzx.bake = animation->bake_options(bvh.frame_time);
     yzx.order = *parse_euler_order("YZX");
     yzx.filter_euler = false;
     const auto raw = io::to_bvh(bvh, clip, yzx);
     yzx.filter_euler = true;
     const auto filtered = io::to_bvh(bvh, clip, yzx);
-    if (!raw || !filtered) return 1;
+    for (const auto* r : {&raw, &filtered})
+        if (!*r) {
+            report(err, o.clip, r->error());
+            return 1;
+        }
     const auto raw_report = io::analyze(*raw), filtered_report = io::analyze(*filtered);
     s += "  rewritten as YZX:          " + std::to_string(total_near_lock(raw_report)) + " joint-frames near lock, " +
          std::to_string(total_jumps(raw_report)) + " jumps\n";
@@ -105,6 +119,10 @@ int run_mocap_tour(const DemoOptions& o, std::string& s, std::FILE* err) {
     {
         // Same rotations in every version: the largest angle between them over all frames.
         const auto a2 = io::to_animation<double>(*filtered);
+        if (!a2) {
+            report(err, o.clip, a2.error());
+            return 1;
+        }
         double worst = 0;
         for (std::size_t j = 0; j < bvh.joints.size(); ++j)
             if (clip.joint(j).rotation)
@@ -121,20 +139,25 @@ int run_mocap_tour(const DemoOptions& o, std::string& s, std::FILE* err) {
     // against the recording at its own frames.
     {
         io::BvhFromClipOptions thirty;
-        thirty.fps = 30;
+        thirty.bake = animation->bake_options(1.0 / 30);
         const auto b30 = io::to_bvh(bvh, clip, thirty);
-        if (!b30) return 1;
+        if (!b30) {
+            report(err, o.clip, b30.error());
+            return 1;
+        }
         outputs.emplace_back(out_path("30fps.bvh"), io::write_bvh(*b30));
-        // This recording's frame 0 is the zero pose, up to 89° from frame 1: the comparison
-        // starts after the first 30-fps interval, which spans that jump.
-        const std::size_t first = static_cast<std::size_t>(std::ceil(fps / 30));
+        // The bundled recording's frame 0 is the zero pose, up to 89° from frame 1: there the
+        // comparison starts after the first 30-fps interval, which spans that jump.
+        const std::size_t first = bundled ? static_cast<std::size_t>(std::ceil(fps / 30)) : 0;
         s += "\nResampled to 30 fps (" + std::to_string(b30->frames) + " frames), then played back at the recorded " +
-             format_number(fps, 4) + " fps frames\n(angle from the recording, frames " + std::to_string(first) +
-             " on: the first 30-fps\ninterval is skipped, as frame 0 of the bundled walk is its zero pose, 89° from frame 1):\n";
+             format_number(fps, 4) + " fps frames\n(angle from the recording";
+        s += bundled ? ", frames " + std::to_string(first) +
+                           " on: the first 30-fps\ninterval is skipped, as frame 0 of the bundled walk is its zero pose, 89° from frame 1):\n"
+                     : "):\n";
         for (const auto& [label, mode] : {std::pair{"slerp    ", Interpolation::linear}, std::pair{"C² spline", Interpolation::spline}}) {
             const auto a30 = io::to_animation<double>(*b30, mode);
             if (!a30) {
-                std::fprintf(err, "resampling: %s\n", a30.error().message.c_str());
+                report(err, o.clip, a30.error());
                 return 1;
             }
             double worst = 0, sum = 0;
@@ -179,17 +202,17 @@ int run_mocap_tour(const DemoOptions& o, std::string& s, std::FILE* err) {
 
     // glTF.
     io::GltfExportOptions g;
-    g.fps = fps;
+    g.bake = animation->bake_options(bvh.frame_time);
     for (const char* name : {"clip.gltf", "clip.glb"}) {
         const auto files = io::to_gltf(animation->skeleton, clip, out_path(name), g);
         if (!files) {
-            std::fprintf(err, "glTF: %s\n", files.error().message.c_str());
+            report(err, out_path(name), files.error());
             return 1;
         }
         for (const auto& f : *files) outputs.emplace_back(f.path, f.bytes);
     }
     if (auto e = write_files_atomically(outputs)) {
-        std::fprintf(err, "%s: error: %s\n", o.out.c_str(), e->c_str());
+        report(err, o.out, *e);
         return 1;
     }
     s += "\nWrote to " + o.out + "/:\n";

@@ -26,8 +26,9 @@ std::optional<std::string> write_files_atomically(const std::vector<std::pair<st
         o.write(content.data(), static_cast<std::streamsize>(content.size()));
         o.close();
         if (!o) {
+            const std::string why = std::strerror(errno);
             cleanup();
-            return "cannot write " + path;
+            return "cannot write " + path + " (" + why + ")";
         }
     }
     for (std::size_t i = 0; i < files.size(); ++i) {
@@ -53,8 +54,12 @@ std::optional<std::string> read_file(const std::string& path, std::string& conte
 
 Progress::Progress(std::string label) : label_(std::move(label)), active_(isatty(STDERR_FILENO) == 1) {}
 
-Progress::~Progress() {
+Progress::~Progress() { done(); }
+
+void Progress::done() {
     if (shown_) std::fprintf(stderr, "\r%*s\r", static_cast<int>(label_.size() + 40), "");
+    shown_ = false;
+    active_ = false;
 }
 
 void Progress::update(double fraction) {

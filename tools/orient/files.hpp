@@ -31,6 +31,8 @@ public:
     Progress(const Progress&) = delete;
     Progress& operator=(const Progress&) = delete;
     void update(double fraction);
+    /// Clears the bar, so that what is printed next starts a clean line.
+    void done();
 
 private:
     std::string label_;

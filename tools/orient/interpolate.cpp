@@ -1,5 +1,6 @@
 #include "interpolate.hpp"
 
+#include "common.hpp"
 #include "numbers.hpp"
 #include "representation.hpp"
 #include "svg.hpp"
@@ -8,7 +9,9 @@
 
 #include <nlohmann/json.hpp>
 
+#include <cerrno>
 #include <cmath>
+#include <cstring>
 #include <cstdlib>
 #include <fstream>
 #include <functional>
@@ -20,10 +23,6 @@ namespace orient::cli {
 namespace {
 
 constexpr double deg = std::numbers::pi / 180;
-
-void report(std::FILE* err, const std::string& where, const std::string& message) {
-    std::fprintf(err, "%s: error: %s\n", where.c_str(), message.c_str());
-}
 
 // "1,2,3" → numbers; false with the problem on failure.
 bool parse_list(const std::string& text, std::vector<double>& out, std::string& problem) {
@@ -69,7 +68,7 @@ int run_interpolate(const InterpolateOptions& opt, std::FILE* in, std::FILE* out
     if (opt.keys != "-") {
         f = std::fopen(opt.keys.c_str(), "rb");
         if (!f) {
-            report(err, opt.keys, "cannot open the keys file");
+            report(err, opt.keys, "cannot open the keys file (" + std::string(std::strerror(errno)) + ")");
             return 2;
         }
     }
@@ -105,11 +104,12 @@ int run_interpolate(const InterpolateOptions& opt, std::FILE* in, std::FILE* out
         if (given_times.empty()) k.times.push_back(fields[o++].value);
         std::vector<double> v;
         for (std::size_t i = 0; i < rep->count(); ++i) v.push_back(fields[o++].value);
-        auto q = to_rotation(*rep, v, read);
+        std::size_t field = 0;
+        auto q = to_rotation(*rep, v, read, &field);
         if (!q) {
             // The number to blame, or the rotation's first number.
             const std::size_t first = o - rep->count();
-            const std::size_t c = fields[first + (q.error().column ? q.error().column - 1 : 0)].column;
+            const std::size_t c = fields[first + (field ? field - 1 : 0)].column;
             report(err, where + ":" + std::to_string(c), q.error().message);
             status = 2;
             continue;

@@ -16,11 +16,11 @@ int main(int argc, char** argv) {
     app.require_subcommand(1);
 
     orient::cli::DemoOptions demo_opt;
-    demo_opt.clip = ORIENT_DEMO_CLIP;
     auto* demo = app.add_subcommand(
         "demo", "A tour: a motion-capture clip end to end (outputs in a folder), then every representation, "
                 "gimbal lock and interpolation");
-    demo->add_option("--clip", demo_opt.clip, "The BVH clip to tour (default: the bundled CMU walk)");
+    demo->add_option("--clip", demo_opt.clip, "The BVH clip to tour (default: the bundled CMU walk, share/orient/cmu_walk.bvh beside the "
+                    "executable's folder)");
     demo->add_option("--out", demo_opt.out, "The folder for the outputs (default: orient-demo)");
 
     orient::cli::ConvertOptions conv;
@@ -40,6 +40,9 @@ int main(int argc, char** argv) {
                       "Replace an input matrix by its nearest rotation (reflections are still errors)");
     convert->add_option("--tolerance", conv.tolerance,
                         "Largest accepted entry of |M^T M - I| for input matrices (default 1e-6)");
+    convert->add_flag("--quiet-lock", conv.quiet_lock,
+                      "No note on standard error when a text Euler output is at gimbal lock (JSON carries "
+                      "\"gimbal_lock\" always)");
     convert->add_option("values", conv.values, "The numbers of one rotation (otherwise read from standard input)");
 
     orient::cli::InterpolateOptions interp;
@@ -59,49 +62,71 @@ int main(int argc, char** argv) {
     interpolate->add_flag("--json", interp.json, "One JSON object per sample");
     interpolate->add_option("--svg", interp.svg, "Draw the path of the body x axis and the angular speed to this file");
 
-    orient::cli::BvhOptions bvh;
-    auto* bvh_cmd = app.add_subcommand("bvh", "Motion-capture (BVH) files: report, convert, blend, pose");
+    using namespace orient::cli;
+    auto* bvh_cmd = app.add_subcommand("bvh", "Motion-capture (BVH) files: report, convert, blend, pose, export");
     bvh_cmd->require_subcommand(1);
+    const auto input = [](CLI::App* c, BvhInput& in, const char* name, const char* what) {
+        c->add_option(name, in.path, what)->required();
+        c->add_flag("--lenient", in.lenient, "Accept a Frames: count that disagrees with the data (with a warning)");
+    };
+    const auto output = [](CLI::App* c, OutputFile& out, const char* name, const char* what) {
+        c->add_option(name, out.path, what)->required();
+        c->add_flag("--force", out.force, "Allow the output to be one of the inputs (replaced once complete)");
+    };
+    const auto resampling = [](CLI::App* c, Resampling& r, const char* what) {
+        c->add_option("--fps", r.fps, what);
+        c->add_option("--method", r.method,
+                      "Interpolation between the input's frames when resampling: step, slerp, nlerp, squad, bezier or "
+                      "spline (default slerp)");
+    };
+
+    BvhInfoOptions info;
     auto* bvh_info = bvh_cmd->add_subcommand(
         "info", "Joints, hierarchy, channel orders, frames, frame time, and per joint: frames near gimbal lock and "
                 "Euler discontinuities");
-    bvh_info->add_option("FILE", bvh.input, "The BVH file")->required();
-    bvh_info->add_flag("--json", bvh.json, "One JSON document");
-    bvh_info->add_option("--lock-degrees", bvh.lock_degrees,
+    input(bvh_info, info.input, "FILE", "The BVH file");
+    bvh_info->add_flag("--json", info.json, "One JSON document");
+    bvh_info->add_option("--lock-degrees", info.lock_degrees,
                          "Count a frame as near gimbal lock within this many degrees of the singularity (default 1)");
+
+    BvhConvertOptions conv_bvh;
     auto* bvh_convert = bvh_cmd->add_subcommand(
         "convert", "Rewrite a BVH: another rotation order, another frame rate, continuous Euler angles");
-    bvh_convert->add_option("IN", bvh.input, "The BVH file to read")->required();
-    bvh_convert->add_option("OUT", bvh.output, "The BVH file to write (replaced only once complete)")->required();
-    bvh_convert->add_option("--order", bvh.order, "Rotation order for every joint (ZXY), and/or for single joints (Hips=ZYX,LeftArm=XZY); default: keep each joint's");
-    bvh_convert->add_option("--fps", bvh.fps, "Frame rate of the output (default: the input's)");
-    bvh_convert->add_option("--method", bvh.method,
-                            "Interpolation when resampling: step, slerp, nlerp, squad, bezier or spline (default slerp)");
-    bvh_convert->add_flag("--filter-euler", bvh.filter_euler, "Make every joint's Euler angles continuous over time");
-    bvh_convert->add_option("--precision", bvh.precision, "Significant digits (default: shortest exact)");
+    input(bvh_convert, conv_bvh.input, "IN", "The BVH file to read");
+    output(bvh_convert, conv_bvh.output, "OUT", "The BVH file to write (replaced only once complete)");
+    bvh_convert->add_option("--order", conv_bvh.order,
+                            "Rotation order for every joint (ZXY), and/or for single joints (Hips=ZYX,LeftArm=XZY); "
+                            "default: keep each joint's");
+    resampling(bvh_convert, conv_bvh.resampling,
+               "Frame rate of the output (default: the input's frames, one to one; the whole duration is kept)");
+    bvh_convert->add_flag("--filter-euler", conv_bvh.filter_euler, "Make every joint's Euler angles continuous over time");
+    bvh_convert->add_option("--precision", conv_bvh.precision, "Significant digits (default: shortest exact)");
+
+    BvhBlendOptions blend;
     auto* bvh_blend = bvh_cmd->add_subcommand("blend", "Blend two clips of the same skeleton, frame by frame");
-    bvh_blend->add_option("A", bvh.input, "The base clip")->required();
-    bvh_blend->add_option("B", bvh.input2, "The clip blended in")->required();
-    bvh_blend->add_option("OUT", bvh.output, "The BVH file to write")->required();
-    bvh_blend->add_option("--weight", bvh.weight, "B's weight, 0 to 1")->required();
-    bvh_blend->add_option("--mask", bvh.mask, "Blend only these joints (comma-separated) and the joints below them");
-    bvh_blend->add_option("--method", bvh.method, "Interpolation of each clip between its frames (default slerp)");
-    bvh_blend->add_option("--precision", bvh.precision, "Significant digits (default: shortest exact)");
-    auto* bvh_positions =
-        bvh_cmd->add_subcommand("positions", "World-space joint positions by forward kinematics");
-    bvh_positions->add_option("FILE", bvh.input, "The BVH file")->required();
-    auto* frame_opt = bvh_positions->add_option("--frame", bvh.frame, "The frame (default 0)");
-    bvh_positions->add_flag("--all", bvh.all, "Every frame")->excludes(frame_opt);
-    bvh_positions->add_flag("--json", bvh.json, "One JSON document");
-    bvh_positions->add_option("--precision", bvh.precision, "Significant digits (default: shortest exact)");
+    input(bvh_blend, blend.a, "A", "The base clip (its frames and duration are the output's)");
+    bvh_blend->add_option("B", blend.b.path, "The clip blended in")->required();
+    output(bvh_blend, blend.output, "OUT", "The BVH file to write");
+    bvh_blend->add_option("--weight", blend.weight, "B's weight, 0 to 1")->required();
+    bvh_blend->add_option("--mask", blend.mask, "Blend only these joints (comma-separated) and the joints below them");
+    bvh_blend->add_option("--method", blend.method, "Interpolation of each clip between its frames (default slerp)");
+    bvh_blend->add_flag("--filter-euler", blend.filter_euler, "Make every joint's Euler angles continuous over time");
+    bvh_blend->add_option("--precision", blend.precision, "Significant digits (default: shortest exact)");
+
+    BvhPositionsOptions positions;
+    auto* bvh_positions = bvh_cmd->add_subcommand("positions", "World-space joint positions by forward kinematics");
+    input(bvh_positions, positions.input, "FILE", "The BVH file");
+    auto* frame_opt = bvh_positions->add_option("--frame", positions.frame, "The frame (default 0)");
+    bvh_positions->add_flag("--all", positions.all, "Every frame")->excludes(frame_opt);
+    bvh_positions->add_flag("--json", positions.json, "One JSON document");
+    bvh_positions->add_option("--precision", positions.precision, "Significant digits (default: shortest exact)");
+
+    BvhToGltfOptions gltf;
     auto* bvh_gltf = bvh_cmd->add_subcommand("to-gltf", "Export the skeleton and motion to glTF 2.0 (.gltf + .bin, or .glb)");
-    bvh_gltf->add_option("IN", bvh.input, "The BVH file to read")->required();
-    bvh_gltf->add_option("OUT", bvh.output, "OUT.gltf (with OUT.bin beside it) or OUT.glb")->required();
-    bvh_gltf->add_option("--fps", bvh.fps, "Frame rate of the exported keys (default: the input's)");
-    bvh_gltf->add_option("--method", bvh.method, "Interpolation when resampling (default slerp)");
-    bvh_gltf->add_option("--scale", bvh.scale, "Multiply lengths by this (glTF is in metres: 0.01 for centimetres)");
-    for (auto* c : {bvh_info, bvh_convert, bvh_blend, bvh_positions, bvh_gltf})
-        c->add_flag("--lenient", bvh.lenient, "Accept a Frames: count that disagrees with the data (with a warning)");
+    input(bvh_gltf, gltf.input, "IN", "The BVH file to read");
+    output(bvh_gltf, gltf.output, "OUT", "OUT.gltf (with OUT.bin beside it) or OUT.glb");
+    resampling(bvh_gltf, gltf.resampling, "Frame rate of the exported keys (default: the input's frames, one to one)");
+    bvh_gltf->add_option("--scale", gltf.scale, "Multiply lengths by this (glTF is in metres: 0.01 for centimetres)");
 
     try {
         app.parse(argc, argv);
@@ -112,10 +137,10 @@ int main(int argc, char** argv) {
     if (demo->parsed()) return orient::cli::run_demo(demo_opt, stdout, stderr);
     if (convert->parsed()) return orient::cli::run_convert(conv, stdin, stdout, stderr);
     if (interpolate->parsed()) return orient::cli::run_interpolate(interp, stdin, stdout, stderr);
-    if (bvh_info->parsed()) return orient::cli::run_bvh_info(bvh, stdout, stderr);
-    if (bvh_convert->parsed()) return orient::cli::run_bvh_convert(bvh, stdout, stderr);
-    if (bvh_blend->parsed()) return orient::cli::run_bvh_blend(bvh, stdout, stderr);
-    if (bvh_positions->parsed()) return orient::cli::run_bvh_positions(bvh, stdout, stderr);
-    if (bvh_gltf->parsed()) return orient::cli::run_bvh_to_gltf(bvh, stdout, stderr);
+    if (bvh_info->parsed()) return run_bvh_info(info, stdout, stderr);
+    if (bvh_convert->parsed()) return run_bvh_convert(conv_bvh, stdout, stderr);
+    if (bvh_blend->parsed()) return run_bvh_blend(blend, stdout, stderr);
+    if (bvh_positions->parsed()) return run_bvh_positions(positions, stdout, stderr);
+    if (bvh_gltf->parsed()) return run_bvh_to_gltf(gltf, stdout, stderr);
     return 2;
 }

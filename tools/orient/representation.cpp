@@ -10,10 +10,6 @@ namespace orient::cli {
 namespace {
 constexpr double deg = std::numbers::pi / 180.0;
 
-Error value_error(std::string message, std::size_t index) {
-    return Error{ErrorCode::invalid_argument, std::move(message), 0, index};
-}
-
 // The numbers as given, for messages: "(0 0 0 0)", the first 12 of a longer list.
 std::string shown(std::span<const double> v) {
     std::string s = "(";
@@ -67,7 +63,13 @@ Result<Representation> parse_representation(std::string_view text) {
                  0, 0};
 }
 
-Result<Quat<double>> to_rotation(const Representation& rep, std::span<const double> v, const ReadOptions& opt) {
+Result<Quat<double>> to_rotation(const Representation& rep, std::span<const double> v, const ReadOptions& opt,
+                                 std::size_t* field) {
+    if (field) *field = 0;
+    const auto value_error = [&](std::string message, std::size_t index) {
+        if (field) *field = index;
+        return Error{ErrorCode::invalid_argument, std::move(message), 0, 0};
+    };
     if (v.size() != rep.count())
         return value_error(rep.name() + " takes " + std::to_string(rep.count()) + " numbers, got " +
                                std::to_string(v.size()) + " " + shown(v),

@@ -33,11 +33,11 @@ struct ReadOptions {
     double tolerance = 1e-6;      // largest accepted |MᵀM − I| entry for a matrix input
 };
 
-/// Validates `values` as `rep` and returns the unit quaternion. Errors (with `column` set to
-/// the 1-based index of the offending number when one is to blame) name the problem:
-/// wrong count, non-finite value, zero quaternion or axis, reflection, non-rotation matrix.
+/// Validates `values` as `rep` and returns the unit quaternion. Errors name the problem:
+/// wrong count, non-finite value, zero quaternion or axis, reflection, non-rotation matrix;
+/// `field`, if given, is set to the 1-based index of the number to blame (0 when none is).
 Result<Quat<double>> to_rotation(const Representation& rep, std::span<const double> values,
-                                 const ReadOptions& options);
+                                 const ReadOptions& options, std::size_t* field = nullptr);
 
 /// The numbers of `q` in `rep`. For Euler outputs, `gimbal_lock` is set when the sequence
 /// is at its singularity. `canonical` makes quaternion outputs w ≥ 0.

@@ -2,13 +2,12 @@
 /// \file anim/clip.hpp
 /// Animation clips: per-joint rotation tracks (any `Interpolation` mode of `RotationTrack`) and
 /// translation tracks, named scalar tracks, a duration and looping; sampling into a
-/// caller-provided pose without allocation; resampling at a new frame rate.
+/// caller-provided pose without allocation; baking into frames at a fixed rate, and resampling.
 
 #include <orient/anim/skeleton.hpp>
 #include <orient/track.hpp>
 
-#include <cmath>
-#include <limits>
+#include <functional>
 #include <optional>
 #include <string>
 #include <vector>
@@ -117,28 +116,74 @@ public:
     /// Writes every joint's local rotation and translation, and every scalar, at time `t`
     /// into `out`, which must already have the clip's joint and scalar counts (e.g. from
     /// `Pose<T>::rest`); un-animated joints get their rest values.
-    void sample(T t, Pose<T>& out) noexcept;
+    void sample(T t, Pose<T>& out) noexcept { sample_clip_time(clip_->clip_time(t), out); }
+    /// As `sample`, at a time already in [0, duration] (not wrapped or clamped again: a
+    /// looping clip at its duration gives its last keys, not its first).
+    void sample_clip_time(T t, Pose<T>& out) noexcept;
 
 private:
     const Clip<T>* clip_;
     std::vector<std::size_t> rotation_cursors_, translation_cursors_, scalar_cursors_;
 };
 
-/// The number of frames at k/fps, k = 0 … ⌊duration·fps⌋, in `duration` (a duration that is a
-/// whole number of frames up to the rounding of T keeps its last frame); none when `fps` is
-/// not positive and finite or there would be more than 10⁸ frames.
-template <std::floating_point T>
-[[nodiscard]] std::optional<std::size_t> frame_count(T duration, double fps) noexcept {
-    if (!(fps > 0) || !std::isfinite(fps) || !(duration >= T(0))) return std::nullopt;
-    const double frames = std::floor(double(duration) * fps * (1 + 16 * double(std::numeric_limits<T>::epsilon())));
-    if (!(frames < 1e8)) return std::nullopt;
-    return static_cast<std::size_t>(frames) + 1;
-}
+/// How a clip is baked into frames at a fixed rate (`bake`).
+struct BakeOptions {
+    /// Seconds from one frame to the next: positive and finite (1/fps; a file's own `Frame
+    /// Time` to keep its frames exactly).
+    double frame_time = 1.0 / 30.0;
+    /// Seconds by which the clip's duration may exceed a whole number of frames and still count
+    /// as that number: the uncertainty of a duration read from a file whose frame time is
+    /// rounded in the text (`io::Animation::duration_slack`). 0 for an exact duration.
+    double duration_slack = 0;
+    /// Frames × values per frame (7 per joint, 1 per scalar) beyond this are an error, not an
+    /// allocation that the system kills.
+    std::size_t max_values = 100'000'000;
+    /// Called with the fraction of frames done, if set (a progress bar).
+    std::function<void(double)> progress;
+};
 
-/// The clip sampled at `fps` frames per second, frames at k/fps for k = 0 … ⌊duration·fps⌋,
-/// as linear (slerp) tracks — what a BVH or a LINEAR glTF channel stores. The new duration is
-/// the last frame's time. `fps` must be positive and finite.
+/// The number of frames k = 0 … K that cover `duration` at `frame_time` seconds apart: K is the
+/// least whole number with K · frame_time ≥ duration − slack, so the last frame reaches the
+/// end of the clip (a duration that is not a whole number of frames gains less than one frame
+/// and never loses its end). None when `frame_time` is not positive and finite, `duration` is
+/// negative or not finite, or there would be more than `max_frames`.
+[[nodiscard]] std::optional<std::size_t> frame_count(double duration, double frame_time, double slack = 0,
+                                                     std::size_t max_frames = 100'000'000) noexcept;
+
+/// A clip baked into frames: every joint's local rotation and translation, and every scalar,
+/// at frame k = 0 … frames − 1. Frame k is the clip at k · frame_time, except the last, which is
+/// the clip at its duration (the end of the motion, however the duration falls between frames).
 template <std::floating_point T>
-[[nodiscard]] Result<Clip<T>> resample(const Skeleton<T>& skeleton, const Clip<T>& clip, T fps);
+struct BakedClip {
+    double frame_time = 0;
+    double end_time = 0;  ///< the clip's duration: the time of the last frame
+    std::size_t frames = 0, joints = 0, scalar_count = 0;
+    std::vector<Quat<T>> rotations;     ///< frames × joints, frame by frame (rest where not animated)
+    std::vector<Vec3<T>> translations;  ///< frames × joints, frame by frame (rest where not animated)
+    std::vector<T> scalars;             ///< frames × scalar_count, frame by frame
+
+    /// The time frame `k` was sampled at.
+    [[nodiscard]] double time(std::size_t k) const noexcept { return k + 1 == frames ? end_time : double(k) * frame_time; }
+    [[nodiscard]] const Quat<T>& rotation(std::size_t frame, std::size_t joint) const noexcept {
+        return rotations[frame * joints + joint];
+    }
+    [[nodiscard]] const Vec3<T>& translation(std::size_t frame, std::size_t joint) const noexcept {
+        return translations[frame * joints + joint];
+    }
+    [[nodiscard]] T scalar(std::size_t frame, std::size_t k) const noexcept { return scalars[frame * scalar_count + k]; }
+};
+
+/// The clip sampled at frames `options.frame_time` apart over its whole duration (see
+/// `frame_count` and `BakedClip`); at a clip's own key times the frames are its keys, no
+/// time falling between them. One
+/// mechanism for every writer of fixed-rate frames (BVH, glTF, `resample`, crowds). Errors: a
+/// frame time that is not positive and finite, or more than `options.max_values` values.
+template <std::floating_point T>
+[[nodiscard]] Result<BakedClip<T>> bake(const Clip<T>& clip, const BakeOptions& options);
+
+/// The clip baked at `options` (`bake`) and stored again as linear (slerp) tracks, one key per
+/// frame — what a BVH or a LINEAR glTF channel holds. The duration is kept.
+template <std::floating_point T>
+[[nodiscard]] Result<Clip<T>> resample(const Skeleton<T>& skeleton, const Clip<T>& clip, const BakeOptions& options);
 
 }  // namespace orient::anim

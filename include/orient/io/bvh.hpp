@@ -2,7 +2,8 @@
 /// \file io/bvh.hpp
 /// Biovision Hierarchy (BVH) motion-capture files: reading (every channel order, per joint;
 /// 3- and 6-channel joints and position channels anywhere; End Sites; any whitespace and line
-/// endings), writing, and conversion to and from a skeleton with a clip.
+/// endings) and writing: the file as data. Its conversion to and from a skeleton with a clip
+/// is `io/bvh_animation.hpp`; the per-joint report of `orient bvh info` is `io/bvh_report.hpp`.
 ///
 /// Conventions (docs/file_formats.md): a joint whose channels read `Zrotation Xrotation
 /// Yrotation` has the local rotation `Rz · Rx · Ry` (intrinsic ZXY), angles in degrees in the
@@ -10,13 +11,10 @@
 /// their axes (replacing the OFFSET there, as for a root's `Xposition Yposition Zposition`);
 /// lengths are in the file's units.
 
-#include <orient/anim/clip.hpp>
-#include <orient/anim/skeleton.hpp>
 #include <orient/euler.hpp>
 #include <orient/result.hpp>
 #include <orient/vec3.hpp>
 
-#include <functional>
 #include <optional>
 #include <string>
 #include <string_view>
@@ -43,13 +41,20 @@ struct BvhJoint {
 struct Bvh {
     std::vector<BvhJoint> joints;
     double frame_time = 1.0 / 30.0;
+    /// How far the true frame time may lie from `frame_time`: half a unit in the last digit of
+    /// the `Frame Time` as written in the file (0.033333: 5·10⁻⁷), 0 when not read from text.
+    double frame_time_resolution = 0;
     std::size_t frames = 0;
     std::vector<double> motion;
 
     [[nodiscard]] std::size_t channel_count() const noexcept {
         return joints.empty() ? 0 : joints.back().first_channel + joints.back().channels.size();
     }
+    /// The value of `channel` (a joint's `first_channel` + its index) in `frame`.
     [[nodiscard]] double value(std::size_t frame, std::size_t channel) const noexcept {
+        return motion[frame * channel_count() + channel];
+    }
+    [[nodiscard]] double& value(std::size_t frame, std::size_t channel) noexcept {
         return motion[frame * channel_count() + channel];
     }
 };
@@ -86,63 +91,5 @@ struct BvhWriteOptions {
 /// The rotation channels of a joint as an intrinsic Euler order, when there are exactly three
 /// forming a valid sequence (`ZXY`, or a proper one such as `ZXZ`); otherwise none.
 [[nodiscard]] std::optional<EulerOrder> rotation_order(const BvhJoint& joint) noexcept;
-
-/// What `orient bvh info` reports for one joint's rotation channels.
-struct BvhJointReport {
-    std::optional<EulerOrder> order;
-    /// Per-joint orders (one entry per joint, or empty): where set, they take precedence over
-    /// `order` for that joint.
-    std::vector<std::optional<EulerOrder>> joint_orders;  ///< none unless exactly three rotation channels in a valid order
-    /// Frames whose middle angle lies within the threshold of its singularity (±90° for
-    /// Tait–Bryan orders, 0° or 180° for proper ones), where Euler curves turn unstable.
-    std::size_t near_lock_frames = 0;
-    std::optional<std::size_t> first_near_lock;
-    double closest_to_lock_degrees = 180;  ///< over all frames
-    /// Frames where the Euler angles jump to another representation of nearby rotations (a
-    /// ±360° wrap or the sequence's alternate solution): where `euler_filter` changes them.
-    std::size_t discontinuities = 0;
-    std::optional<std::size_t> first_discontinuity;
-};
-
-/// One report per joint (in joint order); `lock_degrees` is the near-lock threshold.
-[[nodiscard]] std::vector<BvhJointReport> analyze(const Bvh& bvh, double lock_degrees = 1.0);
-
-/// A skeleton with a clip, as converted from a BVH file.
-template <std::floating_point T>
-struct Animation {
-    anim::Skeleton<T> skeleton;
-    anim::Clip<T> clip;
-    double frame_time;
-};
-
-/// The BVH's skeleton (OFFSETs as rest translations) and its motion as a clip with keys at
-/// every frame (frame k at k · frame_time) interpolated by `mode`. Rotation channels, in
-/// whatever number and order, become one quaternion per frame (the product of the axis
-/// rotations in channel order). End Sites are not joints of the skeleton.
-template <std::floating_point T>
-[[nodiscard]] Result<Animation<T>> to_animation(const Bvh& bvh, Interpolation mode = Interpolation::linear);
-
-struct BvhFromClipOptions {
-    /// Frames per second of the written motion.
-    double fps = 30.0;
-    /// Rotation order for every joint (intrinsic, Tait–Bryan: BVH names each axis's channel
-    /// once, so `ZXZ` cannot be written); unset: keep each joint's order from `like`, or ZXY
-    /// for joints without one.
-    std::optional<EulerOrder> order;
-    /// Per-joint orders (one entry per joint, or empty): where set, they take precedence over
-    /// `order` for that joint.
-    std::vector<std::optional<EulerOrder>> joint_orders;
-    /// Make each joint's Euler angles continuous over time (`euler_filter`).
-    bool filter_euler = true;
-    /// Called with the fraction of frames done, if set (a progress bar).
-    std::function<void(double)> progress;
-};
-
-/// A BVH with the hierarchy of `like` (names, offsets, End Sites, which joints have position
-/// channels) and the motion of `clip` sampled at `options.fps` (frames k/fps up to its
-/// duration; none for a clip with nothing animated and no duration), with rotations written as
-/// Euler angles in the chosen order (intrinsic; three rotation channels per joint).
-template <std::floating_point T>
-[[nodiscard]] Result<Bvh> to_bvh(const Bvh& like, const anim::Clip<T>& clip, const BvhFromClipOptions& options = {});
 
 }  // namespace orient::io

@@ -10,18 +10,17 @@
 #include <orient/anim/skeleton.hpp>
 #include <orient/result.hpp>
 
-#include <functional>
 #include <string>
 #include <vector>
 
 namespace orient::io {
 
 struct GltfExportOptions {
-    double fps = 30;     ///< the clip is sampled at this rate (frames k/fps up to its duration)
-    double scale = 1;    ///< lengths are multiplied by this (glTF is in metres: 0.01 for centimetres)
+    /// The keys written (`anim::bake`): their frame time, the slack of the clip's duration, and
+    /// a progress callback.
+    anim::BakeOptions bake;
+    double scale = 1;  ///< lengths are multiplied by this (glTF is in metres: 0.01 for centimetres)
     std::string generator = "orient";
-    /// Called with the fraction of frames done, if set (a progress bar).
-    std::function<void(double)> progress;
 };
 
 /// A file to write: its path and its bytes.
@@ -30,11 +29,12 @@ struct GltfFile {
     std::string bytes;
 };
 
-/// The glTF for `path`: a `.glb` (one file) when `path` ends in `.glb`, otherwise the `.gltf`
-/// and a `.bin` beside it with the same stem. One node per joint (name, rest translation and
+/// The glTF for `path`: a `.glb` (one file) when `path` ends in `.glb`, the `.gltf` and a
+/// `.bin` beside it with the same stem when it ends in `.gltf` (any other name is an error). One node per joint (name, rest translation and
 /// rotation, children), one scene of the roots, one animation with a LINEAR rotation channel
 /// for every joint with a rotation track and a LINEAR translation channel for every joint with
-/// a translation track; consecutive quaternions kept in one hemisphere.
+/// a translation track, keyed at the frames of `options.bake` (the whole duration, the last key
+/// at its end); consecutive quaternions kept in one hemisphere.
 template <std::floating_point T>
 [[nodiscard]] Result<std::vector<GltfFile>> to_gltf(const anim::Skeleton<T>& skeleton, const anim::Clip<T>& clip,
                                                     const std::string& path, const GltfExportOptions& options = {});

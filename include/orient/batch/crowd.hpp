@@ -1,5 +1,5 @@
 #pragma once
-/// \file anim/crowd.hpp
+/// \file batch/crowd.hpp
 /// Animation at scale: many characters of one skeleton, sampled from clips and taken from
 /// local to model space together, in float, by the SIMD kernels of `orient::batch` (part of
 /// that library). Characters go in blocks of 16, structure of arrays across the characters of
@@ -19,14 +19,14 @@
 
 namespace orient::anim {
 
-/// A clip prepared for crowd playback: every joint's rotation and translation at uniform
-/// frames k/fps (k = 0 … ⌊duration·fps⌋, as `resample`), stored per joint and component
+/// A clip prepared for crowd playback: every joint's rotation and translation baked at `fps`
+/// (`bake`: frames k/fps over the whole duration, the last at its end), stored per joint and component
 /// across frames. Between frames, playback interpolates rotations by nlerp (hemisphere
 /// aligned) and translations linearly; times outside [0, duration] are clamped.
 class CrowdClip {
 public:
     /// Errors: a clip for another skeleton (joint count), or an `fps` that is not positive
-    /// and finite or gives more than 10⁸ frames.
+    /// and finite or gives more values than `bake` allows.
     static Result<CrowdClip> create(const Skeleton<float>& skeleton, const Clip<float>& clip, double fps);
 
     [[nodiscard]] std::size_t joints() const noexcept { return joints_; }

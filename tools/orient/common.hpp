@@ -1,0 +1,25 @@
+#pragma once
+// What every subcommand shares: one way to report an error, and one list splitter.
+
+#include <orient/result.hpp>
+
+#include <cstdio>
+#include <string>
+#include <string_view>
+#include <vector>
+
+namespace orient::cli {
+
+/// Prints `where:line:column: error: message` (or `where: error: message` when the error has
+/// no line; `orient: error: message` when `where` is empty) on `err`.
+void report(std::FILE* err, std::string_view where, const Error& e);
+void report(std::FILE* err, std::string_view where, std::string_view message);
+
+/// The items of a `sep`-separated list ("a,b,c"), empty items included ("a,,b" has three).
+std::vector<std::string> split_list(std::string_view text, char sep = ',');
+
+/// Why `output` may not be written over: it is one of `inputs` (the same file, by whatever
+/// path), unless `force`. Empty when writing is fine.
+std::string refuse_overwrite(const std::string& output, const std::vector<std::string>& inputs, bool force);
+
+}  // namespace orient::cli
