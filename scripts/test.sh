@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # The whole test suite: install what is missing, build everything, run every test
-# (unit, property, accuracy — which rewrites docs/accuracy.md in the release preset — CLI,
-# packaging consumer, examples). ORIENT_PRESET=asan runs it under ASan + UBSan.
+# (unit, property, accuracy, CLI, packaging consumers, examples). It changes no tracked file:
+# docs/accuracy.md is written by scripts/accuracy.sh, docs/performance.md by
+# scripts/performance.sh. ORIENT_PRESET=asan runs it under ASan + UBSan.
 set -euo pipefail
 export ORIENT_WITH_NODE=1
 source "$(dirname "${BASH_SOURCE[0]}")/setup.sh"

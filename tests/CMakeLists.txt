@@ -10,7 +10,8 @@ target_link_libraries(orient_test_support INTERFACE orient::orient GTest::gtest 
 
 add_executable(orient_unit_tests
   unit/test_average.cpp unit/test_axis_angle.cpp unit/test_construct.cpp unit/test_curves.cpp unit/test_euler.cpp unit/test_euler_filter.cpp unit/test_interop.cpp unit/test_interpolate.cpp
-  unit/test_lecture.cpp unit/test_long_double.cpp unit/test_numeric.cpp unit/test_quat.cpp unit/test_rotation_matrix.cpp unit/test_track.cpp)
+  unit/test_lecture.cpp unit/test_long_double.cpp unit/test_numeric.cpp unit/test_quat.cpp unit/test_rotation_matrix.cpp unit/test_track.cpp
+  unit/test_convert.cpp unit/test_mat3.cpp unit/test_result.cpp unit/test_vec3.cpp)
 if(ORIENT_CHECKED)
   target_sources(orient_unit_tests PRIVATE unit/test_checked.cpp)
 endif()
@@ -52,6 +53,20 @@ target_link_libraries(orient_property_tests PRIVATE orient_test_support orient_w
 # A fixed seed, so that runs are reproducible; run the binary with RC_PARAMS="seed=N" for others.
 gtest_discover_tests(orient_property_tests DISCOVERY_TIMEOUT 60
   PROPERTIES ENVIRONMENT "RC_PARAMS=seed=20261212 max_success=1000")
+
+# Every public header compiles on its own (its includes are complete): one translation unit per
+# header, each including only that header, built with the project's warnings as part of `all`.
+file(GLOB_RECURSE orient_public_headers RELATIVE ${PROJECT_SOURCE_DIR}/include CONFIGURE_DEPENDS
+     ${PROJECT_SOURCE_DIR}/include/orient/*.hpp)
+set(orient_header_units "")
+foreach(header ${orient_public_headers})
+  string(MAKE_C_IDENTIFIER ${header} unit)
+  set(file ${CMAKE_CURRENT_BINARY_DIR}/headers/${unit}.cpp)
+  file(CONFIGURE OUTPUT ${file} CONTENT "#include <${header}>\n")
+  list(APPEND orient_header_units ${file})
+endforeach()
+add_library(orient_headers_alone OBJECT ${orient_header_units})
+target_link_libraries(orient_headers_alone PRIVATE orient::orient orient_warnings Eigen3::Eigen glm::glm)
 
 add_subdirectory(accuracy)
 if(ORIENT_BUILD_TOOLS)

@@ -1,7 +1,7 @@
 // The accuracy suite: max and RMS error of every conversion, round trip, slerp and log/exp,
 // for float and double, over ORIENT_ACCURACY_SAMPLES (default 10⁶) random inputs plus the
-// hard cases of DESIGN.md §6, against independent long double references (reference.hpp),
-// with Eigen 3.4 run on the same inputs. Asserts the targets of DESIGN.md §2, checks that no
+// hard cases of docs/design.md §6, against independent long double references (reference.hpp),
+// with Eigen 3.4 run on the same inputs. Asserts the targets of docs/design.md §2, checks that no
 // finite valid input gives NaN, and writes the table (docs/accuracy.md).
 //
 // Errors are in units of ε of the type measured (float 2⁻²³, double 2⁻⁵²). A quaternion's
@@ -172,7 +172,7 @@ private:
     std::normal_distribution<L> normal_;
 };
 
-// Hard rotations (DESIGN.md §6), as exact long double quaternions.
+// Hard rotations (docs/design.md §6), as exact long double quaternions.
 std::vector<ref::Q> hard_cases() {
     const L tiny = 1e-8L, s = std::sqrt(L(0.5));
     std::vector<ref::Q> base = {{1, 0, 0, 0},     {1, tiny, 0, 0},   {1, tiny, -tiny, tiny}, {0, 1, 0, 0},
@@ -375,7 +375,7 @@ struct Target {
     const char* row;
     L float_max, double_max;
 };
-// DESIGN.md §2 targets (max error in ε).
+// docs/design.md §2 targets (max error in ε).
 const Target targets[] = {
     {"matrix → quaternion", 0.75L, 0.75L},
     {"quaternion → Euler → quaternion (all 24)", 6, 4},
@@ -418,26 +418,26 @@ int main(int argc, char** argv) {
         if (!ok) std::printf("FAILED: %s\n", what.c_str());
     };
     for (const Target& t : targets) {
-        check(tf[t.row].orient.max <= t.float_max,
-              std::string(t.row) + " float max " + fmt(tf[t.row].orient.max) + " > " + fmt(t.float_max));
-        check(td[t.row].orient.max <= t.double_max,
-              std::string(t.row) + " double max " + fmt(td[t.row].orient.max) + " > " + fmt(t.double_max));
+        check(tf.at(t.row).orient.max <= t.float_max,
+              std::string(t.row) + " float max " + fmt(tf.at(t.row).orient.max) + " > " + fmt(t.float_max));
+        check(td.at(t.row).orient.max <= t.double_max,
+              std::string(t.row) + " double max " + fmt(td.at(t.row).orient.max) + " > " + fmt(t.double_max));
     }
     for (const EulerOrder& o : euler_order::all) {
         const std::string row = "Euler round trip " + to_string(o);
-        check(tf[row].orient.max <= 6, row + " float max " + fmt(tf[row].orient.max) + " > 6");
-        check(td[row].orient.max <= 4, row + " double max " + fmt(td[row].orient.max) + " > 4");
+        check(tf.at(row).orient.max <= 6, row + " float max " + fmt(tf.at(row).orient.max) + " > 6");
+        check(td.at(row).orient.max <= 4, row + " double max " + fmt(td.at(row).orient.max) + " > 4");
     }
     for (auto* tab : {&tf, &td})
         for (const auto& [row, m] : *tab) check(m.orient.nan == 0, row + ": orient gave NaN for a valid input");
 
     std::ostringstream md;
     md << "# Accuracy\n\n"
-          "Measured by `tests/accuracy/accuracy.cpp`, which the test suite runs (ctest `accuracy`) and which\n"
-          "writes this page. Inputs: "
+          "Measured by `tests/accuracy/accuracy.cpp`, which the test suite runs (ctest `accuracy`, asserting\n"
+          "the targets) and `bash scripts/accuracy.sh` runs to write this page. Inputs: "
        << n
        << " random rotations per operation (uniform on the sphere of unit quaternions), plus the\n"
-          "hard cases of DESIGN.md §6: identity, near-identity, exact and near half turns, quarter turns,\n"
+          "hard cases of docs/design.md §6: identity, near-identity, exact and near half turns, quarter turns,\n"
           "both signs of each; for Euler angles, "
        << std::max<std::size_t>(n / 8, 1000)
        << " random rotations per convention and, in every one of the 24\n"
@@ -455,13 +455,13 @@ int main(int argc, char** argv) {
           "(rotation vector, axis and angle), its largest component difference divided by max(1, |ref|).\n"
           "Eigen 3.4 (Debian's `libeigen3-dev`) ran on the same inputs where it has the operation\n"
           "(Euler angles through `eulerAngles` and `AngleAxis` products; extrinsic conventions as the\n"
-          "reversed intrinsic ones). Targets are DESIGN.md §2's and are asserted by the test.\n\n"
+          "reversed intrinsic ones). Targets are docs/design.md §2's and are asserted by the test.\n\n"
           "orient computes float results in double (Euler angles, matrix ↔ quaternion, axis–angle,\n"
           "rotation vectors, slerp, angular distance), with sines, cosines and arctangents accurate to\n"
           "~2⁻³⁰ instead of double libm's (src/numeric.hpp), so its float errors are mostly the final\n"
           "rounding to float. Double results take their atan2 (within 0.75 ulp) and, for |x| ≤ 1.59, their\n"
           "sine and cosine (within 0.55·2⁻⁵³) from tables and short series of its own (src/numeric.hpp),\n"
-          "libm's elsewhere. Reproduce with `bash scripts/test.sh`, which rewrites this page, or run\n"
+          "libm's elsewhere. Reproduce with `bash scripts/accuracy.sh`, which rewrites this page, or run\n"
           "`build/release/tests/accuracy/orient_accuracy [OUT.md]` (environment: `ORIENT_SEED`,\n"
           "`ORIENT_ACCURACY_SAMPLES`).\n\n"
           "| operation | float: orient | float: Eigen | double: orient | double: Eigen | target (float / double) |\n"
@@ -473,8 +473,8 @@ int main(int argc, char** argv) {
         std::string target = "";
         for (const Target& t : targets)
             if (row == t.row) target = fmt(t.float_max) + " / " + fmt(t.double_max);
-        md << "| " << row << " | " << cell(tf[row].orient) << " | " << cell(tf[row].eigen) << " | "
-           << cell(td[row].orient) << " | " << cell(td[row].eigen) << " | " << target << " |\n";
+        md << "| " << row << " | " << cell(tf.at(row).orient) << " | " << cell(tf.at(row).eigen) << " | "
+           << cell(td.at(row).orient) << " | " << cell(td.at(row).eigen) << " | " << target << " |\n";
     }
     md << "\n## Quaternion → Euler → quaternion, per convention\n\n"
           "Upper case intrinsic, lower case extrinsic (docs/conventions.md). Includes the gimbal-lock inputs.\n"
@@ -482,14 +482,14 @@ int main(int argc, char** argv) {
           "| convention | float: orient | float: Eigen | double: orient | double: Eigen |\n|---|---|---|---|---|\n";
     for (const EulerOrder& o : euler_order::all) {
         const std::string row = "Euler round trip " + to_string(o);
-        md << "| " << to_string(o) << " | " << cell(tf[row].orient) << " | " << cell(tf[row].eigen) << " | "
-           << cell(td[row].orient) << " | " << cell(td[row].eigen) << " |\n";
+        md << "| " << to_string(o) << " | " << cell(tf.at(row).orient) << " | " << cell(tf.at(row).eigen) << " | "
+           << cell(td.at(row).orient) << " | " << cell(td.at(row).eigen) << " |\n";
     }
     md << "\n## Where Eigen's largest error is lower\n\n";
     int ahead = 0;
     for (const auto& row : rows)
         for (auto [name, tab] : {std::pair{"float", &tf}, std::pair{"double", &td}}) {
-            const Measured& m = (*tab)[row];
+            const Measured& m = tab->at(row);
             if (m.eigen.used() && m.eigen.nan == 0 && m.eigen.max < m.orient.max) {
                 md << "- " << row << " (" << name << "): Eigen " << fmt(m.eigen.max) << " ε, orient "
                    << fmt(m.orient.max) << " ε (RMS " << fmt(m.eigen.rms()) << " and " << fmt(m.orient.rms())

@@ -1,6 +1,6 @@
 #pragma once
 // Shared test helpers: seeded random rotations (seed printed, ORIENT_SEED overrides), the
-// hard cases of DESIGN.md §6, and tolerances in units of machine epsilon.
+// hard cases of docs/design.md §6, and tolerances in units of machine epsilon.
 
 #include <orient/orient.hpp>
 
@@ -83,7 +83,7 @@ inline std::vector<double> lock_angles(EulerOrder order) {
     return {-pi / 2, pi / 2};
 }
 
-/// Curated hard rotations (DESIGN.md §6): identity, near-identity, exactly and nearly π,
+/// Curated hard rotations (docs/design.md §6): identity, near-identity, exactly and nearly π,
 /// quarter turns about axes, small and diagonal axes, each in both signs.
 template <class T>
 std::vector<Quat<T>> hard_quats() {

@@ -58,14 +58,14 @@ std::string render_svg(const SvgFigure& fig) {
     // The sphere, its equator and two meridians, and the world axes.
     s += "<circle cx=\"" + num(cx) + "\" cy=\"" + num(cy) + "\" r=\"" + num(radius) +
          "\" fill=\"#f4f6fa\" stroke=\"#99a\" stroke-width=\"1.2\"/>\n";
+    // The half of a great circle facing the viewer (the back half is hidden by the sphere).
     const auto great_circle = [&](const Vec3<double>& a, const Vec3<double>& b) {
-        std::string front, back;
+        std::string front;
         for (int i = 0; i <= 120; ++i) {
             const double t = 2 * 3.141592653589793 * i / 120;
             const Vec3<double> p = std::cos(t) * a + std::sin(t) * b;
-            (dot(p, v.f) >= 0 ? front : back) += xy(v, p) + " ";
+            if (dot(p, v.f) >= 0) front += xy(v, p) + " ";
         }
-        (void)back;
         return front;
     };
     for (const auto& [a, b] : {std::pair{Vec3<double>{1, 0, 0}, Vec3<double>{0, 1, 0}},
