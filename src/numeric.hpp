@@ -19,7 +19,7 @@
 
 /// For small helpers that return a quaternion or matrix in double: inlined, their result stays
 /// in registers; called, it goes through memory, and the caller's wide reloads of the narrow
-/// stores stall (store forwarding fails; measured: Euler → quaternion 36 → 23 ns).
+/// stores stall (store forwarding fails).
 #define ORIENT_ALWAYS_INLINE [[gnu::always_inline]] inline
 
 namespace orient::detail {
@@ -110,11 +110,11 @@ T sinc(T x) noexcept {
 }
 
 // Elementary functions for float results computed in double. The double libm functions are
-// accurate to ½ ulp of double, 2²⁹ times more than a float result needs, and cost it: sine
-// plus cosine ~8 ns here, atan2 ~13 ns. The ones below are accurate to ~2⁻³⁰ relative: that
+// accurate to ½ ulp of double, 2²⁹ times more than a float result needs, and cost it. The ones
+// below are accurate to ~2⁻³⁰ relative: that
 // moves a float result by at most 2⁻⁶ ulp (when the exact value lies that close to a rounding
 // boundary), at a fraction of the cost. Double results use atan2_double and sin_cos_double
-// below (tables and short series, within 0.75 ulp resp. 0.55·2⁻⁵³), at ⅔ to ¾ of glibc's time.
+// below (tables and short series, within 0.75 ulp resp. 0.55·2⁻⁵³), faster than glibc's.
 
 // The polynomials below are evaluated by Estrin's scheme (pairs of terms, then pairs of pairs in
 // powers x², x⁴, x⁸): in scalar code without fused multiply–add a Horner step is a multiply then
@@ -200,8 +200,7 @@ inline double atan2_for_float(double y, double x) noexcept {
     return std::copysign(offset[octant] + sign[octant] * atan_unit_for_float(std::min(ax, ay) / std::max(ax, ay)), y);
 }
 
-/// atan2(y, x) for double, within 0.75 ulp (tests/unit/test_numeric.cpp; measured 0.67, glibc's
-/// 0.52), in ~8.5 ns here against glibc's 11–13. With the octant folded (0 ≤ r = n/d ≤ 1 for n, d the
+/// atan2(y, x) for double, within 0.75 ulp (tests/unit/test_numeric.cpp). With the octant folded (0 ≤ r = n/d ≤ 1 for n, d the
 /// smaller and larger of |x|, |y|), atan r is a table entry plus a short series, as in fdlibm's
 /// atan but with a table fine enough that the series needs five terms: c is r truncated to five
 /// significant bits (16 values per binade for r in [2⁻⁸, 1], kAtanTable holds atan c as hi + lo),
@@ -266,8 +265,7 @@ inline double atan2_double(double y, double x) noexcept {
 /// an angle in [−π, π]) the angle addition formulas from the nearest k/64, whose sine and cosine
 /// kSinCosTable holds as hi + lo, and δ = |x| − k/64 (exact by Sterbenz's lemma, |δ| ≤ 1/128),
 /// whose sine and cosine − 1 are four and three terms of their series. Beyond, and for NaN, libm.
-/// (glibc's sine and cosine together take ~6.6 ns here, this ~5: the loops that use it are bound
-/// by latency, and double Euler → quaternion went from 40 to 50 M/s.)
+/// (Shorter in latency than libm's pair, which bounds the loops that use it.)
 inline void sin_cos_double(double x, double& s, double& c) noexcept {
     const double ax = std::fabs(x);
     if (!(ax <= 101.5 / 64)) {
@@ -317,9 +315,8 @@ void sin_cos_for(C x, C& s, C& c) noexcept {
 }
 
 /// atan2 computed in C for a result of type R: atan2_for_float for float, atan2_double for
-/// double, libm's for long double. (libm's atan of the rounded ratio, even corrected for the
-/// ratio's rounding, made double rotation vectors and Euler angles measurably less accurate:
-/// 1.48 → 1.85 ε, 1.29 → 1.58 ε; atan2_double keeps them at 1.48 and 1.30.)
+/// double, libm's for long double. (An atan of the rounded ratio, even corrected for the ratio's
+/// rounding, makes double rotation vectors and Euler angles measurably less accurate.)
 template <std::floating_point R, std::floating_point C>
 C atan2_for(C y, C x) noexcept {
     if constexpr (sizeof(R) <= 4)

@@ -27,11 +27,9 @@ T magnitude(T t, T n) noexcept {
 
 // Shepperd's method: the largest of 4w², 4x², 4y², 4z² (less 1) from the diagonal, the other
 // components from the row of sums and differences that contains it, one normalisation. The
-// pivot is picked without branches (for random rotations a branch on it is unpredictable:
-// measured over 10⁶ of them, 26 → 15 ns for float): its index k is found by comparisons and
-// each component read from its own four-entry table at k. (One 4×4 table of rows, read at
-// row k, cost double to_quat_fast 2.4× the time of to_quat: 36 against 87 M/s at N = 1024; the
-// column tables: 146 M/s, and float to_quat 106 → 113.)
+// pivot is picked without branches (for random rotations a branch on it is unpredictable):
+// its index k is found by comparisons and each component read from its own four-entry table
+// at k (one 4×4 table of rows read at row k compiles to a much slower copy through memory).
 template <std::floating_point T>
 ORIENT_ALWAYS_INLINE Quat<T> shepperd(const Mat3<T>& m) noexcept {
     const T r11 = m(0, 0), r22 = m(1, 1), r33 = m(2, 2);

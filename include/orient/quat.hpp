@@ -151,9 +151,9 @@ template <std::floating_point T>
 constexpr Vec3<T> rotate(const Quat<T>& q, const Vec3<T>& v) noexcept {
     ORIENT_ASSERT(detail::unit_or_nan(q), "rotate: q must be a unit quaternion");
     const Vec3<T> u = q.vec();
-    // The same operations in two orders (the doubling is exact either way): GCC 12 vectorises
-    // the first better for float and the second for double (measured in loops over 1024
-    // vectors: float 331 → 363 M/s, double 305 → 380 M/s against the other order).
+    // The same operations in two orders (the doubling is exact either way, so the results are
+    // identical): GCC 12 vectorises loops of the first better for float and of the second for
+    // double (docs/performance.md).
     if constexpr (sizeof(T) <= 4) {
         const Vec3<T> uv = cross(u, v);
         return v + T(2) * (q.w * uv + cross(u, uv));

@@ -332,7 +332,7 @@ void Drive(const Op& op, const detail::Call<T>& c) {
 
     // Non-temporal stores need every output aligned to the vector, and go fast only when each
     // fills whole 64-byte lines: a write-combining buffer left part-filled when the next output
-    // array's store arrives is flushed as a slow partial write (measured here: 4× slower for
+    // array's store arrives is flushed as a slow partial write (several times slower for
     // nine arrays of 32-byte stores). So when streaming, every output starts a line after a
     // scalar head (possible when all sit at the same offset within a line, as large allocations
     // do), and each pass writes kUnroll consecutive vectors, one whole line, per array.

@@ -268,7 +268,12 @@ TEST(Cli, DemoShowsEveryConventionAndGimbalLock) {
 TEST(Cli, VersionAndHelp) {
     const Outcome v = run("--version");
     EXPECT_EQ(v.status, 0);
-    EXPECT_NE(v.out.find("orient "), std::string::npos);
+    // The version is CHANGELOG.md's top entry ("## 0.1.0 — date").
+    const std::string changelog = slurp(std::string(ORIENT_SOURCE_DIR) + "/CHANGELOG.md");
+    const std::size_t at = changelog.find("\n## ");
+    ASSERT_NE(at, std::string::npos);
+    const std::string top = changelog.substr(at + 4, changelog.find(' ', at + 4) - (at + 4));
+    EXPECT_EQ(v.out, "orient " + top + "\n");
     const Outcome h = run("convert --help");
     EXPECT_EQ(h.status, 0);
     EXPECT_NE(h.out.find("--orthonormalize"), std::string::npos);
