@@ -49,7 +49,7 @@ using namespace orient;
 void* spaced_allocate(std::size_t bytes) {
     static std::size_t count = 0;
     const std::size_t offset = count++ * 7 * 64 % 4096;
-    char* base = static_cast<char*>(::operator new(bytes + 4096 + 64, std::align_val_t{4096}));
+    char* base = static_cast<char*>(::operator new (bytes + 4096 + 64, std::align_val_t{4096}));
     char* p = base + 64 + offset;
     std::memcpy(p - sizeof base, &base, sizeof base);  // for the deallocation
     return p;
@@ -57,7 +57,7 @@ void* spaced_allocate(std::size_t bytes) {
 void spaced_deallocate(void* p) noexcept {
     char* base;
     std::memcpy(&base, static_cast<char*>(p) - sizeof base, sizeof base);
-    ::operator delete(base, std::align_val_t{4096});
+    ::operator delete (base, std::align_val_t{4096});
 }
 template <class T>
 struct Spaced {
@@ -73,14 +73,28 @@ template <class T>
 using Vector = std::vector<T, Spaced<T>>;
 
 enum class Op {
-    multiply, rotate, normalize, quat_to_matrix, matrix_to_quat, euler_to_quat, quat_to_euler,
-    rotvec_to_quat, quat_to_rotvec, nlerp, nlerp_shared_t, slerp, slerp_shared_t, angular_distance
+    multiply,
+    rotate,
+    normalize,
+    quat_to_matrix,
+    matrix_to_quat,
+    euler_to_quat,
+    quat_to_euler,
+    rotvec_to_quat,
+    quat_to_rotvec,
+    nlerp,
+    nlerp_shared_t,
+    slerp,
+    slerp_shared_t,
+    angular_distance
 };
 constexpr EulerOrder kOrder = euler_order::ZYX;  // intrinsic z–y–x: what Eigen and GLM compute below
 constexpr double kSharedT = 0.3;
 
 // Per element: bytes read and written by the operation in SoA (for the copy floor).
-struct Bytes { unsigned in, out; };
+struct Bytes {
+    unsigned in, out;
+};
 constexpr Bytes components(Op op) {
     switch (op) {
         case Op::multiply: return {8, 4};
@@ -92,8 +106,10 @@ constexpr Bytes components(Op op) {
         case Op::quat_to_euler: return {4, 3};
         case Op::rotvec_to_quat: return {3, 4};
         case Op::quat_to_rotvec: return {4, 3};
-        case Op::nlerp: case Op::slerp: return {9, 4};
-        case Op::nlerp_shared_t: case Op::slerp_shared_t: return {8, 4};
+        case Op::nlerp:
+        case Op::slerp: return {9, 4};
+        case Op::nlerp_shared_t:
+        case Op::slerp_shared_t: return {8, 4};
         case Op::angular_distance: return {8, 1};
     }
     return {0, 0};
@@ -119,7 +135,8 @@ struct Data {
     std::unique_ptr<T[]> arena;
     Data(std::size_t n, Placement placement) {
         std::vector<std::span<T>*> arrays;
-        for (auto* group : {&a, &b}) for (auto& x : *group) arrays.push_back(&x);
+        for (auto* group : {&a, &b})
+            for (auto& x : *group) arrays.push_back(&x);
         for (auto& x : v) arrays.push_back(&x);
         for (auto& x : m) arrays.push_back(&x);
         for (auto& x : e) arrays.push_back(&x);
@@ -139,7 +156,8 @@ struct Data {
         std::mt19937_64 g(11);
         std::normal_distribution<double> nd;
         std::uniform_real_distribution<double> ud(0, 1);
-        qa.resize(n), qb.resize(n), qo.resize(n), vv.resize(n), ve.resize(n), vr.resize(n), vo.resize(n), mm.resize(n), mo.resize(n);
+        qa.resize(n), qb.resize(n), qo.resize(n), vv.resize(n), ve.resize(n), vr.resize(n), vo.resize(n), mm.resize(n),
+            mo.resize(n);
         for (std::size_t i = 0; i < n; ++i) {
             const auto unit = [&] { return normalize(Quat<T>::from_xyzw(T(nd(g)), T(nd(g)), T(nd(g)), T(nd(g)))); };
             const Quat<T> p = unit(), q = unit();
@@ -194,9 +212,11 @@ void orient_batch(benchmark::State& s, batch::Accuracy acc, Placement placement 
         if constexpr (op == Op::normalize) batch::normalize(d.A(), d.Oq());
         if constexpr (op == Op::quat_to_matrix) batch::to_matrix(d.A(), d.Om(), acc);
         if constexpr (op == Op::matrix_to_quat) batch::to_quat(d.M(), d.Oq(), acc);
-        if constexpr (op == Op::euler_to_quat) batch::to_quat(batch::ConstVecs<T>{d.e[0], d.e[1], d.e[2]}, kOrder, d.Oq(), acc);
+        if constexpr (op == Op::euler_to_quat)
+            batch::to_quat(batch::ConstVecs<T>{d.e[0], d.e[1], d.e[2]}, kOrder, d.Oq(), acc);
         if constexpr (op == Op::quat_to_euler) batch::to_euler(d.A(), kOrder, d.Ov(), {}, acc);
-        if constexpr (op == Op::rotvec_to_quat) batch::from_rotation_vector(batch::ConstVecs<T>{d.r[0], d.r[1], d.r[2]}, d.Oq(), acc);
+        if constexpr (op == Op::rotvec_to_quat)
+            batch::from_rotation_vector(batch::ConstVecs<T>{d.r[0], d.r[1], d.r[2]}, d.Oq(), acc);
         if constexpr (op == Op::quat_to_rotvec) batch::to_rotation_vector(d.A(), d.Ov(), acc);
         if constexpr (op == Op::nlerp) batch::nlerp(d.A(), d.B(), std::span<const T>(d.t), d.Oq());
         if constexpr (op == Op::nlerp_shared_t) batch::nlerp(d.A(), d.B(), T(kSharedT), d.Oq());
@@ -212,12 +232,18 @@ void orient_batch(benchmark::State& s, batch::Accuracy acc, Placement placement 
 }
 
 template <class T, Op op>
-void orient_batch_accurate(benchmark::State& s) { orient_batch<T, op>(s, batch::Accuracy::accurate); }
+void orient_batch_accurate(benchmark::State& s) {
+    orient_batch<T, op>(s, batch::Accuracy::accurate);
+}
 template <class T, Op op>
-void orient_batch_fast(benchmark::State& s) { orient_batch<T, op>(s, batch::Accuracy::fast); }
+void orient_batch_fast(benchmark::State& s) {
+    orient_batch<T, op>(s, batch::Accuracy::fast);
+}
 // The fast variant again, on arrays placed by std::vector (what placement costs).
 template <class T, Op op>
-void orient_batch_fast_vectors(benchmark::State& s) { orient_batch<T, op>(s, batch::Accuracy::fast, Placement::vectors); }
+void orient_batch_fast_vectors(benchmark::State& s) {
+    orient_batch<T, op>(s, batch::Accuracy::fast, Placement::vectors);
+}
 
 // The scalar functions in a loop. `fast`: the scalar fast variant, where there is one (matrix →
 // quaternion: `to_quat_fast`, Shepperd's method, the peers' algorithm).
@@ -237,7 +263,8 @@ void orient_scalar(benchmark::State& s) {
             if constexpr (op == Op::normalize) d.qo[i] = normalize(d.qa[i]);
             if constexpr (op == Op::quat_to_matrix) d.mo[i] = to_matrix(d.qa[i]);
             if constexpr (op == Op::matrix_to_quat) d.qo[i] = to_quat(d.mm[i]);
-            if constexpr (op == Op::euler_to_quat) d.qo[i] = to_quat(EulerAngles<T>{{d.ve[i].x, d.ve[i].y, d.ve[i].z}, kOrder});
+            if constexpr (op == Op::euler_to_quat)
+                d.qo[i] = to_quat(EulerAngles<T>{{d.ve[i].x, d.ve[i].y, d.ve[i].z}, kOrder});
             if constexpr (op == Op::quat_to_euler) {
                 const auto a = to_euler(d.qa[i], kOrder).euler.angles;
                 d.vo[i] = {a[0], a[1], a[2]};
@@ -266,7 +293,8 @@ struct EigenData {
     Vector<T> t, s;
     explicit EigenData(const Data<T>& d) {
         const std::size_t n = d.qa.size();
-        a.resize(n), b.resize(n), o.resize(n), v.resize(n), e.resize(n), r.resize(n), vo.resize(n), m.resize(n), mo.resize(n);
+        a.resize(n), b.resize(n), o.resize(n), v.resize(n), e.resize(n), r.resize(n), vo.resize(n), m.resize(n),
+            mo.resize(n);
         t.assign(d.t.begin(), d.t.end()), s.resize(n);
         for (std::size_t i = 0; i < n; ++i) {
             a[i] = Q(d.qa[i].w, d.qa[i].x, d.qa[i].y, d.qa[i].z), b[i] = Q(d.qb[i].w, d.qb[i].x, d.qb[i].y, d.qb[i].z);
@@ -312,7 +340,8 @@ void eigen(benchmark::State& s) {
             if constexpr (op == Op::nlerp || op == Op::nlerp_shared_t) {
                 const T t = op == Op::nlerp ? d.t[i] : T(kSharedT);
                 const Q& b = d.b[i];
-                d.o[i] = Q((d.a[i].coeffs() * (T(1) - t) + (d.a[i].dot(b) < 0 ? -b.coeffs() : b.coeffs()) * t).normalized());
+                d.o[i] =
+                    Q((d.a[i].coeffs() * (T(1) - t) + (d.a[i].dot(b) < 0 ? -b.coeffs() : b.coeffs()) * t).normalized());
             }
             if constexpr (op == Op::slerp) d.o[i] = d.a[i].slerp(d.t[i], d.b[i]);
             if constexpr (op == Op::slerp_shared_t) d.o[i] = d.a[i].slerp(T(kSharedT), d.b[i]);
@@ -334,7 +363,8 @@ struct GlmData {
     Vector<T> t, s;
     explicit GlmData(const Data<T>& d) {
         const std::size_t n = d.qa.size();
-        a.resize(n), b.resize(n), o.resize(n), v.resize(n), e.resize(n), r.resize(n), vo.resize(n), m.resize(n), mo.resize(n);
+        a.resize(n), b.resize(n), o.resize(n), v.resize(n), e.resize(n), r.resize(n), vo.resize(n), m.resize(n),
+            mo.resize(n);
         t.assign(d.t.begin(), d.t.end()), s.resize(n);
         for (std::size_t i = 0; i < n; ++i) {
             a[i] = Q(d.qa[i].w, d.qa[i].x, d.qa[i].y, d.qa[i].z), b[i] = Q(d.qb[i].w, d.qb[i].x, d.qb[i].y, d.qb[i].z);
@@ -420,14 +450,18 @@ void nt_copy(benchmark::State& s) {
 
 #define ORIENT_BENCH_TYPE(T, OP)                                                                                      \
     BENCHMARK(orient_batch_accurate<T, Op::OP>)->Name(#OP "/" #T "/orient_batch")->Arg(256)->Arg(1024)->Arg(4000000); \
-    BENCHMARK(orient_scalar<T, Op::OP>)->Name(#OP "/" #T "/orient_scalar")->Arg(1024)->Arg(4000000);                 \
-    BENCHMARK(eigen<T, Op::OP>)->Name(#OP "/" #T "/eigen")->Arg(1024)->Arg(4000000);                                 \
-    BENCHMARK(glm_<T, Op::OP>)->Name(#OP "/" #T "/glm")->Arg(1024)->Arg(4000000);                                    \
+    BENCHMARK(orient_scalar<T, Op::OP>)->Name(#OP "/" #T "/orient_scalar")->Arg(1024)->Arg(4000000);                  \
+    BENCHMARK(eigen<T, Op::OP>)->Name(#OP "/" #T "/eigen")->Arg(1024)->Arg(4000000);                                  \
+    BENCHMARK(glm_<T, Op::OP>)->Name(#OP "/" #T "/glm")->Arg(1024)->Arg(4000000);                                     \
     BENCHMARK(nt_copy<T, Op::OP>)->Name(#OP "/" #T "/nt_copy")->Arg(4000000);
-#define ORIENT_BENCH(OP)                                                                                              \
-    ORIENT_BENCH_TYPE(float, OP)                                                                                      \
-    ORIENT_BENCH_TYPE(double, OP)                                                                                     \
-    BENCHMARK(orient_batch_fast<float, Op::OP>)->Name(#OP "/float/orient_batch_fast")->Arg(256)->Arg(1024)->Arg(4000000); \
+#define ORIENT_BENCH(OP)                        \
+    ORIENT_BENCH_TYPE(float, OP)                \
+    ORIENT_BENCH_TYPE(double, OP)               \
+    BENCHMARK(orient_batch_fast<float, Op::OP>) \
+        ->Name(#OP "/float/orient_batch_fast")  \
+        ->Arg(256)                              \
+        ->Arg(1024)                             \
+        ->Arg(4000000);                         \
     BENCHMARK(orient_batch_fast_vectors<float, Op::OP>)->Name(#OP "/float/orient_batch_fast_vectors")->Arg(1024);
 
 ORIENT_BENCH(multiply)
@@ -445,8 +479,18 @@ ORIENT_BENCH(slerp)
 ORIENT_BENCH(slerp_shared_t)
 ORIENT_BENCH(angular_distance)
 // For double, the fast variant differs from the accurate one only here (Shepperd's method).
-BENCHMARK(orient_batch_fast<double, Op::matrix_to_quat>)->Name("matrix_to_quat/double/orient_batch_fast")->Arg(256)->Arg(1024)->Arg(4000000);
-BENCHMARK(orient_scalar<float, Op::matrix_to_quat, true>)->Name("matrix_to_quat/float/orient_scalar_fast")->Arg(1024)->Arg(4000000);
-BENCHMARK(orient_scalar<double, Op::matrix_to_quat, true>)->Name("matrix_to_quat/double/orient_scalar_fast")->Arg(1024)->Arg(4000000);
+BENCHMARK(orient_batch_fast<double, Op::matrix_to_quat>)
+    ->Name("matrix_to_quat/double/orient_batch_fast")
+    ->Arg(256)
+    ->Arg(1024)
+    ->Arg(4000000);
+BENCHMARK(orient_scalar<float, Op::matrix_to_quat, true>)
+    ->Name("matrix_to_quat/float/orient_scalar_fast")
+    ->Arg(1024)
+    ->Arg(4000000);
+BENCHMARK(orient_scalar<double, Op::matrix_to_quat, true>)
+    ->Name("matrix_to_quat/double/orient_scalar_fast")
+    ->Arg(1024)
+    ->Arg(4000000);
 
 }  // namespace

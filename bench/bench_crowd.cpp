@@ -29,12 +29,14 @@ const CrowdScene& scene() {
     static const CrowdScene s = [] {
         std::mt19937_64 gen(5);
         std::uniform_real_distribution<double> u(-1, 1);
-        const int parents[31] = {-1, 0, 1, 2, 3, 4, 0, 6, 7, 8, 9, 0, 11, 12, 13, 14, 15, 13, 17, 18, 19, 20, 21, 20, 13, 24, 25, 26, 27, 28, 27};
+        const int parents[31] = {-1, 0,  1,  2,  3,  4,  0,  6,  7,  8,  9,  0,  11, 12, 13, 14,
+                                 15, 13, 17, 18, 19, 20, 21, 20, 13, 24, 25, 26, 27, 28, 27};
         std::vector<RawJoint<float>> raw;
         for (int j = 0; j < 31; ++j) {
             std::string name = "j";
             name += std::to_string(j);
-            raw.push_back({name, parents[j], Vec3<float>{float(u(gen)), float(u(gen)), float(u(gen))}, Quat<float>::identity()});
+            raw.push_back(
+                {name, parents[j], Vec3<float>{float(u(gen)), float(u(gen)), float(u(gen))}, Quat<float>::identity()});
         }
         Skeleton<float> skeleton = *Skeleton<float>::create(raw);
         std::vector<float> times;

@@ -26,7 +26,8 @@ Scene<T> make_scene(std::size_t characters) {
     std::mt19937_64 gen(7);
     std::uniform_real_distribution<double> u(-1, 1);
     std::vector<RawJoint<T>> raw;
-    const int parents[31] = {-1, 0, 1, 2, 3, 4, 0, 6, 7, 8, 9, 0, 11, 12, 13, 14, 15, 13, 17, 18, 19, 20, 21, 20, 13, 24, 25, 26, 27, 28, 27};
+    const int parents[31] = {-1, 0,  1,  2,  3,  4,  0,  6,  7,  8,  9,  0,  11, 12, 13, 14,
+                             15, 13, 17, 18, 19, 20, 21, 20, 13, 24, 25, 26, 27, 28, 27};
     for (int j = 0; j < 31; ++j) {
         std::string name = "joint";
         name += std::to_string(j);

@@ -38,7 +38,8 @@ int run(const std::string& op) {
     for (std::size_t i = 0; i < kN; ++i) {
         const Quat<T> p = normalize(Quat<T>::from_xyzw(T(nd(g)), T(nd(g)), T(nd(g)), T(nd(g))));
         const Quat<T> q = normalize(Quat<T>::from_xyzw(T(nd(g)), T(nd(g)), T(nd(g)), T(nd(g))));
-        a[0][i] = p.x, a[1][i] = p.y, a[2][i] = p.z, a[3][i] = p.w, b[0][i] = q.x, b[1][i] = q.y, b[2][i] = q.z, b[3][i] = q.w;
+        a[0][i] = p.x, a[1][i] = p.y, a[2][i] = p.z, a[3][i] = p.w, b[0][i] = q.x, b[1][i] = q.y, b[2][i] = q.z,
+        b[3][i] = q.w;
         const Mat3<T> r = to_matrix(p);
         for (unsigned k = 0; k < 9; ++k) m[k][i] = r.data[k];
         const auto ang = to_euler(p, euler_order::ZYX).euler.angles;

@@ -14,9 +14,9 @@ using namespace orient;
 
 int main() {
     const std::vector<Quat<double>> keys = {
-        Quat<double>::from_wxyz(1, 0, 0, 0),           Quat<double>::from_wxyz(0.7071, 0, 0.7071, 0),
-        Quat<double>::from_wxyz(0.5, 0.5, 0.5, 0.5),   Quat<double>::from_wxyz(0, 0, 0.7071, 0.7071),
-        Quat<double>::from_wxyz(0.5, 0.3, -0.1, 0.8),  Quat<double>::from_wxyz(0.9, 0, 0.3, -0.3)};
+        Quat<double>::from_wxyz(1, 0, 0, 0),          Quat<double>::from_wxyz(0.7071, 0, 0.7071, 0),
+        Quat<double>::from_wxyz(0.5, 0.5, 0.5, 0.5),  Quat<double>::from_wxyz(0, 0, 0.7071, 0.7071),
+        Quat<double>::from_wxyz(0.5, 0.3, -0.1, 0.8), Quat<double>::from_wxyz(0.9, 0, 0.3, -0.3)};
     std::vector<double> times;
     for (std::size_t i = 0; i < keys.size(); ++i) times.push_back(double(i));
     std::vector<Quat<double>> unit;
@@ -37,9 +37,11 @@ int main() {
     };
     std::vector<Method> methods;
     const auto track = [&](Interpolation m) {
-        return std::make_shared<RotationTrack<double>>(*RotationTrack<double>::create(times, unit, m, Extrapolation::clamp, vel));
+        return std::make_shared<RotationTrack<double>>(
+            *RotationTrack<double>::create(times, unit, m, Extrapolation::clamp, vel));
     };
-    const char* names[] = {"slerp", "nlerp", "squad", "Bézier spline", "C² spline (natural)", "Hermite (central-difference ω)"};
+    const char* names[] = {
+        "slerp", "nlerp", "squad", "Bézier spline", "C² spline (natural)", "Hermite (central-difference ω)"};
     const Interpolation modes[] = {Interpolation::linear, Interpolation::nlerp,  Interpolation::squad,
                                    Interpolation::bezier, Interpolation::spline, Interpolation::hermite};
     for (int m = 0; m < 6; ++m) {
@@ -47,11 +49,12 @@ int main() {
         methods.push_back({names[m], [t](double s) { return t->evaluate(s); }, times.front(), times.back()});
     }
     auto bs = std::make_shared<CumulativeBSpline<double>>(*CumulativeBSpline<double>::create(unit, 1.0, 1.0));
-    methods.push_back({"B-spline (keys as controls)", [bs](double s) { return bs->evaluate(s); }, bs->start_time(),
-                       bs->end_time()});
+    methods.push_back(
+        {"B-spline (keys as controls)", [bs](double s) { return bs->evaluate(s); }, bs->start_time(), bs->end_time()});
 
-    std::printf("| method | meets the keys (max miss, rad) | path length (rad) | peak angular acceleration "
-                "(rad/s²) | largest jump of ω at a key (rad/s) | largest jump of α at a key (rad/s²) |\n");
+    std::printf(
+        "| method | meets the keys (max miss, rad) | path length (rad) | peak angular acceleration "
+        "(rad/s²) | largest jump of ω at a key (rad/s) | largest jump of α at a key (rad/s²) |\n");
     std::printf("|---|---|---|---|---|---|\n");
     for (const auto& m : methods) {
         const int n = 20000;
@@ -65,7 +68,8 @@ int main() {
         }
         double miss = 0, jw = 0, ja = 0;
         for (std::size_t i = 0; i < unit.size(); ++i) {
-            if (times[i] >= m.t0 && times[i] <= m.t1) miss = std::max(miss, angular_distance(m.eval(times[i]).rotation, unit[i]));
+            if (times[i] >= m.t0 && times[i] <= m.t1)
+                miss = std::max(miss, angular_distance(m.eval(times[i]).rotation, unit[i]));
             if (times[i] > m.t0 && times[i] < m.t1) {
                 const CurvePoint<double> l = m.eval(times[i] - 1e-7), r = m.eval(times[i] + 1e-7);
                 jw = std::max(jw, norm(l.angular_velocity - r.angular_velocity));

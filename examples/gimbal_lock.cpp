@@ -13,9 +13,8 @@ int main() {
     for (GimbalZero zero : {GimbalZero::third, GimbalZero::first}) {
         const EulerResult<double> r = to_euler(q, euler_order::ZYX, zero);
         std::printf("%s angle zero: (%.6f°, %.6f°, %.6f°)  gimbal_lock=%d  error %.2g rad\n",
-                    zero == GimbalZero::third ? "third" : "first", r.euler.angles[0] / deg,
-                    r.euler.angles[1] / deg, r.euler.angles[2] / deg, r.gimbal_lock,
-                    angular_distance(to_quat(r.euler), q));
+                    zero == GimbalZero::third ? "third" : "first", r.euler.angles[0] / deg, r.euler.angles[1] / deg,
+                    r.euler.angles[2] / deg, r.gimbal_lock, angular_distance(to_quat(r.euler), q));
         if (!r.gimbal_lock) return 1;
     }
     return 0;

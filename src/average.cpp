@@ -26,8 +26,7 @@ void jacobi(std::array<std::array<C, 4>, 4>& a, std::array<std::array<C, 4>, 4>&
             diag += a[p][p] * a[p][p];
             for (std::size_t q = p + 1; q < 4; ++q) off += a[p][q] * a[p][q];
         }
-        if (!(off > std::numeric_limits<C>::epsilon() * std::numeric_limits<C>::epsilon() * diag * C(1e-4)))
-            return;
+        if (!(off > std::numeric_limits<C>::epsilon() * std::numeric_limits<C>::epsilon() * diag * C(1e-4))) return;
         for (std::size_t p = 0; p < 4; ++p)
             for (std::size_t q = p + 1; q < 4; ++q) {
                 if (a[p][q] == C(0)) continue;
@@ -109,8 +108,8 @@ std::optional<Quat<T>> blend(std::span<const Quat<T>> quats, std::span<const T> 
     return Quat<T>::from_xyzw(T(n->x), T(n->y), T(n->z), T(n->w));
 }
 
-#define ORIENT_INST(T)                                                                              \
-    template std::optional<Quat<T>> average(std::span<const Quat<T>>, std::span<const T>);          \
+#define ORIENT_INST(T)                                                                     \
+    template std::optional<Quat<T>> average(std::span<const Quat<T>>, std::span<const T>); \
     template std::optional<Quat<T>> blend(std::span<const Quat<T>>, std::span<const T>);
 ORIENT_INSTANTIATE(ORIENT_INST)
 #undef ORIENT_INST

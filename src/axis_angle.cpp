@@ -75,12 +75,12 @@ RotationVector<T> to_rotation_vector(const Quat<T>& q) noexcept {
     return {{T(k * C(q.x)), T(k * C(q.y)), T(k * C(q.z))}};
 }
 
-#define ORIENT_INST(T)                                                    \
-    template Quat<T> to_quat(const AxisAngle<T>&) noexcept;               \
-    template AxisAngle<T> to_axis_angle(const Quat<T>&) noexcept;         \
-    template Mat3<T> to_matrix(const AxisAngle<T>&) noexcept;             \
-    template AxisAngle<T> to_axis_angle(const Mat3<T>&) noexcept;         \
-    template Quat<T> to_quat(const RotationVector<T>&) noexcept;           \
+#define ORIENT_INST(T)                                            \
+    template Quat<T> to_quat(const AxisAngle<T>&) noexcept;       \
+    template AxisAngle<T> to_axis_angle(const Quat<T>&) noexcept; \
+    template Mat3<T> to_matrix(const AxisAngle<T>&) noexcept;     \
+    template AxisAngle<T> to_axis_angle(const Mat3<T>&) noexcept; \
+    template Quat<T> to_quat(const RotationVector<T>&) noexcept;  \
     template RotationVector<T> to_rotation_vector(const Quat<T>&) noexcept;
 ORIENT_INSTANTIATE(ORIENT_INST)
 #undef ORIENT_INST

@@ -156,8 +156,10 @@ CurvePoint<T> Squad<T>::evaluate(T t, std::size_t& cursor) const noexcept {
     using QJ = detail::QuatJet<C>;
     const auto [i, u] = detail::locate<C>(times_, t, cursor);
     const J h = J::variable(u);
-    const QJ outer = detail::slerp(QJ::constant(detail::convert<C>(keys_[i])), QJ::constant(detail::convert<C>(keys_[i + 1])), h);
-    const QJ inner = detail::slerp(QJ::constant(detail::convert<C>(inner_[i])), QJ::constant(detail::convert<C>(inner_[i + 1])), h);
+    const QJ outer =
+        detail::slerp(QJ::constant(detail::convert<C>(keys_[i])), QJ::constant(detail::convert<C>(keys_[i + 1])), h);
+    const QJ inner =
+        detail::slerp(QJ::constant(detail::convert<C>(inner_[i])), QJ::constant(detail::convert<C>(inner_[i + 1])), h);
     const J g = C(2) * h * (J::constant(C(1)) - h);
     return detail::curve_point<T>(detail::slerp(outer, inner, g), C(1) / (C(times_[i + 1]) - C(times_[i])));
 }

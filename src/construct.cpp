@@ -57,8 +57,8 @@ SwingTwist<T> swing_twist(const Quat<T>& q, const Vec3<T>& axis) noexcept {
     return {q * conjugate(twist), twist};
 }
 
-#define ORIENT_INST(T)                                                             \
-    template Quat<T> from_two_vectors(const Vec3<T>&, const Vec3<T>&) noexcept;    \
+#define ORIENT_INST(T)                                                          \
+    template Quat<T> from_two_vectors(const Vec3<T>&, const Vec3<T>&) noexcept; \
     template SwingTwist<T> swing_twist(const Quat<T>&, const Vec3<T>&) noexcept;
 ORIENT_INSTANTIATE(ORIENT_INST)
 #undef ORIENT_INST

@@ -22,9 +22,12 @@ Result<EulerOrder> parse_euler_order(std::string_view text) {
     for (std::size_t i = 0; i < 3; ++i) {
         const char c = text[i];
         switch (c) {
-            case 'x': case 'X': axes[i] = Axis::x; break;
-            case 'y': case 'Y': axes[i] = Axis::y; break;
-            case 'z': case 'Z': axes[i] = Axis::z; break;
+            case 'x':
+            case 'X': axes[i] = Axis::x; break;
+            case 'y':
+            case 'Y': axes[i] = Axis::y; break;
+            case 'z':
+            case 'Z': axes[i] = Axis::z; break;
             default:
                 return Error{ErrorCode::invalid_argument,
                              "unknown Euler sequence " + quoted + ": '" + std::string(1, c) +
@@ -33,10 +36,10 @@ Result<EulerOrder> parse_euler_order(std::string_view text) {
         }
         upper[i] = c >= 'A' && c <= 'Z';
         if (i > 0 && upper[i] != upper[0])
-            return Error{ErrorCode::invalid_argument,
-                         "Euler sequence " + quoted +
-                             " mixes upper case (intrinsic) and lower case (extrinsic): use one case",
-                         0, i + 1};
+            return Error{
+                ErrorCode::invalid_argument,
+                "Euler sequence " + quoted + " mixes upper case (intrinsic) and lower case (extrinsic): use one case",
+                0, i + 1};
         if (i > 0 && axes[i] == axes[i - 1])
             return Error{ErrorCode::invalid_argument,
                          "unknown Euler sequence " + quoted + ": consecutive axes must differ", 0, i + 1};
@@ -73,8 +76,10 @@ template <std::floating_point C>
 ORIENT_ALWAYS_INLINE Quat<C> times_axis(const Quat<C>& q, Axis axis, C c, C s, bool right) noexcept {
     const C g = right ? s : -s;  // the sign of the terms that differ between the two sides
     switch (axis) {
-        case Axis::x: return Quat<C>::from_wxyz(c * q.w - s * q.x, c * q.x + s * q.w, c * q.y + g * q.z, c * q.z - g * q.y);
-        case Axis::y: return Quat<C>::from_wxyz(c * q.w - s * q.y, c * q.x - g * q.z, c * q.y + s * q.w, c * q.z + g * q.x);
+        case Axis::x:
+            return Quat<C>::from_wxyz(c * q.w - s * q.x, c * q.x + s * q.w, c * q.y + g * q.z, c * q.z - g * q.y);
+        case Axis::y:
+            return Quat<C>::from_wxyz(c * q.w - s * q.y, c * q.x - g * q.z, c * q.y + s * q.w, c * q.z + g * q.x);
         default: return Quat<C>::from_wxyz(c * q.w - s * q.z, c * q.x + g * q.y, c * q.y - g * q.x, c * q.z + s * q.w);
     }
 }
@@ -180,7 +185,10 @@ EulerResult<T> euler_from_quat(const Quat<T>& qt, EulerOrder order, GimbalZero z
     r.euler.order = order;
     // atan2 and sign flips may give −π, and rounding from the compute type may land on it:
     // outside (−π, π], that angle is π.
-    const auto to_range = [](C x) { const T y = T(x); return y == -std::numbers::pi_v<T> ? -y : y; };
+    const auto to_range = [](C x) {
+        const T y = T(x);
+        return y == -std::numbers::pi_v<T> ? -y : y;
+    };
     const T a1 = to_range(t1), a2 = T(t2), a3 = to_range(t3);
     r.euler.angles = intrinsic ? std::array<T, 3>{a3, a2, a1} : std::array<T, 3>{a1, a2, a3};
     r.gimbal_lock = at_zero || at_pi;
@@ -199,8 +207,8 @@ Quat<T> to_quat(const EulerAngles<T>& e) noexcept {
     // Intrinsic q1 ⊗ q2 ⊗ q3 multiplies each next axis on the right, extrinsic q3 ⊗ q2 ⊗ q1
     // on the left.
     const bool right = e.order.frame == Frame::intrinsic;
-    const Quat<C> q = times_axis(axis_pair(e.order.first, e.order.second, c[0], s[0], c[1], s[1], right),
-                                 e.order.third, c[2], s[2], right);
+    const Quat<C> q = times_axis(axis_pair(e.order.first, e.order.second, c[0], s[0], c[1], s[1], right), e.order.third,
+                                 c[2], s[2], right);
     return Quat<T>::from_xyzw(T(q.x), T(q.y), T(q.z), T(q.w));
 }
 
@@ -228,12 +236,12 @@ EulerResult<T> to_euler(const EulerAngles<T>& e, EulerOrder order, GimbalZero ze
     return euler_from_quat(to_quat(e), order, zero);
 }
 
-#define ORIENT_INST(T)                                                                   \
-    template T wrap_angle(T) noexcept;                                                   \
-    template Quat<T> to_quat(const EulerAngles<T>&) noexcept;                            \
-    template Mat3<T> to_matrix(const EulerAngles<T>&) noexcept;                          \
-    template EulerResult<T> to_euler(const Quat<T>&, EulerOrder, GimbalZero) noexcept;   \
-    template EulerResult<T> to_euler(const Mat3<T>&, EulerOrder, GimbalZero) noexcept;   \
+#define ORIENT_INST(T)                                                                 \
+    template T wrap_angle(T) noexcept;                                                 \
+    template Quat<T> to_quat(const EulerAngles<T>&) noexcept;                          \
+    template Mat3<T> to_matrix(const EulerAngles<T>&) noexcept;                        \
+    template EulerResult<T> to_euler(const Quat<T>&, EulerOrder, GimbalZero) noexcept; \
+    template EulerResult<T> to_euler(const Mat3<T>&, EulerOrder, GimbalZero) noexcept; \
     template EulerResult<T> to_euler(const EulerAngles<T>&, EulerOrder, GimbalZero) noexcept;
 ORIENT_INSTANTIATE(ORIENT_INST)
 #undef ORIENT_INST

@@ -77,8 +77,8 @@ void euler_filter(std::span<const EulerAngles<T>> in, std::span<EulerAngles<T>> 
     }
 }
 
-#define ORIENT_INST(T)                                                                          \
-    template EulerAngles<T> alternate_solution(const EulerAngles<T>&) noexcept;                 \
+#define ORIENT_INST(T)                                                          \
+    template EulerAngles<T> alternate_solution(const EulerAngles<T>&) noexcept; \
     template void euler_filter(std::span<const EulerAngles<T>>, std::span<EulerAngles<T>>) noexcept;
 ORIENT_INSTANTIATE(ORIENT_INST)
 #undef ORIENT_INST

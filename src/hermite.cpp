@@ -23,8 +23,10 @@ Result<HermiteSpline<T>> HermiteSpline<T>::create(std::span<const Quat<T>> keys,
     std::vector<Quat<T>> aligned;
     if (auto e = detail::check_keyed("Hermite interpolation", keys, times, aligned)) return *e;
     if (velocities.size() != keys.size())
-        return Error{ErrorCode::invalid_argument,
-                     std::to_string(keys.size()) + " keys but " + std::to_string(velocities.size()) + " angular velocities", 0, 0};
+        return Error{
+            ErrorCode::invalid_argument,
+            std::to_string(keys.size()) + " keys but " + std::to_string(velocities.size()) + " angular velocities", 0,
+            0};
     for (std::size_t i = 0; i < keys.size(); ++i) {
         const Vec3<T>& w = velocities[i];
         if (!std::isfinite(w.x + w.y + w.z)) return detail::key_error(i, "angular velocity is not finite");
@@ -49,8 +51,9 @@ Result<HermiteSpline<T>> HermiteSpline<T>::create(std::span<const Quat<T>> keys,
         };
         const auto c1 = control(i, C(1)), c2 = control(i + 1, C(-1));
         if (!c1 || !c2)
-            return detail::key_error(c1 ? i + 1 : i, "angular velocity too fast for the segment (it turns by 2π or "
-                                                     "more in a third of the segment's time)");
+            return detail::key_error(c1 ? i + 1 : i,
+                                     "angular velocity too fast for the segment (it turns by 2π or "
+                                     "more in a third of the segment's time)");
         for (const Quat<T>& c : {aligned[i], *c1, *c2, aligned[i + 1]}) s.controls_.push_back(c);
     }
     return s;
@@ -66,8 +69,7 @@ CurvePoint<T> HermiteSpline<T>::evaluate(T t, std::size_t& cursor) const noexcep
 
 template <std::floating_point T>
 Result<GltfCubicSpline<T>> GltfCubicSpline<T>::create(std::span<const T> times, std::span<const Quat<T>> in,
-                                                      std::span<const Quat<T>> values,
-                                                      std::span<const Quat<T>> out) {
+                                                      std::span<const Quat<T>> values, std::span<const Quat<T>> out) {
     if (values.size() < 2)
         return Error{ErrorCode::invalid_argument,
                      "a CUBICSPLINE track needs at least 2 keyframes, got " + std::to_string(values.size()), 0, 0};
@@ -77,7 +79,8 @@ Result<GltfCubicSpline<T>> GltfCubicSpline<T>::create(std::span<const T> times, 
     if (auto e = detail::check_times(times)) return *e;
     for (std::size_t i = 0; i < values.size(); ++i) {
         const auto finite = [](const Quat<T>& q) { return std::isfinite(q.x + q.y + q.z + q.w); };
-        if (!finite(values[i]) || squared_norm(values[i]) == T(0)) return detail::key_error(i, "value is zero or not finite");
+        if (!finite(values[i]) || squared_norm(values[i]) == T(0))
+            return detail::key_error(i, "value is zero or not finite");
         if (!finite(in[i]) || !finite(out[i])) return detail::key_error(i, "tangent is not finite");
     }
     GltfCubicSpline s;
@@ -99,8 +102,10 @@ CurvePoint<T> GltfCubicSpline<T>::evaluate(T t, std::size_t& cursor) const noexc
     const J x2 = x * x, x3 = x2 * x;
     const J h00 = C(2) * x3 - C(3) * x2 + one, h10 = x3 - C(2) * x2 + x;
     const J h01 = C(3) * x2 - C(2) * x3, h11 = x3 - x2;
-    const QJ p = h00 * QJ::constant(detail::convert<C>(values_[k])) + (td * h10) * QJ::constant(detail::convert<C>(out_[k])) +
-                 h01 * QJ::constant(detail::convert<C>(values_[k + 1])) + (td * h11) * QJ::constant(detail::convert<C>(in_[k + 1]));
+    const QJ p = h00 * QJ::constant(detail::convert<C>(values_[k])) +
+        (td * h10) * QJ::constant(detail::convert<C>(out_[k])) +
+        h01 * QJ::constant(detail::convert<C>(values_[k + 1])) +
+        (td * h11) * QJ::constant(detail::convert<C>(in_[k + 1]));
     const J inv = one / sqrt(dot(p, p));
     return detail::curve_point<T>(inv * p, C(1) / td);
 }

@@ -86,8 +86,8 @@ EulerAngles<T> lerp_euler(const EulerAngles<T>& a, const EulerAngles<T>& b, T t)
     return r;
 }
 
-#define ORIENT_INST(T)                                                               \
-    template Quat<T> slerp(const Quat<T>&, const Quat<T>&, T, Path) noexcept;         \
+#define ORIENT_INST(T)                                                        \
+    template Quat<T> slerp(const Quat<T>&, const Quat<T>&, T, Path) noexcept; \
     template EulerAngles<T> lerp_euler(const EulerAngles<T>&, const EulerAngles<T>&, T) noexcept;
 ORIENT_INSTANTIATE(ORIENT_INST)
 #undef ORIENT_INST

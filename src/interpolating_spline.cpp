@@ -179,18 +179,21 @@ Result<InterpolatingSpline<T>> InterpolatingSpline<T>::create(std::span<const Qu
         next[n - 1] = rp[n - 1];
         for (std::size_t i = n - 1; i-- > 0;) next[i] = rp[i] - Up[i] * next[i + 1];
         C change = 0, scale = 1;
-        for (std::size_t i = 0; i < n; ++i) change = std::max(change, norm(next[i] - w[i])), scale = std::max(scale, norm(next[i]));
+        for (std::size_t i = 0; i < n; ++i)
+            change = std::max(change, norm(next[i] - w[i])), scale = std::max(scale, norm(next[i]));
         w = next;
         for (std::size_t i = 0; i + 1 < n; ++i) {
             c0[i] = jacobian_rate_times(p0[i], Jinv0[i] * w[i]);
             c1[i] = jacobian_rate_times(p1[i], Jinv1[i] * w[i + 1]);
         }
-        if (!std::isfinite(change)) return Error{ErrorCode::invalid_argument, "the spline equations have no solution", 0, 0};
+        if (!std::isfinite(change))
+            return Error{ErrorCode::invalid_argument, "the spline equations have no solution", 0, 0};
         converged = change <= C(8) * std::numeric_limits<C>::epsilon() * scale && iter > 0;
     }
     if (!converged)
         return Error{ErrorCode::invalid_argument,
-                     "the spline equations did not converge: consecutive keys turn too far (near π) for a C² spline", 0, 0};
+                     "the spline equations did not converge: consecutive keys turn too far (near π) for a C² spline", 0,
+                     0};
     // Per segment, the cubic in Hermite form over u ∈ [0, 1]: its end values p0, p1 and end
     // slopes in u, h·a and h·b (the basis is exactly 1 and 0 at the ends, so the keys are hit
     // to the rounding of Exp).

@@ -25,8 +25,9 @@ std::optional<Error> check_times(std::span<const T> times) {
     for (std::size_t i = 0; i < times.size(); ++i) {
         if (!std::isfinite(times[i])) return key_error(i, "time is not finite");
         if (i > 0 && !(times[i] > times[i - 1]))
-            return key_error(i, "time " + shortest(double(times[i])) + " is not after key " + std::to_string(i - 1) +
-                                    "'s " + shortest(double(times[i - 1])));
+            return key_error(i,
+                             "time " + shortest(double(times[i])) + " is not after key " + std::to_string(i - 1) +
+                                 "'s " + shortest(double(times[i - 1])));
     }
     return std::nullopt;
 }

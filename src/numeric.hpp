@@ -125,14 +125,13 @@ T sinc(T x) noexcept {
 /// (π/2)¹⁴/15! = 4.3·10⁻¹⁰, relative to sinc(π/2) = 2/π below 7·10⁻¹⁰).
 inline double sinc_series(double x2) noexcept {
     const double x4 = x2 * x2, x8 = x4 * x4;
-    const double p0 = 1 + x2 * (-1.0 / 6), p1 = 1.0 / 120 + x2 * (-1.0 / 5040), p2 = 1.0 / 362880 + x2 * (-1.0 / 39916800);
+    const double p0 = 1 + x2 * (-1.0 / 6), p1 = 1.0 / 120 + x2 * (-1.0 / 5040),
+                 p2 = 1.0 / 362880 + x2 * (-1.0 / 39916800);
     return (p0 + x4 * p1) + x8 * (p2 + x4 * (1.0 / 6227020800));
 }
 
 /// sin x from the series above, given x and x² (truncation below (π/2)¹⁵/15! < 7·10⁻¹⁰).
-inline double sine_series(double x, double x2) noexcept {
-    return x * sinc_series(x2);
-}
+inline double sine_series(double x, double x2) noexcept { return x * sinc_series(x2); }
 
 /// cos x from its Taylor series to x¹⁴, given x², for |x| ≤ π/2 (truncation below
 /// (π/2)¹⁶/16! < 7·10⁻¹¹).
@@ -165,16 +164,16 @@ inline void sin_cos_any_for_float(double x, double& s, double& c) noexcept {
 /// (Chebyshev interpolant of atan(√s)/√s; relative error below 4.5·10⁻¹⁰).
 inline double atan_ratio_for_float(double s) noexcept {
     const double s2 = s * s, s4 = s2 * s2, s8 = s4 * s4;
-    const double p0 = 0.9999999995535287 + s * -0.33333322488815376, p1 = 0.19999558098139281 + s * -0.14278576002319812,
-                 p2 = 0.11050771151591994 + s * -0.087850428678489259, p3 = 0.066852806456872513 + s * -0.043928399077106987,
+    const double p0 = 0.9999999995535287 + s * -0.33333322488815376,
+                 p1 = 0.19999558098139281 + s * -0.14278576002319812,
+                 p2 = 0.11050771151591994 + s * -0.087850428678489259,
+                 p3 = 0.066852806456872513 + s * -0.043928399077106987,
                  p4 = 0.021912936269555677 + s * -0.0070306650337773717;
     return ((p0 + s2 * p1) + s4 * (p2 + s2 * p3)) + s8 * (p4 + s2 * 0.0010576065568867225);
 }
 
 /// atan r for r in [0, 1]: r·P(r²) with P above.
-inline double atan_unit_for_float(double r) noexcept {
-    return r * atan_ratio_for_float(r * r);
-}
+inline double atan_unit_for_float(double r) noexcept { return r * atan_ratio_for_float(r * r); }
 
 /// atan2(y, x)/y for x, y ≥ 0, not both 0 (1/x at y = 0), for a float result, with one division:
 /// with d = max(x, y) and r = min(x, y)/d, it is P(r²)/d when y ≤ x and (π/2 − r P(r²))/d
@@ -216,7 +215,7 @@ inline double atan2_for_float(double y, double x) noexcept {
 inline double atan2_double(double y, double x) noexcept {
     const double ax = std::fabs(x), ay = std::fabs(y);
     const bool ordinary = ax <= 0x1p500 && ay <= 0x1p500 && (ax == 0 || ax >= 0x1p-500) &&
-                          (ay == 0 || ay >= 0x1p-500) && (ax != 0 || ay != 0);  // false for NaN
+        (ay == 0 || ay >= 0x1p-500) && (ax != 0 || ay != 0);  // false for NaN
     if (!ordinary) return std::atan2(y, x);
     const bool swap = ay > ax;
     const double n = std::min(ax, ay), d = std::max(ax, ay);

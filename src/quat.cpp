@@ -43,7 +43,8 @@ Quat<T> pow(const Quat<T>& q, T t) noexcept {
 
 template <std::floating_point T>
 T angular_distance(const Quat<T>& a, const Quat<T>& b) noexcept {
-    ORIENT_ASSERT(detail::unit_or_nan(a) && detail::unit_or_nan(b), "angular_distance: inputs must be unit quaternions");
+    ORIENT_ASSERT(detail::unit_or_nan(a) && detail::unit_or_nan(b),
+                  "angular_distance: inputs must be unit quaternions");
     // float is computed in double (and rounded once). With b' on a's side, |a − b'| ≤ |a + b'|,
     // so atan2(|a − b'|, |a + b'|) = atan(√(|a − b'|²/|a + b'|²)): one square root, and the
     // argument is in [0, 1] (for a float result, atan_unit_for_float needs no octant).
@@ -62,11 +63,11 @@ bool approx_equal(const Quat<T>& a, const Quat<T>& b, T tolerance) noexcept {
     return angular_distance(a, b) <= tolerance;
 }
 
-#define ORIENT_INST(T)                                                      \
-    template Quat<T> exp(const Quat<T>&) noexcept;                          \
-    template Quat<T> log(const Quat<T>&) noexcept;                          \
-    template Quat<T> pow(const Quat<T>&, T) noexcept;                       \
-    template T angular_distance(const Quat<T>&, const Quat<T>&) noexcept;   \
+#define ORIENT_INST(T)                                                    \
+    template Quat<T> exp(const Quat<T>&) noexcept;                        \
+    template Quat<T> log(const Quat<T>&) noexcept;                        \
+    template Quat<T> pow(const Quat<T>&, T) noexcept;                     \
+    template T angular_distance(const Quat<T>&, const Quat<T>&) noexcept; \
     template bool approx_equal(const Quat<T>&, const Quat<T>&, T) noexcept;
 ORIENT_INSTANTIATE(ORIENT_INST)
 #undef ORIENT_INST

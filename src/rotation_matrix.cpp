@@ -165,11 +165,11 @@ Orthonormalized<T> orthonormalize(const Mat3<T>& m) noexcept {
     return {x, OrthonormalizeStatus::ok};
 }
 
-#define ORIENT_INST(T)                                                 \
-    template Quat<T> to_quat(const Mat3<T>&) noexcept;                 \
-    template Quat<T> to_quat_fast(const Mat3<T>&) noexcept;            \
-    template T orthonormality_error(const Mat3<T>&) noexcept;          \
-    template bool is_rotation(const Mat3<T>&, T) noexcept;             \
+#define ORIENT_INST(T)                                        \
+    template Quat<T> to_quat(const Mat3<T>&) noexcept;        \
+    template Quat<T> to_quat_fast(const Mat3<T>&) noexcept;   \
+    template T orthonormality_error(const Mat3<T>&) noexcept; \
+    template bool is_rotation(const Mat3<T>&, T) noexcept;    \
     template Orthonormalized<T> orthonormalize(const Mat3<T>&) noexcept;
 ORIENT_INSTANTIATE(ORIENT_INST)
 #undef ORIENT_INST

@@ -20,7 +20,9 @@ std::size_t find_segment(const std::vector<T>& times, T t, std::size_t& cursor) 
     const std::size_t n = times.size() - 1;
     if (std::isnan(t)) return cursor = 0;
     if (cursor >= n) cursor = 0;
-    const auto inside = [&](std::size_t i) { return times[i] <= t && (t < times[i + 1] || (i + 1 == n && t <= times[n])); };
+    const auto inside = [&](std::size_t i) {
+        return times[i] <= t && (t < times[i + 1] || (i + 1 == n && t <= times[n]));
+    };
     if (inside(cursor)) return cursor;
     if (cursor + 1 < n && inside(cursor + 1)) return ++cursor;
     const T tc = std::clamp(t, times.front(), times.back());

@@ -13,7 +13,6 @@
 
 namespace orient {
 
-
 template <std::floating_point T>
 Result<RotationTrack<T>> RotationTrack<T>::create(std::span<const T> times, std::span<const Quat<T>> keys,
                                                   Interpolation mode, Extrapolation extrapolation,

@@ -117,8 +117,10 @@ void to_quat(ConstMats<double> m, Quats<double> out, Accuracy accuracy = Accurac
 /// Euler angles → unit quaternion in any of the 24 conventions: `angles.x` holds the angle
 /// about `order.first`, `angles.y` the second, `angles.z` the third (radians). Lanes with an
 /// angle beyond ±6 000 rad (float) or 10⁸ rad (double), the range of the vector sine, go through the scalar function.
-void to_quat(ConstVecs<float> angles, EulerOrder order, Quats<float> out, Accuracy accuracy = Accuracy::accurate) noexcept;
-void to_quat(ConstVecs<double> angles, EulerOrder order, Quats<double> out, Accuracy accuracy = Accuracy::accurate) noexcept;
+void to_quat(ConstVecs<float> angles, EulerOrder order, Quats<float> out,
+             Accuracy accuracy = Accuracy::accurate) noexcept;
+void to_quat(ConstVecs<double> angles, EulerOrder order, Quats<double> out,
+             Accuracy accuracy = Accuracy::accurate) noexcept;
 
 /// Unit quaternion → Euler angles (`to_euler`, Bernardes & Viollet; `GimbalZero::third`),
 /// the angles into `angles.x/y/z` as above. `gimbal_lock`, when not empty, receives 1 where
@@ -144,7 +146,8 @@ void from_axis_angle(ConstVecs<float> axis, std::span<const float> angle, Quats<
                      Accuracy accuracy = Accuracy::accurate) noexcept;
 void from_axis_angle(ConstVecs<double> axis, std::span<const double> angle, Quats<double> out,
                      Accuracy accuracy = Accuracy::accurate) noexcept;
-void to_axis_angle(ConstQuats<float> q, Vecs<float> axis, std::span<float> angle, Accuracy accuracy = Accuracy::accurate) noexcept;
+void to_axis_angle(ConstQuats<float> q, Vecs<float> axis, std::span<float> angle,
+                   Accuracy accuracy = Accuracy::accurate) noexcept;
 void to_axis_angle(ConstQuats<double> q, Vecs<double> axis, std::span<double> angle,
                    Accuracy accuracy = Accuracy::accurate) noexcept;
 
@@ -165,7 +168,8 @@ void slerp(ConstQuats<float> a, ConstQuats<float> b, std::span<const float> t, Q
            Accuracy accuracy = Accuracy::accurate) noexcept;
 void slerp(ConstQuats<double> a, ConstQuats<double> b, std::span<const double> t, Quats<double> out,
            Accuracy accuracy = Accuracy::accurate) noexcept;
-void slerp(ConstQuats<float> a, ConstQuats<float> b, float t, Quats<float> out, Accuracy accuracy = Accuracy::accurate) noexcept;
+void slerp(ConstQuats<float> a, ConstQuats<float> b, float t, Quats<float> out,
+           Accuracy accuracy = Accuracy::accurate) noexcept;
 void slerp(ConstQuats<double> a, ConstQuats<double> b, double t, Quats<double> out,
            Accuracy accuracy = Accuracy::accurate) noexcept;
 
@@ -189,7 +193,7 @@ void to_aos(ConstVecs<double> v, std::span<Vec3<double>> out) noexcept;
 
 /// Which implementation the batch functions use.
 enum class Path : unsigned char {
-    best,    ///< the best SIMD target this CPU supports (default)
+    best,  ///< the best SIMD target this CPU supports (default)
     scalar,  ///< the scalar reference: orient's one-at-a-time functions in a loop
 };
 void set_path(Path path) noexcept;

@@ -56,11 +56,10 @@ namespace euler_order {
 namespace detail {
 constexpr std::array<EulerOrder, 24> make_all() noexcept {
     std::array<EulerOrder, 24> all{};
-    constexpr Axis seq[12][3] = {
-        {Axis::x, Axis::y, Axis::z}, {Axis::x, Axis::z, Axis::y}, {Axis::y, Axis::x, Axis::z},
-        {Axis::y, Axis::z, Axis::x}, {Axis::z, Axis::x, Axis::y}, {Axis::z, Axis::y, Axis::x},
-        {Axis::x, Axis::y, Axis::x}, {Axis::x, Axis::z, Axis::x}, {Axis::y, Axis::x, Axis::y},
-        {Axis::y, Axis::z, Axis::y}, {Axis::z, Axis::x, Axis::z}, {Axis::z, Axis::y, Axis::z}};
+    constexpr Axis seq[12][3] = {{Axis::x, Axis::y, Axis::z}, {Axis::x, Axis::z, Axis::y}, {Axis::y, Axis::x, Axis::z},
+                                 {Axis::y, Axis::z, Axis::x}, {Axis::z, Axis::x, Axis::y}, {Axis::z, Axis::y, Axis::x},
+                                 {Axis::x, Axis::y, Axis::x}, {Axis::x, Axis::z, Axis::x}, {Axis::y, Axis::x, Axis::y},
+                                 {Axis::y, Axis::z, Axis::y}, {Axis::z, Axis::x, Axis::z}, {Axis::z, Axis::y, Axis::z}};
     unsigned n = 0;
     for (Frame f : {Frame::intrinsic, Frame::extrinsic})
         for (const auto& s : seq) all[n++] = EulerOrder{s[0], s[1], s[2], f};

@@ -12,7 +12,7 @@ namespace orient {
 /// Which way around the great circle `slerp` goes.
 enum class Path : unsigned char {
     shortest,  ///< the shorter arc (rotation angle ≤ π): what animation wants
-    longest,   ///< the other way round (the rotation by the complementary angle)
+    longest,  ///< the other way round (the rotation by the complementary angle)
 };
 
 /// Component-wise linear interpolation `(1 − t) a + t b`, without hemisphere alignment or

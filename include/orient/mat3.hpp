@@ -55,7 +55,7 @@ constexpr Mat3<T> transpose(const Mat3<T>& m) noexcept {
 template <std::floating_point T>
 constexpr T determinant(const Mat3<T>& m) noexcept {
     return m(0, 0) * (m(1, 1) * m(2, 2) - m(1, 2) * m(2, 1)) - m(0, 1) * (m(1, 0) * m(2, 2) - m(1, 2) * m(2, 0)) +
-           m(0, 2) * (m(1, 0) * m(2, 1) - m(1, 1) * m(2, 0));
+        m(0, 2) * (m(1, 0) * m(2, 1) - m(1, 1) * m(2, 0));
 }
 
 /// Column `c` as a vector.

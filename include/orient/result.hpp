@@ -13,8 +13,8 @@ namespace orient {
 /// Kinds of error reported at orient's boundaries (text, files, command lines).
 enum class ErrorCode {
     invalid_argument,  ///< a value is outside what the operation accepts
-    parse_error,       ///< text that could not be read as what was expected
-    io_error,          ///< a file could not be opened, read or written
+    parse_error,  ///< text that could not be read as what was expected
+    io_error,  ///< a file could not be opened, read or written
 };
 
 /// What went wrong, and where. `line` and `column` are 1-based; 0 means "not applicable".

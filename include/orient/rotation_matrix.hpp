@@ -62,9 +62,9 @@ template <std::floating_point T>
 
 /// Outcome of `orthonormalize`.
 enum class OrthonormalizeStatus : unsigned char {
-    ok,          ///< `rotation` is the nearest rotation to the input
+    ok,  ///< `rotation` is the nearest rotation to the input
     reflection,  ///< the input has det < 0: its nearest orthogonal matrix is a reflection
-    singular,    ///< the input is (numerically) singular or not finite: no nearest rotation
+    singular,  ///< the input is (numerically) singular or not finite: no nearest rotation
 };
 
 template <std::floating_point T>

@@ -16,20 +16,20 @@ namespace orient {
 
 /// How a track interpolates between keys.
 enum class Interpolation : unsigned char {
-    step,     ///< the earlier key until the next one (angular velocity 0)
-    linear,   ///< slerp: constant angular velocity on each segment
-    nlerp,    ///< normalised lerp (cheaper, speed varies within a segment)
-    squad,    ///< Shoemake's squad, weighted for uneven spacing; C¹
-    bezier,   ///< cubic Bézier segments through the keys (Shoemake), tangents per unit time; C¹
-    spline,   ///< the C² interpolating spline (natural ends), any spacing
+    step,  ///< the earlier key until the next one (angular velocity 0)
+    linear,  ///< slerp: constant angular velocity on each segment
+    nlerp,  ///< normalised lerp (cheaper, speed varies within a segment)
+    squad,  ///< Shoemake's squad, weighted for uneven spacing; C¹
+    bezier,  ///< cubic Bézier segments through the keys (Shoemake), tangents per unit time; C¹
+    spline,  ///< the C² interpolating spline (natural ends), any spacing
     hermite,  ///< Hermite with the given angular velocity (world frame) at every key, C¹
     cubic_spline,  ///< glTF 2.0 CUBICSPLINE with the file's tangents (`create_cubic_spline`)
 };
 
 /// What a track does before its first key and after its last.
 enum class Extrapolation : unsigned char {
-    clamp,      ///< hold the end key (angular velocity and acceleration 0)
-    loop,       ///< repeat with the track's duration as period
+    clamp,  ///< hold the end key (angular velocity and acceleration 0)
+    loop,  ///< repeat with the track's duration as period
     ping_pong,  ///< play forward, then backward, and so on
 };
 

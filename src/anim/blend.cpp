@@ -85,10 +85,10 @@ void Crossfade<T>::sample(T t, Pose<T>& out) noexcept {
     blend<T>(layers, out);
 }
 
-#define ORIENT_ANIM_BLEND(T)                                                                \
-    template void blend(std::span<const BlendLayer<T>>, Pose<T>&) noexcept;                 \
-    template void difference(const Pose<T>&, const Pose<T>&, Pose<T>&) noexcept;            \
-    template void apply_additive(const Pose<T>&, const Pose<T>&, T, Pose<T>&) noexcept;     \
+#define ORIENT_ANIM_BLEND(T)                                                            \
+    template void blend(std::span<const BlendLayer<T>>, Pose<T>&) noexcept;             \
+    template void difference(const Pose<T>&, const Pose<T>&, Pose<T>&) noexcept;        \
+    template void apply_additive(const Pose<T>&, const Pose<T>&, T, Pose<T>&) noexcept; \
     template class Crossfade<T>;
 ORIENT_ANIM_BLEND(float)
 ORIENT_ANIM_BLEND(double)

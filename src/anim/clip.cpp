@@ -12,9 +12,13 @@ namespace orient::anim {
 
 namespace {
 template <std::floating_point T>
-bool finite(T v) { return std::isfinite(v); }
+bool finite(T v) {
+    return std::isfinite(v);
+}
 template <std::floating_point T>
-bool finite(const Vec3<T>& v) { return std::isfinite(v.x + v.y + v.z); }
+bool finite(const Vec3<T>& v) {
+    return std::isfinite(v.x + v.y + v.z);
+}
 }  // namespace
 
 ValueInterpolation value_interpolation(Interpolation mode) noexcept {
@@ -114,7 +118,8 @@ Result<Clip<T>> Clip<T>::create(const Skeleton<T>& skeleton, T duration, std::ve
             return Error{ErrorCode::invalid_argument, "scalar channel " + std::to_string(i) + " has no name", 0, 0};
         for (std::size_t k = 0; k < i; ++k)
             if (scalars[k].name == scalars[i].name)
-                return Error{ErrorCode::invalid_argument, "scalar channel name '" + scalars[i].name + "' is used twice", 0, 0};
+                return Error{ErrorCode::invalid_argument, "scalar channel name '" + scalars[i].name + "' is used twice",
+                             0, 0};
     }
     Clip c;
     c.joints_ = std::move(joints);
@@ -149,12 +154,15 @@ void ClipSampler<T>::sample_clip_time(T ct, Pose<T>& out) noexcept {
     for (std::size_t j = 0; j < c.joint_count(); ++j) {
         const JointTracks<T>& jt = c.joint(j);
         out.rotations[j] = jt.rotation ? jt.rotation->sample(ct, rotation_cursors_[j]) : c.rest(j).rotation;
-        out.translations[j] = jt.translation ? jt.translation->evaluate(ct, translation_cursors_[j]) : c.rest(j).translation;
+        out.translations[j] =
+            jt.translation ? jt.translation->evaluate(ct, translation_cursors_[j]) : c.rest(j).translation;
     }
-    for (std::size_t k = 0; k < c.scalars().size(); ++k) out.scalars[k] = c.scalars()[k].track.evaluate(ct, scalar_cursors_[k]);
+    for (std::size_t k = 0; k < c.scalars().size(); ++k)
+        out.scalars[k] = c.scalars()[k].track.evaluate(ct, scalar_cursors_[k]);
 }
 
-std::optional<std::size_t> frame_count(double duration, double frame_time, double slack, std::size_t max_frames) noexcept {
+std::optional<std::size_t> frame_count(double duration, double frame_time, double slack,
+                                       std::size_t max_frames) noexcept {
     if (!(frame_time > 0) || !std::isfinite(frame_time) || !(duration >= 0) || !std::isfinite(duration) ||
         !(slack >= 0))
         return std::nullopt;
@@ -174,14 +182,16 @@ Result<BakedClip<T>> bake(const Clip<T>& clip, const BakeOptions& options) {
     const std::size_t per_frame = 7 * clip.joint_count() + clip.scalars().size();
     const std::size_t max_frames = std::max<std::size_t>(options.max_values / std::max<std::size_t>(per_frame, 1), 1);
     // The duration is known to T's precision at best: a float duration of 1.2 s is 1.2000000477.
-    const double slack = options.duration_slack + 4 * double(std::numeric_limits<T>::epsilon()) * double(clip.duration());
+    const double slack =
+        options.duration_slack + 4 * double(std::numeric_limits<T>::epsilon()) * double(clip.duration());
     const auto count = frame_count(double(clip.duration()), ft, slack, max_frames);
     if (!count) {
         const double frames = std::floor(double(clip.duration()) / ft) + 1;
         return Error{ErrorCode::invalid_argument,
                      "baking " + std::to_string(double(clip.duration())) + " s at " + std::to_string(1 / ft) +
-                         " frames per second makes " + std::to_string(frames) + " frames × " + std::to_string(per_frame) +
-                         " values, more than the limit of " + std::to_string(options.max_values) + " values",
+                         " frames per second makes " + std::to_string(frames) + " frames × " +
+                         std::to_string(per_frame) + " values, more than the limit of " +
+                         std::to_string(options.max_values) + " values",
                      0, 0};
     }
     BakedClip<T> b;
@@ -249,12 +259,12 @@ Result<Clip<T>> resample(const Skeleton<T>& skeleton, const Clip<T>& clip, const
     return Clip<T>::create(skeleton, clip.duration(), std::move(joints), std::move(scalars), clip.looping());
 }
 
-#define ORIENT_ANIM_CLIP(T)            \
-    template class ValueTrack<T, T>;       \
-    template class ValueTrack<T, Vec3<T>>; \
-    template class Clip<T>;                \
-    template class ClipSampler<T>;         \
-    template struct BakedClip<T>;          \
+#define ORIENT_ANIM_CLIP(T)                                                 \
+    template class ValueTrack<T, T>;                                        \
+    template class ValueTrack<T, Vec3<T>>;                                  \
+    template class Clip<T>;                                                 \
+    template class ClipSampler<T>;                                          \
+    template struct BakedClip<T>;                                           \
     template Result<BakedClip<T>> bake(const Clip<T>&, const BakeOptions&); \
     template Result<Clip<T>> resample(const Skeleton<T>&, const Clip<T>&, const BakeOptions&);
 ORIENT_ANIM_CLIP(float)

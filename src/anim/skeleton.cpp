@@ -27,15 +27,16 @@ Result<Skeleton<T>> Skeleton<T>::create(std::span<const RawJoint<T>> joints) {
         if (j.name.empty()) return joint_error(i, j.name, "the name is empty");
         const int p = j.parent;
         if (p < -1 || p >= static_cast<int>(n))
-            return joint_error(i, j.name, "parent index " + std::to_string(p) + " is not a joint (there are " +
-                                              std::to_string(n) + ")");
+            return joint_error(
+                i, j.name,
+                "parent index " + std::to_string(p) + " is not a joint (there are " + std::to_string(n) + ")");
         if (p >= static_cast<int>(i)) {
             // Either a cycle or merely out of order: follow the chain to tell which.
             std::size_t k = i, steps = 0;
             while (joints[k].parent >= 0 && steps <= n) k = static_cast<std::size_t>(joints[k].parent), ++steps;
             if (steps > n) return joint_error(i, j.name, "its parents form a cycle");
-            return joint_error(i, j.name, "its parent (joint " + std::to_string(p) +
-                                              ") comes after it; list parents before children");
+            return joint_error(
+                i, j.name, "its parent (joint " + std::to_string(p) + ") comes after it; list parents before children");
         }
         const Vec3<T>& o = j.offset;
         if (!std::isfinite(o.x + o.y + o.z)) return joint_error(i, j.name, "the offset is not finite");
@@ -47,20 +48,23 @@ Result<Skeleton<T>> Skeleton<T>::create(std::span<const RawJoint<T>> joints) {
     }
     s.by_name_.resize(n);
     for (std::size_t i = 0; i < n; ++i) s.by_name_[i] = i;
-    std::sort(s.by_name_.begin(), s.by_name_.end(), [&](std::size_t a, std::size_t b) { return s.names_[a] < s.names_[b]; });
+    std::sort(s.by_name_.begin(), s.by_name_.end(),
+              [&](std::size_t a, std::size_t b) { return s.names_[a] < s.names_[b]; });
     for (std::size_t k = 1; k < n; ++k)
         if (s.names_[s.by_name_[k]] == s.names_[s.by_name_[k - 1]]) {
             const std::size_t i = std::max(s.by_name_[k], s.by_name_[k - 1]);
-            return joint_error(i, s.names_[i], "the name is already used by joint " +
-                                                   std::to_string(std::min(s.by_name_[k], s.by_name_[k - 1])));
+            return joint_error(
+                i, s.names_[i],
+                "the name is already used by joint " + std::to_string(std::min(s.by_name_[k], s.by_name_[k - 1])));
         }
     return s;
 }
 
 template <std::floating_point T>
 std::optional<std::size_t> Skeleton<T>::find(std::string_view name) const {
-    const auto it = std::lower_bound(by_name_.begin(), by_name_.end(), name,
-                                     [&](std::size_t j, std::string_view v) { return std::string_view(names_[j]) < v; });
+    const auto it = std::lower_bound(by_name_.begin(), by_name_.end(), name, [&](std::size_t j, std::string_view v) {
+        return std::string_view(names_[j]) < v;
+    });
     if (it == by_name_.end() || std::string_view(names_[*it]) != name) return std::nullopt;
     return *it;
 }
@@ -101,9 +105,9 @@ void local_to_model(const Skeleton<T>& skeleton, const Pose<T>& pose, std::span<
     }
 }
 
-#define ORIENT_ANIM_SKELETON(T)                                                                          \
-    template class Skeleton<T>;                                                                          \
-    template struct Pose<T>;                                                                             \
+#define ORIENT_ANIM_SKELETON(T)                                                                         \
+    template class Skeleton<T>;                                                                         \
+    template struct Pose<T>;                                                                            \
     template void local_to_model(const Skeleton<T>&, const Pose<T>&, std::span<Transform<T>>) noexcept; \
     template void local_to_model(const Skeleton<T>&, const Pose<T>&, std::span<Affine<T>>) noexcept;
 ORIENT_ANIM_SKELETON(float)

@@ -99,7 +99,8 @@ void layout(unsigned width, bool to_aos, const T* aos, std::initializer_list<std
     T* a = const_cast<T*>(aos);  // read only unless to_aos
     if (forced_scalar()) {
         for (std::size_t i = 0; i < n; ++i)
-            for (unsigned j = 0; j < width; ++j) (to_aos ? a[width * i + j] : p[j][i]) = (to_aos ? p[j][i] : a[width * i + j]);
+            for (unsigned j = 0; j < width; ++j)
+                (to_aos ? a[width * i + j] : p[j][i]) = (to_aos ? p[j][i] : a[width * i + j]);
         return;
     }
     detail::layout(width, to_aos, a, p, n);
@@ -117,66 +118,68 @@ Path path() noexcept { return current_path.load(std::memory_order_relaxed); }
 const char* target_name() noexcept { return forced_scalar() ? "scalar" : detail::simd_target_name(); }
 std::size_t scalar_fallbacks() noexcept { return detail::fallback_elements; }
 
-#define ORIENT_BATCH_API(T)                                                                                         \
-    void normalize(ConstQuats<T> q, Quats<T> o) noexcept { Builder<T>(o.size()).in(q).out(o).run(Op::normalize); }  \
-    void conjugate(ConstQuats<T> q, Quats<T> o) noexcept { Builder<T>(o.size()).in(q).out(o).run(Op::conjugate); }  \
-    void multiply(ConstQuats<T> a, ConstQuats<T> b, Quats<T> o) noexcept {                                          \
-        Builder<T>(o.size()).in(a).in(b).out(o).run(Op::multiply);                                                  \
-    }                                                                                                               \
-    void rotate(ConstQuats<T> q, ConstVecs<T> v, Vecs<T> o) noexcept {                                              \
-        Builder<T>(o.size()).in(q).in(v).out(o).run(Op::rotate);                                                    \
-    }                                                                                                               \
-    void to_matrix(ConstQuats<T> q, Mats<T> o, Accuracy a) noexcept {                                               \
-        Builder<T>(o.size()).in(q).out(o).accuracy(a).run(Op::to_matrix);                                           \
-    }                                                                                                               \
-    void to_quat(ConstMats<T> m, Quats<T> o, Accuracy a) noexcept {                                                 \
-        Builder<T>(o.size()).in(m).out(o).accuracy(a).run(a == Accuracy::fast ? Op::from_matrix_fast : Op::from_matrix); \
-    }                                                                                                               \
-    void to_quat(ConstVecs<T> e, EulerOrder order, Quats<T> o, Accuracy a) noexcept {                               \
-        Builder<T>(o.size()).in(e).out(o).order(order).accuracy(a).run(Op::from_euler);                             \
-    }                                                                                                               \
-    void to_euler(ConstQuats<T> q, EulerOrder order, Vecs<T> e, std::span<T> lock, Accuracy a) noexcept {           \
-        Builder<T>(e.size()).in(q).out(e).optional_out(lock).order(order).accuracy(a).run(Op::to_euler);            \
-    }                                                                                                               \
-    void from_rotation_vector(ConstVecs<T> r, Quats<T> o, Accuracy a) noexcept {                                    \
-        Builder<T>(o.size()).in(r).out(o).accuracy(a).run(Op::from_rotvec);                                         \
-    }                                                                                                               \
-    void to_rotation_vector(ConstQuats<T> q, Vecs<T> o, Accuracy a) noexcept {                                      \
-        Builder<T>(o.size()).in(q).out(o).accuracy(a).run(Op::to_rotvec);                                           \
-    }                                                                                                               \
-    void from_axis_angle(ConstVecs<T> axis, std::span<const T> angle, Quats<T> o, Accuracy a) noexcept {            \
-        Builder<T>(o.size()).in(axis).in(angle).out(o).accuracy(a).run(Op::from_axis_angle);                        \
-    }                                                                                                               \
-    void to_axis_angle(ConstQuats<T> q, Vecs<T> axis, std::span<T> angle, Accuracy a) noexcept {                    \
-        Builder<T>(axis.size()).in(q).out(axis).out(angle).accuracy(a).run(Op::to_axis_angle);                      \
-    }                                                                                                               \
-    void nlerp(ConstQuats<T> a, ConstQuats<T> b, std::span<const T> t, Quats<T> o) noexcept {                       \
-        Builder<T>(o.size()).in(a).in(b).in(t).out(o).run(Op::nlerp);                                               \
-    }                                                                                                               \
-    void nlerp(ConstQuats<T> a, ConstQuats<T> b, T t, Quats<T> o) noexcept {                                        \
-        Builder<T>(o.size()).in(a).in(b).shared(&t).out(o).run(Op::nlerp);                                          \
-    }                                                                                                               \
-    void slerp(ConstQuats<T> a, ConstQuats<T> b, std::span<const T> t, Quats<T> o, Accuracy acc) noexcept {         \
-        Builder<T>(o.size()).in(a).in(b).in(t).out(o).accuracy(acc).run(Op::slerp);                                 \
-    }                                                                                                               \
-    void slerp(ConstQuats<T> a, ConstQuats<T> b, T t, Quats<T> o, Accuracy acc) noexcept {                          \
-        Builder<T>(o.size()).in(a).in(b).shared(&t).out(o).accuracy(acc).run(Op::slerp);                            \
-    }                                                                                                               \
-    void angular_distance(ConstQuats<T> a, ConstQuats<T> b, std::span<T> o, Accuracy acc) noexcept {                \
-        Builder<T>(o.size()).in(a).in(b).out(o).accuracy(acc).run(Op::angular_distance);                            \
-    }                                                                                                               \
-    void to_soa(std::span<const Quat<T>> q, Quats<T> o) noexcept {                                                  \
-        layout<T>(4, false, reinterpret_cast<const T*>(q.data()), {o.x, o.y, o.z, o.w}, q.size());                                         \
-    }                                                                                                               \
-    void to_aos(ConstQuats<T> q, std::span<Quat<T>> o) noexcept {                                                   \
-        layout<T>(4, true, reinterpret_cast<T*>(o.data()), {mutable_span(q.x), mutable_span(q.y), mutable_span(q.z), mutable_span(q.w)}, \
-                  o.size());                                                                                        \
-    }                                                                                                               \
-    void to_soa(std::span<const Vec3<T>> v, Vecs<T> o) noexcept {                                                   \
-        layout<T>(3, false, reinterpret_cast<const T*>(v.data()), {o.x, o.y, o.z}, v.size());                                               \
-    }                                                                                                               \
-    void to_aos(ConstVecs<T> v, std::span<Vec3<T>> o) noexcept {                                                    \
-        layout<T>(3, true, reinterpret_cast<T*>(o.data()), {mutable_span(v.x), mutable_span(v.y), mutable_span(v.z)}, o.size());      \
+#define ORIENT_BATCH_API(T)                                                                                           \
+    void normalize(ConstQuats<T> q, Quats<T> o) noexcept { Builder<T>(o.size()).in(q).out(o).run(Op::normalize); }    \
+    void conjugate(ConstQuats<T> q, Quats<T> o) noexcept { Builder<T>(o.size()).in(q).out(o).run(Op::conjugate); }    \
+    void multiply(ConstQuats<T> a, ConstQuats<T> b, Quats<T> o) noexcept {                                            \
+        Builder<T>(o.size()).in(a).in(b).out(o).run(Op::multiply);                                                    \
+    }                                                                                                                 \
+    void rotate(ConstQuats<T> q, ConstVecs<T> v, Vecs<T> o) noexcept {                                                \
+        Builder<T>(o.size()).in(q).in(v).out(o).run(Op::rotate);                                                      \
+    }                                                                                                                 \
+    void to_matrix(ConstQuats<T> q, Mats<T> o, Accuracy a) noexcept {                                                 \
+        Builder<T>(o.size()).in(q).out(o).accuracy(a).run(Op::to_matrix);                                             \
+    }                                                                                                                 \
+    void to_quat(ConstMats<T> m, Quats<T> o, Accuracy a) noexcept {                                                   \
+        Builder<T>(o.size()).in(m).out(o).accuracy(a).run(a == Accuracy::fast ? Op::from_matrix_fast                  \
+                                                                              : Op::from_matrix);                     \
+    }                                                                                                                 \
+    void to_quat(ConstVecs<T> e, EulerOrder order, Quats<T> o, Accuracy a) noexcept {                                 \
+        Builder<T>(o.size()).in(e).out(o).order(order).accuracy(a).run(Op::from_euler);                               \
+    }                                                                                                                 \
+    void to_euler(ConstQuats<T> q, EulerOrder order, Vecs<T> e, std::span<T> lock, Accuracy a) noexcept {             \
+        Builder<T>(e.size()).in(q).out(e).optional_out(lock).order(order).accuracy(a).run(Op::to_euler);              \
+    }                                                                                                                 \
+    void from_rotation_vector(ConstVecs<T> r, Quats<T> o, Accuracy a) noexcept {                                      \
+        Builder<T>(o.size()).in(r).out(o).accuracy(a).run(Op::from_rotvec);                                           \
+    }                                                                                                                 \
+    void to_rotation_vector(ConstQuats<T> q, Vecs<T> o, Accuracy a) noexcept {                                        \
+        Builder<T>(o.size()).in(q).out(o).accuracy(a).run(Op::to_rotvec);                                             \
+    }                                                                                                                 \
+    void from_axis_angle(ConstVecs<T> axis, std::span<const T> angle, Quats<T> o, Accuracy a) noexcept {              \
+        Builder<T>(o.size()).in(axis).in(angle).out(o).accuracy(a).run(Op::from_axis_angle);                          \
+    }                                                                                                                 \
+    void to_axis_angle(ConstQuats<T> q, Vecs<T> axis, std::span<T> angle, Accuracy a) noexcept {                      \
+        Builder<T>(axis.size()).in(q).out(axis).out(angle).accuracy(a).run(Op::to_axis_angle);                        \
+    }                                                                                                                 \
+    void nlerp(ConstQuats<T> a, ConstQuats<T> b, std::span<const T> t, Quats<T> o) noexcept {                         \
+        Builder<T>(o.size()).in(a).in(b).in(t).out(o).run(Op::nlerp);                                                 \
+    }                                                                                                                 \
+    void nlerp(ConstQuats<T> a, ConstQuats<T> b, T t, Quats<T> o) noexcept {                                          \
+        Builder<T>(o.size()).in(a).in(b).shared(&t).out(o).run(Op::nlerp);                                            \
+    }                                                                                                                 \
+    void slerp(ConstQuats<T> a, ConstQuats<T> b, std::span<const T> t, Quats<T> o, Accuracy acc) noexcept {           \
+        Builder<T>(o.size()).in(a).in(b).in(t).out(o).accuracy(acc).run(Op::slerp);                                   \
+    }                                                                                                                 \
+    void slerp(ConstQuats<T> a, ConstQuats<T> b, T t, Quats<T> o, Accuracy acc) noexcept {                            \
+        Builder<T>(o.size()).in(a).in(b).shared(&t).out(o).accuracy(acc).run(Op::slerp);                              \
+    }                                                                                                                 \
+    void angular_distance(ConstQuats<T> a, ConstQuats<T> b, std::span<T> o, Accuracy acc) noexcept {                  \
+        Builder<T>(o.size()).in(a).in(b).out(o).accuracy(acc).run(Op::angular_distance);                              \
+    }                                                                                                                 \
+    void to_soa(std::span<const Quat<T>> q, Quats<T> o) noexcept {                                                    \
+        layout<T>(4, false, reinterpret_cast<const T*>(q.data()), {o.x, o.y, o.z, o.w}, q.size());                    \
+    }                                                                                                                 \
+    void to_aos(ConstQuats<T> q, std::span<Quat<T>> o) noexcept {                                                     \
+        layout<T>(4, true, reinterpret_cast<T*>(o.data()),                                                            \
+                  {mutable_span(q.x), mutable_span(q.y), mutable_span(q.z), mutable_span(q.w)}, o.size());            \
+    }                                                                                                                 \
+    void to_soa(std::span<const Vec3<T>> v, Vecs<T> o) noexcept {                                                     \
+        layout<T>(3, false, reinterpret_cast<const T*>(v.data()), {o.x, o.y, o.z}, v.size());                         \
+    }                                                                                                                 \
+    void to_aos(ConstVecs<T> v, std::span<Vec3<T>> o) noexcept {                                                      \
+        layout<T>(3, true, reinterpret_cast<T*>(o.data()), {mutable_span(v.x), mutable_span(v.y), mutable_span(v.z)}, \
+                  o.size());                                                                                          \
     }
 ORIENT_BATCH_API(float)
 ORIENT_BATCH_API(double)

@@ -14,31 +14,31 @@
 namespace orient::batch::detail {
 
 enum class Op : unsigned char {
-    normalize,          // q(4) → q(4)
-    conjugate,          // q(4) → q(4)
-    multiply,           // a(4) b(4) → q(4)
-    rotate,             // q(4) v(3) → v(3)
-    to_matrix,          // q(4) → m(9)
-    from_matrix,        // m(9) → q(4)
-    from_matrix_fast,   // m(9) → q(4)
-    from_euler,         // angles(3) → q(4)
-    to_euler,           // q(4) → angles(3), lock(1)
-    from_rotvec,        // r(3) → q(4)
-    to_rotvec,          // q(4) → r(3)
-    from_axis_angle,    // axis(3) angle(1) → q(4)
-    to_axis_angle,      // q(4) → axis(3) angle(1)
-    nlerp,              // a(4) b(4) t(1) → q(4)
-    slerp,              // a(4) b(4) t(1) → q(4)
-    angular_distance,   // a(4) b(4) → angle(1)
+    normalize,  // q(4) → q(4)
+    conjugate,  // q(4) → q(4)
+    multiply,  // a(4) b(4) → q(4)
+    rotate,  // q(4) v(3) → v(3)
+    to_matrix,  // q(4) → m(9)
+    from_matrix,  // m(9) → q(4)
+    from_matrix_fast,  // m(9) → q(4)
+    from_euler,  // angles(3) → q(4)
+    to_euler,  // q(4) → angles(3), lock(1)
+    from_rotvec,  // r(3) → q(4)
+    to_rotvec,  // q(4) → r(3)
+    from_axis_angle,  // axis(3) angle(1) → q(4)
+    to_axis_angle,  // q(4) → axis(3) angle(1)
+    nlerp,  // a(4) b(4) t(1) → q(4)
+    slerp,  // a(4) b(4) t(1) → q(4)
+    angular_distance,  // a(4) b(4) → angle(1)
 };
 
 template <class T>
 struct Call {
-    const T* in[13]{};       // component arrays, each of n elements (or one, see `broadcast`)
-    T* out[9]{};             // component arrays of n elements
+    const T* in[13]{};  // component arrays, each of n elements (or one, see `broadcast`)
+    T* out[9]{};  // component arrays of n elements
     std::size_t n = 0;
     std::uint32_t broadcast = 0;  // bit k set: in[k] is one value shared by every element
-    EulerOrder order{};      // from_euler, to_euler
+    EulerOrder order{};  // from_euler, to_euler
     bool in_double = false;  // float only: compute in double lanes (the accurate variants)
 
     [[nodiscard]] T input(unsigned k, std::size_t i) const noexcept { return in[k][(broadcast >> k & 1u) ? 0 : i]; }
@@ -54,18 +54,21 @@ struct Arity {
 };
 constexpr Arity arity(Op op) noexcept {
     switch (op) {
-        case Op::normalize: case Op::conjugate: return {4, 4};
+        case Op::normalize:
+        case Op::conjugate: return {4, 4};
         case Op::multiply: return {8, 4};
         case Op::rotate: return {7, 3};
         case Op::to_matrix: return {4, 9};
-        case Op::from_matrix: case Op::from_matrix_fast: return {9, 4};
+        case Op::from_matrix:
+        case Op::from_matrix_fast: return {9, 4};
         case Op::from_euler: return {3, 4};
         case Op::to_euler: return {4, 4};
         case Op::from_rotvec: return {3, 4};
         case Op::to_rotvec: return {4, 3};
         case Op::from_axis_angle: return {4, 4};
         case Op::to_axis_angle: return {4, 4};
-        case Op::nlerp: case Op::slerp: return {9, 4};
+        case Op::nlerp:
+        case Op::slerp: return {9, 4};
         case Op::angular_distance: return {8, 1};
     }
     return {0, 0};
@@ -78,11 +81,15 @@ void run_scalar(Op op, const Call<T>& c, std::size_t begin, std::size_t end) noe
     const auto quat = [&c](unsigned k, std::size_t i) {
         return Quat<T>::from_xyzw(c.input(k, i), c.input(k + 1, i), c.input(k + 2, i), c.input(k + 3, i));
     };
-    const auto vec = [&c](unsigned k, std::size_t i) { return Vec3<T>{c.input(k, i), c.input(k + 1, i), c.input(k + 2, i)}; };
+    const auto vec = [&c](unsigned k, std::size_t i) {
+        return Vec3<T>{c.input(k, i), c.input(k + 1, i), c.input(k + 2, i)};
+    };
     const auto put_quat = [&c](const Quat<T>& q, std::size_t i) {
         c.out[0][i] = q.x, c.out[1][i] = q.y, c.out[2][i] = q.z, c.out[3][i] = q.w;
     };
-    const auto put_vec = [&c](const Vec3<T>& v, std::size_t i) { c.out[0][i] = v.x, c.out[1][i] = v.y, c.out[2][i] = v.z; };
+    const auto put_vec = [&c](const Vec3<T>& v, std::size_t i) {
+        c.out[0][i] = v.x, c.out[1][i] = v.y, c.out[2][i] = v.z;
+    };
     for (std::size_t i = begin; i < end; ++i) {
         switch (op) {
             case Op::normalize: put_quat(orient::normalize(quat(0, i)), i); break;

@@ -99,8 +99,10 @@ Crowd::Crowd(const Skeleton<float>& skeleton, std::size_t characters, unsigned t
         for (std::size_t j = 0; j < parents_.size(); ++j) {
             const Transform<float>& r = skeleton.rest(j);
             const Transform<float>& m = rest_model[j];
-            const float lv[7] = {r.rotation.x, r.rotation.y, r.rotation.z, r.rotation.w, r.translation.x, r.translation.y, r.translation.z};
-            const float mv[7] = {m.rotation.x, m.rotation.y, m.rotation.z, m.rotation.w, m.translation.x, m.translation.y, m.translation.z};
+            const float lv[7] = {r.rotation.x,    r.rotation.y,    r.rotation.z,   r.rotation.w,
+                                 r.translation.x, r.translation.y, r.translation.z};
+            const float mv[7] = {m.rotation.x,    m.rotation.y,    m.rotation.z,   m.rotation.w,
+                                 m.translation.x, m.translation.y, m.translation.z};
             for (unsigned k = 0; k < kCrowdComponents; ++k)
                 for (std::size_t l = 0; l < kCrowdBlock; ++l) {
                     local_[crowd_index(parents_.size(), b, j, k) + l] = lv[k];
@@ -140,7 +142,8 @@ void Crowd::run(int mode, const CrowdClip* clip, std::span<const float> times) n
         job.times = times.data();
         if (characters_ % kCrowdBlock != 0 && blocks_ > 0) {
             const std::size_t first = (blocks_ - 1) * kCrowdBlock;
-            for (std::size_t l = 0; l < kCrowdBlock; ++l) padded_times_[l] = first + l < characters_ ? times[first + l] : 0.0f;
+            for (std::size_t l = 0; l < kCrowdBlock; ++l)
+                padded_times_[l] = first + l < characters_ ? times[first + l] : 0.0f;
             job.last_times = padded_times_.data();
         }
     }
@@ -152,7 +155,8 @@ void Crowd::run(int mode, const CrowdClip* clip, std::span<const float> times) n
     pool_->generation.notify_all();
     const auto [begin, end] = pool_->share(0);
     detail::crowd_run(job, begin, end);
-    for (unsigned left = pool_->pending.load(std::memory_order_acquire); left != 0; left = pool_->pending.load(std::memory_order_acquire))
+    for (unsigned left = pool_->pending.load(std::memory_order_acquire); left != 0;
+         left = pool_->pending.load(std::memory_order_acquire))
         Pool::await_change(pool_->pending, left);
 }
 
@@ -168,7 +172,11 @@ Transform<float> Crowd::read(const float* base, std::size_t character, std::size
     for (unsigned k = 0; k < kCrowdComponents; ++k) v[k] = base[crowd_index(parents_.size(), b, joint, k) + l];
     return {Quat<float>::from_xyzw(v[0], v[1], v[2], v[3]), {v[4], v[5], v[6]}};
 }
-Transform<float> Crowd::local(std::size_t character, std::size_t joint) const noexcept { return read(local_, character, joint); }
-Transform<float> Crowd::model(std::size_t character, std::size_t joint) const noexcept { return read(model_, character, joint); }
+Transform<float> Crowd::local(std::size_t character, std::size_t joint) const noexcept {
+    return read(local_, character, joint);
+}
+Transform<float> Crowd::model(std::size_t character, std::size_t joint) const noexcept {
+    return read(model_, character, joint);
+}
 
 }  // namespace orient::anim

@@ -15,7 +15,7 @@ struct CrowdJob {
     float fps = 1;
     const int* parents = nullptr;
     std::size_t joints = 0;
-    const float* times = nullptr;       // one per character, the last block padded
+    const float* times = nullptr;  // one per character, the last block padded
     const float* last_times = nullptr;  // the last block's kBlock times, or null when it is full
     std::size_t blocks = 0;
     float* local = nullptr;

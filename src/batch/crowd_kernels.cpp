@@ -31,12 +31,14 @@ void CrowdRun(const detail::CrowdJob& job, std::size_t block_begin, std::size_t 
     const std::size_t J = job.joints;
 
     for (std::size_t b = block_begin; b < block_end; ++b) {
-        const float* times = (b + 1 == job.blocks && job.last_times) ? job.last_times : job.times + b * detail::kCrowdBlock;
+        const float* times =
+            (b + 1 == job.blocks && job.last_times) ? job.last_times : job.times + b * detail::kCrowdBlock;
         for (std::size_t s = 0; s < detail::kCrowdBlock; s += N) {
             hn::Vec<decltype(di)> i0, i1;
             VF alpha = zero;
             if (sample) {
-                const auto u = hn::Min(hn::Max(hn::Mul(hn::LoadU(d, times + s), hn::Set(d, job.fps)), zero), last_frame);
+                const auto u =
+                    hn::Min(hn::Max(hn::Mul(hn::LoadU(d, times + s), hn::Set(d, job.fps)), zero), last_frame);
                 const auto f = hn::Min(hn::Floor(u), last_start);
                 alpha = hn::Min(hn::Sub(u, f), one);
                 i0 = hn::ConvertTo(di, f);
@@ -53,11 +55,15 @@ void CrowdRun(const detail::CrowdJob& job, std::size_t block_begin, std::size_t 
                         e[k] = hn::GatherIndex(d, key + k * job.frames, i1);
                     }
                     // nlerp, b into a's hemisphere, then the translations' lerp.
-                    const auto dot = hn::MulAdd(a[3], e[3], hn::MulAdd(a[2], e[2], hn::MulAdd(a[1], e[1], hn::Mul(a[0], e[0]))));
+                    const auto dot =
+                        hn::MulAdd(a[3], e[3], hn::MulAdd(a[2], e[2], hn::MulAdd(a[1], e[1], hn::Mul(a[0], e[0]))));
                     const auto w1 = hn::Sub(one, alpha);
                     const auto w2 = hn::IfThenElse(hn::Lt(dot, zero), hn::Neg(alpha), alpha);
                     for (unsigned k = 0; k < 4; ++k) c[k] = hn::MulAdd(w2, e[k], hn::Mul(w1, a[k]));
-                    const auto inv = hn::Div(one, hn::Sqrt(hn::MulAdd(c[3], c[3], hn::MulAdd(c[2], c[2], hn::MulAdd(c[1], c[1], hn::Mul(c[0], c[0]))))));
+                    const auto inv =
+                        hn::Div(one,
+                                hn::Sqrt(hn::MulAdd(
+                                    c[3], c[3], hn::MulAdd(c[2], c[2], hn::MulAdd(c[1], c[1], hn::Mul(c[0], c[0]))))));
                     for (unsigned k = 0; k < 4; ++k) c[k] = hn::Mul(c[k], inv);
                     for (unsigned k = 4; k < 7; ++k) c[k] = hn::MulAdd(alpha, hn::Sub(e[k], a[k]), a[k]);
                     for (unsigned k = 0; k < 7; ++k) hn::Store(c[k], d, local + k * detail::kCrowdBlock);

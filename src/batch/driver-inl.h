@@ -255,7 +255,9 @@ HWY_INLINE V<D> SincSeries(D d, V<D> x) {
 inline constexpr std::size_t kStreamBytes = std::size_t(8) << 20;
 
 template <class Op, class D>
-concept HasValid = requires(const Op& op, D d, const V<D>* in) { op.Valid(d, in); };
+concept HasValid = requires(const Op& op, D d, const V<D>* in) {
+    op.Valid(d, in);
+};
 
 /// Drive's loop over whole passes of kUnroll vectors from element i; returns where it stopped.
 /// Compile-time choices, so that the loop has no per-component branch and its vectors stay in

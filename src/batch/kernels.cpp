@@ -237,7 +237,8 @@ struct ToEuler : OpBase {
         auto t2 = hn::Mul(two, Atan2Positive(d, ncd, nab));
         auto t1 = Atan2(d, hn::MulSub(b, c, hn::Mul(a, e)), hn::MulAdd(a, c, hn::Mul(b, e)));
         auto t3 = Atan2(d, hn::MulAdd(b, c, hn::Mul(a, e)), hn::MulSub(a, c, hn::Mul(b, e)));
-        if (!proper) t2 = Atan2(d, hn::Mul(two, hn::MulSub(w, vj, hn::Mul(sign, hn::Mul(vi, q[k])))), hn::Mul(nab, ncd));
+        if (!proper)
+            t2 = Atan2(d, hn::Mul(two, hn::MulSub(w, vj, hn::Mul(sign, hn::Mul(vi, q[k])))), hn::Mul(nab, ncd));
         const auto tol = hn::Set(d, T(lock_tol));
         const auto at_zero = hn::Le(ncd, hn::Mul(tol, nab)), at_pi = hn::Le(nab, hn::Mul(tol, ncd));
         const auto locked = hn::Or(at_zero, at_pi);
@@ -313,7 +314,8 @@ struct ToRotvec : OpBase {
         using T = hn::TFromD<D>;
         const auto zero = hn::Zero(d), two = hn::Set(d, T(2));
         const auto s = Norm3<D>(q[0], q[1], q[2]), aw = hn::Abs(q[3]);
-        const auto k0 = hn::IfThenElse(hn::Eq(s, zero), hn::Div(two, aw), hn::Div(hn::Mul(two, Atan2Positive(d, s, aw)), s));
+        const auto k0 =
+            hn::IfThenElse(hn::Eq(s, zero), hn::Div(two, aw), hn::Div(hn::Mul(two, Atan2Positive(d, s, aw)), s));
         const auto k = hn::IfThenElse(hn::Lt(q[3], zero), hn::Neg(k0), k0);
         r[0] = hn::Mul(k, q[0]), r[1] = hn::Mul(k, q[1]), r[2] = hn::Mul(k, q[2]);
     }
@@ -385,7 +387,8 @@ struct Slerp : OpBase {
         SquaredChords(a, b, h2, g2);
         const auto rs = InvSqrt(d, hn::Max(hn::Mul(h2, g2), hn::Set(d, std::numeric_limits<T>::min())));
         const auto a0 = hn::impl::AtanImpl<T>().AtanPoly(d, hn::Mul(hn::Min(h2, g2), rs));
-        const auto half_omega = hn::IfThenElse(hn::Gt(h2, g2), hn::Sub(hn::Set(d, std::numbers::pi_v<T> / T(2)), a0), a0);
+        const auto half_omega =
+            hn::IfThenElse(hn::Gt(h2, g2), hn::Sub(hn::Set(d, std::numbers::pi_v<T> / T(2)), a0), a0);
         const auto omega = hn::Add(half_omega, half_omega);
         const auto inv = hn::Mul(hn::Set(d, T(2)), rs);
         const auto ua = hn::Mul(u, omega), tb = hn::Mul(t, omega);
@@ -429,7 +432,9 @@ struct SlerpShared : OpBase {
     // and the rounding of their coefficients (computed in double) shows: 14 ε from the exact
     // result at t = −1 and 2, where the per-element formula gives 4.5 ε (measured).
     template <class T>
-    static bool applies(double t) { return sizeof(T) == 4 ? t >= -1.0 && t <= 2.0 : t >= 0.0 && t <= 1.0; }
+    static bool applies(double t) {
+        return sizeof(T) == 4 ? t >= -1.0 && t <= 2.0 : t >= 0.0 && t <= 1.0;
+    }
     // Node arrays padded to whole vectors of doubles (up to 8 lanes).
     static constexpr std::size_t kPadded = (kNodes + 7) / 8 * 8;
     // Computed once: the nodes' angles, 1/sin and cos of them, the cosine transform from values
@@ -443,7 +448,7 @@ struct SlerpShared : OpBase {
         alignas(64) double inv_sin[kPadded]{};
         alignas(64) double cos_omega[kPadded]{};
         alignas(64) double basis[kNodes][kPadded]{};  // [node][j]
-        alignas(64) double cheb[kNodes][kPadded]{};   // [j][power]
+        alignas(64) double cheb[kNodes][kPadded]{};  // [j][power]
         Tables() {
             constexpr double pi = std::numbers::pi;
             cheb[0][0] = 1;
@@ -457,7 +462,7 @@ struct SlerpShared : OpBase {
                 inv_sin[k] = 1 / std::sin(omega[k]), cos_omega[k] = std::cos(omega[k]);
                 for (std::size_t j = 0; j < kNodes; ++j)
                     basis[k][j] = std::cos(pi * double(j) * (double(k) + 0.5) / double(kNodes)) * (j == 0 ? 1.0 : 2.0) /
-                                  double(kNodes);
+                        double(kNodes);
             }
         }
     };
@@ -588,7 +593,8 @@ void Layout(unsigned width, bool to_aos, T* aos, T* const* soa, std::size_t n) {
             } else {
                 V<decltype(d)> a, b, c, e;
                 hn::LoadInterleaved4(d, p, a, b, c, e);
-                hn::StoreU(a, d, soa[0] + i), hn::StoreU(b, d, soa[1] + i), hn::StoreU(c, d, soa[2] + i), hn::StoreU(e, d, soa[3] + i);
+                hn::StoreU(a, d, soa[0] + i), hn::StoreU(b, d, soa[1] + i), hn::StoreU(c, d, soa[2] + i),
+                    hn::StoreU(e, d, soa[3] + i);
             }
         } else if (to_aos) {
             hn::StoreInterleaved3(hn::LoadU(d, soa[0] + i), hn::LoadU(d, soa[1] + i), hn::LoadU(d, soa[2] + i), d, p);
@@ -609,8 +615,12 @@ void Layout(unsigned width, bool to_aos, T* aos, T* const* soa, std::size_t n) {
 
 }  // namespace
 
-void LayoutF32(unsigned width, bool to_aos, float* aos, float* const* soa, std::size_t n) { Layout(width, to_aos, aos, soa, n); }
-void LayoutF64(unsigned width, bool to_aos, double* aos, double* const* soa, std::size_t n) { Layout(width, to_aos, aos, soa, n); }
+void LayoutF32(unsigned width, bool to_aos, float* aos, float* const* soa, std::size_t n) {
+    Layout(width, to_aos, aos, soa, n);
+}
+void LayoutF64(unsigned width, bool to_aos, double* aos, double* const* soa, std::size_t n) {
+    Layout(width, to_aos, aos, soa, n);
+}
 void RunF32(Op op, const detail::Call<float>& c) { RunAny(op, c); }
 void RunF64(Op op, const detail::Call<double>& c) { RunAny(op, c); }
 // The target this copy was compiled for (for target_name()).

@@ -18,7 +18,6 @@ Quat<double> axis_rotation(BvhChannel c, double degrees) {
     }
 }
 
-
 bool is_rotation(BvhChannel c) { return c >= BvhChannel::x_rotation; }
 
 }  // namespace
@@ -32,7 +31,8 @@ Result<Animation<T>> to_animation(const Bvh& bvh, Interpolation mode) {
     if (!skeleton) return skeleton.error();
     const std::size_t frames = bvh.frames, c = bvh.channel_count();
     if (frames > 1 && !(bvh.frame_time > 0))
-        return Error{ErrorCode::invalid_argument, "the frame time is 0 with " + std::to_string(frames) + " frames", 0, 0};
+        return Error{ErrorCode::invalid_argument, "the frame time is 0 with " + std::to_string(frames) + " frames", 0,
+                     0};
     if (bvh.motion.size() != frames * c)
         return Error{ErrorCode::invalid_argument, "the motion data does not have frames × channels values", 0, 0};
     if (frames < 2 && mode != Interpolation::step) mode = Interpolation::linear;  // one key: nothing to smooth
@@ -101,8 +101,9 @@ Result<Bvh> to_bvh(const Bvh& like, const anim::Clip<T>& clip, const BvhFromClip
         const auto o = order_of(j);
         if (o && (!o->is_valid() || o->is_proper() || o->frame != Frame::intrinsic))
             return Error{ErrorCode::invalid_argument,
-                         "joint '" + like.joints[j].name + "': BVH channels take an intrinsic Tait–Bryan order (such as ZXY), not " +
-                             to_string(*o) + (o->is_proper() ? " (BVH names each axis's channel once)" : ""),
+                         "joint '" + like.joints[j].name +
+                             "': BVH channels take an intrinsic Tait–Bryan order (such as ZXY), not " + to_string(*o) +
+                             (o->is_proper() ? " (BVH names each axis's channel once)" : ""),
                          0, 0};
     }
     auto baked = anim::bake(clip, options.bake);
@@ -148,7 +149,8 @@ Result<Bvh> to_bvh(const Bvh& like, const anim::Clip<T>& clip, const BvhFromClip
         if (k == n.first_channel + n.channels.size()) continue;
         for (std::size_t f = 0; f < out.frames; ++f) {
             const Quat<T>& r = frames.rotation(f, j);
-            angles[f] = to_euler(Quat<double>::from_xyzw(double(r.x), double(r.y), double(r.z), double(r.w)), orders[j]).euler;
+            angles[f] =
+                to_euler(Quat<double>::from_xyzw(double(r.x), double(r.y), double(r.z), double(r.w)), orders[j]).euler;
         }
         if (options.filter_euler) {
             euler_filter<double>(angles, filtered);

@@ -128,7 +128,8 @@ private:
         }
     }
     void skip_space(bool newlines) {
-        while (pos_ < text_.size() && is_space(text_[pos_]) && (newlines || (text_[pos_] != '\n' && text_[pos_] != '\r')))
+        while (pos_ < text_.size() && is_space(text_[pos_]) &&
+               (newlines || (text_[pos_] != '\n' && text_[pos_] != '\r')))
             advance();
     }
     std::string_view text_;
@@ -195,15 +196,18 @@ private:
         const std::size_t index = bvh_.joints.size();
         bvh_.joints.push_back(j);
         const Token open = lex_.next();
-        if (open.text != "{") return error(open, "expected '{' after joint " + shown(name.text) + ", found " + found(open));
+        if (open.text != "{")
+            return error(open, "expected '{' after joint " + shown(name.text) + ", found " + found(open));
         bool have_offset = false, have_channels = false;
         for (;;) {
             const Token t = lex_.next();
             if (t.text == "}") return std::nullopt;
             if (t.text.empty() || iequals(t.text, "MOTION") || iequals(t.text, "ROOT"))
                 // Reported where the brace opened: that is where the reader must look.
-                return error(open, "the '{' of joint " + shown(name.text) + " is not closed: " + found(t) + " at line " +
-                                       std::to_string(t.line) + " comes first (a '}' is missing in this joint or in one inside it)");
+                return error(open,
+                             "the '{' of joint " + shown(name.text) + " is not closed: " + found(t) + " at line " +
+                                 std::to_string(t.line) +
+                                 " comes first (a '}' is missing in this joint or in one inside it)");
             if (iequals(t.text, "OFFSET")) {
                 if (have_offset) return error(t, "second OFFSET in joint " + shown(name.text));
                 have_offset = true;
@@ -230,8 +234,9 @@ private:
                 if (c.text != "}") return error(c, "expected '}' to close the End Site, found " + found(c));
                 bvh_.joints[index].end_sites.push_back(o);
             } else {
-                return error(t, "expected OFFSET, CHANNELS, JOINT, End Site or '}' in joint " + shown(name.text) +
-                                    ", found " + found(t));
+                return error(t,
+                             "expected OFFSET, CHANNELS, JOINT, End Site or '}' in joint " + shown(name.text) +
+                                 ", found " + found(t));
             }
         }
     }
@@ -250,8 +255,9 @@ private:
             for (std::size_t m = 0; m < 6; ++m)
                 if (iequals(c.text, names[m])) which = m;
             if (which == 6)
-                return error(c, "expected a channel name (Xposition … Zrotation), found " + found(c) + " (" +
-                                    std::to_string(n) + " channels declared)");
+                return error(c,
+                             "expected a channel name (Xposition … Zrotation), found " + found(c) + " (" +
+                                 std::to_string(n) + " channels declared)");
             const auto ch = static_cast<BvhChannel>(which);
             if (std::find(j.channels.begin(), j.channels.end(), ch) != j.channels.end())
                 return error(c, "channel " + shown(c.text) + " appears twice in joint " + shown(j.name));
@@ -299,14 +305,16 @@ private:
         while (lex_.next_line(line, lineno)) {
             if (frames == declared) {
                 if (!options_.lenient_frame_count)
-                    return error(line.front(), "more motion lines than 'Frames: " + std::to_string(declared) +
-                                                   "' declares (this would be frame " + std::to_string(frames + 1) +
-                                                   "; --lenient, or BvhReadOptions::lenient_frame_count, accepts them)");
+                    return error(line.front(),
+                                 "more motion lines than 'Frames: " + std::to_string(declared) +
+                                     "' declares (this would be frame " + std::to_string(frames + 1) +
+                                     "; --lenient, or BvhReadOptions::lenient_frame_count, accepts them)");
             }
             if (line.size() != c) {
                 const Token& at = line.size() > c ? line[c] : line.back();
-                return error(at, "frame " + std::to_string(frames + 1) + " has " + std::to_string(line.size()) +
-                                     " values, but the hierarchy declares " + std::to_string(c) + " channels");
+                return error(at,
+                             "frame " + std::to_string(frames + 1) + " has " + std::to_string(line.size()) +
+                                 " values, but the hierarchy declares " + std::to_string(c) + " channels");
             }
             for (const Token& v : line) {
                 double x = 0;
@@ -317,10 +325,12 @@ private:
         }
         if (frames != declared) {
             const std::string what = "'Frames: " + std::to_string(declared) + "' but the file has " +
-                                     std::to_string(frames) + " motion lines";
+                std::to_string(frames) + " motion lines";
             if (!options_.lenient_frame_count)
-                return error(count, what + " (truncated or extra lines; --lenient, or BvhReadOptions::lenient_frame_count, "
-                                           "accepts them)");
+                return error(count,
+                             what +
+                                 " (truncated or extra lines; --lenient, or BvhReadOptions::lenient_frame_count, "
+                                 "accepts them)");
             warnings_.push_back(std::string(source_) + ":" + std::to_string(count.line) + ": warning: " + what +
                                 "; using " + std::to_string(frames));
         }
@@ -349,10 +359,13 @@ Result<BvhReadResult> read_bvh_file(const std::string& path, const BvhReadOption
     if (std::filesystem::is_directory(path, ec))
         return Error{ErrorCode::io_error, "cannot read the file: it is a directory", 0, 0};
     std::ifstream in(path, std::ios::binary);
-    if (!in) return Error{ErrorCode::io_error, "cannot open the file for reading (" + std::string(std::strerror(errno)) + ")", 0, 0};
+    if (!in)
+        return Error{ErrorCode::io_error,
+                     "cannot open the file for reading (" + std::string(std::strerror(errno)) + ")", 0, 0};
     std::ostringstream ss;
     ss << in.rdbuf();
-    if (in.bad()) return Error{ErrorCode::io_error, "reading the file failed (" + std::string(std::strerror(errno)) + ")", 0, 0};
+    if (in.bad())
+        return Error{ErrorCode::io_error, "reading the file failed (" + std::string(std::strerror(errno)) + ")", 0, 0};
     const std::string text = ss.str();
     return read_bvh(text, path, options);
 }

@@ -22,8 +22,9 @@ std::string stem_of(const std::string& path) {
 }
 bool ends_with(const std::string& s, const char* suffix) {
     const std::size_t n = std::strlen(suffix);
-    return s.size() >= n && std::equal(s.end() - static_cast<std::ptrdiff_t>(n), s.end(), suffix,
-                                       [](char a, char b) { return std::tolower(static_cast<unsigned char>(a)) == b; });
+    return s.size() >= n && std::equal(s.end() - static_cast<std::ptrdiff_t>(n), s.end(), suffix, [](char a, char b) {
+               return std::tolower(static_cast<unsigned char>(a)) == b;
+           });
 }
 
 // The glTF JSON document and its binary buffer as they are built: each float array becomes a
@@ -37,8 +38,8 @@ struct GltfBuilder {
         auto& views = doc["bufferViews"];
         views.push_back({{"buffer", 0}, {"byteOffset", bin.size()}, {"byteLength", data.size() * sizeof(float)}});
         bin.append(reinterpret_cast<const char*>(data.data()), data.size() * sizeof(float));
-        nlohmann::ordered_json a = {{"bufferView", views.size() - 1}, {"componentType", 5126 /* FLOAT */},
-                                    {"count", count}, {"type", type}};
+        nlohmann::ordered_json a = {
+            {"bufferView", views.size() - 1}, {"componentType", 5126 /* FLOAT */}, {"count", count}, {"type", type}};
         if (min_max) {
             const auto [lo, hi] = std::minmax_element(data.begin(), data.end());
             a["min"] = {double(*lo)};
@@ -107,8 +108,10 @@ Result<std::vector<GltfFile>> to_gltf(const anim::Skeleton<T>& skeleton, const a
     auto roots = nlohmann::ordered_json::array();
     for (std::size_t j = 0; j < skeleton.size(); ++j) {
         const int p = skeleton.parent(j);
-        if (p < 0) roots.push_back(j);
-        else nodes[std::size_t(p)]["children"].push_back(j);
+        if (p < 0)
+            roots.push_back(j);
+        else
+            nodes[std::size_t(p)]["children"].push_back(j);
     }
     g.doc["scenes"] = {{{"name", "skeleton"}, {"nodes", roots}}};
 
@@ -119,7 +122,8 @@ Result<std::vector<GltfFile>> to_gltf(const anim::Skeleton<T>& skeleton, const a
     std::vector<float> data;
     const auto channel = [&](std::size_t j, const char* type, const char* target) {
         if (input < 0) input = g.accessor(times, "SCALAR", b.frames, true);
-        samplers.push_back({{"input", input}, {"interpolation", "LINEAR"}, {"output", g.accessor(data, type, b.frames, false)}});
+        samplers.push_back(
+            {{"input", input}, {"interpolation", "LINEAR"}, {"output", g.accessor(data, type, b.frames, false)}});
         channels.push_back({{"sampler", samplers.size() - 1}, {"target", {{"node", j}, {"path", target}}}});
     };
     for (std::size_t j = 0; j < skeleton.size(); ++j) {
@@ -129,8 +133,10 @@ Result<std::vector<GltfFile>> to_gltf(const anim::Skeleton<T>& skeleton, const a
             for (std::size_t f = 0; f < b.frames; ++f) {
                 Quat<T> q = b.rotation(f, j);
                 // The hemisphere of the previous key: LINEAR slerps between them as stored.
-                if (f > 0 && double(prev.x) * double(q.x) + double(prev.y) * double(q.y) + double(prev.z) * double(q.z) +
-                                     double(prev.w) * double(q.w) < 0)
+                if (f > 0 &&
+                    double(prev.x) * double(q.x) + double(prev.y) * double(q.y) + double(prev.z) * double(q.z) +
+                            double(prev.w) * double(q.w) <
+                        0)
                     q = -q;
                 prev = q;
                 for (T c : {q.x, q.y, q.z, q.w}) data.push_back(float(c));
@@ -146,8 +152,7 @@ Result<std::vector<GltfFile>> to_gltf(const anim::Skeleton<T>& skeleton, const a
             channel(j, "VEC3", "translation");
         }
     }
-    if (!channels.empty())
-        g.doc["animations"] = {{{"name", "clip"}, {"samplers", samplers}, {"channels", channels}}};
+    if (!channels.empty()) g.doc["animations"] = {{{"name", "clip"}, {"samplers", samplers}, {"channels", channels}}};
     if (!g.bin.empty()) {
         nlohmann::ordered_json buffer = {{"byteLength", g.bin.size()}};
         if (!binary) buffer["uri"] = stem_of(path) + ".bin";
@@ -164,8 +169,10 @@ Result<std::vector<GltfFile>> to_gltf(const anim::Skeleton<T>& skeleton, const a
 namespace {
 
 // The accessor's elements as doubles (`components` per element), floats or normalised integers.
-std::optional<std::string> read_accessor(const tinygltf::Model& m, int index, int components, std::vector<double>& out) {
-    if (index < 0 || std::size_t(index) >= m.accessors.size()) return "accessor " + std::to_string(index) + " does not exist";
+std::optional<std::string> read_accessor(const tinygltf::Model& m, int index, int components,
+                                         std::vector<double>& out) {
+    if (index < 0 || std::size_t(index) >= m.accessors.size())
+        return "accessor " + std::to_string(index) + " does not exist";
     const tinygltf::Accessor& a = m.accessors[std::size_t(index)];
     if (a.sparse.isSparse) return "accessor " + std::to_string(index) + " is sparse, which is not supported";
     if (tinygltf::GetNumComponentsInType(static_cast<uint32_t>(a.type)) != components)
@@ -180,8 +187,9 @@ std::optional<std::string> read_accessor(const tinygltf::Model& m, int index, in
     const std::size_t elem = std::size_t(csize) * std::size_t(components);
     const std::size_t stride = v.byteStride ? v.byteStride : elem;
     const std::size_t start = v.byteOffset + a.byteOffset;
-    if (a.count > 0 && (start + stride * (a.count - 1) + elem > data.size() || start + stride * (a.count - 1) + elem >
-                                                                                     v.byteOffset + v.byteLength))
+    if (a.count > 0 &&
+        (start + stride * (a.count - 1) + elem > data.size() ||
+         start + stride * (a.count - 1) + elem > v.byteOffset + v.byteLength))
         return "accessor " + std::to_string(index) + " reaches past the end of its buffer";
     out.resize(a.count * std::size_t(components));
     for (std::size_t i = 0; i < a.count; ++i)
@@ -195,7 +203,9 @@ std::optional<std::string> read_accessor(const tinygltf::Model& m, int index, in
                     x = f;
                     break;
                 }
-                case TINYGLTF_COMPONENT_TYPE_BYTE: x = std::max(double(static_cast<signed char>(*p)) / 127.0, -1.0); break;
+                case TINYGLTF_COMPONENT_TYPE_BYTE:
+                    x = std::max(double(static_cast<signed char>(*p)) / 127.0, -1.0);
+                    break;
                 case TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE: x = double(*p) / 255.0; break;
                 case TINYGLTF_COMPONENT_TYPE_SHORT: {
                     int16_t s;
@@ -225,14 +235,15 @@ Result<GltfAnimation<T>> read_gltf(const std::string& path, std::size_t animatio
     tinygltf::TinyGLTF loader;
     std::string err, warn;
     const bool ok = ends_with(path, ".glb") ? loader.LoadBinaryFromFile(&m, &err, &warn, path)
-                                           : loader.LoadASCIIFromFile(&m, &err, &warn, path);
+                                            : loader.LoadASCIIFromFile(&m, &err, &warn, path);
     if (!ok) return Error{ErrorCode::parse_error, "not a readable glTF file: " + (err.empty() ? warn : err), 0, 0};
     std::vector<std::string> warnings;
     if (!warn.empty()) warnings.push_back(warn);
     // The hierarchy, depth first from the scene's roots.
     std::vector<int> roots;
     if (!m.scenes.empty()) {
-        const std::size_t sc = m.defaultScene >= 0 && std::size_t(m.defaultScene) < m.scenes.size() ? std::size_t(m.defaultScene) : 0;
+        const std::size_t sc =
+            m.defaultScene >= 0 && std::size_t(m.defaultScene) < m.scenes.size() ? std::size_t(m.defaultScene) : 0;
         roots = m.scenes[sc].nodes;
     } else {
         std::vector<bool> child(m.nodes.size(), false);
@@ -252,7 +263,8 @@ Result<GltfAnimation<T>> read_gltf(const std::string& path, std::size_t animatio
         if (node < 0 || std::size_t(node) >= m.nodes.size())
             return Error{ErrorCode::parse_error, "node " + std::to_string(node) + " does not exist", 0, 0};
         if (joint_of[std::size_t(node)] >= 0)
-            return Error{ErrorCode::parse_error, "node " + std::to_string(node) + " has two parents (or a cycle)", 0, 0};
+            return Error{ErrorCode::parse_error, "node " + std::to_string(node) + " has two parents (or a cycle)", 0,
+                         0};
         const tinygltf::Node& n = m.nodes[std::size_t(node)];
         joint_of[std::size_t(node)] = int(raw.size());
         anim::RawJoint<T> j;
@@ -269,17 +281,20 @@ Result<GltfAnimation<T>> read_gltf(const std::string& path, std::size_t animatio
             for (int c = 0; c < 3; ++c) {
                 const double len = std::hypot(n.matrix[std::size_t(4 * c)], n.matrix[std::size_t(4 * c + 1)],
                                               n.matrix[std::size_t(4 * c + 2)]);
-                for (int row = 0; row < 3; ++row) r(row, c) = T(n.matrix[std::size_t(4 * c + row)] / (len > 0 ? len : 1));
+                for (int row = 0; row < 3; ++row)
+                    r(row, c) = T(n.matrix[std::size_t(4 * c + row)] / (len > 0 ? len : 1));
             }
             j.rest_rotation = to_quat(r);
             j.offset = {T(n.matrix[12]), T(n.matrix[13]), T(n.matrix[14])};
         } else {
             if (n.translation.size() == 3) j.offset = {T(n.translation[0]), T(n.translation[1]), T(n.translation[2])};
             if (n.rotation.size() == 4)
-                j.rest_rotation = Quat<T>::from_xyzw(T(n.rotation[0]), T(n.rotation[1]), T(n.rotation[2]), T(n.rotation[3]));
+                j.rest_rotation =
+                    Quat<T>::from_xyzw(T(n.rotation[0]), T(n.rotation[1]), T(n.rotation[2]), T(n.rotation[3]));
         }
         raw.push_back(j);
-        for (auto c = n.children.rbegin(); c != n.children.rend(); ++c) stack.push_back({*c, joint_of[std::size_t(node)]});
+        for (auto c = n.children.rbegin(); c != n.children.rend(); ++c)
+            stack.push_back({*c, joint_of[std::size_t(node)]});
     }
     auto skeleton = anim::Skeleton<T>::create(raw);
     if (!skeleton) return skeleton.error();
@@ -294,7 +309,8 @@ Result<GltfAnimation<T>> read_gltf(const std::string& path, std::size_t animatio
         const tinygltf::Animation& a = m.animations[animation];
         for (std::size_t ci = 0; ci < a.channels.size(); ++ci) {
             const auto& ch = a.channels[ci];
-            const std::string where = "animation " + std::to_string(animation) + " channel " + std::to_string(ci) + ": ";
+            const std::string where =
+                "animation " + std::to_string(animation) + " channel " + std::to_string(ci) + ": ";
             if (ch.target_path != "rotation" && ch.target_path != "translation") {
                 warnings.push_back(where + "'" + ch.target_path + "' channels are not read");
                 continue;
@@ -311,12 +327,14 @@ Result<GltfAnimation<T>> read_gltf(const std::string& path, std::size_t animatio
             const int comps = rotation ? 4 : 3;
             std::vector<double> in, outv;
             if (auto e = read_accessor(m, smp.input, 1, in)) return Error{ErrorCode::parse_error, where + *e, 0, 0};
-            if (auto e = read_accessor(m, smp.output, comps, outv)) return Error{ErrorCode::parse_error, where + *e, 0, 0};
+            if (auto e = read_accessor(m, smp.output, comps, outv))
+                return Error{ErrorCode::parse_error, where + *e, 0, 0};
             const bool cubic = smp.interpolation == "CUBICSPLINE";
             const std::size_t n = in.size();
             if (outv.size() != n * std::size_t(comps) * (cubic ? 3 : 1))
-                return Error{ErrorCode::parse_error, where + "the output has " + std::to_string(outv.size() / std::size_t(comps)) +
-                                                         " elements for " + std::to_string(n) + " key times",
+                return Error{ErrorCode::parse_error,
+                             where + "the output has " + std::to_string(outv.size() / std::size_t(comps)) +
+                                 " elements for " + std::to_string(n) + " key times",
                              0, 0};
             std::vector<T> times(in.begin(), in.end());
             for (T t : times) duration = std::max(duration, t);
@@ -331,13 +349,14 @@ Result<GltfAnimation<T>> read_gltf(const std::string& path, std::size_t animatio
                 Result<RotationTrack<T>> track = Error{};
                 if (cubic) {
                     std::vector<Quat<T>> ai(n), v(n), bo(n);
-                    for (std::size_t k = 0; k < n; ++k) ai[k] = quat(3 * k), v[k] = quat(3 * k + 1), bo[k] = quat(3 * k + 2);
+                    for (std::size_t k = 0; k < n; ++k)
+                        ai[k] = quat(3 * k), v[k] = quat(3 * k + 1), bo[k] = quat(3 * k + 2);
                     track = RotationTrack<T>::create_cubic_spline(times, ai, v, bo);
                 } else {
                     std::vector<Quat<T>> v(n);
                     for (std::size_t k = 0; k < n; ++k) v[k] = quat(k);
-                    track = RotationTrack<T>::create(times, v, smp.interpolation == "STEP" ? Interpolation::step
-                                                                                          : Interpolation::linear);
+                    track = RotationTrack<T>::create(
+                        times, v, smp.interpolation == "STEP" ? Interpolation::step : Interpolation::linear);
                 }
                 if (!track) return fail(track.error());
                 tracks[j].rotation = std::move(track).value();
@@ -349,14 +368,16 @@ Result<GltfAnimation<T>> read_gltf(const std::string& path, std::size_t animatio
                 Result<anim::TranslationTrack<T>> track = Error{};
                 if (cubic) {
                     std::vector<Vec3<T>> ai(n), v(n), bo(n);
-                    for (std::size_t k = 0; k < n; ++k) ai[k] = vec(3 * k), v[k] = vec(3 * k + 1), bo[k] = vec(3 * k + 2);
+                    for (std::size_t k = 0; k < n; ++k)
+                        ai[k] = vec(3 * k), v[k] = vec(3 * k + 1), bo[k] = vec(3 * k + 2);
                     track = anim::TranslationTrack<T>::create_cubic_spline(times, ai, v, bo);
                 } else {
                     std::vector<Vec3<T>> v(n);
                     for (std::size_t k = 0; k < n; ++k) v[k] = vec(k);
-                    track = anim::TranslationTrack<T>::create(times, v, smp.interpolation == "STEP"
-                                                                            ? anim::ValueInterpolation::step
-                                                                            : anim::ValueInterpolation::linear);
+                    track = anim::TranslationTrack<T>::create(times, v,
+                                                              smp.interpolation == "STEP"
+                                                                  ? anim::ValueInterpolation::step
+                                                                  : anim::ValueInterpolation::linear);
                 }
                 if (!track) return fail(track.error());
                 tracks[j].translation = std::move(track).value();

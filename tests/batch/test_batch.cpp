@@ -37,7 +37,9 @@ struct Data {
     batch::ConstQuats<T> q() const {
         return {std::span(x).subspan(1), std::span(y).subspan(1), std::span(z).subspan(1), std::span(w).subspan(1)};
     }
-    batch::ConstVecs<T> v() const { return {std::span(vx).subspan(1), std::span(vy).subspan(1), std::span(vz).subspan(1)}; }
+    batch::ConstVecs<T> v() const {
+        return {std::span(vx).subspan(1), std::span(vy).subspan(1), std::span(vz).subspan(1)};
+    }
     Quat<T> quat(std::size_t i) const { return Quat<T>::from_xyzw(x[i + 1], y[i + 1], z[i + 1], w[i + 1]); }
     Vec3<T> vec(std::size_t i) const { return {vx[i + 1], vy[i + 1], vz[i + 1]}; }
 };
@@ -47,7 +49,8 @@ struct QuatOut {
     std::vector<T> x, y, z, w;
     explicit QuatOut(std::size_t n) : x(n + 1, T(-7)), y(n + 1, T(-7)), z(n + 1, T(-7)), w(n + 1, T(-7)) {}
     batch::Quats<T> span(std::size_t n) {
-        return {std::span(x).subspan(1, n), std::span(y).subspan(1, n), std::span(z).subspan(1, n), std::span(w).subspan(1, n)};
+        return {std::span(x).subspan(1, n), std::span(y).subspan(1, n), std::span(z).subspan(1, n),
+                std::span(w).subspan(1, n)};
     }
     Quat<T> at(std::size_t i) const { return Quat<T>::from_xyzw(x[i + 1], y[i + 1], z[i + 1], w[i + 1]); }
     bool guard_intact() const { return x[0] == T(-7) && y[0] == T(-7) && z[0] == T(-7) && w[0] == T(-7); }
@@ -84,11 +87,14 @@ void check_all(test::Random& rng, std::size_t n, const std::string& where) {
     }
     {
         std::vector<T> ox(n + 1, T(-7)), oy(n + 1, T(-7)), oz(n + 1, T(-7));
-        batch::rotate(u.q(), u.v(), batch::Vecs<T>{std::span(ox).subspan(1), std::span(oy).subspan(1), std::span(oz).subspan(1)});
+        batch::rotate(u.q(), u.v(),
+                      batch::Vecs<T>{std::span(ox).subspan(1), std::span(oy).subspan(1), std::span(oz).subspan(1)});
         for (std::size_t i = 0; i < n; ++i) {
             const Vec3<T> r = rotate(u.quat(i), u.vec(i));
             const T tol = 6 * eps<T> * std::max(T(1), norm(u.vec(i)));
-            EXPECT_LE(std::max({std::fabs(ox[i + 1] - r.x), std::fabs(oy[i + 1] - r.y), std::fabs(oz[i + 1] - r.z)}), tol) << i;
+            EXPECT_LE(std::max({std::fabs(ox[i + 1] - r.x), std::fabs(oy[i + 1] - r.y), std::fabs(oz[i + 1] - r.z)}),
+                      tol)
+                << i;
         }
         EXPECT_EQ(ox[0], T(-7));
     }

@@ -62,7 +62,8 @@ std::map<std::string, double>& worst() {
 
 template <class T>
 void expect_near(const std::string& what, T got, T want, double bound, std::size_t i) {
-    const double err = std::fabs(double(got) - double(want)) / (double(eps<T>) * std::max(1.0, std::fabs(double(want))));
+    const double err =
+        std::fabs(double(got) - double(want)) / (double(eps<T>) * std::max(1.0, std::fabs(double(want))));
     double& w = worst()[what];
     if (err > w || std::isnan(err)) w = std::isnan(err) ? 1e300 : err;
     EXPECT_LE(err, bound) << what << " element " << i << ": got " << got << ", scalar " << want;
@@ -79,8 +80,11 @@ template <class T>
 Quat<T> sample_quat(test::Random& rng, std::size_t i) {
     switch (i % 11) {
         case 3: return Quat<T>::identity();
-        case 7: return normalize(Quat<T>::from_xyzw(T(rng.uniform(-1, 1)), T(rng.uniform(-1, 1)), T(rng.uniform(-1, 1)), T(0)));
-        case 9: return normalize(Quat<T>::from_xyzw(T(rng.uniform(-1e-4, 1e-4)), T(rng.uniform(-1e-4, 1e-4)), T(0), T(1)));
+        case 7:
+            return normalize(
+                Quat<T>::from_xyzw(T(rng.uniform(-1, 1)), T(rng.uniform(-1, 1)), T(rng.uniform(-1, 1)), T(0)));
+        case 9:
+            return normalize(Quat<T>::from_xyzw(T(rng.uniform(-1e-4, 1e-4)), T(rng.uniform(-1e-4, 1e-4)), T(0), T(1)));
         default: return rng.unit_quat<T>();
     }
 }
@@ -127,7 +131,8 @@ void check(test::Random& rng, std::size_t n, batch::Accuracy acc, const std::str
         }
         batch::from_rotation_vector(r.cv(), o.q(), acc);
         for (std::size_t i = 0; i < n; ++i)
-            expect_quat_near(tag + " from_rotation_vector", o.quat(i), to_quat(RotationVector<T>{{r(0, i), r(1, i), r(2, i)}}), conv, i);
+            expect_quat_near(tag + " from_rotation_vector", o.quat(i),
+                             to_quat(RotationVector<T>{{r(0, i), r(1, i), r(2, i)}}), conv, i);
         batch::to_rotation_vector(q.cq(), rv.v(), acc);
         for (std::size_t i = 0; i < n; ++i) {
             const Vec3<T> want = to_rotation_vector(q.quat(i)).vector;
@@ -172,7 +177,8 @@ void check(test::Random& rng, std::size_t n, batch::Accuracy acc, const std::str
                 // Near the lock the two may decide differently; each answer must then give the rotation back.
                 if (locked == want.gimbal_lock) {
                     for (unsigned k = 0; k < 3; ++k)
-                        expect_near(tag + " to_euler", T(want.euler.angles[k] + wrap_angle(back(k, i) - want.euler.angles[k])),
+                        expect_near(tag + " to_euler",
+                                    T(want.euler.angles[k] + wrap_angle(back(k, i) - want.euler.angles[k])),
                                     want.euler.angles[k], angle_bound, i);
                 } else {
                     const Quat<T> got = to_quat(EulerAngles<T>{{back(0, i), back(1, i), back(2, i)}, order});
@@ -191,7 +197,8 @@ void check(test::Random& rng, std::size_t n, batch::Accuracy acc, const std::str
         batch::angular_distance(q.cq(), q.cq(4), dist.s(0), acc);
         for (std::size_t i = 0; i < n; ++i) {
             expect_quat_near(tag + " slerp", o.quat(i), slerp(q.quat(i), q.quat(i, 4), t(0, i)), conv, i);
-            expect_near(tag + " angular_distance", dist(0, i), angular_distance(q.quat(i), q.quat(i, 4)), distance_bound, i);
+            expect_near(tag + " angular_distance", dist(0, i), angular_distance(q.quat(i), q.quat(i, 4)),
+                        distance_bound, i);
         }
         // A shared t: polynomial weights for t in [−1, 2] (float) or [0, 1] (double), both ends
         // and between; the per-element formula outside. Extrapolation amplifies the inputs' own rounding (unit only
@@ -242,7 +249,8 @@ TYPED_TEST(BatchConvert, EveryTargetEveryLengthBothVariantsMatchScalar) {
         }
     }
     hwy::SetSupportedTargetsForTest(0);
-    for (const auto& [what, err] : worst()) std::printf("[orient] batch %-32s largest error %.2f eps\n", what.c_str(), err);
+    for (const auto& [what, err] : worst())
+        std::printf("[orient] batch %-32s largest error %.2f eps\n", what.c_str(), err);
     worst().clear();
 }
 

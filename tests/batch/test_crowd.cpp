@@ -30,13 +30,16 @@ struct Scene {
 // 31 joints in chains off a root (a mocap body's shape), rotation tracks on every joint and a
 // translation track on the root, 1.2 s of keys at 50 Hz.
 Scene make_scene(test::Random& rng) {
-    const int parents[31] = {-1, 0, 1, 2, 3, 4, 0, 6, 7, 8, 9, 0, 11, 12, 13, 14, 15, 13, 17, 18, 19, 20, 21, 20, 13, 24, 25, 26, 27, 28, 27};
+    const int parents[31] = {-1, 0,  1,  2,  3,  4,  0,  6,  7,  8,  9,  0,  11, 12, 13, 14,
+                             15, 13, 17, 18, 19, 20, 21, 20, 13, 24, 25, 26, 27, 28, 27};
     std::vector<RawJoint<float>> raw;
     for (int j = 0; j < 31; ++j) {
         std::string name = "j";
         name += std::to_string(j);
-        raw.push_back({name, parents[j], Vec3<float>{float(rng.uniform(-10, 10)), float(rng.uniform(-10, 10)), float(rng.uniform(-10, 10))},
-                       Quat<float>::identity()});
+        raw.push_back(
+            {name, parents[j],
+             Vec3<float>{float(rng.uniform(-10, 10)), float(rng.uniform(-10, 10)), float(rng.uniform(-10, 10))},
+             Quat<float>::identity()});
     }
     Skeleton<float> skeleton = *Skeleton<float>::create(raw);
     std::vector<float> times;
@@ -44,7 +47,8 @@ Scene make_scene(test::Random& rng) {
     std::vector<JointTracks<float>> tracks(31);
     for (std::size_t j = 0; j < 31; ++j) {
         std::vector<Quat<float>> q{rng.unit_quat<float>()};
-        for (std::size_t k = 1; k < times.size(); ++k) q.push_back(q.back() * to_quat(AxisAngle<float>{rng.unit_vec<float>(), 0.2f}));
+        for (std::size_t k = 1; k < times.size(); ++k)
+            q.push_back(q.back() * to_quat(AxisAngle<float>{rng.unit_vec<float>(), 0.2f}));
         tracks[j].rotation = *RotationTrack<float>::create(times, q, Interpolation::linear);
     }
     std::vector<Vec3<float>> v;
@@ -62,7 +66,9 @@ Pose<float> reference_pose(const Skeleton<float>& s, const CrowdClip& c, float t
     const std::size_t f0 = std::size_t(f), f1 = f0 + (c.frames() >= 2 ? 1 : 0);
     Pose<float> p = Pose<float>::rest(s);
     for (std::size_t j = 0; j < s.size(); ++j) {
-        const auto q = [&](std::size_t fr) { return Quat<float>::from_xyzw(c.key(j, 0, fr), c.key(j, 1, fr), c.key(j, 2, fr), c.key(j, 3, fr)); };
+        const auto q = [&](std::size_t fr) {
+            return Quat<float>::from_xyzw(c.key(j, 0, fr), c.key(j, 1, fr), c.key(j, 2, fr), c.key(j, 3, fr));
+        };
         p.rotations[j] = nlerp(q(f0), q(f1), alpha);
         for (unsigned k = 0; k < 3; ++k) {
             const float a = c.key(j, 4 + k, f0), b = c.key(j, 4 + k, f1);
@@ -82,7 +88,7 @@ TEST(Crowd, EveryTargetBothThreadCountsMatchTheScalarPath) {
     const std::size_t n = 37;  // two full blocks and a partial one
     std::vector<float> times(n);
     for (auto& t : times) t = float(rng.uniform(-0.1, 1.3));  // some clamped at either end
-    times[5] = 0.4f;                                            // a frame time exactly
+    times[5] = 0.4f;  // a frame time exactly
     double worst_rot = 0, worst_pos = 0;
     for (const std::int64_t target : hwy::SupportedAndGeneratedTargets()) {
         hwy::SetSupportedTargetsForTest(target);
@@ -119,7 +125,8 @@ TEST(Crowd, EveryTargetBothThreadCountsMatchTheScalarPath) {
         }
     }
     hwy::SetSupportedTargetsForTest(0);
-    std::printf("[orient] crowd vs scalar: largest rotation difference %.3g rad, position %.3g\n", worst_rot, worst_pos);
+    std::printf("[orient] crowd vs scalar: largest rotation difference %.3g rad, position %.3g\n", worst_rot,
+                worst_pos);
 }
 
 TEST(Crowd, FrameTimesReproduceTheClipAndRestPoseBeforeAnyUpdate) {
@@ -127,7 +134,8 @@ TEST(Crowd, FrameTimesReproduceTheClipAndRestPoseBeforeAnyUpdate) {
     const Scene scene = make_scene(rng);
     const CrowdClip clip = *CrowdClip::create(scene.skeleton, scene.clip, 50.0);
     Crowd crowd(scene.skeleton, 3);
-    for (std::size_t j = 0; j < scene.skeleton.size(); ++j) EXPECT_EQ(crowd.local(2, j).translation, scene.skeleton.rest(j).translation);
+    for (std::size_t j = 0; j < scene.skeleton.size(); ++j)
+        EXPECT_EQ(crowd.local(2, j).translation, scene.skeleton.rest(j).translation);
     const std::vector<float> times{0.0f, 0.5f, 1.2f};
     crowd.update(clip, times);
     ClipSampler<float> sampler(scene.clip);

@@ -34,13 +34,11 @@ std::string slurp(const std::filesystem::path& p) {
 Outcome run(const std::string& args, const std::string& input = "") {
     static int counter = 0;
     const auto dir = std::filesystem::temp_directory_path() /
-                     ("orient_cli_test_" + std::to_string(::getpid()) + "_" + std::to_string(counter++));
+        ("orient_cli_test_" + std::to_string(::getpid()) + "_" + std::to_string(counter++));
     std::filesystem::create_directories(dir);
-    {
-        std::ofstream(dir / "in", std::ios::binary) << input;
-    }
+    { std::ofstream(dir / "in", std::ios::binary) << input; }
     const std::string cmd = std::string("'") + ORIENT_BIN + "' " + args + " < '" + (dir / "in").string() + "' > '" +
-                            (dir / "out").string() + "' 2> '" + (dir / "err").string() + "'";
+        (dir / "out").string() + "' 2> '" + (dir / "err").string() + "'";
     const int rc = std::system(cmd.c_str());
     Outcome r;
     r.status = WIFEXITED(rc) ? WEXITSTATUS(rc) : -1;
@@ -257,8 +255,12 @@ TEST(Cli, DemoShowsEveryConventionAndGimbalLock) {
     for (const auto& j : orient::io::analyze(filtered->bvh)) EXPECT_EQ(j.discontinuities, 0u);
     std::filesystem::remove_all(dir);
     EXPECT_EQ(run("demo --clip /no/such.bvh --out '" + dir.string() + "'").status, 1);
-    EXPECT_EQ(run("demo --clip '" + std::string(ORIENT_SOURCE_DIR) + "/data/bvh/zero_frames.bvh' --out '" + dir.string() + "'").status, 1);
-    for (const auto& o : euler_order::all) EXPECT_NE(r.out.find("  " + to_string(o) + "  "), std::string::npos) << to_string(o);
+    EXPECT_EQ(run("demo --clip '" + std::string(ORIENT_SOURCE_DIR) + "/data/bvh/zero_frames.bvh' --out '" +
+                  dir.string() + "'")
+                  .status,
+              1);
+    for (const auto& o : euler_order::all)
+        EXPECT_NE(r.out.find("  " + to_string(o) + "  "), std::string::npos) << to_string(o);
     EXPECT_NE(r.out.find("gimbal_lock = true"), std::string::npos);
     EXPECT_NE(r.out.find("rotation matrix"), std::string::npos);
     EXPECT_NE(r.out.find("Interpolating through keys"), std::string::npos);
@@ -315,8 +317,7 @@ TEST(Cli, DocumentedExamplesAreTrue) {
 }
 
 TEST(Cli, InterpolateSamplesEveryMethodAndDrawsThePicture) {
-    const std::string keys =
-        "# time w x y z\n0 1 0 0 0\n1 0.7071 0 0.7071 0\n2 0.5 0.5 0.5 0.5\n3 0 0 0.7071 0.7071\n";
+    const std::string keys = "# time w x y z\n0 1 0 0 0\n1 0.7071 0 0.7071 0\n2 0.5 0.5 0.5 0.5\n3 0 0 0.7071 0.7071\n";
     for (const char* m : {"slerp", "nlerp", "squad", "bezier", "spline"}) {
         const Outcome r = run(std::string("interpolate --method ") + m + " --keys - --at 0,1,1.5,3", keys);
         ASSERT_EQ(r.status, 0) << m << r.err;
@@ -345,7 +346,8 @@ TEST(Cli, InterpolateSamplesEveryMethodAndDrawsThePicture) {
     EXPECT_EQ(doc.rfind("<svg", 0), 0u);
     EXPECT_NE(doc.find("</svg>"), std::string::npos);
     EXPECT_NE(doc.find("angular speed"), std::string::npos);
-    const Outcome bad = run("interpolate --method squad --keys - --svg '" + svg.string() + "'", "0 1 0 0 0\n0 0 1 0 0\n");
+    const Outcome bad =
+        run("interpolate --method squad --keys - --svg '" + svg.string() + "'", "0 1 0 0 0\n0 0 1 0 0\n");
     EXPECT_EQ(bad.status, 2);
     EXPECT_NE(bad.err.find("key 1: time 0 is not after key 0's 0"), std::string::npos) << bad.err;
     EXPECT_EQ(slurp(svg), doc);  // untouched on failure
@@ -391,7 +393,9 @@ TEST(CliBvh, InfoReportsHierarchyOrdersAndJumps) {
     // The CMU walk rewritten in YZX order without the filter jumps; with it, it does not.
     const auto raw = scratch("yzx.bvh"), filtered = scratch("yzx_filtered.bvh");
     ASSERT_EQ(run("bvh convert '" + data("cmu_walk.bvh") + "' '" + raw.string() + "' --order YZX").status, 0);
-    ASSERT_EQ(run("bvh convert '" + data("cmu_walk.bvh") + "' '" + filtered.string() + "' --order YZX --filter-euler").status, 0);
+    ASSERT_EQ(
+        run("bvh convert '" + data("cmu_walk.bvh") + "' '" + filtered.string() + "' --order YZX --filter-euler").status,
+        0);
     const auto j1 = nlohmann::json::parse(run("bvh info --json '" + raw.string() + "'").out);
     const auto j2 = nlohmann::json::parse(run("bvh info --json '" + filtered.string() + "'").out);
     std::size_t jumps1 = 0, jumps2 = 0;
@@ -407,7 +411,8 @@ TEST(CliBvh, InfoReportsHierarchyOrdersAndJumps) {
 
 TEST(CliBvh, ConvertKeepsTheMotionAndNeverLeavesAPartialFile) {
     const auto out = scratch("converted.bvh");
-    auto r = run("bvh convert '" + data("mixed_orders.bvh") + "' '" + out.string() + "' --order zyx --fps 60 --method spline");
+    auto r = run("bvh convert '" + data("mixed_orders.bvh") + "' '" + out.string() +
+                 "' --order zyx --fps 60 --method spline");
     ASSERT_EQ(r.status, 0) << r.err;
     const auto in = orient::io::read_bvh_file(data("mixed_orders.bvh"));
     const auto back = orient::io::read_bvh_file(out.string());
@@ -416,7 +421,9 @@ TEST(CliBvh, ConvertKeepsTheMotionAndNeverLeavesAPartialFile) {
     EXPECT_EQ(back->bvh.frames, 5u);
     EXPECT_EQ(orient::to_string(*orient::io::rotation_order(back->bvh.joints[1])), "XYZ");  // extrinsic zyx
     const auto mixed = scratch("mixed.bvh");
-    ASSERT_EQ(run("bvh convert '" + data("walk01.bvh") + "' '" + mixed.string() + "' --order 'YZX,Head=xzy,Hips=ZYX'").status, 0);
+    ASSERT_EQ(
+        run("bvh convert '" + data("walk01.bvh") + "' '" + mixed.string() + "' --order 'YZX,Head=xzy,Hips=ZYX'").status,
+        0);
     const auto m = orient::io::read_bvh_file(mixed.string());
     ASSERT_TRUE(m.ok());
     EXPECT_EQ(orient::to_string(*orient::io::rotation_order(m->bvh.joints[0])), "ZYX");
@@ -426,12 +433,15 @@ TEST(CliBvh, ConvertKeepsTheMotionAndNeverLeavesAPartialFile) {
     // At the input's frame times the rotations are the input's.
     const auto a = *orient::io::to_animation<double>(in->bvh), b = *orient::io::to_animation<double>(back->bvh);
     for (std::size_t j = 0; j < 4; ++j)
-        EXPECT_LT(orient::angular_distance(a.clip.joint(j).rotation->sample(0.0), b.clip.joint(j).rotation->sample(0.0)), 1e-12);
+        EXPECT_LT(
+            orient::angular_distance(a.clip.joint(j).rotation->sample(0.0), b.clip.joint(j).rotation->sample(0.0)),
+            1e-12);
     // A bad input leaves an existing output untouched.
     const std::string before = slurp(out);
     r = run("bvh convert '" + data("bad_number.bvh") + "' '" + out.string() + "'");
     EXPECT_EQ(r.status, 1);
-    EXPECT_NE(r.err.find("bad_number.bvh:123:64: error: expected a motion value, found '1.2.3'"), std::string::npos) << r.err;
+    EXPECT_NE(r.err.find("bad_number.bvh:123:64: error: expected a motion value, found '1.2.3'"), std::string::npos)
+        << r.err;
     EXPECT_EQ(slurp(out), before);
     r = run("bvh convert '" + data("walk01.bvh") + "' '" + out.string() + "' --order Nobody=ZXY");
     EXPECT_EQ(r.status, 2);
@@ -443,7 +453,8 @@ TEST(CliBvh, ConvertKeepsTheMotionAndNeverLeavesAPartialFile) {
     EXPECT_FALSE(std::filesystem::exists(out.string() + ".tmp-orient"));
     r = run("bvh info '" + data("short_motion.bvh") + "' --lenient");
     EXPECT_EQ(r.status, 0);
-    EXPECT_NE(r.err.find(":121: warning: 'Frames: 3' but the file has 2 motion lines; using 2"), std::string::npos) << r.err;
+    EXPECT_NE(r.err.find(":121: warning: 'Frames: 3' but the file has 2 motion lines; using 2"), std::string::npos)
+        << r.err;
     EXPECT_EQ(run("bvh info '" + data("short_motion.bvh") + "'").status, 1);
     EXPECT_EQ(run("bvh info /no/such/file.bvh").status, 1);
 }
@@ -461,16 +472,21 @@ TEST(CliBvh, BlendWeightsAndMasks) {
         const auto m = *orient::io::to_animation<double>(orient::io::read_bvh_file(out.string())->bvh);
         for (std::size_t j = 0; j < 19; ++j)
             for (double t : {0.0, 1.0, 2.5})
-                EXPECT_LT(orient::angular_distance(m.clip.joint(j).rotation->sample(t), a.clip.joint(j).rotation->sample(t)),
-                          1e-9);
+                EXPECT_LT(
+                    orient::angular_distance(m.clip.joint(j).rotation->sample(t), a.clip.joint(j).rotation->sample(t)),
+                    1e-9);
     }
     EXPECT_EQ(run("bvh blend '" + data("walk01.bvh") + "' '" + other.string() + "' '" + out.string() +
-                  "' --weight 0.5 --mask Nope").status,
+                  "' --weight 0.5 --mask Nope")
+                  .status,
               2);
     EXPECT_EQ(run("bvh blend '" + data("walk01.bvh") + "' '" + data("mixed_orders.bvh") + "' '" + out.string() +
-                  "' --weight 0.5").status,
+                  "' --weight 0.5")
+                  .status,
               1);
-    EXPECT_EQ(run("bvh blend '" + data("walk01.bvh") + "' '" + other.string() + "' '" + out.string() + "' --weight 2").status, 2);
+    EXPECT_EQ(
+        run("bvh blend '" + data("walk01.bvh") + "' '" + other.string() + "' '" + out.string() + "' --weight 2").status,
+        2);
 }
 
 TEST(CliBvh, PositionsAreForwardKinematics) {
@@ -614,9 +630,10 @@ TEST(CliBvh, TextOutputsSayWhatTheyAre) {
     // Joint names with spaces are quoted, so every line splits into frame, joint, x, y, z.
     const auto spaced = scratch("spaced.bvh");
     {
-        std::ofstream(spaced) << "HIERARCHY\nROOT Left Arm\n{\n OFFSET 0 0 0\n CHANNELS 3 Zrotation Xrotation Yrotation\n"
-                                 " JOINT Fore \"Arm\"\n {\n  OFFSET 0 1 0\n  CHANNELS 3 Zrotation Xrotation Yrotation\n }\n}\n"
-                                 "MOTION\nFrames: 1\nFrame Time: 0.1\n0 0 0 90 0 0\n";
+        std::ofstream(spaced)
+            << "HIERARCHY\nROOT Left Arm\n{\n OFFSET 0 0 0\n CHANNELS 3 Zrotation Xrotation Yrotation\n"
+               " JOINT Fore \"Arm\"\n {\n  OFFSET 0 1 0\n  CHANNELS 3 Zrotation Xrotation Yrotation\n }\n}\n"
+               "MOTION\nFrames: 1\nFrame Time: 0.1\n0 0 0 90 0 0\n";
     }
     r = run("bvh positions '" + spaced.string() + "'");
     ASSERT_EQ(r.status, 0) << r.err;

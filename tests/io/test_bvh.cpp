@@ -80,8 +80,10 @@ std::vector<V3> matrix_chain_positions(const Bvh& b, std::size_t frame) {
         for (std::size_t k = 0; k < J.channels.size(); ++k) {
             const long double v = b.value(frame, J.first_channel + k);
             const int c = int(J.channels[k]);
-            if (c < 3) t[std::size_t(c)] = v;
-            else r = mul(r, axis_matrix(c - 3, v));
+            if (c < 3)
+                t[std::size_t(c)] = v;
+            else
+                r = mul(r, axis_matrix(c - 3, v));
         }
         if (J.parent < 0) {
             rot[j] = r, pos[j] = t;
@@ -264,7 +266,8 @@ TEST(Bvh, MalformedTextOfEveryKind) {
     EXPECT_EQ(read_error(head + "MOTION\nFrames: 1\nFrame Time: 0.1\n1 2 3\n4 5 6\n"),
               "11:1: more motion lines than 'Frames: 1' declares (this would be frame 2; --lenient, or "
               "BvhReadOptions::lenient_frame_count, accepts them)");
-    EXPECT_EQ(read_error(head + "MOTION\nFrames: 1\nFrame Time: 0.1\n1 - 3\n"), "10:3: expected a motion value, found '-'");
+    EXPECT_EQ(read_error(head + "MOTION\nFrames: 1\nFrame Time: 0.1\n1 - 3\n"),
+              "10:3: expected a motion value, found '-'");
     // A missing '}' is reported where the unclosed joint's '{' opened, not where MOTION is met.
     EXPECT_EQ(read_error("HIERARCHY\nROOT a\n{\n OFFSET 0 0 0\n JOINT b\n {\n  OFFSET 0 1 0\n }\nMOTION\nFrames: 0\n"),
               "3:1: the '{' of joint 'a' is not closed: 'MOTION' at line 9 comes first (a '}' is missing in this joint "
@@ -307,7 +310,8 @@ TEST(Bvh, WriteThenReadIsIdentityAndPrecisionIsKept) {
     const auto rounded = read_bvh(write_bvh(walk->bvh, six));
     ASSERT_TRUE(rounded.ok());
     for (std::size_t i = 0; i < walk->bvh.motion.size(); ++i)
-        EXPECT_LE(std::fabs(rounded->bvh.motion[i] - walk->bvh.motion[i]), 5e-6 * std::fabs(walk->bvh.motion[i]) + 1e-300);
+        EXPECT_LE(std::fabs(rounded->bvh.motion[i] - walk->bvh.motion[i]),
+                  5e-6 * std::fabs(walk->bvh.motion[i]) + 1e-300);
 }
 
 // Every real file: parses with the declared frame count, round-trips exactly, forward
@@ -333,8 +337,9 @@ TEST(Bvh, RealFiles) {
         const double scale = scale_of(b);
         const double fk = fk_error(b);
         EXPECT_LT(fk, 1e-12 * scale * double(b.joints.size()));
-        std::printf("[orient] %s: %zu joints, %zu frames; forward kinematics vs the matrix chain: %.2g (units of %.3g)\n",
-                    fs::path(path).filename().c_str(), b.joints.size(), b.frames, fk, scale);
+        std::printf(
+            "[orient] %s: %zu joints, %zu frames; forward kinematics vs the matrix chain: %.2g (units of %.3g)\n",
+            fs::path(path).filename().c_str(), b.joints.size(), b.frames, fk, scale);
 
         // Another order for every joint, then back to a clip: the same rotations at the frames.
         const auto anim = *to_animation<double>(b);
@@ -354,8 +359,10 @@ TEST(Bvh, RealFiles) {
                 if (!anim.clip.joint(j).rotation) continue;
                 for (std::size_t f = 0; f < b.frames; ++f) {
                     const double t = double(f) * b.frame_time;
-                    worst = std::max(worst, angular_distance(anim.clip.joint(j).rotation->sample(t),
-                                                             anim2.clip.joint(j).rotation->sample(double(f) * reread->bvh.frame_time)));
+                    worst = std::max(
+                        worst,
+                        angular_distance(anim.clip.joint(j).rotation->sample(t),
+                                         anim2.clip.joint(j).rotation->sample(double(f) * reread->bvh.frame_time)));
                 }
                 // Filtered: no channel jumps by more than 180° between frames.
                 const BvhJoint& J = reread->bvh.joints[j];
@@ -365,8 +372,8 @@ TEST(Bvh, RealFiles) {
             }
             EXPECT_LT(worst, 1e-12) << order;
             EXPECT_LT(jump, 180.0) << order;
-            std::printf("[orient]   rewritten in %s (filtered): rotations within %.2g rad, largest step %.3g°\n", order, worst,
-                        jump);
+            std::printf("[orient]   rewritten in %s (filtered): rotations within %.2g rad, largest step %.3g°\n", order,
+                        worst, jump);
         }
     }
 }
@@ -392,11 +399,14 @@ TEST(Bvh, PerJointOrders) {
         EXPECT_EQ(to_string(*rotation_order(back->bvh.joints[j])), j % 2 ? "YXZ" : orders[(j / 2) % 4]) << j;
         for (std::size_t f = 0; f < b.frames; f += 7) {
             const double t = double(f) * b.frame_time;
-            EXPECT_LT(angular_distance(anim.clip.joint(j).rotation->sample(t), anim2.clip.joint(j).rotation->sample(t)), 1e-12);
+            EXPECT_LT(angular_distance(anim.clip.joint(j).rotation->sample(t), anim2.clip.joint(j).rotation->sample(t)),
+                      1e-12);
         }
     }
     o.joint_orders[3] = *parse_euler_order("ZXZ");
-    EXPECT_NE(to_bvh(b, anim.clip, o).error().message.find("joint 'RightFoot': BVH channels take an intrinsic Tait–Bryan order"),
+    EXPECT_NE(to_bvh(b, anim.clip, o)
+                  .error()
+                  .message.find("joint 'RightFoot': BVH channels take an intrinsic Tait–Bryan order"),
               std::string::npos);
     o.joint_orders.resize(3);
     EXPECT_FALSE(to_bvh(b, anim.clip, o).ok());

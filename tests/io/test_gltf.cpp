@@ -35,7 +35,8 @@ void write(const std::vector<GltfFile>& files) {
 // Runs the validator on the files; returns its exit status and output.
 std::pair<int, std::string> validate(const std::vector<std::string>& files) {
     const fs::path out = scratch() / "validator.txt";
-    std::string cmd = "node '" + std::string(ORIENT_SOURCE_DIR) + "/tests/gltf/validate.cjs' '" + ORIENT_GLTF_VALIDATOR_DIR + "'";
+    std::string cmd =
+        "node '" + std::string(ORIENT_SOURCE_DIR) + "/tests/gltf/validate.cjs' '" + ORIENT_GLTF_VALIDATOR_DIR + "'";
     for (const auto& f : files) cmd += " '" + f + "'";
     cmd += " > '" + out.string() + "' 2>&1";
     const int rc = std::system(cmd.c_str());
@@ -100,8 +101,9 @@ TEST(Gltf, ExportedClipsAreValidAndReadBackAsTheBvh) {
                     const double t = double(f) * bvh->bvh.frame_time;
                     if (a->clip.joint(j).rotation) {
                         ASSERT_TRUE(back->clip.joint(j).rotation.has_value());
-                        worst_r = std::max(worst_r, angular_distance(a->clip.joint(j).rotation->sample(t),
-                                                                     back->clip.joint(j).rotation->sample(t)));
+                        worst_r = std::max(worst_r,
+                                           angular_distance(a->clip.joint(j).rotation->sample(t),
+                                                            back->clip.joint(j).rotation->sample(t)));
                     }
                     if (a->clip.joint(j).translation) {
                         const auto p = a->clip.joint(j).translation->evaluate(t);
@@ -136,7 +138,9 @@ TEST(Gltf, ImportsStepLinearAndCubicSplineExactly) {
         a.componentType = TINYGLTF_COMPONENT_TYPE_FLOAT;
         a.type = type;
         a.count = count;
-        if (minmax) a.minValues = {double(*std::min_element(v.begin(), v.end()))}, a.maxValues = {double(*std::max_element(v.begin(), v.end()))};
+        if (minmax)
+            a.minValues = {double(*std::min_element(v.begin(), v.end()))},
+            a.maxValues = {double(*std::max_element(v.begin(), v.end()))};
         m.accessors.push_back(a);
         return int(m.accessors.size() - 1);
     };
@@ -146,8 +150,10 @@ TEST(Gltf, ImportsStepLinearAndCubicSplineExactly) {
     std::vector<Vec3<double>> pin, pval, pout;
     for (std::size_t k = 0; k < times.size(); ++k) {
         const auto q = rng.unit_quat<float>();
-        const auto a = Quat<float>::from_xyzw(float(rng.uniform(-1, 1)), float(rng.uniform(-1, 1)), float(rng.uniform(-1, 1)), float(rng.uniform(-1, 1)));
-        const auto b = Quat<float>::from_xyzw(float(rng.uniform(-1, 1)), float(rng.uniform(-1, 1)), float(rng.uniform(-1, 1)), float(rng.uniform(-1, 1)));
+        const auto a = Quat<float>::from_xyzw(float(rng.uniform(-1, 1)), float(rng.uniform(-1, 1)),
+                                              float(rng.uniform(-1, 1)), float(rng.uniform(-1, 1)));
+        const auto b = Quat<float>::from_xyzw(float(rng.uniform(-1, 1)), float(rng.uniform(-1, 1)),
+                                              float(rng.uniform(-1, 1)), float(rng.uniform(-1, 1)));
         for (const auto& x : {a, q, b}) cubic_rot.insert(cubic_rot.end(), {x.x, x.y, x.z, x.w});
         in.push_back(Quat<double>::from_xyzw(a.x, a.y, a.z, a.w));
         val.push_back(Quat<double>::from_xyzw(q.x, q.y, q.z, q.w));
@@ -197,7 +203,7 @@ TEST(Gltf, ImportsStepLinearAndCubicSplineExactly) {
         while (k + 2 < td.size() && t >= td[k + 1]) ++k;
         const double d = td[k + 1] - td[k], s = (t - td[k]) / d, s2 = s * s, s3 = s2 * s;
         const Vec3<double> p = (2 * s3 - 3 * s2 + 1) * pval[k] + d * (s3 - 2 * s2 + s) * pout[k] +
-                               (-2 * s3 + 3 * s2) * pval[k + 1] + d * (s3 - s2) * pin[k + 1];
+            (-2 * s3 + 3 * s2) * pval[k + 1] + d * (s3 - s2) * pin[k + 1];
         EXPECT_LT(norm(g->clip.joint(0).translation->evaluate(t) - p), 1e-12) << t;
         // STEP holds each key until the next.
         const auto held = normalize(val[std::min(k + (t >= td[k + 1] ? 1 : 0), td.size() - 1)]);

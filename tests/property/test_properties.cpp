@@ -16,13 +16,10 @@ namespace {
 
 template <class T>
 rc::Gen<Quat<T>> gen_quat() {
-    return rc::gen::map(rc::gen::suchThat(rc::gen::container<std::vector<int>>(4, rc::gen::inRange(-50, 51)),
-                                          [](const std::vector<int>& c) {
-                                              return c[0] != 0 || c[1] != 0 || c[2] != 0 || c[3] != 0;
-                                          }),
-                        [](const std::vector<int>& c) {
-                            return normalize(Quat<T>::from_wxyz(T(c[0]), T(c[1]), T(c[2]), T(c[3])));
-                        });
+    return rc::gen::map(
+        rc::gen::suchThat(rc::gen::container<std::vector<int>>(4, rc::gen::inRange(-50, 51)),
+                          [](const std::vector<int>& c) { return c[0] != 0 || c[1] != 0 || c[2] != 0 || c[3] != 0; }),
+        [](const std::vector<int>& c) { return normalize(Quat<T>::from_wxyz(T(c[0]), T(c[1]), T(c[2]), T(c[3]))); });
 }
 
 rc::Gen<EulerOrder> gen_order() {
@@ -33,7 +30,9 @@ template <class T>
 rc::Gen<Vec3<T>> gen_vec() {
     return rc::gen::map(rc::gen::suchThat(rc::gen::container<std::vector<int>>(3, rc::gen::inRange(-20, 21)),
                                           [](const std::vector<int>& c) { return c[0] || c[1] || c[2]; }),
-                        [](const std::vector<int>& c) { return Vec3<T>{T(c[0]), T(c[1]), T(c[2])}; });
+                        [](const std::vector<int>& c) {
+                            return Vec3<T>{T(c[0]), T(c[1]), T(c[2])};
+                        });
 }
 
 template <class T>
@@ -112,12 +111,8 @@ RC_GTEST_PROP(Properties, AlgebraDouble, ()) {
     algebra_laws(*gen_quat<double>(), *gen_quat<double>(), *gen_vec<double>(), *rc::gen::inRange(0, 9));
 }
 
-RC_GTEST_PROP(Properties, RoundTripsFloat, ()) {
-    all_representations_round_trip(*gen_quat<float>(), *gen_order());
-}
-RC_GTEST_PROP(Properties, RoundTripsDouble, ()) {
-    all_representations_round_trip(*gen_quat<double>(), *gen_order());
-}
+RC_GTEST_PROP(Properties, RoundTripsFloat, ()) { all_representations_round_trip(*gen_quat<float>(), *gen_order()); }
+RC_GTEST_PROP(Properties, RoundTripsDouble, ()) { all_representations_round_trip(*gen_quat<double>(), *gen_order()); }
 RC_GTEST_PROP(Properties, CompositionFloat, ()) { composition_agrees(*gen_quat<float>(), *gen_quat<float>()); }
 RC_GTEST_PROP(Properties, CompositionDouble, ()) { composition_agrees(*gen_quat<double>(), *gen_quat<double>()); }
 RC_GTEST_PROP(Properties, SlerpFloat, ()) {

@@ -143,7 +143,8 @@ TYPED_TEST(CurveTest, SquadPassesThroughKeysAndIsC1) {
     test::Random rng(105);
     const auto keys = random_controls<T>(rng, 7, 1.2);
     const auto s = *Squad<T>::create(keys, T(0), T(1));
-    for (std::size_t i = 0; i < keys.size(); ++i) EXPECT_LE(test::quat_diff(s.value(T(i)), normalize(keys[i])), 2 * eps<T>);
+    for (std::size_t i = 0; i < keys.size(); ++i)
+        EXPECT_LE(test::quat_diff(s.value(T(i)), normalize(keys[i])), 2 * eps<T>);
     const T d = sizeof(T) == 4 ? T(1e-3) : T(1e-7);
     for (int knot = 1; knot < 6; ++knot) {
         const auto l = s.evaluate(T(knot) - d), r = s.evaluate(T(knot) + d);
@@ -182,7 +183,8 @@ TYPED_TEST(CurveTest, SquadAndBezierSplineAreC1InTimeForUnevenKeys) {
         const T d = sizeof(T) == 4 ? T(1e-3) : T(1e-7);
         const auto c1 = [&](const auto& curve, const char* name) {
             for (std::size_t i = 0; i < keys.size(); ++i)
-                EXPECT_LE(test::quat_diff(curve.value(times[i]), normalize(keys[i])), 4 * eps<T>) << name << " key " << i;
+                EXPECT_LE(test::quat_diff(curve.value(times[i]), normalize(keys[i])), 4 * eps<T>)
+                    << name << " key " << i;
             for (std::size_t k = 1; k + 1 < keys.size(); ++k) {
                 const auto l = curve.evaluate(times[k] - d), r = curve.evaluate(times[k] + d);
                 // Either side differs from the key's velocity by at most |α| d; a jump would be O(1).
@@ -371,7 +373,8 @@ TYPED_TEST(CurveTest, GltfCubicSplineIsTheSpecificationsFormula) {
         if (dot(val[i], val[i - 1]) < 0) val[i] = -val[i];  // as an exporter writes them
     const auto g = GltfCubicSpline<T>::create(times, in, val, out);
     ASSERT_TRUE(g.ok()) << g.error().message;
-    for (std::size_t i = 0; i < count; ++i) EXPECT_LT(test::quat_diff(g->value(times[i]), normalize(val[i])), 4 * eps<T>);
+    for (std::size_t i = 0; i < count; ++i)
+        EXPECT_LT(test::quat_diff(g->value(times[i]), normalize(val[i])), 4 * eps<T>);
     // Against the formula evaluated here in long double.
     for (int k = 0; k < 200; ++k) {
         const T t = T(rng.uniform(0, double(times.back())));
@@ -392,7 +395,6 @@ TYPED_TEST(CurveTest, GltfCubicSplineIsTheSpecificationsFormula) {
                                                 std::span(out).first(2));
     EXPECT_FALSE(bad.ok());
 }
-
 
 TYPED_TEST(CurveTest, InterpolatingSplineIsC2ThroughKeysWithChosenEnds) {
     using T = TypeParam;
@@ -420,10 +422,14 @@ TYPED_TEST(CurveTest, InterpolatingSplineIsC2ThroughKeysWithChosenEnds) {
         }
         // End conditions.
         const auto p0 = s->evaluate(times.front()), p1 = s->evaluate(times.back());
-        if (ends.start_velocity) EXPECT_LT(vdiff(p0.angular_velocity, *ends.start_velocity), tol);
-        else EXPECT_LT(norm(p0.angular_acceleration), tol * 10);
-        if (ends.end_velocity) EXPECT_LT(vdiff(p1.angular_velocity, *ends.end_velocity), tol);
-        else EXPECT_LT(norm(p1.angular_acceleration), tol * 10);
+        if (ends.start_velocity)
+            EXPECT_LT(vdiff(p0.angular_velocity, *ends.start_velocity), tol);
+        else
+            EXPECT_LT(norm(p0.angular_acceleration), tol * 10);
+        if (ends.end_velocity)
+            EXPECT_LT(vdiff(p1.angular_velocity, *ends.end_velocity), tol);
+        else
+            EXPECT_LT(norm(p1.angular_acceleration), tol * 10);
         check_derivatives<InterpolatingSpline<T>, T>(*s, rng, times);
         // Bi-invariance.
         const Quat<T> q = rng.unit_quat<T>();
@@ -446,7 +452,8 @@ TYPED_TEST(CurveTest, InterpolatingSplineKnownCaseAndErrors) {
     const Vec3<T> axis = normalize(Quat<T>::from_wxyz(0, 1, 2, 2)).vec();
     std::vector<Quat<T>> keys;
     std::vector<T> times;
-    for (int i = 0; i < 6; ++i) keys.push_back(to_quat(AxisAngle<T>{axis, T(0.4) * T(i)})), times.push_back(T(0.5) * T(i));
+    for (int i = 0; i < 6; ++i)
+        keys.push_back(to_quat(AxisAngle<T>{axis, T(0.4) * T(i)})), times.push_back(T(0.5) * T(i));
     const auto s = *InterpolatingSpline<T>::create(keys, times);
     for (T t : {T(0), T(0.3), T(1.1), T(2.5)}) {
         EXPECT_LT(vdiff(s.angular_velocity(t), T(0.8) * axis), T(sizeof(T) == 4 ? 1e-5 : 1e-12));
@@ -523,32 +530,37 @@ TYPED_TEST(CurveTest, TimeReversalAndRightInvariance) {
         };
         {
             const auto f = *Squad<T>::create(keys), b = *Squad<T>::create(rk), g = *Squad<T>::create(right);
-            check("squad", [&](T t) { return f.evaluate(t); }, [&](T t) { return b.evaluate(t); },
-                  [&](T t) { return g.evaluate(t); }, T(count - 1));
+            check(
+                "squad", [&](T t) { return f.evaluate(t); }, [&](T t) { return b.evaluate(t); },
+                [&](T t) { return g.evaluate(t); }, T(count - 1));
         }
         {
             const auto f = *BezierSpline<T>::create(keys), b = *BezierSpline<T>::create(rk),
                        g = *BezierSpline<T>::create(right);
-            check("bezier spline", [&](T t) { return f.evaluate(t); }, [&](T t) { return b.evaluate(t); },
-                  [&](T t) { return g.evaluate(t); }, T(count - 1));
+            check(
+                "bezier spline", [&](T t) { return f.evaluate(t); }, [&](T t) { return b.evaluate(t); },
+                [&](T t) { return g.evaluate(t); }, T(count - 1));
         }
         {
             const auto f = *BezierCurve<T>::create(keys), b = *BezierCurve<T>::create(rk),
                        g = *BezierCurve<T>::create(right);
-            check("bezier curve", [&](T t) { return f.evaluate(t); }, [&](T t) { return b.evaluate(t); },
-                  [&](T t) { return g.evaluate(t); }, T(1));
+            check(
+                "bezier curve", [&](T t) { return f.evaluate(t); }, [&](T t) { return b.evaluate(t); },
+                [&](T t) { return g.evaluate(t); }, T(1));
         }
         {
             const auto f = *InterpolatingSpline<T>::create(keys, times), b = *InterpolatingSpline<T>::create(rk, rt),
                        g = *InterpolatingSpline<T>::create(right, times);
-            check("C2 spline", [&](T t) { return f.evaluate(t); }, [&](T t) { return b.evaluate(t); },
-                  [&](T t) { return g.evaluate(t); }, len);
+            check(
+                "C2 spline", [&](T t) { return f.evaluate(t); }, [&](T t) { return b.evaluate(t); },
+                [&](T t) { return g.evaluate(t); }, len);
         }
         {
             const auto f = *HermiteSpline<T>::create(keys, times, vel), b = *HermiteSpline<T>::create(rk, rt, rv),
                        g = *HermiteSpline<T>::create(right, times, vel);
-            check("hermite", [&](T t) { return f.evaluate(t); }, [&](T t) { return b.evaluate(t); },
-                  [&](T t) { return g.evaluate(t); }, len);
+            check(
+                "hermite", [&](T t) { return f.evaluate(t); }, [&](T t) { return b.evaluate(t); },
+                [&](T t) { return g.evaluate(t); }, len);
         }
     }
 }

@@ -117,8 +117,7 @@ TYPED_TEST(EulerTest, RoundTripAllConventionsWithRanges) {
             if (!r.gimbal_lock && std::fabs(std::sin(a[1] * (o.is_proper() ? 1 : 2))) > 0.1) {
                 const auto again = to_euler(to_quat(r.euler), o);
                 for (int i = 0; i < 3; ++i)
-                    EXPECT_NEAR(std::remainder(again.euler.angles[size_t(i)] - a[size_t(i)], 2 * pi), 0,
-                                200 * eps<T>)
+                    EXPECT_NEAR(std::remainder(again.euler.angles[size_t(i)] - a[size_t(i)], 2 * pi), 0, 200 * eps<T>)
                         << to_string(o);
             }
             // From the matrix too.

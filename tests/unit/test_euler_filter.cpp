@@ -86,7 +86,7 @@ TYPED_TEST(EulerFilterTest, EachStepIsTheClosestEquivalentTriple) {
         for (int i = 0; i <= n; ++i) {
             const T t = T(i) / T(n);
             const Quat<T> q = start * to_quat(AxisAngle<T>{w1, T(4 * std::numbers::pi) * t}) *
-                              to_quat(AxisAngle<T>{w2, T(2 * std::numbers::pi) * t});
+                to_quat(AxisAngle<T>{w2, T(2 * std::numbers::pi) * t});
             in.push_back(to_euler(q, o).euler);
         }
         const auto out = filtered(in);

@@ -59,7 +59,8 @@ TYPED_TEST(InteropTest, GlmRoundTripsAndAgrees) {
                                    to_quat(EulerAngles<T>{{x, y, z}, euler_order::xyz})),
                   32 * eps<T>);
         const glm::mat<4, 4, T> m4 = glm::eulerAngleXYZ(x, y, z);
-        EXPECT_LE(test::mat_diff(from_glm(glm::mat<3, 3, T>(m4)), to_matrix(EulerAngles<T>{{x, y, z}, euler_order::XYZ})),
-                  16 * eps<T>);
+        EXPECT_LE(
+            test::mat_diff(from_glm(glm::mat<3, 3, T>(m4)), to_matrix(EulerAngles<T>{{x, y, z}, euler_order::XYZ})),
+            16 * eps<T>);
     }
 }

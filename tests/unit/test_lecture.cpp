@@ -20,7 +20,7 @@ TYPED_TEST(LectureTest, EulerProductAboutFixedAxes) {
         const T cx = std::cos(x), sx = std::sin(x), cy = std::cos(y), sy = std::sin(y), cz = std::cos(z),
                 sz = std::sin(z);
         // Row vectors: v' = v Rx Ry Rz, x applied first, all about fixed world axes.
-        const auto lecture = Mat3<T>::from_rows(cy * cz, cy * sz, -sy,                                  //
+        const auto lecture = Mat3<T>::from_rows(cy * cz, cy * sz, -sy,  //
                                                 sx * sy * cz - cx * sz, sx * sy * sz + cx * cz, sx * cy,  //
                                                 cx * sy * cz + sx * sz, cx * sy * sz - sx * cz, cx * cy);
         // In orient: extrinsic xyz(x, y, z) = Rz(z) Ry(y) Rx(x) for column vectors.
@@ -40,10 +40,10 @@ TYPED_TEST(LectureTest, AxisAngleMatrix) {
         const Vec3<T> a = rng.unit_vec<T>();
         const T th = rng.angle<T>();
         const T c = std::cos(th), s = std::sin(th), ax = a.x, ay = a.y, az = a.z;
-        const auto lecture = Mat3<T>::from_rows(
-            ax * ax + c * (1 - ax * ax), ax * ay * (1 - c) + az * s, ax * az * (1 - c) - ay * s,  //
-            ax * ay * (1 - c) - az * s, ay * ay + c * (1 - ay * ay), ay * az * (1 - c) + ax * s,  //
-            ax * az * (1 - c) + ay * s, ay * az * (1 - c) - ax * s, az * az + c * (1 - az * az));
+        const auto lecture =
+            Mat3<T>::from_rows(ax * ax + c * (1 - ax * ax), ax * ay * (1 - c) + az * s, ax * az * (1 - c) - ay * s,  //
+                               ax * ay * (1 - c) - az * s, ay * ay + c * (1 - ay * ay), ay * az * (1 - c) + ax * s,  //
+                               ax * az * (1 - c) + ay * s, ay * az * (1 - c) - ax * s, az * az + c * (1 - az * az));
         EXPECT_LE(test::mat_diff(transpose(to_matrix(AxisAngle<T>{a, th})), lecture), 8 * eps<T>);
         EXPECT_LE(test::mat_diff(transpose(to_matrix(to_quat(AxisAngle<T>{a, th}))), lecture), 8 * eps<T>);
     }
@@ -59,10 +59,10 @@ TYPED_TEST(LectureTest, UnitQuaternionMatrix) {
         using L = long double;
         const auto ql = normalize(Quat<L>::from_wxyz(q.w, q.x, q.y, q.z));
         const L q0 = ql.w, q1 = ql.x, q2 = ql.y, q3 = ql.z;  // q0 is the scalar part
-        const auto lecture_l = Mat3<L>::from_rows(
-            1 - 2 * q2 * q2 - 2 * q3 * q3, 2 * q1 * q2 + 2 * q0 * q3, 2 * q1 * q3 - 2 * q0 * q2,  //
-            2 * q1 * q2 - 2 * q0 * q3, 1 - 2 * q1 * q1 - 2 * q3 * q3, 2 * q2 * q3 + 2 * q0 * q1,  //
-            2 * q1 * q3 + 2 * q0 * q2, 2 * q2 * q3 - 2 * q0 * q1, 1 - 2 * q1 * q1 - 2 * q2 * q2);
+        const auto lecture_l =
+            Mat3<L>::from_rows(1 - 2 * q2 * q2 - 2 * q3 * q3, 2 * q1 * q2 + 2 * q0 * q3, 2 * q1 * q3 - 2 * q0 * q2,  //
+                               2 * q1 * q2 - 2 * q0 * q3, 1 - 2 * q1 * q1 - 2 * q3 * q3, 2 * q2 * q3 + 2 * q0 * q1,  //
+                               2 * q1 * q3 + 2 * q0 * q2, 2 * q2 * q3 - 2 * q0 * q1, 1 - 2 * q1 * q1 - 2 * q2 * q2);
         Mat3<T> lecture;
         for (unsigned i = 0; i < 9; ++i) lecture.data[i] = T(lecture_l.data[i]);
         EXPECT_LE(test::mat_diff(transpose(to_matrix(q)), lecture), 4 * eps<T>);

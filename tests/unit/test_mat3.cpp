@@ -39,7 +39,9 @@ TYPED_TEST(Mat3Test, ProductsComposeAsColumnVectorsDo) {
         const Vec3<T> d = (a * b) * v - a * (b * v);
         EXPECT_LT(norm(d), T(64) * test::eps<T>);
         const Mat3<T> e = transpose(a * b), f = transpose(b) * transpose(a);
-        for (int i = 0; i < 9; ++i) EXPECT_NEAR(double(e.data[size_t(i)]), double(f.data[size_t(i)]), 64 * double(test::eps<T>));
-        EXPECT_NEAR(double(determinant(a * b)), double(determinant(a)) * double(determinant(b)), 2048 * double(test::eps<T>));
+        for (int i = 0; i < 9; ++i)
+            EXPECT_NEAR(double(e.data[size_t(i)]), double(f.data[size_t(i)]), 64 * double(test::eps<T>));
+        EXPECT_NEAR(double(determinant(a * b)), double(determinant(a)) * double(determinant(b)),
+                    2048 * double(test::eps<T>));
     }
 }

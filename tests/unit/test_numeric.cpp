@@ -189,8 +189,8 @@ TEST(NumericForDouble, Atan2WithinThreeQuartersOfAnUlp) {
     for (int i = 0; i < 400000; ++i) {
         check(std::ldexp(u(g), e(g)), std::ldexp(u(g), e(g)));
         const double x = u(g);
-        check(x * std::ldexp(u(g), -small(g)), x);                // small ratios
-        check(x * (1 + std::ldexp(u(g), -small(g))), x);          // near the diagonal
+        check(x * std::ldexp(u(g), -small(g)), x);  // small ratios
+        check(x * (1 + std::ldexp(u(g), -small(g))), x);  // near the diagonal
         check(x, x * std::ldexp(1 + std::ldexp(u(g), -40), -(i % 9)));  // at 2⁻ᵏ, a table edge
     }
     std::printf("[orient] numeric: double atan2 largest error %.3f ulp, rms %.3f\n", worst, std::sqrt(sum / count));
@@ -239,8 +239,8 @@ TEST(NumericForDouble, SineAndCosineWithinTheirBounds) {
         ASSERT_EQ(s_neg, -s) << x;  // odd and even exactly
         ASSERT_EQ(c_neg, c) << x;
     }
-    std::printf("[orient] numeric: double sine %.3f, cosine %.3f (2⁻⁵³ absolute); %.3f / %.3f ulp\n", sin_abs,
-                cos_abs, sin_rel, cos_rel);
+    std::printf("[orient] numeric: double sine %.3f, cosine %.3f (2⁻⁵³ absolute); %.3f / %.3f ulp\n", sin_abs, cos_abs,
+                sin_rel, cos_rel);
     EXPECT_LT(sin_abs, 0.55);
     EXPECT_LT(cos_abs, 0.55);
     EXPECT_LT(sin_rel, 1.4);
@@ -252,7 +252,8 @@ TEST(NumericForDouble, SineAndCosineWithinTheirBounds) {
     sin_cos_double(-0.0, s, c);
     EXPECT_TRUE(std::signbit(s));
     // Beyond the table, and NaN, libm's.
-    for (const double x : {1.6, -2.0, 100.0, std::numeric_limits<double>::infinity(), std::numeric_limits<double>::quiet_NaN()}) {
+    for (const double x :
+         {1.6, -2.0, 100.0, std::numeric_limits<double>::infinity(), std::numeric_limits<double>::quiet_NaN()}) {
         sin_cos_double(x, s, c);
         if (std::isnan(x)) {
             EXPECT_TRUE(std::isnan(s) && std::isnan(c));

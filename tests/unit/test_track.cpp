@@ -61,10 +61,14 @@ TYPED_TEST(TrackTest, EveryModePassesThroughItsKeysAndMatchesItsCurve) {
             case Interpolation::linear: EXPECT_LT(angular_distance(tr->sample(mid), slerp(a, b, u)), tol); break;
             case Interpolation::nlerp: EXPECT_LT(angular_distance(tr->sample(mid), nlerp(a, b, u)), tol); break;
             case Interpolation::spline:
-                EXPECT_LT(angular_distance(tr->sample(mid), InterpolatingSpline<T>::create(k.keys, k.times)->value(mid)), tol);
+                EXPECT_LT(
+                    angular_distance(tr->sample(mid), InterpolatingSpline<T>::create(k.keys, k.times)->value(mid)),
+                    tol);
                 break;
             case Interpolation::hermite:
-                EXPECT_LT(angular_distance(tr->sample(mid), HermiteSpline<T>::create(k.keys, k.times, k.vel)->value(mid)), tol);
+                EXPECT_LT(
+                    angular_distance(tr->sample(mid), HermiteSpline<T>::create(k.keys, k.times, k.vel)->value(mid)),
+                    tol);
                 break;
             case Interpolation::squad:
                 EXPECT_LT(angular_distance(tr->sample(mid), Squad<T>::create(k.keys, k.times)->value(mid)), tol);

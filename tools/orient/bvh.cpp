@@ -32,8 +32,8 @@ std::optional<io::Bvh> load(const BvhInput& in, std::FILE* err) {
 
 std::optional<Interpolation> method(const std::string& m, std::FILE* err) {
     static const std::pair<const char*, Interpolation> table[] = {
-        {"step", Interpolation::step},     {"slerp", Interpolation::linear}, {"nlerp", Interpolation::nlerp},
-        {"squad", Interpolation::squad},   {"bezier", Interpolation::bezier}, {"spline", Interpolation::spline}};
+        {"step", Interpolation::step},   {"slerp", Interpolation::linear},  {"nlerp", Interpolation::nlerp},
+        {"squad", Interpolation::squad}, {"bezier", Interpolation::bezier}, {"spline", Interpolation::spline}};
     for (const auto& [name, mode] : table)
         if (m == name) return mode;
     report(err, "--method", "unknown method '" + printable(m) + "': use step, slerp, nlerp, squad, bezier or spline");
@@ -55,7 +55,7 @@ std::string plural(std::size_t n, const char* one, const char* many) {
 
 // The clip of `in`: keys at its frames, interpolated between them by the method.
 std::optional<io::Animation<double>> animate(const io::Bvh& in, const std::string& path, const std::string& how,
-                                            std::FILE* err) {
+                                             std::FILE* err) {
     const auto mode = method(how, err);
     if (!mode) return std::nullopt;
     auto a = io::to_animation<double>(in, *mode);
@@ -106,7 +106,7 @@ std::optional<OutputRate> output_rate(const Resampling& r, const io::Bvh& in, co
 
 std::string rate_note(const OutputRate& r, std::size_t frames) {
     return plural(frames, "frame", "frames") + " at " + format_number(1 / r.frame_time, 6) + " fps" +
-           (r.one_to_one ? " (the input's frames, one to one)" : "");
+        (r.one_to_one ? " (the input's frames, one to one)" : "");
 }
 
 std::optional<std::string> write_bvh_file(const OutputFile& o, int precision, const io::Bvh& b) {
@@ -134,8 +134,9 @@ bool parse_orders(const std::string& list, const io::Bvh& b, io::BvhFromClipOpti
             return false;
         }
         if (p->is_proper()) {
-            report(err, "--order", "'" + printable(item) + "': BVH channels take a Tait–Bryan order (such as ZXY): " +
-                                       "a file names each axis's channel once, so " + to_string(*p) + " cannot be written");
+            report(err, "--order",
+                   "'" + printable(item) + "': BVH channels take a Tait–Bryan order (such as ZXY): " +
+                       "a file names each axis's channel once, so " + to_string(*p) + " cannot be written");
             return false;
         }
         // Channels are intrinsic; an extrinsic order names the same rotations reversed.
@@ -219,8 +220,10 @@ int run_bvh_info(const BvhInfoOptions& o, std::FILE* out, std::FILE* err) {
                  plural(b->channel_count(), "channel", "channels").c_str(),
                  plural(b->frames, "frame", "frames").c_str(), format_number(fps, 6).c_str(),
                  format_number(b->frame_time).c_str(), format_number(duration, 6).c_str());
-    std::fprintf(out, "near-lock: frames with the middle angle within %s° of its singularity; closest: the nearest it comes (degrees); jumps: a frame where the "
-                      "Euler filter would change the angles\n\n",
+    std::fprintf(out,
+                 "near-lock: frames with the middle angle within %s° of its singularity; closest: the nearest it comes "
+                 "(degrees); jumps: a frame where the "
+                 "Euler filter would change the angles\n\n",
                  format_number(o.lock_degrees).c_str());
     std::size_t width = 5;
     for (std::size_t j = 0; j < b->joints.size(); ++j) width = std::max(width, 2 * depth[j] + b->joints[j].name.size());
@@ -287,15 +290,17 @@ int run_bvh_blend(const BvhBlendOptions& o, std::FILE* out, std::FILE* err) {
     const auto b = load(o.b, err);
     if (!b) return 1;
     if (a->joints.size() != b->joints.size()) {
-        report(err, o.b.path, "has " + std::to_string(b->joints.size()) + " joints, " + o.a.path + " has " +
-                                  std::to_string(a->joints.size()) + ": the skeletons must match");
+        report(err, o.b.path,
+               "has " + std::to_string(b->joints.size()) + " joints, " + o.a.path + " has " +
+                   std::to_string(a->joints.size()) + ": the skeletons must match");
         return 1;
     }
     for (std::size_t j = 0; j < a->joints.size(); ++j)
         if (a->joints[j].name != b->joints[j].name || a->joints[j].parent != b->joints[j].parent) {
-            report(err, o.b.path, "joint " + std::to_string(j) + " is '" + printable(b->joints[j].name) + "', in " +
-                                      o.a.path + " it is '" + printable(a->joints[j].name) +
-                                      "' (or its parent differs): the skeletons must match");
+            report(err, o.b.path,
+                   "joint " + std::to_string(j) + " is '" + printable(b->joints[j].name) + "', in " + o.a.path +
+                       " it is '" + printable(a->joints[j].name) +
+                       "' (or its parent differs): the skeletons must match");
             return 1;
         }
     const auto aa = animate(*a, o.a.path, o.method, err);
@@ -325,20 +330,19 @@ int run_bvh_blend(const BvhBlendOptions& o, std::FILE* out, std::FILE* err) {
         return 1;
     }
     // B over A's frame times: a clip of A's duration, B's motion clamped where it is shorter.
-    auto clip_b = anim::Clip<double>::create(ab->skeleton, aa->clip.duration(),
-                                             [&] {
-                                                 std::vector<anim::JointTracks<double>> t;
-                                                 for (std::size_t j = 0; j < ab->clip.joint_count(); ++j)
-                                                     t.push_back(ab->clip.joint(j));
-                                                 return t;
-                                             }());
+    auto clip_b = anim::Clip<double>::create(ab->skeleton, aa->clip.duration(), [&] {
+        std::vector<anim::JointTracks<double>> t;
+        for (std::size_t j = 0; j < ab->clip.joint_count(); ++j) t.push_back(ab->clip.joint(j));
+        return t;
+    }());
     if (!clip_b) {
         report(err, o.b.path, clip_b.error());
         return 1;
     }
     auto fb = anim::bake(*clip_b, rate->bake);
     if (!fb || fb->frames != fa->frames) {
-        report(err, o.b.path, fb ? Error{ErrorCode::invalid_argument, "baked to another frame count", 0, 0} : fb.error());
+        report(err, o.b.path,
+               fb ? Error{ErrorCode::invalid_argument, "baked to another frame count", 0, 0} : fb.error());
         return 1;
     }
     const std::size_t frames = fa->frames, joints = a->joints.size();
@@ -394,8 +398,9 @@ int run_bvh_positions(const BvhPositionsOptions& o, std::FILE* out, std::FILE* e
     const auto b = load(o.input, err);
     if (!b) return 1;
     if (!o.all && (o.frame < 0 || std::size_t(o.frame) >= std::max<std::size_t>(b->frames, 1))) {
-        report(err, "--frame", "frame " + std::to_string(o.frame) + " is not in the file (frames 0 to " +
-                                   std::to_string(b->frames == 0 ? 0 : b->frames - 1) + ")");
+        report(err, "--frame",
+               "frame " + std::to_string(o.frame) + " is not in the file (frames 0 to " +
+                   std::to_string(b->frames == 0 ? 0 : b->frames - 1) + ")");
         return 2;
     }
     auto a = io::to_animation<double>(*b, Interpolation::linear);
@@ -410,7 +415,8 @@ int run_bvh_positions(const BvhPositionsOptions& o, std::FILE* out, std::FILE* e
     const std::size_t last = o.all ? std::max<std::size_t>(b->frames, 1) : first + 1;
     nlohmann::ordered_json doc = nlohmann::ordered_json::array();
     if (!o.json)
-        std::fprintf(out, "# frame joint x y z (model space, the file's units; a joint name with spaces in \"quotes\")\n");
+        std::fprintf(out,
+                     "# frame joint x y z (model space, the file's units; a joint name with spaces in \"quotes\")\n");
     std::string line;
     for (std::size_t f = first; f < last; ++f) {
         sampler.sample(double(f) * b->frame_time, pose);
@@ -474,9 +480,12 @@ int run_bvh_to_gltf(const BvhToGltfOptions& o, std::FILE* out, std::FILE* err) {
     }
     std::string list;
     for (const auto& f : named) list += (list.empty() ? "" : " and ") + f.first;
-    std::fprintf(out, "wrote %s: %s, %s s, %s\n", list.c_str(), plural(a->skeleton.size(), "joint", "joints").c_str(),
-                 format_number(double(a->clip.duration()), 6).c_str(),
-                 rate_note(*rate, anim::frame_count(a->clip.duration(), rate->bake.frame_time, rate->bake.duration_slack).value_or(0)).c_str());
+    std::fprintf(
+        out, "wrote %s: %s, %s s, %s\n", list.c_str(), plural(a->skeleton.size(), "joint", "joints").c_str(),
+        format_number(double(a->clip.duration()), 6).c_str(),
+        rate_note(*rate,
+                  anim::frame_count(a->clip.duration(), rate->bake.frame_time, rate->bake.duration_slack).value_or(0))
+            .c_str());
     return 0;
 }
 

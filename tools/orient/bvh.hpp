@@ -48,7 +48,7 @@ struct BvhBlendOptions {
     OutputFile output;
     std::string method = "slerp";
     double weight = 0.5;  // b's weight
-    std::string mask;     // comma-separated joints (with their descendants)
+    std::string mask;  // comma-separated joints (with their descendants)
     bool filter_euler = false;
     int precision = 0;
 };

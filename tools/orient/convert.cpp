@@ -72,9 +72,10 @@ struct Converter {
             // On stderr, once per line: the angles printed are one choice among many.
             if (!locked.empty() && !opt.quiet_lock) {
                 flush();
-                std::fprintf(err, "%s: note: gimbal lock in %s: the middle angle is at its singularity, only the sum or "
-                                  "difference of the other two is defined, and the third is set to 0 (--quiet-lock to "
-                                  "silence)\n",
+                std::fprintf(err,
+                             "%s: note: gimbal lock in %s: the middle angle is at its singularity, only the sum or "
+                             "difference of the other two is defined, and the third is set to 0 (--quiet-lock to "
+                             "silence)\n",
                              where.c_str(), locked.c_str());
             }
         }

@@ -5,7 +5,7 @@
 namespace orient::cli {
 
 struct DemoOptions {
-    std::string clip;                 // the motion-capture clip toured; empty: the bundled CMU walk
+    std::string clip;  // the motion-capture clip toured; empty: the bundled CMU walk
     std::string out = "orient-demo";  // the folder the outputs go to
 };
 

@@ -39,7 +39,9 @@ std::string bundled_clip() {
     namespace fs = std::filesystem;
     std::error_code ec;
     const fs::path exe = fs::read_symlink("/proc/self/exe", ec);
-    return ((ec ? fs::path("bin") : exe.parent_path()) / ".." / "share" / "orient" / "cmu_walk.bvh").lexically_normal().string();
+    return ((ec ? fs::path("bin") : exe.parent_path()) / ".." / "share" / "orient" / "cmu_walk.bvh")
+        .lexically_normal()
+        .string();
 }
 
 int run_mocap_tour(const DemoOptions& options, std::string& s, std::FILE* err) {
@@ -70,8 +72,8 @@ int run_mocap_tour(const DemoOptions& options, std::string& s, std::FILE* err) {
     s += "===============================================\n\n";
     const double fps = 1 / bvh.frame_time;
     s += "Clip: " + o.clip + "\n  " + std::to_string(bvh.joints.size()) + " joints, " +
-         std::to_string(bvh.channel_count()) + " channels, " + std::to_string(bvh.frames) + " frames at " +
-         format_number(fps, 4) + " fps (" + format_number(double(bvh.frames - 1) * bvh.frame_time, 4) + " s)\n\n";
+        std::to_string(bvh.channel_count()) + " channels, " + std::to_string(bvh.frames) + " frames at " +
+        format_number(fps, 4) + " fps (" + format_number(double(bvh.frames - 1) * bvh.frame_time, 4) + " s)\n\n";
 
     // The skeleton, with each joint's channel order.
     s += "Skeleton (rotation order of each joint's channels; * = position channels too):\n";
@@ -83,7 +85,7 @@ int run_mocap_tour(const DemoOptions& options, std::string& s, std::FILE* err) {
         for (auto c : J.channels) moves = moves || c < io::BvhChannel::x_rotation;
         const auto order = io::rotation_order(J);
         s += "  " + std::string(2 * depth[j], ' ') + J.name + " " + (order ? to_string(*order) : "-") +
-             (moves ? "*" : "") + "\n";
+            (moves ? "*" : "") + "\n";
     }
 
     // Gimbal lock and Euler discontinuities, in the file's order and rewritten in another.
@@ -96,9 +98,10 @@ int run_mocap_tour(const DemoOptions& options, std::string& s, std::FILE* err) {
     const auto& clip = animation->clip;
     s += "\nEuler channels (a frame is near gimbal lock within 1° of the singularity; a jump is a\n"
          "frame where the angles switch to another representation of nearby rotations):\n";
-    s += "  as recorded (" + (analysis.empty() || !analysis[0].order ? std::string("-") : to_string(*analysis[0].order)) +
-         "):            " + std::to_string(total_near_lock(analysis)) + " joint-frames near lock, " +
-         std::to_string(total_jumps(analysis)) + " jumps\n";
+    s += "  as recorded (" +
+        (analysis.empty() || !analysis[0].order ? std::string("-") : to_string(*analysis[0].order)) +
+        "):            " + std::to_string(total_near_lock(analysis)) + " joint-frames near lock, " +
+        std::to_string(total_jumps(analysis)) + " jumps\n";
     io::BvhFromClipOptions yzx;
     yzx.bake = animation->bake_options(bvh.frame_time);
     yzx.order = *parse_euler_order("YZX");
@@ -113,9 +116,9 @@ int run_mocap_tour(const DemoOptions& options, std::string& s, std::FILE* err) {
         }
     const auto raw_report = io::analyze(*raw), filtered_report = io::analyze(*filtered);
     s += "  rewritten as YZX:          " + std::to_string(total_near_lock(raw_report)) + " joint-frames near lock, " +
-         std::to_string(total_jumps(raw_report)) + " jumps\n";
+        std::to_string(total_jumps(raw_report)) + " jumps\n";
     s += "  YZX with the Euler filter: " + std::to_string(total_near_lock(filtered_report)) +
-         " joint-frames near lock, " + std::to_string(total_jumps(filtered_report)) + " jumps\n";
+        " joint-frames near lock, " + std::to_string(total_jumps(filtered_report)) + " jumps\n";
     {
         // Same rotations in every version: the largest angle between them over all frames.
         const auto a2 = io::to_animation<double>(*filtered);
@@ -128,7 +131,9 @@ int run_mocap_tour(const DemoOptions& options, std::string& s, std::FILE* err) {
             if (clip.joint(j).rotation)
                 for (std::size_t f = 0; f < bvh.frames; ++f) {
                     const double t = double(f) * bvh.frame_time;
-                    worst = std::max(worst, angular_distance(clip.joint(j).rotation->sample(t), a2->clip.joint(j).rotation->sample(t)));
+                    worst = std::max(
+                        worst,
+                        angular_distance(clip.joint(j).rotation->sample(t), a2->clip.joint(j).rotation->sample(t)));
                 }
         s += "  (all three hold the same rotations: at most " + format_number(worst, 2) + " rad apart)\n";
     }
@@ -150,11 +155,13 @@ int run_mocap_tour(const DemoOptions& options, std::string& s, std::FILE* err) {
         // comparison starts after the first 30-fps interval, which spans that jump.
         const std::size_t first = bundled ? static_cast<std::size_t>(std::ceil(fps / 30)) : 0;
         s += "\nResampled to 30 fps (" + std::to_string(b30->frames) + " frames), then played back at the recorded " +
-             format_number(fps, 4) + " fps frames\n(angle from the recording";
+            format_number(fps, 4) + " fps frames\n(angle from the recording";
         s += bundled ? ", frames " + std::to_string(first) +
-                           " on: the first 30-fps\ninterval is skipped, as frame 0 of the bundled walk is its zero pose, 89° from frame 1):\n"
+                " on: the first 30-fps\ninterval is skipped, as frame 0 of the bundled walk is its zero pose, 89° from "
+                "frame 1):\n"
                      : "):\n";
-        for (const auto& [label, mode] : {std::pair{"slerp    ", Interpolation::linear}, std::pair{"C² spline", Interpolation::spline}}) {
+        for (const auto& [label, mode] :
+             {std::pair{"slerp    ", Interpolation::linear}, std::pair{"C² spline", Interpolation::spline}}) {
             const auto a30 = io::to_animation<double>(*b30, mode);
             if (!a30) {
                 report(err, o.clip, a30.error());
@@ -176,7 +183,7 @@ int run_mocap_tour(const DemoOptions& options, std::string& s, std::FILE* err) {
                 continue;
             }
             s += "  " + std::string(label) + ": max " + format_number(worst / deg, 3) + "°, RMS " +
-                 format_number(std::sqrt(sum / double(n)) / deg, 3) + "° over " + std::to_string(n) + " joint-frames\n";
+                format_number(std::sqrt(sum / double(n)) / deg, 3) + "° over " + std::to_string(n) + " joint-frames\n";
         }
     }
 
@@ -195,7 +202,8 @@ int run_mocap_tour(const DemoOptions& options, std::string& s, std::FILE* err) {
         s += "\nForward kinematics, frame 0: ";
         if (head) {
             const auto& p = q[*head].translation;
-            s += "Head at (" + format_number(p.x, 4) + ", " + format_number(p.y, 4) + ", " + format_number(p.z, 4) + "); ";
+            s += "Head at (" + format_number(p.x, 4) + ", " + format_number(p.y, 4) + ", " + format_number(p.z, 4) +
+                "); ";
         }
         s += "quaternion and matrix chains agree to " + format_number(diff, 2) + " (file units)\n";
     }

@@ -46,7 +46,8 @@ int run_interpolate(const InterpolateOptions& opt, std::FILE* in, std::FILE* out
     static const char* methods[] = {"slerp", "nlerp", "squad", "bezier", "bspline", "spline", "hermite"};
     if (std::find_if(std::begin(methods), std::end(methods), [&](const char* m) { return opt.method == m; }) ==
         std::end(methods)) {
-        report(err, "--method", "unknown method '" + opt.method + "': use slerp, nlerp, squad, bezier, bspline, spline or hermite");
+        report(err, "--method",
+               "unknown method '" + opt.method + "': use slerp, nlerp, squad, bezier, bspline, spline or hermite");
         return 2;
     }
     auto rep = parse_representation(opt.from);
@@ -125,7 +126,8 @@ int run_interpolate(const InterpolateOptions& opt, std::FILE* in, std::FILE* out
     if (status) return status;  // nothing is written when reading failed
     if (!given_times.empty()) {
         if (given_times.size() != k.keys.size()) {
-            report(err, "--times", std::to_string(given_times.size()) + " times for " + std::to_string(k.keys.size()) + " keys");
+            report(err, "--times",
+                   std::to_string(given_times.size()) + " times for " + std::to_string(k.keys.size()) + " keys");
             return 2;
         }
         k.times = given_times;
@@ -143,7 +145,8 @@ int run_interpolate(const InterpolateOptions& opt, std::FILE* in, std::FILE* out
         const double dt = k.times.size() > 1 ? k.times[1] - k.times[0] : 1.0;
         for (std::size_t i = 1; i < k.times.size(); ++i)
             if (!(std::fabs((k.times[i] - k.times[i - 1]) - dt) <= 1e-9 * std::max(1.0, std::fabs(dt)))) {
-                report(err, name, "bspline needs evenly spaced key times; key " + std::to_string(i) + " breaks the spacing");
+                report(err, name,
+                       "bspline needs evenly spaced key times; key " + std::to_string(i) + " breaks the spacing");
                 return 2;
             }
         // Control i sits at time t_i: the curve covers [t_1, t_{n−2}].
@@ -155,12 +158,12 @@ int run_interpolate(const InterpolateOptions& opt, std::FILE* in, std::FILE* out
         bspline = std::move(b).value();
         curve = [&](double t) { return bspline->evaluate(t); };
     } else {
-        const Interpolation mode = opt.method == "slerp"  ? Interpolation::linear
-                                   : opt.method == "nlerp"  ? Interpolation::nlerp
-                                   : opt.method == "squad"  ? Interpolation::squad
-                                   : opt.method == "bezier" ? Interpolation::bezier
-                                   : opt.method == "spline" ? Interpolation::spline
-                                                            : Interpolation::hermite;
+        const Interpolation mode = opt.method == "slerp" ? Interpolation::linear
+            : opt.method == "nlerp"                      ? Interpolation::nlerp
+            : opt.method == "squad"                      ? Interpolation::squad
+            : opt.method == "bezier"                     ? Interpolation::bezier
+            : opt.method == "spline"                     ? Interpolation::spline
+                                                         : Interpolation::hermite;
         auto t = RotationTrack<double>::create(k.times, k.keys, mode, Extrapolation::clamp, k.velocities);
         if (!t) {
             report(err, name, t.error().message);

@@ -8,11 +8,11 @@ namespace orient::cli {
 
 struct InterpolateOptions {
     std::string method = "slerp";
-    std::string keys = "-";    // file, or - for standard input
+    std::string keys = "-";  // file, or - for standard input
     std::string from = "wxyz";  // representation of the keys
-    std::string times;         // comma-separated; otherwise a leading time column
-    std::string at;            // comma-separated sample times
-    int samples = 0;           // or this many evenly spaced samples
+    std::string times;  // comma-separated; otherwise a leading time column
+    std::string at;  // comma-separated sample times
+    int samples = 0;  // or this many evenly spaced samples
     bool degrees = false;
     bool json = false;
     std::string svg;  // write a picture here

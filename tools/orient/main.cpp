@@ -16,22 +16,28 @@ int main(int argc, char** argv) {
     app.require_subcommand(1);
 
     orient::cli::DemoOptions demo_opt;
-    auto* demo = app.add_subcommand(
-        "demo", "A tour: a motion-capture clip end to end (outputs in a folder), then every representation, "
-                "gimbal lock and interpolation");
-    demo->add_option("--clip", demo_opt.clip, "The BVH clip to tour (default: the bundled CMU walk, share/orient/cmu_walk.bvh beside the "
-                    "executable's folder)");
+    auto* demo =
+        app.add_subcommand("demo",
+                           "A tour: a motion-capture clip end to end (outputs in a folder), then every representation, "
+                           "gimbal lock and interpolation");
+    demo->add_option("--clip", demo_opt.clip,
+                     "The BVH clip to tour (default: the bundled CMU walk, share/orient/cmu_walk.bvh beside the "
+                     "executable's folder)");
     demo->add_option("--out", demo_opt.out, "The folder for the outputs (default: orient-demo)");
 
     orient::cli::ConvertOptions conv;
     auto* convert = app.add_subcommand(
         "convert",
         "Convert rotations between representations: the VALUES given, or one rotation per line of standard input");
-    convert->add_option("--from", conv.from, "Input representation: wxyz (quat), xyzw, matrix, axis-angle, rotvec, euler:SEQ")
+    convert
+        ->add_option("--from", conv.from,
+                     "Input representation: wxyz (quat), xyzw, matrix, axis-angle, rotvec, euler:SEQ")
         ->required();
-    convert->add_option("--to", conv.to, "Output representation(s), comma-separated, printed in that order")->required();
-    convert->add_flag("--degrees", conv.degrees,
-                      "Euler angles, the axis-angle angle and the rotation-vector length in degrees (input and output)");
+    convert->add_option("--to", conv.to, "Output representation(s), comma-separated, printed in that order")
+        ->required();
+    convert->add_flag(
+        "--degrees", conv.degrees,
+        "Euler angles, the axis-angle angle and the rotation-vector length in degrees (input and output)");
     convert->add_option("--precision", conv.precision,
                         "Print N significant digits (default: the shortest text that reads back exactly)");
     convert->add_flag("--json", conv.json, "One JSON object per rotation, keyed by representation");
@@ -50,9 +56,10 @@ int main(int argc, char** argv) {
         "interpolate", "Sample a curve through (or near) key rotations: rotation, angular velocity and acceleration");
     interpolate->add_option("--method", interp.method, "slerp, nlerp, squad, bezier, bspline, spline or hermite")
         ->required();
-    interpolate->add_option("--keys", interp.keys,
-                            "Key file, one key per line: [time] rotation [angular velocity for hermite]; - for "
-                            "standard input")
+    interpolate
+        ->add_option("--keys", interp.keys,
+                     "Key file, one key per line: [time] rotation [angular velocity for hermite]; - for "
+                     "standard input")
         ->required();
     interpolate->add_option("--from", interp.from, "Representation of the keys (as for convert; default wxyz)");
     interpolate->add_option("--times", interp.times, "Key times T0,T1,... (otherwise a leading time column)");
@@ -82,8 +89,9 @@ int main(int argc, char** argv) {
 
     BvhInfoOptions info;
     auto* bvh_info = bvh_cmd->add_subcommand(
-        "info", "Joints, hierarchy, channel orders, frames, frame time, and per joint: frames near gimbal lock and "
-                "Euler discontinuities");
+        "info",
+        "Joints, hierarchy, channel orders, frames, frame time, and per joint: frames near gimbal lock and "
+        "Euler discontinuities");
     input(bvh_info, info.input, "FILE", "The BVH file");
     bvh_info->add_flag("--json", info.json, "One JSON document");
     bvh_info->add_option("--lock-degrees", info.lock_degrees,
@@ -99,7 +107,8 @@ int main(int argc, char** argv) {
                             "default: keep each joint's");
     resampling(bvh_convert, conv_bvh.resampling,
                "Frame rate of the output (default: the input's frames, one to one; the whole duration is kept)");
-    bvh_convert->add_flag("--filter-euler", conv_bvh.filter_euler, "Make every joint's Euler angles continuous over time");
+    bvh_convert->add_flag("--filter-euler", conv_bvh.filter_euler,
+                          "Make every joint's Euler angles continuous over time");
     bvh_convert->add_option("--precision", conv_bvh.precision, "Significant digits (default: shortest exact)");
 
     BvhBlendOptions blend;
@@ -122,7 +131,8 @@ int main(int argc, char** argv) {
     bvh_positions->add_option("--precision", positions.precision, "Significant digits (default: shortest exact)");
 
     BvhToGltfOptions gltf;
-    auto* bvh_gltf = bvh_cmd->add_subcommand("to-gltf", "Export the skeleton and motion to glTF 2.0 (.gltf + .bin, or .glb)");
+    auto* bvh_gltf =
+        bvh_cmd->add_subcommand("to-gltf", "Export the skeleton and motion to glTF 2.0 (.gltf + .bin, or .glb)");
     input(bvh_gltf, gltf.input, "IN", "The BVH file to read");
     output(bvh_gltf, gltf.output, "OUT", "OUT.gltf (with OUT.bin beside it) or OUT.glb");
     resampling(bvh_gltf, gltf.resampling, "Frame rate of the exported keys (default: the input's frames, one to one)");

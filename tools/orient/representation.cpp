@@ -80,8 +80,8 @@ Result<Quat<double>> to_rotation(const Representation& rep, std::span<const doub
     switch (rep.kind) {
         case RepKind::wxyz:
         case RepKind::xyzw: {
-            const auto q = rep.kind == RepKind::wxyz ? Quat<double>::from_wxyz(v.data())
-                                                     : Quat<double>::from_xyzw(v.data());
+            const auto q =
+                rep.kind == RepKind::wxyz ? Quat<double>::from_wxyz(v.data()) : Quat<double>::from_xyzw(v.data());
             auto n = try_normalize(q);
             if (!n) return value_error("quaternion " + shown(v) + " has zero norm", 0);
             return *n;
@@ -104,9 +104,8 @@ Result<Quat<double>> to_rotation(const Representation& rep, std::span<const doub
             }
             const double err = orthonormality_error(m);
             if (det < 0 && err <= opt.tolerance)
-                return value_error("matrix " + shown(v) + " is a reflection (det = " + format_number(det, 6) +
-                                       "), not a rotation",
-                                   0);
+                return value_error(
+                    "matrix " + shown(v) + " is a reflection (det = " + format_number(det, 6) + "), not a rotation", 0);
             if (!(err <= opt.tolerance) || !(det > 0))
                 return value_error("matrix " + shown(v) + " is not a rotation: orthonormality error |MᵀM − I| = " +
                                        format_number(err, 3) + " exceeds the tolerance " +
@@ -124,8 +123,7 @@ Result<Quat<double>> to_rotation(const Representation& rep, std::span<const doub
         case RepKind::rotvec: {
             return to_quat(RotationVector<double>{Vec3<double>{v[0], v[1], v[2]} * unit});
         }
-        case RepKind::euler:
-            return to_quat(EulerAngles<double>{{v[0] * unit, v[1] * unit, v[2] * unit}, rep.order});
+        case RepKind::euler: return to_quat(EulerAngles<double>{{v[0] * unit, v[1] * unit, v[2] * unit}, rep.order});
     }
     return value_error("unsupported representation", 0);
 }

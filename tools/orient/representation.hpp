@@ -19,7 +19,7 @@ struct Representation {
     EulerOrder order{};  // for RepKind::euler
 
     [[nodiscard]] std::size_t count() const noexcept;  // how many numbers it has
-    [[nodiscard]] std::string name() const;            // canonical spelling, e.g. "euler:ZYX"
+    [[nodiscard]] std::string name() const;  // canonical spelling, e.g. "euler:ZYX"
 };
 
 /// Parses a representation name: wxyz (alias quat), xyzw, matrix, axis-angle, rotvec,
@@ -28,16 +28,16 @@ Result<Representation> parse_representation(std::string_view text);
 
 /// How input numbers are read and checked.
 struct ReadOptions {
-    bool degrees = false;        // Euler angles, the axis–angle angle, the rotation-vector length
+    bool degrees = false;  // Euler angles, the axis–angle angle, the rotation-vector length
     bool orthonormalize = false;  // project a noisy matrix onto the nearest rotation
-    double tolerance = 1e-6;      // largest accepted |MᵀM − I| entry for a matrix input
+    double tolerance = 1e-6;  // largest accepted |MᵀM − I| entry for a matrix input
 };
 
 /// Validates `values` as `rep` and returns the unit quaternion. Errors name the problem:
 /// wrong count, non-finite value, zero quaternion or axis, reflection, non-rotation matrix;
 /// `field`, if given, is set to the 1-based index of the number to blame (0 when none is).
-Result<Quat<double>> to_rotation(const Representation& rep, std::span<const double> values,
-                                 const ReadOptions& options, std::size_t* field = nullptr);
+Result<Quat<double>> to_rotation(const Representation& rep, std::span<const double> values, const ReadOptions& options,
+                                 std::size_t* field = nullptr);
 
 /// The numbers of `q` in `rep`. For Euler outputs, `gimbal_lock` is set when the sequence
 /// is at its singularity. `canonical` makes quaternion outputs w ≥ 0.

@@ -38,10 +38,14 @@ std::string xy(const View& v, const Vec3<double>& p) {
 std::string escape(const std::string& s) {
     std::string o;
     for (char c : s) {
-        if (c == '&') o += "&amp;";
-        else if (c == '<') o += "&lt;";
-        else if (c == '>') o += "&gt;";
-        else o += c;
+        if (c == '&')
+            o += "&amp;";
+        else if (c == '<')
+            o += "&lt;";
+        else if (c == '>')
+            o += "&gt;";
+        else
+            o += c;
     }
     return o;
 }
@@ -57,7 +61,7 @@ std::string render_svg(const SvgFigure& fig) {
     s += "<text x=\"300\" y=\"28\" text-anchor=\"middle\" font-size=\"15\">" + escape(fig.title) + "</text>\n";
     // The sphere, its equator and two meridians, and the world axes.
     s += "<circle cx=\"" + num(cx) + "\" cy=\"" + num(cy) + "\" r=\"" + num(radius) +
-         "\" fill=\"#f4f6fa\" stroke=\"#99a\" stroke-width=\"1.2\"/>\n";
+        "\" fill=\"#f4f6fa\" stroke=\"#99a\" stroke-width=\"1.2\"/>\n";
     // The half of a great circle facing the viewer (the back half is hidden by the sphere).
     const auto great_circle = [&](const Vec3<double>& a, const Vec3<double>& b) {
         std::string front;
@@ -77,10 +81,10 @@ std::string render_svg(const SvgFigure& fig) {
         Vec3<double> e{};
         e[i] = 1;
         s += "<line x1=\"" + num(cx) + "\" y1=\"" + num(cy) + "\" x2=\"" + xy(v, e).substr(0, xy(v, e).find(',')) +
-             "\" y2=\"" + xy(v, e).substr(xy(v, e).find(',') + 1) + "\" stroke=\"#bbc\" stroke-dasharray=\"3,3\"/>\n";
+            "\" y2=\"" + xy(v, e).substr(xy(v, e).find(',') + 1) + "\" stroke=\"#bbc\" stroke-dasharray=\"3,3\"/>\n";
         const Vec3<double> l = 1.06 * e;
-        s += "<text x=\"" + xy(v, l).substr(0, xy(v, l).find(',')) + "\" y=\"" + xy(v, l).substr(xy(v, l).find(',') + 1) +
-             "\" fill=\"#889\">" + names[i] + "</text>\n";
+        s += "<text x=\"" + xy(v, l).substr(0, xy(v, l).find(',')) + "\" y=\"" +
+            xy(v, l).substr(xy(v, l).find(',') + 1) + "\" fill=\"#889\">" + names[i] + "</text>\n";
     }
     // The path of the body x axis: front half solid, back half dashed.
     std::string run;
@@ -88,7 +92,7 @@ std::string render_svg(const SvgFigure& fig) {
     const auto flush = [&] {
         if (!run.empty())
             s += std::string("<polyline points=\"") + run + "\" fill=\"none\" stroke=\"#1f5fbf\" stroke-width=\"" +
-                 (run_front ? "2.4\"" : "1.4\" stroke-dasharray=\"5,4\" stroke-opacity=\"0.6\"") + "/>\n";
+                (run_front ? "2.4\"" : "1.4\" stroke-dasharray=\"5,4\" stroke-opacity=\"0.6\"") + "/>\n";
         run.clear();
     };
     for (std::size_t i = 0; i < fig.path.size(); ++i) {
@@ -107,8 +111,9 @@ std::string render_svg(const SvgFigure& fig) {
         const std::string p = xy(v, fig.keys[i]);
         const std::string x = p.substr(0, p.find(',')), y = p.substr(p.find(',') + 1);
         s += "<circle cx=\"" + x + "\" cy=\"" + y + "\" r=\"5\" fill=\"" + (front ? "#d33" : "white") +
-             "\" stroke=\"#d33\" stroke-width=\"1.5\"/>\n";
-        s += "<text x=\"" + x + "\" y=\"" + y + "\" dx=\"7\" dy=\"-6\" fill=\"#a22\">" + std::to_string(i) + "</text>\n";
+            "\" stroke=\"#d33\" stroke-width=\"1.5\"/>\n";
+        s +=
+            "<text x=\"" + x + "\" y=\"" + y + "\" dx=\"7\" dy=\"-6\" fill=\"#a22\">" + std::to_string(i) + "</text>\n";
     }
     s += "<text x=\"20\" y=\"555\" fill=\"#555\">path of the body x axis on the unit sphere (solid: near side, "
          "dashed: far side); red: keys</text>\n";
@@ -116,7 +121,7 @@ std::string render_svg(const SvgFigure& fig) {
     // Angular speed over time.
     const double px = 60, py = 590, pw = 510, ph = 190;
     s += "<rect x=\"" + num(px) + "\" y=\"" + num(py) + "\" width=\"" + num(pw) + "\" height=\"" + num(ph) +
-         "\" fill=\"none\" stroke=\"#99a\"/>\n";
+        "\" fill=\"none\" stroke=\"#99a\"/>\n";
     if (!fig.times.empty()) {
         const double t0 = fig.times.front(), t1 = fig.times.back();
         double top = 0;
@@ -131,14 +136,15 @@ std::string render_svg(const SvgFigure& fig) {
         }
         s += "<polyline points=\"" + pts + "\" fill=\"none\" stroke=\"#1f5fbf\" stroke-width=\"1.8\"/>\n";
         s += "<text x=\"" + num(px - 6) + "\" y=\"" + num(py + ph * 0.08 + 4) + "\" text-anchor=\"end\">" +
-             format_number(top, 3) + "</text>\n";
+            format_number(top, 3) + "</text>\n";
         s += "<text x=\"" + num(px - 6) + "\" y=\"" + num(py + ph) + "\" text-anchor=\"end\">0</text>\n";
         s += "<text x=\"" + num(px) + "\" y=\"" + num(py + ph + 16) + "\">" + format_number(t0, 4) + "</text>\n";
         s += "<text x=\"" + num(px + pw) + "\" y=\"" + num(py + ph + 16) + "\" text-anchor=\"end\">" +
-             format_number(t1, 4) + "</text>\n";
-        s += "<text x=\"" + num(px + pw / 2) + "\" y=\"" + num(py + ph + 16) + "\" text-anchor=\"middle\">time</text>\n";
+            format_number(t1, 4) + "</text>\n";
+        s +=
+            "<text x=\"" + num(px + pw / 2) + "\" y=\"" + num(py + ph + 16) + "\" text-anchor=\"middle\">time</text>\n";
         s += "<text x=\"" + num(px + 8) + "\" y=\"" + num(py + 16) + "\" fill=\"#555\">angular speed |ω| (" +
-             escape(fig.speed_unit) + ")</text>\n";
+            escape(fig.speed_unit) + ")</text>\n";
     }
     s += "</svg>\n";
     return s;

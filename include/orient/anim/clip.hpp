@@ -16,9 +16,9 @@ namespace orient::anim {
 
 /// How a value (translation, scalar) track interpolates.
 enum class ValueInterpolation : unsigned char {
-    step,    ///< the earlier key until the next one
+    step,  ///< the earlier key until the next one
     linear,  ///< straight lines between keys
-    cubic,   ///< C¹ cubic Hermite with tangents from central differences weighted by the intervals
+    cubic,  ///< C¹ cubic Hermite with tangents from central differences weighted by the intervals
     cubic_spline,  ///< glTF CUBICSPLINE: cubic Hermite with given in- and out-tangents per key
 };
 
@@ -158,19 +158,23 @@ struct BakedClip {
     double frame_time = 0;
     double end_time = 0;  ///< the clip's duration: the time of the last frame
     std::size_t frames = 0, joints = 0, scalar_count = 0;
-    std::vector<Quat<T>> rotations;     ///< frames × joints, frame by frame (rest where not animated)
+    std::vector<Quat<T>> rotations;  ///< frames × joints, frame by frame (rest where not animated)
     std::vector<Vec3<T>> translations;  ///< frames × joints, frame by frame (rest where not animated)
-    std::vector<T> scalars;             ///< frames × scalar_count, frame by frame
+    std::vector<T> scalars;  ///< frames × scalar_count, frame by frame
 
     /// The time frame `k` was sampled at.
-    [[nodiscard]] double time(std::size_t k) const noexcept { return k + 1 == frames ? end_time : double(k) * frame_time; }
+    [[nodiscard]] double time(std::size_t k) const noexcept {
+        return k + 1 == frames ? end_time : double(k) * frame_time;
+    }
     [[nodiscard]] const Quat<T>& rotation(std::size_t frame, std::size_t joint) const noexcept {
         return rotations[frame * joints + joint];
     }
     [[nodiscard]] const Vec3<T>& translation(std::size_t frame, std::size_t joint) const noexcept {
         return translations[frame * joints + joint];
     }
-    [[nodiscard]] T scalar(std::size_t frame, std::size_t k) const noexcept { return scalars[frame * scalar_count + k]; }
+    [[nodiscard]] T scalar(std::size_t frame, std::size_t k) const noexcept {
+        return scalars[frame * scalar_count + k];
+    }
 };
 
 /// The clip sampled at frames `options.frame_time` apart over its whole duration (see

@@ -101,7 +101,9 @@ struct Pose {
     /// The skeleton's rest pose (with `scalar_count` zero scalars).
     [[nodiscard]] static Pose rest(const Skeleton<T>& skeleton, std::size_t scalar_count = 0);
     [[nodiscard]] std::size_t size() const noexcept { return rotations.size(); }
-    [[nodiscard]] Transform<T> local(std::size_t joint) const noexcept { return {rotations[joint], translations[joint]}; }
+    [[nodiscard]] Transform<T> local(std::size_t joint) const noexcept {
+        return {rotations[joint], translations[joint]};
+    }
 };
 
 /// Forward kinematics by quaternion–translation composition: `model[j] = model[parent(j)] ·

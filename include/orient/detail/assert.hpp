@@ -5,13 +5,12 @@
 #if defined(ORIENT_CHECKED)
 #include <cstdio>
 #include <cstdlib>
-#define ORIENT_ASSERT(cond, msg)                                                            \
-    do {                                                                                    \
-        if (!(cond)) {                                                                      \
-            std::fprintf(stderr, "%s:%d: orient precondition failed: %s (%s)\n", __FILE__, \
-                         __LINE__, #cond, msg);                                             \
-            std::abort();                                                                   \
-        }                                                                                   \
+#define ORIENT_ASSERT(cond, msg)                                                                                  \
+    do {                                                                                                          \
+        if (!(cond)) {                                                                                            \
+            std::fprintf(stderr, "%s:%d: orient precondition failed: %s (%s)\n", __FILE__, __LINE__, #cond, msg); \
+            std::abort();                                                                                         \
+        }                                                                                                         \
     } while (false)
 #else
 #define ORIENT_ASSERT(cond, msg) ((void)0)

@@ -33,7 +33,7 @@ struct BvhJoint {
     Vec3<double> offset{};
     std::vector<BvhChannel> channels;
     std::vector<Vec3<double>> end_sites;  ///< offsets of the End Site blocks inside this joint
-    std::size_t first_channel = 0;        ///< index of this joint's first channel in a frame
+    std::size_t first_channel = 0;  ///< index of this joint's first channel in a frame
 };
 
 /// A BVH file as data: the hierarchy, and `frames × channel_count()` motion values (degrees

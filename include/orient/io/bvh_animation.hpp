@@ -18,7 +18,7 @@ template <std::floating_point T>
 struct Animation {
     anim::Skeleton<T> skeleton;
     anim::Clip<T> clip;
-    double frame_time;      ///< the file's
+    double frame_time;  ///< the file's
     double duration_slack;  ///< the uncertainty of the clip's duration from the rounded frame time (seconds)
 
     /// Baking at `seconds_per_frame` over this clip's whole duration, as read; the

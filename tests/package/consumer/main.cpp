@@ -27,7 +27,8 @@ int main() {
     const auto skeleton = orient::anim::Skeleton<double>::create(
         std::vector<orient::anim::RawJoint<double>>{{"root", -1, {0, 1, 0}, orient::Quat<double>::identity()}});
     if (!skeleton) return 3;
-    const auto clip = orient::anim::Clip<double>::create(*skeleton, 1.0, std::vector<orient::anim::JointTracks<double>>(1));
+    const auto clip =
+        orient::anim::Clip<double>::create(*skeleton, 1.0, std::vector<orient::anim::JointTracks<double>>(1));
     if (!clip) return 3;
     const auto files = orient::io::to_gltf(*skeleton, *clip, "one.glb");
     if (!files || files->size() != 1 || files->front().bytes.compare(0, 4, "glTF") != 0) return 4;

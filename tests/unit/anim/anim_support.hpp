@@ -39,8 +39,7 @@ Skeleton<T> random_skeleton(test::Random& rng, std::size_t n) {
         const int parent = i == 0 ? -1 : int(rng.uniform(0, double(i) - 1e-9));
         std::string name = "j";  // appended, not "j" + …: GCC 12's -Wrestrict false positive
         name += std::to_string(i);
-        raw.push_back({name, parent,
-                       Vec3<T>{T(rng.uniform(-1, 1)), T(rng.uniform(-1, 1)), T(rng.uniform(-1, 1))},
+        raw.push_back({name, parent, Vec3<T>{T(rng.uniform(-1, 1)), T(rng.uniform(-1, 1)), T(rng.uniform(-1, 1))},
                        rng.unit_quat<T>()});
     }
     return *Skeleton<T>::create(raw);
@@ -58,4 +57,3 @@ Pose<T> random_pose(test::Random& rng, const Skeleton<T>& s, std::size_t scalars
 }  // namespace anim_test
 using anim_test::random_pose;
 using anim_test::random_skeleton;
-

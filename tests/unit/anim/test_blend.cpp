@@ -65,8 +65,8 @@ TYPED_TEST(BlendTest, BlendWeightsMasksAndAdditive) {
     same(add, b, tol * 8);
     apply_additive(b, delta, T(0.5), add);  // half of the difference: the halfway rotation from b
     for (std::size_t j = 0; j < s.size(); ++j)
-        EXPECT_NEAR(angular_distance(add.rotations[j], b.rotations[j]), angular_distance(a.rotations[j], b.rotations[j]) / 2,
-                    tol * 100);
+        EXPECT_NEAR(angular_distance(add.rotations[j], b.rotations[j]),
+                    angular_distance(a.rotations[j], b.rotations[j]) / 2, tol * 100);
 }
 
 TYPED_TEST(BlendTest, CrossfadeGoesFromOneClipToTheOther) {

@@ -95,7 +95,7 @@ TEST(FrameCount, CoversTheWholeDurationAndNeverDropsTheEnd) {
     EXPECT_EQ(frame_count(15 * 0.033333, 1.0 / 30), 16u);
     EXPECT_EQ(frame_count(0.49998, 1.0 / 30), 16u);
     EXPECT_EQ(frame_count(0.5, 1.0 / 30), 16u);  // exactly 15 frames: no extra one
-    EXPECT_EQ(frame_count(1.0, 0.1), 11u);       // 1.0 / 0.1 rounds to 10.000000000000002
+    EXPECT_EQ(frame_count(1.0, 0.1), 11u);  // 1.0 / 0.1 rounds to 10.000000000000002
     EXPECT_EQ(frame_count(0.51, 1.0 / 30), 17u);  // not a whole number: the end gets a frame
     // A duration a hair over 15 frames counts as 15 within the slack, not otherwise.
     EXPECT_EQ(frame_count(0.50001, 1.0 / 30), 17u);

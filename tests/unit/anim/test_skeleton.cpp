@@ -24,10 +24,13 @@ TYPED_TEST(SkeletonTest, SkeletonValidationNamesTheJoint) {
     EXPECT_EQ(message({{"a", 1, {}, Quat<T>::identity()}, {"b", -1, {}, Quat<T>::identity()}}),
               "joint 0 'a': its parent (joint 1) comes after it; list parents before children");
     EXPECT_EQ(message({{"a", -1, {T(0), T(NAN), T(0)}, Quat<T>::identity()}}), "joint 0 'a': the offset is not finite");
-    EXPECT_EQ(message({{"a", -1, {}, Quat<T>::from_xyzw(0, 0, 0, 0)}}), "joint 0 'a': the rest rotation is zero or not finite");
+    EXPECT_EQ(message({{"a", -1, {}, Quat<T>::from_xyzw(0, 0, 0, 0)}}),
+              "joint 0 'a': the rest rotation is zero or not finite");
 
-    const std::vector<J> named{{"hips", -1, {}, Quat<T>::identity()}, {"spine", 0, {}, Quat<T>::identity()},
-                               {"head", 1, {}, Quat<T>::identity()}, {"left leg", 0, {}, Quat<T>::identity()}};
+    const std::vector<J> named{{"hips", -1, {}, Quat<T>::identity()},
+                               {"spine", 0, {}, Quat<T>::identity()},
+                               {"head", 1, {}, Quat<T>::identity()},
+                               {"left leg", 0, {}, Quat<T>::identity()}};
     const auto s = *Skeleton<T>::create(named);
     EXPECT_EQ(s.find("head"), std::optional<std::size_t>(2));
     EXPECT_EQ(s.find("left leg"), std::optional<std::size_t>(3));
