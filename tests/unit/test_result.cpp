@@ -10,8 +10,9 @@ using namespace orient;
 
 // GCC 12 sees the Error alternative's string "maybe uninitialized" on the throwing path of
 // std::get inside EXPECT_THROW (it is never constructed there): a false positive.
-#pragma GCC diagnostic ignored "-Wpragmas"
+#if defined(__GNUC__) && !defined(__clang__)
 #pragma GCC diagnostic ignored "-Wmaybe-uninitialized"
+#endif
 
 TEST(Result, HoldsAValueOrAnError) {
     const Result<int> ok = 42;
