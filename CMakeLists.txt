@@ -128,6 +128,19 @@ endif()
 
 # Installation and the CMake package: find_package(orient CONFIG REQUIRED) → orient::orient, and
 # orient::gltf and orient::batch where they were built (also as COMPONENTS gltf batch).
+# `cmake --install` builds what it installs first, so that an install after building only some
+# targets (scripts/demo.sh builds the tool alone) does not stop half-way without the headers,
+# the other libraries and the package files.
+set(ORIENT_INSTALL_BUILDS ${ORIENT_INSTALLED_TARGETS})
+if(ORIENT_BUILD_TOOLS)
+  list(APPEND ORIENT_INSTALL_BUILDS orient_cli)
+endif()
+list(JOIN ORIENT_INSTALL_BUILDS " " ORIENT_INSTALL_BUILDS)
+install(CODE "execute_process(COMMAND \"${CMAKE_COMMAND}\" --build \"${PROJECT_BINARY_DIR}\" --target ${ORIENT_INSTALL_BUILDS}
+                              RESULT_VARIABLE orient_build_rc)
+  if(NOT orient_build_rc EQUAL 0)
+    message(FATAL_ERROR \"orient: building the installed targets failed; nothing was installed\")
+  endif()")
 install(TARGETS ${ORIENT_INSTALLED_TARGETS} EXPORT orientTargets
   ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
   LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}

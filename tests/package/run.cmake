@@ -1,7 +1,7 @@
 # cmake -P script: install BUILD_DIR to a scratch prefix, configure the consumer against the
 # prefix (CONSUMER_ARGS, e.g. -DCORE_ONLY=ON), build it, run it. With SOURCE_DIR set, first
-# configures and builds a core-only orient (no glTF, no batch, no tests) into WORK_DIR and
-# installs that instead.
+# configures a core-only orient (no glTF, no batch, no tests) in WORK_DIR and installs that
+# instead, without building it first (the install builds what it installs).
 file(REMOVE_RECURSE ${WORK_DIR})
 set(prefix ${WORK_DIR}/prefix)
 function(step)
@@ -16,7 +16,7 @@ if(SOURCE_DIR)
   step(${CMAKE_COMMAND} -S ${SOURCE_DIR} -B ${BUILD_DIR} -DCMAKE_BUILD_TYPE=Release -DORIENT_WITH_GLTF=OFF
        -DORIENT_WITH_BATCH=OFF -DORIENT_BUILD_TESTS=OFF -DORIENT_BUILD_TOOLS=OFF -DORIENT_BUILD_EXAMPLES=OFF
        -DCMAKE_CXX_COMPILER=${CXX})
-  step(${CMAKE_COMMAND} --build ${BUILD_DIR} -j2)
+  # Not built before installing: `cmake --install` builds what it installs.
 endif()
 step(${CMAKE_COMMAND} --install ${BUILD_DIR} --prefix ${prefix})
 foreach(f orientConfig.cmake orientConfigVersion.cmake orientTargets.cmake)
