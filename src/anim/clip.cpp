@@ -174,17 +174,30 @@ std::optional<std::size_t> frame_count(double duration, double frame_time, doubl
     return static_cast<std::size_t>(std::max(k, 0.0)) + 1;
 }
 
+namespace {
+template <std::floating_point T>
+std::size_t values_per_frame(const Clip<T>& clip) {
+    return 7 * clip.joint_count() + clip.scalars().size();
+}
+}  // namespace
+
+template <std::floating_point T>
+std::optional<std::size_t> frame_count(const Clip<T>& clip, const BakeOptions& options) noexcept {
+    const std::size_t max_frames =
+        std::max<std::size_t>(options.max_values / std::max<std::size_t>(values_per_frame(clip), 1), 1);
+    // The duration is known to T's precision at best: a float duration of 1.2 s is 1.2000000477.
+    const double slack =
+        options.duration_slack + 4 * double(std::numeric_limits<T>::epsilon()) * double(clip.duration());
+    return frame_count(double(clip.duration()), options.frame_time, slack, max_frames);
+}
+
 template <std::floating_point T>
 Result<BakedClip<T>> bake(const Clip<T>& clip, const BakeOptions& options) {
     const double ft = options.frame_time;
     if (!(ft > 0) || !std::isfinite(ft))
         return Error{ErrorCode::invalid_argument, "the frame time must be positive and finite", 0, 0};
-    const std::size_t per_frame = 7 * clip.joint_count() + clip.scalars().size();
-    const std::size_t max_frames = std::max<std::size_t>(options.max_values / std::max<std::size_t>(per_frame, 1), 1);
-    // The duration is known to T's precision at best: a float duration of 1.2 s is 1.2000000477.
-    const double slack =
-        options.duration_slack + 4 * double(std::numeric_limits<T>::epsilon()) * double(clip.duration());
-    const auto count = frame_count(double(clip.duration()), ft, slack, max_frames);
+    const std::size_t per_frame = values_per_frame(clip);
+    const auto count = frame_count(clip, options);
     if (!count) {
         const double frames = std::floor(double(clip.duration()) / ft) + 1;
         return Error{ErrorCode::invalid_argument,
@@ -259,13 +272,14 @@ Result<Clip<T>> resample(const Skeleton<T>& skeleton, const Clip<T>& clip, const
     return Clip<T>::create(skeleton, clip.duration(), std::move(joints), std::move(scalars), clip.looping());
 }
 
-#define ORIENT_ANIM_CLIP(T)                                                 \
-    template class ValueTrack<T, T>;                                        \
-    template class ValueTrack<T, Vec3<T>>;                                  \
-    template class Clip<T>;                                                 \
-    template class ClipSampler<T>;                                          \
-    template struct BakedClip<T>;                                           \
-    template Result<BakedClip<T>> bake(const Clip<T>&, const BakeOptions&); \
+#define ORIENT_ANIM_CLIP(T)                                                                       \
+    template class ValueTrack<T, T>;                                                              \
+    template class ValueTrack<T, Vec3<T>>;                                                        \
+    template class Clip<T>;                                                                       \
+    template class ClipSampler<T>;                                                                \
+    template struct BakedClip<T>;                                                                 \
+    template Result<BakedClip<T>> bake(const Clip<T>&, const BakeOptions&);                       \
+    template std::optional<std::size_t> frame_count(const Clip<T>&, const BakeOptions&) noexcept; \
     template Result<Clip<T>> resample(const Skeleton<T>&, const Clip<T>&, const BakeOptions&);
 ORIENT_ANIM_CLIP(float)
 ORIENT_ANIM_CLIP(double)

@@ -577,7 +577,7 @@ TEST(CliBvh, FpsIsCheckedAndTheOutputBounded) {
         const auto r = run(std::string("bvh ") + cmd + " '" + data("mixed_orders.bvh") + "' '" + out.string() +
                            (std::string(cmd) == "convert" ? "" : ".glb") + "' --fps 1e9");
         EXPECT_EQ(r.status, 2) << cmd;
-        EXPECT_NE(r.err.find("more than the limit of 1e+08 values"), std::string::npos) << r.err;
+        EXPECT_NE(r.err.find(" values, more than the limit of 1e+08"), std::string::npos) << r.err;
     }
 }
 

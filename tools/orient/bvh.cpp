@@ -90,15 +90,14 @@ std::optional<OutputRate> output_rate(const Resampling& r, const io::Bvh& in, co
     o.frame_time = r.fps ? 1 / *r.fps : file_time;
     o.one_to_one = !r.fps || std::abs(o.frame_time - file_time) <= in.frame_time_resolution;
     o.bake = a.bake_options(o.one_to_one ? file_time : o.frame_time);
-    const std::size_t per_frame = 7 * a.clip.joint_count();
-    const std::size_t limit = o.bake.max_values / std::max<std::size_t>(per_frame, 1);
-    if (!anim::frame_count(a.clip.duration(), o.bake.frame_time, o.bake.duration_slack, limit)) {
+    if (!anim::frame_count(a.clip, o.bake)) {
+        const std::size_t per_frame = 7 * a.clip.joint_count();
         const double frames = std::floor(a.clip.duration() / o.bake.frame_time) + 1;
         report(err, "--fps",
-               format_number(1 / o.frame_time, 6) + " fps makes " + format_number(frames, 6) + " frames of " +
-                   format_number(a.clip.duration(), 6) + " s × " + std::to_string(per_frame) + " values (" +
-                   std::to_string(a.clip.joint_count()) + " joints), more than the limit of " +
-                   format_number(double(o.bake.max_values)) + " values");
+               "at " + format_number(1 / o.frame_time, 6) + " fps the clip's " + format_number(a.clip.duration(), 6) +
+                   " s make " + format_number(frames, 6) + " frames × " + std::to_string(per_frame) + " values (" +
+                   std::to_string(a.clip.joint_count()) + " joints) = " + format_number(frames * double(per_frame), 3) +
+                   " values, more than the limit of " + format_number(double(o.bake.max_values)));
         return std::nullopt;
     }
     return o;
@@ -480,12 +479,9 @@ int run_bvh_to_gltf(const BvhToGltfOptions& o, std::FILE* out, std::FILE* err) {
     }
     std::string list;
     for (const auto& f : named) list += (list.empty() ? "" : " and ") + f.first;
-    std::fprintf(
-        out, "wrote %s: %s, %s s, %s\n", list.c_str(), plural(a->skeleton.size(), "joint", "joints").c_str(),
-        format_number(double(a->clip.duration()), 6).c_str(),
-        rate_note(*rate,
-                  anim::frame_count(a->clip.duration(), rate->bake.frame_time, rate->bake.duration_slack).value_or(0))
-            .c_str());
+    std::fprintf(out, "wrote %s: %s, %s s, %s\n", list.c_str(), plural(a->skeleton.size(), "joint", "joints").c_str(),
+                 format_number(double(a->clip.duration()), 6).c_str(),
+                 rate_note(*rate, anim::frame_count(a->clip, rate->bake).value_or(0)).c_str());
     return 0;
 }
 

@@ -150,6 +150,12 @@ struct BakeOptions {
 [[nodiscard]] std::optional<std::size_t> frame_count(double duration, double frame_time, double slack = 0,
                                                      std::size_t max_frames = 100'000'000) noexcept;
 
+/// How many frames `bake(clip, options)` makes: `frame_count` of the clip's duration, with the
+/// slack widened by T's rounding of the duration and at most as many frames as
+/// `options.max_values` allows. None exactly when `bake` fails.
+template <std::floating_point T>
+[[nodiscard]] std::optional<std::size_t> frame_count(const Clip<T>& clip, const BakeOptions& options) noexcept;
+
 /// A clip baked into frames: every joint's local rotation and translation, and every scalar,
 /// at frame k = 0 … frames − 1. Frame k is the clip at k · frame_time, except the last, which is
 /// the clip at its duration (the end of the motion, however the duration falls between frames).
