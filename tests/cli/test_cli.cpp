@@ -625,8 +625,8 @@ TEST(CliBvh, TextOutputsSayWhatTheyAre) {
     EXPECT_EQ(r.err, "");
     r = run("convert --from wxyz --to euler:ZYX,wxyz --json 1 0 0 0");
     const auto j = nlohmann::json::parse(r.out);
-    EXPECT_EQ(j["gimbal_lock"], false);
-    EXPECT_EQ(j["gimbal_lock_in"], nlohmann::json::array());
+    EXPECT_EQ(j.at("gimbal_lock"), false);  // at(): a missing key is a failure, not an assertion
+    EXPECT_EQ(j.at("gimbal_lock_in"), nlohmann::json::array());
     // Joint names with spaces are quoted, so every line splits into frame, joint, x, y, z.
     const auto spaced = scratch("spaced.bvh");
     {
