@@ -42,8 +42,8 @@ struct GltfBuilder {
             {"bufferView", views.size() - 1}, {"componentType", 5126 /* FLOAT */}, {"count", count}, {"type", type}};
         if (min_max) {
             const auto [lo, hi] = std::minmax_element(data.begin(), data.end());
-            a["min"] = {double(*lo)};
-            a["max"] = {double(*hi)};
+            a["min"] = nlohmann::ordered_json::array({double(*lo)});
+            a["max"] = nlohmann::ordered_json::array({double(*hi)});
         }
         auto& accessors = doc["accessors"];
         accessors.push_back(std::move(a));
@@ -113,7 +113,8 @@ Result<std::vector<GltfFile>> to_gltf(const anim::Skeleton<T>& skeleton, const a
         else
             nodes[std::size_t(p)]["children"].push_back(j);
     }
-    g.doc["scenes"] = {{{"name", "skeleton"}, {"nodes", roots}}};
+    // Arrays spelled out: a braced list of one element is that element to some compilers.
+    g.doc["scenes"] = nlohmann::ordered_json::array({nlohmann::ordered_json{{"name", "skeleton"}, {"nodes", roots}}});
 
     std::vector<float> times(b.frames);
     for (std::size_t f = 0; f < b.frames; ++f) times[f] = float(b.time(f));
@@ -152,11 +153,13 @@ Result<std::vector<GltfFile>> to_gltf(const anim::Skeleton<T>& skeleton, const a
             channel(j, "VEC3", "translation");
         }
     }
-    if (!channels.empty()) g.doc["animations"] = {{{"name", "clip"}, {"samplers", samplers}, {"channels", channels}}};
+    if (!channels.empty())
+        g.doc["animations"] = nlohmann::ordered_json::array(
+            {nlohmann::ordered_json{{"name", "clip"}, {"samplers", samplers}, {"channels", channels}}});
     if (!g.bin.empty()) {
         nlohmann::ordered_json buffer = {{"byteLength", g.bin.size()}};
         if (!binary) buffer["uri"] = stem_of(path) + ".bin";
-        g.doc["buffers"] = {buffer};
+        g.doc["buffers"] = nlohmann::ordered_json::array({buffer});
     }
     if (binary) return std::vector<GltfFile>{{path, glb(g.doc.dump(), std::move(g.bin))}};
     const std::size_t slash = path.find_last_of('/');
