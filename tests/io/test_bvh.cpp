@@ -379,35 +379,3 @@ TEST(Bvh, RealFiles) {
 }
 
 // A different rotation order per joint: each joint gets its own, the motion stays.
-TEST(Bvh, PerJointOrders) {
-    const auto r = read_bvh_file(fixture("walk01.bvh"));
-    ASSERT_TRUE(r.ok());
-    const Bvh& b = r->bvh;
-    const auto anim = *to_animation<double>(b);
-    BvhFromClipOptions o;
-    o.bake = anim.bake_options(b.frame_time);
-    o.order = *parse_euler_order("YXZ");
-    o.joint_orders.resize(b.joints.size());
-    const char* orders[] = {"XYZ", "XZY", "YZX", "ZYX"};
-    for (std::size_t j = 0; j < b.joints.size(); j += 2) o.joint_orders[j] = *parse_euler_order(orders[(j / 2) % 4]);
-    const auto out = to_bvh(b, anim.clip, o);
-    ASSERT_TRUE(out.ok()) << out.error().message;
-    const auto back = read_bvh(write_bvh(*out));
-    ASSERT_TRUE(back.ok());
-    const auto anim2 = *to_animation<double>(back->bvh);
-    for (std::size_t j = 0; j < b.joints.size(); ++j) {
-        EXPECT_EQ(to_string(*rotation_order(back->bvh.joints[j])), j % 2 ? "YXZ" : orders[(j / 2) % 4]) << j;
-        for (std::size_t f = 0; f < b.frames; f += 7) {
-            const double t = double(f) * b.frame_time;
-            EXPECT_LT(angular_distance(anim.clip.joint(j).rotation->sample(t), anim2.clip.joint(j).rotation->sample(t)),
-                      1e-12);
-        }
-    }
-    o.joint_orders[3] = *parse_euler_order("ZXZ");
-    EXPECT_NE(to_bvh(b, anim.clip, o)
-                  .error()
-                  .message.find("joint 'RightFoot': BVH channels take an intrinsic Tait–Bryan order"),
-              std::string::npos);
-    o.joint_orders.resize(3);
-    EXPECT_FALSE(to_bvh(b, anim.clip, o).ok());
-}

@@ -1,0 +1,57 @@
+// io/bvh_report.hpp: per joint, how close the Euler channels come to gimbal lock and where they
+// jump to another representation of nearby rotations.
+#include <orient/io/bvh_report.hpp>
+
+#include <gtest/gtest.h>
+
+#include <string>
+
+using namespace orient;
+using namespace orient::io;
+
+namespace {
+
+Bvh parse(const std::string& motion, std::size_t frames) {
+    const std::string text =
+        "HIERARCHY\nROOT a\n{\n OFFSET 0 0 0\n CHANNELS 3 Zrotation Xrotation Yrotation\n"
+        " JOINT b\n {\n  OFFSET 0 1 0\n  CHANNELS 2 Xrotation Yrotation\n  End Site\n  {\n   OFFSET 0 1 0\n  }\n }\n}\n"
+        "MOTION\nFrames: " +
+        std::to_string(frames) + "\nFrame Time: 0.1\n" + motion;
+    auto r = read_bvh(text);
+    EXPECT_TRUE(r.ok()) << r.error().message;
+    return r ? r->bvh : Bvh{};
+}
+
+}  // namespace
+
+TEST(BvhReport, NearLockFramesAndJumps) {
+    // a: ZXY, its middle (X) angle 0, 89.5, 90, 30 degrees; Z wraps from 170 to -170 at frame 4.
+    const Bvh b = parse("170 0 0 0 0\n170 89.5 0 0 0\n170 90 0 0 0\n170 30 0 0 0\n-170 30 0 0 0\n", 5);
+    const auto r = analyze(b, 1.0);
+    ASSERT_EQ(r.size(), 2u);
+    ASSERT_TRUE(r[0].order);
+    EXPECT_EQ(to_string(*r[0].order), "ZXY");
+    EXPECT_EQ(r[0].near_lock_frames, 2u);  // 89.5° and 90°
+    EXPECT_EQ(r[0].first_near_lock, 1u);
+    EXPECT_NEAR(r[0].closest_to_lock_degrees, 0, 1e-9);
+    EXPECT_GE(r[0].discontinuities, 1u);
+    EXPECT_TRUE(r[0].first_discontinuity.has_value());
+    // A tighter threshold counts only the frame at the lock.
+    EXPECT_EQ(analyze(b, 0.25)[0].near_lock_frames, 1u);
+    // b has two rotation channels: no Euler order, nothing to report.
+    EXPECT_FALSE(r[1].order);
+    EXPECT_EQ(r[1].near_lock_frames, 0u);
+    EXPECT_EQ(r[1].discontinuities, 0u);
+}
+
+TEST(BvhReport, SmoothMotionHasNoJumpsAndNoFramesIsEmpty) {
+    const Bvh b = parse("10 20 30 0 0\n11 21 31 0 0\n12 22 32 0 0\n", 3);
+    const auto r = analyze(b);
+    EXPECT_EQ(r[0].discontinuities, 0u);
+    EXPECT_FALSE(r[0].first_discontinuity);
+    EXPECT_EQ(r[0].near_lock_frames, 0u);
+    EXPECT_NEAR(r[0].closest_to_lock_degrees, 90 - 22, 1e-9);
+    const auto none = analyze(parse("", 0));
+    EXPECT_EQ(none[0].near_lock_frames, 0u);
+    EXPECT_EQ(none[0].closest_to_lock_degrees, 180);  // nothing measured
+}
