@@ -197,7 +197,7 @@ Quat<T> round_quat(const ref::Q& q) {
 template <class T>
 Table measure(std::size_t n, std::uint64_t seed) {
     Table tab;
-    Inputs in(seed);
+    Inputs in(seed), mrp_in(seed + 1);
     std::vector<ref::Q> hard = hard_cases();
     const L pi = std::numbers::pi_v<L>;
 
@@ -260,6 +260,12 @@ Table measure(std::size_t n, std::uint64_t seed) {
         const EQ<T> e = len > 0 ? EQ<T>(Eigen::AngleAxis<T>(len, EV<T>(r.x, r.y, r.z) / len)) : EQ<T>::Identity();
         tab["rotation vector → quaternion"].eigen.add(qerr(e, ref_q));
     };
+    // Modified Rodrigues parameters both ways: the |p| ≤ 1 set of q, and sets of any length
+    // (shadows beyond 1) back to the quaternion.
+    auto mrp = [&](const Quat<T>& q, const Vec3<T>& p) {
+        tab["quaternion → MRP"].orient.add(verr(to_mrp(q).vector, ref::mrp(q)));
+        tab["MRP → quaternion"].orient.add(qerr(to_quat(ModifiedRodrigues<T>{p}), ref::from_mrp(p)));
+    };
     auto logexp = [&](const Quat<T>& q) {
         tab["log (unit quaternion)"].orient.add(qerr(log(q), ref::log(q)));
         // exp of a pure quaternion of length up to π (half of a rotation vector ≤ 2π).
@@ -296,6 +302,8 @@ Table measure(std::size_t n, std::uint64_t seed) {
         m2q(in.quat_ld());
         aa(q);
         aa2q(in.unit_vec<T>(), T(in.uniform(-pi, pi)));
+        // From a stream of its own, so that adding rows leaves the other rows' inputs as they were.
+        mrp(q, T(i % 4 == 0 ? mrp_in.uniform(1, 10) : mrp_in.uniform(0, 1)) * mrp_in.unit_vec<T>());
         logexp(q);
         // slerp: random pairs; every 8th pair is close (1e-3 … 1e-7 rad apart).
         const Quat<T> b = (i % 8 == 0)
@@ -310,6 +318,7 @@ Table measure(std::size_t n, std::uint64_t seed) {
         round_trips(q);
         m2q(h);
         aa(q);
+        mrp(q, to_mrp(q).vector);
         logexp(q);
         for (const ref::Q& h2 : hard) sl(q, round_quat<T>(h2), T(0.3));
         sl(q, q, T(0.5));
@@ -374,7 +383,7 @@ struct Target {
     const char* row;
     L float_max, double_max;
 };
-// docs/design.md §2 targets (max error in ε).
+// Targets (max error in ε): docs/design.md §2, and the bounds the declarations state.
 const Target targets[] = {
     {"matrix → quaternion", 0.75L, 0.75L},
     {"quaternion → Euler → quaternion (all 24)", 6, 4},
@@ -382,6 +391,8 @@ const Target targets[] = {
     {"slerp: norm error, abs(norm − 1)", 3, 3},
     {"log (unit quaternion)", 2, 2},
     {"exp (pure quaternion)", 2, 2},
+    {"quaternion → MRP", 2, 2},  // the bounds stated in mrp.hpp
+    {"MRP → quaternion", 2, 2},
 };
 
 std::string fmt(L v) {

@@ -97,6 +97,27 @@ Vec3<L> rotation_vector(const Quat<T>& qt) {
     return {k * q.x, k * q.y, k * q.z};
 }
 
+/// Modified Rodrigues parameters a tan(θ/4), θ ∈ [0, π], of the rotation q denotes.
+template <class T>
+Vec3<L> mrp(const Quat<T>& qt) {
+    Q q = unit(from(qt));
+    if (q.w < 0) q = {-q.w, -q.x, -q.y, -q.z};
+    const L s = std::sqrt(q.x * q.x + q.y * q.y + q.z * q.z);
+    if (s == 0) return {0, 0, 0};
+    const L t = std::tan(std::atan2(s, q.w) / 2) / s;  // the half angle halved again, over |v|
+    return {t * q.x, t * q.y, t * q.z};
+}
+
+/// The rotation of modified Rodrigues parameters: the axis p/|p| and the angle 4 atan |p|.
+template <class T>
+Q from_mrp(const Vec3<T>& pt) {
+    const Vec3<L> p{L(pt.x), L(pt.y), L(pt.z)};
+    const L r = std::sqrt(p.x * p.x + p.y * p.y + p.z * p.z);
+    if (r == 0) return {};
+    const L half = 2 * std::atan(r), k = std::sin(half) / r;
+    return {std::cos(half), k * p.x, k * p.y, k * p.z};
+}
+
 template <class T>
 Q from_rotation_vector(const Vec3<T>& rt) {
     const Vec3<L> r{L(rt.x), L(rt.y), L(rt.z)};

@@ -9,6 +9,7 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
+#include <cctype>
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
@@ -270,9 +271,13 @@ TEST(Cli, DemoShowsEveryConventionAndGimbalLock) {
 TEST(Cli, VersionAndHelp) {
     const Outcome v = run("--version");
     EXPECT_EQ(v.status, 0);
-    // The version is CHANGELOG.md's top entry ("## 0.1.0 — date").
+    // The version is CHANGELOG.md's newest released entry ("## 0.1.0 — date", after any
+    // "## Unreleased").
     const std::string changelog = slurp(std::string(ORIENT_SOURCE_DIR) + "/CHANGELOG.md");
-    const std::size_t at = changelog.find("\n## ");
+    std::size_t at = changelog.find("\n## ");
+    while (at != std::string::npos &&
+           !(at + 4 < changelog.size() && std::isdigit(static_cast<unsigned char>(changelog[at + 4]))))
+        at = changelog.find("\n## ", at + 1);
     ASSERT_NE(at, std::string::npos);
     const std::string top = changelog.substr(at + 4, changelog.find(' ', at + 4) - (at + 4));
     EXPECT_EQ(v.out, "orient " + top + "\n");

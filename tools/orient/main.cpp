@@ -31,7 +31,7 @@ int main(int argc, char** argv) {
         "Convert rotations between representations: the VALUES given, or one rotation per line of standard input");
     convert
         ->add_option("--from", conv.from,
-                     "Input representation: wxyz (quat), xyzw, matrix, axis-angle, rotvec, euler:SEQ")
+                     "Input representation: wxyz (quat), xyzw, matrix, axis-angle, rotvec, mrp, euler:SEQ")
         ->required();
     convert->add_option("--to", conv.to, "Output representation(s), comma-separated, printed in that order")
         ->required();

@@ -28,6 +28,7 @@ std::size_t Representation::count() const noexcept {
         case RepKind::axis_angle: return 4;
         case RepKind::matrix: return 9;
         case RepKind::rotvec:
+        case RepKind::mrp:
         case RepKind::euler: return 3;
     }
     return 0;
@@ -40,6 +41,7 @@ std::string Representation::name() const {
         case RepKind::matrix: return "matrix";
         case RepKind::axis_angle: return "axis-angle";
         case RepKind::rotvec: return "rotvec";
+        case RepKind::mrp: return "mrp";
         case RepKind::euler: return "euler:" + to_string(order);
     }
     return "?";
@@ -51,6 +53,7 @@ Result<Representation> parse_representation(std::string_view text) {
     if (text == "matrix") return Representation{RepKind::matrix, {}};
     if (text == "axis-angle") return Representation{RepKind::axis_angle, {}};
     if (text == "rotvec") return Representation{RepKind::rotvec, {}};
+    if (text == "mrp") return Representation{RepKind::mrp, {}};
     if (text.substr(0, 6) == "euler:") {
         auto order = parse_euler_order(text.substr(6));
         if (!order) return order.error();
@@ -58,7 +61,7 @@ Result<Representation> parse_representation(std::string_view text) {
     }
     return Error{ErrorCode::invalid_argument,
                  "unknown representation '" + std::string(text) +
-                     "': use wxyz (or quat), xyzw, matrix, axis-angle, rotvec or euler:SEQ (e.g. euler:ZYX "
+                     "': use wxyz (or quat), xyzw, matrix, axis-angle, rotvec, mrp or euler:SEQ (e.g. euler:ZYX "
                      "intrinsic, euler:zyx extrinsic)",
                  0, 0};
 }
@@ -123,6 +126,7 @@ Result<Quat<double>> to_rotation(const Representation& rep, std::span<const doub
         case RepKind::rotvec: {
             return to_quat(RotationVector<double>{Vec3<double>{v[0], v[1], v[2]} * unit});
         }
+        case RepKind::mrp: return normalize(to_quat(ModifiedRodrigues<double>{Vec3<double>{v[0], v[1], v[2]}}));
         case RepKind::euler: return to_quat(EulerAngles<double>{{v[0] * unit, v[1] * unit, v[2] * unit}, rep.order});
     }
     return value_error("unsupported representation", 0);
@@ -146,6 +150,10 @@ std::vector<double> from_rotation(const Representation& rep, const Quat<double>&
         case RepKind::rotvec: {
             const Vec3<double> r = to_rotation_vector(q).vector * unit;
             return {r.x, r.y, r.z};
+        }
+        case RepKind::mrp: {
+            const Vec3<double> p = to_mrp(q).vector;
+            return {p.x, p.y, p.z};
         }
         case RepKind::euler: {
             const auto e = to_euler(q, rep.order);

@@ -12,7 +12,7 @@
 
 namespace orient::cli {
 
-enum class RepKind { wxyz, xyzw, matrix, axis_angle, rotvec, euler };
+enum class RepKind { wxyz, xyzw, matrix, axis_angle, rotvec, mrp, euler };
 
 struct Representation {
     RepKind kind = RepKind::wxyz;
@@ -22,7 +22,7 @@ struct Representation {
     [[nodiscard]] std::string name() const;  // canonical spelling, e.g. "euler:ZYX"
 };
 
-/// Parses a representation name: wxyz (alias quat), xyzw, matrix, axis-angle, rotvec,
+/// Parses a representation name: wxyz (alias quat), xyzw, matrix, axis-angle, rotvec, mrp,
 /// euler:SEQ. The error says what is accepted.
 Result<Representation> parse_representation(std::string_view text);
 

@@ -1,0 +1,32 @@
+#pragma once
+/// \file random.hpp
+/// Rotations drawn uniformly (by the Haar measure: every orientation equally likely), from any
+/// C++ random bit generator.
+
+#include <orient/quat.hpp>
+
+#include <cmath>
+#include <concepts>
+#include <numbers>
+#include <random>
+
+namespace orient {
+
+/// A uniformly distributed random rotation, by Shoemake's subgroup algorithm ("Uniform random
+/// rotations", Graphics Gems III, 1992): from u₁, u₂, u₃ uniform on [0, 1), the unit quaternion
+/// `(√(1−u₁) sin 2πu₂, √(1−u₁) cos 2πu₂, √u₁ sin 2πu₃, √u₁ cos 2πu₃)` as `x, y, z, w`. Computed in
+/// double; unit within 1 ε of T. Both q and −q are drawn (w has either sign), as scipy's
+/// `Rotation.random` does. The sequence for a seed depends on the standard library's
+/// `uniform_real_distribution`.
+template <std::floating_point T, std::uniform_random_bit_generator G>
+[[nodiscard]] Quat<T> random_rotation(G& generator) {
+    std::uniform_real_distribution<double> uniform(0.0, 1.0);
+    const double u1 = uniform(generator);
+    const double a = 2 * std::numbers::pi * uniform(generator), b = 2 * std::numbers::pi * uniform(generator);
+    const double r1 = std::sqrt(1 - u1), r2 = std::sqrt(u1);
+    const double x = r1 * std::sin(a), y = r1 * std::cos(a), z = r2 * std::sin(b), w = r2 * std::cos(b);
+    const double n = std::sqrt(x * x + y * y + z * z + w * w);  // 1 up to rounding: made exact to T
+    return Quat<T>::from_xyzw(T(x / n), T(y / n), T(z / n), T(w / n));
+}
+
+}  // namespace orient
