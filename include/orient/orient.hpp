@@ -13,7 +13,6 @@
 #include <orient/mat3.hpp>
 #include <orient/mrp.hpp>
 #include <orient/quat.hpp>
-#include <orient/random.hpp>
 #include <orient/result.hpp>
 #include <orient/rotation_matrix.hpp>
 #include <orient/track.hpp>
