@@ -241,9 +241,9 @@ Result<Clip<T>> resample(const Skeleton<T>& skeleton, const Clip<T>& clip, const
     const BakedClip<T>& b = *baked;
     const std::size_t frames = b.frames;
     std::vector<T> times(frames);
+    // Strictly increasing: frame_count leaves more than T's rounding of the duration between the
+    // last whole frame and the end.
     for (std::size_t k = 0; k < frames; ++k) times[k] = T(b.time(k));
-    if (frames > 1 && !(times[frames - 1] > times[frames - 2]))  // the end a hair past the last whole frame
-        times[frames - 2] = std::nextafter(times[frames - 1], T(0));
     std::vector<JointTracks<T>> joints(clip.joint_count());
     std::vector<Quat<T>> q(frames);
     std::vector<Vec3<T>> v(frames);

@@ -81,24 +81,22 @@ Result<Animation<T>> to_animation(const Bvh& bvh, Interpolation mode) {
                         frames > 1 ? double(frames - 1) * bvh.frame_time_resolution : 0.0};
 }
 
-template <std::floating_point T>
-Result<Bvh> to_bvh(const Bvh& like, const anim::Clip<T>& clip, const BvhFromClipOptions& options) {
-    if (clip.joint_count() != like.joints.size())
-        return Error{ErrorCode::invalid_argument,
-                     "the clip has " + std::to_string(clip.joint_count()) + " joints, the hierarchy " +
-                         std::to_string(like.joints.size()),
-                     0, 0};
+namespace {
+
+std::optional<EulerOrder> order_of(const BvhFromClipOptions& options, std::size_t j) {
+    if (!options.joint_orders.empty() && options.joint_orders[j]) return options.joint_orders[j];
+    return options.order;
+}
+
+// The orders `options` asks for, checked against `like` before any work is done.
+std::optional<Error> check_orders(const Bvh& like, const BvhFromClipOptions& options) {
     if (!options.joint_orders.empty() && options.joint_orders.size() != like.joints.size())
         return Error{ErrorCode::invalid_argument,
                      std::to_string(options.joint_orders.size()) + " joint orders for " +
                          std::to_string(like.joints.size()) + " joints",
                      0, 0};
-    const auto order_of = [&](std::size_t j) -> std::optional<EulerOrder> {
-        if (!options.joint_orders.empty() && options.joint_orders[j]) return options.joint_orders[j];
-        return options.order;
-    };
     for (std::size_t j = 0; j < like.joints.size(); ++j) {
-        const auto o = order_of(j);
+        const auto o = order_of(options, j);
         if (o && (!o->is_valid() || o->is_proper() || o->frame != Frame::intrinsic))
             return Error{ErrorCode::invalid_argument,
                          "joint '" + like.joints[j].name +
@@ -106,29 +104,38 @@ Result<Bvh> to_bvh(const Bvh& like, const anim::Clip<T>& clip, const BvhFromClip
                              (o->is_proper() ? " (BVH names each axis's channel once)" : ""),
                          0, 0};
     }
-    auto baked = anim::bake(clip, options.bake);
-    if (!baked) return baked.error();
-    const anim::BakedClip<T>& frames = *baked;
+    return std::nullopt;
+}
+
+std::optional<Error> check_joints(const Bvh& like, std::size_t joints) {
+    if (joints == like.joints.size()) return std::nullopt;
+    return Error{
+        ErrorCode::invalid_argument,
+        "the motion has " + std::to_string(joints) + " joints, the hierarchy " + std::to_string(like.joints.size()), 0,
+        0};
+}
+
+// The BVH of the first `written` of `frames` (orders and joint count checked): a joint has
+// position channels where `like` has them or `moves[j]`, rotation channels where `like` has
+// them or `rotates[j]`.
+template <std::floating_point T>
+Bvh write_frames(const Bvh& like, const anim::BakedClip<T>& frames, std::size_t written,
+                 const std::vector<bool>& rotates, const std::vector<bool>& moves, const BvhFromClipOptions& options) {
     Bvh out;
     out.frame_time = frames.frame_time;
-    bool animated = false;
-    for (std::size_t j = 0; j < clip.joint_count(); ++j)
-        animated = animated || clip.joint(j).rotation || clip.joint(j).translation;
-    // A clip with nothing animated and no duration (a hierarchy-only file) has no frames.
-    out.frames = !animated && clip.duration() == T(0) ? 0 : frames.frames;
+    out.frames = written;
     std::size_t channel = 0;
     std::vector<EulerOrder> orders(like.joints.size());
     for (std::size_t j = 0; j < like.joints.size(); ++j) {
         const BvhJoint& b = like.joints[j];
         BvhJoint n{b.name, b.parent, b.offset, {}, b.end_sites, channel};
-        bool rotates = clip.joint(j).rotation.has_value(), moves = clip.joint(j).translation.has_value();
-        for (BvhChannel ch : b.channels) (is_rotation(ch) ? rotates : moves) = true;
-        if (moves) n.channels = {BvhChannel::x_position, BvhChannel::y_position, BvhChannel::z_position};
-        if (rotates) {
-            const EulerOrder o = order_of(j).value_or(rotation_order(b).value_or(euler_order::ZXY));
-            orders[j] = o;
+        bool rotation = rotates[j], position = moves[j];
+        for (BvhChannel ch : b.channels) (is_rotation(ch) ? rotation : position) = true;
+        if (position) n.channels = {BvhChannel::x_position, BvhChannel::y_position, BvhChannel::z_position};
+        if (rotation) {
+            orders[j] = order_of(options, j).value_or(rotation_order(b).value_or(euler_order::ZXY));
             for (int k = 0; k < 3; ++k)
-                n.channels.push_back(static_cast<BvhChannel>(int(BvhChannel::x_rotation) + int(o.axis(k))));
+                n.channels.push_back(static_cast<BvhChannel>(int(BvhChannel::x_rotation) + int(orders[j].axis(k))));
         }
         channel += n.channels.size();
         out.joints.push_back(std::move(n));
@@ -162,9 +169,38 @@ Result<Bvh> to_bvh(const Bvh& like, const anim::Clip<T>& clip, const BvhFromClip
     return out;
 }
 
+}  // namespace
+
+template <std::floating_point T>
+Result<Bvh> to_bvh(const Bvh& like, const anim::Clip<T>& clip, const BvhFromClipOptions& options) {
+    if (auto e = check_joints(like, clip.joint_count())) return *e;
+    if (auto e = check_orders(like, options)) return *e;
+    auto baked = anim::bake(clip, options.bake);
+    if (!baked) return baked.error();
+    std::vector<bool> rotates(clip.joint_count()), moves(clip.joint_count());
+    bool animated = false;
+    for (std::size_t j = 0; j < clip.joint_count(); ++j) {
+        rotates[j] = clip.joint(j).rotation.has_value(), moves[j] = clip.joint(j).translation.has_value();
+        animated = animated || rotates[j] || moves[j];
+    }
+    // A clip with nothing animated and no duration (a hierarchy-only file) has no frames.
+    const std::size_t written = !animated && clip.duration() == T(0) ? 0 : baked->frames;
+    return write_frames(like, *baked, written, rotates, moves, options);
+}
+
+template <std::floating_point T>
+Result<Bvh> to_bvh(const Bvh& like, const anim::BakedClip<T>& frames, const BvhFromClipOptions& options) {
+    if (auto e = check_joints(like, frames.joints)) return *e;
+    if (auto e = check_orders(like, options)) return *e;
+    const std::vector<bool> none(frames.joints, false);
+    return write_frames(like, frames, frames.frames, none, none, options);
+}
+
 template Result<Animation<float>> to_animation(const Bvh&, Interpolation);
 template Result<Animation<double>> to_animation(const Bvh&, Interpolation);
 template Result<Bvh> to_bvh(const Bvh&, const anim::Clip<float>&, const BvhFromClipOptions&);
 template Result<Bvh> to_bvh(const Bvh&, const anim::Clip<double>&, const BvhFromClipOptions&);
+template Result<Bvh> to_bvh(const Bvh&, const anim::BakedClip<float>&, const BvhFromClipOptions&);
+template Result<Bvh> to_bvh(const Bvh&, const anim::BakedClip<double>&, const BvhFromClipOptions&);
 
 }  // namespace orient::io

@@ -474,7 +474,11 @@ TEST(CliBvh, BlendWeightsAndMasks) {
                            "' --weight " + std::to_string(w));
         ASSERT_EQ(r.status, 0) << r.err;
         // XYZ-rewritten walk01 is the same motion: either weight gives walk01 back.
-        const auto m = *orient::io::to_animation<double>(orient::io::read_bvh_file(out.string())->bvh);
+        const auto written = orient::io::read_bvh_file(out.string());
+        ASSERT_TRUE(written.ok());
+        // A's channels, no more: position channels only where A has them.
+        EXPECT_EQ(written->bvh.channel_count(), orient::io::read_bvh_file(data("walk01.bvh"))->bvh.channel_count());
+        const auto m = *orient::io::to_animation<double>(written->bvh);
         for (std::size_t j = 0; j < 19; ++j)
             for (double t : {0.0, 1.0, 2.5})
                 EXPECT_LT(

@@ -320,65 +320,31 @@ int run_bvh_blend(const BvhBlendOptions& o, std::FILE* out, std::FILE* err) {
         for (std::size_t j = 0; j < mask.size(); ++j)
             if (a->joints[j].parent >= 0 && mask[std::size_t(a->joints[j].parent)] == 1) mask[j] = 1;
     }
-    // Both baked at A's frames over A's duration, blended frame by frame into one clip.
+    // A's frames (over A's duration), each blended with B at its time (B clamped where it is
+    // shorter), written in A's channels.
     const auto rate = output_rate(Resampling{}, *a, *aa, err);
     if (!rate) return 2;
-    auto fa = anim::bake(aa->clip, rate->bake);
-    if (!fa) {
-        report(err, o.a.path, fa.error());
+    auto frames = anim::bake(aa->clip, rate->bake);
+    if (!frames) {
+        report(err, o.a.path, frames.error());
         return 1;
     }
-    // B over A's frame times: a clip of A's duration, B's motion clamped where it is shorter.
-    auto clip_b = anim::Clip<double>::create(ab->skeleton, aa->clip.duration(), [&] {
-        std::vector<anim::JointTracks<double>> t;
-        for (std::size_t j = 0; j < ab->clip.joint_count(); ++j) t.push_back(ab->clip.joint(j));
-        return t;
-    }());
-    if (!clip_b) {
-        report(err, o.b.path, clip_b.error());
-        return 1;
-    }
-    auto fb = anim::bake(*clip_b, rate->bake);
-    if (!fb || fb->frames != fa->frames) {
-        report(err, o.b.path,
-               fb ? Error{ErrorCode::invalid_argument, "baked to another frame count", 0, 0} : fb.error());
-        return 1;
-    }
-    const std::size_t frames = fa->frames, joints = a->joints.size();
-    anim::Pose<double> pa = anim::Pose<double>::rest(aa->skeleton), pb = pa, mixed = pa;
-    std::vector<double> times(frames);
-    std::vector<std::vector<Quat<double>>> rot(joints, std::vector<Quat<double>>(frames));
-    std::vector<std::vector<Vec3<double>>> pos(joints, std::vector<Vec3<double>>(frames));
-    for (std::size_t f = 0; f < frames; ++f) {
-        times[f] = fa->time(f);
-        for (std::size_t j = 0; j < joints; ++j) {
-            pa.rotations[j] = fa->rotation(f, j), pa.translations[j] = fa->translation(f, j);
-            pb.rotations[j] = fb->rotation(f, j), pb.translations[j] = fb->translation(f, j);
-        }
+    anim::BakedClip<double>& baked = frames.value();
+    anim::ClipSampler<double> sampler_b(ab->clip);
+    anim::Pose<double> pa = anim::Pose<double>::rest(aa->skeleton), pb = anim::Pose<double>::rest(ab->skeleton),
+                       mixed = pa;
+    for (std::size_t f = 0; f < baked.frames; ++f) {
+        for (std::size_t j = 0; j < baked.joints; ++j)
+            pa.rotations[j] = baked.rotation(f, j), pa.translations[j] = baked.translation(f, j);
+        sampler_b.sample(baked.time(f), pb);
         const anim::BlendLayer<double> layers[2] = {{&pa, 1 - o.weight, {}}, {&pb, o.weight, mask}};
         anim::blend<double>(layers, mixed);
-        for (std::size_t j = 0; j < joints; ++j) rot[j][f] = mixed.rotations[j], pos[j][f] = mixed.translations[j];
-    }
-    std::vector<anim::JointTracks<double>> tracks(joints);
-    for (std::size_t j = 0; j < joints; ++j) {
-        auto r = RotationTrack<double>::create(times, rot[j], Interpolation::linear);
-        auto t = anim::TranslationTrack<double>::create(times, pos[j], anim::ValueInterpolation::linear);
-        if (!r || !t) {
-            report(err, o.output.path, "joint '" + a->joints[j].name + "': " + (!r ? r.error() : t.error()).message);
-            return 1;
-        }
-        tracks[j].rotation = std::move(r).value();
-        tracks[j].translation = std::move(t).value();
-    }
-    auto clip = anim::Clip<double>::create(aa->skeleton, aa->clip.duration(), std::move(tracks));
-    if (!clip) {
-        report(err, o.output.path, clip.error());
-        return 1;
+        for (std::size_t j = 0; j < baked.joints; ++j)
+            baked.rotation(f, j) = mixed.rotations[j], baked.translation(f, j) = mixed.translations[j];
     }
     io::BvhFromClipOptions co;
-    co.bake = rate->bake;
     co.filter_euler = o.filter_euler;
-    auto result = io::to_bvh(*a, *clip, co);
+    auto result = io::to_bvh(*a, baked, co);
     if (!result) {
         report(err, o.output.path, result.error());
         return 1;

@@ -178,6 +178,12 @@ struct BakedClip {
     [[nodiscard]] const Vec3<T>& translation(std::size_t frame, std::size_t joint) const noexcept {
         return translations[frame * joints + joint];
     }
+    [[nodiscard]] Quat<T>& rotation(std::size_t frame, std::size_t joint) noexcept {
+        return rotations[frame * joints + joint];
+    }
+    [[nodiscard]] Vec3<T>& translation(std::size_t frame, std::size_t joint) noexcept {
+        return translations[frame * joints + joint];
+    }
     [[nodiscard]] T scalar(std::size_t frame, std::size_t k) const noexcept {
         return scalars[frame * scalar_count + k];
     }

@@ -62,4 +62,10 @@ struct BvhFromClipOptions {
 template <std::floating_point T>
 [[nodiscard]] Result<Bvh> to_bvh(const Bvh& like, const anim::Clip<T>& clip, const BvhFromClipOptions& options = {});
 
+/// The same from frames already baked (blended or edited frame by frame): every frame of
+/// `frames`, at its frame time, in the channels `like` has (`options.bake` is not used).
+template <std::floating_point T>
+[[nodiscard]] Result<Bvh> to_bvh(const Bvh& like, const anim::BakedClip<T>& frames,
+                                 const BvhFromClipOptions& options = {});
+
 }  // namespace orient::io
