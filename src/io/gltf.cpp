@@ -134,11 +134,7 @@ Result<std::vector<GltfFile>> to_gltf(const anim::Skeleton<T>& skeleton, const a
             for (std::size_t f = 0; f < b.frames; ++f) {
                 Quat<T> q = b.rotation(f, j);
                 // The hemisphere of the previous key: LINEAR slerps between them as stored.
-                if (f > 0 &&
-                    double(prev.x) * double(q.x) + double(prev.y) * double(q.y) + double(prev.z) * double(q.z) +
-                            double(prev.w) * double(q.w) <
-                        0)
-                    q = -q;
+                if (f > 0 && dot(prev, q) < T(0)) q = -q;
                 prev = q;
                 for (T c : {q.x, q.y, q.z, q.w}) data.push_back(float(c));
             }
