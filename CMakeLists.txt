@@ -15,6 +15,8 @@ option(ORIENT_FUZZ "Build the libFuzzer targets (Clang) and run a short fuzz ses
 # The core library needs nothing but the standard library; these two need Debian packages.
 option(ORIENT_WITH_GLTF "Build orient::gltf (glTF import and export; needs tinygltf and nlohmann-json)" ON)
 option(ORIENT_WITH_BATCH "Build orient::batch (SIMD kernels and crowds; needs Google Highway)" ON)
+# The Python package (python/, docs/python.md): needs pybind11, Python's headers, and both of the above.
+option(ORIENT_WITH_PYTHON "Build the Python package orient (needs pybind11-dev and python3-dev)" OFF)
 # Highway targets left out of the batch kernels, e.g. "HWY_SSSE3|HWY_SSE4" (default: none). The
 # sanitizer preset compiles fewer targets: each one is a full copy of the kernels, and under
 # ASan they dominate the build.
@@ -110,6 +112,10 @@ if((ORIENT_BUILD_TESTS OR ORIENT_BUILD_BENCHMARKS) AND NOT (ORIENT_WITH_GLTF AND
                       "ORIENT_WITH_GLTF and ORIENT_WITH_BATCH, or without tests and benchmarks")
 endif()
 
+if(ORIENT_WITH_PYTHON AND NOT (ORIENT_WITH_GLTF AND ORIENT_WITH_BATCH))
+  message(FATAL_ERROR "the Python package binds orient::gltf and orient::batch: configure with both")
+endif()
+
 if(ORIENT_BUILD_TESTS)
   enable_testing()  # before the examples, which register themselves as tests
 endif()
@@ -124,6 +130,9 @@ if(ORIENT_BUILD_TESTS)
 endif()
 if(ORIENT_BUILD_BENCHMARKS)
   add_subdirectory(bench)
+endif()
+if(ORIENT_WITH_PYTHON)
+  add_subdirectory(python)
 endif()
 
 # Installation and the CMake package: find_package(orient CONFIG REQUIRED) → orient::orient, and

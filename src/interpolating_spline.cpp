@@ -92,10 +92,11 @@ V<C> jacobian_rate_times(const V<C>& p, const V<C>& pd) {
 
 template <std::floating_point T>
 Result<InterpolatingSpline<T>> InterpolatingSpline<T>::create(std::span<const Quat<T>> keys, std::span<const T> times,
-                                                              const SplineEnds<T>& ends) {
+                                                              const SplineEnds<T>& ends, Outside outside) {
     using C = detail::Compute<T>;
     const std::size_t n = keys.size();
     InterpolatingSpline s;
+    s.outside_ = outside;
     if (auto e = detail::check_keyed("a spline", keys, times, s.keys_)) return *e;
     for (const auto& w : {ends.start_velocity, ends.end_velocity})
         if (w && !std::isfinite(w->x + w->y + w->z))
@@ -208,7 +209,7 @@ template <std::floating_point T>
 CurvePoint<T> InterpolatingSpline<T>::evaluate(T t, std::size_t& cursor) const noexcept {
     using C = detail::Compute<T>;
     using J = detail::Jet<C>;
-    const auto [i, uloc] = detail::locate<C>(times_, t, cursor);
+    const auto [i, uloc] = detail::locate<C>(times_, t, cursor, outside_ == Outside::extend);
     const C h = C(times_[i + 1]) - C(times_[i]);
     const J u = J::variable(uloc), one = J::constant(C(1));
     const J u2 = u * u, u3 = u2 * u;

@@ -32,12 +32,13 @@ std::size_t find_segment(const std::vector<T>& times, T t, std::size_t& cursor) 
 }
 
 /// The segment of t (clamped into the knots' range) and the fraction u ∈ [0, 1] of the way
-/// through it, computed in C; NaN gives segment 0 and u NaN.
+/// through it, computed in C; NaN gives segment 0 and u NaN. With `extend`, t itself is not
+/// clamped: before the first knot u < 0 in the first segment, after the last u > 1 in the last.
 template <class C, class T>
-std::pair<std::size_t, C> locate(const std::vector<T>& times, T t, std::size_t& cursor) {
+std::pair<std::size_t, C> locate(const std::vector<T>& times, T t, std::size_t& cursor, bool extend = false) {
     const std::size_t i = find_segment(times, t, cursor);
     if (std::isnan(t)) return {0, C(t)};
-    const C tc = std::clamp(C(t), C(times.front()), C(times.back()));
+    const C tc = extend ? C(t) : std::clamp(C(t), C(times.front()), C(times.back()));
     return {i, (tc - C(times[i])) / (C(times[i + 1]) - C(times[i]))};
 }
 

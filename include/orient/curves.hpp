@@ -229,6 +229,11 @@ private:
     std::vector<Quat<T>> in_, values_, out_;
 };
 
+/// What `InterpolatingSpline` does with times outside its keys' range: hold the end keys
+/// (`clamp`, every curve's behaviour), or continue the first and last segments' polynomials
+/// (`extend`, as scipy's `RotationSpline` extrapolates).
+enum class Outside : unsigned char { clamp, extend };
+
 /// End conditions of `InterpolatingSpline`: at each end either a given angular velocity
 /// (world frame) or, when absent, "natural" (zero angular acceleration there).
 template <std::floating_point T>
@@ -247,14 +252,14 @@ struct SplineEnds {
 /// velocities). Passes through every key (C² everywhere). Centring each segment on its
 /// midpoint makes the spline symmetric in time: the keys read backwards give the same curve
 /// backwards. Consecutive keys must be less than π apart. Keys are flipped to the short way;
-/// times outside are clamped.
+/// times outside are clamped, or extrapolated with `Outside::extend`.
 template <std::floating_point T>
 class InterpolatingSpline : public KeyedCurve<InterpolatingSpline<T>, T> {
 public:
     /// At least 2 keys with as many times (finite, strictly increasing); keys finite and
     /// non-zero (normalised here); given end velocities finite. Errors name the offending key.
     static Result<InterpolatingSpline> create(std::span<const Quat<T>> keys, std::span<const T> times,
-                                              const SplineEnds<T>& ends = {});
+                                              const SplineEnds<T>& ends = {}, Outside outside = Outside::clamp);
 
     [[nodiscard]] CurvePoint<T> evaluate(T t, std::size_t& cursor) const noexcept;
     using KeyedCurve<InterpolatingSpline<T>, T>::evaluate;
@@ -264,6 +269,7 @@ private:
     using KeyedCurve<InterpolatingSpline<T>, T>::times_;
     std::vector<Quat<T>> keys_, mid_;  // mid_: the segments' geodesic midpoints M_i
     std::vector<Vec3<T>> coef_;  // per segment: p_i's end values and end slopes (Hermite form)
+    Outside outside_ = Outside::clamp;
 };
 
 }  // namespace orient

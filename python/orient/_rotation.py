@@ -1,0 +1,502 @@
+"""orient.Rotation: scipy's ``Rotation`` interface over orient's C++ kernels.
+
+Rotations are stored as an (N, 4) array of unit quaternions, scalar last (x, y, z, w), in the
+dtype the user gave (float32 stays float32; anything else becomes float64). Every operation
+on many rotations is one call into orient._core, which runs orient's SIMD batch kernels over
+the whole array (docs/python.md).
+"""
+
+from __future__ import annotations
+
+import re
+import warnings
+
+import numpy as np
+
+from . import _core
+
+__all__ = ["Rotation"]
+
+_GIMBAL_WARNING = ("Gimbal lock detected. Setting third angle to zero since it is not possible to uniquely "
+                   "determine all angles.")
+
+
+def _dtype_of(a):
+    """float32 for float32 input, float64 for everything else."""
+    return np.float32 if getattr(a, "dtype", None) == np.float32 else np.float64
+
+
+def _as_array(value):
+    a = np.asarray(value)
+    return np.asarray(a, dtype=_dtype_of(a), order="C")
+
+
+def _rows(a, width):
+    """(N, width) C-contiguous view of a (width,) or (N, width) array."""
+    return a.reshape(-1, width)
+
+
+def _check_seq(seq):
+    """scipy's rule for an axis sequence: 1–3 of x, y, z, all lower case (extrinsic) or all
+    upper case (intrinsic), consecutive axes different. Returns (seq, extrinsic)."""
+    if not isinstance(seq, str) or not 1 <= len(seq) <= 3:
+        raise ValueError("Expected axis specification to be a non-empty string of upto 3 characters, "
+                         f"got {seq}")
+    intrinsic = re.match(r"^[XYZ]{1,3}$", seq) is not None
+    extrinsic = re.match(r"^[xyz]{1,3}$", seq) is not None
+    if not (intrinsic or extrinsic):
+        raise ValueError("Expected axes from `seq` to be from ['x', 'y', 'z'] or ['X', 'Y', 'Z'], "
+                         f"got {seq}")
+    if any(seq[i] == seq[i + 1] for i in range(len(seq) - 1)):
+        raise ValueError(f"Expected consecutive axes to be different, got {seq}")
+    return seq, extrinsic
+
+
+def _pad_seq(seq):
+    """A three-axis sequence that means the same with zero angles appended."""
+    out = seq
+    while len(out) < 3:
+        last = out[-1].lower()
+        nxt = next(a for a in "xyz" if a != last)
+        out += nxt.upper() if seq.isupper() else nxt
+    return out
+
+
+def _generator(seed, legacy):
+    """NumPy's generator for `seed`: None is NumPy's global state; an int seeds a RandomState
+    (`random_state=`, as scipy) or a Generator (`rng=`); a generator is used as it is."""
+    if seed is None:
+        return np.random.mtrand._rand
+    if isinstance(seed, (int, np.integer)):
+        return np.random.RandomState(seed) if legacy else np.random.default_rng(seed)
+    if isinstance(seed, (np.random.RandomState, np.random.Generator)):
+        return seed
+    raise ValueError(f"{seed!r} cannot be used to seed a numpy.random.RandomState instance")
+
+
+class Rotation:
+    """Rotations in 3 dimensions, one or many — scipy's ``Rotation``, computed by orient.
+
+    Create them with the ``from_...`` class methods (``from_quat``, ``from_matrix``,
+    ``from_rotvec``, ``from_mrp``, ``from_euler``, ``from_davenport``), ``identity``,
+    ``random`` or ``align_vectors``, and read them back with the matching ``as_...`` methods.
+    They compose with ``*`` (``p * q`` applies q first), invert with ``inv``, act on vectors
+    with ``apply``, index and slice like arrays, and pickle.
+
+    Quaternions are scalar-last (x, y, z, w) unless ``scalar_first=True``. float32 input
+    stays float32; everything else is float64. Many rotations are processed by orient's
+    SIMD batch kernels in one call.
+    """
+
+    __slots__ = ("_quat", "_single")
+
+    def __init__(self, quat, normalize=True, copy=True):
+        q = _as_array(quat)
+        if q.ndim not in (1, 2) or q.shape[-1] != 4:
+            raise ValueError(f"Expected `quat` to have shape (4,) or (N, 4), got {q.shape}.")
+        single = q.ndim == 1
+        rows = _rows(q, 4)
+        if normalize:
+            rows = _core.normalize(rows)
+        elif copy:
+            rows = rows.copy()
+        self._quat = rows
+        self._single = single
+
+    @classmethod
+    def _wrap(cls, quat, single):
+        r = cls.__new__(cls)
+        r._quat = quat
+        r._single = single
+        return r
+
+    # -- construction ----------------------------------------------------------------------
+    @classmethod
+    def from_quat(cls, quat, *, scalar_first=False):
+        """Initialize from quaternions.
+
+        Parameters
+        ----------
+        quat : array_like, shape (N, 4) or (4,)
+            Each row is a (possibly non-unit) quaternion, scalar last (x, y, z, w) unless
+            `scalar_first`. Normalised here; a zero (or non-finite) quaternion is a ValueError
+            that names its index.
+        scalar_first : bool, optional
+            Read each row as (w, x, y, z). Default False.
+
+        Returns
+        -------
+        rotation : Rotation
+            A single rotation for input of shape (4,), else a stack of N rotations.
+        """
+        q = _as_array(quat)
+        if q.ndim not in (1, 2) or q.shape[-1] != 4:
+            raise ValueError(f"Expected `quat` to have shape (4,) or (N, 4), got {q.shape}.")
+        rows = _rows(q, 4)
+        if scalar_first:
+            rows = np.ascontiguousarray(np.roll(rows, -1, axis=1))
+        return cls._wrap(_core.normalize(rows), q.ndim == 1)
+
+    @classmethod
+    def from_matrix(cls, matrix):
+        """Initialize from rotation matrices.
+
+        Parameters
+        ----------
+        matrix : array_like, shape (N, 3, 3) or (3, 3)
+            Rotation matrices (acting on column vectors). A matrix that is not orthonormal (to
+            16 ε) is replaced by its nearest rotation (polar decomposition, Higham's
+            iteration); a matrix with a non-positive determinant — a reflection or a singular
+            matrix — is a ValueError, as in scipy ≥ 1.13.
+
+        Returns
+        -------
+        rotation : Rotation
+        """
+        m = _as_array(matrix)
+        if m.ndim not in (2, 3) or m.shape[-2:] != (3, 3):
+            raise ValueError(f"Expected `matrix` to have shape (3, 3) or (N, 3, 3), got {m.shape}")
+        return cls._wrap(_core.from_matrix(m.reshape(-1, 3, 3)), m.ndim == 2)
+
+    @classmethod
+    def from_rotvec(cls, rotvec, degrees=False):
+        """Initialize from rotation vectors (axis times angle).
+
+        Parameters
+        ----------
+        rotvec : array_like, shape (N, 3) or (3,)
+            Rotation vectors: the direction is the axis, the norm the angle.
+        degrees : bool, optional
+            Norms in degrees instead of radians. Default False.
+
+        Returns
+        -------
+        rotation : Rotation
+        """
+        v = _as_array(rotvec)
+        if v.ndim not in (1, 2) or v.shape[-1] != 3:
+            raise ValueError(f"Expected `rot_vec` to have shape (3,) or (N, 3), got {v.shape}")
+        rows = _rows(v, 3)
+        if degrees:
+            rows = np.deg2rad(rows)
+        return cls._wrap(_core.from_rotvec(rows), v.ndim == 1)
+
+    @classmethod
+    def from_mrp(cls, mrp):
+        """Initialize from Modified Rodrigues Parameters (MRPs).
+
+        Parameters
+        ----------
+        mrp : array_like, shape (N, 3) or (3,)
+            MRPs: the axis times tan(θ/4). Either of the two sets of a rotation is accepted.
+
+        Returns
+        -------
+        rotation : Rotation
+        """
+        p = _as_array(mrp)
+        if p.ndim not in (1, 2) or p.shape[-1] != 3:
+            raise ValueError(f"Expected `mrp` to have shape (3,) or (N, 3), got {p.shape}")
+        return cls._wrap(_core.from_mrp(_rows(p, 3)), p.ndim == 1)
+
+    @classmethod
+    def from_euler(cls, seq, angles, degrees=False):
+        """Initialize from Euler angles.
+
+        Parameters
+        ----------
+        seq : string
+            1 to 3 characters, all from {'X', 'Y', 'Z'} (intrinsic rotations, about the
+            rotating axes) or all from {'x', 'y', 'z'} (extrinsic, about the fixed axes); no
+            axis twice in a row. All 24 three-axis conventions are supported.
+        angles : float or array_like, shape (N,) or (N, [1 or 2 or 3])
+            Angles in radians (or degrees). For a single axis, a float gives one rotation
+            and shape (N,) N of them; for 2 or 3 axes, shape (len(seq),) gives one rotation
+            and (N, len(seq)) gives N.
+        degrees : bool, optional
+            Angles in degrees. Default False.
+
+        Returns
+        -------
+        rotation : Rotation
+        """
+        seq, _ = _check_seq(seq)
+        a = np.asarray(angles)
+        a = np.asarray(a, dtype=_dtype_of(a), order="C")
+        n_axes = len(seq)
+        single = False
+        if n_axes == 1:
+            if a.ndim == 0:
+                a = a.reshape(1, 1)
+                single = True
+            elif a.ndim == 1:
+                a = a[:, None]
+            elif a.ndim == 2 and a.shape[-1] != 1:
+                raise ValueError(f"Expected `angles` parameter to have shape (N, 1), got {a.shape}.")
+            elif a.ndim > 2:
+                raise ValueError("Expected float, 1D array, or 2D array for parameter `angles` corresponding "
+                                 f"to `seq`, got shape {a.shape}.")
+        else:
+            if a.ndim not in (1, 2) or a.shape[-1] != n_axes:
+                raise ValueError("Expected `angles` to be at most 2-dimensional with width equal to number of "
+                                 f"axes specified, got {a.shape} for shape")
+            if a.ndim == 1:
+                a = a[None, :]
+                single = True
+        if degrees:
+            a = np.deg2rad(a)
+        if n_axes < 3:
+            full = np.zeros((a.shape[0], 3), dtype=a.dtype)
+            full[:, :n_axes] = a
+            a, seq = full, _pad_seq(seq)
+        return cls._wrap(_core.from_euler(np.ascontiguousarray(a), seq), single)
+
+    @classmethod
+    def identity(cls, num=None):
+        """The identity rotation: one (``num=None``) or a stack of `num`."""
+        q = np.zeros((1 if num is None else num, 4))
+        q[:, 3] = 1
+        return cls._wrap(q, num is None)
+
+    @classmethod
+    def random(cls, num=None, random_state=None, *, rng=None):
+        """Uniformly distributed rotations (Shoemake's subgroup algorithm on uniforms drawn
+        from NumPy's generator).
+
+        Parameters
+        ----------
+        num : int or None, optional
+            How many; None (default) gives a single rotation.
+        random_state, rng : {None, int, numpy.random.Generator, numpy.random.RandomState}, optional
+            The source of randomness (`rng` is the newer name): a seed, a generator, or None
+            for NumPy's global state.
+
+        Returns
+        -------
+        random_rotation : Rotation
+        """
+        gen = _generator(rng, False) if rng is not None else _generator(random_state, True)
+        u = np.ascontiguousarray(gen.uniform(size=(1 if num is None else num, 3)))
+        return cls._wrap(_core.from_uniforms64(u), num is None)
+
+    @classmethod
+    def concatenate(cls, rotations):
+        """Concatenate a sequence of Rotation objects into one (never single)."""
+        if not all(isinstance(x, Rotation) for x in rotations):
+            raise TypeError("input must contain Rotation objects only")
+        quats = [x._quat for x in rotations]
+        dtype = np.float32 if quats and all(q.dtype == np.float32 for q in quats) else np.float64
+        return cls._wrap(np.ascontiguousarray(np.concatenate(quats).astype(dtype, copy=False)), False)
+
+    # -- representations -------------------------------------------------------------------
+    def _out(self, a):
+        return a[0] if self._single else a
+
+    def as_quat(self, canonical=False, *, scalar_first=False):
+        """The rotations as unit quaternions, shape (4,) or (N, 4).
+
+        Parameters
+        ----------
+        canonical : bool, optional
+            Choose, of q and −q, the one with w ≥ 0 (where w = 0, the first non-zero component
+            positive). Default False: the quaternions as stored.
+        scalar_first : bool, optional
+            Rows (w, x, y, z) instead of (x, y, z, w). Default False.
+        """
+        q = _core.canonical(self._quat) if canonical else self._quat.copy()
+        if scalar_first:
+            q = np.ascontiguousarray(np.roll(q, 1, axis=1))
+        return self._out(q)
+
+    def as_matrix(self):
+        """The rotations as 3×3 matrices, shape (3, 3) or (N, 3, 3)."""
+        return self._out(_core.as_matrix(self._quat))
+
+    def as_rotvec(self, degrees=False):
+        """The rotations as rotation vectors (axis × angle, angle in [0, π]), shape (3,) or (N, 3)."""
+        v = _core.as_rotvec(self._quat)
+        if degrees:
+            v = np.rad2deg(v)
+        return self._out(v)
+
+    def as_mrp(self):
+        """The rotations as Modified Rodrigues Parameters with norm ≤ 1, shape (3,) or (N, 3)."""
+        return self._out(_core.as_mrp(self._quat))
+
+    def as_euler(self, seq, degrees=False, *, return_gimbal_lock=False, warn=True):
+        """The rotations as Euler angles.
+
+        Parameters
+        ----------
+        seq : string, length 3
+            Three axes from {'X', 'Y', 'Z'} (intrinsic) or {'x', 'y', 'z'} (extrinsic), no
+            axis twice in a row; any of the 24 conventions.
+        degrees : bool, optional
+            Angles in degrees. Default False.
+        return_gimbal_lock : bool, optional
+            Also return a boolean array, True for each rotation at gimbal lock (the middle
+            angle on its singularity to within what the input's precision can resolve).
+            orient's addition to scipy's interface.
+        warn : bool, optional
+            Warn (UserWarning, as scipy) when any rotation is at gimbal lock. Default True.
+
+        Returns
+        -------
+        angles : ndarray, shape (3,) or (N, 3)
+            First and third angles in (−π, π], the middle in [−π/2, π/2] (Tait–Bryan) or
+            [0, π] (proper Euler). At gimbal lock the third angle is 0 and the first carries
+            the rotation, exactly.
+        gimbal_lock : ndarray of bool, shape () or (N,)
+            Only with `return_gimbal_lock`.
+        """
+        if not isinstance(seq, str) or len(seq) != 3:
+            raise ValueError(f"Expected 3 axes, got {seq}.")
+        _check_seq(seq)
+        angles, lock = _core.as_euler(self._quat, seq)
+        if warn and lock.any():
+            warnings.warn(_GIMBAL_WARNING, stacklevel=2)
+        if degrees:
+            angles = np.rad2deg(angles)
+        if return_gimbal_lock:
+            return self._out(angles), self._out(lock)
+        return self._out(angles)
+
+    # -- algebra ---------------------------------------------------------------------------
+    def _same_dtype(self, other):
+        if self._quat.dtype == other._quat.dtype:
+            return self._quat, other._quat
+        return self._quat.astype(np.float64), other._quat.astype(np.float64)
+
+    def __mul__(self, other):
+        """Composition: ``p * q`` applies q first, then p."""
+        if not isinstance(other, Rotation):
+            return NotImplemented
+        n, m = len(self._quat), len(other._quat)
+        if n != m and n != 1 and m != 1:
+            raise ValueError("Expected equal number of rotations in both or a single rotation in either object, "
+                             f"got {n} rotations in first and {m} rotations in second object.")
+        a, b = self._same_dtype(other)
+        return Rotation._wrap(_core.multiply(a, b), self._single and other._single)
+
+    def __pow__(self, n, modulus=None):
+        """The rotation n times (any real n: the same axis, n times the angle); n = −1 is the
+        inverse, n = 0 the identity."""
+        if modulus is not None:
+            raise NotImplementedError("modulus not supported")
+        if n == 0:
+            return Rotation.identity(None if self._single else len(self._quat))
+        if n == -1:
+            return self.inv()
+        if n == 1:
+            return Rotation._wrap(self._quat.copy(), self._single)
+        v = _core.as_rotvec(self._quat)
+        return Rotation._wrap(_core.from_rotvec(np.ascontiguousarray(v * v.dtype.type(n))), self._single)
+
+    def inv(self):
+        """The inverse rotations."""
+        return Rotation._wrap(_core.inverse(self._quat), self._single)
+
+    def magnitude(self):
+        """The rotation angles in radians, in [0, π]: a float, or shape (N,)."""
+        m = _core.magnitude(self._quat)
+        return m[0] if self._single else m
+
+    def approx_equal(self, other, atol=None, degrees=False):
+        """True where `other` is within `atol` of this rotation (angle of ``other * self.inv()``);
+        `atol` defaults to 1e-8 rad (or its value in degrees with ``degrees=True``)."""
+        if atol is None:
+            atol = 1e-8
+        elif degrees:
+            atol = np.deg2rad(atol)
+        return (other * self.inv()).magnitude() < atol
+
+    def apply(self, vectors, inverse=False):
+        """Rotate vectors (or, with `inverse`, apply the inverse rotations).
+
+        Parameters
+        ----------
+        vectors : array_like, shape (3,) or (N, 3)
+            One vector, or as many as there are rotations (or any number for one rotation).
+        inverse : bool, optional
+            Apply the inverse rotations. Default False.
+
+        Returns
+        -------
+        rotated_vectors : ndarray, shape (3,) or (N, 3)
+            Shape (3,) for a single rotation and a single vector.
+        """
+        v = np.asarray(vectors)
+        if v.ndim > 2 or v.shape[-1] != 3:
+            raise ValueError(f"Expected input of shape (3,) or (P, 3), got {v.shape}.")
+        single_vector = v.shape == (3,)
+        rows = v.reshape(-1, 3)
+        n, m = len(self._quat), len(rows)
+        if m != 1 and n != 1 and m != n:
+            raise ValueError("Expected equal numbers of rotations and vectors, or a single rotation, or a single "
+                             f"vector, got {n} rotations and {m} vectors.")
+        dtype = np.float32 if (self._quat.dtype == np.float32 and v.dtype == np.float32) else np.float64
+        out = _core.rotate(self._quat.astype(dtype, copy=False), np.ascontiguousarray(rows, dtype=dtype), bool(inverse))
+        return out[0] if (self._single and single_vector) else out
+
+    def mean(self, weights=None):
+        """The weighted mean rotation (the chordal L2 mean: Markley et al., "Averaging
+        quaternions", 2007), a single Rotation.
+
+        Parameters
+        ----------
+        weights : array_like, shape (N,), optional
+            Non-negative weights, one per rotation. Default: all equal.
+        """
+        q = self._quat
+        if weights is None:
+            w = np.ones(len(q), dtype=q.dtype)
+        else:
+            w = np.asarray(weights)
+            if w.ndim != 1:
+                raise ValueError("Expected `weights` to be 1 dimensional, got shape {}.".format(w.shape))
+            if w.shape[0] != len(q):
+                raise ValueError("Expected `weights` to have number of values equal to number of rotations, got "
+                                 "{} values and {} rotations.".format(w.shape[0], len(q)))
+            if np.any(w < 0):
+                raise ValueError("`weights` must be non-negative.")
+            w = np.ascontiguousarray(w, dtype=q.dtype)
+        return Rotation._wrap(_core.mean(q, w)[None, :], True)
+
+    # -- container protocol ----------------------------------------------------------------
+    @property
+    def single(self):
+        """Whether this is a single rotation (not a stack)."""
+        return self._single
+
+    def __len__(self):
+        if self._single:
+            raise TypeError("Single rotation has no len().")
+        return len(self._quat)
+
+    def __bool__(self):
+        return True
+
+    def __getitem__(self, indexer):
+        if self._single:
+            raise TypeError("Single rotation is not subscriptable.")
+        q = self._quat[indexer]
+        if q.ndim == 1:
+            return Rotation._wrap(np.ascontiguousarray(q[None, :]), True)
+        return Rotation._wrap(np.ascontiguousarray(q), False)
+
+    def __setitem__(self, indexer, value):
+        if self._single:
+            raise TypeError("Single rotation is not subscriptable.")
+        if not isinstance(value, Rotation):
+            raise TypeError("value must be a Rotation object")
+        self._quat[indexer] = value.as_quat()
+
+    def __getstate__(self):
+        return self._quat, self._single
+
+    def __setstate__(self, state):
+        self._quat, self._single = state
+
+    def __repr__(self):
+        body = np.array2string(self.as_quat(), separator=", ", prefix="Rotation.from_quat(")
+        return f"Rotation.from_quat({body})"

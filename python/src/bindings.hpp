@@ -1,0 +1,12 @@
+#pragma once
+// The parts of the extension module orient._core, each binding one area.
+
+#include <pybind11/pybind11.h>
+
+namespace orient::python {
+
+void bind_rotation(pybind11::module_& m);
+void bind_curves(pybind11::module_& m);
+void bind_mocap(pybind11::module_& m);
+
+}  // namespace orient::python

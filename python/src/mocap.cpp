@@ -1,0 +1,384 @@
+// Motion capture for Python: a BVH file as data (`BvhFile`: hierarchy and channels), and an
+// animation (`Animation`: skeleton and clip, from BVH or glTF) sampled into NumPy arrays, with
+// forward kinematics, blending and export. python/orient/bvh.py, gltf.py and anim.py wrap
+// these; their errors become exceptions that carry the file, line and column.
+
+#include "arrays.hpp"
+#include "bindings.hpp"
+
+#include <orient/anim/blend.hpp>
+#include <orient/anim/clip.hpp>
+#include <orient/anim/skeleton.hpp>
+#include <orient/io/bvh.hpp>
+#include <orient/io/bvh_animation.hpp>
+#include <orient/io/bvh_report.hpp>
+#include <orient/io/gltf.hpp>
+
+#include <pybind11/stl.h>
+
+#include <cmath>
+#include <fstream>
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace orient::python {
+namespace {
+
+// An orient error as Python sees it: the message and where (raised by the Python layer as
+// orient.FileFormatError, a ValueError).
+struct Failure {
+    std::string message;
+    std::string path;
+    std::size_t line = 0, column = 0;
+};
+
+[[noreturn]] void fail(const Error& e, const std::string& path) {
+    py::object cls = py::module_::import("orient._errors").attr("FileFormatError");
+    PyErr_SetObject(cls.ptr(), cls(e.message, path, e.line, e.column).ptr());
+    throw py::error_already_set();
+}
+
+template <class R>
+auto take(R&& r, const std::string& path) {
+    if (!r) fail(r.error(), path);
+    return std::move(r).value();
+}
+
+Interpolation method_of(const std::string& m) {
+    static const std::pair<const char*, Interpolation> names[] = {
+        {"step", Interpolation::step},   {"slerp", Interpolation::linear},  {"nlerp", Interpolation::nlerp},
+        {"squad", Interpolation::squad}, {"bezier", Interpolation::bezier}, {"spline", Interpolation::spline}};
+    for (const auto& [n, i] : names)
+        if (m == n) return i;
+    throw py::value_error("unknown method '" + m + "': use step, slerp, nlerp, squad, bezier or spline");
+}
+
+std::optional<EulerOrder> order_of(const std::optional<std::string>& s) {
+    if (!s) return std::nullopt;
+    auto o = parse_euler_order(*s);
+    if (!o) throw py::value_error("order '" + *s + "': " + o.error().message);
+    return *o;
+}
+
+anim::BakeOptions bake_at(double seconds_per_frame, double slack) {
+    if (!(seconds_per_frame > 0) || !std::isfinite(seconds_per_frame))
+        throw py::value_error("the frame time must be positive and finite, got " + std::to_string(seconds_per_frame));
+    anim::BakeOptions b;
+    b.frame_time = seconds_per_frame;
+    b.duration_slack = slack;
+    return b;
+}
+
+// Writes files that must not exist yet (unless `overwrite`), each whole or not at all.
+void write_files(const std::vector<io::GltfFile>& files, bool overwrite) {
+    if (!overwrite)
+        for (const auto& f : files)
+            if (std::ifstream(f.path).good())
+                throw py::value_error(f.path + ": exists; pass overwrite=True to replace it");
+    for (const auto& f : files) {
+        const std::string tmp = f.path + ".orient-tmp";
+        {
+            std::ofstream out(tmp, std::ios::binary);
+            out.write(f.bytes.data(), static_cast<std::streamsize>(f.bytes.size()));
+            if (!out) throw py::value_error(f.path + ": cannot write");
+        }
+        if (std::rename(tmp.c_str(), f.path.c_str()) != 0) {
+            std::remove(tmp.c_str());
+            throw py::value_error(f.path + ": cannot write");
+        }
+    }
+}
+
+// A skeleton and a clip (double), sampled into arrays.
+struct Animation {
+    anim::Skeleton<double> skeleton;
+    anim::Clip<double> clip;
+    double frame_time = 0;  // of the file it came from, 0 if none (glTF)
+    double duration_slack = 0;
+
+    // Local rotations (n, J, 4) and translations (n, J, 3) at the times given.
+    py::tuple sample(const Array<double>& times) const {
+        const std::size_t n = static_cast<std::size_t>(times.size()), J = skeleton.size();
+        auto rot = empty<double>({static_cast<py::ssize_t>(n), static_cast<py::ssize_t>(J), 4});
+        auto tr = empty<double>({static_cast<py::ssize_t>(n), static_cast<py::ssize_t>(J), 3});
+        const double* t = times.data();
+        double *r = rot.mutable_data(), *p = tr.mutable_data();
+        {
+            py::gil_scoped_release release;
+            parallel_for(
+                n,
+                [&](std::size_t b, std::size_t e) {
+                    anim::ClipSampler<double> sampler(clip);
+                    auto pose = anim::Pose<double>::rest(skeleton, clip.scalars().size());
+                    for (std::size_t k = b; k < e; ++k) {
+                        sampler.sample(t[k], pose);
+                        store(pose, k, r, p);
+                    }
+                },
+                64);
+        }
+        return py::make_tuple(rot, tr);
+    }
+
+    // Model-space (world) joint positions (n, J, 3) at the times given: forward kinematics.
+    Array<double> positions(const Array<double>& times) const {
+        const std::size_t n = static_cast<std::size_t>(times.size()), J = skeleton.size();
+        auto out = empty<double>({static_cast<py::ssize_t>(n), static_cast<py::ssize_t>(J), 3});
+        const double* t = times.data();
+        double* o = out.mutable_data();
+        py::gil_scoped_release release;
+        parallel_for(
+            n,
+            [&](std::size_t b, std::size_t e) {
+                anim::ClipSampler<double> sampler(clip);
+                auto pose = anim::Pose<double>::rest(skeleton, clip.scalars().size());
+                std::vector<anim::Transform<double>> model(J);
+                for (std::size_t k = b; k < e; ++k) {
+                    sampler.sample(t[k], pose);
+                    anim::local_to_model(skeleton, pose, std::span<anim::Transform<double>>(model));
+                    for (std::size_t j = 0; j < J; ++j) {
+                        double* q = o + 3 * (k * J + j);
+                        q[0] = model[j].translation.x, q[1] = model[j].translation.y, q[2] = model[j].translation.z;
+                    }
+                }
+            },
+            64);
+        return out;
+    }
+
+    // Frames at `seconds_per_frame` over the whole duration (anim::bake): (times, rotations,
+    // translations).
+    py::tuple bake(double seconds_per_frame) const {
+        auto b = take(anim::bake(clip, bake_at(seconds_per_frame, duration_slack)), "");
+        const auto F = static_cast<py::ssize_t>(b.frames), J = static_cast<py::ssize_t>(b.joints);
+        auto times = empty<double>({F});
+        auto rot = empty<double>({F, J, 4});
+        auto tr = empty<double>({F, J, 3});
+        for (std::size_t k = 0; k < b.frames; ++k) times.mutable_data()[k] = b.time(k);
+        for (std::size_t i = 0; i < b.rotations.size(); ++i) {
+            const auto& q = b.rotations[i];
+            const auto& v = b.translations[i];
+            double* r = rot.mutable_data() + 4 * i;
+            double* p = tr.mutable_data() + 3 * i;
+            r[0] = q.x, r[1] = q.y, r[2] = q.z, r[3] = q.w, p[0] = v.x, p[1] = v.y, p[2] = v.z;
+        }
+        return py::make_tuple(times, rot, tr);
+    }
+
+    // This animation and `other` (same skeleton: joint names in the same order) blended with
+    // `weight` of `other` (0: this, 1: other), rotations by quaternion blending, sampled at
+    // this animation's frames of `seconds_per_frame`. Rotations (F, J, 4), translations (F, J, 3).
+    py::tuple blend(const Animation& other, double weight, double seconds_per_frame) const {
+        if (other.skeleton.size() != skeleton.size())
+            throw py::value_error("blend: the skeletons differ (" + std::to_string(skeleton.size()) + " and " +
+                                  std::to_string(other.skeleton.size()) + " joints)");
+        for (std::size_t j = 0; j < skeleton.size(); ++j)
+            if (skeleton.name(j) != other.skeleton.name(j))
+                throw py::value_error("blend: joint " + std::to_string(j) + " is '" + skeleton.name(j) + "' in one and '" +
+                                      other.skeleton.name(j) + "' in the other");
+        if (!(weight >= 0 && weight <= 1)) throw py::value_error("blend: weight must be in [0, 1]");
+        auto b = take(anim::bake(clip, bake_at(seconds_per_frame, duration_slack)), "");
+        anim::ClipSampler<double> sampler(other.clip);
+        auto a = anim::Pose<double>::rest(skeleton, clip.scalars().size());
+        auto o = anim::Pose<double>::rest(other.skeleton, other.clip.scalars().size());
+        auto mixed = a;
+        const auto F = static_cast<py::ssize_t>(b.frames), J = static_cast<py::ssize_t>(b.joints);
+        auto rot = empty<double>({F, J, 4});
+        auto tr = empty<double>({F, J, 3});
+        for (std::size_t k = 0; k < b.frames; ++k) {
+            for (std::size_t j = 0; j < b.joints; ++j) {
+                a.rotations[j] = b.rotation(k, j);
+                a.translations[j] = b.translation(k, j);
+            }
+            sampler.sample(b.time(k), o);
+            const anim::BlendLayer<double> layers[] = {{&a, 1 - weight, {}}, {&o, weight, {}}};
+            anim::blend(std::span<const anim::BlendLayer<double>>(layers), mixed);
+            store(mixed, k, rot.mutable_data(), tr.mutable_data());
+        }
+        return py::make_tuple(rot, tr);
+    }
+
+    void to_gltf(const std::string& path, double seconds_per_frame, double scale, bool overwrite) const {
+        io::GltfExportOptions o;
+        o.bake = bake_at(seconds_per_frame, duration_slack);
+        o.scale = scale;
+        write_files(take(io::to_gltf(skeleton, clip, path, o), path), overwrite);
+    }
+
+    [[nodiscard]] std::vector<std::string> names() const {
+        std::vector<std::string> n;
+        for (std::size_t j = 0; j < skeleton.size(); ++j) n.push_back(skeleton.name(j));
+        return n;
+    }
+    [[nodiscard]] std::vector<int> parents() const { return {skeleton.parents().begin(), skeleton.parents().end()}; }
+    [[nodiscard]] py::tuple rest() const {
+        const auto J = static_cast<py::ssize_t>(skeleton.size());
+        auto rot = empty<double>({J, 4});
+        auto tr = empty<double>({J, 3});
+        for (std::size_t j = 0; j < skeleton.size(); ++j) {
+            const auto& x = skeleton.rest(j);
+            double* r = rot.mutable_data() + 4 * j;
+            double* p = tr.mutable_data() + 3 * j;
+            r[0] = x.rotation.x, r[1] = x.rotation.y, r[2] = x.rotation.z, r[3] = x.rotation.w;
+            p[0] = x.translation.x, p[1] = x.translation.y, p[2] = x.translation.z;
+        }
+        return py::make_tuple(rot, tr);
+    }
+
+private:
+    void store(const anim::Pose<double>& pose, std::size_t k, double* r, double* p) const {
+        const std::size_t J = skeleton.size();
+        for (std::size_t j = 0; j < J; ++j) {
+            const auto& q = pose.rotations[j];
+            const auto& v = pose.translations[j];
+            double* rr = r + 4 * (k * J + j);
+            double* pp = p + 3 * (k * J + j);
+            rr[0] = q.x, rr[1] = q.y, rr[2] = q.z, rr[3] = q.w, pp[0] = v.x, pp[1] = v.y, pp[2] = v.z;
+        }
+    }
+};
+
+// A BVH file as data.
+struct BvhFile {
+    io::Bvh bvh;
+    std::string path;
+
+    [[nodiscard]] Animation animation(const std::string& method) const {
+        auto a = take(io::to_animation<double>(bvh, method_of(method)), path);
+        return Animation{std::move(a.skeleton), std::move(a.clip), a.frame_time, a.duration_slack};
+    }
+    [[nodiscard]] Array<double> channels() const {
+        const auto F = static_cast<py::ssize_t>(bvh.frames), C = static_cast<py::ssize_t>(bvh.channel_count());
+        auto out = empty<double>({F, C});
+        std::copy(bvh.motion.begin(), bvh.motion.end(), out.mutable_data());
+        return out;
+    }
+    [[nodiscard]] std::vector<std::string> channel_labels() const {
+        std::vector<std::string> l;
+        for (const auto& j : bvh.joints)
+            for (auto c : j.channels) l.push_back(j.name + "." + std::string(io::to_string(c)));
+        return l;
+    }
+    [[nodiscard]] std::vector<std::optional<std::string>> orders() const {
+        std::vector<std::optional<std::string>> o;
+        for (const auto& j : bvh.joints) {
+            const auto r = io::rotation_order(j);
+            o.push_back(r ? std::optional<std::string>(to_string(*r)) : std::nullopt);
+        }
+        return o;
+    }
+    [[nodiscard]] Array<double> offsets() const {
+        auto out = empty<double>({static_cast<py::ssize_t>(bvh.joints.size()), 3});
+        for (std::size_t j = 0; j < bvh.joints.size(); ++j) {
+            const auto& v = bvh.joints[j].offset;
+            double* p = out.mutable_data() + 3 * j;
+            p[0] = v.x, p[1] = v.y, p[2] = v.z;
+        }
+        return out;
+    }
+
+    // The info report: per joint, its order, the frames near gimbal lock and the jumps.
+    [[nodiscard]] py::list report(double lock_degrees) const {
+        py::list out;
+        const auto reports = io::analyze(bvh, lock_degrees);
+        for (std::size_t j = 0; j < reports.size(); ++j) {
+            const auto& r = reports[j];
+            py::dict d;
+            d["joint"] = bvh.joints[j].name;
+            d["order"] = r.order ? py::object(py::str(to_string(*r.order))) : py::object(py::none());
+            d["frames_near_lock"] = r.near_lock_frames;
+            d["closest_to_lock_degrees"] = r.closest_to_lock_degrees;
+            d["first_near_lock"] = r.first_near_lock ? py::object(py::int_(*r.first_near_lock)) : py::object(py::none());
+            d["discontinuities"] = r.discontinuities;
+            d["first_discontinuity"] =
+                r.first_discontinuity ? py::object(py::int_(*r.first_discontinuity)) : py::object(py::none());
+            out.append(d);
+        }
+        return out;
+    }
+
+    // Resampled (fps: frames per second; None keeps the file's frame time), in another rotation
+    // order (None keeps each joint's), interpolated by `method`, Euler angles filtered or not.
+    [[nodiscard]] BvhFile convert(const std::optional<std::string>& order, const std::optional<double>& fps,
+                                  const std::string& method, bool filter_euler) const {
+        const Animation a = animation(method);
+        io::BvhFromClipOptions o;
+        o.bake = bake_at(fps ? 1.0 / *fps : bvh.frame_time, a.duration_slack);
+        o.order = order_of(order);
+        o.filter_euler = filter_euler;
+        return BvhFile{take(io::to_bvh(bvh, a.clip, o), path), path};
+    }
+
+    [[nodiscard]] std::string text(int precision) const {
+        io::BvhWriteOptions o;
+        o.precision = precision;
+        return io::write_bvh(bvh, o);
+    }
+};
+
+py::tuple read_bvh(const std::string& path, bool lenient) {
+    io::BvhReadOptions o;
+    o.lenient_frame_count = lenient;
+    auto r = take(io::read_bvh_file(path, o), path);
+    return py::make_tuple(BvhFile{std::move(r.bvh), path}, r.warnings);
+}
+
+BvhFile parse_bvh(const std::string& text, const std::string& source) {
+    auto r = take(io::read_bvh(text, source), source);
+    return BvhFile{std::move(r.bvh), source};
+}
+
+py::tuple read_gltf(const std::string& path, std::size_t index) {
+    auto g = take(io::read_gltf<double>(path, index), path);
+    return py::make_tuple(Animation{std::move(g.skeleton), std::move(g.clip), 0, 0}, g.warnings);
+}
+
+}  // namespace
+
+void bind_mocap(py::module_& m) {
+    py::class_<Animation>(m, "Animation")
+        .def_property_readonly("names", &Animation::names)
+        .def_property_readonly("parents", &Animation::parents)
+        .def_property_readonly("duration", [](const Animation& a) { return a.clip.duration(); })
+        .def_property_readonly("frame_time", [](const Animation& a) { return a.frame_time; })
+        .def("rest", &Animation::rest)
+        .def("sample", &Animation::sample, py::arg("times"))
+        .def("positions", &Animation::positions, py::arg("times"))
+        .def("bake", &Animation::bake, py::arg("seconds_per_frame"))
+        .def("blend", &Animation::blend, py::arg("other"), py::arg("weight"), py::arg("seconds_per_frame"))
+        .def("to_gltf", &Animation::to_gltf, py::arg("path"), py::arg("seconds_per_frame"), py::arg("scale"),
+             py::arg("overwrite"));
+
+    py::class_<BvhFile>(m, "BvhFile")
+        .def_property_readonly("path", [](const BvhFile& b) { return b.path; })
+        .def_property_readonly("names",
+                               [](const BvhFile& b) {
+                                   std::vector<std::string> n;
+                                   for (const auto& j : b.bvh.joints) n.push_back(j.name);
+                                   return n;
+                               })
+        .def_property_readonly("parents",
+                               [](const BvhFile& b) {
+                                   std::vector<int> p;
+                                   for (const auto& j : b.bvh.joints) p.push_back(j.parent);
+                                   return p;
+                               })
+        .def_property_readonly("frame_time", [](const BvhFile& b) { return b.bvh.frame_time; })
+        .def_property_readonly("frames", [](const BvhFile& b) { return b.bvh.frames; })
+        .def("offsets", &BvhFile::offsets)
+        .def("orders", &BvhFile::orders)
+        .def("channels", &BvhFile::channels)
+        .def("channel_labels", &BvhFile::channel_labels)
+        .def("animation", &BvhFile::animation, py::arg("method"))
+        .def("report", &BvhFile::report, py::arg("lock_degrees"))
+        .def("convert", &BvhFile::convert, py::arg("order"), py::arg("fps"), py::arg("method"),
+             py::arg("filter_euler"))
+        .def("text", &BvhFile::text, py::arg("precision"));
+
+    m.def("read_bvh", &read_bvh, py::arg("path"), py::arg("lenient"));
+    m.def("parse_bvh", &parse_bvh, py::arg("text"), py::arg("source"));
+    m.def("read_gltf", &read_gltf, py::arg("path"), py::arg("animation"));
+}
+
+}  // namespace orient::python

@@ -1,0 +1,439 @@
+// Conversions and algebra on arrays of rotations: the kernels behind orient.Rotation. Shapes
+// and dtypes are checked by the Python layer (python/orient/_rotation.py), which passes
+// C-contiguous (n, 4) quaternions (x, y, z, w), (n, 3) vectors and angles, (n, 3, 3) matrices,
+// all of one dtype (float32 or float64, the one the user gave).
+
+#include "arrays.hpp"
+#include "bindings.hpp"
+
+#include <orient/average.hpp>
+#include <orient/axis_angle.hpp>
+#include <orient/euler.hpp>
+#include <orient/mrp.hpp>
+#include <orient/random.hpp>
+#include <orient/rotation_matrix.hpp>
+
+#include <atomic>
+#include <cmath>
+#include <limits>
+#include <sstream>
+#include <string>
+
+namespace orient::python {
+namespace {
+
+// The first index (over all threads) at which something went wrong, or `none`.
+class FirstBad {
+public:
+    static constexpr std::size_t none = std::numeric_limits<std::size_t>::max();
+    void note(std::size_t i) noexcept {
+        std::size_t cur = index_.load(std::memory_order_relaxed);
+        while (i < cur && !index_.compare_exchange_weak(cur, i, std::memory_order_relaxed)) {
+        }
+    }
+    [[nodiscard]] std::size_t get() const noexcept { return index_.load(); }
+
+private:
+    std::atomic<std::size_t> index_{none};
+};
+
+template <class T>
+std::string format_row(const T* p, unsigned n) {
+    std::ostringstream s;
+    s.precision(std::numeric_limits<T>::max_digits10);
+    s << '[';
+    for (unsigned k = 0; k < n; ++k) s << (k ? ", " : "") << p[k];
+    s << ']';
+    return s.str();
+}
+
+EulerOrder parse_order(const std::string& seq) {
+    auto order = parse_euler_order(seq);
+    if (!order) throw py::value_error("Expected a valid Euler sequence: " + order.error().message);
+    return *order;
+}
+
+template <class T>
+Array<T> normalize(const Array<T>& q) {
+    const std::size_t n = rows(q, 4);
+    auto out = empty<T>({static_cast<py::ssize_t>(n), 4});
+    const T* in = q.data();
+    T* o = out.mutable_data();
+    FirstBad bad;
+    {
+        py::gil_scoped_release release;
+        for_blocks(n, [&](std::size_t first, std::size_t m) {
+            Soa<T, 4> a;
+            a.load(in, first, m);
+            batch::normalize(a.quats(m), a.quats(m));
+            for (std::size_t i = 0; i < m; ++i) {
+                if (std::isfinite(a.c[0][i] + a.c[1][i] + a.c[2][i] + a.c[3][i])) continue;
+                // Zero, tiny (|q|² underflows), huge or not finite: the careful scalar path.
+                const T* r = in + 4 * (first + i);
+                const auto u = try_normalize(Quat<T>::from_xyzw(r[0], r[1], r[2], r[3]));
+                if (!u) {
+                    bad.note(first + i);
+                    continue;
+                }
+                a.c[0][i] = u->x, a.c[1][i] = u->y, a.c[2][i] = u->z, a.c[3][i] = u->w;
+            }
+            a.store(o, first, m);
+        });
+    }
+    if (const auto i = bad.get(); i != FirstBad::none) {
+        const T* r = in + 4 * i;
+        const bool finite = std::isfinite(r[0]) && std::isfinite(r[1]) && std::isfinite(r[2]) && std::isfinite(r[3]);
+        throw py::value_error(std::string(finite ? "Found zero norm quaternions in `quat`" : "Found non-finite values in `quat`") +
+                              ": quaternion " + std::to_string(i) + " is " + format_row(r, 4) + ".");
+    }
+    return out;
+}
+
+// |M Mᵀ − I| (largest entry) and det M of the matrices in a block, vectorisable.
+template <class T>
+void orthogonality(Soa<T, 9>& m, std::size_t n, std::array<T, block>& residual, std::array<T, block>& det) {
+    for (std::size_t i = 0; i < n; ++i) {
+        T r = 0;
+        for (unsigned a = 0; a < 3; ++a)
+            for (unsigned b = a; b < 3; ++b) {
+                const T d = m.c[3 * a][i] * m.c[3 * b][i] + m.c[3 * a + 1][i] * m.c[3 * b + 1][i] +
+                            m.c[3 * a + 2][i] * m.c[3 * b + 2][i] - (a == b ? T(1) : T(0));
+                r = std::max(r, std::abs(d));
+            }
+        residual[i] = r;
+        det[i] = m.c[0][i] * (m.c[4][i] * m.c[8][i] - m.c[5][i] * m.c[7][i]) -
+                 m.c[1][i] * (m.c[3][i] * m.c[8][i] - m.c[5][i] * m.c[6][i]) +
+                 m.c[2][i] * (m.c[3][i] * m.c[7][i] - m.c[4][i] * m.c[6][i]);
+    }
+}
+
+// Matrices → quaternions. Orthonormal inputs (to 16 ε) go straight to the accurate batch
+// conversion; others are first replaced by their nearest rotation (orthonormalize, Higham's
+// polar iteration), which is the rotation a least-squares reading of the matrix asks for.
+// A non-positive determinant (a reflection, or a singular matrix) is an error, as in scipy ≥ 1.13.
+template <class T>
+Array<T> from_matrix(const Array<T>& m) {
+    const std::size_t n = rows(m, 9);
+    auto out = empty<T>({static_cast<py::ssize_t>(n), 4});
+    const T* in = m.data();
+    T* o = out.mutable_data();
+    FirstBad bad;
+    {
+        py::gil_scoped_release release;
+        for_blocks(n, [&](std::size_t first, std::size_t k) {
+            Soa<T, 9> a;
+            Soa<T, 4> q;
+            std::array<T, block> residual, det;
+            a.load(in, first, k);
+            batch::to_quat(a.mats(k), q.quats(k));
+            orthogonality(a, k, residual, det);
+            for (std::size_t i = 0; i < k; ++i) {
+                if (residual[i] <= 16 * std::numeric_limits<T>::epsilon() && det[i] > 0) continue;
+                Mat3<T> mat;
+                for (unsigned c = 0; c < 9; ++c) mat.data[c] = a.c[c][i];
+                const auto r = orthonormalize(mat);
+                if (!r) {
+                    bad.note(first + i);
+                    continue;
+                }
+                const Quat<T> u = to_quat(r.rotation);
+                q.c[0][i] = u.x, q.c[1][i] = u.y, q.c[2][i] = u.z, q.c[3][i] = u.w;
+            }
+            q.store(o, first, k);
+        });
+    }
+    if (const auto i = bad.get(); i != FirstBad::none) {
+        const T* r = in + 9 * i;
+        std::ostringstream s;
+        s << "Non-positive determinant (left-handed or null coordinate frame) in rotation matrix " << i << ": ["
+          << format_row(r, 3) << ", " << format_row(r + 3, 3) << ", " << format_row(r + 6, 3) << "].";
+        throw py::value_error(s.str());
+    }
+    return out;
+}
+
+template <class T>
+Array<T> as_matrix(const Array<T>& q) {
+    const std::size_t n = rows(q, 4);
+    auto out = empty<T>({static_cast<py::ssize_t>(n), 3, 3});
+    const T* in = q.data();
+    T* o = out.mutable_data();
+    py::gil_scoped_release release;
+    for_blocks(n, [&](std::size_t first, std::size_t k) {
+        Soa<T, 4> a;
+        Soa<T, 9> m;
+        a.load(in, first, k);
+        batch::to_matrix(a.quats(k), m.mats(k));
+        m.store(o, first, k);
+    });
+    return out;
+}
+
+template <class T>
+Array<T> from_rotvec(const Array<T>& v) {
+    const std::size_t n = rows(v, 3);
+    auto out = empty<T>({static_cast<py::ssize_t>(n), 4});
+    const T* in = v.data();
+    T* o = out.mutable_data();
+    py::gil_scoped_release release;
+    for_blocks(n, [&](std::size_t first, std::size_t k) {
+        Soa<T, 3> a;
+        Soa<T, 4> q;
+        a.load(in, first, k);
+        batch::from_rotation_vector(a.vecs(k), q.quats(k));
+        q.store(o, first, k);
+    });
+    return out;
+}
+
+template <class T>
+Array<T> as_rotvec(const Array<T>& q) {
+    const std::size_t n = rows(q, 4);
+    auto out = empty<T>({static_cast<py::ssize_t>(n), 3});
+    const T* in = q.data();
+    T* o = out.mutable_data();
+    py::gil_scoped_release release;
+    for_blocks(n, [&](std::size_t first, std::size_t k) {
+        Soa<T, 4> a;
+        Soa<T, 3> v;
+        a.load(in, first, k);
+        batch::to_rotation_vector(a.quats(k), v.vecs(k));
+        v.store(o, first, k);
+    });
+    return out;
+}
+
+template <class T>
+Array<T> from_mrp(const Array<T>& p) {
+    const std::size_t n = rows(p, 3);
+    auto out = empty<T>({static_cast<py::ssize_t>(n), 4});
+    const T* in = p.data();
+    T* o = out.mutable_data();
+    py::gil_scoped_release release;
+    parallel_for(n, [&](std::size_t b, std::size_t e) {
+        for (std::size_t i = b; i < e; ++i) {
+            const Quat<T> q = to_quat(ModifiedRodrigues<T>{{in[3 * i], in[3 * i + 1], in[3 * i + 2]}});
+            o[4 * i] = q.x, o[4 * i + 1] = q.y, o[4 * i + 2] = q.z, o[4 * i + 3] = q.w;
+        }
+    });
+    return out;
+}
+
+template <class T>
+Array<T> as_mrp(const Array<T>& q) {
+    const std::size_t n = rows(q, 4);
+    auto out = empty<T>({static_cast<py::ssize_t>(n), 3});
+    const T* in = q.data();
+    T* o = out.mutable_data();
+    py::gil_scoped_release release;
+    parallel_for(n, [&](std::size_t b, std::size_t e) {
+        for (std::size_t i = b; i < e; ++i) {
+            const auto p = to_mrp(Quat<T>::from_xyzw(in[4 * i], in[4 * i + 1], in[4 * i + 2], in[4 * i + 3])).vector;
+            o[3 * i] = p.x, o[3 * i + 1] = p.y, o[3 * i + 2] = p.z;
+        }
+    });
+    return out;
+}
+
+template <class T>
+Array<T> from_euler(const Array<T>& angles, const std::string& seq) {
+    const EulerOrder order = parse_order(seq);
+    const std::size_t n = rows(angles, 3);
+    auto out = empty<T>({static_cast<py::ssize_t>(n), 4});
+    const T* in = angles.data();
+    T* o = out.mutable_data();
+    py::gil_scoped_release release;
+    for_blocks(n, [&](std::size_t first, std::size_t k) {
+        Soa<T, 3> a;
+        Soa<T, 4> q;
+        a.load(in, first, k);
+        batch::to_quat(a.vecs(k), order, q.quats(k));
+        q.store(o, first, k);
+    });
+    return out;
+}
+
+// Euler angles, and a flag per rotation: 1 where the middle angle sits on its singularity
+// (gimbal lock; the third angle is then 0 and the first carries the rotation).
+template <class T>
+py::tuple as_euler(const Array<T>& q, const std::string& seq) {
+    const EulerOrder order = parse_order(seq);
+    const std::size_t n = rows(q, 4);
+    auto out = empty<T>({static_cast<py::ssize_t>(n), 3});
+    auto lock = Array<bool>({static_cast<py::ssize_t>(n)});
+    const T* in = q.data();
+    T* o = out.mutable_data();
+    bool* l = lock.mutable_data();
+    {
+        py::gil_scoped_release release;
+        for_blocks(n, [&](std::size_t first, std::size_t k) {
+            Soa<T, 4> a;
+            Soa<T, 4> e;  // three angles and the flag
+            a.load(in, first, k);
+            batch::to_euler(a.quats(k), order, e.vecs(k), e.part(3, k));
+            for (std::size_t i = 0; i < k; ++i) {
+                T* r = o + 3 * (first + i);
+                r[0] = e.c[0][i], r[1] = e.c[1][i], r[2] = e.c[2][i];
+                l[first + i] = e.c[3][i] != 0;
+            }
+        });
+    }
+    return py::make_tuple(out, lock);
+}
+
+// a * b per row, normalised (so that long chains of compositions stay unit, as scipy's do);
+// either side may be a single row, broadcast against the other.
+template <class T>
+Array<T> multiply(const Array<T>& a, const Array<T>& b) {
+    const std::size_t na = rows(a, 4), nb = rows(b, 4), n = std::max(na, nb);
+    auto out = empty<T>({static_cast<py::ssize_t>(n), 4});
+    const T *pa = a.data(), *pb = b.data();
+    T* o = out.mutable_data();
+    py::gil_scoped_release release;
+    for_blocks(n, [&](std::size_t first, std::size_t k) {
+        Soa<T, 4> x, y;
+        x.load(pa, first, k, na == 1 && n > 1);
+        y.load(pb, first, k, nb == 1 && n > 1);
+        batch::multiply(x.quats(k), y.quats(k), x.quats(k));
+        batch::normalize(x.quats(k), x.quats(k));
+        x.store(o, first, k);
+    });
+    return out;
+}
+
+// q v q* (or q* v q, `inverse`) per row; either side may be a single row.
+template <class T>
+Array<T> rotate(const Array<T>& q, const Array<T>& v, bool inverse) {
+    const std::size_t nq = rows(q, 4), nv = rows(v, 3), n = std::max(nq, nv);
+    auto out = empty<T>({static_cast<py::ssize_t>(n), 3});
+    const T *pq = q.data(), *pv = v.data();
+    T* o = out.mutable_data();
+    py::gil_scoped_release release;
+    for_blocks(n, [&](std::size_t first, std::size_t k) {
+        Soa<T, 4> x;
+        Soa<T, 3> y;
+        x.load(pq, first, k, nq == 1 && n > 1);
+        y.load(pv, first, k, nv == 1 && n > 1);
+        if (inverse) batch::conjugate(x.quats(k), x.quats(k));
+        batch::rotate(x.quats(k), y.vecs(k), y.vecs(k));
+        y.store(o, first, k);
+    });
+    return out;
+}
+
+template <class T>
+Array<T> inverse(const Array<T>& q) {
+    const std::size_t n = rows(q, 4);
+    auto out = empty<T>({static_cast<py::ssize_t>(n), 4});
+    const T* in = q.data();
+    T* o = out.mutable_data();
+    py::gil_scoped_release release;
+    parallel_for(n, [&](std::size_t b, std::size_t e) {
+        for (std::size_t i = 4 * b; i < 4 * e; i += 4) {
+            o[i] = -in[i], o[i + 1] = -in[i + 1], o[i + 2] = -in[i + 2], o[i + 3] = in[i + 3];
+        }
+    });
+    return out;
+}
+
+// The same rotations with w ≥ 0 (and, where w = 0, the first non-zero component positive).
+template <class T>
+Array<T> canonical(const Array<T>& q) {
+    const std::size_t n = rows(q, 4);
+    auto out = empty<T>({static_cast<py::ssize_t>(n), 4});
+    const T* in = q.data();
+    T* o = out.mutable_data();
+    py::gil_scoped_release release;
+    parallel_for(n, [&](std::size_t b, std::size_t e) {
+        for (std::size_t i = b; i < e; ++i) {
+            const Quat<T> c = orient::canonical(Quat<T>::from_xyzw(in[4 * i], in[4 * i + 1], in[4 * i + 2], in[4 * i + 3]));
+            o[4 * i] = c.x, o[4 * i + 1] = c.y, o[4 * i + 2] = c.z, o[4 * i + 3] = c.w;
+        }
+    });
+    return out;
+}
+
+// Rotation angle in [0, π] of each rotation: its angular distance from the identity.
+template <class T>
+Array<T> magnitude(const Array<T>& q) {
+    const std::size_t n = rows(q, 4);
+    auto out = empty<T>({static_cast<py::ssize_t>(n)});
+    const T* in = q.data();
+    T* o = out.mutable_data();
+    py::gil_scoped_release release;
+    for_blocks(n, [&](std::size_t first, std::size_t k) {
+        Soa<T, 4> a, id;
+        a.load(in, first, k);
+        for (unsigned c = 0; c < 3; ++c) std::fill_n(id.c[c].begin(), k, T(0));
+        std::fill_n(id.c[3].begin(), k, T(1));
+        batch::angular_distance(a.quats(k), id.quats(k), std::span<T>(o + first, k));
+    });
+    return out;
+}
+
+// Weighted chordal mean (Markley et al. 2007): orient::average.
+template <class T>
+Array<T> mean(const Array<T>& q, const Array<T>& weights) {
+    const std::size_t n = rows(q, 4);
+    static_assert(sizeof(Quat<T>) == 4 * sizeof(T));
+    const std::span<const Quat<T>> quats(reinterpret_cast<const Quat<T>*>(q.data()), n);
+    std::optional<Quat<T>> m;
+    {
+        py::gil_scoped_release release;
+        m = average(quats, std::span<const T>(weights.data(), static_cast<std::size_t>(weights.size())));
+    }
+    if (!m) throw py::value_error("The mean is not defined for these rotations (no weight, a non-finite input, or two "
+                                  "equally good answers such as two rotations half a turn apart with equal weights).");
+    auto out = empty<T>({4});
+    T* o = out.mutable_data();
+    o[0] = m->x, o[1] = m->y, o[2] = m->z, o[3] = m->w;
+    return out;
+}
+
+// Uniform random rotations from (n, 3) uniforms on [0, 1) (Shoemake's subgroup algorithm).
+template <class T>
+Array<T> from_uniforms(const Array<double>& u) {
+    const std::size_t n = rows(u, 3);
+    auto out = empty<T>({static_cast<py::ssize_t>(n), 4});
+    const double* in = u.data();
+    T* o = out.mutable_data();
+    py::gil_scoped_release release;
+    parallel_for(n, [&](std::size_t b, std::size_t e) {
+        for (std::size_t i = b; i < e; ++i) {
+            const Quat<T> q = rotation_from_uniforms<T>(in[3 * i], in[3 * i + 1], in[3 * i + 2]);
+            o[4 * i] = q.x, o[4 * i + 1] = q.y, o[4 * i + 2] = q.z, o[4 * i + 3] = q.w;
+        }
+    });
+    return out;
+}
+
+template <class T>
+void bind_typed(py::module_& m) {
+    m.def("normalize", &normalize<T>, py::arg("quat"));
+    m.def("from_matrix", &from_matrix<T>, py::arg("matrix"));
+    m.def("as_matrix", &as_matrix<T>, py::arg("quat"));
+    m.def("from_rotvec", &from_rotvec<T>, py::arg("rotvec"));
+    m.def("as_rotvec", &as_rotvec<T>, py::arg("quat"));
+    m.def("from_mrp", &from_mrp<T>, py::arg("mrp"));
+    m.def("as_mrp", &as_mrp<T>, py::arg("quat"));
+    m.def("from_euler", &from_euler<T>, py::arg("angles"), py::arg("seq"));
+    m.def("as_euler", &as_euler<T>, py::arg("quat"), py::arg("seq"));
+    m.def("multiply", &multiply<T>, py::arg("a"), py::arg("b"));
+    m.def("rotate", &rotate<T>, py::arg("quat"), py::arg("vectors"), py::arg("inverse"));
+    m.def("inverse", &inverse<T>, py::arg("quat"));
+    m.def("canonical", &canonical<T>, py::arg("quat"));
+    m.def("magnitude", &magnitude<T>, py::arg("quat"));
+    m.def("mean", &mean<T>, py::arg("quat"), py::arg("weights"));
+}
+
+}  // namespace
+
+void bind_rotation(py::module_& m) {
+    // float64 first: with an exact dtype match required, float32 arrays fall through to theirs.
+    bind_typed<double>(m);
+    bind_typed<float>(m);
+    m.def("from_uniforms64", &from_uniforms<double>, py::arg("uniforms"));
+    m.def("from_uniforms32", &from_uniforms<float>, py::arg("uniforms"));
+}
+
+}  // namespace orient::python
