@@ -38,6 +38,7 @@ target_compile_options(orient_warnings INTERFACE
 configure_file(cmake/version.hpp.in ${PROJECT_BINARY_DIR}/include/orient/version.hpp @ONLY)
 
 add_library(orient
+  src/align.cpp
   src/anim/blend.cpp
   src/anim/clip.cpp
   src/anim/skeleton.cpp
@@ -46,8 +47,10 @@ add_library(orient
   src/bezier_squad.cpp
   src/bspline.cpp
   src/construct.cpp
+  src/davenport.cpp
   src/euler.cpp
   src/euler_filter.cpp
+  src/groups.cpp
   src/hermite.cpp
   src/interpolate.cpp
   src/interpolating_spline.cpp

@@ -92,11 +92,11 @@ V<C> jacobian_rate_times(const V<C>& p, const V<C>& pd) {
 
 template <std::floating_point T>
 Result<InterpolatingSpline<T>> InterpolatingSpline<T>::create(std::span<const Quat<T>> keys, std::span<const T> times,
-                                                              const SplineEnds<T>& ends, Outside outside) {
+                                                              const SplineEnds<T>& ends, SplineForm form) {
     using C = detail::Compute<T>;
     const std::size_t n = keys.size();
     InterpolatingSpline s;
-    s.outside_ = outside;
+    s.outside_ = form.outside;
     if (auto e = detail::check_keyed("a spline", keys, times, s.keys_)) return *e;
     for (const auto& w : {ends.start_velocity, ends.end_velocity})
         if (w && !std::isfinite(w->x + w->y + w->z))
@@ -115,8 +115,9 @@ Result<InterpolatingSpline<T>> InterpolatingSpline<T>::create(std::span<const Qu
         const Quat<C> qa = detail::convert<C>(s.keys_[i]), qb = detail::convert<C>(s.keys_[i + 1]);
         if (!(norm(to_rotation_vector(canonical(conjugate(qa) * qb)).vector) < std::numbers::pi_v<C> * C(0.999)))
             return detail::key_error(i + 1, "turns by π or more from the previous key: the shorter way is undefined");
-        const Quat<C> mw = normalize(qa + qb);
-        const Quat<T> mid = normalize(detail::convert<T>(mw));
+        // With SegmentFrame::start the "midpoint" is the first key, so p0 = 0 exactly.
+        const Quat<T> mid =
+            form.frame == SegmentFrame::start ? s.keys_[i] : normalize(detail::convert<T>(normalize(qa + qb)));
         s.mid_.push_back(mid);
         const Quat<C> mc = detail::convert<C>(mid);
         p0[i] = to_rotation_vector(canonical(conjugate(mc) * qa)).vector;

@@ -234,6 +234,18 @@ private:
 /// (`extend`, as scipy's `RotationSpline` extrapolates).
 enum class Outside : unsigned char { clamp, extend };
 
+/// Where each segment of `InterpolatingSpline` takes its exponential coordinates from: the
+/// geodesic midpoint of its two keys (`midpoint`: the spline is the same read backwards in
+/// time), or its first key (`start`: `R(t) = R_i Exp(p_i(t))`, scipy's `RotationSpline`, which
+/// with the same end conditions it then reproduces).
+enum class SegmentFrame : unsigned char { midpoint, start };
+
+/// The choices of `InterpolatingSpline` besides its end conditions.
+struct SplineForm {
+    Outside outside = Outside::clamp;
+    SegmentFrame frame = SegmentFrame::midpoint;
+};
+
 /// End conditions of `InterpolatingSpline`: at each end either a given angular velocity
 /// (world frame) or, when absent, "natural" (zero angular acceleration there).
 template <std::floating_point T>
@@ -251,7 +263,8 @@ struct SplineEnds {
 /// linear system, iterated to convergence on the one term that is quadratic in the
 /// velocities). Passes through every key (C² everywhere). Centring each segment on its
 /// midpoint makes the spline symmetric in time: the keys read backwards give the same curve
-/// backwards. Consecutive keys must be less than π apart. Keys are flipped to the short way;
+/// backwards (`SplineForm::frame` can anchor each segment at its first key instead, as scipy
+/// does). Consecutive keys must be less than π apart. Keys are flipped to the short way;
 /// times outside are clamped, or extrapolated with `Outside::extend`.
 template <std::floating_point T>
 class InterpolatingSpline : public KeyedCurve<InterpolatingSpline<T>, T> {
@@ -259,7 +272,7 @@ public:
     /// At least 2 keys with as many times (finite, strictly increasing); keys finite and
     /// non-zero (normalised here); given end velocities finite. Errors name the offending key.
     static Result<InterpolatingSpline> create(std::span<const Quat<T>> keys, std::span<const T> times,
-                                              const SplineEnds<T>& ends = {}, Outside outside = Outside::clamp);
+                                              const SplineEnds<T>& ends = {}, SplineForm form = {});
 
     [[nodiscard]] CurvePoint<T> evaluate(T t, std::size_t& cursor) const noexcept;
     using KeyedCurve<InterpolatingSpline<T>, T>::evaluate;

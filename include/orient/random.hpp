@@ -14,17 +14,18 @@ namespace orient {
 
 /// The rotation of Shoemake's subgroup algorithm ("Uniform random rotations", Graphics Gems III,
 /// 1992) for u₁, u₂, u₃ in [0, 1): the unit quaternion `(√(1−u₁) sin 2πu₂, √(1−u₁) cos 2πu₂,
-/// √u₁ sin 2πu₃, √u₁ cos 2πu₃)` as `x, y, z, w`. Uniform u's give rotations uniform by the Haar
-/// measure (every orientation equally likely); both q and −q are drawn (w has either sign), as
-/// scipy's `Rotation.random` does. Computed in double; unit within 1 ε of T. For callers
-/// that bring their own uniforms (the Python package draws them from NumPy's generators).
+/// √u₁ sin 2πu₃, √u₁ cos 2πu₃)` as `x, y, z, w`, made canonical (w ≥ 0, as every orient
+/// function that chooses between q and −q: `canonical`). Uniform u's give rotations uniform by
+/// the Haar measure (every orientation equally likely). Computed in double; unit within 1 ε of
+/// T. For callers that bring their own uniforms (the Python package draws them from NumPy's
+/// generators).
 template <std::floating_point T>
 [[nodiscard]] Quat<T> rotation_from_uniforms(double u1, double u2, double u3) noexcept {
     const double a = 2 * std::numbers::pi * u2, b = 2 * std::numbers::pi * u3;
     const double r1 = std::sqrt(1 - u1), r2 = std::sqrt(u1);
     const double x = r1 * std::sin(a), y = r1 * std::cos(a), z = r2 * std::sin(b), w = r2 * std::cos(b);
     const double n = std::sqrt(x * x + y * y + z * z + w * w);  // 1 up to rounding: made exact to T
-    return Quat<T>::from_xyzw(T(x / n), T(y / n), T(z / n), T(w / n));
+    return canonical(Quat<T>::from_xyzw(T(x / n), T(y / n), T(z / n), T(w / n)));
 }
 
 /// A uniformly distributed random rotation drawn from any C++ random bit generator: three

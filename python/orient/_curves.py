@@ -123,10 +123,11 @@ class RotationSpline(_Curve):
     ``spline(times, order)`` returns the rotations (order 0), the angular rate (1) or the
     angular acceleration (2) in rad/s and rad/s², in the body frame as scipy's. The curve passes
     through every key with continuous angular rate and acceleration; at the end keys the angular
-    rate is that of the end segment's geodesic, as in scipy, and times outside the keys continue
-    the end segments. It is orient's ``InterpolatingSpline`` (each segment centred on the
-    geodesic midpoint of its keys, so the spline is symmetric in time: scipy's anchors each
-    segment at its first key); between keys the two splines differ slightly (docs/python.md).
+    rate is that of the end segment's geodesic, and times outside the keys continue the end
+    segments, as in scipy. It is orient's ``InterpolatingSpline`` with each segment anchored at
+    its first key — scipy's construction, so the curve is scipy's (docs/python.md measures the
+    difference); ``InterpolatingSpline`` by default centres segments on their midpoints instead,
+    which makes the spline the same read backwards in time.
     """
 
     _body_default = True
@@ -146,18 +147,12 @@ class RotationSpline(_Curve):
                              "rotations and {} timestamps.".format(len(rotations), len(t)))
         t = _times(t, len(rotations))
         keys = _keys(rotations)
-        # End conditions: at each end, the angular velocity of the end segment's geodesic
-        # (world frame), as scipy's spline has.
-        first, last = Rotation._wrap(keys[:2].copy(), False), Rotation._wrap(keys[-2:].copy(), False)
-        v0 = (first[0].inv() * first[1]).as_rotvec() / (t[1] - t[0])
-        v1 = (last[0].inv() * last[1]).as_rotvec() / (t[-1] - t[-2])
-        start = first[0].apply(v0)
-        end = last[1].apply(v1)
         self._state = (times, rotations)
         self.times = t
         self.rotations = rotations
-        super().__init__(_core.interpolating_spline(keys, t, np.ascontiguousarray(start), np.ascontiguousarray(end),
-                                                    True))
+        # End conditions: at each end, the angular velocity of the end segment's geodesic, as
+        # scipy's spline has (computed in C++).
+        super().__init__(_core.interpolating_spline(keys, t, None, None, True, True, True))
 
 
 class InterpolatingSpline(_Curve):
@@ -172,7 +167,7 @@ class InterpolatingSpline(_Curve):
         sv = None if start_velocity is None else np.ascontiguousarray(start_velocity, dtype=float)
         ev = None if end_velocity is None else np.ascontiguousarray(end_velocity, dtype=float)
         self._state = (times, rotations, start_velocity, end_velocity, extend)
-        super().__init__(_core.interpolating_spline(keys, t, sv, ev, bool(extend)))
+        super().__init__(_core.interpolating_spline(keys, t, sv, ev, bool(extend), False, False))
 
 
 class BezierCurve(_Curve):

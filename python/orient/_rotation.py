@@ -74,6 +74,27 @@ def _generator(seed, legacy):
     raise ValueError(f"{seed!r} cannot be used to seed a numpy.random.RandomState instance")
 
 
+def _davenport_axes(axes, order):
+    ax = np.asarray(axes, dtype=np.float64)
+    if ax.ndim == 1:
+        ax = ax[None, :]
+    if ax.ndim != 2 or ax.shape[1] != 3 or not 1 <= ax.shape[0] <= 3:
+        raise ValueError(f"Expected `axes` to have shape (3,) or ([1, 2, 3], 3), got {ax.shape}.")
+    if order in ("e", "extrinsic"):
+        extrinsic = True
+    elif order in ("i", "intrinsic"):
+        extrinsic = False
+    else:
+        raise ValueError(f"order should be 'e'/'extrinsic' or 'i'/'intrinsic', got {order!r}")
+    norms = np.linalg.norm(ax, axis=1)
+    if np.any(norms == 0) or not np.all(np.isfinite(norms)):
+        raise ValueError("Davenport axes must be non-zero and finite.")
+    ax = ax / norms[:, None]
+    if len(ax) > 1 and np.any(np.abs(np.einsum("ij,ij->i", ax[:-1], ax[1:])) > 1e-7):
+        raise ValueError("Consecutive axes must be orthogonal.")
+    return ax, extrinsic
+
+
 class Rotation:
     """Rotations in 3 dimensions, one or many — scipy's ``Rotation``, computed by orient.
 
@@ -288,6 +309,113 @@ class Rotation:
         dtype = np.float32 if quats and all(q.dtype == np.float32 for q in quats) else np.float64
         return cls._wrap(np.ascontiguousarray(np.concatenate(quats).astype(dtype, copy=False)), False)
 
+    @classmethod
+    def from_davenport(cls, axes, order, angles, degrees=False):
+        """Initialize from Davenport angles: rotations about three arbitrary axes, each
+        perpendicular to the next (Euler angles are the case of coordinate axes).
+
+        Parameters
+        ----------
+        axes : array_like, shape (3,) or ([1 or 2 or 3], 3)
+            The axes (normalised here); consecutive axes must be orthogonal.
+        order : {'e', 'extrinsic', 'i', 'intrinsic'}
+            Extrinsic (about the fixed axes) or intrinsic (about the rotating axes).
+        angles : float or array_like, shape (N,) or (N, [1 or 2 or 3])
+            As for `from_euler`, one angle per axis.
+        degrees : bool, optional
+            Angles in degrees. Default False.
+        """
+        ax, extrinsic = _davenport_axes(axes, order)
+        n_axes = len(ax)
+        a = np.asarray(angles, dtype=np.float64)
+        single = False
+        if n_axes == 1 and a.ndim == 0:
+            a, single = a.reshape(1, 1), True
+        elif n_axes == 1 and a.ndim == 1:
+            a = a[:, None]
+        elif a.ndim == 1 and a.shape[0] == n_axes:
+            a, single = a[None, :], True
+        if a.ndim != 2 or a.shape[1] != n_axes:
+            raise ValueError(f"Expected `angles` to have shape (N, {n_axes}) for {n_axes} axes, got {a.shape}.")
+        if degrees:
+            a = np.deg2rad(a)
+        full = np.zeros((a.shape[0], 3))
+        full[:, :n_axes] = a
+        while len(ax) < 3:  # zero angles about any axis perpendicular to the last
+            last = ax[-1]
+            other = np.eye(3)[np.argmin(np.abs(last))]
+            ax = np.vstack([ax, np.cross(last, other)])
+        return cls._wrap(_core.from_davenport(np.ascontiguousarray(ax), extrinsic, np.ascontiguousarray(full)),
+                         single)
+
+    @classmethod
+    def create_group(cls, group, axis="Z"):
+        """A finite group of rotations: 'I' (icosahedral, 60), 'O' (octahedral, 24), 'T'
+        (tetrahedral, 12), 'Cn' (cyclic, n) or 'Dn' (dihedral, 2n) about `axis` ('X', 'Y', 'Z')."""
+        if not isinstance(group, str):
+            raise ValueError("`group` argument must be a string")
+        if not isinstance(axis, str) or axis not in ("X", "Y", "Z"):
+            raise ValueError("`axis` must be one of 'X', 'Y', 'Z'")
+        return cls._wrap(_core.rotation_group(group, axis), False)
+
+    @classmethod
+    def align_vectors(cls, a, b, weights=None, return_sensitivity=False):
+        """The rotation C that best maps vectors b onto vectors a: minimising
+        Σ wᵢ |aᵢ − C bᵢ|² (Wahba's problem), by Davenport's q-method in orient.
+
+        Parameters
+        ----------
+        a, b : array_like, shape (N, 3)
+            Pairs of vectors, a in the first frame and b in the second.
+        weights : array_like, shape (N,), optional
+            Non-negative weights (1 / variance of each pair). Default: all 1.
+        return_sensitivity : bool, optional
+            Also return the sensitivity matrix (the covariance of C's error, a small rotation
+            vector, per unit measurement variance, times the mean weight, as scipy's).
+
+        Returns
+        -------
+        rotation : Rotation
+        rssd : float
+            √(Σ wᵢ |aᵢ − C bᵢ|²) at the optimum, from the residuals themselves.
+        sensitivity_matrix : ndarray, shape (3, 3)
+            Only with `return_sensitivity`.
+
+        When the vectors do not determine the rotation (a single pair, or all pairs parallel)
+        a UserWarning says so and the smallest rotation that fits is returned.
+        """
+        a = np.asarray(a, dtype=np.float64)
+        if a.ndim != 2 or a.shape[-1] != 3:
+            raise ValueError(f"Expected input `a` to have shape (N, 3), got {a.shape}")
+        b = np.asarray(b, dtype=np.float64)
+        if b.ndim != 2 or b.shape[-1] != 3:
+            raise ValueError(f"Expected input `b` to have shape (N, 3), got {b.shape}.")
+        if a.shape != b.shape:
+            raise ValueError(f"Expected inputs `a` and `b` to have same shapes, got {a.shape} and {b.shape} "
+                             "respectively.")
+        if weights is None:
+            w = np.ones(len(b))
+        else:
+            w = np.asarray(weights, dtype=np.float64)
+            if w.ndim != 1:
+                raise ValueError(f"Expected `weights` to be 1 dimensional, got shape {w.shape}.")
+            if w.shape[0] != len(b):
+                raise ValueError("Expected `weights` to have number of values equal to number of input vectors, "
+                                 f"got {w.shape[0]} values and {len(b)} vectors.")
+            if (w < 0).any():
+                raise ValueError("`weights` may not contain negative values")
+        q, rssd, cov, unique = _core.align_vectors(np.ascontiguousarray(a), np.ascontiguousarray(b),
+                                                    np.ascontiguousarray(w))
+        if not unique:
+            warnings.warn("Optimal rotation is not uniquely or poorly defined for the given sets of vectors.",
+                          stacklevel=2)
+        rotation = cls._wrap(q[None, :], True)
+        if return_sensitivity:
+            if not unique:
+                raise ValueError("Cannot compute the sensitivity matrix: the vectors do not determine the rotation.")
+            return rotation, rssd, cov * np.mean(w)
+        return rotation, rssd
+
     # -- representations -------------------------------------------------------------------
     def _out(self, a):
         return a[0] if self._single else a
@@ -360,6 +488,40 @@ class Rotation:
         if return_gimbal_lock:
             return self._out(angles), self._out(lock)
         return self._out(angles)
+
+    def as_davenport(self, axes, order, degrees=False, *, return_gimbal_lock=False, warn=True):
+        """The rotations as Davenport angles about three axes (see `from_davenport`): first and
+        third angle in (−π, π], the middle within π of the angle λ from the first axis to the
+        third. At gimbal lock the third angle is 0 (a UserWarning, or the flag with
+        `return_gimbal_lock`)."""
+        ax, extrinsic = _davenport_axes(axes, order)
+        if len(ax) != 3:
+            raise ValueError(f"Expected 3 axes, got {len(ax)}.")
+        angles, lock = _core.as_davenport(self._quat.astype(np.float64, copy=False), np.ascontiguousarray(ax),
+                                          extrinsic)
+        if warn and lock.any():
+            warnings.warn(_GIMBAL_WARNING, stacklevel=2)
+        if degrees:
+            angles = np.rad2deg(angles)
+        if return_gimbal_lock:
+            return self._out(angles), self._out(lock)
+        return self._out(angles)
+
+    def reduce(self, left=None, right=None, return_indices=False):
+        """Reduce by symmetry groups: each rotation p becomes ``l * p * r`` of smallest angle,
+        l from `left` and r from `right` (None: the identity alone). With `return_indices`,
+        also the indices of the chosen l and r (None where the group is None)."""
+        empty = np.zeros((0, 4))
+        lq = empty if left is None else left._quat.astype(np.float64).reshape(-1, 4)
+        rq = empty if right is None else right._quat.astype(np.float64).reshape(-1, 4)
+        q, li, ri = _core.reduce(self._quat.astype(np.float64, copy=False), np.ascontiguousarray(lq),
+                                 np.ascontiguousarray(rq))
+        reduced = Rotation._wrap(q, self._single)
+        if not return_indices:
+            return reduced
+        li = None if left is None else (li[0] if self._single else li)
+        ri = None if right is None else (ri[0] if self._single else ri)
+        return reduced, li, ri
 
     # -- algebra ---------------------------------------------------------------------------
     def _same_dtype(self, other):

@@ -30,6 +30,13 @@ using Array = py::array_t<T, py::array::c_style>;
 
 inline constexpr std::size_t block = 512;
 
+// A block's length rounded up to whole SIMD vectors (16 lanes covers every target), so that
+// every element goes through the vector code: the batch kernels send a partial last vector
+// through the scalar reference, whose last bit may differ, and then equal inputs at different
+// positions (the last few of an array) could give different outputs. `load` fills the padding
+// with copies of the last row.
+inline std::size_t padded(std::size_t n) { return std::min(block, (n + 15) / 16 * 16); }
+
 // Runs f(begin, end) over [0, n): in this thread below `serial_limit`, otherwise split into one
 // contiguous range per hardware thread. The caller releases the GIL.
 template <class F>
@@ -65,9 +72,7 @@ struct Soa {
 
     std::span<T> operator[](unsigned k) { return {c[k].data(), block}; }
     std::span<T> part(unsigned k, std::size_t n) { return {c[k].data(), n}; }
-    batch::Quats<T> quats(std::size_t n) requires(K >= 4) {
-        return {part(0, n), part(1, n), part(2, n), part(3, n)};
-    }
+    batch::Quats<T> quats(std::size_t n) requires(K >= 4) { return {part(0, n), part(1, n), part(2, n), part(3, n)}; }
     batch::Vecs<T> vecs(std::size_t n) requires(K >= 3) { return {part(0, n), part(1, n), part(2, n)}; }
     batch::Mats<T> mats(std::size_t n) requires(K >= 9) {
         batch::Mats<T> m;
@@ -75,15 +80,21 @@ struct Soa {
         return m;
     }
 
-    // Rows `first … first + n` of a (rows × K) array (or row 0 repeated, when `broadcast`).
+    // Rows `first … first + n` of a (rows × K) array (or row 0 repeated, when `broadcast`),
+    // and copies of the last up to `padded(n)`.
     void load(const T* rows, std::size_t first, std::size_t n, bool broadcast = false) {
+        const std::size_t np = padded(n);
         if (broadcast) {
-            for (unsigned k = 0; k < K; ++k) std::fill_n(c[k].begin(), n, rows[k]);
+            for (unsigned k = 0; k < K; ++k) std::fill_n(c[k].begin(), np, rows[k]);
             return;
         }
         const T* p = rows + first * K;
         for (std::size_t i = 0; i < n; ++i, p += K)
             for (unsigned k = 0; k < K; ++k) c[k][i] = p[k];
+        if (n > 0)
+            for (unsigned k = 0; k < K; ++k)
+                std::fill(c[k].begin() + static_cast<std::ptrdiff_t>(n), c[k].begin() + static_cast<std::ptrdiff_t>(np),
+                          c[k][n - 1]);
     }
     void store(T* rows, std::size_t first, std::size_t n) const {
         T* p = rows + first * K;

@@ -4,6 +4,7 @@
 #include "arrays.hpp"
 #include "bindings.hpp"
 
+#include <orient/axis_angle.hpp>
 #include <orient/curves.hpp>
 #include <orient/track.hpp>
 
@@ -66,9 +67,13 @@ Array<double> slerp_keys(const Array<double>& keys, const Array<double>& times, 
             }
             s.c[8][i] = (ti - kt[seg]) / (kt[seg + 1] - kt[seg]);
         }
-        const batch::Quats<double> a{s.part(0, m), s.part(1, m), s.part(2, m), s.part(3, m)};
-        const batch::Quats<double> b{s.part(4, m), s.part(5, m), s.part(6, m), s.part(7, m)};
-        batch::slerp(a, b, std::span<const double>(s.part(8, m)), a);
+        const std::size_t mp = padded(m);  // whole vectors (arrays.hpp)
+        for (unsigned c = 0; c < 9; ++c)
+            std::fill(s.c[c].begin() + static_cast<std::ptrdiff_t>(m), s.c[c].begin() + static_cast<std::ptrdiff_t>(mp),
+                      s.c[c][m - 1]);
+        const batch::Quats<double> a{s.part(0, mp), s.part(1, mp), s.part(2, mp), s.part(3, mp)};
+        const batch::Quats<double> b{s.part(4, mp), s.part(5, mp), s.part(6, mp), s.part(7, mp)};
+        batch::slerp(a, b, std::span<const double>(s.part(8, mp)), a);
         for (std::size_t i = 0; i < m; ++i)
             for (unsigned c = 0; c < 4; ++c) o[4 * (first + i) + c] = s.c[c][i];
     });
@@ -132,8 +137,8 @@ Curve unkeyed(C c) {
 
 Interpolation interpolation_of(const std::string& name) {
     static const std::pair<const char*, Interpolation> names[] = {
-        {"step", Interpolation::step},     {"linear", Interpolation::linear}, {"nlerp", Interpolation::nlerp},
-        {"squad", Interpolation::squad},   {"bezier", Interpolation::bezier}, {"spline", Interpolation::spline},
+        {"step", Interpolation::step},      {"linear", Interpolation::linear}, {"nlerp", Interpolation::nlerp},
+        {"squad", Interpolation::squad},    {"bezier", Interpolation::bezier}, {"spline", Interpolation::spline},
         {"hermite", Interpolation::hermite}};
     for (const auto& [n, i] : names)
         if (name == n) return i;
@@ -167,14 +172,31 @@ void bind_curves(py::module_& m) {
     m.def(
         "interpolating_spline",
         [](const Array<double>& keys, const Array<double>& times, const std::optional<Array<double>>& start_velocity,
-           const std::optional<Array<double>>& end_velocity, bool extend) {
+           const std::optional<Array<double>>& end_velocity, bool extend, bool anchor_at_start, bool chord_ends) {
             const auto k = quats_of(keys);
             const auto t = doubles_of(times);
-            const SplineEnds<double> ends{vec_or_none(start_velocity), vec_or_none(end_velocity)};
-            return keyed(value_or_throw(InterpolatingSpline<double>::create(
-                k, t, ends, extend ? Outside::extend : Outside::clamp)));
+            SplineEnds<double> ends{vec_or_none(start_velocity), vec_or_none(end_velocity)};
+            if (chord_ends && k.size() >= 2) {
+                // scipy's end conditions: at each end the angular velocity (world frame) of the
+                // end segment's geodesic, in scalar arithmetic (so that equal keys give exactly 0).
+                const std::size_t n = k.size();
+                const auto chord = [&](std::size_t i) {
+                    const Q a = normalize(k[i]), b = normalize(k[i + 1]);
+                    // a⁻¹ b as (a·b, a_w b_v − b_w a_v − a_v × b_v): exactly the identity for a = b.
+                    const V av{a.x, a.y, a.z}, bv{b.x, b.y, b.z};
+                    const V v = a.w * bv - b.w * av - cross(av, bv);
+                    const Q rel = Q::from_xyzw(v.x, v.y, v.z, a.w * b.w + dot(av, bv));
+                    return to_rotation_vector(canonical(normalize(rel))).vector / (t[i + 1] - t[i]);
+                };
+                ends.start_velocity = rotate(normalize(k[0]), chord(0));
+                ends.end_velocity = rotate(normalize(k[n - 1]), chord(n - 2));
+            }
+            const SplineForm form{extend ? Outside::extend : Outside::clamp,
+                                  anchor_at_start ? SegmentFrame::start : SegmentFrame::midpoint};
+            return keyed(value_or_throw(InterpolatingSpline<double>::create(k, t, ends, form)));
         },
-        py::arg("keys"), py::arg("times"), py::arg("start_velocity"), py::arg("end_velocity"), py::arg("extend"));
+        py::arg("keys"), py::arg("times"), py::arg("start_velocity"), py::arg("end_velocity"), py::arg("extend"),
+        py::arg("anchor_at_start"), py::arg("chord_ends"));
     m.def(
         "bezier_curve",
         [](const Array<double>& controls, double t0, double t1) {
@@ -202,8 +224,8 @@ void bind_curves(py::module_& m) {
     m.def(
         "hermite_spline",
         [](const Array<double>& keys, const Array<double>& times, const Array<double>& velocities) {
-            return keyed(value_or_throw(
-                HermiteSpline<double>::create(quats_of(keys), doubles_of(times), vecs_of(velocities))));
+            return keyed(
+                value_or_throw(HermiteSpline<double>::create(quats_of(keys), doubles_of(times), vecs_of(velocities))));
         },
         py::arg("keys"), py::arg("times"), py::arg("velocities"));
     m.def(
@@ -218,8 +240,7 @@ void bind_curves(py::module_& m) {
             return Curve([tr = std::move(track)](double t, std::size_t& cursor) { return tr.evaluate(t, cursor); }, s,
                          e);
         },
-        py::arg("times"), py::arg("keys"), py::arg("interpolation"), py::arg("extrapolation"),
-        py::arg("velocities"));
+        py::arg("times"), py::arg("keys"), py::arg("interpolation"), py::arg("extrapolation"), py::arg("velocities"));
 }
 
 }  // namespace orient::python

@@ -175,8 +175,8 @@ struct Animation {
                                   std::to_string(other.skeleton.size()) + " joints)");
         for (std::size_t j = 0; j < skeleton.size(); ++j)
             if (skeleton.name(j) != other.skeleton.name(j))
-                throw py::value_error("blend: joint " + std::to_string(j) + " is '" + skeleton.name(j) + "' in one and '" +
-                                      other.skeleton.name(j) + "' in the other");
+                throw py::value_error("blend: joint " + std::to_string(j) + " is '" + skeleton.name(j) +
+                                      "' in one and '" + other.skeleton.name(j) + "' in the other");
         if (!(weight >= 0 && weight <= 1)) throw py::value_error("blend: weight must be in [0, 1]");
         auto b = take(anim::bake(clip, bake_at(seconds_per_frame, duration_slack)), "");
         anim::ClipSampler<double> sampler(other.clip);
@@ -289,7 +289,8 @@ struct BvhFile {
             d["order"] = r.order ? py::object(py::str(to_string(*r.order))) : py::object(py::none());
             d["frames_near_lock"] = r.near_lock_frames;
             d["closest_to_lock_degrees"] = r.closest_to_lock_degrees;
-            d["first_near_lock"] = r.first_near_lock ? py::object(py::int_(*r.first_near_lock)) : py::object(py::none());
+            d["first_near_lock"] =
+                r.first_near_lock ? py::object(py::int_(*r.first_near_lock)) : py::object(py::none());
             d["discontinuities"] = r.discontinuities;
             d["first_discontinuity"] =
                 r.first_discontinuity ? py::object(py::int_(*r.first_discontinuity)) : py::object(py::none());
@@ -372,8 +373,7 @@ void bind_mocap(py::module_& m) {
         .def("channel_labels", &BvhFile::channel_labels)
         .def("animation", &BvhFile::animation, py::arg("method"))
         .def("report", &BvhFile::report, py::arg("lock_degrees"))
-        .def("convert", &BvhFile::convert, py::arg("order"), py::arg("fps"), py::arg("method"),
-             py::arg("filter_euler"))
+        .def("convert", &BvhFile::convert, py::arg("order"), py::arg("fps"), py::arg("method"), py::arg("filter_euler"))
         .def("text", &BvhFile::text, py::arg("precision"));
 
     m.def("read_bvh", &read_bvh, py::arg("path"), py::arg("lenient"));

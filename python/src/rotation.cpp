@@ -6,7 +6,10 @@
 #include "arrays.hpp"
 #include "bindings.hpp"
 
+#include <orient/align.hpp>
 #include <orient/average.hpp>
+#include <orient/davenport.hpp>
+#include <orient/groups.hpp>
 #include <orient/axis_angle.hpp>
 #include <orient/euler.hpp>
 #include <orient/mrp.hpp>
@@ -65,7 +68,7 @@ Array<T> normalize(const Array<T>& q) {
         for_blocks(n, [&](std::size_t first, std::size_t m) {
             Soa<T, 4> a;
             a.load(in, first, m);
-            batch::normalize(a.quats(m), a.quats(m));
+            batch::normalize(a.quats(padded(m)), a.quats(padded(m)));
             for (std::size_t i = 0; i < m; ++i) {
                 if (std::isfinite(a.c[0][i] + a.c[1][i] + a.c[2][i] + a.c[3][i])) continue;
                 // Zero, tiny (|q|² underflows), huge or not finite: the careful scalar path.
@@ -83,8 +86,9 @@ Array<T> normalize(const Array<T>& q) {
     if (const auto i = bad.get(); i != FirstBad::none) {
         const T* r = in + 4 * i;
         const bool finite = std::isfinite(r[0]) && std::isfinite(r[1]) && std::isfinite(r[2]) && std::isfinite(r[3]);
-        throw py::value_error(std::string(finite ? "Found zero norm quaternions in `quat`" : "Found non-finite values in `quat`") +
-                              ": quaternion " + std::to_string(i) + " is " + format_row(r, 4) + ".");
+        throw py::value_error(
+            std::string(finite ? "Found zero norm quaternions in `quat`" : "Found non-finite values in `quat`") +
+            ": quaternion " + std::to_string(i) + " is " + format_row(r, 4) + ".");
     }
     return out;
 }
@@ -97,13 +101,13 @@ void orthogonality(Soa<T, 9>& m, std::size_t n, std::array<T, block>& residual, 
         for (unsigned a = 0; a < 3; ++a)
             for (unsigned b = a; b < 3; ++b) {
                 const T d = m.c[3 * a][i] * m.c[3 * b][i] + m.c[3 * a + 1][i] * m.c[3 * b + 1][i] +
-                            m.c[3 * a + 2][i] * m.c[3 * b + 2][i] - (a == b ? T(1) : T(0));
+                    m.c[3 * a + 2][i] * m.c[3 * b + 2][i] - (a == b ? T(1) : T(0));
                 r = std::max(r, std::abs(d));
             }
         residual[i] = r;
         det[i] = m.c[0][i] * (m.c[4][i] * m.c[8][i] - m.c[5][i] * m.c[7][i]) -
-                 m.c[1][i] * (m.c[3][i] * m.c[8][i] - m.c[5][i] * m.c[6][i]) +
-                 m.c[2][i] * (m.c[3][i] * m.c[7][i] - m.c[4][i] * m.c[6][i]);
+            m.c[1][i] * (m.c[3][i] * m.c[8][i] - m.c[5][i] * m.c[6][i]) +
+            m.c[2][i] * (m.c[3][i] * m.c[7][i] - m.c[4][i] * m.c[6][i]);
     }
 }
 
@@ -125,7 +129,7 @@ Array<T> from_matrix(const Array<T>& m) {
             Soa<T, 4> q;
             std::array<T, block> residual, det;
             a.load(in, first, k);
-            batch::to_quat(a.mats(k), q.quats(k));
+            batch::to_quat(a.mats(padded(k)), q.quats(padded(k)));
             orthogonality(a, k, residual, det);
             for (std::size_t i = 0; i < k; ++i) {
                 if (residual[i] <= 16 * std::numeric_limits<T>::epsilon() && det[i] > 0) continue;
@@ -163,7 +167,7 @@ Array<T> as_matrix(const Array<T>& q) {
         Soa<T, 4> a;
         Soa<T, 9> m;
         a.load(in, first, k);
-        batch::to_matrix(a.quats(k), m.mats(k));
+        batch::to_matrix(a.quats(padded(k)), m.mats(padded(k)));
         m.store(o, first, k);
     });
     return out;
@@ -180,7 +184,7 @@ Array<T> from_rotvec(const Array<T>& v) {
         Soa<T, 3> a;
         Soa<T, 4> q;
         a.load(in, first, k);
-        batch::from_rotation_vector(a.vecs(k), q.quats(k));
+        batch::from_rotation_vector(a.vecs(padded(k)), q.quats(padded(k)));
         q.store(o, first, k);
     });
     return out;
@@ -197,7 +201,7 @@ Array<T> as_rotvec(const Array<T>& q) {
         Soa<T, 4> a;
         Soa<T, 3> v;
         a.load(in, first, k);
-        batch::to_rotation_vector(a.quats(k), v.vecs(k));
+        batch::to_rotation_vector(a.quats(padded(k)), v.vecs(padded(k)));
         v.store(o, first, k);
     });
     return out;
@@ -247,7 +251,7 @@ Array<T> from_euler(const Array<T>& angles, const std::string& seq) {
         Soa<T, 3> a;
         Soa<T, 4> q;
         a.load(in, first, k);
-        batch::to_quat(a.vecs(k), order, q.quats(k));
+        batch::to_quat(a.vecs(padded(k)), order, q.quats(padded(k)));
         q.store(o, first, k);
     });
     return out;
@@ -270,7 +274,7 @@ py::tuple as_euler(const Array<T>& q, const std::string& seq) {
             Soa<T, 4> a;
             Soa<T, 4> e;  // three angles and the flag
             a.load(in, first, k);
-            batch::to_euler(a.quats(k), order, e.vecs(k), e.part(3, k));
+            batch::to_euler(a.quats(padded(k)), order, e.vecs(padded(k)), e.part(3, padded(k)));
             for (std::size_t i = 0; i < k; ++i) {
                 T* r = o + 3 * (first + i);
                 r[0] = e.c[0][i], r[1] = e.c[1][i], r[2] = e.c[2][i];
@@ -294,8 +298,8 @@ Array<T> multiply(const Array<T>& a, const Array<T>& b) {
         Soa<T, 4> x, y;
         x.load(pa, first, k, na == 1 && n > 1);
         y.load(pb, first, k, nb == 1 && n > 1);
-        batch::multiply(x.quats(k), y.quats(k), x.quats(k));
-        batch::normalize(x.quats(k), x.quats(k));
+        batch::multiply(x.quats(padded(k)), y.quats(padded(k)), x.quats(padded(k)));
+        batch::normalize(x.quats(padded(k)), x.quats(padded(k)));
         x.store(o, first, k);
     });
     return out;
@@ -314,8 +318,8 @@ Array<T> rotate(const Array<T>& q, const Array<T>& v, bool inverse) {
         Soa<T, 3> y;
         x.load(pq, first, k, nq == 1 && n > 1);
         y.load(pv, first, k, nv == 1 && n > 1);
-        if (inverse) batch::conjugate(x.quats(k), x.quats(k));
-        batch::rotate(x.quats(k), y.vecs(k), y.vecs(k));
+        if (inverse) batch::conjugate(x.quats(padded(k)), x.quats(padded(k)));
+        batch::rotate(x.quats(padded(k)), y.vecs(padded(k)), y.vecs(padded(k)));
         y.store(o, first, k);
     });
     return out;
@@ -346,7 +350,8 @@ Array<T> canonical(const Array<T>& q) {
     py::gil_scoped_release release;
     parallel_for(n, [&](std::size_t b, std::size_t e) {
         for (std::size_t i = b; i < e; ++i) {
-            const Quat<T> c = orient::canonical(Quat<T>::from_xyzw(in[4 * i], in[4 * i + 1], in[4 * i + 2], in[4 * i + 3]));
+            const Quat<T> c =
+                orient::canonical(Quat<T>::from_xyzw(in[4 * i], in[4 * i + 1], in[4 * i + 2], in[4 * i + 3]));
             o[4 * i] = c.x, o[4 * i + 1] = c.y, o[4 * i + 2] = c.z, o[4 * i + 3] = c.w;
         }
     });
@@ -363,10 +368,13 @@ Array<T> magnitude(const Array<T>& q) {
     py::gil_scoped_release release;
     for_blocks(n, [&](std::size_t first, std::size_t k) {
         Soa<T, 4> a, id;
+        std::array<T, block> angle;
+        const std::size_t kp = padded(k);
         a.load(in, first, k);
-        for (unsigned c = 0; c < 3; ++c) std::fill_n(id.c[c].begin(), k, T(0));
-        std::fill_n(id.c[3].begin(), k, T(1));
-        batch::angular_distance(a.quats(k), id.quats(k), std::span<T>(o + first, k));
+        for (unsigned c = 0; c < 3; ++c) std::fill_n(id.c[c].begin(), kp, T(0));
+        std::fill_n(id.c[3].begin(), kp, T(1));
+        batch::angular_distance(a.quats(kp), id.quats(kp), std::span<T>(angle.data(), kp));
+        std::copy_n(angle.begin(), k, o + first);
     });
     return out;
 }
@@ -382,8 +390,10 @@ Array<T> mean(const Array<T>& q, const Array<T>& weights) {
         py::gil_scoped_release release;
         m = average(quats, std::span<const T>(weights.data(), static_cast<std::size_t>(weights.size())));
     }
-    if (!m) throw py::value_error("The mean is not defined for these rotations (no weight, a non-finite input, or two "
-                                  "equally good answers such as two rotations half a turn apart with equal weights).");
+    if (!m)
+        throw py::value_error(
+            "The mean is not defined for these rotations (no weight, a non-finite input, or two "
+            "equally good answers such as two rotations half a turn apart with equal weights).");
     auto out = empty<T>({4});
     T* o = out.mutable_data();
     o[0] = m->x, o[1] = m->y, o[2] = m->z, o[3] = m->w;
@@ -426,6 +436,122 @@ void bind_typed(py::module_& m) {
     m.def("mean", &mean<T>, py::arg("quat"), py::arg("weights"));
 }
 
+// Wahba's problem (orient/align.hpp): (quaternion, rssd, covariance (3, 3), unique).
+py::tuple align(const Array<double>& a, const Array<double>& b, const Array<double>& weights) {
+    const std::size_t n = rows(a, 3);
+    static_assert(sizeof(Vec3<double>) == 3 * sizeof(double));
+    const std::span<const Vec3<double>> va(reinterpret_cast<const Vec3<double>*>(a.data()), n);
+    const std::span<const Vec3<double>> vb(reinterpret_cast<const Vec3<double>*>(b.data()), rows(b, 3));
+    auto r = align_vectors(va, vb, std::span<const double>(weights.data(), static_cast<std::size_t>(weights.size())));
+    if (!r) throw py::value_error(r.error().message);
+    auto q = empty<double>({4});
+    auto cov = empty<double>({3, 3});
+    q.mutable_data()[0] = r->rotation.x, q.mutable_data()[1] = r->rotation.y;
+    q.mutable_data()[2] = r->rotation.z, q.mutable_data()[3] = r->rotation.w;
+    std::copy(r->covariance.data.begin(), r->covariance.data.end(), cov.mutable_data());
+    return py::make_tuple(q, r->rssd, cov, r->unique);
+}
+
+Axis axis_of(const std::string& axis) {
+    if (axis == "X") return Axis::x;
+    if (axis == "Y") return Axis::y;
+    if (axis == "Z") return Axis::z;
+    throw py::value_error("`axis` must be one of 'X', 'Y', 'Z'");
+}
+
+Array<double> group(const std::string& name, const std::string& axis) {
+    auto g = rotation_group<double>(name, axis_of(axis));
+    if (!g) {
+        std::string m = g.error().message;
+        if (m.find("positive") != std::string::npos) throw py::value_error("Group order must be positive");
+        throw py::value_error("`group` must be one of 'I', 'O', 'T', 'Dn', 'Cn'");
+    }
+    auto out = empty<double>({static_cast<py::ssize_t>(g->size()), 4});
+    for (std::size_t i = 0; i < g->size(); ++i) {
+        const auto& q = (*g)[i];
+        double* r = out.mutable_data() + 4 * i;
+        r[0] = q.x, r[1] = q.y, r[2] = q.z, r[3] = q.w;
+    }
+    return out;
+}
+
+// Each rotation of p reduced by the groups (empty arrays: the identity): (quats, left, right).
+py::tuple reduce_by(const Array<double>& p, const Array<double>& left, const Array<double>& right) {
+    const std::size_t n = rows(p, 4);
+    const std::span<const Quat<double>> l(reinterpret_cast<const Quat<double>*>(left.data()), rows(left, 4));
+    const std::span<const Quat<double>> r(reinterpret_cast<const Quat<double>*>(right.data()), rows(right, 4));
+    auto out = empty<double>({static_cast<py::ssize_t>(n), 4});
+    auto li = Array<std::int64_t>({static_cast<py::ssize_t>(n)});
+    auto ri = Array<std::int64_t>({static_cast<py::ssize_t>(n)});
+    const double* in = p.data();
+    double* o = out.mutable_data();
+    std::int64_t *pl = li.mutable_data(), *pr = ri.mutable_data();
+    {
+        py::gil_scoped_release release;
+        parallel_for(
+            n,
+            [&](std::size_t b, std::size_t e) {
+                for (std::size_t i = b; i < e; ++i) {
+                    const auto red =
+                        reduce(Quat<double>::from_xyzw(in[4 * i], in[4 * i + 1], in[4 * i + 2], in[4 * i + 3]), l, r);
+                    o[4 * i] = red.rotation.x, o[4 * i + 1] = red.rotation.y, o[4 * i + 2] = red.rotation.z,
+                          o[4 * i + 3] = red.rotation.w;
+                    pl[i] = static_cast<std::int64_t>(red.left), pr[i] = static_cast<std::int64_t>(red.right);
+                }
+            },
+            256);
+    }
+    return py::make_tuple(out, li, ri);
+}
+
+DavenportAxes<double> davenport_axes(const Array<double>& axes, bool extrinsic) {
+    if (axes.size() != 9) throw py::value_error("internal: three Davenport axes expected");
+    const double* a = axes.data();
+    auto d = DavenportAxes<double>::create(
+        {Vec3<double>{a[0], a[1], a[2]}, Vec3<double>{a[3], a[4], a[5]}, Vec3<double>{a[6], a[7], a[8]}},
+        extrinsic ? Frame::extrinsic : Frame::intrinsic);
+    if (!d) throw py::value_error(d.error().message);
+    return *d;
+}
+
+Array<double> from_davenport(const Array<double>& axes, bool extrinsic, const Array<double>& angles) {
+    const auto d = davenport_axes(axes, extrinsic);
+    const std::size_t n = rows(angles, 3);
+    auto out = empty<double>({static_cast<py::ssize_t>(n), 4});
+    const double* in = angles.data();
+    double* o = out.mutable_data();
+    py::gil_scoped_release release;
+    parallel_for(n, [&](std::size_t b, std::size_t e) {
+        for (std::size_t i = b; i < e; ++i) {
+            const Quat<double> q = to_quat(d, {in[3 * i], in[3 * i + 1], in[3 * i + 2]});
+            o[4 * i] = q.x, o[4 * i + 1] = q.y, o[4 * i + 2] = q.z, o[4 * i + 3] = q.w;
+        }
+    });
+    return out;
+}
+
+py::tuple as_davenport(const Array<double>& q, const Array<double>& axes, bool extrinsic) {
+    const auto d = davenport_axes(axes, extrinsic);
+    const std::size_t n = rows(q, 4);
+    auto out = empty<double>({static_cast<py::ssize_t>(n), 3});
+    auto lock = Array<bool>({static_cast<py::ssize_t>(n)});
+    const double* in = q.data();
+    double* o = out.mutable_data();
+    bool* l = lock.mutable_data();
+    {
+        py::gil_scoped_release release;
+        parallel_for(n, [&](std::size_t b, std::size_t e) {
+            for (std::size_t i = b; i < e; ++i) {
+                const auto r =
+                    to_davenport(Quat<double>::from_xyzw(in[4 * i], in[4 * i + 1], in[4 * i + 2], in[4 * i + 3]), d);
+                o[3 * i] = r.angles[0], o[3 * i + 1] = r.angles[1], o[3 * i + 2] = r.angles[2];
+                l[i] = r.gimbal_lock;
+            }
+        });
+    }
+    return py::make_tuple(out, lock);
+}
+
 }  // namespace
 
 void bind_rotation(py::module_& m) {
@@ -434,6 +560,11 @@ void bind_rotation(py::module_& m) {
     bind_typed<float>(m);
     m.def("from_uniforms64", &from_uniforms<double>, py::arg("uniforms"));
     m.def("from_uniforms32", &from_uniforms<float>, py::arg("uniforms"));
+    m.def("align_vectors", &align, py::arg("a"), py::arg("b"), py::arg("weights"));
+    m.def("rotation_group", &group, py::arg("name"), py::arg("axis"));
+    m.def("reduce", &reduce_by, py::arg("quat"), py::arg("left"), py::arg("right"));
+    m.def("from_davenport", &from_davenport, py::arg("axes"), py::arg("extrinsic"), py::arg("angles"));
+    m.def("as_davenport", &as_davenport, py::arg("quat"), py::arg("axes"), py::arg("extrinsic"));
 }
 
 }  // namespace orient::python

@@ -1,4 +1,4 @@
-// Uniform random rotations (random.hpp): unit, both hemispheres, and distributed as the Haar
+// Uniform random rotations (random.hpp): unit, canonical (w ≥ 0), and distributed as the Haar
 // measure says — checked on moments that a non-uniform sampler (normalised uniform cube,
 // uniform Euler angles) gets wrong.
 #include <orient/axis_angle.hpp>
@@ -28,12 +28,12 @@ TEST(RandomRotation, UnitAndUniform) {
         sum_angle += angle, sum_cos += std::cos(angle);
     }
     EXPECT_LE(worst_norm, test::eps<double>);
-    // Uniform on the 3-sphere: E[w] = 0, E[w²] = E[x²] = ¼.
+    // Uniform on the 3-sphere folded onto w ≥ 0: E[w] = E|w| = 8/(3π), E[w²] = E[x²] = ¼.
     const double tol = 5 / std::sqrt(double(n));  // five standard errors, or less
-    EXPECT_NEAR(sum_w / n, 0.0, tol);
+    EXPECT_NEAR(sum_w / n, 8 / (3 * std::numbers::pi), tol);
     EXPECT_NEAR(sum_w2 / n, 0.25, tol);
     EXPECT_NEAR(sum_x2 / n, 0.25, tol);
-    EXPECT_NEAR(double(negative_w) / n, 0.5, tol);
+    EXPECT_EQ(negative_w, 0);
     // The rotation angle has density (1 − cos θ)/π on [0, π]: E[θ] = π/2 + 2/π, E[cos θ] = −½.
     EXPECT_NEAR(sum_angle / n, std::numbers::pi / 2 + 2 / std::numbers::pi, 2 * tol);
     EXPECT_NEAR(sum_cos / n, -0.5, tol);
