@@ -14,4 +14,9 @@ if [ ! -d "$validator/node_modules/gltf-validator" ]; then
   (cd "$validator" && npm ci --no-audit --no-fund --loglevel=error)
 fi
 cmake --build --preset "$ORIENT_PRESET"
+# The Python package, installed for /usr/bin/python3 (scripts/python.sh) and imported from
+# outside the tree; ctest's python_tests then run pytest on the build tree of this preset.
+if [ "$ORIENT_PRESET" = release ]; then
+  bash "$ORIENT_ROOT/scripts/python.sh"
+fi
 ctest --preset "$ORIENT_PRESET"

@@ -44,7 +44,9 @@ struct DavenportResult {
 /// whose x and y axes are e₁ and e₂, its X–Y–X angles come from `to_euler` (Bernardes & Viollet),
 /// and the middle angle is that one plus λ. Ranges: first and third angle in (−π, π]; middle in
 /// [λ − π, λ] when λ > 0, otherwise [λ, λ + π] — so for coordinate axes the same as `to_euler`
-/// ([−π/2, π/2] Tait–Bryan, [0, π] proper).
+/// ([−π/2, π/2] Tait–Bryan, [0, π] proper). The round trip `to_quat(axes, to_davenport(q, axes))`
+/// is within 8 ε of q (tests/unit/test_align.cpp: about 4.5 ε with coordinate axes, where the
+/// change of frame costs about 1 ε over `to_euler`'s round trip).
 template <std::floating_point T>
 [[nodiscard]] DavenportResult<T> to_davenport(const Quat<T>& q, const DavenportAxes<T>& axes) noexcept;
 

@@ -41,8 +41,12 @@ inline std::size_t padded(std::size_t n) { return std::min(block, (n + 15) / 16 
 // contiguous range per hardware thread. The caller releases the GIL.
 template <class F>
 void parallel_for(std::size_t n, F&& f, std::size_t serial_limit = std::size_t{1} << 15) {
-    const std::size_t hw = std::max(1u, std::thread::hardware_concurrency());
-    const std::size_t parts = n < serial_limit ? 1 : std::min<std::size_t>(hw, n / (serial_limit / 2));
+    if (n < serial_limit) {
+        f(std::size_t{0}, n);
+        return;
+    }
+    static const std::size_t hw = std::max(1u, std::thread::hardware_concurrency());  // a system call
+    const std::size_t parts = std::min<std::size_t>(hw, n / (serial_limit / 2));
     if (parts <= 1) {
         f(std::size_t{0}, n);
         return;
@@ -68,7 +72,7 @@ void for_blocks(std::size_t n, F&& f) {
 // SoA buffers of one block: `k` components, each `block` long.
 template <class T, unsigned K>
 struct Soa {
-    std::array<std::array<T, block>, K> c{};
+    std::array<std::array<T, block>, K> c;  // not zeroed: every use loads first
 
     std::span<T> operator[](unsigned k) { return {c[k].data(), block}; }
     std::span<T> part(unsigned k, std::size_t n) { return {c[k].data(), n}; }

@@ -28,9 +28,9 @@ TEST(RandomRotation, UnitAndUniform) {
         sum_angle += angle, sum_cos += std::cos(angle);
     }
     EXPECT_LE(worst_norm, test::eps<double>);
-    // Uniform on the 3-sphere folded onto w ≥ 0: E[w] = E|w| = 8/(3π), E[w²] = E[x²] = ¼.
+    // Uniform on the 3-sphere folded onto w ≥ 0: E[w] = E|w| = 4/(3π), E[w²] = E[x²] = ¼.
     const double tol = 5 / std::sqrt(double(n));  // five standard errors, or less
-    EXPECT_NEAR(sum_w / n, 8 / (3 * std::numbers::pi), tol);
+    EXPECT_NEAR(sum_w / n, 4 / (3 * std::numbers::pi), tol);
     EXPECT_NEAR(sum_w2 / n, 0.25, tol);
     EXPECT_NEAR(sum_x2 / n, 0.25, tol);
     EXPECT_EQ(negative_w, 0);

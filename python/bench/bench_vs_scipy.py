@@ -1,0 +1,109 @@
+"""orient's Python package against scipy's Rotation, side by side in one process, float64.
+
+    PYTHONPATH=build/release/python /usr/bin/python3 python/bench/bench_vs_scipy.py [--write docs/performance.md]
+
+Each operation runs on the same inputs in both libraries; the time is the best of several
+repetitions, interleaved (orient, scipy, orient, ...). With --write, the table replaces the
+section between the markers in docs/performance.md and docs/python.md (scripts/python_bench.sh).
+"""
+
+import argparse
+import os
+import platform
+import re
+import sys
+import time
+
+import numpy as np
+import scipy
+from scipy.spatial.transform import Rotation as SR
+from scipy.spatial.transform import Slerp as SS
+
+import orient
+from orient import Rotation as OR
+from orient import Slerp as OS
+
+N = 10 ** 6
+# Targets from issue 14 (ratios scipy time / orient time).
+TARGETS = {"from_euler": 50, "as_euler": 50, "from_matrix": 5, "as_matrix": 5, "from_rotvec": 5, "as_rotvec": 5,
+           "apply": 5, "multiply": 5, "inv": 5, "magnitude": 5, "Slerp": 20, "mean": 5, "single": 1}
+
+
+def best(f, reps):
+    t = float("inf")
+    for _ in range(reps):
+        s = time.perf_counter()
+        f()
+        t = min(t, time.perf_counter() - s)
+    return t
+
+
+def cases():
+    rng = np.random.default_rng(1)
+    q = rng.normal(size=(N, 4))
+    q /= np.linalg.norm(q, axis=1)[:, None]
+    so, ss = OR.from_quat(q), SR.from_quat(q)
+    e, m, v = ss.as_euler("xyz"), ss.as_matrix(), ss.as_rotvec()
+    vec = rng.normal(size=(N, 3))
+    keys = SR.random(11, random_state=2)
+    times = np.arange(11.0)
+    t = rng.uniform(0, 10, size=N)
+    slo, sls = OS(times, OR.from_quat(keys.as_quat())), SS(times, keys)
+    return [
+        ("from_euler", lambda: OR.from_euler("xyz", e), lambda: SR.from_euler("xyz", e)),
+        ("as_euler", lambda: so.as_euler("xyz"), lambda: ss.as_euler("xyz")),
+        ("from_matrix", lambda: OR.from_matrix(m), lambda: SR.from_matrix(m)),
+        ("as_matrix", so.as_matrix, ss.as_matrix),
+        ("from_rotvec", lambda: OR.from_rotvec(v), lambda: SR.from_rotvec(v)),
+        ("as_rotvec", so.as_rotvec, ss.as_rotvec),
+        ("apply", lambda: so.apply(vec), lambda: ss.apply(vec)),
+        ("multiply", lambda: so * so, lambda: ss * ss),
+        ("inv", so.inv, ss.inv),
+        ("magnitude", so.magnitude, ss.magnitude),
+        ("Slerp", lambda: slo(t), lambda: sls(t)),
+        ("mean", so.mean, ss.mean),
+        ("single", lambda: OR.from_quat([0, 0, 0, 1]).as_euler("ZYX"), lambda: SR.from_quat([0, 0, 0, 1]).as_euler("ZYX")),
+    ]
+
+
+def main():
+    p = argparse.ArgumentParser()
+    p.add_argument("--write", action="append", default=[],
+                   help="replace the table between the markers in this file (repeatable)")
+    p.add_argument("--reps", type=int, default=7)
+    a = p.parse_args()
+    rows = []
+    for name, fo, fs in cases():
+        n = 2000 if name == "single" else 1
+        to = ts = float("inf")
+        for _ in range(a.reps):  # interleaved
+            to = min(to, best(lambda: [fo() for _ in range(n)], 1) / n)
+            ts = min(ts, best(lambda: [fs() for _ in range(n)], 1) / n)
+        rows.append((name, to, ts))
+        print(f"{name:12s} orient {to * 1e3:9.3f} ms  scipy {ts * 1e3:9.3f} ms  {ts / to:7.1f}x", flush=True)
+    unit = lambda s: f"{s * 1e6:.1f} µs" if s < 1e-3 else f"{s * 1e3:.2f} ms"
+    lines = [f"N = 10⁶ rotations, float64 (the single row: one rotation, `Rotation.from_quat([0, 0, 0, 1]).as_euler(\"ZYX\")`); "
+             f"orient {orient.__version__}, scipy {scipy.__version__}, numpy {np.__version__}, Python "
+             f"{platform.python_version()}, {os.cpu_count()} CPUs. Best of {a.reps}, interleaved.", "",
+             "| operation | orient | scipy | scipy / orient | target |", "|---|---|---|---|---|"]
+    for name, to, ts in rows:
+        ratio = ts / to
+        mark = "" if ratio >= TARGETS[name] else " (below)"
+        lines.append(f"| {name} | {unit(to)} | {unit(ts)} | {ratio:.1f}× | ≥ {TARGETS[name]}×{mark} |")
+    table = "\n".join(lines)
+    for path in a.write:
+        text = open(path, encoding="utf-8").read()
+        begin, end = "<!-- python-benchmark:begin -->", "<!-- python-benchmark:end -->"
+        new = f"{begin}\n{table}\n{end}"
+        if begin in text:
+            text = re.sub(re.escape(begin) + ".*?" + re.escape(end), lambda _: new, text, flags=re.S)
+        else:
+            text += f"\n## Python: orient against scipy\n\nWritten by `bash scripts/python_bench.sh`.\n\n{new}\n"
+        open(path, "w", encoding="utf-8").write(text)
+    if not a.write:
+        print(table)
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
