@@ -49,7 +49,11 @@ if(ORIENT_BUILD_TESTS)
   # pytest over tests/python on this build tree (PYTHONPATH), with Debian's interpreter.
   add_test(NAME python_tests
            COMMAND ${Python_EXECUTABLE} -m pytest -q -p no:cacheprovider ${PROJECT_SOURCE_DIR}/tests/python)
-  set_tests_properties(python_tests PROPERTIES
-    ENVIRONMENT "PYTHONPATH=${PROJECT_BINARY_DIR}/python;ORIENT_SOURCE_DIR=${PROJECT_SOURCE_DIR};PYTHONDONTWRITEBYTECODE=1"
-    TIMEOUT 900)
+  # ORIENT_TOOL: the CLI, which test_mocap.py compares the package's blending with.
+  set(orient_python_env "PYTHONPATH=${PROJECT_BINARY_DIR}/python" "ORIENT_SOURCE_DIR=${PROJECT_SOURCE_DIR}"
+                        "PYTHONDONTWRITEBYTECODE=1")
+  if(TARGET orient_cli)
+    list(APPEND orient_python_env "ORIENT_TOOL=$<TARGET_FILE:orient_cli>")
+  endif()
+  set_tests_properties(python_tests PROPERTIES ENVIRONMENT "${orient_python_env}" TIMEOUT 900)
 endif()

@@ -113,7 +113,10 @@ Result<InterpolatingSpline<T>> InterpolatingSpline<T>::create(std::span<const Qu
     std::vector<M<C>> J0(n - 1), J1(n - 1), Jinv0(n - 1), Jinv1(n - 1);
     for (std::size_t i = 0; i + 1 < n; ++i) {
         const Quat<C> qa = detail::convert<C>(s.keys_[i]), qb = detail::convert<C>(s.keys_[i + 1]);
-        if (!(norm(to_rotation_vector(canonical(conjugate(qa) * qb)).vector) < std::numbers::pi_v<C> * C(0.999)))
+        // The midpoint of keys half a turn apart is undefined; anchored at the first key, the
+        // segment takes the turn of canonical(R_i⁻¹ R_{i+1}), whichever way a half turn goes.
+        if (form.frame == SegmentFrame::midpoint &&
+            !(norm(to_rotation_vector(canonical(conjugate(qa) * qb)).vector) < std::numbers::pi_v<C> * C(0.999)))
             return detail::key_error(i + 1, "turns by π or more from the previous key: the shorter way is undefined");
         // With SegmentFrame::start the "midpoint" is the first key, so p0 = 0 exactly.
         const Quat<T> mid =

@@ -37,7 +37,10 @@ struct Alignment {
 /// the 4×4 matrix K built from B, by Jacobi's method; Davenport 1968, as presented by Markley &
 /// Mortari, "Quaternion attitude estimation using vector observations", J. Astronautical
 /// Sciences 48(2–3), 2000), computed in double (long double for long double). Always a proper
-/// rotation, never a reflection. `weights` empty means all 1; otherwise one per pair,
+/// rotation, never a reflection. Accuracy (docs/accuracy.md): against the long-double optimum of
+/// the same pairs, within 4 ε times the problem's condition λ₁/(λ₁ − λ₂) (measured 2.2 ε; the
+/// raw error is 0.95 ε RMS in double, larger only for nearly degenerate sets of vectors, where
+/// the optimum itself moves by ε over the gap). `weights` empty means all 1; otherwise one per pair,
 /// non-negative and finite. Errors: `a` and `b` of different lengths or empty, a non-finite
 /// vector, a bad weight, or every weight zero; each names the offending index.
 template <std::floating_point T>

@@ -75,11 +75,12 @@ class Animation:
         end: (times (F,), rotations (F, J, 4), translations (F, J, 3))."""
         return self._a.bake(self._seconds_per_frame(fps))
 
-    def blend(self, other, weight, fps=None):
+    def blend(self, other, weight, fps=None, mask=None):
         """This animation and `other` (the same joints) blended frame by frame: `weight` of
-        `other` (0 gives this one). Returns (rotations (F, J, 4), translations (F, J, 3)) at
-        this animation's frames."""
-        return self._a.blend(other._a, float(weight), self._seconds_per_frame(fps))
+        `other` (0 gives this one), rotations as quaternions (``orient bvh blend``). `mask`: joint
+        names whose subtrees take `other`'s motion (the rest keep this one's). Returns
+        (rotations (F, J, 4), translations (F, J, 3)) at this animation's frames."""
+        return self._a.blend(other._a, float(weight), self._seconds_per_frame(fps), subtree_mask(self, mask))
 
     def to_gltf(self, path, fps=None, scale=1.0, overwrite=False):
         """Write a .glb (or a .gltf with its .bin): the skeleton as nodes, the motion as LINEAR
@@ -101,6 +102,25 @@ class Animation:
             raise TypeError("this Animation was not made from a BVH file and cannot be pickled; pickle its source")
         bvh, method = self._source
         return _animation_of, (bvh, method)
+
+
+def subtree_mask(skeleton, names):
+    """Per-joint weights: 1 for the joints named (anything with ``names`` and ``parents``) and
+    everything below them, 0 elsewhere; an empty list for None (no mask)."""
+    if names is None:
+        return []
+    if isinstance(names, str):
+        names = [names]
+    all_names, parents = list(skeleton.names), list(skeleton.parents)
+    mask = [0.0] * len(all_names)
+    for name in names:
+        if name not in all_names:
+            raise ValueError(f"no joint called {name!r}")
+        mask[all_names.index(name)] = 1.0
+    for j, p in enumerate(parents):  # parents come before their children
+        if p >= 0 and mask[p] == 1.0:
+            mask[j] = 1.0
+    return mask
 
 
 def _animation_of(bvh, method):

@@ -160,6 +160,15 @@ class BvhFile:
                 raise ValueError(f"fps must be positive and finite, got {fps}")
         return BvhFile(self._b.convert(order, fps, method, bool(filter_euler)))
 
+    def blend(self, other, weight, method="slerp", filter_euler=False, mask=None):
+        """A new BvhFile: this file's frames with `other` (the same skeleton) blended in by
+        `weight` (0: this one, 1: other), written in this file's channels; `mask` names joints
+        whose subtrees alone take part (``orient bvh blend``)."""
+        _check_method(method)
+        from .anim import subtree_mask
+
+        return BvhFile(self._b.blend(other._b, float(weight), method, bool(filter_euler), subtree_mask(self, mask)))
+
     def text(self, precision=0):
         """The BVH text (precision: significant digits; 0 writes the shortest exact text)."""
         return self._b.text(int(precision))

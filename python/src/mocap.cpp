@@ -166,35 +166,41 @@ struct Animation {
         return py::make_tuple(times, rot, tr);
     }
 
-    // This animation and `other` (same skeleton: joint names in the same order) blended with
-    // `weight` of `other` (0: this, 1: other), rotations by quaternion blending, sampled at
-    // this animation's frames of `seconds_per_frame`. Rotations (F, J, 4), translations (F, J, 3).
-    py::tuple blend(const Animation& other, double weight, double seconds_per_frame) const {
+    // This animation's frames at `seconds_per_frame` with `other` (same joints, same order)
+    // blended in by `weight` (0: this, 1: other; times `mask` per joint when given):
+    // anim::blend_into, as `orient bvh blend`.
+    [[nodiscard]] anim::BakedClip<double> blended(const Animation& other, double weight, double seconds_per_frame,
+                                                  const std::vector<double>& mask) const {
         if (other.skeleton.size() != skeleton.size())
             throw py::value_error("blend: the skeletons differ (" + std::to_string(skeleton.size()) + " and " +
                                   std::to_string(other.skeleton.size()) + " joints)");
         for (std::size_t j = 0; j < skeleton.size(); ++j)
-            if (skeleton.name(j) != other.skeleton.name(j))
+            if (skeleton.name(j) != other.skeleton.name(j) || skeleton.parent(j) != other.skeleton.parent(j))
                 throw py::value_error("blend: joint " + std::to_string(j) + " is '" + skeleton.name(j) +
-                                      "' in one and '" + other.skeleton.name(j) + "' in the other");
+                                      "' in one and '" + other.skeleton.name(j) +
+                                      "' in the other (or its parent differs): the skeletons must match");
         if (!(weight >= 0 && weight <= 1)) throw py::value_error("blend: weight must be in [0, 1]");
+        if (!mask.empty() && mask.size() != skeleton.size())
+            throw py::value_error("blend: the mask has " + std::to_string(mask.size()) + " values for " +
+                                  std::to_string(skeleton.size()) + " joints");
         auto b = take(anim::bake(clip, bake_at(seconds_per_frame, duration_slack)), "");
-        anim::ClipSampler<double> sampler(other.clip);
-        auto a = anim::Pose<double>::rest(skeleton, clip.scalars().size());
-        auto o = anim::Pose<double>::rest(other.skeleton, other.clip.scalars().size());
-        auto mixed = a;
+        anim::blend_into(b, skeleton, other.clip, weight, std::span<const double>(mask));
+        return b;
+    }
+
+    // The blend as arrays: rotations (F, J, 4), translations (F, J, 3).
+    py::tuple blend(const Animation& other, double weight, double seconds_per_frame,
+                    const std::vector<double>& mask) const {
+        const auto b = blended(other, weight, seconds_per_frame, mask);
         const auto F = static_cast<py::ssize_t>(b.frames), J = static_cast<py::ssize_t>(b.joints);
         auto rot = empty<double>({F, J, 4});
         auto tr = empty<double>({F, J, 3});
-        for (std::size_t k = 0; k < b.frames; ++k) {
-            for (std::size_t j = 0; j < b.joints; ++j) {
-                a.rotations[j] = b.rotation(k, j);
-                a.translations[j] = b.translation(k, j);
-            }
-            sampler.sample(b.time(k), o);
-            const anim::BlendLayer<double> layers[] = {{&a, 1 - weight, {}}, {&o, weight, {}}};
-            anim::blend(std::span<const anim::BlendLayer<double>>(layers), mixed);
-            store(mixed, k, rot.mutable_data(), tr.mutable_data());
+        for (std::size_t i = 0; i < b.rotations.size(); ++i) {
+            const auto& q = b.rotations[i];
+            const auto& v = b.translations[i];
+            double* r = rot.mutable_data() + 4 * i;
+            double* p = tr.mutable_data() + 3 * i;
+            r[0] = q.x, r[1] = q.y, r[2] = q.z, r[3] = q.w, p[0] = v.x, p[1] = v.y, p[2] = v.z;
         }
         return py::make_tuple(rot, tr);
     }
@@ -311,6 +317,17 @@ struct BvhFile {
         return BvhFile{take(io::to_bvh(bvh, a.clip, o), path), path};
     }
 
+    // `other` blended into this file's frames (Animation::blended), written in this file's
+    // channels: what `orient bvh blend` writes.
+    [[nodiscard]] BvhFile blend(const BvhFile& other, double weight, const std::string& method, bool filter_euler,
+                                const std::vector<double>& mask) const {
+        const Animation a = animation(method), b = other.animation(method);
+        const auto frames = a.blended(b, weight, bvh.frame_time, mask);
+        io::BvhFromClipOptions o;
+        o.filter_euler = filter_euler;
+        return BvhFile{take(io::to_bvh(bvh, frames, o), path), path};
+    }
+
     [[nodiscard]] std::string text(int precision) const {
         io::BvhWriteOptions o;
         o.precision = precision;
@@ -347,7 +364,8 @@ void bind_mocap(py::module_& m) {
         .def("sample", &Animation::sample, py::arg("times"))
         .def("positions", &Animation::positions, py::arg("times"))
         .def("bake", &Animation::bake, py::arg("seconds_per_frame"))
-        .def("blend", &Animation::blend, py::arg("other"), py::arg("weight"), py::arg("seconds_per_frame"))
+        .def("blend", &Animation::blend, py::arg("other"), py::arg("weight"), py::arg("seconds_per_frame"),
+             py::arg("mask"))
         .def("to_gltf", &Animation::to_gltf, py::arg("path"), py::arg("seconds_per_frame"), py::arg("scale"),
              py::arg("overwrite"));
 
@@ -374,6 +392,8 @@ void bind_mocap(py::module_& m) {
         .def("animation", &BvhFile::animation, py::arg("method"))
         .def("report", &BvhFile::report, py::arg("lock_degrees"))
         .def("convert", &BvhFile::convert, py::arg("order"), py::arg("fps"), py::arg("method"), py::arg("filter_euler"))
+        .def("blend", &BvhFile::blend, py::arg("other"), py::arg("weight"), py::arg("method"), py::arg("filter_euler"),
+             py::arg("mask"))
         .def("text", &BvhFile::text, py::arg("precision"));
 
     m.def("read_bvh", &read_bvh, py::arg("path"), py::arg("lenient"));

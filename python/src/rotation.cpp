@@ -93,21 +93,22 @@ Array<T> normalize(const Array<T>& q) {
     return out;
 }
 
-// |M Mᵀ − I| (largest entry) and det M of the matrices in a block, vectorisable.
+// |M Mᵀ − I| (largest entry) and det M of the matrices in a block: straight-line code over
+// the component arrays, which the compiler vectorises.
 template <class T>
-void orthogonality(Soa<T, 9>& m, std::size_t n, std::array<T, block>& residual, std::array<T, block>& det) {
+void orthogonality(const Soa<T, 9>& m, std::size_t n, std::array<T, block>& residual, std::array<T, block>& det) {
+    const T *a = m.c[0].data(), *b = m.c[1].data(), *c = m.c[2].data(), *d = m.c[3].data(), *e = m.c[4].data(),
+            *f = m.c[5].data(), *g = m.c[6].data(), *h = m.c[7].data(), *k = m.c[8].data();
     for (std::size_t i = 0; i < n; ++i) {
-        T r = 0;
-        for (unsigned a = 0; a < 3; ++a)
-            for (unsigned b = a; b < 3; ++b) {
-                const T d = m.c[3 * a][i] * m.c[3 * b][i] + m.c[3 * a + 1][i] * m.c[3 * b + 1][i] +
-                    m.c[3 * a + 2][i] * m.c[3 * b + 2][i] - (a == b ? T(1) : T(0));
-                r = std::max(r, std::abs(d));
-            }
-        residual[i] = r;
-        det[i] = m.c[0][i] * (m.c[4][i] * m.c[8][i] - m.c[5][i] * m.c[7][i]) -
-            m.c[1][i] * (m.c[3][i] * m.c[8][i] - m.c[5][i] * m.c[6][i]) +
-            m.c[2][i] * (m.c[3][i] * m.c[7][i] - m.c[4][i] * m.c[6][i]);
+        const T r00 = a[i] * a[i] + b[i] * b[i] + c[i] * c[i] - T(1),
+                r11 = d[i] * d[i] + e[i] * e[i] + f[i] * f[i] - T(1),
+                r22 = g[i] * g[i] + h[i] * h[i] + k[i] * k[i] - T(1), r01 = a[i] * d[i] + b[i] * e[i] + c[i] * f[i],
+                r02 = a[i] * g[i] + b[i] * h[i] + c[i] * k[i], r12 = d[i] * g[i] + e[i] * h[i] + f[i] * k[i];
+        const T m1 = std::max(std::abs(r00), std::abs(r11)), m2 = std::max(std::abs(r22), std::abs(r01)),
+                m3 = std::max(std::abs(r02), std::abs(r12));
+        residual[i] = std::max(m1, std::max(m2, m3));
+        det[i] = a[i] * (e[i] * k[i] - f[i] * h[i]) - b[i] * (d[i] * k[i] - f[i] * g[i]) +
+            c[i] * (d[i] * h[i] - e[i] * g[i]);
     }
 }
 
@@ -131,7 +132,10 @@ Array<T> from_matrix(const Array<T>& m) {
             a.load(in, first, k);
             batch::to_quat(a.mats(padded(k)), q.quats(padded(k)));
             orthogonality(a, k, residual, det);
-            for (std::size_t i = 0; i < k; ++i) {
+            bool all_good = true;
+            for (std::size_t i = 0; i < k; ++i)
+                all_good &= residual[i] <= 16 * std::numeric_limits<T>::epsilon() && det[i] > 0;
+            for (std::size_t i = 0; i < k && !all_good; ++i) {
                 if (residual[i] <= 16 * std::numeric_limits<T>::epsilon() && det[i] > 0) continue;
                 Mat3<T> mat;
                 for (unsigned c = 0; c < 9; ++c) mat.data[c] = a.c[c][i];

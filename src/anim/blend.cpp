@@ -85,11 +85,29 @@ void Crossfade<T>::sample(T t, Pose<T>& out) noexcept {
     blend<T>(layers, out);
 }
 
+template <std::floating_point T>
+void blend_into(BakedClip<T>& frames, const Skeleton<T>& skeleton, const Clip<T>& other, T weight,
+                std::span<const T> mask) {
+    ClipSampler<T> sampler(other);
+    Pose<T> theirs = Pose<T>::rest(skeleton, other.scalars().size()), mine = theirs, mixed = theirs;
+    for (std::size_t f = 0; f < frames.frames; ++f) {
+        sampler.sample(T(frames.time(f)), theirs);
+        for (std::size_t j = 0; j < frames.joints; ++j)
+            mine.rotations[j] = frames.rotation(f, j), mine.translations[j] = frames.translation(f, j);
+        mine.scalars = theirs.scalars;  // scalars are not blended (frames keep theirs)
+        const BlendLayer<T> layers[2] = {{&mine, T(1) - weight, {}}, {&theirs, weight, mask}};
+        blend<T>(layers, mixed);
+        for (std::size_t j = 0; j < frames.joints; ++j)
+            frames.rotation(f, j) = mixed.rotations[j], frames.translation(f, j) = mixed.translations[j];
+    }
+}
+
 #define ORIENT_ANIM_BLEND(T)                                                            \
     template void blend(std::span<const BlendLayer<T>>, Pose<T>&) noexcept;             \
     template void difference(const Pose<T>&, const Pose<T>&, Pose<T>&) noexcept;        \
     template void apply_additive(const Pose<T>&, const Pose<T>&, T, Pose<T>&) noexcept; \
-    template class Crossfade<T>;
+    template class Crossfade<T>;                                                        \
+    template void blend_into(BakedClip<T>&, const Skeleton<T>&, const Clip<T>&, T, std::span<const T>);
 ORIENT_ANIM_BLEND(float)
 ORIENT_ANIM_BLEND(double)
 #undef ORIENT_ANIM_BLEND

@@ -10,6 +10,8 @@
 // vector, log), the largest component difference divided by max(1, |reference|).
 #include "reference.hpp"
 
+#include <orient/align.hpp>
+#include <orient/davenport.hpp>
 #include <orient/orient.hpp>
 
 #include <Eigen/Geometry>
@@ -197,7 +199,7 @@ Quat<T> round_quat(const ref::Q& q) {
 template <class T>
 Table measure(std::size_t n, std::uint64_t seed) {
     Table tab;
-    Inputs in(seed), mrp_in(seed + 1);
+    Inputs in(seed), mrp_in(seed + 1), extra_in(seed + 2);
     std::vector<ref::Q> hard = hard_cases();
     const L pi = std::numbers::pi_v<L>;
 
@@ -266,6 +268,46 @@ Table measure(std::size_t n, std::uint64_t seed) {
         tab["quaternion → MRP"].orient.add(verr(to_mrp(q).vector, ref::mrp(q)));
         tab["MRP → quaternion"].orient.add(qerr(to_quat(ModifiedRodrigues<T>{p}), ref::from_mrp(p)));
     };
+    // Davenport angles about axes that are not coordinate axes, there and back.
+    const T c4 = T(std::cos(0.4L)), s4 = T(std::sin(0.4L)), r2 = T(std::sqrt(0.5L));
+    const std::array<Vec3<T>, 3> dav_axes{Vec3<T>{r2, r2, T(0)}, Vec3<T>{T(0), T(0), T(1)}, Vec3<T>{c4, -s4, T(0)}};
+    const DavenportAxes<T> dav[2] = {*DavenportAxes<T>::create(dav_axes, Frame::intrinsic),
+                                     *DavenportAxes<T>::create(dav_axes, Frame::extrinsic)};
+    auto davenport = [&](const Quat<T>& q, std::size_t i) {
+        const ref::Q u = ref::unit(ref::from(q));
+        const DavenportAxes<T>& d = dav[i % 2];
+        tab["quaternion → Davenport → quaternion"].orient.add(qerr(to_quat(d, to_davenport(q, d).angles), u));
+    };
+    // Wahba's problem on noise-free pairs a_i = R b_i, rounded to T: the rotation found against
+    // the optimum for those rounded pairs computed in long double (the same q-method; its
+    // conditioning is the problem's, ε over the gap between the two largest eigenvalues).
+    auto wahba = [&](const Quat<T>& q) {
+        const Mat3<L> r = ref::matrix(ref::from(q));
+        std::vector<Vec3<T>> a, b;
+        for (int k = 0; k < 5; ++k) {
+            const Vec3<T> v = T(extra_in.uniform(0.5L, 2)) * extra_in.unit_vec<T>();
+            const Vec3<L> vl{L(v.x), L(v.y), L(v.z)};
+            b.push_back(v);
+            a.push_back({T(r(0, 0) * vl.x + r(0, 1) * vl.y + r(0, 2) * vl.z),
+                         T(r(1, 0) * vl.x + r(1, 1) * vl.y + r(1, 2) * vl.z),
+                         T(r(2, 0) * vl.x + r(2, 1) * vl.y + r(2, 2) * vl.z)});
+        }
+        std::vector<Vec3<L>> al, bl;
+        for (std::size_t k = 0; k < 5; ++k) {
+            al.push_back({L(a[k].x), L(a[k].y), L(a[k].z)});
+            bl.push_back({L(b[k].x), L(b[k].y), L(b[k].z)});
+        }
+        const auto best = align_vectors<L>(al, bl);
+        // The problem's condition, about λ₁ / (λ₁ − λ₂) of Davenport's K: ½ Σ|bᵢ|² · tr(P), P the
+        // covariance (its eigenvalues are 1/(s_j + s_k) in B's singular values).
+        L sum_b2 = 0;
+        for (const auto& v : bl) sum_b2 += dot(v, v);
+        const Mat3<L>& P = best->covariance;
+        const L condition = std::max(L(1), sum_b2 * (P(0, 0) + P(1, 1) + P(2, 2)) / 2);
+        const L e = qerr(align_vectors<T>(a, b)->rotation, ref::from(best->rotation));
+        tab["align_vectors (5 exact pairs)"].orient.add(e);
+        tab["align_vectors (5 exact pairs), error ÷ condition"].orient.add(e / condition);
+    };
     auto logexp = [&](const Quat<T>& q) {
         tab["log (unit quaternion)"].orient.add(qerr(log(q), ref::log(q)));
         // exp of a pure quaternion of length up to π (half of a rotation vector ≤ 2π).
@@ -311,6 +353,12 @@ Table measure(std::size_t n, std::uint64_t seed) {
             : in.quat<T>();
         sl(q, b, T(in.uniform(0, 1)));
         tv(T(in.uniform(0.1L, 10)) * in.unit_vec<T>(), T(in.uniform(0.1L, 10)) * in.unit_vec<T>());
+        // From a stream of their own, as the MRP rows (every 4th sample: these cost more).
+        if (i % 4 == 0) {
+            const Quat<T> qe = extra_in.quat<T>();
+            davenport(qe, i / 4);
+            wahba(qe);
+        }
     }
     for (const ref::Q& h : hard) {
         const Quat<T> q = round_quat<T>(h);
@@ -393,6 +441,8 @@ const Target targets[] = {
     {"exp (pure quaternion)", 2, 2},
     {"quaternion → MRP", 2, 2},  // the bounds stated in mrp.hpp
     {"MRP → quaternion", 2, 2},
+    {"quaternion → Davenport → quaternion", 8, 8},  // davenport.hpp
+    {"align_vectors (5 exact pairs), error ÷ condition", 4, 4},  // align.hpp
 };
 
 std::string fmt(L v) {

@@ -118,3 +118,27 @@ def test_blend_and_pickle(walk):
     assert_allclose(b.channels, walk.channels, atol=0)
     a2 = pickle.loads(pickle.dumps(a))
     assert_allclose(a2.positions([0.1])[0], a.positions([0.1])[0], atol=0)
+
+
+def test_blend_writes_what_the_command_line_writes(walk, tmp_path):
+    # Blending the walk with itself resampled (same skeleton, other timing) through Python and
+    # through `orient bvh blend` gives the same file, mask included.
+    other = walk.convert(fps=45)
+    other_path = tmp_path / "other.bvh"
+    other.write(other_path)
+    tool = pathlib.Path(os.environ.get("ORIENT_TOOL", ROOT / "build" / "release" / "bin" / "orient"))
+    assert tool.exists(), f"the orient tool is not built at {tool} (set ORIENT_TOOL)"
+    import subprocess
+
+    for mask in (None, ["LeftUpLeg"]):
+        out = tmp_path / "cli.bvh"
+        if out.exists():
+            out.unlink()
+        cmd = [str(tool), "bvh", "blend", str(DATA / "cmu_walk.bvh"), str(other_path), str(out), "--weight", "0.3"]
+        if mask:
+            cmd += ["--mask", ",".join(mask)]
+        subprocess.run(cmd, check=True, capture_output=True)
+        mine = walk.blend(other, 0.3, mask=mask)
+        assert mine.text() == out.read_text()
+    with pytest.raises(ValueError, match="no joint called"):
+        walk.blend(other, 0.3, mask=["Tail"])

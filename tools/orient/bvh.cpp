@@ -330,18 +330,7 @@ int run_bvh_blend(const BvhBlendOptions& o, std::FILE* out, std::FILE* err) {
         return 1;
     }
     anim::BakedClip<double>& baked = frames.value();
-    anim::ClipSampler<double> sampler_b(ab->clip);
-    anim::Pose<double> pa = anim::Pose<double>::rest(aa->skeleton), pb = anim::Pose<double>::rest(ab->skeleton),
-                       mixed = pa;
-    for (std::size_t f = 0; f < baked.frames; ++f) {
-        for (std::size_t j = 0; j < baked.joints; ++j)
-            pa.rotations[j] = baked.rotation(f, j), pa.translations[j] = baked.translation(f, j);
-        sampler_b.sample(baked.time(f), pb);
-        const anim::BlendLayer<double> layers[2] = {{&pa, 1 - o.weight, {}}, {&pb, o.weight, mask}};
-        anim::blend<double>(layers, mixed);
-        for (std::size_t j = 0; j < baked.joints; ++j)
-            baked.rotation(f, j) = mixed.rotations[j], baked.translation(f, j) = mixed.translations[j];
-    }
+    anim::blend_into(baked, aa->skeleton, ab->clip, o.weight, std::span<const double>(mask));
     io::BvhFromClipOptions co;
     co.filter_euler = o.filter_euler;
     auto result = io::to_bvh(*a, baked, co);

@@ -39,6 +39,16 @@ void difference(const Pose<T>& pose, const Pose<T>& reference, Pose<T>& out) noe
 template <std::floating_point T>
 void apply_additive(const Pose<T>& base, const Pose<T>& delta, T weight, Pose<T>& out) noexcept;
 
+/// Blends clip `other` into baked frames, frame by frame: each frame k becomes the blend of
+/// itself (weight 1 − `weight`) and `other` sampled at `frames.time(k)` (weight `weight`, times
+/// `mask[j]` for joint j when a mask is given; `other` holds its ends where it is shorter).
+/// `skeleton` is the frames' (and `other`'s: the same joints, in the same order, precondition)
+/// and `other`'s scalars are not blended. What `orient bvh blend` and the Python package's
+/// blending do; allocates one pose per call.
+template <std::floating_point T>
+void blend_into(BakedClip<T>& frames, const Skeleton<T>& skeleton, const Clip<T>& other, T weight,
+                std::span<const T> mask = {});
+
 /// A crossfade from clip `a` to clip `b`: before `start` it is `a`, after `start + duration`
 /// it is `b`, and in between the blend with b's weight rising smoothly (smoothstep, so the
 /// motion has no velocity kink at either end of the window). Both clips sampled at the same
