@@ -2,8 +2,12 @@
 
     PYTHONPATH=build/release/python /usr/bin/python3 python/bench/bench_vs_scipy.py [--write docs/performance.md]
 
-Each operation runs on the same inputs in both libraries; the time is the best of several
-repetitions, interleaved (orient, scipy, orient, ...). With --write, the table replaces the
+Each operation runs on the same inputs in both libraries; the time is the best of two rounds of
+--reps repetitions per library (a block of one library's calls, then the other's). Blocks, not
+interleaved single calls: on this virtual machine memory freshly returned by the other
+library's large temporaries costs orient's next call up to 35 ms of page faults (scipy's
+from_euler frees about 1 GB of temporaries per call), which measures the machine rather than
+either library. With --write, the table replaces the
 section between the markers in docs/performance.md and docs/python.md (scripts/python_bench.sh).
 """
 
@@ -70,21 +74,22 @@ def main():
     p = argparse.ArgumentParser()
     p.add_argument("--write", action="append", default=[],
                    help="replace the table between the markers in this file (repeatable)")
-    p.add_argument("--reps", type=int, default=7)
+    p.add_argument("--reps", type=int, default=4)
     a = p.parse_args()
     rows = []
     for name, fo, fs in cases():
         n = 2000 if name == "single" else 1
         to = ts = float("inf")
-        for _ in range(a.reps):  # interleaved
-            to = min(to, best(lambda: [fo() for _ in range(n)], 1) / n)
-            ts = min(ts, best(lambda: [fs() for _ in range(n)], 1) / n)
+        for _ in range(2):  # two rounds of a block of repetitions each
+            to = min(to, best(lambda: [fo() for _ in range(n)], a.reps) / n)
+            ts = min(ts, best(lambda: [fs() for _ in range(n)], a.reps) / n)
         rows.append((name, to, ts))
         print(f"{name:12s} orient {to * 1e3:9.3f} ms  scipy {ts * 1e3:9.3f} ms  {ts / to:7.1f}x", flush=True)
     unit = lambda s: f"{s * 1e6:.1f} µs" if s < 1e-3 else f"{s * 1e3:.2f} ms"
     lines = [f"N = 10⁶ rotations, float64 (the single row: one rotation, `Rotation.from_quat([0, 0, 0, 1]).as_euler(\"ZYX\")`); "
              f"orient {orient.__version__}, scipy {scipy.__version__}, numpy {np.__version__}, Python "
-             f"{platform.python_version()}, {os.cpu_count()} CPUs. Best of {a.reps}, interleaved.", "",
+             f"{platform.python_version()}, {os.cpu_count()} CPUs. Best of 2 × {a.reps} runs per library, in blocks "
+             "(python/bench/bench_vs_scipy.py says why).", "",
              "| operation | orient | scipy | scipy / orient | target |", "|---|---|---|---|---|"]
     for name, to, ts in rows:
         ratio = ts / to
