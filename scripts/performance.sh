@@ -35,3 +35,9 @@ if [ "$callgrind" = 1 ]; then
   extra=(--instructions "$ORIENT_BUILD/instructions.json")
 fi
 "$py" scripts/performance.py --json "$ORIENT_BUILD/bench.json" --scipy "$ORIENT_BUILD/scipy.json" "${extra[@]}" --out docs/performance.md
+# The Python package against scipy (python/bench/), its own section of the same page (and the
+# table of docs/python.md); scripts/python_bench.sh runs this part alone.
+if grep -q '^ORIENT_WITH_PYTHON:BOOL=ON' "$ORIENT_BUILD/CMakeCache.txt"; then
+  cmake --build --preset "$ORIENT_PRESET" --target orient_python
+  PYTHONPATH="$ORIENT_BUILD/python" "$py" python/bench/bench_vs_scipy.py --write docs/performance.md --write docs/python.md
+fi

@@ -103,7 +103,9 @@ def main():
         if begin in text:
             text = re.sub(re.escape(begin) + ".*?" + re.escape(end), lambda _: new, text, flags=re.S)
         else:
-            text += f"\n## Python: orient against scipy\n\nWritten by `bash scripts/python_bench.sh`.\n\n{new}\n"
+            text += ("\n## Python: orient against scipy\n\nWritten by `bash scripts/python_bench.sh` (and by "
+                     "scripts/performance.sh): python/bench/bench_vs_scipy.py, the two libraries on the same inputs "
+                     "in one process. docs/python.md discusses the figures.\n\n" + new + "\n")
         open(path, "w", encoding="utf-8").write(text)
     if not a.write:
         print(table)
