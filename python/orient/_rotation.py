@@ -36,6 +36,14 @@ def _rows(a, width):
     return a.reshape(-1, width)
 
 
+def _stack(value, width, name):
+    """`value` as (N, width) rows and whether it was one row, or scipy's shape error."""
+    a = _as_array(value)
+    if a.ndim not in (1, 2) or a.shape[-1] != width:
+        raise ValueError(f"Expected `{name}` to have shape ({width},) or (N, {width}), got {a.shape}")
+    return _rows(a, width), a.ndim == 1
+
+
 def _check_seq(seq):
     """scipy's rule for an axis sequence: 1–3 of x, y, z, all lower case (extrinsic) or all
     upper case (intrinsic), consecutive axes different. Returns (seq, extrinsic)."""
@@ -194,13 +202,10 @@ class Rotation:
         -------
         rotation : Rotation
         """
-        v = _as_array(rotvec)
-        if v.ndim not in (1, 2) or v.shape[-1] != 3:
-            raise ValueError(f"Expected `rot_vec` to have shape (3,) or (N, 3), got {v.shape}")
-        rows = _rows(v, 3)
+        rows, single = _stack(rotvec, 3, "rot_vec")
         if degrees:
             rows = np.deg2rad(rows)
-        return cls._wrap(_core.from_rotvec(rows), v.ndim == 1)
+        return cls._wrap(_core.from_rotvec(rows), single)
 
     @classmethod
     def from_mrp(cls, mrp):
@@ -215,10 +220,8 @@ class Rotation:
         -------
         rotation : Rotation
         """
-        p = _as_array(mrp)
-        if p.ndim not in (1, 2) or p.shape[-1] != 3:
-            raise ValueError(f"Expected `mrp` to have shape (3,) or (N, 3), got {p.shape}")
-        return cls._wrap(_core.from_mrp(_rows(p, 3)), p.ndim == 1)
+        rows, single = _stack(mrp, 3, "mrp")
+        return cls._wrap(_core.from_mrp(rows), single)
 
     @classmethod
     def from_euler(cls, seq, angles, degrees=False):

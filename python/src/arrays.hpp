@@ -121,4 +121,40 @@ std::size_t rows(const Array<T>& a, py::ssize_t row_size) {
     return static_cast<std::size_t>(a.size() / row_size);
 }
 
+// The common shape of a conversion: rows of KI values in, rows of KO values out (the output
+// shaped (n, tail...)), block by block through `kernel(in, out, m)` on SoA buffers of m =
+// padded(count) elements, with the GIL released.
+template <class T, unsigned KI, unsigned KO, class F>
+Array<T> map_blocks(const Array<T>& input, std::vector<py::ssize_t> tail, F kernel) {
+    const std::size_t n = rows(input, KI);
+    tail.insert(tail.begin(), static_cast<py::ssize_t>(n));
+    auto out = empty<T>(std::move(tail));
+    const T* in = input.data();
+    T* o = out.mutable_data();
+    py::gil_scoped_release release;
+    for_blocks(n, [&](std::size_t first, std::size_t k) {
+        Soa<T, KI> a;
+        Soa<T, KO> b;
+        a.load(in, first, k);
+        kernel(a, b, padded(k));
+        b.store(o, first, k);
+    });
+    return out;
+}
+
+// The same one row at a time through `f(in_row, out_row)` (scalar functions), in parallel.
+template <class TI, class TO, unsigned KI, unsigned KO, class F>
+Array<TO> map_rows(const Array<TI>& input, std::vector<py::ssize_t> tail, F f) {
+    const std::size_t n = rows(input, KI);
+    tail.insert(tail.begin(), static_cast<py::ssize_t>(n));
+    auto out = empty<TO>(std::move(tail));
+    const TI* in = input.data();
+    TO* o = out.mutable_data();
+    py::gil_scoped_release release;
+    parallel_for(n, [&](std::size_t b, std::size_t e) {
+        for (std::size_t i = b; i < e; ++i) f(in + KI * i, o + KO * i);
+    });
+    return out;
+}
+
 }  // namespace orient::python

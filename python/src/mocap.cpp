@@ -90,6 +90,21 @@ void write_files(const std::vector<io::GltfFile>& files, bool overwrite) {
     }
 }
 
+// Baked frames as arrays: rotations (F, J, 4) and translations (F, J, 3).
+py::tuple frame_arrays(const anim::BakedClip<double>& b) {
+    const auto F = static_cast<py::ssize_t>(b.frames), J = static_cast<py::ssize_t>(b.joints);
+    auto rot = empty<double>({F, J, 4});
+    auto tr = empty<double>({F, J, 3});
+    for (std::size_t i = 0; i < b.rotations.size(); ++i) {
+        const auto& q = b.rotations[i];
+        const auto& v = b.translations[i];
+        double* r = rot.mutable_data() + 4 * i;
+        double* p = tr.mutable_data() + 3 * i;
+        r[0] = q.x, r[1] = q.y, r[2] = q.z, r[3] = q.w, p[0] = v.x, p[1] = v.y, p[2] = v.z;
+    }
+    return py::make_tuple(rot, tr);
+}
+
 // A skeleton and a clip (double), sampled into arrays.
 struct Animation {
     anim::Skeleton<double> skeleton;
@@ -150,20 +165,11 @@ struct Animation {
     // Frames at `seconds_per_frame` over the whole duration (anim::bake): (times, rotations,
     // translations).
     py::tuple bake(double seconds_per_frame) const {
-        auto b = take(anim::bake(clip, bake_at(seconds_per_frame, duration_slack)), "");
-        const auto F = static_cast<py::ssize_t>(b.frames), J = static_cast<py::ssize_t>(b.joints);
-        auto times = empty<double>({F});
-        auto rot = empty<double>({F, J, 4});
-        auto tr = empty<double>({F, J, 3});
+        const auto b = take(anim::bake(clip, bake_at(seconds_per_frame, duration_slack)), "");
+        auto times = empty<double>({static_cast<py::ssize_t>(b.frames)});
         for (std::size_t k = 0; k < b.frames; ++k) times.mutable_data()[k] = b.time(k);
-        for (std::size_t i = 0; i < b.rotations.size(); ++i) {
-            const auto& q = b.rotations[i];
-            const auto& v = b.translations[i];
-            double* r = rot.mutable_data() + 4 * i;
-            double* p = tr.mutable_data() + 3 * i;
-            r[0] = q.x, r[1] = q.y, r[2] = q.z, r[3] = q.w, p[0] = v.x, p[1] = v.y, p[2] = v.z;
-        }
-        return py::make_tuple(times, rot, tr);
+        const py::tuple arrays = frame_arrays(b);
+        return py::make_tuple(times, arrays[0], arrays[1]);
     }
 
     // This animation's frames at `seconds_per_frame` with `other` (same joints, same order)
@@ -191,18 +197,7 @@ struct Animation {
     // The blend as arrays: rotations (F, J, 4), translations (F, J, 3).
     py::tuple blend(const Animation& other, double weight, double seconds_per_frame,
                     const std::vector<double>& mask) const {
-        const auto b = blended(other, weight, seconds_per_frame, mask);
-        const auto F = static_cast<py::ssize_t>(b.frames), J = static_cast<py::ssize_t>(b.joints);
-        auto rot = empty<double>({F, J, 4});
-        auto tr = empty<double>({F, J, 3});
-        for (std::size_t i = 0; i < b.rotations.size(); ++i) {
-            const auto& q = b.rotations[i];
-            const auto& v = b.translations[i];
-            double* r = rot.mutable_data() + 4 * i;
-            double* p = tr.mutable_data() + 3 * i;
-            r[0] = q.x, r[1] = q.y, r[2] = q.z, r[3] = q.w, p[0] = v.x, p[1] = v.y, p[2] = v.z;
-        }
-        return py::make_tuple(rot, tr);
+        return frame_arrays(blended(other, weight, seconds_per_frame, mask));
     }
 
     void to_gltf(const std::string& path, double seconds_per_frame, double scale, bool overwrite) const {

@@ -162,103 +162,43 @@ Array<T> from_matrix(const Array<T>& m) {
 
 template <class T>
 Array<T> as_matrix(const Array<T>& q) {
-    const std::size_t n = rows(q, 4);
-    auto out = empty<T>({static_cast<py::ssize_t>(n), 3, 3});
-    const T* in = q.data();
-    T* o = out.mutable_data();
-    py::gil_scoped_release release;
-    for_blocks(n, [&](std::size_t first, std::size_t k) {
-        Soa<T, 4> a;
-        Soa<T, 9> m;
-        a.load(in, first, k);
-        batch::to_matrix(a.quats(padded(k)), m.mats(padded(k)));
-        m.store(o, first, k);
-    });
-    return out;
+    return map_blocks<T, 4, 9>(q, {3, 3},
+                               [](auto& a, auto& m, std::size_t k) { batch::to_matrix(a.quats(k), m.mats(k)); });
 }
 
 template <class T>
 Array<T> from_rotvec(const Array<T>& v) {
-    const std::size_t n = rows(v, 3);
-    auto out = empty<T>({static_cast<py::ssize_t>(n), 4});
-    const T* in = v.data();
-    T* o = out.mutable_data();
-    py::gil_scoped_release release;
-    for_blocks(n, [&](std::size_t first, std::size_t k) {
-        Soa<T, 3> a;
-        Soa<T, 4> q;
-        a.load(in, first, k);
-        batch::from_rotation_vector(a.vecs(padded(k)), q.quats(padded(k)));
-        q.store(o, first, k);
-    });
-    return out;
+    return map_blocks<T, 3, 4>(
+        v, {4}, [](auto& a, auto& q, std::size_t k) { batch::from_rotation_vector(a.vecs(k), q.quats(k)); });
 }
 
 template <class T>
 Array<T> as_rotvec(const Array<T>& q) {
-    const std::size_t n = rows(q, 4);
-    auto out = empty<T>({static_cast<py::ssize_t>(n), 3});
-    const T* in = q.data();
-    T* o = out.mutable_data();
-    py::gil_scoped_release release;
-    for_blocks(n, [&](std::size_t first, std::size_t k) {
-        Soa<T, 4> a;
-        Soa<T, 3> v;
-        a.load(in, first, k);
-        batch::to_rotation_vector(a.quats(padded(k)), v.vecs(padded(k)));
-        v.store(o, first, k);
-    });
-    return out;
+    return map_blocks<T, 4, 3>(
+        q, {3}, [](auto& a, auto& v, std::size_t k) { batch::to_rotation_vector(a.quats(k), v.vecs(k)); });
 }
 
 template <class T>
 Array<T> from_mrp(const Array<T>& p) {
-    const std::size_t n = rows(p, 3);
-    auto out = empty<T>({static_cast<py::ssize_t>(n), 4});
-    const T* in = p.data();
-    T* o = out.mutable_data();
-    py::gil_scoped_release release;
-    parallel_for(n, [&](std::size_t b, std::size_t e) {
-        for (std::size_t i = b; i < e; ++i) {
-            const Quat<T> q = to_quat(ModifiedRodrigues<T>{{in[3 * i], in[3 * i + 1], in[3 * i + 2]}});
-            o[4 * i] = q.x, o[4 * i + 1] = q.y, o[4 * i + 2] = q.z, o[4 * i + 3] = q.w;
-        }
+    return map_rows<T, T, 3, 4>(p, {4}, [](const T* in, T* o) {
+        const Quat<T> q = to_quat(ModifiedRodrigues<T>{{in[0], in[1], in[2]}});
+        o[0] = q.x, o[1] = q.y, o[2] = q.z, o[3] = q.w;
     });
-    return out;
 }
 
 template <class T>
 Array<T> as_mrp(const Array<T>& q) {
-    const std::size_t n = rows(q, 4);
-    auto out = empty<T>({static_cast<py::ssize_t>(n), 3});
-    const T* in = q.data();
-    T* o = out.mutable_data();
-    py::gil_scoped_release release;
-    parallel_for(n, [&](std::size_t b, std::size_t e) {
-        for (std::size_t i = b; i < e; ++i) {
-            const auto p = to_mrp(Quat<T>::from_xyzw(in[4 * i], in[4 * i + 1], in[4 * i + 2], in[4 * i + 3])).vector;
-            o[3 * i] = p.x, o[3 * i + 1] = p.y, o[3 * i + 2] = p.z;
-        }
+    return map_rows<T, T, 4, 3>(q, {3}, [](const T* in, T* o) {
+        const auto p = to_mrp(Quat<T>::from_xyzw(in[0], in[1], in[2], in[3])).vector;
+        o[0] = p.x, o[1] = p.y, o[2] = p.z;
     });
-    return out;
 }
 
 template <class T>
 Array<T> from_euler(const Array<T>& angles, const std::string& seq) {
     const EulerOrder order = parse_order(seq);
-    const std::size_t n = rows(angles, 3);
-    auto out = empty<T>({static_cast<py::ssize_t>(n), 4});
-    const T* in = angles.data();
-    T* o = out.mutable_data();
-    py::gil_scoped_release release;
-    for_blocks(n, [&](std::size_t first, std::size_t k) {
-        Soa<T, 3> a;
-        Soa<T, 4> q;
-        a.load(in, first, k);
-        batch::to_quat(a.vecs(padded(k)), order, q.quats(padded(k)));
-        q.store(o, first, k);
-    });
-    return out;
+    return map_blocks<T, 3, 4>(
+        angles, {4}, [order](auto& a, auto& q, std::size_t k) { batch::to_quat(a.vecs(k), order, q.quats(k)); });
 }
 
 // Euler angles, and a flag per rotation: 1 where the middle angle sits on its singularity
@@ -331,35 +271,17 @@ Array<T> rotate(const Array<T>& q, const Array<T>& v, bool inverse) {
 
 template <class T>
 Array<T> inverse(const Array<T>& q) {
-    const std::size_t n = rows(q, 4);
-    auto out = empty<T>({static_cast<py::ssize_t>(n), 4});
-    const T* in = q.data();
-    T* o = out.mutable_data();
-    py::gil_scoped_release release;
-    parallel_for(n, [&](std::size_t b, std::size_t e) {
-        for (std::size_t i = 4 * b; i < 4 * e; i += 4) {
-            o[i] = -in[i], o[i + 1] = -in[i + 1], o[i + 2] = -in[i + 2], o[i + 3] = in[i + 3];
-        }
-    });
-    return out;
+    return map_rows<T, T, 4, 4>(q, {4},
+                                [](const T* in, T* o) { o[0] = -in[0], o[1] = -in[1], o[2] = -in[2], o[3] = in[3]; });
 }
 
 // The same rotations with w ≥ 0 (and, where w = 0, the first non-zero component positive).
 template <class T>
 Array<T> canonical(const Array<T>& q) {
-    const std::size_t n = rows(q, 4);
-    auto out = empty<T>({static_cast<py::ssize_t>(n), 4});
-    const T* in = q.data();
-    T* o = out.mutable_data();
-    py::gil_scoped_release release;
-    parallel_for(n, [&](std::size_t b, std::size_t e) {
-        for (std::size_t i = b; i < e; ++i) {
-            const Quat<T> c =
-                orient::canonical(Quat<T>::from_xyzw(in[4 * i], in[4 * i + 1], in[4 * i + 2], in[4 * i + 3]));
-            o[4 * i] = c.x, o[4 * i + 1] = c.y, o[4 * i + 2] = c.z, o[4 * i + 3] = c.w;
-        }
+    return map_rows<T, T, 4, 4>(q, {4}, [](const T* in, T* o) {
+        const Quat<T> c = orient::canonical(Quat<T>::from_xyzw(in[0], in[1], in[2], in[3]));
+        o[0] = c.x, o[1] = c.y, o[2] = c.z, o[3] = c.w;
     });
-    return out;
 }
 
 // Rotation angle in [0, π] of each rotation: its angular distance from the identity.
@@ -407,18 +329,10 @@ Array<T> mean(const Array<T>& q, const Array<T>& weights) {
 // Uniform random rotations from (n, 3) uniforms on [0, 1) (Shoemake's subgroup algorithm).
 template <class T>
 Array<T> from_uniforms(const Array<double>& u) {
-    const std::size_t n = rows(u, 3);
-    auto out = empty<T>({static_cast<py::ssize_t>(n), 4});
-    const double* in = u.data();
-    T* o = out.mutable_data();
-    py::gil_scoped_release release;
-    parallel_for(n, [&](std::size_t b, std::size_t e) {
-        for (std::size_t i = b; i < e; ++i) {
-            const Quat<T> q = rotation_from_uniforms<T>(in[3 * i], in[3 * i + 1], in[3 * i + 2]);
-            o[4 * i] = q.x, o[4 * i + 1] = q.y, o[4 * i + 2] = q.z, o[4 * i + 3] = q.w;
-        }
+    return map_rows<double, T, 3, 4>(u, {4}, [](const double* in, T* o) {
+        const Quat<T> q = rotation_from_uniforms<T>(in[0], in[1], in[2]);
+        o[0] = q.x, o[1] = q.y, o[2] = q.z, o[3] = q.w;
     });
-    return out;
 }
 
 template <class T>
@@ -520,18 +434,10 @@ DavenportAxes<double> davenport_axes(const Array<double>& axes, bool extrinsic) 
 
 Array<double> from_davenport(const Array<double>& axes, bool extrinsic, const Array<double>& angles) {
     const auto d = davenport_axes(axes, extrinsic);
-    const std::size_t n = rows(angles, 3);
-    auto out = empty<double>({static_cast<py::ssize_t>(n), 4});
-    const double* in = angles.data();
-    double* o = out.mutable_data();
-    py::gil_scoped_release release;
-    parallel_for(n, [&](std::size_t b, std::size_t e) {
-        for (std::size_t i = b; i < e; ++i) {
-            const Quat<double> q = to_quat(d, {in[3 * i], in[3 * i + 1], in[3 * i + 2]});
-            o[4 * i] = q.x, o[4 * i + 1] = q.y, o[4 * i + 2] = q.z, o[4 * i + 3] = q.w;
-        }
+    return map_rows<double, double, 3, 4>(angles, {4}, [&d](const double* in, double* o) {
+        const Quat<double> q = to_quat(d, {in[0], in[1], in[2]});
+        o[0] = q.x, o[1] = q.y, o[2] = q.z, o[3] = q.w;
     });
-    return out;
 }
 
 py::tuple as_davenport(const Array<double>& q, const Array<double>& axes, bool extrinsic) {
