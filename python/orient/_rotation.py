@@ -483,14 +483,7 @@ class Rotation:
         if not isinstance(seq, str) or len(seq) != 3:
             raise ValueError(f"Expected 3 axes, got {seq}.")
         _check_seq(seq)
-        angles, lock = _core.as_euler(self._quat, seq)
-        if warn and lock.any():
-            warnings.warn(_GIMBAL_WARNING, stacklevel=2)
-        if degrees:
-            angles = np.rad2deg(angles)
-        if return_gimbal_lock:
-            return self._out(angles), self._out(lock)
-        return self._out(angles)
+        return self._angles(*_core.as_euler(self._quat, seq), degrees, return_gimbal_lock, warn)
 
     def as_davenport(self, axes, order, degrees=False, *, return_gimbal_lock=False, warn=True):
         """The rotations as Davenport angles about three axes (see `from_davenport`): first and
@@ -502,8 +495,12 @@ class Rotation:
             raise ValueError(f"Expected 3 axes, got {len(ax)}.")
         angles, lock = _core.as_davenport(self._quat.astype(np.float64, copy=False), np.ascontiguousarray(ax),
                                           extrinsic)
+        return self._angles(angles, lock, degrees, return_gimbal_lock, warn)
+
+    def _angles(self, angles, lock, degrees, return_gimbal_lock, warn):
+        """as_euler's and as_davenport's result: scipy's warning at gimbal lock, degrees, the flag."""
         if warn and lock.any():
-            warnings.warn(_GIMBAL_WARNING, stacklevel=2)
+            warnings.warn(_GIMBAL_WARNING, stacklevel=3)
         if degrees:
             angles = np.rad2deg(angles)
         if return_gimbal_lock:

@@ -208,7 +208,7 @@ py::tuple as_euler(const Array<T>& q, const std::string& seq) {
     const EulerOrder order = parse_order(seq);
     const std::size_t n = rows(q, 4);
     auto out = empty<T>({static_cast<py::ssize_t>(n), 3});
-    auto lock = Array<bool>({static_cast<py::ssize_t>(n)});
+    auto lock = empty<bool>({static_cast<py::ssize_t>(n)});
     const T* in = q.data();
     T* o = out.mutable_data();
     bool* l = lock.mutable_data();
@@ -399,8 +399,8 @@ py::tuple reduce_by(const Array<double>& p, const Array<double>& left, const Arr
     const std::span<const Quat<double>> l(reinterpret_cast<const Quat<double>*>(left.data()), rows(left, 4));
     const std::span<const Quat<double>> r(reinterpret_cast<const Quat<double>*>(right.data()), rows(right, 4));
     auto out = empty<double>({static_cast<py::ssize_t>(n), 4});
-    auto li = Array<std::int64_t>({static_cast<py::ssize_t>(n)});
-    auto ri = Array<std::int64_t>({static_cast<py::ssize_t>(n)});
+    auto li = empty<std::int64_t>({static_cast<py::ssize_t>(n)});
+    auto ri = empty<std::int64_t>({static_cast<py::ssize_t>(n)});
     const double* in = p.data();
     double* o = out.mutable_data();
     std::int64_t *pl = li.mutable_data(), *pr = ri.mutable_data();
@@ -444,7 +444,7 @@ py::tuple as_davenport(const Array<double>& q, const Array<double>& axes, bool e
     const auto d = davenport_axes(axes, extrinsic);
     const std::size_t n = rows(q, 4);
     auto out = empty<double>({static_cast<py::ssize_t>(n), 3});
-    auto lock = Array<bool>({static_cast<py::ssize_t>(n)});
+    auto lock = empty<bool>({static_cast<py::ssize_t>(n)});
     const double* in = q.data();
     double* o = out.mutable_data();
     bool* l = lock.mutable_data();
