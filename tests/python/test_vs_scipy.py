@@ -234,3 +234,37 @@ def test_groups_and_reduce():
         assert f.magnitude().max() <= np.pi
     with pytest.raises(ValueError, match="must be one of"):
         R.create_group("X3")
+
+
+def test_slerp_accuracy_against_long_double():
+    # The slerp of random pairs against a long-double reference a (a⁻¹b)^t; orient's batch slerp
+    # is bounded by 3 ε (orient/batch.hpp), and docs/python.md quotes both libraries' maxima.
+    L = np.longdouble
+    n = 2000
+    a = SR.random(n, random_state=11).as_quat()
+    b = SR.random(n, random_state=12).as_quat()
+    t = np.random.default_rng(13).uniform(size=n)
+
+    def mul(p, q):
+        x1, y1, z1, w1 = p.T
+        x2, y2, z2, w2 = q.T
+        return np.stack([w1 * x2 + x1 * w2 + y1 * z2 - z1 * y2, w1 * y2 - x1 * z2 + y1 * w2 + z1 * x2,
+                         w1 * z2 + x1 * y2 - y1 * x2 + z1 * w2, w1 * w2 - x1 * x2 - y1 * y2 - z1 * z2], axis=1)
+
+    al, bl = a.astype(L), b.astype(L)
+    d = mul(al * np.array([-1, -1, -1, 1], dtype=L), bl)
+    d[d[:, 3] < 0] *= -1
+    vn = np.sqrt((d[:, :3] ** 2).sum(axis=1))
+    angle = np.arctan2(vn, d[:, 3])
+    step = np.concatenate([d[:, :3] / vn[:, None] * np.sin(angle * t)[:, None], np.cos(angle * t)[:, None]], axis=1)
+    ref = mul(al, step)
+
+    def err(q):
+        q = q.astype(L)
+        s = np.sign((q * ref).sum(axis=1))[:, None]
+        return float(np.abs(q * s - ref).max() / np.finfo(float).eps)
+
+    mine = np.array([orient.Slerp([0, 1], R.from_quat([a[i], b[i]]))(t[i]).as_quat() for i in range(n)])
+    theirs = np.array([SSlerp([0, 1], SR.from_quat([a[i], b[i]]))(t[i]).as_quat() for i in range(n)])
+    print(f"slerp against long double: orient {err(mine):.2f} eps, scipy {err(theirs):.2f} eps")
+    assert err(mine) <= 3
