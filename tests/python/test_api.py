@@ -58,3 +58,24 @@ def test_imports_from_any_directory(tmp_path):
                          capture_output=True, text=True, env=os.environ.copy())
     assert out.returncode == 0, out.stderr
     assert out.stdout.strip() == orient.__version__
+
+
+def test_readme_and_docs_examples_run(monkeypatch):
+    # The Python blocks of README.md's tour and docs/python.md's opening run as written (from
+    # the repository root, where their paths point), and the README's comment about the lock
+    # flags is true.
+    import re
+    import warnings
+
+    root = pathlib.Path(os.environ.get("ORIENT_SOURCE_DIR", pathlib.Path(__file__).parents[2]))
+    monkeypatch.chdir(root)
+    readme = (root / "README.md").read_text()
+    block = re.search(r"### Python\n\n```python\n(.*?)```", readme, re.S).group(1)
+    scope = {}
+    with warnings.catch_warnings():
+        warnings.simplefilter("ignore")
+        exec(compile(block, "README.md", "exec"), scope)
+    assert scope["locked"].tolist() == [False, True]
+    docs = (root / "docs" / "python.md").read_text()
+    first = re.search(r"```python\n(.*?)```", docs, re.S).group(1)
+    exec(compile(first, "docs/python.md", "exec"), {})
