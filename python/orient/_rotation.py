@@ -176,7 +176,7 @@ class Rotation:
             Rotation matrices (acting on column vectors). A matrix that is not orthonormal (to
             16 ε) is replaced by its nearest rotation (polar decomposition, Higham's
             iteration); a matrix with a non-positive determinant — a reflection or a singular
-            matrix — is a ValueError, as in scipy ≥ 1.13.
+            matrix — is a ValueError, as in recent scipy (its PR #22418, 2025).
 
         Returns
         -------

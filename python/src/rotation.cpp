@@ -115,7 +115,7 @@ void orthogonality(const Soa<T, 9>& m, std::size_t n, std::array<T, block>& resi
 // Matrices → quaternions. Orthonormal inputs (to 16 ε) go straight to the accurate batch
 // conversion; others are first replaced by their nearest rotation (orthonormalize, Higham's
 // polar iteration), which is the rotation a least-squares reading of the matrix asks for.
-// A non-positive determinant (a reflection, or a singular matrix) is an error, as in scipy ≥ 1.13.
+// A non-positive determinant (a reflection, or a singular matrix) is an error, as in recent scipy (its PR #22418, 2025).
 template <class T>
 Array<T> from_matrix(const Array<T>& m) {
     const std::size_t n = rows(m, 9);
