@@ -133,20 +133,12 @@ class RotationSpline(_Curve):
     _body_default = True
 
     def __init__(self, times, rotations):
-        if not isinstance(rotations, Rotation):
-            raise TypeError("`rotations` must be a `Rotation` instance.")
+        keys = _keys(rotations)
         if rotations.single:
             raise ValueError("`rotations` must be a sequence of rotations.")
-        if len(rotations) == 1:
+        if len(keys) == 1:
             raise ValueError("`rotations` must contain at least 2 rotations.")
-        t = np.asarray(times, dtype=float)
-        if t.ndim != 1:
-            raise ValueError("`times` must be 1-dimensional.")
-        if len(t) != len(rotations):
-            raise ValueError("Expected number of rotations to be equal to number of timestamps given, got {} "
-                             "rotations and {} timestamps.".format(len(rotations), len(t)))
-        t = _times(t, len(rotations))
-        keys = _keys(rotations)
+        t = _times(times, len(keys))
         self._state = (times, rotations)
         self.times = t
         self.rotations = rotations

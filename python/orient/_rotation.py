@@ -120,11 +120,7 @@ class Rotation:
     __slots__ = ("_quat", "_single")
 
     def __init__(self, quat, normalize=True, copy=True):
-        q = _as_array(quat)
-        if q.ndim not in (1, 2) or q.shape[-1] != 4:
-            raise ValueError(f"Expected `quat` to have shape (4,) or (N, 4), got {q.shape}.")
-        single = q.ndim == 1
-        rows = _rows(q, 4)
+        rows, single = _stack(quat, 4, "quat")
         if normalize:
             rows = _core.normalize(rows)
         elif copy:
@@ -158,13 +154,10 @@ class Rotation:
         rotation : Rotation
             A single rotation for input of shape (4,), else a stack of N rotations.
         """
-        q = _as_array(quat)
-        if q.ndim not in (1, 2) or q.shape[-1] != 4:
-            raise ValueError(f"Expected `quat` to have shape (4,) or (N, 4), got {q.shape}.")
-        rows = _rows(q, 4)
+        rows, single = _stack(quat, 4, "quat")
         if scalar_first:
             rows = np.ascontiguousarray(np.roll(rows, -1, axis=1))
-        return cls._wrap(_core.normalize(rows), q.ndim == 1)
+        return cls._wrap(_core.normalize(rows), single)
 
     @classmethod
     def from_matrix(cls, matrix):

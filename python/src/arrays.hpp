@@ -74,7 +74,6 @@ template <class T, unsigned K>
 struct Soa {
     std::array<std::array<T, block>, K> c;  // not zeroed: every use loads first
 
-    std::span<T> operator[](unsigned k) { return {c[k].data(), block}; }
     std::span<T> part(unsigned k, std::size_t n) { return {c[k].data(), n}; }
     batch::Quats<T> quats(std::size_t n) requires(K >= 4) { return {part(0, n), part(1, n), part(2, n), part(3, n)}; }
     batch::Vecs<T> vecs(std::size_t n) requires(K >= 3) { return {part(0, n), part(1, n), part(2, n)}; }

@@ -132,10 +132,7 @@ Array<T> from_matrix(const Array<T>& m) {
             a.load(in, first, k);
             batch::to_quat(a.mats(padded(k)), q.quats(padded(k)));
             orthogonality(a, k, residual, det);
-            bool all_good = true;
-            for (std::size_t i = 0; i < k; ++i)
-                all_good &= residual[i] <= 16 * std::numeric_limits<T>::epsilon() && det[i] > 0;
-            for (std::size_t i = 0; i < k && !all_good; ++i) {
+            for (std::size_t i = 0; i < k; ++i) {
                 if (residual[i] <= 16 * std::numeric_limits<T>::epsilon() && det[i] > 0) continue;
                 Mat3<T> mat;
                 for (unsigned c = 0; c < 9; ++c) mat.data[c] = a.c[c][i];
