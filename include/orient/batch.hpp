@@ -12,9 +12,13 @@
 /// particular alignment and may not overlap unless an input is the very same span as the
 /// output (in-place use). Bounds against the scalar functions of `quat.hpp` and
 /// `rotation_matrix.hpp` are stated per function (ε = machine epsilon of T) and tested on
-/// every compiled target; NaN lanes give NaN and leave other lanes alone.
+/// every compiled target; NaN lanes give NaN and leave other lanes alone. Every element goes
+/// through the same vector code (a last partial vector in a padded copy; an element outside a
+/// kernel's range alone through the scalar function), so equal inputs give equal outputs
+/// wherever they sit in an array, whatever its length.
 
 #include <orient/euler.hpp>
+#include <orient/mat3.hpp>
 #include <orient/quat.hpp>
 #include <orient/vec3.hpp>
 
@@ -111,8 +115,15 @@ void to_matrix(ConstQuats<double> q, Mats<double> out, Accuracy accuracy = Accur
 
 /// The unit quaternion (w ≥ 0) of each rotation matrix. Accurate: the method of
 /// `to_quat(const Mat3&)` (Sarabandi & Thomas); fast: the method of `to_quat_fast`.
-void to_quat(ConstMats<float> m, Quats<float> out, Accuracy accuracy = Accuracy::accurate) noexcept;
-void to_quat(ConstMats<double> m, Quats<double> out, Accuracy accuracy = Accuracy::accurate) noexcept;
+/// `rotation_error`, when not empty, receives how far each matrix is from a rotation, computed
+/// in the same pass: `orthonormality_error(m)` (within 4 ε) where det m > 0, and +∞ where it
+/// is not (a reflection, a singular matrix, NaN), so that `rotation_error[i] <= tolerance` is
+/// `is_rotation(m, tolerance)` up to rounding at the boundary. Where it fails, the quaternion
+/// is unspecified (project with `orthonormalize` first).
+void to_quat(ConstMats<float> m, Quats<float> out, Accuracy accuracy = Accuracy::accurate,
+             std::span<float> rotation_error = {}) noexcept;
+void to_quat(ConstMats<double> m, Quats<double> out, Accuracy accuracy = Accuracy::accurate,
+             std::span<double> rotation_error = {}) noexcept;
 
 /// Euler angles → unit quaternion in any of the 24 conventions: `angles.x` holds the angle
 /// about `order.first`, `angles.y` the second, `angles.z` the third (radians). Lanes with an
@@ -179,6 +190,49 @@ void angular_distance(ConstQuats<float> a, ConstQuats<float> b, std::span<float>
 void angular_distance(ConstQuats<double> a, ConstQuats<double> b, std::span<double> out,
                       Accuracy accuracy = Accuracy::accurate) noexcept;
 
+/// Every operation above also on arrays of structures — `Quat`, `Vec3` (Euler angles, rotation
+/// vectors, axes) and `Mat3` as they sit in memory, such as a `std::vector<Quat<double>>` or a
+/// NumPy array of rows — with the same kernels, results and bounds: bit for bit the results
+/// of the component-array form on the same values. The rows are read and written in the
+/// kernels' own pass (interleaved vector loads and stores; gathers and scatters for the nine
+/// entries of a matrix), with no conversion pass and no temporary arrays. Scalars per element
+/// (angles, t, distances, flags) stay plain spans.
+template <std::floating_point T>
+using QuatRows = std::span<const Quat<T>>;
+template <std::floating_point T>
+using VecRows = std::span<const Vec3<T>>;
+template <std::floating_point T>
+using MatRows = std::span<const Mat3<T>>;
+#define ORIENT_BATCH_ROWS(T)                                                                                          \
+    void normalize(QuatRows<T> q, std::span<Quat<T>> out) noexcept;                                                   \
+    void conjugate(QuatRows<T> q, std::span<Quat<T>> out) noexcept;                                                   \
+    void multiply(QuatRows<T> a, QuatRows<T> b, std::span<Quat<T>> out) noexcept;                                     \
+    void rotate(QuatRows<T> q, VecRows<T> v, std::span<Vec3<T>> out) noexcept;                                        \
+    void to_matrix(QuatRows<T> q, std::span<Mat3<T>> out, Accuracy accuracy = Accuracy::accurate) noexcept;           \
+    void to_quat(MatRows<T> m, std::span<Quat<T>> out, Accuracy accuracy = Accuracy::accurate,                        \
+                 std::span<T> rotation_error = {}) noexcept;                                                          \
+    void to_quat(VecRows<T> angles, EulerOrder order, std::span<Quat<T>> out,                                         \
+                 Accuracy accuracy = Accuracy::accurate) noexcept;                                                    \
+    void to_euler(QuatRows<T> q, EulerOrder order, std::span<Vec3<T>> angles, std::span<T> gimbal_lock = {},          \
+                  Accuracy accuracy = Accuracy::accurate) noexcept;                                                   \
+    void from_rotation_vector(VecRows<T> r, std::span<Quat<T>> out, Accuracy accuracy = Accuracy::accurate) noexcept; \
+    void to_rotation_vector(QuatRows<T> q, std::span<Vec3<T>> out, Accuracy accuracy = Accuracy::accurate) noexcept;  \
+    void from_axis_angle(VecRows<T> axis, std::span<const T> angle, std::span<Quat<T>> out,                           \
+                         Accuracy accuracy = Accuracy::accurate) noexcept;                                            \
+    void to_axis_angle(QuatRows<T> q, std::span<Vec3<T>> axis, std::span<T> angle,                                    \
+                       Accuracy accuracy = Accuracy::accurate) noexcept;                                              \
+    void nlerp(QuatRows<T> a, QuatRows<T> b, std::span<const T> t, std::span<Quat<T>> out) noexcept;                  \
+    void nlerp(QuatRows<T> a, QuatRows<T> b, T t, std::span<Quat<T>> out) noexcept;                                   \
+    void slerp(QuatRows<T> a, QuatRows<T> b, std::span<const T> t, std::span<Quat<T>> out,                            \
+               Accuracy accuracy = Accuracy::accurate) noexcept;                                                      \
+    void slerp(QuatRows<T> a, QuatRows<T> b, T t, std::span<Quat<T>> out,                                             \
+               Accuracy accuracy = Accuracy::accurate) noexcept;                                                      \
+    void angular_distance(QuatRows<T> a, QuatRows<T> b, std::span<T> out,                                             \
+                          Accuracy accuracy = Accuracy::accurate) noexcept;
+ORIENT_BATCH_ROWS(float)
+ORIENT_BATCH_ROWS(double)
+#undef ORIENT_BATCH_ROWS
+
 /// Array of structures ↔ structure of arrays: `Quat`s (x, y, z, w in memory) into four
 /// arrays and back, `Vec3`s into three. One pass with interleaved loads or stores, at about
 /// the speed of a copy of the same bytes (docs/performance.md).
@@ -200,9 +254,8 @@ void set_path(Path path) noexcept;
 [[nodiscard]] Path path() noexcept;
 
 /// How many elements of the last call on this thread a SIMD kernel handed to the scalar
-/// function because a lane of their vector was outside the kernel's range (the limits stated
-/// above: large angles, long rotation vectors, large t). The tail of a call (its last
-/// n mod lanes elements) is not counted. 0 for in-range data; a diagnostic, and tested.
+/// function because they were outside the kernel's range (the limits stated above: large
+/// angles, long rotation vectors, large t). 0 for in-range data; a diagnostic, and tested.
 [[nodiscard]] std::size_t scalar_fallbacks() noexcept;
 
 /// The name of the SIMD target the next call will use ("AVX3", "AVX2", "SSE4", …, or

@@ -10,6 +10,7 @@
 
 #include <cstddef>
 #include <cstdint>
+#include <limits>
 
 namespace orient::batch::detail {
 
@@ -34,44 +35,85 @@ enum class Op : unsigned char {
 
 template <class T>
 struct Call {
-    const T* in[13]{};  // component arrays, each of n elements (or one, see `broadcast`)
-    T* out[9]{};  // component arrays of n elements
+    // Component k of element i is in[k][i · in_step[k]]: step 1 for a component array, the
+    // group's width for a component of interleaved rows (structures in memory: in[k] points
+    // to the row's k-th member), 0 for one value shared by every element (`broadcast`).
+    const T* in[13]{};
+    T* out[9]{};
+    unsigned char in_step[13]{1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1};
+    unsigned char out_step[9]{1, 1, 1, 1, 1, 1, 1, 1, 1};
     std::size_t n = 0;
     std::uint32_t broadcast = 0;  // bit k set: in[k] is one value shared by every element
+    bool interleaved = false;  // every group wider than one component is rows (see `groups`)
     EulerOrder order{};  // from_euler, to_euler
     bool in_double = false;  // float only: compute in double lanes (the accurate variants)
 
-    [[nodiscard]] T input(unsigned k, std::size_t i) const noexcept { return in[k][(broadcast >> k & 1u) ? 0 : i]; }
+    [[nodiscard]] T input(unsigned k, std::size_t i) const noexcept { return in[k][i * in_step[k]]; }
+    [[nodiscard]] T& output(unsigned k, std::size_t i) const noexcept { return out[k][i * out_step[k]]; }
 };
 
 /// Elements of the current call that a kernel sent to the scalar reference because a lane of
 /// their vector was outside its range (batch::scalar_fallbacks()).
 inline thread_local std::size_t fallback_elements = 0;
 
-/// Inputs and outputs per element of each operation.
+/// The components of each operation's inputs and outputs, grouped as the values they form
+/// (a quaternion is 4, a vector 3, a matrix 9, a scalar 1; zero ends the list). In an
+/// interleaved call each group wider than 1 is one row per element.
+struct Groups {
+    unsigned char in[4], out[3];
+};
+constexpr Groups groups(Op op) noexcept {
+    switch (op) {
+        case Op::normalize:
+        case Op::conjugate: return {{4}, {4}};
+        case Op::multiply: return {{4, 4}, {4}};
+        case Op::rotate: return {{4, 3}, {3}};
+        case Op::to_matrix: return {{4}, {9}};
+        case Op::from_matrix:
+        case Op::from_matrix_fast: return {{9}, {4, 1}};  // the last: the rotation error
+        case Op::from_euler: return {{3}, {4}};
+        case Op::to_euler: return {{4}, {3, 1}};  // the last: the gimbal-lock flag
+        case Op::from_rotvec: return {{3}, {4}};
+        case Op::to_rotvec: return {{4}, {3}};
+        case Op::from_axis_angle: return {{3, 1}, {4}};
+        case Op::to_axis_angle: return {{4}, {3, 1}};
+        case Op::nlerp:
+        case Op::slerp: return {{4, 4, 1}, {4}};
+        case Op::angular_distance: return {{4, 4}, {1}};
+    }
+    return {};
+}
+
+/// The first component of group g in `widths` (the sum of the widths before it).
+template <std::size_t N>
+constexpr unsigned first_component(const unsigned char (&widths)[N], std::size_t g) noexcept {
+    unsigned k = 0;
+    for (std::size_t i = 0; i < g && i < N; ++i) k += widths[i];
+    return k;
+}
+
+/// Whether the operation's last output may be left out (a null array): the gimbal-lock flags
+/// of to_euler, the rotation error of matrix → quaternion.
+constexpr bool optional_last_output(Op op) noexcept {
+    return op == Op::to_euler || op == Op::from_matrix || op == Op::from_matrix_fast;
+}
+
+/// Inputs and outputs per element of each operation: the components of its groups.
 struct Arity {
     unsigned in, out;
 };
 constexpr Arity arity(Op op) noexcept {
-    switch (op) {
-        case Op::normalize:
-        case Op::conjugate: return {4, 4};
-        case Op::multiply: return {8, 4};
-        case Op::rotate: return {7, 3};
-        case Op::to_matrix: return {4, 9};
-        case Op::from_matrix:
-        case Op::from_matrix_fast: return {9, 4};
-        case Op::from_euler: return {3, 4};
-        case Op::to_euler: return {4, 4};
-        case Op::from_rotvec: return {3, 4};
-        case Op::to_rotvec: return {4, 3};
-        case Op::from_axis_angle: return {4, 4};
-        case Op::to_axis_angle: return {4, 4};
-        case Op::nlerp:
-        case Op::slerp: return {9, 4};
-        case Op::angular_distance: return {8, 1};
-    }
-    return {0, 0};
+    const Groups g = groups(op);
+    Arity a{0, 0};
+    for (const unsigned char w : g.in) a.in += w;
+    for (const unsigned char w : g.out) a.out += w;
+    return a;
+}
+
+/// The rotation error of batch::to_quat: orthonormality_error(m) where det m > 0, else +∞.
+template <class T>
+T rotation_error(const Mat3<T>& m) noexcept {
+    return determinant(m) > T(0) ? orthonormality_error(m) : std::numeric_limits<T>::infinity();
 }
 
 /// The scalar reference: orient's one-at-a-time functions for elements [begin, end). This is
@@ -85,10 +127,10 @@ void run_scalar(Op op, const Call<T>& c, std::size_t begin, std::size_t end) noe
         return Vec3<T>{c.input(k, i), c.input(k + 1, i), c.input(k + 2, i)};
     };
     const auto put_quat = [&c](const Quat<T>& q, std::size_t i) {
-        c.out[0][i] = q.x, c.out[1][i] = q.y, c.out[2][i] = q.z, c.out[3][i] = q.w;
+        c.output(0, i) = q.x, c.output(1, i) = q.y, c.output(2, i) = q.z, c.output(3, i) = q.w;
     };
     const auto put_vec = [&c](const Vec3<T>& v, std::size_t i) {
-        c.out[0][i] = v.x, c.out[1][i] = v.y, c.out[2][i] = v.z;
+        c.output(0, i) = v.x, c.output(1, i) = v.y, c.output(2, i) = v.z;
     };
     for (std::size_t i = begin; i < end; ++i) {
         switch (op) {
@@ -98,7 +140,7 @@ void run_scalar(Op op, const Call<T>& c, std::size_t begin, std::size_t end) noe
             case Op::rotate: put_vec(orient::rotate(quat(0, i), vec(4, i)), i); break;
             case Op::to_matrix: {
                 const Mat3<T> m = orient::to_matrix(quat(0, i));
-                for (unsigned k = 0; k < 9; ++k) c.out[k][i] = m.data[k];
+                for (unsigned k = 0; k < 9; ++k) c.output(k, i) = m.data[k];
                 break;
             }
             case Op::from_matrix:
@@ -106,6 +148,7 @@ void run_scalar(Op op, const Call<T>& c, std::size_t begin, std::size_t end) noe
                 Mat3<T> m;
                 for (unsigned k = 0; k < 9; ++k) m.data[k] = c.input(k, i);
                 put_quat(op == Op::from_matrix ? orient::to_quat(m) : orient::to_quat_fast(m), i);
+                if (c.out[4]) c.output(4, i) = rotation_error(m);
                 break;
             }
             case Op::from_euler:
@@ -114,7 +157,7 @@ void run_scalar(Op op, const Call<T>& c, std::size_t begin, std::size_t end) noe
             case Op::to_euler: {
                 const EulerResult<T> e = orient::to_euler(quat(0, i), c.order);
                 put_vec({e.euler.angles[0], e.euler.angles[1], e.euler.angles[2]}, i);
-                if (c.out[3]) c.out[3][i] = e.gimbal_lock ? T(1) : T(0);
+                if (c.out[3]) c.output(3, i) = e.gimbal_lock ? T(1) : T(0);
                 break;
             }
             case Op::from_rotvec: put_quat(orient::to_quat(RotationVector<T>{vec(0, i)}), i); break;
@@ -123,12 +166,12 @@ void run_scalar(Op op, const Call<T>& c, std::size_t begin, std::size_t end) noe
             case Op::to_axis_angle: {
                 const AxisAngle<T> aa = orient::to_axis_angle(quat(0, i));
                 put_vec(aa.axis, i);
-                c.out[3][i] = aa.angle;
+                c.output(3, i) = aa.angle;
                 break;
             }
             case Op::nlerp: put_quat(orient::nlerp(quat(0, i), quat(4, i), c.input(8, i)), i); break;
             case Op::slerp: put_quat(orient::slerp(quat(0, i), quat(4, i), c.input(8, i)), i); break;
-            case Op::angular_distance: c.out[0][i] = orient::angular_distance(quat(0, i), quat(4, i)); break;
+            case Op::angular_distance: c.output(0, i) = orient::angular_distance(quat(0, i), quat(4, i)); break;
         }
     }
 }

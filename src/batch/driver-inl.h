@@ -20,6 +20,7 @@
 #include <cstdint>
 #include <numbers>
 #include <type_traits>
+#include <utility>
 
 HWY_BEFORE_NAMESPACE();
 namespace orient::batch::HWY_NAMESPACE {
@@ -230,15 +231,20 @@ HWY_INLINE void SinCosHalfTurn(D d, V<D> x, V<D>& sin_out, V<D>& cos_out) {
     sin_out = hn::Mul(ps, x), cos_out = pc;
 }
 
-/// sin x and cos x: without reduction when every lane is within ±π/2 (the common case for
-/// half-angles and slerp weights), else through the reduction.
+/// sin x and cos x: lanes within ±π/2 (the common case for half-angles and slerp weights)
+/// without reduction, the others through it. Chosen per lane, so that a lane's result depends
+/// on its own value only, never on its neighbours'; the vector computes both only when it
+/// holds both kinds.
 template <class D>
 HWY_INLINE void SinCosAny(D d, V<D> x, V<D>& sin_out, V<D>& cos_out) {
     using T = hn::TFromD<D>;
-    if (hn::AllTrue(d, hn::Le(hn::Abs(x), hn::Set(d, std::numbers::pi_v<T> / T(2)))))
-        SinCosHalfTurn(d, x, sin_out, cos_out);
-    else
-        SinCos(d, x, sin_out, cos_out);
+    const auto direct = hn::Le(hn::Abs(x), hn::Set(d, std::numbers::pi_v<T> / T(2)));
+    if (hn::AllTrue(d, direct)) return SinCosHalfTurn(d, x, sin_out, cos_out);
+    SinCos(d, x, sin_out, cos_out);
+    if (hn::AllFalse(d, direct)) return;
+    V<D> s, c;
+    SinCosHalfTurn(d, x, s, c);
+    sin_out = hn::IfThenElse(direct, s, sin_out), cos_out = hn::IfThenElse(direct, c, cos_out);
 }
 
 /// sin(x)/x by the series 1 − x²/6 + x⁴/120, for |x| < orient::detail::sinc_series_limit.
@@ -259,72 +265,178 @@ concept HasValid = requires(const Op& op, D d, const V<D>* in) {
     op.Valid(d, in);
 };
 
+/// f(integral_constant<0>), …, f(integral_constant<kCount − 1>): a loop whose index is a
+/// compile-time constant in the body.
+template <std::size_t kCount, class F>
+HWY_INLINE void Unroll(F&& f) {
+    [&]<std::size_t... I>(std::index_sequence<I...>) { (f(std::integral_constant<std::size_t, I>{}), ...); }
+    (std::make_index_sequence<kCount>{});
+}
+
 /// Drive's loop over whole passes of kUnroll vectors from element i; returns where it stopped.
 /// Compile-time choices, so that the loop has no per-component branch and its vectors stay in
 /// registers: kShared, the last input is one value for every element (the t of nlerp/slerp);
-/// kStores, how many outputs are written (the last of to_euler is optional); kStream,
-/// non-temporal stores.
-template <class C, unsigned kUnroll, bool kStream, bool kShared, unsigned kStores, class T, class Op>
+/// kStores, how many outputs are written (an optional last output may be absent); kStream,
+/// non-temporal stores; kInterleaved, the groups wider than one component are rows in memory
+/// (Quat, Vec3, Mat3 arrays), read and written with Highway's interleaved loads and stores
+/// (widths 3 and 4) or gathers and scatters (width 9).
+template <class C, unsigned kUnroll, bool kStream, bool kShared, unsigned kStores, bool kInterleaved, class T, class Op>
 HWY_INLINE std::size_t Pass(const Op& shared_op, const detail::Call<T>& c, std::size_t i) {
     // A local copy: the compiler then knows that the output stores cannot change the op's
     // parameters (polynomial coefficients, say), and keeps them out of the loop.
     const Op op = shared_op;
     const hn::ScalableTag<C> dc;
     const hn::Rebind<T, decltype(dc)> dt;  // the same lanes, in the storage type
+    using VC = V<decltype(dc)>;
+    using VT = V<decltype(dt)>;
     const std::size_t N = hn::Lanes(dc), n = c.n;
     constexpr detail::Arity ar = detail::arity(Op::id);
-    const auto load = [&](unsigned k, std::size_t at) {
+    constexpr detail::Groups gr = detail::groups(Op::id);
+    const auto widen = [&](VT v) {
         if constexpr (std::is_same_v<C, T>)
-            return hn::LoadU(dc, c.in[k] + at);
+            return v;
         else
-            return hn::PromoteTo(dc, hn::LoadU(dt, c.in[k] + at));
+            return hn::PromoteTo(dc, v);
     };
-    V<decltype(dc)> shared = hn::Zero(dc);
+    const auto narrow = [&](VC v, unsigned k) {
+        if constexpr (std::is_same_v<C, T>)
+            return v;
+        else
+            return op.Narrow(dt, hn::DemoteTo(dt, v), k);
+    };
+    // Offsets of a 9-wide row's first member for the lanes' elements: 0, 9, 18, …
+    const hn::RebindToSigned<decltype(dt)> di;
+    const auto rows9 = hn::Add(hn::ShiftLeft<3>(hn::Iota(di, 0)), hn::Iota(di, 0));
+    VC shared = hn::Zero(dc);
     if constexpr (kShared) shared = hn::Set(dc, C(c.in[ar.in - 1][0]));
+    // Lanes outside the op's range (Valid), and only those, are replaced by the scalar
+    // reference's results before the stores (which may overwrite the inputs, in place).
+    const auto patch = [&](VC* r, std::size_t at, VC valid) {
+        C lanes[ar.out][hn::MaxLanes(dc)], flags[hn::MaxLanes(dc)];
+        hn::StoreU(valid, dc, flags);
+        for (unsigned k = 0; k < ar.out; ++k) hn::StoreU(r[k], dc, lanes[k]);
+        for (std::size_t lane = 0; lane < N; ++lane) {
+            if (flags[lane] != C(0)) continue;
+            detail::Call<T> one = c;
+            one.n = 1;
+            for (unsigned k = 0; k < ar.in; ++k) one.in[k] = c.in[k] + (at + lane) * c.in_step[k];
+            T result[ar.out];
+            for (unsigned k = 0; k < ar.out; ++k) one.out[k] = &result[k], one.out_step[k] = 1;
+            detail::run_scalar(Op::id, one, 0, 1);
+            for (unsigned k = 0; k < ar.out; ++k) lanes[k][lane] = C(result[k]);
+            ++detail::fallback_elements;
+        }
+        for (unsigned k = 0; k < ar.out; ++k) r[k] = hn::LoadU(dc, lanes[k]);
+    };
     for (; i + kUnroll * N <= n; i += kUnroll * N) {
-        V<decltype(dc)> out[kUnroll][ar.out];
-        bool done[kUnroll] = {};  // computed by the scalar reference instead
+        VC out[kUnroll][ar.out];
         for (unsigned u = 0; u < kUnroll; ++u) {
             const std::size_t at = i + u * N;
-            V<decltype(dc)> in[ar.in];
-            for (unsigned k = 0; k < ar.in; ++k) in[k] = kShared && k == ar.in - 1 ? shared : load(k, at);
+            VC in[ar.in];
+            Unroll<std::size(gr.in)>([&](auto g) {
+                constexpr std::size_t G = decltype(g)::value;
+                constexpr unsigned W = detail::groups(Op::id).in[G];
+                constexpr unsigned K = detail::first_component(detail::groups(Op::id).in, G);
+                const T* p = c.in[K];
+                if constexpr (W == 0) {
+                    return;
+                } else if constexpr (kShared && K == ar.in - 1) {
+                    in[K] = shared;
+                } else if constexpr (!kInterleaved || W == 1) {
+                    for (unsigned j = 0; j < W; ++j) in[K + j] = widen(hn::LoadU(dt, c.in[K + j] + at));
+                } else if constexpr (W == 3) {
+                    VT a, b, e;
+                    hn::LoadInterleaved3(dt, p + 3 * at, a, b, e);
+                    in[K] = widen(a), in[K + 1] = widen(b), in[K + 2] = widen(e);
+                } else if constexpr (W == 4) {
+                    VT a, b, e, f;
+                    hn::LoadInterleaved4(dt, p + 4 * at, a, b, e, f);
+                    in[K] = widen(a), in[K + 1] = widen(b), in[K + 2] = widen(e), in[K + 3] = widen(f);
+                } else {
+                    static_assert(W == 9);
+                    for (unsigned j = 0; j < W; ++j) in[K + j] = widen(hn::GatherIndex(dt, p + 9 * at + j, rows9));
+                }
+            });
+            op(dc, in, out[u]);
             if constexpr (HasValid<Op, decltype(dc)>) {
-                if (!hn::AllTrue(dc, op.Valid(dc, in))) {
-                    detail::run_scalar(Op::id, c, at, at + N);
-                    detail::fallback_elements += N;
-                    done[u] = true;
-                    continue;
+                const auto ok = op.Valid(dc, in);
+                if (!hn::AllTrue(dc, ok)) patch(out[u], at, hn::VecFromMask(dc, ok));
+            }
+        }
+        if constexpr (!kInterleaved) {
+            for (unsigned k = 0; k < kStores; ++k) {
+                for (unsigned u = 0; u < kUnroll; ++u) {
+                    T* p = c.out[k] + i + u * N;
+                    if constexpr (kStream)
+                        hn::Stream(narrow(out[u][k], k), dt, p);
+                    else
+                        hn::StoreU(narrow(out[u][k], k), dt, p);
                 }
             }
-            op(dc, in, out[u]);
-        }
-        for (unsigned k = 0; k < kStores; ++k) {
+        } else {
+            static_assert(!kStream, "interleaved rows are written with ordinary stores");
             for (unsigned u = 0; u < kUnroll; ++u) {
-                if (done[u]) continue;
-                T* p = c.out[k] + i + u * N;
-                if constexpr (std::is_same_v<C, T>) {
-                    if constexpr (kStream)
-                        hn::Stream(out[u][k], dc, p);
-                    else
-                        hn::StoreU(out[u][k], dc, p);
-                } else {
-                    const auto narrow = op.Narrow(dt, hn::DemoteTo(dt, out[u][k]), k);
-                    if constexpr (kStream)
-                        hn::Stream(narrow, dt, p);
-                    else
-                        hn::StoreU(narrow, dt, p);
-                }
+                const std::size_t at = i + u * N;
+                Unroll<std::size(gr.out)>([&](auto g) {
+                    constexpr std::size_t G = decltype(g)::value;
+                    constexpr unsigned W = detail::groups(Op::id).out[G];
+                    constexpr unsigned K = detail::first_component(detail::groups(Op::id).out, G);
+                    const VC* r = out[u] + K;
+                    T* p = c.out[K];
+                    if constexpr (W == 0 || K >= kStores) {
+                        return;
+                    } else if constexpr (W == 1) {
+                        hn::StoreU(narrow(r[0], K), dt, p + at);
+                    } else if constexpr (W == 3) {
+                        hn::StoreInterleaved3(narrow(r[0], K), narrow(r[1], K + 1), narrow(r[2], K + 2), dt,
+                                              p + 3 * at);
+                    } else if constexpr (W == 4) {
+                        hn::StoreInterleaved4(narrow(r[0], K), narrow(r[1], K + 1), narrow(r[2], K + 2),
+                                              narrow(r[3], K + 3), dt, p + 4 * at);
+                    } else {
+                        static_assert(W == 9);
+                        for (unsigned j = 0; j < W; ++j)
+                            hn::ScatterIndex(narrow(r[j], K + j), dt, p + 9 * at + j, rows9);
+                    }
+                });
             }
         }
     }
     return i;
 }
 
+/// Elements [i, end), fewer than one vector (the tail of a call, or the head before aligned
+/// streaming stores), through the same vector code as the rest, so that no result depends on
+/// where its element sits in the array: the elements are copied into component arrays of one
+/// vector, zeros in the unused lanes (inside every op's range), and the results copied back.
+template <class C, bool kShared, unsigned kStores, class T, class Op>
+HWY_INLINE void Padded(const Op& op, const detail::Call<T>& c, std::size_t i, std::size_t end) {
+    constexpr std::size_t kMaxLanes = hn::MaxLanes(hn::ScalableTag<C>());
+    constexpr detail::Arity ar = detail::arity(Op::id);
+    const std::size_t N = hn::Lanes(hn::ScalableTag<C>()), r = end - i;
+    if constexpr (kMaxLanes > 64) {  // scalable vectors too long for the stack: the scalar reference
+        detail::run_scalar(Op::id, c, i, end);
+        return;
+    }
+    T in[ar.in][kMaxLanes], out[ar.out][kMaxLanes];
+    detail::Call<T> t = c;  // the order, the accuracy, the broadcast inputs
+    t.n = N, t.interleaved = false;
+    for (unsigned k = 0; k < ar.in; ++k) {
+        if (c.in_step[k] == 0) continue;  // one value for all: as it is
+        for (std::size_t lane = 0; lane < N; ++lane) in[k][lane] = lane < r ? c.input(k, i + lane) : T(0);
+        t.in[k] = in[k], t.in_step[k] = 1;
+    }
+    for (unsigned k = 0; k < ar.out; ++k) t.out[k] = out[k], t.out_step[k] = 1;  // an absent output: not copied back
+    Pass<C, 1, false, kShared, kStores, false>(op, t, 0);
+    for (unsigned k = 0; k < kStores; ++k)
+        for (std::size_t lane = 0; lane < r; ++lane) c.output(k, i + lane) = out[k][lane];
+}
+
 /// Runs `op` over the call: whole vectors through `op` in the compute type C (T itself, or
-/// double for float when the call asks for it), the rest through the scalar reference. Inputs
+/// double for float when the call asks for it), a last partial vector likewise (Padded). Inputs
 /// marked `broadcast` are one value for all (only the last input, the t of nlerp and slerp,
 /// can be: src/batch/api.cpp). An op may say that some lanes of a vector are outside its range
-/// (`Valid`): that vector goes through the scalar reference instead.
+/// (`Valid`): those lanes, and only those, take the scalar reference's results.
 template <class C, class T, class Op>
 void Drive(const Op& op, const detail::Call<T>& c) {
     constexpr std::size_t kMaxLanes = hn::MaxLanes(hn::ScalableTag<C>());
@@ -336,38 +448,46 @@ void Drive(const Op& op, const detail::Call<T>& c) {
     // fills whole 64-byte lines: a write-combining buffer left part-filled when the next output
     // array's store arrives is flushed as a slow partial write (several times slower for
     // nine arrays of 32-byte stores). So when streaming, every output starts a line after a
-    // scalar head (possible when all sit at the same offset within a line, as large allocations
-    // do), and each pass writes kUnroll consecutive vectors, one whole line, per array.
+    // head of fewer than one vector (possible when all sit at the same offset within a line, as
+    // large allocations do), and each pass writes kUnroll consecutive vectors, one whole line,
+    // per array.
+    // Interleaved rows are written with ordinary stores.
     constexpr std::size_t kLine = 64, kVectorBytes = kMaxLanes * sizeof(T);
     constexpr unsigned kUnroll = kVectorBytes <= kLine && kLine % kVectorBytes == 0 ? kLine / kVectorBytes : 0;
-    bool stream = kUnroll >= 1 && kUnroll <= 4 && N == kMaxLanes && n * ar.out * sizeof(T) >= kStreamBytes;
-    std::size_t i = 0;
+    bool stream =
+        kUnroll >= 1 && kUnroll <= 4 && N == kMaxLanes && !c.interleaved && n * ar.out * sizeof(T) >= kStreamBytes;
+    std::size_t head = 0;
     if (stream) {
         const auto offset = [&](unsigned k) { return reinterpret_cast<std::uintptr_t>(c.out[k]) % kLine; };
         for (unsigned k = 0; k < ar.out; ++k)
             stream = stream && c.out[k] && offset(k) == offset(0) && offset(k) % sizeof(T) == 0;
-        if (stream) {
-            i = std::min(n, ((kLine - offset(0)) % kLine) / sizeof(T));
-            detail::run_scalar(Op::id, c, 0, i);
-        }
+        if (stream) head = std::min(n, ((kLine - offset(0)) % kLine) / sizeof(T));
     }
     const bool shared = c.broadcast != 0;
     const bool all_outputs = c.out[ar.out - 1] != nullptr;
     const auto run = [&]<bool kShared, unsigned kStores>() {
-        if constexpr (kUnroll >= 1 && kUnroll <= 4) {
-            if (stream) return Pass<C, kUnroll, true, kShared, kStores>(op, c, i);
+        std::size_t i = 0;
+        if (c.interleaved) {
+            i = Pass<C, 1, false, kShared, kStores, true>(op, c, 0);
+        } else {
+            if constexpr (kUnroll >= 1 && kUnroll <= 4) {
+                if (stream) {
+                    if (head > 0) Padded<C, kShared, kStores>(op, c, 0, head);
+                    i = Pass<C, kUnroll, true, kShared, kStores, false>(op, c, head);
+                    std::atomic_thread_fence(std::memory_order_seq_cst);  // orders the streaming stores
+                }
+            }
+            i = Pass<C, 1, false, kShared, kStores, false>(op, c, i);  // after streaming: the rest of a line
         }
-        return Pass<C, 1, false, kShared, kStores>(op, c, i);
+        if (i < n) Padded<C, kShared, kStores>(op, c, i, n);
     };
     if constexpr (Op::id == detail::Op::nlerp || Op::id == detail::Op::slerp) {
-        i = shared ? run.template operator()<true, ar.out>() : run.template operator()<false, ar.out>();
-    } else if constexpr (Op::id == detail::Op::to_euler) {
-        i = all_outputs ? run.template operator()<false, ar.out>() : run.template operator()<false, ar.out - 1>();
+        shared ? run.template operator()<true, ar.out>() : run.template operator()<false, ar.out>();
+    } else if constexpr (detail::optional_last_output(Op::id)) {
+        all_outputs ? run.template operator()<false, ar.out>() : run.template operator()<false, ar.out - 1>();
     } else {
-        i = run.template operator()<false, ar.out>();
+        run.template operator()<false, ar.out>();
     }
-    if (stream) std::atomic_thread_fence(std::memory_order_seq_cst);  // orders the streaming stores
-    detail::run_scalar(Op::id, c, i, n);
 }
 
 /// The default for ops with nothing to fix after rounding a double result to float.

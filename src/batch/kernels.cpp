@@ -90,9 +90,41 @@ struct ToMatrix : OpBase {
     }
 };
 
+// The rotation error that matrix → quaternion reports beside its result (detail::rotation_error):
+// the largest |mᵀm − I| entry where det m > 0, +∞ elsewhere (NaN included).
+template <class D>
+HWY_INLINE V<D> RotationError(D d, const V<D>* m) {
+    using T = hn::TFromD<D>;
+    const auto one = hn::Set(d, T(1));
+    const auto columns = [&](unsigned a, unsigned b) {
+        return hn::MulAdd(m[6 + a], m[6 + b], hn::MulAdd(m[3 + a], m[3 + b], hn::Mul(m[a], m[b])));
+    };
+    const auto e0 = hn::Max(hn::Abs(hn::Sub(columns(0, 0), one)), hn::Abs(hn::Sub(columns(1, 1), one)));
+    const auto e1 = hn::Max(hn::Abs(hn::Sub(columns(2, 2), one)), hn::Abs(columns(0, 1)));
+    const auto e2 = hn::Max(hn::Abs(columns(0, 2)), hn::Abs(columns(1, 2)));
+    const auto det = hn::Add(hn::Sub(hn::Mul(m[0], hn::MulSub(m[4], m[8], hn::Mul(m[5], m[7]))),
+                                     hn::Mul(m[1], hn::MulSub(m[3], m[8], hn::Mul(m[5], m[6])))),
+                             hn::Mul(m[2], hn::MulSub(m[3], m[7], hn::Mul(m[4], m[6]))));
+    return hn::IfThenElse(hn::Gt(det, hn::Zero(d)), hn::Max(e0, hn::Max(e1, e2)),
+                          hn::Set(d, std::numeric_limits<T>::infinity()));
+}
+
+// The base of both matrix → quaternion ops: their fifth output is the rotation error, whose +∞
+// (computed in double lanes for float) must stay +∞, where DemoteTo may clamp to the largest
+// float.
+struct MatrixToQuatBase {
+    template <class DT, class VT>
+    HWY_INLINE VT Narrow(DT dt, VT v, unsigned k) const {
+        using T = hn::TFromD<DT>;
+        if (k != 4) return v;
+        return hn::IfThenElse(hn::Ge(v, hn::Set(dt, std::numeric_limits<T>::max())),
+                              hn::Set(dt, std::numeric_limits<T>::infinity()), v);
+    }
+};
+
 // Matrix → quaternion, accurate: Sarabandi & Thomas (2018) magnitudes with η = −½, signs
 // from the largest component (Shepperd), as the scalar to_quat.
-struct FromMatrix : OpBase {
+struct FromMatrix : MatrixToQuatBase {
     static constexpr Op id = Op::from_matrix;
     template <class D>
     HWY_INLINE void operator()(D d, const V<D>* m, V<D>* r) const {
@@ -134,12 +166,13 @@ struct FromMatrix : OpBase {
         z = hn::CopySign(z, pick(d21, s13, s23, one));
         const auto s = hn::CopySign(one, w);  // w ≥ 0 (−0 too, as std::signbit)
         r[0] = hn::Mul(s, x), r[1] = hn::Mul(s, y), r[2] = hn::Mul(s, z), r[3] = hn::Mul(s, w);
+        r[4] = RotationError(d, m);
     }
 };
 
 // Matrix → quaternion, fast: Shepperd's four cases by the largest of the trace and the
 // diagonal, unnormalised components, one normalisation (as the scalar to_quat_fast).
-struct FromMatrixFast : OpBase {
+struct FromMatrixFast : MatrixToQuatBase {
     static constexpr Op id = Op::from_matrix_fast;
     template <class D>
     HWY_INLINE void operator()(D d, const V<D>* m, V<D>* r) const {
@@ -162,6 +195,7 @@ struct FromMatrixFast : OpBase {
         const auto inv = InvSqrt(d, hn::MulAdd(w, w, hn::MulAdd(z, z, hn::MulAdd(y, y, hn::Mul(x, x)))));
         const auto s = hn::CopySign(inv, w);
         r[0] = hn::Mul(s, x), r[1] = hn::Mul(s, y), r[2] = hn::Mul(s, z), r[3] = hn::Mul(s, w);
+        r[4] = RotationError(d, m);
     }
 };
 

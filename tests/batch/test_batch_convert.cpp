@@ -318,12 +318,10 @@ TYPED_TEST(BatchConvert, InRangeDataStaysOnTheSimdPathOutOfRangeLanesFallBack) {
             EXPECT_EQ(batch::scalar_fallbacks(), 0u);
             batch::slerp(q.cq(), q.cq(4), t.cs(0), o.q(), acc);
             EXPECT_EQ(batch::scalar_fallbacks(), 0u);
-            // One lane far outside the sine's range: its vector, and only that one, falls back.
+            // One lane far outside the sine's range: that element, and only that one, falls back.
             e(0, 17) = T(1e9);
             batch::to_quat(e.cv(), euler_order::ZXZ, o.q(), acc);
-            const std::size_t fell = batch::scalar_fallbacks();
-            EXPECT_GT(fell, 0u);
-            EXPECT_LE(fell, 16u);
+            EXPECT_EQ(batch::scalar_fallbacks(), 1u);
             EXPECT_EQ(o.quat(17), to_quat(EulerAngles<T>{{e(0, 17), e(1, 17), e(2, 17)}, euler_order::ZXZ}));
         }
     }
