@@ -231,6 +231,34 @@ void orient_batch(benchmark::State& s, batch::Accuracy acc, Placement placement 
     s.counters["bytes_per_element"] = double((b.in + b.out) * sizeof(T));
 }
 
+// The same operations (accurate) on arrays of structures — the Quat, Vec3 and Mat3 arrays the
+// scalar and peer columns use — through batch.hpp's row functions.
+template <class T, Op op>
+void orient_batch_rows(benchmark::State& s) {
+    const auto n = static_cast<std::size_t>(s.range(0));
+    Data<T>& d = Data<T>::get(n);
+    const std::span<Quat<T>> q(d.qo);
+    const std::span<Vec3<T>> v(d.vo);
+    for (auto _ : s) {
+        if constexpr (op == Op::multiply) batch::multiply(d.qa, d.qb, q);
+        if constexpr (op == Op::rotate) batch::rotate(d.qa, d.vv, v);
+        if constexpr (op == Op::normalize) batch::normalize(d.qa, q);
+        if constexpr (op == Op::quat_to_matrix) batch::to_matrix(d.qa, std::span(d.mo));
+        if constexpr (op == Op::matrix_to_quat) batch::to_quat(d.mm, q);
+        if constexpr (op == Op::euler_to_quat) batch::to_quat(d.ve, kOrder, q);
+        if constexpr (op == Op::quat_to_euler) batch::to_euler(d.qa, kOrder, v);
+        if constexpr (op == Op::rotvec_to_quat) batch::from_rotation_vector(d.vr, q);
+        if constexpr (op == Op::quat_to_rotvec) batch::to_rotation_vector(d.qa, v);
+        if constexpr (op == Op::nlerp) batch::nlerp(d.qa, d.qb, std::span<const T>(d.t), q);
+        if constexpr (op == Op::nlerp_shared_t) batch::nlerp(d.qa, d.qb, T(kSharedT), q);
+        if constexpr (op == Op::slerp) batch::slerp(d.qa, d.qb, std::span<const T>(d.t), q);
+        if constexpr (op == Op::slerp_shared_t) batch::slerp(d.qa, d.qb, T(kSharedT), q);
+        if constexpr (op == Op::angular_distance) batch::angular_distance(d.qa, d.qb, d.out[0]);
+        benchmark::ClobberMemory();
+    }
+    finish(s, n);
+}
+
 template <class T, Op op>
 void orient_batch_accurate(benchmark::State& s) {
     orient_batch<T, op>(s, batch::Accuracy::accurate);
@@ -450,6 +478,7 @@ void nt_copy(benchmark::State& s) {
 
 #define ORIENT_BENCH_TYPE(T, OP)                                                                                      \
     BENCHMARK(orient_batch_accurate<T, Op::OP>)->Name(#OP "/" #T "/orient_batch")->Arg(256)->Arg(1024)->Arg(4000000); \
+    BENCHMARK(orient_batch_rows<T, Op::OP>)->Name(#OP "/" #T "/orient_batch_rows")->Arg(1024)->Arg(4000000);          \
     BENCHMARK(orient_scalar<T, Op::OP>)->Name(#OP "/" #T "/orient_scalar")->Arg(1024)->Arg(4000000);                  \
     BENCHMARK(eigen<T, Op::OP>)->Name(#OP "/" #T "/eigen")->Arg(1024)->Arg(4000000);                                  \
     BENCHMARK(glm_<T, Op::OP>)->Name(#OP "/" #T "/glm")->Arg(1024)->Arg(4000000);                                     \

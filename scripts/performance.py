@@ -117,11 +117,13 @@ def main():
          "`orient/batch.hpp`); for double only matrix → quaternion has a fast variant (Shepperd's method).",
          "*scalar* is orient's scalar function in a loop; for matrix → quaternion also its fast variant",
          "`to_quat_fast` (Shepperd's method, as GLM and Eigen), and *scalar / peer* is the faster of the two.",
+         "*rows* is the accurate variant on arrays of structures (`Quat`, `Vec3`, `Mat3` arrays, the layout",
+         "the scalar and peer columns read), through batch.hpp's row functions.",
          "The ratios are against the fastest of Eigen, GLM and scipy.", ""]
     for typ in ("float", "double"):
         L += [f"## {typ}", "",
-              "| operation | N | batch | fast | scalar | Eigen | GLM | scipy | batch / peer | fast / peer | scalar / peer | batch / copy |",
-              "|---|---|---|---|---|---|---|---|---|---|---|---|"]
+              "| operation | N | batch | rows | fast | scalar | Eigen | GLM | scipy | batch / peer | rows / peer | fast / peer | scalar / peer | batch / copy |",
+              "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|"]
         for op in OPS:
             for n in (CACHE, MEMORY):
                 r = rates.get((op, typ, n))
@@ -133,9 +135,11 @@ def main():
                 scalar = fmt(r.get('orient_scalar'))
                 if r.get("orient_scalar_fast"):
                     scalar += f" (fast {fmt(r['orient_scalar_fast'])})"
-                L.append(f"| {op} | {n:,} | {fmt(r.get('orient_batch'))} | {fmt(fast)} | {scalar} | "
+                rows = r.get("orient_batch_rows")
+                L.append(f"| {op} | {n:,} | {fmt(r.get('orient_batch'))} | {fmt(rows)} | {fmt(fast)} | {scalar} | "
                          f"{fmt(r.get('eigen'))} | {fmt(r.get('glm'))} | {fmt(r.get('scipy'))} | "
-                         f"{ratio(r.get('orient_batch'), best)} | {ratio(fast, best)} | {ratio(best_scalar(r), best, 2)} | "
+                         f"{ratio(r.get('orient_batch'), best)} | {ratio(rows, best)} | {ratio(fast, best)} | "
+                         f"{ratio(best_scalar(r), best, 2)} | "
                          f"{ratio(max(r.get('orient_batch') or 0, fast or 0), copy, 2) if copy else '—'} |")
         L.append("")
 

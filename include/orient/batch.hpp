@@ -194,8 +194,7 @@ void angular_distance(ConstQuats<double> a, ConstQuats<double> b, std::span<doub
 /// vectors, axes) and `Mat3` as they sit in memory, such as a `std::vector<Quat<double>>` or a
 /// NumPy array of rows — with the same kernels, results and bounds: bit for bit the results
 /// of the component-array form on the same values. The rows are read and written in the
-/// kernels' own pass (interleaved vector loads and stores; gathers and scatters for the nine
-/// entries of a matrix), with no conversion pass and no temporary arrays. Scalars per element
+/// kernels' own pass (interleaved vector loads and stores), with no conversion pass and no temporary arrays. Scalars per element
 /// (angles, t, distances, flags) stay plain spans.
 template <std::floating_point T>
 using QuatRows = std::span<const Quat<T>>;

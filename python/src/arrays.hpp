@@ -1,13 +1,10 @@
 #pragma once
 // NumPy arrays in, orient::batch out: the glue every binding shares. Arrays arrive as NumPy
-// lays them out — rows of quaternions (x, y, z, w), of vectors, of 3×3 matrices (array of
-// structures) — and the batch kernels take one span per component (structure of arrays). Each
-// call therefore runs in blocks of `block` elements: the block is transposed into small SoA
-// buffers that stay in the first-level cache, the kernel runs on them, and the result is
-// transposed back into the output array. Memory traffic is that of reading the input and
-// writing the output once; the transposes cost about a copy that never leaves the cache
-// (docs/python.md, "Arrays and dtypes"). Large calls are split over the machine's cores, with
-// the GIL released.
+// lays them out — rows of quaternions (x, y, z, w), of vectors, of 3×3 matrices — which are
+// the bytes of orient's Quat, Vec3 and Mat3, so the batch kernels read and write them in place
+// (their array-of-structures form: interleaved loads and stores inside the kernel's one pass,
+// no transposition and no temporary arrays; docs/python.md, "Arrays and dtypes"). Large calls
+// are split over the machine's cores, with the GIL released.
 
 #include <orient/batch.hpp>
 
@@ -28,14 +25,9 @@ namespace py = pybind11;
 template <class T>
 using Array = py::array_t<T, py::array::c_style>;
 
-inline constexpr std::size_t block = 512;
-
-// A block's length rounded up to whole SIMD vectors (16 lanes covers every target), so that
-// every element goes through the vector code: the batch kernels send a partial last vector
-// through the scalar reference, whose last bit may differ, and then equal inputs at different
-// positions (the last few of an array) could give different outputs. `load` fills the padding
-// with copies of the last row.
-inline std::size_t padded(std::size_t n) { return std::min(block, (n + 15) / 16 * 16); }
+// Rows per batch call: enough to make the call's fixed cost negligible, few enough that the
+// per-block scratch arrays (flags, errors) stay in the first-level cache.
+inline constexpr std::size_t block = 2048;
 
 // Runs f(begin, end) over [0, n): in this thread below `serial_limit`, otherwise split into one
 // contiguous range per hardware thread. The caller releases the GIL.
@@ -69,42 +61,17 @@ void for_blocks(std::size_t n, F&& f) {
     });
 }
 
-// SoA buffers of one block: `k` components, each `block` long.
-template <class T, unsigned K>
-struct Soa {
-    std::array<std::array<T, block>, K> c;  // not zeroed: every use loads first
-
-    std::span<T> part(unsigned k, std::size_t n) { return {c[k].data(), n}; }
-    batch::Quats<T> quats(std::size_t n) requires(K >= 4) { return {part(0, n), part(1, n), part(2, n), part(3, n)}; }
-    batch::Vecs<T> vecs(std::size_t n) requires(K >= 3) { return {part(0, n), part(1, n), part(2, n)}; }
-    batch::Mats<T> mats(std::size_t n) requires(K >= 9) {
-        batch::Mats<T> m;
-        for (unsigned k = 0; k < 9; ++k) m.m[k] = part(k, n);
-        return m;
-    }
-
-    // Rows `first … first + n` of a (rows × K) array (or row 0 repeated, when `broadcast`),
-    // and copies of the last up to `padded(n)`.
-    void load(const T* rows, std::size_t first, std::size_t n, bool broadcast = false) {
-        const std::size_t np = padded(n);
-        if (broadcast) {
-            for (unsigned k = 0; k < K; ++k) std::fill_n(c[k].begin(), np, rows[k]);
-            return;
-        }
-        const T* p = rows + first * K;
-        for (std::size_t i = 0; i < n; ++i, p += K)
-            for (unsigned k = 0; k < K; ++k) c[k][i] = p[k];
-        if (n > 0)
-            for (unsigned k = 0; k < K; ++k)
-                std::fill(c[k].begin() + static_cast<std::ptrdiff_t>(n), c[k].begin() + static_cast<std::ptrdiff_t>(np),
-                          c[k][n - 1]);
-    }
-    void store(T* rows, std::size_t first, std::size_t n) const {
-        T* p = rows + first * K;
-        for (std::size_t i = 0; i < n; ++i, p += K)
-            for (unsigned k = 0; k < K; ++k) p[k] = c[k][i];
-    }
-};
+// The rows of a NumPy array (C-contiguous, of T, trailing shape 4, 3 or (3, 3)) as orient's
+// types: the same bytes (batch.hpp's row functions assume packed members, as asserted here).
+template <class R, class T>
+const R* as_rows(const Array<T>& a) {
+    static_assert(sizeof(R) % sizeof(T) == 0 && alignof(R) == alignof(T), "rows of packed T");
+    return reinterpret_cast<const R*>(a.data());
+}
+template <class R, class T>
+R* as_rows(Array<T>& a) {
+    return reinterpret_cast<R*>(a.mutable_data());
+}
 
 // A new C-contiguous array of shape `shape`.
 template <class T>
@@ -120,28 +87,24 @@ std::size_t rows(const Array<T>& a, py::ssize_t row_size) {
     return static_cast<std::size_t>(a.size() / row_size);
 }
 
-// The common shape of a conversion: rows of KI values in, rows of KO values out (the output
-// shaped (n, tail...)), block by block through `kernel(in, out, m)` on SoA buffers of m =
-// padded(count) elements, with the GIL released.
-template <class T, unsigned KI, unsigned KO, class F>
-Array<T> map_blocks(const Array<T>& input, std::vector<py::ssize_t> tail, F kernel) {
-    const std::size_t n = rows(input, KI);
+// The common shape of a conversion: rows of RI in, rows of RO out (the output shaped
+// (n, tail...)), block by block through `kernel(in_rows, out_rows)` (spans of one block), with
+// the GIL released.
+template <class RI, class RO, class T, class F>
+Array<T> map_batch(const Array<T>& input, std::vector<py::ssize_t> tail, F kernel) {
+    const std::size_t n = rows(input, sizeof(RI) / sizeof(T));
     tail.insert(tail.begin(), static_cast<py::ssize_t>(n));
     auto out = empty<T>(std::move(tail));
-    const T* in = input.data();
-    T* o = out.mutable_data();
+    const RI* in = as_rows<RI>(input);
+    RO* o = as_rows<RO>(out);
     py::gil_scoped_release release;
     for_blocks(n, [&](std::size_t first, std::size_t k) {
-        Soa<T, KI> a;
-        Soa<T, KO> b;
-        a.load(in, first, k);
-        kernel(a, b, padded(k));
-        b.store(o, first, k);
+        kernel(std::span<const RI>(in + first, k), std::span<RO>(o + first, k));
     });
     return out;
 }
 
-// The same one row at a time through `f(in_row, out_row)` (scalar functions), in parallel.
+// One row at a time through `f(in_row, out_row)` (scalar functions), in parallel.
 template <class TI, class TO, unsigned KI, unsigned KO, class F>
 Array<TO> map_rows(const Array<TI>& input, std::vector<py::ssize_t> tail, F f) {
     const std::size_t n = rows(input, KI);

@@ -52,30 +52,22 @@ auto value_or_throw(R&& r) {
 Array<double> slerp_keys(const Array<double>& keys, const Array<double>& times, const Array<double>& t) {
     const std::size_t k = rows(keys, 4), n = static_cast<std::size_t>(t.size());
     auto out = empty<double>({static_cast<py::ssize_t>(n), 4});
-    const double *key = keys.data(), *kt = times.data(), *pt = t.data();
-    double* o = out.mutable_data();
+    const double *kt = times.data(), *pt = t.data();
     py::gil_scoped_release release;
+    const Quat<double>* key_rows = as_rows<Quat<double>>(keys);
+    Quat<double>* o = as_rows<Quat<double>>(out);
     for_blocks(n, [&](std::size_t first, std::size_t m) {
-        Soa<double, 9> s;  // a (0–3), b (4–7), u (8)
+        std::vector<Quat<double>> a(m), b(m);
+        std::array<double, block> u;
         for (std::size_t i = 0; i < m; ++i) {
             const double ti = pt[first + i];
             std::size_t seg = static_cast<std::size_t>(std::upper_bound(kt, kt + k, ti) - kt);
             seg = seg == 0 ? 0 : std::min(seg - 1, k - 2);
-            for (unsigned c = 0; c < 4; ++c) {
-                s.c[c][i] = key[4 * seg + c];
-                s.c[4 + c][i] = key[4 * (seg + 1) + c];
-            }
-            s.c[8][i] = (ti - kt[seg]) / (kt[seg + 1] - kt[seg]);
+            a[i] = key_rows[seg], b[i] = key_rows[seg + 1];
+            u[i] = (ti - kt[seg]) / (kt[seg + 1] - kt[seg]);
         }
-        const std::size_t mp = padded(m);  // whole vectors (arrays.hpp)
-        for (unsigned c = 0; c < 9; ++c)
-            std::fill(s.c[c].begin() + static_cast<std::ptrdiff_t>(m), s.c[c].begin() + static_cast<std::ptrdiff_t>(mp),
-                      s.c[c][m - 1]);
-        const batch::Quats<double> a{s.part(0, mp), s.part(1, mp), s.part(2, mp), s.part(3, mp)};
-        const batch::Quats<double> b{s.part(4, mp), s.part(5, mp), s.part(6, mp), s.part(7, mp)};
-        batch::slerp(a, b, std::span<const double>(s.part(8, mp)), a);
-        for (std::size_t i = 0; i < m; ++i)
-            for (unsigned c = 0; c < 4; ++c) o[4 * (first + i) + c] = s.c[c][i];
+        batch::slerp(std::span<const Quat<double>>(a), b, std::span<const double>(u.data(), m),
+                     std::span(o + first, m));
     });
     return out;
 }

@@ -61,26 +61,23 @@ Array<T> normalize(const Array<T>& q) {
     const std::size_t n = rows(q, 4);
     auto out = empty<T>({static_cast<py::ssize_t>(n), 4});
     const T* in = q.data();
-    T* o = out.mutable_data();
+    Quat<T>* o = as_rows<Quat<T>>(out);
     FirstBad bad;
     {
         py::gil_scoped_release release;
         for_blocks(n, [&](std::size_t first, std::size_t m) {
-            Soa<T, 4> a;
-            a.load(in, first, m);
-            batch::normalize(a.quats(padded(m)), a.quats(padded(m)));
+            const std::span<Quat<T>> u(o + first, m);
+            batch::normalize(std::span(as_rows<Quat<T>>(q) + first, m), u);
             for (std::size_t i = 0; i < m; ++i) {
-                if (std::isfinite(a.c[0][i] + a.c[1][i] + a.c[2][i] + a.c[3][i])) continue;
+                if (std::isfinite(u[i].x + u[i].y + u[i].z + u[i].w)) continue;
                 // Zero, tiny (|q|² underflows), huge or not finite: the careful scalar path.
-                const T* r = in + 4 * (first + i);
-                const auto u = try_normalize(Quat<T>::from_xyzw(r[0], r[1], r[2], r[3]));
-                if (!u) {
+                const auto r = try_normalize(as_rows<Quat<T>>(q)[first + i]);
+                if (!r) {
                     bad.note(first + i);
                     continue;
                 }
-                a.c[0][i] = u->x, a.c[1][i] = u->y, a.c[2][i] = u->z, a.c[3][i] = u->w;
+                u[i] = *r;
             }
-            a.store(o, first, m);
         });
     }
     if (const auto i = bad.get(); i != FirstBad::none) {
@@ -93,58 +90,34 @@ Array<T> normalize(const Array<T>& q) {
     return out;
 }
 
-// |M Mᵀ − I| (largest entry) and det M of the matrices in a block: straight-line code over
-// the component arrays, which the compiler vectorises.
-template <class T>
-void orthogonality(const Soa<T, 9>& m, std::size_t n, std::array<T, block>& residual, std::array<T, block>& det) {
-    const T *a = m.c[0].data(), *b = m.c[1].data(), *c = m.c[2].data(), *d = m.c[3].data(), *e = m.c[4].data(),
-            *f = m.c[5].data(), *g = m.c[6].data(), *h = m.c[7].data(), *k = m.c[8].data();
-    for (std::size_t i = 0; i < n; ++i) {
-        const T r00 = a[i] * a[i] + b[i] * b[i] + c[i] * c[i] - T(1),
-                r11 = d[i] * d[i] + e[i] * e[i] + f[i] * f[i] - T(1),
-                r22 = g[i] * g[i] + h[i] * h[i] + k[i] * k[i] - T(1), r01 = a[i] * d[i] + b[i] * e[i] + c[i] * f[i],
-                r02 = a[i] * g[i] + b[i] * h[i] + c[i] * k[i], r12 = d[i] * g[i] + e[i] * h[i] + f[i] * k[i];
-        const T m1 = std::max(std::abs(r00), std::abs(r11)), m2 = std::max(std::abs(r22), std::abs(r01)),
-                m3 = std::max(std::abs(r02), std::abs(r12));
-        residual[i] = std::max(m1, std::max(m2, m3));
-        det[i] = a[i] * (e[i] * k[i] - f[i] * h[i]) - b[i] * (d[i] * k[i] - f[i] * g[i]) +
-            c[i] * (d[i] * h[i] - e[i] * g[i]);
-    }
-}
-
-// Matrices → quaternions. Orthonormal inputs (to 16 ε) go straight to the accurate batch
-// conversion; others are first replaced by their nearest rotation (orthonormalize, Higham's
-// polar iteration), which is the rotation a least-squares reading of the matrix asks for.
+// Matrices → quaternions. Rotation matrices (orthonormal to 16 ε, det > 0: the batch
+// kernel's rotation error, computed in the same pass) are converted directly, by the accurate
+// method; others are first replaced by their nearest rotation (orthonormalize, Higham's polar
+// iteration), which is the rotation a least-squares reading of the matrix asks for.
 // A non-positive determinant (a reflection, or a singular matrix) is an error, as in recent scipy (its PR #22418, 2025).
 template <class T>
 Array<T> from_matrix(const Array<T>& m) {
     const std::size_t n = rows(m, 9);
     auto out = empty<T>({static_cast<py::ssize_t>(n), 4});
     const T* in = m.data();
-    T* o = out.mutable_data();
+    const Mat3<T>* mats = as_rows<Mat3<T>>(m);
+    Quat<T>* o = as_rows<Quat<T>>(out);
     FirstBad bad;
     {
         py::gil_scoped_release release;
         for_blocks(n, [&](std::size_t first, std::size_t k) {
-            Soa<T, 9> a;
-            Soa<T, 4> q;
-            std::array<T, block> residual, det;
-            a.load(in, first, k);
-            batch::to_quat(a.mats(padded(k)), q.quats(padded(k)));
-            orthogonality(a, k, residual, det);
+            std::array<T, block> error;
+            batch::to_quat(std::span(mats + first, k), std::span(o + first, k), batch::Accuracy::accurate,
+                           std::span(error.data(), k));
             for (std::size_t i = 0; i < k; ++i) {
-                if (residual[i] <= 16 * std::numeric_limits<T>::epsilon() && det[i] > 0) continue;
-                Mat3<T> mat;
-                for (unsigned c = 0; c < 9; ++c) mat.data[c] = a.c[c][i];
-                const auto r = orthonormalize(mat);
+                if (error[i] <= 16 * std::numeric_limits<T>::epsilon()) continue;
+                const auto r = orthonormalize(mats[first + i]);
                 if (!r) {
                     bad.note(first + i);
                     continue;
                 }
-                const Quat<T> u = to_quat(r.rotation);
-                q.c[0][i] = u.x, q.c[1][i] = u.y, q.c[2][i] = u.z, q.c[3][i] = u.w;
+                o[first + i] = to_quat(r.rotation);
             }
-            q.store(o, first, k);
         });
     }
     if (const auto i = bad.get(); i != FirstBad::none) {
@@ -159,20 +132,17 @@ Array<T> from_matrix(const Array<T>& m) {
 
 template <class T>
 Array<T> as_matrix(const Array<T>& q) {
-    return map_blocks<T, 4, 9>(q, {3, 3},
-                               [](auto& a, auto& m, std::size_t k) { batch::to_matrix(a.quats(k), m.mats(k)); });
+    return map_batch<Quat<T>, Mat3<T>>(q, {3, 3}, [](auto in, auto out) { batch::to_matrix(in, out); });
 }
 
 template <class T>
 Array<T> from_rotvec(const Array<T>& v) {
-    return map_blocks<T, 3, 4>(
-        v, {4}, [](auto& a, auto& q, std::size_t k) { batch::from_rotation_vector(a.vecs(k), q.quats(k)); });
+    return map_batch<Vec3<T>, Quat<T>>(v, {4}, [](auto in, auto out) { batch::from_rotation_vector(in, out); });
 }
 
 template <class T>
 Array<T> as_rotvec(const Array<T>& q) {
-    return map_blocks<T, 4, 3>(
-        q, {3}, [](auto& a, auto& v, std::size_t k) { batch::to_rotation_vector(a.quats(k), v.vecs(k)); });
+    return map_batch<Quat<T>, Vec3<T>>(q, {3}, [](auto in, auto out) { batch::to_rotation_vector(in, out); });
 }
 
 template <class T>
@@ -194,8 +164,7 @@ Array<T> as_mrp(const Array<T>& q) {
 template <class T>
 Array<T> from_euler(const Array<T>& angles, const std::string& seq) {
     const EulerOrder order = parse_order(seq);
-    return map_blocks<T, 3, 4>(
-        angles, {4}, [order](auto& a, auto& q, std::size_t k) { batch::to_quat(a.vecs(k), order, q.quats(k)); });
+    return map_batch<Vec3<T>, Quat<T>>(angles, {4}, [order](auto in, auto out) { batch::to_quat(in, order, out); });
 }
 
 // Euler angles, and a flag per rotation: 1 where the middle angle sits on its singularity
@@ -206,25 +175,35 @@ py::tuple as_euler(const Array<T>& q, const std::string& seq) {
     const std::size_t n = rows(q, 4);
     auto out = empty<T>({static_cast<py::ssize_t>(n), 3});
     auto lock = empty<bool>({static_cast<py::ssize_t>(n)});
-    const T* in = q.data();
-    T* o = out.mutable_data();
+    const Quat<T>* in = as_rows<Quat<T>>(q);
+    Vec3<T>* o = as_rows<Vec3<T>>(out);
     bool* l = lock.mutable_data();
     {
         py::gil_scoped_release release;
         for_blocks(n, [&](std::size_t first, std::size_t k) {
-            Soa<T, 4> a;
-            Soa<T, 4> e;  // three angles and the flag
-            a.load(in, first, k);
-            batch::to_euler(a.quats(padded(k)), order, e.vecs(padded(k)), e.part(3, padded(k)));
-            for (std::size_t i = 0; i < k; ++i) {
-                T* r = o + 3 * (first + i);
-                r[0] = e.c[0][i], r[1] = e.c[1][i], r[2] = e.c[2][i];
-                l[first + i] = e.c[3][i] != 0;
-            }
+            std::array<T, block> flag;
+            batch::to_euler(std::span(in + first, k), order, std::span(o + first, k), std::span(flag.data(), k));
+            for (std::size_t i = 0; i < k; ++i) l[first + i] = flag[i] != 0;
         });
     }
     return py::make_tuple(out, lock);
 }
+
+// Rows `first …` of an input that may be one row for all (broadcast): the array's own rows, or
+// a block of copies of its one row.
+template <class R>
+class Broadcast {
+public:
+    Broadcast(const R* rows, std::size_t count, std::size_t n)
+        : rows_(rows), copies_(count == 1 && n > 1 ? std::min(n, block) : 0, rows[0]) {}
+    [[nodiscard]] std::span<const R> at(std::size_t first, std::size_t k) const {
+        return copies_.empty() ? std::span<const R>(rows_ + first, k) : std::span<const R>(copies_.data(), k);
+    }
+
+private:
+    const R* rows_;
+    std::vector<R> copies_;
+};
 
 // a * b per row, normalised (so that long chains of compositions stay unit, as scipy's do);
 // either side may be a single row, broadcast against the other.
@@ -232,16 +211,13 @@ template <class T>
 Array<T> multiply(const Array<T>& a, const Array<T>& b) {
     const std::size_t na = rows(a, 4), nb = rows(b, 4), n = std::max(na, nb);
     auto out = empty<T>({static_cast<py::ssize_t>(n), 4});
-    const T *pa = a.data(), *pb = b.data();
-    T* o = out.mutable_data();
+    const Broadcast<Quat<T>> x(as_rows<Quat<T>>(a), na, n), y(as_rows<Quat<T>>(b), nb, n);
+    Quat<T>* o = as_rows<Quat<T>>(out);
     py::gil_scoped_release release;
     for_blocks(n, [&](std::size_t first, std::size_t k) {
-        Soa<T, 4> x, y;
-        x.load(pa, first, k, na == 1 && n > 1);
-        y.load(pb, first, k, nb == 1 && n > 1);
-        batch::multiply(x.quats(padded(k)), y.quats(padded(k)), x.quats(padded(k)));
-        batch::normalize(x.quats(padded(k)), x.quats(padded(k)));
-        x.store(o, first, k);
+        const std::span<Quat<T>> r(o + first, k);
+        batch::multiply(x.at(first, k), y.at(first, k), r);
+        batch::normalize(r, r);
     });
     return out;
 }
@@ -251,25 +227,25 @@ template <class T>
 Array<T> rotate(const Array<T>& q, const Array<T>& v, bool inverse) {
     const std::size_t nq = rows(q, 4), nv = rows(v, 3), n = std::max(nq, nv);
     auto out = empty<T>({static_cast<py::ssize_t>(n), 3});
-    const T *pq = q.data(), *pv = v.data();
-    T* o = out.mutable_data();
+    const Broadcast<Quat<T>> x(as_rows<Quat<T>>(q), nq, n);
+    const Broadcast<Vec3<T>> y(as_rows<Vec3<T>>(v), nv, n);
+    Vec3<T>* o = as_rows<Vec3<T>>(out);
     py::gil_scoped_release release;
     for_blocks(n, [&](std::size_t first, std::size_t k) {
-        Soa<T, 4> x;
-        Soa<T, 3> y;
-        x.load(pq, first, k, nq == 1 && n > 1);
-        y.load(pv, first, k, nv == 1 && n > 1);
-        if (inverse) batch::conjugate(x.quats(padded(k)), x.quats(padded(k)));
-        batch::rotate(x.quats(padded(k)), y.vecs(padded(k)), y.vecs(padded(k)));
-        y.store(o, first, k);
+        std::span<const Quat<T>> rotation = x.at(first, k);
+        std::array<Quat<T>, block> conjugates;
+        if (inverse) {
+            batch::conjugate(rotation, std::span(conjugates.data(), k));
+            rotation = std::span(conjugates.data(), k);
+        }
+        batch::rotate(rotation, y.at(first, k), std::span(o + first, k));
     });
     return out;
 }
 
 template <class T>
 Array<T> inverse(const Array<T>& q) {
-    return map_rows<T, T, 4, 4>(q, {4},
-                                [](const T* in, T* o) { o[0] = -in[0], o[1] = -in[1], o[2] = -in[2], o[3] = in[3]; });
+    return map_batch<Quat<T>, Quat<T>>(q, {4}, [](auto in, auto out) { batch::conjugate(in, out); });
 }
 
 // The same rotations with w ≥ 0 (and, where w = 0, the first non-zero component positive).
@@ -286,18 +262,12 @@ template <class T>
 Array<T> magnitude(const Array<T>& q) {
     const std::size_t n = rows(q, 4);
     auto out = empty<T>({static_cast<py::ssize_t>(n)});
-    const T* in = q.data();
+    const Quat<T> identity{};
+    const Broadcast<Quat<T>> x(as_rows<Quat<T>>(q), n, n), id(&identity, 1, std::max<std::size_t>(n, 2));
     T* o = out.mutable_data();
     py::gil_scoped_release release;
     for_blocks(n, [&](std::size_t first, std::size_t k) {
-        Soa<T, 4> a, id;
-        std::array<T, block> angle;
-        const std::size_t kp = padded(k);
-        a.load(in, first, k);
-        for (unsigned c = 0; c < 3; ++c) std::fill_n(id.c[c].begin(), kp, T(0));
-        std::fill_n(id.c[3].begin(), kp, T(1));
-        batch::angular_distance(a.quats(kp), id.quats(kp), std::span<T>(angle.data(), kp));
-        std::copy_n(angle.begin(), k, o + first);
+        batch::angular_distance(x.at(first, k), id.at(first, k), std::span(o + first, k));
     });
     return out;
 }

@@ -273,13 +273,44 @@ HWY_INLINE void Unroll(F&& f) {
     (std::make_index_sequence<kCount>{});
 }
 
+/// N rows of nine (3×3 matrices, row-major) into nine vectors of one entry each, and back, by
+/// two rounds of three-way de-interleaving: the rows of the N matrices are 3N triples, whose
+/// first members, in order, interleave entries 0, 3 and 6 of the matrices (second members: 1, 4,
+/// 7; third: 2, 5, 8). Highway's interleaved loads and stores use shuffles within the
+/// registers; gathers and scatters, their alternative, cost several times more here.
+template <class D>
+HWY_INLINE void LoadRows9(D d, const hn::TFromD<D>* HWY_RESTRICT p, V<D>* m) {
+    using T = hn::TFromD<D>;
+    const std::size_t N = hn::Lanes(d);
+    T first[3 * hn::MaxLanes(d)], second[3 * hn::MaxLanes(d)], third[3 * hn::MaxLanes(d)];
+    for (std::size_t c = 0; c < 3; ++c) {
+        V<D> a, b, e;
+        hn::LoadInterleaved3(d, p + 3 * N * c, a, b, e);
+        hn::StoreU(a, d, first + N * c), hn::StoreU(b, d, second + N * c), hn::StoreU(e, d, third + N * c);
+    }
+    hn::LoadInterleaved3(d, first, m[0], m[3], m[6]);
+    hn::LoadInterleaved3(d, second, m[1], m[4], m[7]);
+    hn::LoadInterleaved3(d, third, m[2], m[5], m[8]);
+}
+template <class D>
+HWY_INLINE void StoreRows9(D d, const V<D>* m, hn::TFromD<D>* HWY_RESTRICT p) {
+    using T = hn::TFromD<D>;
+    const std::size_t N = hn::Lanes(d);
+    T first[3 * hn::MaxLanes(d)], second[3 * hn::MaxLanes(d)], third[3 * hn::MaxLanes(d)];
+    hn::StoreInterleaved3(m[0], m[3], m[6], d, first);
+    hn::StoreInterleaved3(m[1], m[4], m[7], d, second);
+    hn::StoreInterleaved3(m[2], m[5], m[8], d, third);
+    for (std::size_t c = 0; c < 3; ++c)
+        hn::StoreInterleaved3(hn::LoadU(d, first + N * c), hn::LoadU(d, second + N * c), hn::LoadU(d, third + N * c), d,
+                              p + 3 * N * c);
+}
+
 /// Drive's loop over whole passes of kUnroll vectors from element i; returns where it stopped.
 /// Compile-time choices, so that the loop has no per-component branch and its vectors stay in
 /// registers: kShared, the last input is one value for every element (the t of nlerp/slerp);
 /// kStores, how many outputs are written (an optional last output may be absent); kStream,
 /// non-temporal stores; kInterleaved, the groups wider than one component are rows in memory
-/// (Quat, Vec3, Mat3 arrays), read and written with Highway's interleaved loads and stores
-/// (widths 3 and 4) or gathers and scatters (width 9).
+/// (Quat, Vec3, Mat3 arrays), read and written with Highway's interleaved loads and stores.
 template <class C, unsigned kUnroll, bool kStream, bool kShared, unsigned kStores, bool kInterleaved, class T, class Op>
 HWY_INLINE std::size_t Pass(const Op& shared_op, const detail::Call<T>& c, std::size_t i) {
     // A local copy: the compiler then knows that the output stores cannot change the op's
@@ -304,9 +335,6 @@ HWY_INLINE std::size_t Pass(const Op& shared_op, const detail::Call<T>& c, std::
         else
             return op.Narrow(dt, hn::DemoteTo(dt, v), k);
     };
-    // Offsets of a 9-wide row's first member for the lanes' elements: 0, 9, 18, …
-    const hn::RebindToSigned<decltype(dt)> di;
-    const auto rows9 = hn::Add(hn::ShiftLeft<3>(hn::Iota(di, 0)), hn::Iota(di, 0));
     VC shared = hn::Zero(dc);
     if constexpr (kShared) shared = hn::Set(dc, C(c.in[ar.in - 1][0]));
     // Lanes outside the op's range (Valid), and only those, are replaced by the scalar
@@ -354,7 +382,9 @@ HWY_INLINE std::size_t Pass(const Op& shared_op, const detail::Call<T>& c, std::
                     in[K] = widen(a), in[K + 1] = widen(b), in[K + 2] = widen(e), in[K + 3] = widen(f);
                 } else {
                     static_assert(W == 9);
-                    for (unsigned j = 0; j < W; ++j) in[K + j] = widen(hn::GatherIndex(dt, p + 9 * at + j, rows9));
+                    VT m[9];
+                    LoadRows9(dt, p + 9 * at, m);
+                    for (unsigned j = 0; j < W; ++j) in[K + j] = widen(m[j]);
                 }
             });
             op(dc, in, out[u]);
@@ -395,8 +425,9 @@ HWY_INLINE std::size_t Pass(const Op& shared_op, const detail::Call<T>& c, std::
                                               narrow(r[3], K + 3), dt, p + 4 * at);
                     } else {
                         static_assert(W == 9);
-                        for (unsigned j = 0; j < W; ++j)
-                            hn::ScatterIndex(narrow(r[j], K + j), dt, p + 9 * at + j, rows9);
+                        VT m[9];
+                        for (unsigned j = 0; j < W; ++j) m[j] = narrow(r[j], K + j);
+                        StoreRows9(dt, m, p + 9 * at);
                     }
                 });
             }

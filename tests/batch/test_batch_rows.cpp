@@ -234,6 +234,15 @@ TYPED_TEST(BatchRowsTest, InPlaceOnRows) {
     const std::vector<Quat<T>> before = q;
     batch::conjugate(q, q);
     for (std::size_t i = 0; i < q.size(); ++i) EXPECT_EQ(q[i], conjugate(before[i])) << i;
+    // std::vectors of rows pass as they are (the README's example).
+    std::array<Mat3<T>, 37> m;
+    for (std::size_t i = 0; i < m.size(); ++i) m[i] = to_matrix(before[i]);
+    m[3].data[0] = T(2);  // not a rotation
+    std::array<T, 37> error;
+    batch::to_quat(m, q, batch::Accuracy::accurate, error);
+    EXPECT_LE(angular_distance(q[0], before[0]), 8 * eps<T>);
+    EXPECT_LE(error[0], 4 * eps<T>);
+    EXPECT_GT(error[3], T(1));
 }
 
 // Every element goes through the vector code, wherever it sits: the results of a long call, of
