@@ -242,6 +242,12 @@ def main():
             L.append(f"| {op} | {ins['ops'].get(op + '/float', 0):.1f} | {ins['ops'].get(op + '/double', 0):.1f} |")
         L.append("")
 
+    else:
+        L += ["## Instruction counts", "",
+              "Not measured in this run: `bash scripts/performance.sh --callgrind` adds them (valgrind 3.19",
+              "stopped at an instruction it does not know, RDTSCP in libhwy's start-up, on the machine of the",
+              "last run).", ""]
+
     # The hand-written part (the kernels' design and limits) follows the marker and is kept.
     kept = ""
     try:

@@ -27,13 +27,20 @@ template <std::floating_point T>
 std::optional<Quat<T>> average(std::span<const Quat<T>> quats, std::span<const T> weights) {
     if (!weights_ok(quats, weights)) return std::nullopt;
     using C = detail::Compute<T>;
-    std::array<std::array<C, 4>, 4> m{}, v{};
+    // M is symmetric: its ten distinct entries, accumulated once each (half the arithmetic of
+    // all sixteen, and exactly symmetric for Jacobi).
+    C s[10]{};
     for (std::size_t n = 0; n < quats.size(); ++n) {
         const C w = weights.empty() ? C(1) : C(weights[n]);
-        const C q[4] = {C(quats[n].x), C(quats[n].y), C(quats[n].z), C(quats[n].w)};
-        for (std::size_t i = 0; i < 4; ++i)
-            for (std::size_t j = 0; j < 4; ++j) m[i][j] += w * q[i] * q[j];
+        const C x = C(quats[n].x), y = C(quats[n].y), z = C(quats[n].z), r = C(quats[n].w);
+        const C wx = w * x, wy = w * y, wz = w * z, wr = w * r;
+        s[0] += wx * x, s[1] += wx * y, s[2] += wx * z, s[3] += wx * r;
+        s[4] += wy * y, s[5] += wy * z, s[6] += wy * r;
+        s[7] += wz * z, s[8] += wz * r, s[9] += wr * r;
     }
+    std::array<std::array<C, 4>, 4> m{
+        {{s[0], s[1], s[2], s[3]}, {s[1], s[4], s[5], s[6]}, {s[2], s[5], s[7], s[8]}, {s[3], s[6], s[8], s[9]}}},
+        v{};
     for (const auto& row : m)
         for (C e : row)
             if (!std::isfinite(e)) return std::nullopt;

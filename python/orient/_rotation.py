@@ -604,7 +604,7 @@ class Rotation:
         """
         q = self._quat
         if weights is None:
-            w = np.ones(len(q), dtype=q.dtype)
+            w = np.empty(0, dtype=q.dtype)  # no weights: all equal, without an array of ones
         else:
             w = np.asarray(weights)
             if w.ndim != 1:
