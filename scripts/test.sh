@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # The whole test suite: install what is missing, build everything, run every test
-# (unit, property, accuracy, CLI, packaging consumers, examples). It changes no tracked file:
+# (unit, property, accuracy, CLI, packaging consumers, examples, and the page in a browser). It changes no tracked file:
 # docs/accuracy.md is written by scripts/accuracy.sh, docs/performance.md by
 # scripts/performance.sh. ORIENT_PRESET=asan runs it under ASan + UBSan.
 set -euo pipefail
@@ -20,3 +20,8 @@ if [ "$ORIENT_PRESET" = release ]; then
   bash "$ORIENT_ROOT/scripts/python.sh"
 fi
 ctest --preset "$ORIENT_PRESET"
+# The page: orient compiled to WebAssembly, tested in Debian's chromium against the native
+# command line (scripts/web.sh, docs/web.md).
+if [ "$ORIENT_PRESET" = release ]; then
+  bash "$ORIENT_ROOT/scripts/web.sh" --test
+fi

@@ -2,6 +2,7 @@
 // Private numeric helpers shared by the sources: constants split for exact argument
 // reduction, sinc with its series, and the explicit-instantiation macro.
 
+#include <orient/detail/charconv.hpp>
 #include <orient/quat.hpp>
 
 #include "numeric_tables.hpp"
@@ -9,7 +10,7 @@
 #include <algorithm>
 #include <bit>
 #include <cstdint>
-#include <charconv>
+#include <cstring>
 #include <cmath>
 #include <concepts>
 #include <string>
@@ -23,6 +24,20 @@
 #define ORIENT_ALWAYS_INLINE [[gnu::always_inline]] inline
 
 namespace orient::detail {
+
+/// std::bit_cast, or memcpy where the standard library lacks it (the libc++ of Debian's
+/// emscripten 3.1.6, docs/web.md).
+template <class To, class From>
+To bit_cast(const From& from) noexcept {
+    static_assert(sizeof(To) == sizeof(From));
+#if defined(__cpp_lib_bit_cast)
+    return std::bit_cast<To>(from);
+#else
+    To to;
+    std::memcpy(&to, &from, sizeof to);
+    return to;
+#endif
+}
 
 template <std::floating_point T>
 inline constexpr T eps = std::numeric_limits<T>::epsilon();
@@ -91,7 +106,7 @@ Wider<T> wide_norm(T x, T y, T z) noexcept {
 /// The shortest text that reads back to `v`, for error messages.
 inline std::string shortest(double v) {
     char b[32];
-    return std::string(b, std::to_chars(b, b + sizeof b, v).ptr);
+    return std::string(b, to_chars_shortest(b, b + sizeof b, v).ptr);
 }
 
 /// Below this |x|, `1 − x²/6 + x⁴/120` is sin(x)/x to within the rounding of T
@@ -226,9 +241,9 @@ inline double atan2_double(double y, double x) noexcept {
     // series at the end of the longest chain, so the sums are ordered to leave s for last.
     double t_hi, t_lo, s;
     if (r >= 0x1p-8) {
-        const auto bits = std::bit_cast<std::uint64_t>(r);
+        const auto bits = bit_cast<std::uint64_t>(r);
         const auto index = ((bits >> 52) - 1015) << 4 | (bits >> 48 & 15);
-        const double c = std::bit_cast<double>(bits & ~((std::uint64_t(1) << 48) - 1));
+        const double c = bit_cast<double>(bits & ~((std::uint64_t(1) << 48) - 1));
         const double u = ((n - c * d_hi) - c * d_lo) / (d + c * n), u2 = u * u, u4 = u2 * u2;
         const double q = (-1.0 / 3 + u2 * (1.0 / 5)) + u4 * ((-1.0 / 7 + u2 * (1.0 / 9)) + u4 * (-1.0 / 11));
         t_hi = kAtanTable[index][0], t_lo = kAtanTable[index][1];
@@ -278,7 +293,7 @@ inline void sin_cos_double(double x, double& s, double& c) noexcept {
     const double d = ax - k * (1.0 / 64), d2 = d * d, d4 = d2 * d2;
     const double sin_d = d + (d * d2) * ((-1.0 / 6 + d2 * (1.0 / 120)) + d4 * (-1.0 / 5040));
     const double cos_d_minus_1 = d2 * ((-0.5 + d2 * (1.0 / 24)) + d4 * (-1.0 / 720));
-    const double* e = kSinCosTable[std::bit_cast<std::uint64_t>(kx) & 127];  // sin hi, sin lo, cos hi, cos lo of k/64
+    const double* e = kSinCosTable[bit_cast<std::uint64_t>(kx) & 127];  // sin hi, sin lo, cos hi, cos lo of k/64
     s = std::copysign(e[0] + (e[1] + (e[0] * cos_d_minus_1 + e[2] * sin_d)), x);
     c = e[2] + (e[3] + (e[2] * cos_d_minus_1 - e[0] * sin_d));
 }

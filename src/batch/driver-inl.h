@@ -365,7 +365,6 @@ HWY_INLINE std::size_t Pass(const Op& shared_op, const detail::Call<T>& c, std::
                 constexpr std::size_t G = decltype(g)::value;
                 constexpr unsigned W = detail::groups(Op::id).in[G];
                 constexpr unsigned K = detail::first_component(detail::groups(Op::id).in, G);
-                const T* p = c.in[K];
                 if constexpr (W == 0) {
                     return;
                 } else if constexpr (kShared && K == ar.in - 1) {
@@ -374,16 +373,16 @@ HWY_INLINE std::size_t Pass(const Op& shared_op, const detail::Call<T>& c, std::
                     for (unsigned j = 0; j < W; ++j) in[K + j] = widen(hn::LoadU(dt, c.in[K + j] + at));
                 } else if constexpr (W == 3) {
                     VT a, b, e;
-                    hn::LoadInterleaved3(dt, p + 3 * at, a, b, e);
+                    hn::LoadInterleaved3(dt, c.in[K] + 3 * at, a, b, e);
                     in[K] = widen(a), in[K + 1] = widen(b), in[K + 2] = widen(e);
                 } else if constexpr (W == 4) {
                     VT a, b, e, f;
-                    hn::LoadInterleaved4(dt, p + 4 * at, a, b, e, f);
+                    hn::LoadInterleaved4(dt, c.in[K] + 4 * at, a, b, e, f);
                     in[K] = widen(a), in[K + 1] = widen(b), in[K + 2] = widen(e), in[K + 3] = widen(f);
                 } else {
                     static_assert(W == 9);
                     VT m[9];
-                    LoadRows9(dt, p + 9 * at, m);
+                    LoadRows9(dt, c.in[K] + 9 * at, m);
                     for (unsigned j = 0; j < W; ++j) in[K + j] = widen(m[j]);
                 }
             });
@@ -411,23 +410,23 @@ HWY_INLINE std::size_t Pass(const Op& shared_op, const detail::Call<T>& c, std::
                     constexpr std::size_t G = decltype(g)::value;
                     constexpr unsigned W = detail::groups(Op::id).out[G];
                     constexpr unsigned K = detail::first_component(detail::groups(Op::id).out, G);
-                    const VC* r = out[u] + K;
-                    T* p = c.out[K];
-                    if constexpr (W == 0 || K >= kStores) {
-                        return;
-                    } else if constexpr (W == 1) {
-                        hn::StoreU(narrow(r[0], K), dt, p + at);
-                    } else if constexpr (W == 3) {
-                        hn::StoreInterleaved3(narrow(r[0], K), narrow(r[1], K + 1), narrow(r[2], K + 2), dt,
-                                              p + 3 * at);
-                    } else if constexpr (W == 4) {
-                        hn::StoreInterleaved4(narrow(r[0], K), narrow(r[1], K + 1), narrow(r[2], K + 2),
-                                              narrow(r[3], K + 3), dt, p + 4 * at);
-                    } else {
-                        static_assert(W == 9);
-                        VT m[9];
-                        for (unsigned j = 0; j < W; ++j) m[j] = narrow(r[j], K + j);
-                        StoreRows9(dt, m, p + 9 * at);
+                    if constexpr (W != 0 && K < kStores) {  // the empty groups' K is past the last component
+                        const VC* r = out[u] + K;
+                        T* p = c.out[K];
+                        if constexpr (W == 1) {
+                            hn::StoreU(narrow(r[0], K), dt, p + at);
+                        } else if constexpr (W == 3) {
+                            hn::StoreInterleaved3(narrow(r[0], K), narrow(r[1], K + 1), narrow(r[2], K + 2), dt,
+                                                  p + 3 * at);
+                        } else if constexpr (W == 4) {
+                            hn::StoreInterleaved4(narrow(r[0], K), narrow(r[1], K + 1), narrow(r[2], K + 2),
+                                                  narrow(r[3], K + 3), dt, p + 4 * at);
+                        } else {
+                            static_assert(W == 9);
+                            VT m[9];
+                            for (unsigned j = 0; j < W; ++j) m[j] = narrow(r[j], K + j);
+                            StoreRows9(dt, m, p + 9 * at);
+                        }
                     }
                 });
             }

@@ -3,6 +3,8 @@
 #include <orient/io/bvh.hpp>
 
 #include <algorithm>
+#include <orient/detail/charconv.hpp>
+
 #include <charconv>
 #include <cerrno>
 #include <cmath>
@@ -172,7 +174,7 @@ private:
         std::string_view s = t.text;
         if (!s.empty() && s.front() == '+') s.remove_prefix(1);
         const char* end = s.data() + s.size();
-        const auto [ptr, ec] = std::from_chars(s.data(), end, out);
+        const auto [ptr, ec] = detail::from_chars_double(s.data(), end, out);
         if (s.empty() || ec == std::errc::invalid_argument || ptr != end || (s.front() == '-' && s.size() == 1))
             return error(t, std::string("expected ") + what + ", found " + found(t));
         if (ec == std::errc::result_out_of_range || !std::isfinite(out))

@@ -2,6 +2,8 @@
 // that reads back exactly (or to a given precision).
 #include <orient/io/bvh.hpp>
 
+#include <orient/detail/charconv.hpp>
+
 #include <charconv>
 
 namespace orient::io {
@@ -10,8 +12,8 @@ namespace {
 
 void put_number(std::string& out, double v, int precision) {
     char buf[64];
-    const auto r = precision > 0 ? std::to_chars(buf, buf + sizeof buf, v, std::chars_format::general, precision)
-                                 : std::to_chars(buf, buf + sizeof buf, v);
+    const auto r = precision > 0 ? detail::to_chars_general(buf, buf + sizeof buf, v, precision)
+                                 : detail::to_chars_shortest(buf, buf + sizeof buf, v);
     out.append(buf, r.ptr);
 }
 

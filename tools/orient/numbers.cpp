@@ -1,5 +1,7 @@
 #include "numbers.hpp"
 
+#include <orient/detail/charconv.hpp>
+
 #include <charconv>
 #include <cmath>
 #include <cstdio>
@@ -9,8 +11,8 @@ namespace orient::cli {
 void append_number(std::string& out, double v, int precision) {
     if (v == 0) v = 0;  // −0 → 0
     char buf[64];
-    const auto r = precision > 0 ? std::to_chars(buf, buf + sizeof buf, v, std::chars_format::general, precision)
-                                 : std::to_chars(buf, buf + sizeof buf, v);
+    const auto r = precision > 0 ? detail::to_chars_general(buf, buf + sizeof buf, v, precision)
+                                 : detail::to_chars_shortest(buf, buf + sizeof buf, v);
     out.append(buf, r.ptr);
 }
 
@@ -77,7 +79,7 @@ bool split_numbers(std::string_view line, std::vector<Field>& out, std::string& 
         // from_chars takes no leading '+'; accept it as people write it.
         const std::string_view digits = piece.size() > 1 && piece[0] == '+' ? piece.substr(1) : piece;
         double v = 0;
-        const auto r = std::from_chars(digits.data(), digits.data() + digits.size(), v);
+        const auto r = detail::from_chars_double(digits.data(), digits.data() + digits.size(), v);
         if (r.ec == std::errc::result_out_of_range) {
             // Underflow to a subnormal or zero is harmless; overflow is not a rotation.
             v = std::strtod(std::string(digits).c_str(), nullptr);

@@ -1,0 +1,60 @@
+// orient in the page: the WebAssembly module (web/src/bindings.cpp) and a thin wrapper over it.
+// The module runs the command line's own `orient convert` on text in memory, so every number
+// the page shows is the text `orient convert` prints for the same input (docs/web.md).
+import createOrient from './orient.mjs';
+
+// The representations the page reads out, with how many numbers each has.
+export const READOUTS = [
+  { name: 'wxyz', count: 4 },
+  { name: 'xyzw', count: 4 },
+  { name: 'matrix', count: 9 },
+  { name: 'axis-angle', count: 4 },
+  { name: 'rotvec', count: 3 },
+];
+
+export class Orient {
+  constructor(module) {
+    this.module = module;
+    const names = module.conventions();
+    this.conventions = [];
+    for (let i = 0; i < names.size(); ++i) this.conventions.push(names.get(i));
+    names.delete();
+  }
+
+  // `orient convert --from FROM --to TO [--degrees] [--json]` over `lines` (an array of
+  // strings, one rotation each): { status, out, err }.
+  convert(from, to, lines, { degrees = false, json = false } = {}) {
+    return this.module.convert(from, to, lines.join('\n') + '\n', degrees, json);
+  }
+
+  // One rotation in many representations: the text tokens `orient convert` prints for each
+  // (an object keyed by representation name), and the conventions in gimbal lock. Throws an
+  // Error with orient's message when the input is rejected.
+  readouts(from, values, outputs, { degrees = false } = {}) {
+    const line = values.join(' ');
+    const text = this.convert(from, outputs.map(o => o.name).join(','), [line], { degrees });
+    if (text.status !== 0) throw new Error(text.err.trim());
+    const tokens = text.out.trim().split(/\s+/);
+    const result = { text: {}, locked: [] };
+    let at = 0;
+    for (const o of outputs) {
+      result.text[o.name] = tokens.slice(at, at + o.count);
+      at += o.count;
+    }
+    // The lock flags come with the JSON form (`gimbal_lock_in`), from the same conversion.
+    const json = this.convert(from, outputs.map(o => o.name).join(','), [line], { degrees, json: true });
+    if (json.status === 0) result.locked = JSON.parse(json.out).gimbal_lock_in || [];
+    return result;
+  }
+
+  // Unit quaternions [x, y, z, w] of several rotations given in one representation.
+  quaternions(from, rows, { degrees = false } = {}) {
+    const r = this.convert(from, 'xyzw', rows.map(v => v.join(' ')), { degrees, json: true });
+    if (r.status !== 0) throw new Error(r.err.trim());
+    return r.out.trim().split('\n').map(l => JSON.parse(l).xyzw);
+  }
+}
+
+export async function loadOrient() {
+  return new Orient(await createOrient());
+}

@@ -1,0 +1,77 @@
+// orient's JavaScript API (docs/web.md): the command line's own subcommands, run in the page
+// on text in memory instead of files and pipes. Every number the page shows is therefore
+// exactly what `orient convert` prints for the same input; the page computes nothing itself.
+#include "convert.hpp"
+
+#include <orient/euler.hpp>
+
+#include <emscripten/bind.h>
+
+#include <cstdio>
+#include <cstdlib>
+#include <string>
+#include <vector>
+
+namespace {
+
+// The outcome of one run: the exit status, standard output and standard error.
+struct Run {
+    int status = 0;
+    std::string out, err;
+};
+
+// A FILE* writing into memory, and its text once closed.
+class Capture {
+public:
+    Capture() : file_(open_memstream(&data_, &size_)) {}
+    Capture(const Capture&) = delete;
+    Capture& operator=(const Capture&) = delete;
+    ~Capture() {
+        if (file_) std::fclose(file_);
+        std::free(data_);
+    }
+    [[nodiscard]] std::FILE* file() const { return file_; }
+    std::string take() {
+        std::fclose(file_);
+        file_ = nullptr;
+        return data_ ? std::string(data_, size_) : std::string();
+    }
+
+private:
+    char* data_ = nullptr;
+    std::size_t size_ = 0;
+    std::FILE* file_;
+};
+
+// `orient convert --from FROM --to TO [--degrees] [--json]`, one rotation per line of `input`
+// (its standard input).
+Run convert(const std::string& from, const std::string& to, const std::string& input, bool degrees, bool json) {
+    orient::cli::ConvertOptions o;
+    o.from = from, o.to = to, o.degrees = degrees, o.json = json;
+    std::string text = input;
+    std::FILE* in = fmemopen(text.data(), text.size(), "r");
+    Capture out, err;
+    Run r;
+    if (!in || !out.file() || !err.file()) return {2, "", "orient: could not open a memory stream\n"};
+    r.status = orient::cli::run_convert(o, in, out.file(), err.file());
+    std::fclose(in);
+    r.out = out.take(), r.err = err.take();
+    return r;
+}
+
+// The 24 Euler conventions, as the command line spells them (XYZ intrinsic, xyz extrinsic).
+std::vector<std::string> conventions() {
+    std::vector<std::string> names;
+    for (const orient::EulerOrder& order : orient::euler_order::all) names.push_back(orient::to_string(order));
+    return names;
+}
+
+}  // namespace
+
+EMSCRIPTEN_BINDINGS(orient) {
+    namespace em = emscripten;
+    em::value_object<Run>("Run").field("status", &Run::status).field("out", &Run::out).field("err", &Run::err);
+    em::register_vector<std::string>("Strings");
+    em::function("convert", &convert);
+    em::function("conventions", &conventions);
+}
