@@ -56,7 +56,7 @@ case "$mode" in
     node "$npm_dir/tests/browser.test.mjs" --site "$site" --orient "$ORIENT_BUILD/bin/orient" --out "$web/artefacts"
     if [ "$mode" = figures ]; then
       mkdir -p "$ORIENT_ROOT/docs/figures"
-      for f in euler_lock_1280x720 euler_390x844; do cp "$web/artefacts/$f.png" "$ORIENT_ROOT/docs/figures/web_$f.png"; done
+      for f in euler_lock_1280x720 euler_390x844 curves_1280x720; do cp "$web/artefacts/$f.png" "$ORIENT_ROOT/docs/figures/web_$f.png"; done
       echo "orient: wrote docs/figures/web_*.png"
     fi
     ;;

@@ -16,8 +16,8 @@ file(MAKE_DIRECTORY ${CMAKE_BINARY_DIR}/host-include)
 file(CREATE_LINK ${ORIENT_NLOHMANN_DIR}/nlohmann ${CMAKE_BINARY_DIR}/host-include/nlohmann SYMBOLIC)
 
 set(cli ${ORIENT_ROOT}/tools/orient)
-add_executable(orient_web src/bindings.cpp ${cli}/convert.cpp ${cli}/common.cpp ${cli}/numbers.cpp
-                          ${cli}/representation.cpp)
+add_executable(orient_web src/bindings.cpp ${cli}/convert.cpp ${cli}/interpolate.cpp ${cli}/svg.cpp ${cli}/files.cpp ${cli}/common.cpp
+                          ${cli}/numbers.cpp ${cli}/representation.cpp)
 target_include_directories(orient_web PRIVATE ${cli} ${CMAKE_BINARY_DIR}/host-include)
 target_link_libraries(orient_web PRIVATE orient::orient orient_warnings)
 target_compile_options(orient_web PRIVATE -O2)

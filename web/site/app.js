@@ -1,8 +1,9 @@
-// The Euler-angle view: a convention, three angles, the body in its gimbal rig, and the same
+// The page's entry: the Euler-angle view (here) and the curves view (curves.js). The Euler view: a convention, three angles, the body in its gimbal rig, and the same
 // rotation in every other representation and convention. Every number comes from orient
 // (orient_api.js); this file only lays them out and draws them.
 import * as THREE from 'three';
 import { loadOrient, READOUTS } from './orient_api.js';
+import { initCurves } from './curves.js';
 
 const AXIS_COLOR = { x: 0xdd3333, y: 0x22aa22, z: 0x3366cc };
 const AXIS_VECTOR = { x: new THREE.Vector3(1, 0, 0), y: new THREE.Vector3(0, 1, 0), z: new THREE.Vector3(0, 0, 1) };
@@ -285,6 +286,26 @@ async function main() {
   update();
   rig.resize();
   $('euler-view').setAttribute('aria-busy', 'false');
+  const curves = initCurves(orient);
+  // Tabs: click, or the arrow keys on the tab list.
+  const tabs = [$('tab-euler'), $('tab-curves')];
+  const show = tab => {
+    for (const t of tabs) {
+      const on = t === tab;
+      t.setAttribute('aria-selected', String(on));
+      t.tabIndex = on ? 0 : -1;
+      $(t.getAttribute('aria-controls')).hidden = !on;
+    }
+    tab.focus();
+    rig.resize();
+    curves.resize();
+  };
+  tabs.forEach((t, i) => {
+    t.addEventListener('click', () => show(t));
+    t.addEventListener('keydown', e => {
+      if (e.key === 'ArrowRight' || e.key === 'ArrowLeft') show(tabs[(i + (e.key === 'ArrowRight' ? 1 : tabs.length - 1)) % tabs.length]);
+    });
+  });
   document.body.dataset.ready = '1';
 }
 

@@ -27,6 +27,12 @@ export class Orient {
     return this.module.convert(from, to, lines.join('\n') + '\n', degrees, json);
   }
 
+  // `orient interpolate --method METHOD --from FROM --keys - --samples N [--degrees] [--json]`
+  // with `keys` (text, one key per line) as its standard input: { status, out, err }.
+  interpolate(method, from, keys, samples, degrees = false, json = false) {
+    return this.module.interpolate(method, from, keys, samples, degrees, json);
+  }
+
   // One rotation in many representations: the text tokens `orient convert` prints for each
   // (an object keyed by representation name), and the conventions in gimbal lock. Throws an
   // Error with orient's message when the input is rejected.

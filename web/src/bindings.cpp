@@ -2,6 +2,7 @@
 // on text in memory instead of files and pipes. Every number the page shows is therefore
 // exactly what `orient convert` prints for the same input; the page computes nothing itself.
 #include "convert.hpp"
+#include "interpolate.hpp"
 
 #include <orient/euler.hpp>
 
@@ -59,6 +60,24 @@ Run convert(const std::string& from, const std::string& to, const std::string& i
     return r;
 }
 
+// `orient interpolate --method METHOD --from FROM --keys - --samples N [--degrees] [--json]`,
+// the keys (one per line: time, rotation, and for hermite the angular velocity) as its
+// standard input.
+Run interpolate(const std::string& method, const std::string& from, const std::string& keys, int samples, bool degrees,
+                bool json) {
+    orient::cli::InterpolateOptions o;
+    o.method = method, o.from = from, o.keys = "-", o.samples = samples, o.degrees = degrees, o.json = json;
+    std::string text = keys;
+    std::FILE* in = fmemopen(text.data(), text.size(), "r");
+    Capture out, err;
+    if (!in || !out.file() || !err.file()) return {2, "", "orient: could not open a memory stream\n"};
+    Run r;
+    r.status = orient::cli::run_interpolate(o, in, out.file(), err.file());
+    std::fclose(in);
+    r.out = out.take(), r.err = err.take();
+    return r;
+}
+
 // The 24 Euler conventions, as the command line spells them (XYZ intrinsic, xyz extrinsic).
 std::vector<std::string> conventions() {
     std::vector<std::string> names;
@@ -73,5 +92,6 @@ EMSCRIPTEN_BINDINGS(orient) {
     em::value_object<Run>("Run").field("status", &Run::status).field("out", &Run::out).field("err", &Run::err);
     em::register_vector<std::string>("Strings");
     em::function("convert", &convert);
+    em::function("interpolate", &interpolate);
     em::function("conventions", &conventions);
 }

@@ -7,7 +7,7 @@
 // same input, as text. Screenshots go to --out. Exits 1 if any check fails.
 import { execFileSync } from 'node:child_process';
 import { createServer } from 'node:http';
-import { mkdirSync, readFileSync, statSync } from 'node:fs';
+import { mkdirSync, readFileSync, statSync, writeFileSync } from 'node:fs';
 import { extname, join, normalize } from 'node:path';
 import { chromium } from 'playwright-core';
 
@@ -157,7 +157,65 @@ await page.screenshot({ path: join(args.out, 'euler_1280x720.png') });
     await page.keyboard.press('Tab');
     seen.add(await page.evaluate(() => document.activeElement && document.activeElement.id));
   }
-  for (const id of ['convention', 'angle-0', 'angle-1', 'angle-2', 'classic', 'rig']) check(seen.has(id), `Tab reaches #${id}`);
+  for (const id of ['tab-euler', 'convention', 'angle-0', 'angle-1', 'angle-2', 'classic', 'rig']) check(seen.has(id), `Tab reaches #${id}`);
+}
+
+// Curves on the sphere: every method's samples are the text `orient interpolate` prints for
+// the same keys, at 50 times; the paths and plots are drawn; bad keys show the reader's error.
+{
+  await page.click('#tab-curves');
+  await page.evaluate(() => {
+    for (const b of document.querySelectorAll('#methods input')) b.checked = true;
+    document.getElementById('methods').dispatchEvent(new Event('change'));
+  });
+  const methods = await page.$$eval('#methods input', bs => bs.map(b => b.value));
+  let curveWorst = 0;
+  check(methods.length === 7, `7 methods offered (${methods.join(', ')})`);
+  const keys = await page.$eval('#keys', t => t.value), velocities = await page.$eval('#velocities', t => t.value);
+  const keyLines = t => t.split('\n').map(l => l.trim()).filter(l => l && !l.startsWith('#'));
+  for (const m of methods) {
+    const lines = m === 'hermite' ? keyLines(keys).map((l, i) => `${l} ${keyLines(velocities)[i]}`) : keyLines(keys);
+    const file = join(args.out, `keys_${m}.txt`);
+    writeFileSync(file, lines.join('\n') + '\n');
+    const expected = execFileSync(args.orient, ['interpolate', '--method', m, '--keys', file, '--from', 'wxyz', '--samples', '50'], { encoding: 'utf8' });
+    const shown = await page.$eval(`pre[data-method="${m}"]`, p => p.textContent);
+    // The same numbers to within 1e-12 (relative to max(1, |value|)): the C library's sine,
+    // arccosine and the like are musl's in the browser and glibc's natively, which differ in the
+    // last bit of some results (docs/web.md).
+    const a = shown.trim().split(/\s+/).map(Number), b = expected.trim().split(/\s+/).map(Number);
+    let worst = a.length === b.length ? 0 : Infinity;
+    if (a.length === b.length) a.forEach((v, k) => { worst = Math.max(worst, Math.abs(v - b[k]) / Math.max(1, Math.abs(b[k]))); });
+    curveWorst = Math.max(curveWorst, worst);
+    check(worst <= 1e-12 && expected.split('\n').length === 51 && shown.split('\n').length === 51,
+      `${m}: the page's 50 samples agree with orient interpolate's (largest difference ${worst.toExponential(2)})`);
+  }
+  console.log(`curves: largest difference from orient interpolate ${curveWorst.toExponential(2)} (relative to max(1, |value|))`);
+  const paths = await page.$$eval('#speed-plot path[data-method]', ps => ps.map(p => p.getAttribute('d').length));
+  check(paths.length === 7 && paths.every(n => n > 1000), `the speed plot has a curve per method (${paths.length})`);
+  check(await page.$$eval('#speed-plot .key-time', ls => ls.length) === 5, 'the key times are marked on the speed plot');
+  check(await page.$eval('#curves-error', e => e.textContent) === '', 'no error for the default keys');
+  const colours = await page.evaluate(() => {
+    const c = document.createElement('canvas');
+    c.width = 64, c.height = 40;
+    const g = c.getContext('2d');
+    g.drawImage(document.getElementById('sphere'), 0, 0, 64, 40);
+    const d = g.getImageData(0, 0, 64, 40).data, set = new Set();
+    for (let i = 0; i < d.length; i += 4) set.add(`${d[i] >> 3},${d[i + 1] >> 3},${d[i + 2] >> 3}`);
+    return set.size;
+  });
+  check(colours >= 20, `the sphere is drawn (${colours} colours)`);
+  await page.click('#play');
+  await page.waitForTimeout(300);
+  await page.click('#play');
+  check(Number(await page.$eval('#scrub', s => s.value)) > 0, 'Play moves the body along the curve');
+  await page.screenshot({ path: join(args.out, 'curves_1280x720.png') });
+  await page.$eval('#keys', t => { t.value = '0 1 0 0 0\n1 x 0 0 0\n2 0 0 0 1'; });
+  await page.click('#curves-update');
+  const error = await page.$eval('#curves-error', e => e.textContent);
+  check(/<stdin>:2:3/.test(error), `bad keys show the reader's error with line and column: ${error.split('\n')[0]}`);
+  await page.$eval('#keys', (t, k) => { t.value = k; }, keys);
+  await page.click('#curves-update');
+  await page.click('#tab-euler');
 }
 
 // A phone-sized viewport: nothing wider than the screen, the view still drawn.

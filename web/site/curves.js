@@ -1,0 +1,214 @@
+// The curves view: keys in any representation the command line reads, every interpolation
+// method of `orient interpolate` drawn as the paths of the body's axes on the unit sphere, with
+// angular speed and acceleration against time, and a body played along one curve. The samples,
+// their matrices and the rates all come from orient (orient_api.js).
+import * as THREE from 'three';
+
+export const METHODS = [
+  { name: 'slerp', color: '#d33a2c', label: 'slerp (piecewise, shortest arc)' },
+  { name: 'nlerp', color: '#e38a00', label: 'nlerp (normalised linear)' },
+  { name: 'squad', color: '#2f9e44', label: 'squad (Shoemake)' },
+  { name: 'bezier', color: '#3366cc', label: 'Bézier spline (de Casteljau)' },
+  { name: 'bspline', color: '#9c36b5', label: 'cumulative B-spline (approximating)' },
+  { name: 'spline', color: '#0c8599', label: 'C² spline (natural ends)' },
+  { name: 'hermite', color: '#495057', label: 'Hermite (key angular velocities)' },
+];
+
+export const DEFAULT_KEYS = ['0 1 0 0 0', '1 0.8660254037844387 0.5 0 0', '2 0.7071067811865476 0.5 0.5 0',
+  '3 0.5 0 0.5 0.7071067811865476', '4 0.25881904510252074 0.9659258262890683 0 0'].join('\n');
+export const DEFAULT_VELOCITIES = ['0 0 1', '1 0.5 0', '0 1 0.5', '0.5 0 1', '1 0 0'].join('\n');
+export const PLOT_SAMPLES = 200, TABLE_SAMPLES = 50;
+
+const $ = id => document.getElementById(id);
+const lines = text => text.split('\n').map(l => l.trim()).filter(l => l !== '' && !l.startsWith('#'));
+
+// The key lines for a method: hermite's carry each key's angular velocity after its rotation.
+export function keysFor(method, keys, velocities) {
+  const k = lines(keys);
+  if (method !== 'hermite') return k;
+  const v = lines(velocities);
+  return k.map((line, i) => `${line} ${v[i] ?? ''}`.trim());
+}
+
+function svgPlot(svg, series, keyTimes, label) {
+  const W = 560, H = 150, L = 44, R = 8, T = 10, B = 24;
+  const all = series.flatMap(s => s.points);
+  svg.replaceChildren();
+  svg.setAttribute('viewBox', `0 0 ${W} ${H}`);
+  if (!all.length) return;
+  const t0 = Math.min(...all.map(p => p[0])), t1 = Math.max(...all.map(p => p[0]));
+  const y1 = Math.max(1e-9, ...all.map(p => p[1]));
+  const x = t => L + (W - L - R) * (t - t0) / (t1 - t0 || 1), y = v => H - B - (H - B - T) * v / y1;
+  const ns = 'http://www.w3.org/2000/svg';
+  const el = (name, attrs, text) => {
+    const e = document.createElementNS(ns, name);
+    for (const [k, v] of Object.entries(attrs)) e.setAttribute(k, v);
+    if (text !== undefined) e.textContent = text;
+    svg.append(e);
+    return e;
+  };
+  el('line', { x1: L, y1: H - B, x2: W - R, y2: H - B, stroke: '#888' });
+  el('line', { x1: L, y1: T, x2: L, y2: H - B, stroke: '#888' });
+  for (const kt of keyTimes) el('line', { x1: x(kt), y1: T, x2: x(kt), y2: H - B, stroke: '#bbb', 'stroke-dasharray': '3 3', class: 'key-time' });
+  el('text', { x: 4, y: T + 8, 'font-size': 10 }, y1.toPrecision(3));
+  el('text', { x: L, y: H - 6, 'font-size': 10 }, `t = ${t0}`);
+  el('text', { x: W - R - 40, y: H - 6, 'font-size': 10 }, `${t1}`);
+  el('text', { x: L + 6, y: T + 8, 'font-size': 10, fill: '#444' }, label);
+  for (const s of series) {
+    const d = s.points.map((p, i) => `${i ? 'L' : 'M'}${x(p[0]).toFixed(1)},${y(p[1]).toFixed(1)}`).join('');
+    el('path', { d, fill: 'none', stroke: s.color, 'stroke-width': 1.6, 'data-method': s.name });
+  }
+}
+
+class Sphere {
+  constructor(canvas) {
+    this.renderer = new THREE.WebGLRenderer({ canvas, antialias: true, preserveDrawingBuffer: true });
+    this.renderer.setClearColor(0xeef2f7);
+    this.scene = new THREE.Scene();
+    this.camera = new THREE.PerspectiveCamera(35, 16 / 10, 0.1, 50);
+    this.view = 0.8;
+    this.place();
+    this.scene.add(new THREE.Mesh(new THREE.SphereGeometry(1, 48, 24),
+      new THREE.MeshBasicMaterial({ color: 0x9aa7b8, wireframe: true, transparent: true, opacity: 0.18 })));
+    this.curves = new THREE.Group();
+    this.scene.add(this.curves);
+    this.body = new THREE.Group();
+    const colors = [0xdd3333, 0x22aa22, 0x3366cc];
+    [[1, 0, 0], [0, 1, 0], [0, 0, 1]].forEach((a, i) =>
+      this.body.add(new THREE.ArrowHelper(new THREE.Vector3(...a), new THREE.Vector3(), 1.0, colors[i], 0.12, 0.07)));
+    this.scene.add(this.body);
+    canvas.addEventListener('keydown', e => {
+      if (e.key !== 'ArrowLeft' && e.key !== 'ArrowRight') return;
+      this.view += e.key === 'ArrowLeft' ? -0.1 : 0.1;
+      this.place();
+      this.render();
+      e.preventDefault();
+    });
+    new ResizeObserver(() => this.resize()).observe(canvas);
+  }
+  place() {
+    this.camera.position.set(3.6 * Math.sin(this.view), 1.8, 3.6 * Math.cos(this.view));
+    this.camera.lookAt(0, 0, 0);
+  }
+  resize() {
+    const c = this.renderer.domElement, w = c.clientWidth, h = c.clientHeight;
+    if (!w || !h) return;
+    this.renderer.setSize(w, h, false);
+    this.camera.aspect = w / h;
+    this.camera.updateProjectionMatrix();
+    this.render();
+  }
+  // paths: [{ color, axes: [xs, ys, zs] }], each a list of points on the sphere; keys: the
+  // body's x axis at each key.
+  show(paths, keys) {
+    this.curves.clear();
+    for (const p of paths) {
+      p.axes.forEach((pts, a) => {
+        const m = new THREE.LineBasicMaterial({ color: p.color, transparent: a > 0, opacity: a > 0 ? 0.45 : 1 });
+        this.curves.add(new THREE.Line(new THREE.BufferGeometry().setFromPoints(pts.map(v => new THREE.Vector3(...v))), m));
+      });
+    }
+    const dot = new THREE.SphereGeometry(0.035, 12, 8);
+    for (const k of keys) this.curves.add(new THREE.Mesh(dot, new THREE.MeshBasicMaterial({ color: 0x111111 })).translateX(k[0]).translateY(k[1]).translateZ(k[2]));
+    this.render();
+  }
+  pose(xyzw) {
+    this.body.quaternion.set(...xyzw);
+    this.render();
+  }
+  render() { this.renderer.render(this.scene, this.camera); }
+}
+
+export function initCurves(orient) {
+  const view = $('curves-view');
+  $('keys').value = DEFAULT_KEYS;
+  $('velocities').value = DEFAULT_VELOCITIES;
+  const box = $('methods');
+  for (const m of METHODS) {
+    const id = `method-${m.name}`;
+    const label = document.createElement('label');
+    label.className = 'method';
+    label.innerHTML = `<input type="checkbox" id="${id}" value="${m.name}"> <span style="color:${m.color}">■</span> ${m.label}`;
+    box.append(label);
+  }
+  for (const m of ['slerp', 'squad', 'spline']) $(`method-${m}`).checked = true;
+  const sphere = new Sphere($('sphere'));
+  let played = null, timer = null;
+
+  function sample(method, from, degrees, samples, json) {
+    const keys = keysFor(method, $('keys').value, $('velocities').value);
+    return orient.interpolate(method, from, keys.join('\n') + '\n', samples, degrees, json);
+  }
+
+  function update() {
+    const from = $('keys-from').value, degrees = $('keys-degrees').checked;
+    const chosen = METHODS.filter(m => $(`method-${m.name}`).checked);
+    const errors = [], paths = [], speed = [], accel = [], tables = $('samples');
+    tables.replaceChildren();
+    played = null;
+    for (const m of chosen) {
+      const r = sample(m.name, from, degrees, PLOT_SAMPLES, true);
+      const text = sample(m.name, from, degrees, TABLE_SAMPLES, false);
+      const pre = document.createElement('pre');
+      pre.dataset.method = m.name;
+      pre.textContent = text.status === 0 ? text.out : text.err;
+      const h = document.createElement('h4');
+      h.textContent = `${m.name} — orient interpolate --method ${m.name} --samples ${TABLE_SAMPLES}`;
+      tables.append(h, pre);
+      if (r.status !== 0) {
+        errors.push(`${m.name}: ${r.err.trim()}`);
+        continue;
+      }
+      const rows = r.out.trim().split('\n').map(l => JSON.parse(l));
+      // The body's axes: the columns of orient's matrices of the sampled rotations.
+      const mats = orient.convert('wxyz', 'matrix', rows.map(s => s.wxyz.join(' ')), { json: true });
+      const ms = mats.out.trim().split('\n').map(l => JSON.parse(l).matrix);
+      paths.push({ color: m.color, axes: [0, 1, 2].map(c => ms.map(a => [a[c], a[3 + c], a[6 + c]])) });
+      speed.push({ name: m.name, color: m.color, points: rows.map(s => [s.t, Math.hypot(...s.angular_velocity)]) });
+      accel.push({ name: m.name, color: m.color, points: rows.map(s => [s.t, Math.hypot(...s.angular_acceleration)]) });
+      if (!played) played = { method: m.name, rows, xyzw: orient.quaternions('wxyz', rows.map(s => s.wxyz)) };
+    }
+    // The keys themselves: their times, and the body's x axis at each.
+    const keyLines = lines($('keys').value);
+    const keyTimes = keyLines.map(l => Number(l.split(/[\s,]+/)[0]));
+    let keyAxes = [];
+    const km = orient.convert(from, 'matrix', keyLines.map(l => l.split(/[\s,]+/).slice(1).join(' ')), { degrees, json: true });
+    if (km.status === 0) keyAxes = km.out.trim().split('\n').map(l => JSON.parse(l).matrix).map(a => [a[0], a[3], a[6]]);
+    else errors.push(`keys: ${km.err.trim()}`);
+    $('curves-error').textContent = errors.join('\n');
+    sphere.show(paths, keyAxes);
+    svgPlot($('speed-plot'), speed, keyTimes, '|ω| (rad/s, or °/s with degrees)');
+    svgPlot($('accel-plot'), accel, keyTimes, '|α| (rad/s², or °/s²)');
+    $('scrub').max = played ? played.rows.length - 1 : 0;
+    $('play-method').textContent = played ? played.method : '—';
+    scrub(Number($('scrub').value));
+    view.dataset.updated = String(Number(view.dataset.updated || 0) + 1);
+  }
+
+  function scrub(i) {
+    if (!played) return;
+    const k = Math.min(i, played.rows.length - 1);
+    sphere.pose(played.xyzw[k]);
+    $('play-time').textContent = `t = ${played.rows[k].t}`;
+  }
+
+  $('curves-update').addEventListener('click', update);
+  for (const id of ['keys-from', 'keys-degrees']) $(id).addEventListener('change', update);
+  box.addEventListener('change', update);
+  $('scrub').addEventListener('input', () => scrub(Number($('scrub').value)));
+  $('play').addEventListener('click', () => {
+    if (timer) {
+      clearInterval(timer), timer = null, $('play').textContent = 'Play';
+      return;
+    }
+    $('play').textContent = 'Pause';
+    timer = setInterval(() => {
+      const s = $('scrub');
+      s.value = (Number(s.value) + 1) % (Number(s.max) + 1);
+      scrub(Number(s.value));
+    }, 30);
+  });
+  sphere.resize();
+  update();
+  return { update, resize: () => sphere.resize() };
+}
