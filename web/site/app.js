@@ -4,6 +4,7 @@
 import * as THREE from 'three';
 import { loadOrient, READOUTS } from './orient_api.js';
 import { initCurves } from './curves.js';
+import { View3D } from './view3d.js';
 
 const AXIS_COLOR = { x: 0xdd3333, y: 0x22aa22, z: 0x3366cc };
 const AXIS_VECTOR = { x: new THREE.Vector3(1, 0, 0), y: new THREE.Vector3(0, 1, 0), z: new THREE.Vector3(0, 0, 1) };
@@ -33,15 +34,9 @@ function distanceToLock(conv, middle) {
   return proper ? Math.min(wrap(middle), wrap(middle - 180)) : Math.min(wrap(middle - 90), wrap(middle + 90));
 }
 
-class Rig {
+class Rig extends View3D {
   constructor(canvas) {
-    this.renderer = new THREE.WebGLRenderer({ canvas, antialias: true, preserveDrawingBuffer: true });
-    this.renderer.setPixelRatio(window.devicePixelRatio || 1);
-    this.renderer.setClearColor(0xeef2f7);
-    this.scene = new THREE.Scene();
-    this.camera = new THREE.PerspectiveCamera(40, 16 / 10, 0.1, 100);
-    this.view = 0.6;  // camera azimuth (radians); the arrow keys turn it
-    this.placeCamera();
+    super(canvas, { fov: 40, distance: 7.5, height: 4.2, azimuth: 0.6 });
     this.scene.add(new THREE.AmbientLight(0xffffff, 0.7));
     const sun = new THREE.DirectionalLight(0xffffff, 1.6);
     sun.position.set(3, 5, 4);
@@ -55,29 +50,6 @@ class Rig {
     this.lost = new THREE.Line(new THREE.BufferGeometry().setFromPoints([new THREE.Vector3(), new THREE.Vector3()]), lostMaterial);
     this.lost.visible = false;
     this.scene.add(this.lost);
-    canvas.addEventListener('keydown', e => {
-      if (e.key !== 'ArrowLeft' && e.key !== 'ArrowRight') return;
-      this.view += e.key === 'ArrowLeft' ? -0.1 : 0.1;
-      this.placeCamera();
-      this.render();
-      e.preventDefault();
-    });
-    new ResizeObserver(() => this.resize()).observe(canvas);
-  }
-
-  placeCamera() {
-    this.camera.position.set(7.5 * Math.sin(this.view), 4.2, 7.5 * Math.cos(this.view));
-    this.camera.lookAt(0, 0, 0);
-  }
-
-  resize() {
-    const c = this.renderer.domElement;
-    const w = c.clientWidth, h = c.clientHeight;
-    if (!w || !h) return;
-    this.renderer.setSize(w, h, false);
-    this.camera.aspect = w / h;
-    this.camera.updateProjectionMatrix();
-    this.render();
   }
 
   worldAxes() {
@@ -139,10 +111,6 @@ class Rig {
     }
     this.lost.visible = locked;
     this.render();
-  }
-
-  render() {
-    this.renderer.render(this.scene, this.camera);
   }
 }
 

@@ -3,6 +3,7 @@
 // angular speed and acceleration against time, and a body played along one curve. The samples,
 // their matrices and the rates all come from orient (orient_api.js).
 import * as THREE from 'three';
+import { View3D } from './view3d.js';
 
 export const METHODS = [
   { name: 'slerp', color: '#d33a2c', label: 'slerp (piecewise, shortest arc)' },
@@ -60,14 +61,9 @@ function svgPlot(svg, series, keyTimes, label) {
   }
 }
 
-class Sphere {
+class Sphere extends View3D {
   constructor(canvas) {
-    this.renderer = new THREE.WebGLRenderer({ canvas, antialias: true, preserveDrawingBuffer: true });
-    this.renderer.setClearColor(0xeef2f7);
-    this.scene = new THREE.Scene();
-    this.camera = new THREE.PerspectiveCamera(35, 16 / 10, 0.1, 50);
-    this.view = 0.8;
-    this.place();
+    super(canvas, { fov: 35, distance: 3.6, height: 1.8, azimuth: 0.8 });
     this.scene.add(new THREE.Mesh(new THREE.SphereGeometry(1, 48, 24),
       new THREE.MeshBasicMaterial({ color: 0x9aa7b8, wireframe: true, transparent: true, opacity: 0.18 })));
     this.curves = new THREE.Group();
@@ -77,26 +73,6 @@ class Sphere {
     [[1, 0, 0], [0, 1, 0], [0, 0, 1]].forEach((a, i) =>
       this.body.add(new THREE.ArrowHelper(new THREE.Vector3(...a), new THREE.Vector3(), 1.0, colors[i], 0.12, 0.07)));
     this.scene.add(this.body);
-    canvas.addEventListener('keydown', e => {
-      if (e.key !== 'ArrowLeft' && e.key !== 'ArrowRight') return;
-      this.view += e.key === 'ArrowLeft' ? -0.1 : 0.1;
-      this.place();
-      this.render();
-      e.preventDefault();
-    });
-    new ResizeObserver(() => this.resize()).observe(canvas);
-  }
-  place() {
-    this.camera.position.set(3.6 * Math.sin(this.view), 1.8, 3.6 * Math.cos(this.view));
-    this.camera.lookAt(0, 0, 0);
-  }
-  resize() {
-    const c = this.renderer.domElement, w = c.clientWidth, h = c.clientHeight;
-    if (!w || !h) return;
-    this.renderer.setSize(w, h, false);
-    this.camera.aspect = w / h;
-    this.camera.updateProjectionMatrix();
-    this.render();
   }
   // paths: [{ color, axes: [xs, ys, zs] }], each a list of points on the sphere; keys: the
   // body's x axis at each key.
@@ -116,7 +92,6 @@ class Sphere {
     this.body.quaternion.set(...xyzw);
     this.render();
   }
-  render() { this.renderer.render(this.scene, this.camera); }
 }
 
 export function initCurves(orient) {
