@@ -98,13 +98,14 @@ void check_rows(test::Random& rng, std::size_t n, batch::Accuracy acc, const std
     Mat3<T> mguard;
     for (T& v : mguard.data) v = T(-7);
     Rows<Quat<T>> a(n, guard), b(n, guard), big(n, guard);
-    Rows<Vec3<T>> v(n, vguard), angles(n, vguard), rotvec(n, vguard);
+    Rows<Vec3<T>> v(n, vguard), axes(n, vguard), angles(n, vguard), rotvec(n, vguard);
     Rows<Mat3<T>> m(n, mguard);
     std::vector<T> t(n), angle(n);
     for (std::size_t i = 0; i < n; ++i) {
         a[i] = rng.unit_quat<T>(), b[i] = rng.unit_quat<T>();
         big[i] = Quat<T>::from_xyzw(T(3) * a[i].x, T(3) * a[i].y, T(3) * a[i].z, T(3) * a[i].w);
         v[i] = {T(rng.uniform(-3, 3)), T(rng.uniform(-3, 3)), T(rng.uniform(-3, 3))};
+        axes[i] = v[i] / norm(v[i]);  // axis–angle takes unit axes (a checked precondition)
         angles[i] = {T(rng.uniform(-4, 4)), T(rng.uniform(-1.5, 1.5)), T(rng.uniform(-4, 4))};
         rotvec[i] = {T(rng.uniform(-4, 4)), T(rng.uniform(-4, 4)), T(rng.uniform(-4, 4))};
         t[i] = T(rng.uniform(-0.25, 1.25)), angle[i] = T(rng.uniform(-4, 4));
@@ -122,7 +123,8 @@ void check_rows(test::Random& rng, std::size_t n, batch::Accuracy acc, const std
         m[7].data[4] = std::numeric_limits<T>::quiet_NaN();
     }
     auto qa = Components<T, 4>::of(a, n), qb = Components<T, 4>::of(b, n), qbig = Components<T, 4>::of(big, n);
-    auto cv = Components<T, 3>::of(v, n), cangles = Components<T, 3>::of(angles, n);
+    auto cv = Components<T, 3>::of(v, n), cangles = Components<T, 3>::of(angles, n),
+         caxes = Components<T, 3>::of(axes, n);
     auto crot = Components<T, 3>::of(rotvec, n);
     auto cm = Components<T, 9>::of(m, n);
 
@@ -150,8 +152,8 @@ void check_rows(test::Random& rng, std::size_t n, batch::Accuracy acc, const std
         batch::from_rotation_vector(rotvec.cspan(), o.span(), acc);
         batch::from_rotation_vector(crot.vecs(), s.quats(), acc);
         expect_same(o, s, n, "rotation vector to quat");
-        batch::from_axis_angle(v.cspan(), angle, o.span(), acc);
-        batch::from_axis_angle(cv.vecs(), angle, s.quats(), acc);
+        batch::from_axis_angle(axes.cspan(), angle, o.span(), acc);
+        batch::from_axis_angle(caxes.vecs(), angle, s.quats(), acc);
         expect_same(o, s, n, "axis-angle to quat");
     }
     {
