@@ -12,7 +12,6 @@
 #include <pybind11/pybind11.h>
 
 #include <algorithm>
-#include <array>
 #include <cstddef>
 #include <span>
 #include <thread>

@@ -16,11 +16,13 @@
 #include <orient/random.hpp>
 #include <orient/rotation_matrix.hpp>
 
+#include <array>
 #include <atomic>
 #include <cmath>
 #include <limits>
 #include <sstream>
 #include <string>
+#include <vector>
 
 namespace orient::python {
 namespace {
@@ -233,10 +235,11 @@ Array<T> rotate(const Array<T>& q, const Array<T>& v, bool inverse) {
     py::gil_scoped_release release;
     for_blocks(n, [&](std::size_t first, std::size_t k) {
         std::span<const Quat<T>> rotation = x.at(first, k);
-        std::array<Quat<T>, block> conjugates;
+        std::vector<Quat<T>> conjugates;  // only for the inverse: nothing to fill on apply's usual path
         if (inverse) {
-            batch::conjugate(rotation, std::span(conjugates.data(), k));
-            rotation = std::span(conjugates.data(), k);
+            conjugates.resize(k);
+            batch::conjugate(rotation, std::span(conjugates));
+            rotation = conjugates;
         }
         batch::rotate(rotation, y.at(first, k), std::span(o + first, k));
     });

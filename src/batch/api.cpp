@@ -48,7 +48,6 @@ public:
     // Rows (Quat, Vec3, Mat3 as they sit in memory): member k of element i at p[width·i + k].
     Builder& rows(const T* p, [[maybe_unused]] std::size_t count, unsigned width) {
         ORIENT_CHECK_SIZE(count >= c_.n);
-        c_.interleaved = true;
         for (unsigned k = 0; k < width; ++k)
             c_.in_step[nin_] = static_cast<unsigned char>(width), c_.in[nin_++] = p + k;
         return *this;
@@ -57,7 +56,6 @@ public:
     Builder& in(std::span<const Vec3<T>> v) { return rows(reinterpret_cast<const T*>(v.data()), v.size(), 3); }
     Builder& in(std::span<const Mat3<T>> m) { return rows(reinterpret_cast<const T*>(m.data()), m.size(), 9); }
     Builder& shared(const T* value) {
-        c_.broadcast |= 1u << nin_;
         c_.in_step[nin_] = 0;
         c_.in[nin_++] = value;
         return *this;
@@ -74,7 +72,6 @@ public:
     }
     Builder& out_rows(T* p, [[maybe_unused]] std::size_t count, unsigned width) {
         ORIENT_ASSERT(count >= c_.n, "batch: an output span is shorter than the first");
-        c_.interleaved = true;
         for (unsigned k = 0; k < width; ++k)
             c_.out_step[nout_] = static_cast<unsigned char>(width), c_.out[nout_++] = p + k;
         return *this;
@@ -100,7 +97,7 @@ public:
     }
     void run(Op op) {
         ORIENT_ASSERT(nin_ == detail::arity(op).in && nout_ == detail::arity(op).out, "batch: internal arity mismatch");
-        ORIENT_ASSERT(!c_.interleaved || all_groups_rows(op), "batch: internal: rows mixed with component arrays");
+        ORIENT_ASSERT(!c_.interleaved() || all_groups_rows(op), "batch: internal: rows mixed with component arrays");
         detail::fallback_elements = 0;
         if (c_.n == 0) return;
         if (forced_scalar()) return detail::run_scalar(op, c_, 0, c_.n);

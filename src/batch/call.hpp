@@ -37,19 +37,27 @@ template <class T>
 struct Call {
     // Component k of element i is in[k][i · in_step[k]]: step 1 for a component array, the
     // group's width for a component of interleaved rows (structures in memory: in[k] points
-    // to the row's k-th member), 0 for one value shared by every element (`broadcast`).
+    // to the row's k-th member), 0 for one value shared by every element.
     const T* in[13]{};
     T* out[9]{};
     unsigned char in_step[13]{1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1};
     unsigned char out_step[9]{1, 1, 1, 1, 1, 1, 1, 1, 1};
     std::size_t n = 0;
-    std::uint32_t broadcast = 0;  // bit k set: in[k] is one value shared by every element
-    bool interleaved = false;  // every group wider than one component is rows (see `groups`)
     EulerOrder order{};  // from_euler, to_euler
     bool in_double = false;  // float only: compute in double lanes (the accurate variants)
 
     [[nodiscard]] T input(unsigned k, std::size_t i) const noexcept { return in[k][i * in_step[k]]; }
     [[nodiscard]] T& output(unsigned k, std::size_t i) const noexcept { return out[k][i * out_step[k]]; }
+    [[nodiscard]] bool shared(unsigned k) const noexcept { return in_step[k] == 0; }
+    // Whether the groups wider than one component are rows (see `groups`; api.cpp never mixes
+    // rows with component arrays in one call).
+    [[nodiscard]] bool interleaved() const noexcept {
+        for (const unsigned char s : in_step)
+            if (s > 1) return true;
+        for (const unsigned char s : out_step)
+            if (s > 1) return true;
+        return false;
+    }
 };
 
 /// Elements of the current call that a kernel sent to the scalar reference because a lane of

@@ -277,7 +277,8 @@ HWY_INLINE void Unroll(F&& f) {
 /// two rounds of three-way de-interleaving: the rows of the N matrices are 3N triples, whose
 /// first members, in order, interleave entries 0, 3 and 6 of the matrices (second members: 1, 4,
 /// 7; third: 2, 5, 8). Highway's interleaved loads and stores use shuffles within the
-/// registers; gathers and scatters, their alternative, cost several times more here.
+/// registers; gathers and scatters, their alternative, took 2.6 times as long here
+/// (docs/performance.md, "Structure of arrays, and rows").
 template <class D>
 HWY_INLINE void LoadRows9(D d, const hn::TFromD<D>* HWY_RESTRICT p, V<D>* m) {
     using T = hn::TFromD<D>;
@@ -443,28 +444,29 @@ template <class C, bool kShared, unsigned kStores, class T, class Op>
 HWY_INLINE void Padded(const Op& op, const detail::Call<T>& c, std::size_t i, std::size_t end) {
     constexpr std::size_t kMaxLanes = hn::MaxLanes(hn::ScalableTag<C>());
     constexpr detail::Arity ar = detail::arity(Op::id);
-    const std::size_t N = hn::Lanes(hn::ScalableTag<C>()), r = end - i;
     if constexpr (kMaxLanes > 64) {  // scalable vectors too long for the stack: the scalar reference
         detail::run_scalar(Op::id, c, i, end);
-        return;
+    } else {
+        const std::size_t N = hn::Lanes(hn::ScalableTag<C>()), r = end - i;
+        T in[ar.in][kMaxLanes], out[ar.out][kMaxLanes];
+        detail::Call<T> t = c;  // the order, the accuracy, the shared inputs
+        t.n = N;
+        for (unsigned k = 0; k < ar.in; ++k) {
+            if (c.shared(k)) continue;  // one value for all: as it is
+            for (std::size_t lane = 0; lane < N; ++lane) in[k][lane] = lane < r ? c.input(k, i + lane) : T(0);
+            t.in[k] = in[k], t.in_step[k] = 1;
+        }
+        for (unsigned k = 0; k < ar.out; ++k)
+            t.out[k] = out[k], t.out_step[k] = 1;  // an absent output: not copied back
+        Pass<C, 1, false, kShared, kStores, false>(op, t, 0);
+        for (unsigned k = 0; k < kStores; ++k)
+            for (std::size_t lane = 0; lane < r; ++lane) c.output(k, i + lane) = out[k][lane];
     }
-    T in[ar.in][kMaxLanes], out[ar.out][kMaxLanes];
-    detail::Call<T> t = c;  // the order, the accuracy, the broadcast inputs
-    t.n = N, t.interleaved = false;
-    for (unsigned k = 0; k < ar.in; ++k) {
-        if (c.in_step[k] == 0) continue;  // one value for all: as it is
-        for (std::size_t lane = 0; lane < N; ++lane) in[k][lane] = lane < r ? c.input(k, i + lane) : T(0);
-        t.in[k] = in[k], t.in_step[k] = 1;
-    }
-    for (unsigned k = 0; k < ar.out; ++k) t.out[k] = out[k], t.out_step[k] = 1;  // an absent output: not copied back
-    Pass<C, 1, false, kShared, kStores, false>(op, t, 0);
-    for (unsigned k = 0; k < kStores; ++k)
-        for (std::size_t lane = 0; lane < r; ++lane) c.output(k, i + lane) = out[k][lane];
 }
 
 /// Runs `op` over the call: whole vectors through `op` in the compute type C (T itself, or
 /// double for float when the call asks for it), a last partial vector likewise (Padded). Inputs
-/// marked `broadcast` are one value for all (only the last input, the t of nlerp and slerp,
+/// with step 0 are one value for all (only the last input, the t of nlerp and slerp,
 /// can be: src/batch/api.cpp). An op may say that some lanes of a vector are outside its range
 /// (`Valid`): those lanes, and only those, take the scalar reference's results.
 template <class C, class T, class Op>
@@ -484,8 +486,9 @@ void Drive(const Op& op, const detail::Call<T>& c) {
     // Interleaved rows are written with ordinary stores.
     constexpr std::size_t kLine = 64, kVectorBytes = kMaxLanes * sizeof(T);
     constexpr unsigned kUnroll = kVectorBytes <= kLine && kLine % kVectorBytes == 0 ? kLine / kVectorBytes : 0;
+    const bool interleaved = c.interleaved();
     bool stream =
-        kUnroll >= 1 && kUnroll <= 4 && N == kMaxLanes && !c.interleaved && n * ar.out * sizeof(T) >= kStreamBytes;
+        kUnroll >= 1 && kUnroll <= 4 && N == kMaxLanes && !interleaved && n * ar.out * sizeof(T) >= kStreamBytes;
     std::size_t head = 0;
     if (stream) {
         const auto offset = [&](unsigned k) { return reinterpret_cast<std::uintptr_t>(c.out[k]) % kLine; };
@@ -493,11 +496,11 @@ void Drive(const Op& op, const detail::Call<T>& c) {
             stream = stream && c.out[k] && offset(k) == offset(0) && offset(k) % sizeof(T) == 0;
         if (stream) head = std::min(n, ((kLine - offset(0)) % kLine) / sizeof(T));
     }
-    const bool shared = c.broadcast != 0;
+    const bool shared = c.shared(ar.in - 1);
     const bool all_outputs = c.out[ar.out - 1] != nullptr;
     const auto run = [&]<bool kShared, unsigned kStores>() {
         std::size_t i = 0;
-        if (c.interleaved) {
+        if (interleaved) {
             i = Pass<C, 1, false, kShared, kStores, true>(op, c, 0);
         } else {
             if constexpr (kUnroll >= 1 && kUnroll <= 4) {

@@ -1,7 +1,7 @@
 // The batch operations as SIMD kernels, compiled once per target by Google Highway
 // (foreach_target) and chosen at run time (HWY_DYNAMIC_DISPATCH). Each operation is a small
 // struct that maps one vector of each input component to one vector of each output
-// component; driver-inl.h runs it over the arrays (tails, broadcast inputs, float computed
+// component; driver-inl.h runs it over the arrays (tails, shared inputs, float computed
 // in double lanes for the accurate variants, non-temporal stores for large outputs). The
 // formulas are the scalar functions' own, cited there; only the selection of branches by
 // masks is new here.
@@ -599,7 +599,7 @@ void RunAny(Op op, const detail::Call<T>& c) {
         case Op::to_axis_angle: return Run(ToAxisAngle{}, c);
         case Op::nlerp: return Run(Nlerp{}, c);
         case Op::slerp:
-            if ((c.broadcast >> 8 & 1u) && SlerpShared<float>::applies<T>(double(c.in[8][0]))) {
+            if (c.shared(8) && SlerpShared<float>::applies<T>(double(c.in[8][0]))) {
                 const double t = double(c.in[8][0]);
                 if constexpr (sizeof(T) == 4) {
                     if (!c.in_double) return Drive<float>(SlerpShared<float>(t), c);

@@ -44,20 +44,30 @@ private:
     std::FILE* file_;
 };
 
+// Runs a subcommand, `run(in, out, err)`, with `input` as its standard input.
+template <class F>
+Run run_on(std::string input, F run) {
+    Capture out, err;
+    std::FILE* in = fmemopen(input.data(), input.size(), "r");
+    if (!in || !out.file() || !err.file()) {
+        if (in) std::fclose(in);
+        return {2, "", "orient: could not open a memory stream\n"};
+    }
+    Run r;
+    r.status = run(in, out.file(), err.file());
+    std::fclose(in);
+    r.out = out.take(), r.err = err.take();
+    return r;
+}
+
 // `orient convert --from FROM --to TO [--degrees] [--json]`, one rotation per line of `input`
 // (its standard input).
 Run convert(const std::string& from, const std::string& to, const std::string& input, bool degrees, bool json) {
     orient::cli::ConvertOptions o;
     o.from = from, o.to = to, o.degrees = degrees, o.json = json;
-    std::string text = input;
-    std::FILE* in = fmemopen(text.data(), text.size(), "r");
-    Capture out, err;
-    Run r;
-    if (!in || !out.file() || !err.file()) return {2, "", "orient: could not open a memory stream\n"};
-    r.status = orient::cli::run_convert(o, in, out.file(), err.file());
-    std::fclose(in);
-    r.out = out.take(), r.err = err.take();
-    return r;
+    return run_on(input, [&](std::FILE* in, std::FILE* out, std::FILE* err) {
+        return orient::cli::run_convert(o, in, out, err);
+    });
 }
 
 // `orient interpolate --method METHOD --from FROM --keys - --samples N [--degrees] [--json]`,
@@ -67,15 +77,9 @@ Run interpolate(const std::string& method, const std::string& from, const std::s
                 bool json) {
     orient::cli::InterpolateOptions o;
     o.method = method, o.from = from, o.keys = "-", o.samples = samples, o.degrees = degrees, o.json = json;
-    std::string text = keys;
-    std::FILE* in = fmemopen(text.data(), text.size(), "r");
-    Capture out, err;
-    if (!in || !out.file() || !err.file()) return {2, "", "orient: could not open a memory stream\n"};
-    Run r;
-    r.status = orient::cli::run_interpolate(o, in, out.file(), err.file());
-    std::fclose(in);
-    r.out = out.take(), r.err = err.take();
-    return r;
+    return run_on(keys, [&](std::FILE* in, std::FILE* out, std::FILE* err) {
+        return orient::cli::run_interpolate(o, in, out, err);
+    });
 }
 
 // The 24 Euler conventions, as the command line spells them (XYZ intrinsic, xyz extrinsic).
