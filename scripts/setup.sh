@@ -42,3 +42,11 @@ fi
 
 cd "$ORIENT_ROOT"
 cmake --preset "$ORIENT_PRESET" >/dev/null
+
+# The glTF-Validator (npm, pinned by tests/gltf/package-lock.json), into the build directory:
+# the tests (and the page's) validate every glTF orient writes with it.
+if [ "${ORIENT_WITH_NODE:-0}" = 1 ] && [ ! -d "$ORIENT_BUILD/gltf-validator/node_modules/gltf-validator" ]; then
+  mkdir -p "$ORIENT_BUILD/gltf-validator"
+  cp "$ORIENT_ROOT/tests/gltf/package.json" "$ORIENT_ROOT/tests/gltf/package-lock.json" "$ORIENT_BUILD/gltf-validator/"
+  (cd "$ORIENT_BUILD/gltf-validator" && npm ci --no-audit --no-fund --loglevel=error)
+fi

@@ -6,13 +6,6 @@
 set -euo pipefail
 export ORIENT_WITH_NODE=1
 source "$(dirname "${BASH_SOURCE[0]}")/setup.sh"
-# The glTF-Validator (npm, pinned by tests/gltf/package-lock.json), into the build directory.
-validator="$ORIENT_BUILD/gltf-validator"
-if [ ! -d "$validator/node_modules/gltf-validator" ]; then
-  mkdir -p "$validator"
-  cp "$ORIENT_ROOT/tests/gltf/package.json" "$ORIENT_ROOT/tests/gltf/package-lock.json" "$validator/"
-  (cd "$validator" && npm ci --no-audit --no-fund --loglevel=error)
-fi
 cmake --build --preset "$ORIENT_PRESET"
 # The Python package, installed for /usr/bin/python3 (scripts/python.sh) and imported from
 # outside the tree; ctest's python_tests then run pytest on the build tree of this preset.

@@ -39,11 +39,12 @@ if [ ! -f "$web/wasm/CMakeCache.txt" ]; then
 fi
 cmake --build "$web/wasm" -j2
 
-# The site: the page, orient's module, three.js.
+# The site: the page, orient's module, three.js, the bundled CMU walk.
 site="$web/site"
 rm -rf "$site"
-mkdir -p "$site/vendor"
+mkdir -p "$site/vendor" "$site/data"
 cp "$ORIENT_ROOT"/web/site/* "$site/"
+cp "$ORIENT_ROOT/data/bvh/cmu_walk.bvh" "$site/data/"
 cp "$web/wasm/orient.mjs" "$web/wasm/orient.wasm" "$site/"
 cp "$npm_dir"/node_modules/three/build/three.module.js "$npm_dir"/node_modules/three/build/three.core.js "$site/vendor/"
 
@@ -53,10 +54,11 @@ case "$mode" in
     cmake --build --preset release --target orient_cli
     mkdir -p "$npm_dir/tests"
     cp "$ORIENT_ROOT"/web/tests/*.mjs "$npm_dir/tests/"  # beside node_modules, where node finds playwright-core
-    node "$npm_dir/tests/browser.test.mjs" --site "$site" --orient "$ORIENT_BUILD/bin/orient" --out "$web/artefacts"
+    node "$npm_dir/tests/browser.test.mjs" --site "$site" --orient "$ORIENT_BUILD/bin/orient" --out "$web/artefacts" --data "$ORIENT_ROOT/data/bvh" \
+      --validator "$ORIENT_ROOT/tests/gltf/validate.cjs" --validator-modules "$ORIENT_BUILD/gltf-validator"
     if [ "$mode" = figures ]; then
       mkdir -p "$ORIENT_ROOT/docs/figures"
-      for f in euler_lock_1280x720 euler_390x844 curves_1280x720; do cp "$web/artefacts/$f.png" "$ORIENT_ROOT/docs/figures/web_$f.png"; done
+      for f in euler_lock_1280x720 euler_390x844 curves_1280x720 mocap_1280x720; do cp "$web/artefacts/$f.png" "$ORIENT_ROOT/docs/figures/web_$f.png"; done
       echo "orient: wrote docs/figures/web_*.png"
     fi
     ;;

@@ -288,13 +288,14 @@ struct BvhFile {
             py::dict d;
             d["joint"] = bvh.joints[j].name;
             d["order"] = r.order ? py::object(py::str(to_string(*r.order))) : py::object(py::none());
-            d["frames_near_lock"] = r.near_lock_frames;
+            const auto first = [](const std::vector<std::size_t>& frames) {
+                return frames.empty() ? py::object(py::none()) : py::object(py::int_(frames.front()));
+            };
+            d["frames_near_lock"] = r.near_lock.size();
             d["closest_to_lock_degrees"] = r.closest_to_lock_degrees;
-            d["first_near_lock"] =
-                r.first_near_lock ? py::object(py::int_(*r.first_near_lock)) : py::object(py::none());
-            d["discontinuities"] = r.discontinuities;
-            d["first_discontinuity"] =
-                r.first_discontinuity ? py::object(py::int_(*r.first_discontinuity)) : py::object(py::none());
+            d["first_near_lock"] = first(r.near_lock);
+            d["discontinuities"] = r.discontinuities.size();
+            d["first_discontinuity"] = first(r.discontinuities);
             out.append(d);
         }
         return out;

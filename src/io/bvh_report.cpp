@@ -28,10 +28,7 @@ std::vector<BvhJointReport> analyze(const Bvh& bvh, double lock_degrees) {
             const double beta = to_euler(to_quat(e), *r.order).euler.angles[1] / deg;
             const double dist = r.order->is_proper() ? std::min(beta, 180 - beta) : 90 - std::fabs(beta);
             r.closest_to_lock_degrees = std::min(r.closest_to_lock_degrees, dist);
-            if (dist <= lock_degrees) {
-                if (!r.first_near_lock) r.first_near_lock = f;
-                ++r.near_lock_frames;
-            }
+            if (dist <= lock_degrees) r.near_lock.push_back(f);
         }
         euler_filter<double>(angles, filtered);
         for (std::size_t f = 1; f < bvh.frames; ++f) {
@@ -41,10 +38,7 @@ std::vector<BvhJointReport> analyze(const Bvh& bvh, double lock_degrees) {
                 const double now = angles[f].angles[a] - filtered[f].angles[a];
                 changed = changed || std::fabs(now - before) > 1e-6 * deg;
             }
-            if (changed) {
-                if (!r.first_discontinuity) r.first_discontinuity = f;
-                ++r.discontinuities;
-            }
+            if (changed) r.discontinuities.push_back(f);
         }
     }
     return out;

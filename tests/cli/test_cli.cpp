@@ -253,7 +253,7 @@ TEST(Cli, DemoShowsEveryConventionAndGimbalLock) {
     // What it wrote reads back, and the filtered rewrite has no jumps.
     const auto filtered = orient::io::read_bvh_file((dir / "yzx_filtered.bvh").string());
     ASSERT_TRUE(filtered.ok());
-    for (const auto& j : orient::io::analyze(filtered->bvh)) EXPECT_EQ(j.discontinuities, 0u);
+    for (const auto& j : orient::io::analyze(filtered->bvh)) EXPECT_TRUE(j.discontinuities.empty());
     std::filesystem::remove_all(dir);
     EXPECT_EQ(run("demo --clip /no/such.bvh --out '" + dir.string() + "'").status, 1);
     EXPECT_EQ(run("demo --clip '" + std::string(ORIENT_SOURCE_DIR) + "/data/bvh/zero_frames.bvh' --out '" +
@@ -407,6 +407,12 @@ TEST(CliBvh, InfoReportsHierarchyOrdersAndJumps) {
     for (const auto& j : j1["hierarchy"]) {
         EXPECT_EQ(j["rotation_order"], "YZX");
         jumps1 += j["euler_discontinuities"].get<std::size_t>();
+        // The frames themselves, ascending, first as first_euler_discontinuity.
+        const auto& at = j["euler_discontinuities_at"];
+        ASSERT_EQ(at.size(), j["euler_discontinuities"].get<std::size_t>());
+        EXPECT_EQ(at.empty() ? nlohmann::json(nullptr) : at.front(), j["first_euler_discontinuity"]);
+        for (std::size_t k = 1; k < at.size(); ++k) EXPECT_LT(at[k - 1], at[k]);
+        EXPECT_EQ(j["near_gimbal_lock_at"].size(), j["near_gimbal_lock_frames"].get<std::size_t>());
     }
     for (const auto& j : j2["hierarchy"]) jumps2 += j["euler_discontinuities"].get<std::size_t>();
     EXPECT_GT(jumps1, 0u);

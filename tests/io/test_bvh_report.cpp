@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include <string>
+#include <vector>
 
 using namespace orient;
 using namespace orient::io;
@@ -31,27 +32,24 @@ TEST(BvhReport, NearLockFramesAndJumps) {
     ASSERT_EQ(r.size(), 2u);
     ASSERT_TRUE(r[0].order);
     EXPECT_EQ(to_string(*r[0].order), "ZXY");
-    EXPECT_EQ(r[0].near_lock_frames, 2u);  // 89.5° and 90°
-    EXPECT_EQ(r[0].first_near_lock, 1u);
+    EXPECT_EQ(r[0].near_lock, (std::vector<std::size_t>{1, 2}));  // 89.5° and 90°
     EXPECT_NEAR(r[0].closest_to_lock_degrees, 0, 1e-9);
-    EXPECT_GE(r[0].discontinuities, 1u);
-    EXPECT_TRUE(r[0].first_discontinuity.has_value());
+    EXPECT_EQ(r[0].discontinuities, (std::vector<std::size_t>{4}));  // the wrap
     // A tighter threshold counts only the frame at the lock.
-    EXPECT_EQ(analyze(b, 0.25)[0].near_lock_frames, 1u);
+    EXPECT_EQ(analyze(b, 0.25)[0].near_lock, (std::vector<std::size_t>{2}));
     // b has two rotation channels: no Euler order, nothing to report.
     EXPECT_FALSE(r[1].order);
-    EXPECT_EQ(r[1].near_lock_frames, 0u);
-    EXPECT_EQ(r[1].discontinuities, 0u);
+    EXPECT_TRUE(r[1].near_lock.empty());
+    EXPECT_TRUE(r[1].discontinuities.empty());
 }
 
 TEST(BvhReport, SmoothMotionHasNoJumpsAndNoFramesIsEmpty) {
     const Bvh b = parse("10 20 30 0 0\n11 21 31 0 0\n12 22 32 0 0\n", 3);
     const auto r = analyze(b);
-    EXPECT_EQ(r[0].discontinuities, 0u);
-    EXPECT_FALSE(r[0].first_discontinuity);
-    EXPECT_EQ(r[0].near_lock_frames, 0u);
+    EXPECT_TRUE(r[0].discontinuities.empty());
+    EXPECT_TRUE(r[0].near_lock.empty());
     EXPECT_NEAR(r[0].closest_to_lock_degrees, 90 - 22, 1e-9);
     const auto none = analyze(parse("", 0));
-    EXPECT_EQ(none[0].near_lock_frames, 0u);
+    EXPECT_TRUE(none[0].near_lock.empty());
     EXPECT_EQ(none[0].closest_to_lock_degrees, 180);  // nothing measured
 }

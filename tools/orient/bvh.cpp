@@ -202,12 +202,16 @@ int run_bvh_info(const BvhInfoOptions& o, std::FILE* out, std::FILE* err) {
             e["rotation_order"] = r.order ? nlohmann::ordered_json(to_string(*r.order)) : nullptr;
             e["end_sites"] = J.end_sites.size();
             if (r.order) {
-                e["near_gimbal_lock_frames"] = r.near_lock_frames;
-                e["first_near_gimbal_lock"] = r.first_near_lock ? nlohmann::ordered_json(*r.first_near_lock) : nullptr;
+                const auto first = [](const std::vector<std::size_t>& frames) {
+                    return frames.empty() ? nlohmann::ordered_json(nullptr) : nlohmann::ordered_json(frames.front());
+                };
+                e["near_gimbal_lock_frames"] = r.near_lock.size();
+                e["first_near_gimbal_lock"] = first(r.near_lock);
+                e["near_gimbal_lock_at"] = r.near_lock;
                 e["closest_to_gimbal_lock_degrees"] = r.closest_to_lock_degrees;
-                e["euler_discontinuities"] = r.discontinuities;
-                e["first_euler_discontinuity"] =
-                    r.first_discontinuity ? nlohmann::ordered_json(*r.first_discontinuity) : nullptr;
+                e["euler_discontinuities"] = r.discontinuities.size();
+                e["first_euler_discontinuity"] = first(r.discontinuities);
+                e["euler_discontinuities_at"] = r.discontinuities;
             }
             list.push_back(e);
         }
@@ -233,13 +237,13 @@ int run_bvh_info(const BvhInfoOptions& o, std::FILE* out, std::FILE* err) {
         const auto& r = reports[j];
         const std::string name = std::string(2 * depth[j], ' ') + b->joints[j].name;
         const std::string order = r.order ? to_string(*r.order) : "-";
-        const std::string near = r.order ? std::to_string(r.near_lock_frames) : "-";
+        const std::string near = r.order ? std::to_string(r.near_lock.size()) : "-";
         const std::string closest = r.order ? format_number(r.closest_to_lock_degrees, 4) : "-";
-        const std::string jump = r.order ? std::to_string(r.discontinuities) : "-";
+        const std::string jump = r.order ? std::to_string(r.discontinuities.size()) : "-";
         std::fprintf(out, "%-*s  %-5s  %-9s  %-9s  %-9s  %s\n", int(width), name.c_str(), order.c_str(), near.c_str(),
                      closest.c_str(), jump.c_str(), channel_list(b->joints[j]).c_str());
-        locked += r.near_lock_frames;
-        jumps += r.discontinuities;
+        locked += r.near_lock.size();
+        jumps += r.discontinuities.size();
     }
     std::fprintf(out, "\n%s near gimbal lock, %s%s\n", plural(locked, "joint-frame", "joint-frames").c_str(),
                  plural(jumps, "Euler discontinuity", "Euler discontinuities").c_str(),

@@ -24,12 +24,12 @@ constexpr double deg = std::numbers::pi / 180.0;
 
 std::size_t total_jumps(const std::vector<io::BvhJointReport>& r) {
     std::size_t n = 0;
-    for (const auto& j : r) n += j.discontinuities;
+    for (const auto& j : r) n += j.discontinuities.size();
     return n;
 }
 std::size_t total_near_lock(const std::vector<io::BvhJointReport>& r) {
     std::size_t n = 0;
-    for (const auto& j : r) n += j.near_lock_frames;
+    for (const auto& j : r) n += j.near_lock.size();
     return n;
 }
 

@@ -1,9 +1,11 @@
-// The page's entry: the Euler-angle view (here) and the curves view (curves.js). The Euler view: a convention, three angles, the body in its gimbal rig, and the same
-// rotation in every other representation and convention. Every number comes from orient
+// The page's entry: the Euler-angle view (here), the curves view (curves.js) and the
+// motion-capture view (mocap.js). The Euler view: a convention, three angles, the body in its
+// gimbal rig, and the same rotation in every other representation and convention. Every number comes from orient
 // (orient_api.js); this file only lays them out and draws them.
 import * as THREE from 'three';
 import { loadOrient, READOUTS } from './orient_api.js';
 import { initCurves } from './curves.js';
+import { initMocap } from './mocap.js';
 import { View3D } from './view3d.js';
 
 const AXIS_COLOR = { x: 0xdd3333, y: 0x22aa22, z: 0x3366cc };
@@ -255,8 +257,9 @@ async function main() {
   rig.resize();
   $('euler-view').setAttribute('aria-busy', 'false');
   const curves = initCurves(orient);
+  const mocap = initMocap(orient);
   // Tabs: click, or the arrow keys on the tab list.
-  const tabs = [$('tab-euler'), $('tab-curves')];
+  const tabs = [$('tab-euler'), $('tab-curves'), $('tab-mocap')];
   const show = tab => {
     for (const t of tabs) {
       const on = t === tab;
@@ -267,6 +270,7 @@ async function main() {
     tab.focus();
     rig.resize();
     curves.resize();
+    mocap.resize();
   };
   tabs.forEach((t, i) => {
     t.addEventListener('click', () => show(t));
@@ -274,6 +278,7 @@ async function main() {
       if (e.key === 'ArrowRight' || e.key === 'ArrowLeft') show(tabs[(i + (e.key === 'ArrowRight' ? 1 : tabs.length - 1)) % tabs.length]);
     });
   });
+  await mocap.loaded;
   document.body.dataset.ready = '1';
 }
 

@@ -3,6 +3,7 @@
 // angular speed and acceleration against time, and a body played along one curve. The samples,
 // their matrices and the rates all come from orient (orient_api.js).
 import * as THREE from 'three';
+import { svgCanvas } from './svg.js';
 import { View3D } from './view3d.js';
 
 export const METHODS = [
@@ -34,20 +35,11 @@ export function keysFor(method, keys, velocities) {
 function svgPlot(svg, series, keyTimes, label) {
   const W = 560, H = 150, L = 44, R = 8, T = 10, B = 24;
   const all = series.flatMap(s => s.points);
-  svg.replaceChildren();
-  svg.setAttribute('viewBox', `0 0 ${W} ${H}`);
+  const el = svgCanvas(svg, W, H);
   if (!all.length) return;
   const t0 = Math.min(...all.map(p => p[0])), t1 = Math.max(...all.map(p => p[0]));
   const y1 = Math.max(1e-9, ...all.map(p => p[1]));
   const x = t => L + (W - L - R) * (t - t0) / (t1 - t0 || 1), y = v => H - B - (H - B - T) * v / y1;
-  const ns = 'http://www.w3.org/2000/svg';
-  const el = (name, attrs, text) => {
-    const e = document.createElementNS(ns, name);
-    for (const [k, v] of Object.entries(attrs)) e.setAttribute(k, v);
-    if (text !== undefined) e.textContent = text;
-    svg.append(e);
-    return e;
-  };
   el('line', { x1: L, y1: H - B, x2: W - R, y2: H - B, stroke: '#888' });
   el('line', { x1: L, y1: T, x2: L, y2: H - B, stroke: '#888' });
   for (const kt of keyTimes) el('line', { x1: x(kt), y1: T, x2: x(kt), y2: H - B, stroke: '#bbb', 'stroke-dasharray': '3 3', class: 'key-time' });

@@ -33,6 +33,38 @@ export class Orient {
     return this.module.interpolate(method, from, keys, samples, degrees, json);
   }
 
+  // A file in the module's memory (bytes: a Uint8Array), under a plain name: { status, err }.
+  putFile(name, bytes) {
+    return this.module.put_file(name, bytes);
+  }
+
+  // The bytes of a file the module wrote (a Uint8Array), removed from its memory.
+  takeFile(name) {
+    return this.module.take_file(name);
+  }
+
+  // `orient bvh info --json --lock-degrees D NAME`: { status, out, err }.
+  bvhInfo(name, lockDegrees) {
+    return this.module.bvh_info(name, lockDegrees);
+  }
+
+  // `orient bvh positions --all NAME`: { status, out, err }.
+  bvhPositions(name) {
+    return this.module.bvh_positions(name);
+  }
+
+  // `orient bvh to-gltf --force NAME OUTPUT`: { status, out, err }; takeFile(OUTPUT) has it.
+  bvhToGltf(name, output) {
+    return this.module.bvh_to_gltf(name, output);
+  }
+
+  // A joint's rotation channels frame by frame, as the file has them (order '' and no filter)
+  // or as `orient bvh convert --order JOINT=ORDER [--filter-euler]` writes them: { status, err,
+  // order, names, degrees (Float64Array, frames × 3), near_lock, jumps (frame numbers) }.
+  jointChannels(name, joint, order, filter, lockDegrees) {
+    return this.module.joint_channels(name, joint, order, filter, lockDegrees);
+  }
+
   // One rotation in many representations: the text tokens `orient convert` prints for each
   // (an object keyed by representation name), and the conventions in gimbal lock. Throws an
   // Error with orient's message when the input is rejected.

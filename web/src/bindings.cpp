@@ -3,62 +3,19 @@
 // exactly what `orient convert` prints for the same input; the page computes nothing itself.
 #include "convert.hpp"
 #include "interpolate.hpp"
+#include "run.hpp"
 
 #include <orient/euler.hpp>
 
 #include <emscripten/bind.h>
 
-#include <cstdio>
-#include <cstdlib>
 #include <string>
 #include <vector>
 
 namespace {
 
-// The outcome of one run: the exit status, standard output and standard error.
-struct Run {
-    int status = 0;
-    std::string out, err;
-};
-
-// A FILE* writing into memory, and its text once closed.
-class Capture {
-public:
-    Capture() : file_(open_memstream(&data_, &size_)) {}
-    Capture(const Capture&) = delete;
-    Capture& operator=(const Capture&) = delete;
-    ~Capture() {
-        if (file_) std::fclose(file_);
-        std::free(data_);
-    }
-    [[nodiscard]] std::FILE* file() const { return file_; }
-    std::string take() {
-        std::fclose(file_);
-        file_ = nullptr;
-        return data_ ? std::string(data_, size_) : std::string();
-    }
-
-private:
-    char* data_ = nullptr;
-    std::size_t size_ = 0;
-    std::FILE* file_;
-};
-
-// Runs a subcommand, `run(in, out, err)`, with `input` as its standard input.
-template <class F>
-Run run_on(std::string input, F run) {
-    Capture out, err;
-    std::FILE* in = fmemopen(input.data(), input.size(), "r");
-    if (!in || !out.file() || !err.file()) {
-        if (in) std::fclose(in);
-        return {2, "", "orient: could not open a memory stream\n"};
-    }
-    Run r;
-    r.status = run(in, out.file(), err.file());
-    std::fclose(in);
-    r.out = out.take(), r.err = err.take();
-    return r;
-}
+using orient::web::Run;
+using orient::web::run_on;
 
 // `orient convert --from FROM --to TO [--degrees] [--json]`, one rotation per line of `input`
 // (its standard input).

@@ -1,18 +1,19 @@
 // The page in a real browser: Debian's chromium, headless, driven by playwright-core (npm, no
 // browser download). Run by `bash scripts/web.sh --test` (and so by the README's test command):
 //
-//     node web/tests/browser.test.mjs --site build/web/site --orient build/release/bin/orient --out build/web/artefacts
+//     node web/tests/browser.test.mjs --site build/web/site --orient build/release/bin/orient --out build/web/artefacts \
+//       --data data/bvh --validator tests/gltf/validate.cjs --validator-modules build/release/gltf-validator
 //
 // Every value the page shows is compared with what the native `orient convert` prints for the
 // same input, as text. Screenshots go to --out. Exits 1 if any check fails.
 import { execFileSync } from 'node:child_process';
 import { createServer } from 'node:http';
 import { mkdirSync, readFileSync, statSync, writeFileSync } from 'node:fs';
-import { extname, join, normalize } from 'node:path';
+import { dirname, extname, join, normalize } from 'node:path';
 import { chromium } from 'playwright-core';
 
 const args = Object.fromEntries(process.argv.slice(2).reduce((a, v, i, all) => (v.startsWith('--') ? [...a, [v.slice(2), all[i + 1]]] : a), []));
-for (const k of ['site', 'orient', 'out']) if (!args[k]) { console.error(`browser.test: --${k} is required`); process.exit(2); }
+for (const k of ['site', 'orient', 'out', 'data', 'validator', 'validator-modules']) if (!args[k]) { console.error(`browser.test: --${k} is required`); process.exit(2); }
 mkdirSync(args.out, { recursive: true });
 
 const TYPES = { '.html': 'text/html', '.js': 'text/javascript', '.mjs': 'text/javascript', '.css': 'text/css',
@@ -132,19 +133,19 @@ console.log(`compared ${compared} values with orient convert`);
   check(await page.$eval('#convention', s => s.value) === 'ZYX', 'the classic case is ZYX');
 }
 
-// The 3D view is drawn: the canvas holds many colours, not a blank or uniform image.
-async function canvasColours() {
-  return page.evaluate(() => {
-    const src = document.getElementById('rig');
+// A 3D view is drawn: its canvas (scaled down to 64×40) holds many colours, not a blank or
+// uniform image.
+async function canvasColours(id = 'rig') {
+  return page.evaluate(id => {
     const c = document.createElement('canvas');
-    c.width = 64, c.height = 48;
+    c.width = 64, c.height = 40;
     const g = c.getContext('2d');
-    g.drawImage(src, 0, 0, 64, 48);
-    const d = g.getImageData(0, 0, 64, 48).data;
+    g.drawImage(document.getElementById(id), 0, 0, 64, 40);
+    const d = g.getImageData(0, 0, 64, 40).data;
     const colours = new Set();
     for (let i = 0; i < d.length; i += 4) colours.add(`${d[i] >> 3},${d[i + 1] >> 3},${d[i + 2] >> 3}`);
     return colours.size;
-  });
+  }, id);
 }
 check((await canvasColours()) >= 20, 'the 3D view is drawn (at least 20 colours in the canvas)');
 await page.screenshot({ path: join(args.out, 'euler_1280x720.png') });
@@ -194,15 +195,7 @@ await page.screenshot({ path: join(args.out, 'euler_1280x720.png') });
   check(paths.length === 7 && paths.every(n => n > 1000), `the speed plot has a curve per method (${paths.length})`);
   check(await page.$$eval('#speed-plot .key-time', ls => ls.length) === 5, 'the key times are marked on the speed plot');
   check(await page.$eval('#curves-error', e => e.textContent) === '', 'no error for the default keys');
-  const colours = await page.evaluate(() => {
-    const c = document.createElement('canvas');
-    c.width = 64, c.height = 40;
-    const g = c.getContext('2d');
-    g.drawImage(document.getElementById('sphere'), 0, 0, 64, 40);
-    const d = g.getImageData(0, 0, 64, 40).data, set = new Set();
-    for (let i = 0; i < d.length; i += 4) set.add(`${d[i] >> 3},${d[i + 1] >> 3},${d[i + 2] >> 3}`);
-    return set.size;
-  });
+  const colours = await canvasColours('sphere');
   check(colours >= 20, `the sphere is drawn (${colours} colours)`);
   await page.click('#play');
   await page.waitForTimeout(300);
@@ -215,6 +208,148 @@ await page.screenshot({ path: join(args.out, 'euler_1280x720.png') });
   check(/<stdin>:2:3/.test(error), `bad keys show the reader's error with line and column: ${error.split('\n')[0]}`);
   await page.$eval('#keys', (t, k) => { t.value = k; }, keys);
   await page.click('#curves-update');
+  await page.click('#tab-euler');
+}
+
+// Motion capture: the walk's joint positions are `orient bvh positions`'s, a joint's channels
+// what `orient bvh convert` writes with its marks from `orient bvh info`, the .glb passes the
+// glTF-Validator, and a malformed file dropped in shows the reader's line:column error.
+{
+  const walk = join(args.site, 'data', 'cmu_walk.bvh');
+  await page.click('#tab-mocap');
+  check(await page.$eval('#mocap-view', v => v.dataset.clip) === 'cmu_walk.bvh', 'the bundled CMU walk is loaded');
+  const frames = Number(await page.$eval('#mocap-frame', s => s.max)) + 1;
+  check(frames === 344, `the walk has 344 frames (${frames})`);
+  const setFrame = f => page.$eval('#mocap-frame', (s, f) => { s.value = f; s.dispatchEvent(new Event('input')); }, f);
+  // Numbers equal to 1e-12 (relative to max(1, |value|)): musl's and glibc's sine and cosine
+  // may differ in the last bit (docs/web.md). Exact text is counted too.
+  const close = (a, b) => Math.abs(Number(a) - Number(b)) <= 1e-12 * Math.max(1, Math.abs(Number(b)));
+  let same = 0, all = 0;
+  for (const f of [0, 171, 343]) {
+    await setFrame(f);
+    const shown = await page.$$eval('#mocap-positions tbody tr', rows => rows.map(r => [...r.cells].map(c => c.textContent)));
+    const native = execFileSync(args.orient, ['bvh', 'positions', walk, '--frame', String(f)], { encoding: 'utf8' })
+      .trim().split('\n').filter(l => !l.startsWith('#')).map(l => l.split(/\s+/).slice(1));
+    const ok = shown.length === native.length && shown.every((r, j) => r[0] === native[j][0] && r.slice(1).every((v, k) => close(v, native[j][k + 1])));
+    shown.forEach((r, j) => r.slice(1).forEach((v, k) => { ++all; same += native[j] && v === native[j][k + 1] ? 1 : 0; }));
+    check(ok, `frame ${f}: the ${shown.length} joint positions shown are orient bvh positions's`);
+  }
+  console.log(`mocap: ${same} of ${all} position values identical as text, the rest within 1e-12`);
+
+  // The joint's channels: in the file's order and in YZX, without and with the Euler filter,
+  // against the files `orient bvh convert` writes (and the file itself), at three frames.
+  const joint = await page.$eval('#mocap-joint', s => s.value);
+  check(joint === 'RightArm', `the arm is the default joint (${joint})`);
+  const bvhChannels = (file, name) => {
+    const info = JSON.parse(execFileSync(args.orient, ['bvh', 'info', '--json', '--lock-degrees', '10', file], { encoding: 'utf8' }));
+    let first = 0;
+    for (const j of info.hierarchy) { if (j.name === name) break; first += j.channels.length; }
+    const me = info.hierarchy.find(j => j.name === name);
+    const cols = me.channels.map((c, i) => [c, first + i]).filter(([c]) => c.endsWith('rotation')).map(([, i]) => i);
+    const text = readFileSync(file, 'utf8');
+    const motion = text.slice(text.indexOf('Frame Time:')).split('\n').slice(1).filter(l => l.trim());
+    return { info: me, rows: motion.map(l => { const v = l.trim().split(/\s+/); return cols.map(i => v[i]); }) };
+  };
+  for (const filter of [false, true]) {
+    await page.$eval('#mocap-filter', (b, on) => { b.checked = on; b.dispatchEvent(new Event('change')); }, filter);
+    const expected = {};
+    for (const order of ['', 'YZX']) {
+      let file = walk;
+      if (order || filter) {
+        file = join(args.out, `walk_${order || 'file'}_${filter ? 'filtered' : 'raw'}.bvh`);
+        execFileSync(args.orient, ['bvh', 'convert', '--force', walk, file, ...(order ? ['--order', `${joint}=${order}`] : []), ...(filter ? ['--filter-euler'] : [])]);
+      }
+      expected[order] = bvhChannels(file, joint);
+    }
+    const marks = await page.evaluate(() => ['channels-file', 'channels-other'].map(id => ({
+      order: document.getElementById(id).dataset.order,
+      near: [...document.querySelectorAll(`#${id} .near-lock`)].map(r => Number(r.dataset.frame)),
+      jumps: [...document.querySelectorAll(`#${id} .jump`)].map(r => Number(r.dataset.frame)),
+    })));
+    const what = filter ? 'with the filter' : 'without the filter';
+    check(marks[0].order === 'ZYX' && marks[1].order === 'YZX', `${what}: plotted in ZYX (the file's) and YZX (${marks.map(m => m.order)})`);
+    [expected[''], expected.YZX].forEach((e, k) => {
+      check(JSON.stringify(marks[k].near) === JSON.stringify(e.info.near_gimbal_lock_at),
+        `${what}, ${marks[k].order}: the ${marks[k].near.length} near-lock frames marked are orient bvh info's (${e.info.near_gimbal_lock_frames})`);
+      check(JSON.stringify(marks[k].jumps) === JSON.stringify(e.info.euler_discontinuities_at),
+        `${what}, ${marks[k].order}: the ${marks[k].jumps.length} jumps marked are orient bvh info's (${e.info.euler_discontinuities})`);
+    });
+    if (!filter) check(marks[1].near.length > 0 && marks[1].jumps.length > 0, `the arm in YZX comes near the lock and jumps (${marks[1].near.length}, ${marks[1].jumps.length})`);
+    else check(marks[1].jumps.length === 0, `the filter removes the jumps in YZX (${marks[1].jumps.length} left)`);
+    for (const f of [0, 100, 343]) {
+      await setFrame(f);
+      const rows = await page.$$eval('#mocap-angles tbody tr', rs => rs.map(r => [...r.querySelectorAll('td.num')].map(td => td.textContent.split(' ')[1])));
+      const ok = rows.length === 2 && [expected[''], expected.YZX].every((e, k) => rows[k].length === 3 && rows[k].every((v, c) => close(v, e.rows[f][c])));
+      check(ok, `${what}, frame ${f}: the channels shown (${rows.map(r => r.join(' ')).join(' | ')}) are orient bvh convert's (${expected[''].rows[f].join(' ')} | ${expected.YZX.rows[f].join(' ')})`);
+    }
+  }
+  await page.$eval('#mocap-filter', b => { b.checked = false; b.dispatchEvent(new Event('change')); });
+
+  // Playback, the drawn skeleton, the screenshot.
+  await setFrame(0);
+  await page.focus('#mocap-play');
+  await page.keyboard.press('Enter');
+  await page.waitForTimeout(400);
+  await page.keyboard.press('Enter');
+  const played = Number(await page.$eval('#mocap-frame', s => s.value));
+  check(played > 0, `Play moves the clip on (frame ${played} after 0.4 s)`);
+  await page.$eval('#mocap-speed', s => { s.value = '2'; });
+  const colours = await canvasColours('skeleton');
+  check(colours >= 8, `the skeleton is drawn (${colours} colours)`);
+  await page.screenshot({ path: join(args.out, 'mocap_1280x720.png') });
+
+  // Export: the download is a .glb the Khronos validator accepts.
+  const [download] = await Promise.all([page.waitForEvent('download', { timeout: 20000 }), page.click('#mocap-export')]);
+  const glb = join(args.out, 'cmu_walk.glb');
+  await download.saveAs(glb);
+  check(download.suggestedFilename() === 'cmu_walk.glb', `the download is cmu_walk.glb (${download.suggestedFilename()})`);
+  let report = '';
+  let valid = false;
+  try {
+    report = execFileSync('node', [args.validator, args['validator-modules'], glb], { encoding: 'utf8' });
+    valid = / 0 errors/.test(report);
+  } catch (e) {
+    report = String(e.stdout || e.message);
+  }
+  check(valid && statSync(glb).size > 10000, `the exported .glb passes the glTF-Validator: ${report.trim().split('\n')[0]}`);
+  console.log(`mocap: exported ${statSync(glb).size} bytes; ${report.trim().split('\n')[0]}`);
+  const status = await page.$eval('#mocap-status', e => e.textContent);
+  check(/^wrote cmu_walk\.glb: 31 joints/.test(status), `the export says what it wrote: ${status}`);
+
+  // A malformed file dropped on the view: the reader's error, file:line:column, as the command
+  // line prints it for a file of that name; the walk stays on screen.
+  const drop = async (name, text) => page.evaluate(([name, text]) => {
+    const dt = new DataTransfer();
+    dt.items.add(new File([text], name));
+    const view = document.getElementById('mocap-view');
+    view.dispatchEvent(new DragEvent('dragover', { dataTransfer: dt, bubbles: true, cancelable: true }));
+    view.dispatchEvent(new DragEvent('drop', { dataTransfer: dt, bubbles: true, cancelable: true }));
+  }, [name, text]);
+  const bad = join(args.data, 'bad_number.bvh');
+  const failedBefore = Number(await page.$eval('#mocap-view', v => v.dataset.failed || 0));
+  await drop('bad_number.bvh', readFileSync(bad, 'utf8'));
+  await page.waitForFunction(n => Number(document.getElementById('mocap-view').dataset.failed || 0) > n, failedBefore, { timeout: 10000 });
+  const error = await page.$eval('#mocap-error', e => e.textContent);
+  let nativeError = '';
+  try { execFileSync(args.orient, ['bvh', 'info', 'bad_number.bvh'], { cwd: dirname(bad), encoding: 'utf8', stdio: 'pipe' }); } catch (e) { nativeError = String(e.stderr).trim(); }
+  check(/^bad_number\.bvh:\d+:\d+: error: /.test(error) && error === nativeError, `a malformed file shows the reader's error: ${error} (native: ${nativeError})`);
+  check(await page.$eval('#mocap-view', v => v.dataset.clip) === 'cmu_walk.bvh', 'the walk stays loaded after a bad file');
+  await page.screenshot({ path: join(args.out, 'mocap_error_1280x720.png') });
+  // Another file dropped in replaces the clip.
+  await drop('walk01.bvh', readFileSync(join(dirname(bad), 'walk01.bvh'), 'utf8'));
+  await page.waitForFunction(() => document.getElementById('mocap-view').dataset.clip === 'walk01.bvh', null, { timeout: 10000 });
+  check(await page.$eval('#mocap-error', e => e.textContent) === '', 'a good file clears the error');
+  check(await page.$eval('#mocap-file', e => e.textContent.startsWith('walk01.bvh: 19 joints, 101 frames')), 'the dropped walk01.bvh is described');
+
+  // Keyboard: Tab reaches every control of the view.
+  await page.focus('#tab-mocap');
+  const seen = new Set();
+  for (let i = 0; i < 16; ++i) {
+    await page.keyboard.press('Tab');
+    seen.add(await page.evaluate(() => document.activeElement && document.activeElement.id));
+  }
+  for (const id of ['bvh-file', 'mocap-play', 'mocap-speed', 'mocap-frame', 'mocap-joint', 'mocap-order', 'mocap-filter', 'mocap-lock', 'mocap-export', 'skeleton'])
+    check(seen.has(id), `Tab reaches #${id}`);
   await page.click('#tab-euler');
 }
 

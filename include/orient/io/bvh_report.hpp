@@ -15,15 +15,15 @@ namespace orient::io {
 /// What `orient bvh info` reports for one joint's rotation channels.
 struct BvhJointReport {
     std::optional<EulerOrder> order;  ///< none unless exactly three rotation channels in a valid order
-    /// Frames whose middle angle lies within the threshold of its singularity (±90° for
-    /// Tait–Bryan orders, 0° or 180° for proper ones), where Euler curves turn unstable.
-    std::size_t near_lock_frames = 0;
-    std::optional<std::size_t> first_near_lock;
+    /// The frames (ascending) whose middle angle lies within the threshold of its singularity
+    /// (±90° for Tait–Bryan orders, 0° or 180° for proper ones), where Euler curves turn
+    /// unstable.
+    std::vector<std::size_t> near_lock;
     double closest_to_lock_degrees = 180;  ///< over all frames
-    /// Frames where the Euler angles jump to another representation of nearby rotations (a
-    /// ±360° wrap or the sequence's alternate solution): where `euler_filter` changes them.
-    std::size_t discontinuities = 0;
-    std::optional<std::size_t> first_discontinuity;
+    /// The frames (ascending) where the Euler angles jump to another representation of nearby
+    /// rotations (a ±360° wrap or the sequence's alternate solution): where `euler_filter`
+    /// changes them.
+    std::vector<std::size_t> discontinuities;
 };
 
 /// One report per joint (in joint order); `lock_degrees` is the near-lock threshold.
