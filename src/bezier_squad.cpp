@@ -120,6 +120,40 @@ CurvePoint<T> BezierSpline<T>::evaluate(T t, std::size_t& cursor) const noexcept
 }
 
 template <std::floating_point T>
+typename BezierSpline<T>::Segment BezierSpline<T>::segment_at(T t) const noexcept {
+    using C = detail::Compute<T>;
+    std::size_t cursor = 0;
+    const auto [i, u] = detail::locate<C>(times_, t, cursor);
+    Segment s;
+    s.index = i;
+    for (std::size_t k = 0; k < 4; ++k) s.controls[k] = controls_[4 * i + k];
+    s.u = T(u);
+    return s;
+}
+
+template <std::floating_point T>
+Result<std::vector<std::vector<Quat<T>>>> de_casteljau_levels(std::span<const Quat<T>> controls, T u) {
+    if (controls.size() < 2)
+        return Error{ErrorCode::invalid_argument,
+                     "a Bézier curve needs at least 2 control rotations, got " + std::to_string(controls.size()), 0, 0};
+    std::vector<Quat<T>> aligned;
+    if (auto e = detail::aligned_keys(controls, aligned, "control rotation")) return *e;
+    // The same slerps as detail::de_casteljau, level by level (their values only).
+    using C = detail::Compute<T>;
+    const auto h = detail::Jet<C>::constant(unit_parameter(C(u), C(0), C(1)));
+    std::vector<detail::QuatJet<C>> p;
+    for (const Quat<T>& q : aligned) p.push_back(detail::QuatJet<C>::constant(detail::convert<C>(q)));
+    std::vector<std::vector<Quat<T>>> levels{aligned};
+    while (p.size() > 1) {
+        for (std::size_t k = 0; k + 1 < p.size(); ++k) p[k] = detail::slerp(p[k], p[k + 1], h);
+        p.pop_back();
+        std::vector<Quat<T>>& level = levels.emplace_back();
+        for (const auto& j : p) level.push_back(detail::convert<T>(j.v));
+    }
+    return levels;
+}
+
+template <std::floating_point T>
 Result<Squad<T>> Squad<T>::create(std::span<const Quat<T>> keys, T t0, T dt) {
     return create_uniform<Squad<T>>(keys, t0, dt);
 }
@@ -170,6 +204,10 @@ template class BezierCurve<long double>;
 template class BezierSpline<float>;
 template class BezierSpline<double>;
 template class BezierSpline<long double>;
+template Result<std::vector<std::vector<Quat<float>>>> de_casteljau_levels(std::span<const Quat<float>>, float);
+template Result<std::vector<std::vector<Quat<double>>>> de_casteljau_levels(std::span<const Quat<double>>, double);
+template Result<std::vector<std::vector<Quat<long double>>>> de_casteljau_levels(std::span<const Quat<long double>>,
+                                                                                 long double);
 template class Squad<float>;
 template class Squad<double>;
 template class Squad<long double>;

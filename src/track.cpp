@@ -16,7 +16,7 @@ namespace orient {
 template <std::floating_point T>
 Result<RotationTrack<T>> RotationTrack<T>::create(std::span<const T> times, std::span<const Quat<T>> keys,
                                                   Interpolation mode, Extrapolation extrapolation,
-                                                  std::span<const Vec3<T>> velocities) {
+                                                  std::span<const Vec3<T>> velocities, const SplineEnds<T>& ends) {
     if (keys.empty()) return Error{ErrorCode::invalid_argument, "a track needs at least 1 key", 0, 0};
     if (mode == Interpolation::cubic_spline)
         return Error{ErrorCode::invalid_argument, "a cubic_spline track takes tangents: use create_cubic_spline", 0, 0};
@@ -48,7 +48,7 @@ Result<RotationTrack<T>> RotationTrack<T>::create(std::span<const T> times, std:
         auto c = BezierSpline<T>::create(r.keys_, r.times_);
         if (!(e = pass(c))) r.bezier_ = std::move(c).value();
     } else if (mode == Interpolation::spline) {
-        auto c = InterpolatingSpline<T>::create(r.keys_, r.times_);
+        auto c = InterpolatingSpline<T>::create(r.keys_, r.times_, ends);
         if (!(e = pass(c))) r.spline_ = std::move(c).value();
     } else if (mode == Interpolation::hermite) {
         auto c = HermiteSpline<T>::create(r.keys_, r.times_, velocities);

@@ -10,6 +10,7 @@
 #include <orient/result.hpp>
 #include <orient/vec3.hpp>
 
+#include <array>
 #include <concepts>
 #include <optional>
 #include <span>
@@ -143,11 +144,31 @@ public:
     [[nodiscard]] CurvePoint<T> evaluate(T t, std::size_t& cursor) const noexcept;
     using KeyedCurve<BezierSpline<T>, T>::evaluate;
 
+    /// The segment that time `t` falls in (clamped into the keys' range): its index i, its
+    /// four controls `q_i, a_i, b_{i+1}, q_{i+1}`, and t's parameter u ∈ [0, 1] on it. The
+    /// spline at t is `BezierCurve` of those controls at u; `de_casteljau_levels(controls, u)`
+    /// is its construction.
+    struct Segment {
+        std::size_t index = 0;
+        std::array<Quat<T>, 4> controls;
+        T u = T(0);
+    };
+    [[nodiscard]] Segment segment_at(T t) const noexcept;
+
 private:
     BezierSpline() = default;
     using KeyedCurve<BezierSpline<T>, T>::times_;
     std::vector<Quat<T>> controls_;  // four per segment
 };
+
+/// De Casteljau's construction of a Bézier curve on the unit quaternions at parameter
+/// u ∈ [0, 1] (clamped), as `BezierCurve` evaluates it: level 0 is the controls (normalised,
+/// each flipped into the hemisphere of the one before), level k + 1 holds the slerps at u of
+/// neighbouring points of level k, and the last level is the curve's point. What a figure of
+/// the construction draws (`orient interpolate --show-construction`). At least 2 controls,
+/// finite and non-zero; errors name the control.
+template <std::floating_point T>
+[[nodiscard]] Result<std::vector<std::vector<Quat<T>>>> de_casteljau_levels(std::span<const Quat<T>> controls, T u);
 
 /// Squad through keys (Shoemake, "Quaternion calculus and fast animation", SIGGRAPH course
 /// notes, 1987): on segment i, `slerp(slerp(q_i, q_{i+1}, h), slerp(s_i, s_{i+1}, h), 2h(1 − h))`

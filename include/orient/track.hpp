@@ -21,7 +21,7 @@ enum class Interpolation : unsigned char {
     nlerp,  ///< normalised lerp (cheaper, speed varies within a segment)
     squad,  ///< Shoemake's squad, weighted for uneven spacing; C¹
     bezier,  ///< cubic Bézier segments through the keys (Shoemake), tangents per unit time; C¹
-    spline,  ///< the C² interpolating spline (natural ends), any spacing
+    spline,  ///< the C² interpolating spline (natural ends unless given), any spacing
     hermite,  ///< Hermite with the given angular velocity (world frame) at every key, C¹
     cubic_spline,  ///< glTF 2.0 CUBICSPLINE with the file's tangents (`create_cubic_spline`)
 };
@@ -40,10 +40,12 @@ public:
     /// `times` finite and strictly increasing, `keys` finite and non-zero (normalised here),
     /// as many of each; `angular_velocities` one per key for `Interpolation::hermite` (and
     /// ignored otherwise). At least 1 key (2 for the smooth modes, which also need consecutive
-    /// keys less than π apart for `spline`). Errors name the offending key.
+    /// keys less than π apart for `spline`); `ends`, the end conditions of `spline` (ignored
+    /// otherwise). Errors name the offending key.
     static Result<RotationTrack> create(std::span<const T> times, std::span<const Quat<T>> keys, Interpolation mode,
                                         Extrapolation extrapolation = Extrapolation::clamp,
-                                        std::span<const Vec3<T>> angular_velocities = {});
+                                        std::span<const Vec3<T>> angular_velocities = {},
+                                        const SplineEnds<T>& ends = {});
 
     /// A glTF CUBICSPLINE track (`Interpolation::cubic_spline`): an in-tangent, a value and an
     /// out-tangent per key, exactly as `GltfCubicSpline` (values taken as given, not flipped).

@@ -359,6 +359,84 @@ TEST(Cli, InterpolateSamplesEveryMethodAndDrawsThePicture) {
     std::filesystem::remove(svg);
 }
 
+TEST(Cli, InterpolateSplineTakesEndVelocities) {
+    const std::string keys = "0 1 0 0 0\n1 0.7071 0 0.7071 0\n2 0.5 0.5 0.5 0.5\n3 0 0 0.7071 0.7071\n";
+    // The given angular velocity at each end (rad/s; deg/s with --degrees), natural otherwise.
+    const Outcome r = run(
+        "interpolate --method spline --keys - --at 0,3 --json --start-velocity 0.5,-1,2 --end-velocity 0,0,1", keys);
+    ASSERT_EQ(r.status, 0) << r.err;
+    const auto start = nlohmann::json::parse(lines(r.out)[0]), end = nlohmann::json::parse(lines(r.out)[1]);
+    const double want_start[] = {0.5, -1, 2}, want_end[] = {0, 0, 1};
+    for (std::size_t i = 0; i < 3; ++i) {
+        EXPECT_NEAR(start["angular_velocity"][i].get<double>(), want_start[i], 1e-9);
+        EXPECT_NEAR(end["angular_velocity"][i].get<double>(), want_end[i], 1e-9);
+    }
+    const Outcome d = run("interpolate --method spline --keys - --at 0 --json --degrees --start-velocity 90,0,0",
+                          "0 1 0 0 0\n1 0.7071 0 0.7071 0\n2 0.5 0.5 0.5 0.5\n");
+    ASSERT_EQ(d.status, 0) << d.err;
+    EXPECT_NEAR(nlohmann::json::parse(lines(d.out)[0])["angular_velocity"][0].get<double>(), 90, 1e-9);
+    // natural (the default): zero angular acceleration at the ends; an end velocity changes it.
+    const Outcome n = run("interpolate --method spline --keys - --at 0 --json --end-velocity natural", keys);
+    ASSERT_EQ(n.status, 0) << n.err;
+    const auto nat = nlohmann::json::parse(lines(n.out)[0]);
+    for (std::size_t i = 0; i < 3; ++i) EXPECT_NEAR(nat["angular_acceleration"][i].get<double>(), 0, 1e-9);
+    EXPECT_EQ(n.out, run("interpolate --method spline --keys - --at 0 --json", keys).out);
+    EXPECT_NE(n.out, run("interpolate --method spline --keys - --at 0 --json --end-velocity 0,0,3", keys).out);
+    // Errors: the option on another method, a bad vector.
+    const Outcome m = run("interpolate --method squad --keys - --start-velocity 1,0,0", keys);
+    EXPECT_EQ(m.status, 2);
+    EXPECT_NE(m.err.find("--start-velocity: error: applies to --method spline"), std::string::npos) << m.err;
+    const Outcome v = run("interpolate --method spline --keys - --end-velocity 1,0", keys);
+    EXPECT_EQ(v.status, 2);
+    EXPECT_NE(v.err.find("--end-velocity: error: expected WX,WY,WZ (3 numbers) or natural, got '1,0'"),
+              std::string::npos)
+        << v.err;
+}
+
+TEST(Cli, InterpolateShowsTheDeCasteljauConstruction) {
+    const std::string keys = "0 1 0 0 0\n1 0.7071 0 0.7071 0\n3 0.5 0.5 0.5 0.5\n4 0 0 0.7071 0.7071\n";
+    const Outcome r = run("interpolate --method bezier --keys - --at 2 --json --show-construction 2", keys);
+    ASSERT_EQ(r.status, 0) << r.err;
+    const auto out = lines(r.out);
+    ASSERT_EQ(out.size(), 2u);
+    const auto sample = nlohmann::json::parse(out[0]), c = nlohmann::json::parse(out[1])["construction"];
+    EXPECT_EQ(c["t"], 2);
+    EXPECT_EQ(c["segment"], 1);  // t = 2 lies between the keys at 1 and 3
+    EXPECT_NEAR(c["u"].get<double>(), 0.5, 1e-15);
+    ASSERT_EQ(c["levels"].size(), 4u);
+    for (std::size_t l = 0; l < 4; ++l) EXPECT_EQ(c["levels"][l].size(), 4 - l);
+    // The segment runs from key 1 to key 2, and the construction ends at the curve's point.
+    const auto& first = c["levels"][0][0];
+    const double norm1 = std::hypot(0.7071, 0.7071);
+    EXPECT_NEAR(first[0].get<double>(), 0.7071 / norm1, 1e-12);
+    EXPECT_NEAR(c["levels"][0][3][0].get<double>(), 0.5, 1e-12);
+    for (std::size_t i = 0; i < 4; ++i) EXPECT_EQ(c["levels"][3][0][i], sample["wxyz"][i]);
+    // Arcs: one per neighbouring pair of the first three levels (3 + 2 + 1), from point to point.
+    ASSERT_EQ(c["arcs"].size(), 6u);
+    EXPECT_EQ(c["arcs"][0].front(), c["levels"][0][0]);
+    for (std::size_t i = 0; i < 4; ++i)
+        EXPECT_NEAR(c["arcs"][5].back()[i].get<double>(), c["levels"][2][1][i].get<double>(), 1e-15);
+    // Text: comment lines after the samples; the SVG draws it.
+    const auto svg =
+        std::filesystem::temp_directory_path() / ("orient_casteljau_" + std::to_string(::getpid()) + ".svg");
+    const Outcome t =
+        run("interpolate --method bezier --keys - --at 2 --show-construction 2 --svg '" + svg.string() + "'", keys);
+    ASSERT_EQ(t.status, 0) << t.err;
+    EXPECT_NE(t.out.find("\n# de Casteljau at t = 2: segment 1, u = 0.5;"), std::string::npos) << t.out;
+    EXPECT_NE(t.out.find("\n# level 3: "), std::string::npos);
+    const std::string doc = slurp(svg);
+    std::size_t arcs = 0;
+    for (std::size_t p = doc.find("<polyline class=\"construction\""); p != std::string::npos;
+         p = doc.find("<polyline class=\"construction\"", p + 1))
+        ++arcs;
+    EXPECT_EQ(arcs, 6u);
+    EXPECT_NE(doc.find("de Casteljau at t = 2 (segment 1, u = 0.5)"), std::string::npos);
+    std::filesystem::remove(svg);
+    const Outcome m = run("interpolate --method slerp --keys - --show-construction 1", keys);
+    EXPECT_EQ(m.status, 2);
+    EXPECT_NE(m.err.find("--show-construction: error: applies to --method bezier"), std::string::npos) << m.err;
+}
+
 TEST(Cli, InterpolateRejectsBadKeyFiles) {
     const Outcome m = run("interpolate --method cubic --keys -", "0 1 0 0 0\n");
     EXPECT_EQ(m.status, 2);

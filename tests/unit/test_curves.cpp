@@ -105,6 +105,56 @@ TYPED_TEST(CurveTest, BezierEndsAtItsEndControlsAndDegreeOneIsSlerp) {
     }
 }
 
+TYPED_TEST(CurveTest, DeCasteljauLevelsAreTheCurvesConstruction) {
+    using T = TypeParam;
+    test::Random rng(105);
+    for (int n = 0; n < 20; ++n) {
+        auto c = random_controls<T>(rng, 2 + std::size_t(n % 6), 1.0);
+        c[1] = -c[1];  // signs do not matter: level 0 is flipped as the curve flips it
+        const auto b = *BezierCurve<T>::create(c);
+        const T u = T(rng.uniform(0, 1));
+        const auto levels = *de_casteljau_levels<T>(c, u);
+        ASSERT_EQ(levels.size(), c.size());
+        for (std::size_t k = 0; k < levels.size(); ++k) {
+            ASSERT_EQ(levels[k].size(), c.size() - k);
+            // Level k + 1, point i: on the great arc from point i to point i + 1 of level k, a
+            // fraction u of the way (slerp's own arithmetic, to a few ε).
+            if (k + 1 == levels.size()) continue;
+            for (std::size_t i = 0; i + 1 < levels[k].size(); ++i) {
+                EXPECT_LT(angular_distance(levels[k + 1][i], slerp(levels[k][i], levels[k][i + 1], u)),
+                          T(sizeof(T) == 4 ? 1e-5 : 1e-13));
+            }
+        }
+        EXPECT_LT(test::quat_diff(levels[0][1], normalize(-c[1])), 2 * eps<T>);  // flipped into c0's hemisphere
+        // The last level is the curve's point, by the same arithmetic.
+        EXPECT_EQ(test::quat_diff(levels.back().front(), b.value(u)), T(0));
+    }
+    const std::vector<Quat<T>> one{Quat<T>::identity()};
+    EXPECT_FALSE(de_casteljau_levels<T>(one, T(0.5)));
+    const std::vector<Quat<T>> zero{Quat<T>::identity(), Quat<T>::from_wxyz(0, 0, 0, 0)};
+    EXPECT_FALSE(de_casteljau_levels<T>(zero, T(0.5)));
+}
+
+TYPED_TEST(CurveTest, BezierSplineSegmentsAreBezierCurves) {
+    using T = TypeParam;
+    test::Random rng(107);
+    const auto keys = random_controls<T>(rng, 5, 1.2);
+    const std::vector<T> times{T(0), T(0.5), T(2), T(2.25), T(3)};
+    const auto s = *BezierSpline<T>::create(keys, times);
+    for (T t : {T(-1), T(0), T(0.2), T(0.5), T(1.1), T(2.2), T(2.9), T(3), T(4)}) {
+        const auto seg = s.segment_at(t);
+        const T tc = std::clamp(t, times.front(), times.back());
+        EXPECT_LE(times[seg.index], tc);
+        EXPECT_LE(tc, times[seg.index + 1]);
+        EXPECT_NEAR(seg.u, (tc - times[seg.index]) / (times[seg.index + 1] - times[seg.index]), 4 * eps<T>);
+        const auto curve = *BezierCurve<T>::create(std::span<const Quat<T>>(seg.controls));
+        EXPECT_LT(test::quat_diff(curve.value(seg.u), s.value(t)), 4 * eps<T>) << "t = " << t;
+        // The segment starts and ends at its keys.
+        EXPECT_LT(angular_distance(seg.controls[0], keys[seg.index]), T(sizeof(T) == 4 ? 1e-3 : 1e-7));
+        EXPECT_LT(angular_distance(seg.controls[3], keys[seg.index + 1]), T(sizeof(T) == 4 ? 1e-3 : 1e-7));
+    }
+}
+
 TYPED_TEST(CurveTest, BezierSplinePassesThroughKeysAndIsC1) {
     using T = TypeParam;
     test::Random rng(106);

@@ -100,6 +100,30 @@ TYPED_TEST(TrackTest, EveryModePassesThroughItsKeysAndMatchesItsCurve) {
     }
 }
 
+TYPED_TEST(TrackTest, SplineTrackTakesEndConditions) {
+    using T = TypeParam;
+    test::Random rng(121);
+    const auto k = random_keys<T>(rng, 5, false);
+    SplineEnds<T> ends;
+    ends.start_velocity = Vec3<T>{T(0.5), T(-1), T(2)};
+    ends.end_velocity = Vec3<T>{T(0), T(0), T(1)};
+    const auto tr = *RotationTrack<T>::create(k.times, k.keys, Interpolation::spline, Extrapolation::clamp, {}, ends);
+    const auto s = *InterpolatingSpline<T>::create(k.keys, k.times, ends);
+    const T tol = sizeof(T) == 4 ? T(1e-4) : T(1e-10);
+    // The same curve (the track normalises its keys once more before building it: rounding).
+    for (T t = k.times.front(); t <= k.times.back(); t += T(0.07)) {
+        const auto a = tr.evaluate(t), b = s.evaluate(t);
+        EXPECT_LT(angular_distance(a.rotation, b.rotation), 16 * eps<T>);
+        EXPECT_LT(norm(a.angular_velocity - b.angular_velocity), tol);
+    }
+    EXPECT_LT(norm(tr.evaluate(k.times.front()).angular_velocity - *ends.start_velocity), tol);
+    EXPECT_LT(norm(tr.evaluate(k.times.back()).angular_velocity - *ends.end_velocity), tol);
+    // The ends are the spline's only: other modes ignore them.
+    const auto sq = *RotationTrack<T>::create(k.times, k.keys, Interpolation::squad, Extrapolation::clamp, {}, ends);
+    const auto sq0 = *RotationTrack<T>::create(k.times, k.keys, Interpolation::squad);
+    EXPECT_EQ(sq.sample(k.times[1] + T(0.1)), sq0.sample(k.times[1] + T(0.1)));
+}
+
 TYPED_TEST(TrackTest, Extrapolation) {
     using T = TypeParam;
     test::Random rng(121);

@@ -40,6 +40,91 @@ struct Keyed {
     std::vector<Vec3<double>> velocities;  // hermite only
 };
 
+// --start-velocity/--end-velocity: "WX,WY,WZ" (× unit), or empty or "natural" for none; false
+// after reporting the problem.
+bool parse_end_velocity(const std::string& text, const char* option, double unit, std::optional<Vec3<double>>& out,
+                        std::FILE* err) {
+    if (text.empty() || text == "natural") return true;
+    std::vector<double> v;
+    std::string problem;
+    if (!parse_list(text, v, problem) || v.size() != 3) {
+        report(err, option,
+               problem.empty() ? "expected WX,WY,WZ (3 numbers) or natural, got '" + printable(text) + "'" : problem);
+        return false;
+    }
+    out = Vec3<double>{v[0] * unit, v[1] * unit, v[2] * unit};
+    return true;
+}
+
+// De Casteljau's construction of the Bézier spline through the keys at time t: the segment,
+// t's parameter on it, the levels (the four controls, then the slerps between them at u), and
+// the arcs those slerps run along (each neighbouring pair of a level but the last, sampled).
+struct Construction {
+    double t = 0, u = 0;
+    std::size_t segment = 0;
+    std::vector<std::vector<Quat<double>>> levels;
+    std::vector<std::vector<Quat<double>>> arcs;
+};
+constexpr int arc_samples = 16;  // intervals per arc
+
+std::optional<Construction> construct(const Keyed& k, double t, const std::string& name, std::FILE* err) {
+    auto s = BezierSpline<double>::create(k.keys, k.times);
+    if (!s) {
+        report(err, name, s.error().message);
+        return std::nullopt;
+    }
+    const auto seg = s->segment_at(t);
+    auto levels = de_casteljau_levels<double>(seg.controls, seg.u);
+    if (!levels) {
+        report(err, name, levels.error().message);
+        return std::nullopt;
+    }
+    Construction c{t, seg.u, seg.index, std::move(levels).value(), {}};
+    for (std::size_t l = 0; l + 1 < c.levels.size(); ++l)
+        for (std::size_t i = 0; i + 1 < c.levels[l].size(); ++i) {
+            // The construction's slerps go straight along the great circle of S³ between the
+            // two points (as BezierCurve's), which for a negative dot product is slerp's long way.
+            const Quat<double>& a = c.levels[l][i];
+            const Quat<double>& b = c.levels[l][i + 1];
+            const Path path = dot(a, b) < 0 ? Path::longest : Path::shortest;
+            auto& arc = c.arcs.emplace_back();
+            for (int n = 0; n <= arc_samples; ++n) arc.push_back(slerp(a, b, double(n) / arc_samples, path));
+        }
+    return c;
+}
+
+void print_construction(const Construction& c, bool json, std::string& buf) {
+    if (json) {
+        nlohmann::ordered_json j, levels = nlohmann::ordered_json::array();
+        for (const auto& level : c.levels) {
+            auto& l = levels.emplace_back(nlohmann::ordered_json::array());
+            for (const auto& q : level) l.push_back({q.w, q.x, q.y, q.z});
+        }
+        nlohmann::ordered_json arcs = nlohmann::ordered_json::array();
+        for (const auto& arc : c.arcs) {
+            auto& a = arcs.emplace_back(nlohmann::ordered_json::array());
+            for (const auto& q : arc) a.push_back({q.w, q.x, q.y, q.z});
+        }
+        j["construction"] = {{"t", c.t}, {"segment", c.segment}, {"u", c.u}, {"levels", levels}, {"arcs", arcs}};
+        buf += j.dump() + "\n";
+        return;
+    }
+    buf += "# de Casteljau at t = ";
+    append_number(buf, c.t);
+    buf += ": segment " + std::to_string(c.segment) + ", u = ";
+    append_number(buf, c.u);
+    buf += "; each level's points (w x y z), separated by |\n";
+    for (std::size_t l = 0; l < c.levels.size(); ++l) {
+        buf += "# level " + std::to_string(l) + ":";
+        for (std::size_t i = 0; i < c.levels[l].size(); ++i) {
+            const auto& q = c.levels[l][i];
+            buf += i ? " |" : "";
+            for (double v : {q.w, q.x, q.y, q.z}) buf += ' ', append_number(buf, v);
+        }
+        buf += '\n';
+    }
+}
+
 }  // namespace
 
 int run_interpolate(const InterpolateOptions& opt, std::FILE* in, std::FILE* out, std::FILE* err) {
@@ -62,6 +147,25 @@ int run_interpolate(const InterpolateOptions& opt, std::FILE* in, std::FILE* out
         return 2;
     }
     const bool hermite = opt.method == "hermite";
+    SplineEnds<double> ends;
+    const double rate_unit = opt.degrees ? deg : 1.0;
+    if ((!opt.start_velocity.empty() || !opt.end_velocity.empty()) && opt.method != "spline") {
+        report(err, opt.start_velocity.empty() ? "--end-velocity" : "--start-velocity",
+               "applies to --method spline (the C² spline's end conditions), not " + opt.method);
+        return 2;
+    }
+    if (!parse_end_velocity(opt.start_velocity, "--start-velocity", rate_unit, ends.start_velocity, err) ||
+        !parse_end_velocity(opt.end_velocity, "--end-velocity", rate_unit, ends.end_velocity, err))
+        return 2;
+    if (opt.construction && opt.method != "bezier") {
+        report(err, "--show-construction",
+               "applies to --method bezier (de Casteljau's construction), not " + opt.method);
+        return 2;
+    }
+    if (opt.construction && !std::isfinite(*opt.construction)) {
+        report(err, "--show-construction", "the time must be finite, got " + format_number(*opt.construction));
+        return 2;
+    }
 
     // Read the keys: [time] rotation [ωx ωy ωz for hermite], one per line.
     std::FILE* f = in;
@@ -116,10 +220,9 @@ int run_interpolate(const InterpolateOptions& opt, std::FILE* in, std::FILE* out
             continue;
         }
         k.keys.push_back(*q);
-        if (hermite) {
-            const double u = opt.degrees ? deg : 1.0;
-            k.velocities.push_back({fields[o].value * u, fields[o + 1].value * u, fields[o + 2].value * u});
-        }
+        if (hermite)
+            k.velocities.push_back(
+                {fields[o].value * rate_unit, fields[o + 1].value * rate_unit, fields[o + 2].value * rate_unit});
     }
     std::free(line);
     if (f != in) std::fclose(f);
@@ -164,7 +267,7 @@ int run_interpolate(const InterpolateOptions& opt, std::FILE* in, std::FILE* out
             : opt.method == "bezier"                     ? Interpolation::bezier
             : opt.method == "spline"                     ? Interpolation::spline
                                                          : Interpolation::hermite;
-        auto t = RotationTrack<double>::create(k.times, k.keys, mode, Extrapolation::clamp, k.velocities);
+        auto t = RotationTrack<double>::create(k.times, k.keys, mode, Extrapolation::clamp, k.velocities, ends);
         if (!t) {
             report(err, name, t.error().message);
             return 2;
@@ -218,6 +321,12 @@ int run_interpolate(const InterpolateOptions& opt, std::FILE* in, std::FILE* out
             buf += '\n';
         }
     }
+    std::optional<Construction> construction;
+    if (opt.construction) {
+        construction = construct(k, *opt.construction, name, err);
+        if (!construction) return 2;
+        print_construction(*construction, opt.json, buf);
+    }
     std::fwrite(buf.data(), 1, buf.size(), out);
 
     if (!opt.svg.empty()) {
@@ -232,6 +341,17 @@ int run_interpolate(const InterpolateOptions& opt, std::FILE* in, std::FILE* out
             fig.speeds.push_back(norm(p.angular_velocity) * unit);
         }
         for (const auto& q : k.keys) fig.keys.push_back(rotate(q, Vec3<double>{1, 0, 0}));
+        if (construction) {
+            // Each intermediate slerp of the construction, as the x axis's path along it.
+            for (const auto& arc : construction->arcs) {
+                std::vector<Vec3<double>>& path = fig.construction.arcs.emplace_back();
+                for (const auto& q : arc) path.push_back(rotate(q, Vec3<double>{1, 0, 0}));
+            }
+            for (const auto& level : construction->levels)
+                for (const auto& q : level) fig.construction.points.push_back(rotate(q, Vec3<double>{1, 0, 0}));
+            fig.construction.label = "de Casteljau at t = " + format_number(construction->t, 6) + " (segment " +
+                std::to_string(construction->segment) + ", u = " + format_number(construction->u, 4) + ")";
+        }
         fig.speed_unit = opt.degrees ? "°/s" : "rad/s";
         if (auto e = write_svg_atomically(opt.svg, fig)) {
             report(err, opt.svg, *e);

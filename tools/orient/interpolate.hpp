@@ -2,6 +2,7 @@
 // `orient interpolate`: a curve through (or near) key rotations, sampled at given times.
 
 #include <cstdio>
+#include <optional>
 #include <string>
 
 namespace orient::cli {
@@ -16,6 +17,11 @@ struct InterpolateOptions {
     bool degrees = false;
     bool json = false;
     std::string svg;  // write a picture here
+    // spline: the angular velocity (world frame) at the first and last key, "WX,WY,WZ"; empty
+    // or "natural" for zero angular acceleration there
+    std::string start_velocity, end_velocity;
+    // bezier: de Casteljau's construction at this time, printed after the samples (and drawn)
+    std::optional<double> construction;
 };
 
 int run_interpolate(const InterpolateOptions& options, std::FILE* in, std::FILE* out, std::FILE* err);

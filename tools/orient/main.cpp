@@ -68,6 +68,15 @@ int main(int argc, char** argv) {
     interpolate->add_flag("--degrees", interp.degrees, "Angles and angular rates in degrees");
     interpolate->add_flag("--json", interp.json, "One JSON object per sample");
     interpolate->add_option("--svg", interp.svg, "Draw the path of the body x axis and the angular speed to this file");
+    interpolate->add_option("--start-velocity", interp.start_velocity,
+                            "spline: angular velocity WX,WY,WZ (world frame) at the first key, or natural (zero "
+                            "angular acceleration there; the default)");
+    interpolate->add_option("--end-velocity", interp.end_velocity,
+                            "spline: angular velocity WX,WY,WZ at the last key, or natural (the default)");
+    interpolate->add_option("--show-construction", interp.construction,
+                            "bezier: de Casteljau's construction at time T (the segment's four controls and the "
+                            "slerps between them), printed after the samples (--json: one more object) and drawn "
+                            "in the --svg");
 
     using namespace orient::cli;
     auto* bvh_cmd = app.add_subcommand("bvh", "Motion-capture (BVH) files: report, convert, blend, pose, export");

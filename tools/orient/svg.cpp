@@ -115,8 +115,25 @@ std::string render_svg(const SvgFigure& fig) {
         s +=
             "<text x=\"" + x + "\" y=\"" + y + "\" dx=\"7\" dy=\"-6\" fill=\"#a22\">" + std::to_string(i) + "</text>\n";
     }
+    const SvgConstruction& c = fig.construction;
+    for (const auto& arc : c.arcs) {
+        std::string pts;
+        for (const auto& p : arc) pts += xy(v, p) + " ";
+        s += "<polyline class=\"construction\" points=\"" + pts +
+            "\" fill=\"none\" stroke=\"#e38a00\" stroke-width=\"1.1\"/>\n";
+    }
+    for (std::size_t i = 0; i < c.points.size(); ++i) {
+        const std::string p = xy(v, c.points[i]);
+        const bool last = i + 1 == c.points.size();
+        s += "<circle class=\"construction\" cx=\"" + p.substr(0, p.find(',')) + "\" cy=\"" +
+            p.substr(p.find(',') + 1) + "\" r=\"" + (last ? "5" : "3") + "\" fill=\"" + (last ? "#e38a00" : "white") +
+            "\" stroke=\"#e38a00\"/>\n";
+    }
     s += "<text x=\"20\" y=\"555\" fill=\"#555\">path of the body x axis on the unit sphere (solid: near side, "
          "dashed: far side); red: keys</text>\n";
+    if (!c.points.empty())
+        s += "<text x=\"20\" y=\"572\" fill=\"#b36b00\">orange: " + escape(c.label) +
+            ", its controls and intermediate slerps</text>\n";
 
     // Angular speed over time.
     const double px = 60, py = 590, pw = 510, ph = 190;

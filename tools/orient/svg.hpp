@@ -10,12 +10,21 @@
 
 namespace orient::cli {
 
+/// De Casteljau's construction at one time, as images of the same axis: the arcs of its
+/// intermediate slerps, and the points of every level (the last one the curve's).
+struct SvgConstruction {
+    std::vector<std::vector<Vec3<double>>> arcs;
+    std::vector<Vec3<double>> points;
+    std::string label;
+};
+
 struct SvgFigure {
     std::string title;
     std::vector<Vec3<double>> path;  // unit vectors along the curve
     std::vector<Vec3<double>> keys;  // the keys' images of the same axis
     std::vector<double> times, speeds;
     std::string speed_unit = "rad/s";
+    SvgConstruction construction;  // drawn when it has points
 };
 
 /// The SVG document.

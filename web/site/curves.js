@@ -12,7 +12,7 @@ export const METHODS = [
   { name: 'squad', color: '#2f9e44', label: 'squad (Shoemake)' },
   { name: 'bezier', color: '#3366cc', label: 'Bézier spline (de Casteljau)' },
   { name: 'bspline', color: '#9c36b5', label: 'cumulative B-spline (approximating)' },
-  { name: 'spline', color: '#0c8599', label: 'C² spline (natural ends)' },
+  { name: 'spline', color: '#0c8599', label: 'C² spline (end conditions below)' },
   { name: 'hermite', color: '#495057', label: 'Hermite (key angular velocities)' },
 ];
 
@@ -53,13 +53,19 @@ function svgPlot(svg, series, keyTimes, label) {
   }
 }
 
+const CONSTRUCTION = 0xe64980;  // pink: no method's colour
+
 class Sphere extends View3D {
   constructor(canvas) {
     super(canvas, { fov: 35, distance: 3.6, height: 1.8, azimuth: 0.8 });
-    this.scene.add(new THREE.Mesh(new THREE.SphereGeometry(1, 48, 24),
-      new THREE.MeshBasicMaterial({ color: 0x9aa7b8, wireframe: true, transparent: true, opacity: 0.18 })));
+    this.globe = new THREE.Mesh(new THREE.SphereGeometry(1, 48, 24),
+      new THREE.MeshBasicMaterial({ color: 0x9aa7b8, wireframe: true, transparent: true, opacity: 0.18 }));
+    this.scene.add(this.globe);
     this.curves = new THREE.Group();
-    this.scene.add(this.curves);
+    this.construction = new THREE.Group();
+    this.scene.add(this.curves, this.construction);
+    this.keyDots = [];
+    this.raycaster = new THREE.Raycaster();
     this.body = new THREE.Group();
     const colors = [0xdd3333, 0x22aa22, 0x3366cc];
     [[1, 0, 0], [0, 1, 0], [0, 0, 1]].forEach((a, i) =>
@@ -76,9 +82,54 @@ class Sphere extends View3D {
         this.curves.add(new THREE.Line(new THREE.BufferGeometry().setFromPoints(pts.map(v => new THREE.Vector3(...v))), m));
       });
     }
-    const dot = new THREE.SphereGeometry(0.035, 12, 8);
-    for (const k of keys) this.curves.add(new THREE.Mesh(dot, new THREE.MeshBasicMaterial({ color: 0x111111 })).translateX(k[0]).translateY(k[1]).translateZ(k[2]));
+    const dot = new THREE.SphereGeometry(0.045, 12, 8);
+    this.keyDots = keys.map((k, i) => {
+      const m = new THREE.Mesh(dot, new THREE.MeshBasicMaterial({ color: 0x111111 }));
+      m.position.set(...k);
+      m.userData.key = i;
+      this.curves.add(m);
+      return m;
+    });
     this.render();
+  }
+
+  // De Casteljau's construction: arcs (lists of points on the sphere), and the points of each
+  // level (level 0 the controls, the last the curve's point).
+  showConstruction(arcs, levels) {
+    this.construction.clear();
+    const line = new THREE.LineBasicMaterial({ color: CONSTRUCTION });
+    for (const arc of arcs) this.construction.add(new THREE.Line(new THREE.BufferGeometry().setFromPoints(arc.map(v => new THREE.Vector3(...v))), line));
+    const solid = new THREE.MeshBasicMaterial({ color: CONSTRUCTION });
+    levels.forEach((level, l) => level.forEach(p => {
+      const last = l === levels.length - 1;
+      const g = l === 0 ? new THREE.BoxGeometry(0.05, 0.05, 0.05) : new THREE.SphereGeometry(last ? 0.05 : 0.028, 12, 8);
+      const m = new THREE.Mesh(g, solid);
+      m.position.set(...p);
+      this.construction.add(m);
+    }));
+    this.render();
+  }
+
+  // The pointer's ray (client coordinates): the key dot it hits (an index, or -1), and where it
+  // meets the unit sphere (a unit vector; off the sphere, the point of its rim nearest the ray).
+  pick(clientX, clientY) {
+    const r = this.renderer.domElement.getBoundingClientRect();
+    this.raycaster.setFromCamera(new THREE.Vector2(((clientX - r.left) / r.width) * 2 - 1, -((clientY - r.top) / r.height) * 2 + 1), this.camera);
+    const hit = this.raycaster.intersectObjects(this.keyDots)[0];
+    const onGlobe = this.raycaster.intersectObject(this.globe)[0];
+    const near = onGlobe ? onGlobe.point : this.raycaster.ray.closestPointToPoint(new THREE.Vector3(), new THREE.Vector3());
+    return { key: hit ? hit.object.userData.key : -1, point: near.lengthSq() > 0 ? near.clone().normalize().toArray() : null };
+  }
+
+  // Where each key's dot is drawn, in CSS pixels from the canvas's top left corner, for
+  // automation (data-keys).
+  render() {
+    super.render();
+    const c = this.renderer.domElement;
+    c.dataset.keys = JSON.stringify(this.keyDots.map(d => {
+      const p = d.position.clone().project(this.camera);
+      return [(p.x + 1) / 2 * c.clientWidth, (1 - p.y) / 2 * c.clientHeight];
+    }));
   }
   pose(xyzw) {
     this.body.quaternion.set(...xyzw);
@@ -100,11 +151,43 @@ export function initCurves(orient) {
   }
   for (const m of ['slerp', 'squad', 'spline']) $(`method-${m}`).checked = true;
   const sphere = new Sphere($('sphere'));
-  let played = null, timer = null;
+  let played = null, timer = null, keyAxes = [];
 
-  function sample(method, from, degrees, samples, json) {
+  function sample(method, from, degrees, samples, json, extra = {}) {
     const keys = keysFor(method, $('keys').value, $('velocities').value);
-    return orient.interpolate(method, from, keys.join('\n') + '\n', samples, degrees, json);
+    const ends = method === 'spline' ? { startVelocity: $('spline-start').value.trim(), endVelocity: $('spline-end').value.trim() } : {};
+    return orient.interpolate(method, from, keys.join('\n') + '\n', samples, degrees, json, { ...ends, ...extra });
+  }
+
+  // The x axes (first matrix columns) of rotations given as wxyz rows, from orient's matrices.
+  function xAxes(rows) {
+    const m = orient.convert('wxyz', 'matrix', rows.map(q => q.join(' ')), { json: true });
+    if (m.status !== 0) throw new Error(m.err.trim());
+    return m.out.trim().split('\n').map(l => JSON.parse(l).matrix).map(a => [a[0], a[3], a[6]]);
+  }
+
+  // De Casteljau's construction at the chosen time: drawn from the JSON of `orient interpolate
+  // --method bezier --show-construction T`, listed as its text.
+  function construction(from, degrees, keyTimes) {
+    const slider = $('construction-t');
+    if (keyTimes.length >= 2 && keyTimes.every(Number.isFinite)) {
+      slider.min = keyTimes[0], slider.max = keyTimes[keyTimes.length - 1];
+      slider.step = (keyTimes[keyTimes.length - 1] - keyTimes[0]) / 200 || 0.01;
+    }
+    const t = Number(slider.value);
+    $('construction-time').textContent = String(t);
+    if (!$('construction-on').checked) {
+      sphere.showConstruction([], []);
+      $('construction-text').textContent = '';
+      return null;
+    }
+    const r = sample('bezier', from, degrees, 1, true, { construction: t });
+    const text = sample('bezier', from, degrees, 1, false, { construction: t });
+    $('construction-text').textContent = text.status === 0 ? text.out.split('\n').filter(l => l.startsWith('#')).join('\n') : text.err;
+    if (r.status !== 0) return `construction: ${r.err.trim()}`;
+    const c = JSON.parse(r.out.trim().split('\n').pop()).construction;
+    sphere.showConstruction(c.arcs.map(xAxes), c.levels.map(xAxes));
+    return null;
   }
 
   function update() {
@@ -138,10 +221,12 @@ export function initCurves(orient) {
     // The keys themselves: their times, and the body's x axis at each.
     const keyLines = lines($('keys').value);
     const keyTimes = keyLines.map(l => Number(l.split(/[\s,]+/)[0]));
-    let keyAxes = [];
+    keyAxes = [];
     const km = orient.convert(from, 'matrix', keyLines.map(l => l.split(/[\s,]+/).slice(1).join(' ')), { degrees, json: true });
     if (km.status === 0) keyAxes = km.out.trim().split('\n').map(l => JSON.parse(l).matrix).map(a => [a[0], a[3], a[6]]);
     else errors.push(`keys: ${km.err.trim()}`);
+    const built = construction(from, degrees, keyTimes);
+    if (built) errors.push(built);
     $('curves-error').textContent = errors.join('\n');
     sphere.show(paths, keyAxes);
     svgPlot($('speed-plot'), speed, keyTimes, '|ω| (rad/s, or °/s with degrees)');
@@ -160,7 +245,61 @@ export function initCurves(orient) {
   }
 
   $('curves-update').addEventListener('click', update);
-  for (const id of ['keys-from', 'keys-degrees']) $(id).addEventListener('change', update);
+  for (const id of ['keys-from', 'keys-degrees', 'spline-start', 'spline-end', 'construction-on']) $(id).addEventListener('change', update);
+  $('construction-t').addEventListener('input', () => {
+    const error = construction($('keys-from').value, $('keys-degrees').checked, []);
+    if (error) $('curves-error').textContent = error;
+  });
+
+  // Dragging a key's dot turns that key: orient turns its rotation as it was when the drag began
+  // by the shortest arc from its x axis then to the point under the pointer, and the key's line
+  // is rewritten with the result (so where the drag ends alone decides it, with no twist
+  // gathered on the way).
+  let drag = null, pending = null;
+  const canvas = $('sphere');
+  canvas.addEventListener('pointerdown', e => {
+    const { key } = sphere.pick(e.clientX, e.clientY);
+    if (key < 0 || !keyAxes[key]) return;
+    const line = keyLine(key);
+    drag = { key, tokens: line.tokens, axis: keyAxes[key] };
+    canvas.setPointerCapture(e.pointerId);
+    e.preventDefault();
+  });
+  canvas.addEventListener('pointermove', e => {
+    if (!drag) return;
+    pending = [e.clientX, e.clientY];
+    if (drag.frame) return;
+    drag.frame = requestAnimationFrame(() => {
+      drag.frame = 0;
+      const { point } = sphere.pick(...pending);
+      if (point && drag) turnKey(drag, point);
+    });
+  });
+  const release = () => { drag = null; };
+  canvas.addEventListener('pointerup', release);
+  canvas.addEventListener('pointercancel', release);
+
+  // Key `index`'s line of the keys text: its number among all lines, and its tokens.
+  function keyLine(index) {
+    const all = $('keys').value.split('\n');
+    const at = all.map((l, i) => [l.trim(), i]).filter(([l]) => l !== '' && !l.startsWith('#')).map(([, i]) => i)[index];
+    return { all, at, tokens: all[at].trim().split(/[\s,]+/) };
+  }
+
+  function turnKey({ key, tokens, axis }, point) {
+    const from = $('keys-from').value, degrees = $('keys-degrees').checked;
+    const r = orient.turnKey(from, tokens.slice(1).join(' '), axis, point, { degrees });
+    if (r.status !== 0) {
+      $('curves-error').textContent = r.err.trim();
+      return;
+    }
+    const { all, at } = keyLine(key);
+    all[at] = `${tokens[0]} ${r.out}`;
+    $('keys').value = all.join('\n');
+    update();
+    const a = keyAxes[key] || [];
+    $('drag-status').textContent = `Key ${key} (t = ${tokens[0]}) turned: its x axis now points at (${a.map(v => v.toFixed(4)).join(', ')}).`;
+  }
   box.addEventListener('change', update);
   $('scrub').addEventListener('input', () => scrub(Number($('scrub').value)));
   $('play').addEventListener('click', () => {

@@ -43,8 +43,8 @@ class Stage extends View3D {
   }
 
   // The clip: parents (joint indices, −1 for a root) and frames of positions. The first frame's
-  // skeleton is scaled to 1.6 units tall, the whole path centred, standing on the grid, and
-  // the camera backs off to see all of it.
+  // skeleton is scaled to 1.6 units tall, standing on a grid under the whole path; the camera
+  // follows the first root.
   load(parents, frames) {
     this.parents = parents;
     this.frames = frames;
@@ -60,9 +60,7 @@ class Stage extends View3D {
     const extent = Math.max(hi[0] - lo[0], hi[2] - lo[2]) * this.scale;
     this.grid.scale.setScalar(Math.max(1, (extent + 2) / 4));
     this.grid.position.y = (lo[1] - this.centre[1]) * this.scale;
-    this.orbit.distance = Math.max(4.2, 1.3 * extent);
-    this.orbit.height = 0.4 * this.orbit.distance;
-    this.place();
+    this.root = Math.max(0, parents.indexOf(-1));
   }
 
   toScene(p) {
@@ -79,6 +77,10 @@ class Stage extends View3D {
     this.joints.geometry.setAttribute('position', new THREE.Float32BufferAttribute(points.flat(), 3));
     this.picked.visible = pickedJoint >= 0;
     if (pickedJoint >= 0) this.picked.position.set(...points[pickedJoint]);
+    if (points[this.root]) {
+      this.target.set(points[this.root][0], this.grid.position.y + 0.8, points[this.root][2]);
+      this.place();
+    }
     this.render();
   }
 }
@@ -132,6 +134,7 @@ export function initMocap(orient) {
     clip = { name, doc, frames: parsePositions(positions.out), parents: doc.hierarchy.map(j => (j.parent === null ? -1 : index.get(j.parent))) };
     if (!clip.frames.length) clip.frames = [[]];
     $('mocap-error').textContent = '';
+    $('mocap-status').textContent = '';
     $('mocap-file').textContent = `${name}: ${doc.joints} joints, ${doc.frames} frames at ${doc.fps.toPrecision(6)} fps (${doc.duration.toPrecision(6)} s)`;
     const joints = $('mocap-joint');
     joints.replaceChildren();

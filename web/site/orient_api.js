@@ -27,10 +27,17 @@ export class Orient {
     return this.module.convert(from, to, lines.join('\n') + '\n', degrees, json);
   }
 
-  // `orient interpolate --method METHOD --from FROM --keys - --samples N [--degrees] [--json]`
-  // with `keys` (text, one key per line) as its standard input: { status, out, err }.
-  interpolate(method, from, keys, samples, degrees = false, json = false) {
-    return this.module.interpolate(method, from, keys, samples, degrees, json);
+  // `orient interpolate --method METHOD --from FROM --keys - --samples N [--degrees] [--json]
+  // [--start-velocity S] [--end-velocity E] [--show-construction T]` with `keys` (text, one key
+  // per line) as its standard input: { status, out, err }.
+  interpolate(method, from, keys, samples, degrees = false, json = false, { startVelocity = '', endVelocity = '', construction = NaN } = {}) {
+    return this.module.interpolate(method, from, keys, samples, degrees, json, startVelocity, endVelocity, construction);
+  }
+
+  // A key's rotation (its numbers as text, in representation `from`) turned by the shortest arc
+  // from direction a to direction b: { status, out (the new numbers), err }.
+  turnKey(from, values, a, b, { degrees = false } = {}) {
+    return this.module.turn_key(from, degrees, values, ...a, ...b);
   }
 
   // A file in the module's memory (bytes: a Uint8Array), under a plain name: { status, err }.

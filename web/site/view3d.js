@@ -1,5 +1,6 @@
-// A canvas with a three.js scene and a camera circling the origin (← → turn it while the canvas
-// has the focus), resized with its element and drawn on demand. Both 3D views build on it.
+// A canvas with a three.js scene and a camera circling a target point, the origin unless moved
+// (← → turn it while the canvas has the focus), resized with its element and drawn on demand.
+// The 3D views build on it.
 import * as THREE from 'three';
 
 export class View3D {
@@ -10,6 +11,7 @@ export class View3D {
     this.scene = new THREE.Scene();
     this.camera = new THREE.PerspectiveCamera(fov, 16 / 10, 0.1, 100);
     this.orbit = { distance, height, azimuth };
+    this.target = new THREE.Vector3();
     this.place();
     canvas.addEventListener('keydown', e => {
       if (e.key !== 'ArrowLeft' && e.key !== 'ArrowRight') return;
@@ -23,8 +25,8 @@ export class View3D {
 
   place() {
     const { distance, height, azimuth } = this.orbit;
-    this.camera.position.set(distance * Math.sin(azimuth), height, distance * Math.cos(azimuth));
-    this.camera.lookAt(0, 0, 0);
+    this.camera.position.set(distance * Math.sin(azimuth), height, distance * Math.cos(azimuth)).add(this.target);
+    this.camera.lookAt(this.target);
   }
 
   resize() {

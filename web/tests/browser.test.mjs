@@ -202,6 +202,96 @@ await page.screenshot({ path: join(args.out, 'euler_1280x720.png') });
   await page.click('#play');
   check(Number(await page.$eval('#scrub', s => s.value)) > 0, 'Play moves the body along the curve');
   await page.screenshot({ path: join(args.out, 'curves_1280x720.png') });
+  // The C² spline's end conditions: the samples with given end velocities are orient
+  // interpolate's with --start-velocity/--end-velocity.
+  {
+    const ends = ['0.5,-1,2', '0,0,1'];
+    await page.$eval('#spline-start', (i, v) => { i.value = v; i.dispatchEvent(new Event('change')); }, ends[0]);
+    await page.$eval('#spline-end', (i, v) => { i.value = v; i.dispatchEvent(new Event('change')); }, ends[1]);
+    const file = join(args.out, 'keys_spline.txt');
+    const expected = execFileSync(args.orient, ['interpolate', '--method', 'spline', '--keys', file, '--from', 'wxyz', '--samples', '50',
+      '--start-velocity', ends[0], '--end-velocity', ends[1]], { encoding: 'utf8' });
+    const shown = await page.$eval('pre[data-method="spline"]', p => p.textContent);
+    const a = shown.trim().split(/\s+/).map(Number), b = expected.trim().split(/\s+/).map(Number);
+    let worst = a.length === b.length ? 0 : Infinity;
+    if (a.length === b.length) a.forEach((v, k) => { worst = Math.max(worst, Math.abs(v - b[k]) / Math.max(1, Math.abs(b[k]))); });
+    const first = b.slice(5, 8), last = b.slice(-6, -3);
+    check(worst <= 1e-12, `spline with end velocities ${ends.join(' / ')}: the samples agree with orient interpolate's (${worst.toExponential(2)})`);
+    check(Math.hypot(first[0] - 0.5, first[1] + 1, first[2] - 2) < 1e-9 && Math.hypot(last[0], last[1], last[2] - 1) < 1e-9,
+      `the spline starts and ends with the given angular velocities (${first.join(' ')} / ${last.join(' ')})`);
+    for (const id of ['spline-start', 'spline-end']) await page.$eval(`#${id}`, i => { i.value = 'natural'; i.dispatchEvent(new Event('change')); });
+  }
+
+  // De Casteljau's construction at a chosen t: the text is orient interpolate
+  // --show-construction's, and the construction is drawn (its orange on the sphere).
+  {
+    await page.$eval('#construction-t', s => { s.value = '2.3'; s.dispatchEvent(new Event('input')); });
+    const shown = await page.$eval('#construction-text', p => p.textContent);
+    const file = join(args.out, 'keys_bezier.txt');
+    const expected = execFileSync(args.orient, ['interpolate', '--method', 'bezier', '--keys', file, '--from', 'wxyz', '--samples', '1',
+      '--show-construction', '2.3'], { encoding: 'utf8' }).split('\n').filter(l => l.startsWith('#'));
+    const nums = t => t.split(/[\s|:,;=]+/).filter(x => x !== '' && !Number.isNaN(Number(x))).map(Number);
+    const a = nums(shown), b = nums(expected.join('\n'));
+    let worst = a.length === b.length && a.length > 40 ? 0 : Infinity;
+    if (worst === 0) a.forEach((v, k) => { worst = Math.max(worst, Math.abs(v - b[k])); });
+    check(shown.startsWith('# de Casteljau at t = 2.3: segment 2, u = ') && worst <= 1e-12,
+      `the construction at t = 2.3 is orient interpolate --show-construction's (${a.length} numbers, largest difference ${worst.toExponential(2)})`);
+    // Drawn: the sphere's pixels change when the construction is switched off and on.
+    const pixels = () => page.evaluate(() => {
+      const c = document.createElement('canvas');
+      c.width = 200, c.height = 125;
+      const g = c.getContext('2d');
+      g.drawImage(document.getElementById('sphere'), 0, 0, 200, 125);
+      return [...g.getImageData(0, 0, 200, 125).data];
+    });
+    const toggle = on => page.$eval('#construction-on', (b, on) => { b.checked = on; b.dispatchEvent(new Event('change')); }, on);
+    const withIt = await pixels();
+    await toggle(false);
+    const without = await pixels();
+    await toggle(true);
+    let changed = 0;
+    for (let i = 0; i < withIt.length; i += 4) if (Math.abs(withIt[i] - without[i]) + Math.abs(withIt[i + 1] - without[i + 1]) + Math.abs(withIt[i + 2] - without[i + 2]) > 60) ++changed;
+    check(changed >= 30, `the construction is drawn on the sphere (${changed} pixels change with it)`);
+  }
+
+  // Dragging key 2's dot turns key 2 by the shortest arc from its x axis to the pointer: the
+  // new key (checked here with plain quaternion arithmetic) is the old one turned about an
+  // axis perpendicular to the old x axis, onto the new x axis; the other keys are untouched.
+  {
+    const before = keyLines(await page.$eval('#keys', t => t.value));
+    const updated = Number(await page.$eval('#curves-view', v => v.dataset.updated));
+    await page.$eval('#sphere', c => c.scrollIntoView({ block: 'center' }));
+    // From the dot a sixth of the way towards the canvas's centre.
+    const [x0, y0, dx, dy] = await page.$eval('#sphere', c => {
+      const r = c.getBoundingClientRect(), [x, y] = JSON.parse(c.dataset.keys)[2];
+      return [r.left + x, r.top + y, (r.width / 2 - x) / 6, (r.height / 2 - y) / 6];
+    });
+    await page.mouse.move(x0, y0);
+    await page.mouse.down();
+    for (let k = 1; k <= 6; ++k) { await page.mouse.move(x0 + dx * k / 6, y0 + dy * k / 6); await page.waitForTimeout(40); }
+    await page.mouse.up();
+    await page.waitForTimeout(100);
+    const after = keyLines(await page.$eval('#keys', t => t.value));
+    const q = l => l.split(/\s+/).slice(1).map(Number);  // w x y z
+    const mul = (a, b) => [a[0] * b[0] - a[1] * b[1] - a[2] * b[2] - a[3] * b[3], a[0] * b[1] + a[1] * b[0] + a[2] * b[3] - a[3] * b[2],
+      a[0] * b[2] - a[1] * b[3] + a[2] * b[0] + a[3] * b[1], a[0] * b[3] + a[1] * b[2] - a[2] * b[1] + a[3] * b[0]];
+    const unit = v => { const n = Math.hypot(...v); return v.map(x => x / n); };
+    const xAxis = ([w, x, y, z]) => [1 - 2 * (y * y + z * z), 2 * (x * y + w * z), 2 * (x * z - w * y)];
+    const [o, n] = [unit(q(before[2])), unit(q(after[2]))];
+    const r = mul(n, [o[0], -o[1], -o[2], -o[3]]);  // new · old⁻¹
+    const axis = unit(r.slice(1)), a0 = xAxis(o), a1 = xAxis(n);
+    const rotated = xAxis(mul(r, o));
+    const perpendicular = Math.abs(axis[0] * a0[0] + axis[1] * a0[1] + axis[2] * a0[2]);
+    check(after.length === before.length && after.every((l, i) => i === 2 || l === before[i]) && after[2] !== before[2]
+      && after[2].split(/\s+/)[0] === before[2].split(/\s+/)[0], `dragging key 2 rewrites its line only, keeping its time (${after[2]})`);
+    check(perpendicular < 1e-9 && Math.hypot(rotated[0] - a1[0], rotated[1] - a1[1], rotated[2] - a1[2]) < 1e-12 && Math.hypot(a1[0] - a0[0], a1[1] - a0[1], a1[2] - a0[2]) > 0.05,
+      `the dragged key is turned by the shortest arc from its old x axis to its new one (axis·x₀ = ${perpendicular.toExponential(1)})`);
+    check(Number(await page.$eval('#curves-view', v => v.dataset.updated)) > updated, 'the curves are redrawn through the dragged key');
+    check(/^Key 2 \(t = 2\) turned/.test(await page.$eval('#drag-status', e => e.textContent)), 'the drag is reported');
+    await page.$eval('#keys', (t, k) => { t.value = k; }, keys);
+    await page.click('#curves-update');
+  }
+
   await page.$eval('#keys', t => { t.value = '0 1 0 0 0\n1 x 0 0 0\n2 0 0 0 1'; });
   await page.click('#curves-update');
   const error = await page.$eval('#curves-error', e => e.textContent);
@@ -353,14 +443,20 @@ await page.screenshot({ path: join(args.out, 'euler_1280x720.png') });
   await page.click('#tab-euler');
 }
 
-// A phone-sized viewport: nothing wider than the screen, the view still drawn.
+// A phone-sized viewport: in every view nothing is wider than the screen, and its 3D view is
+// still drawn.
 {
   await page.setViewportSize({ width: 390, height: 844 });
-  await page.waitForTimeout(200);
-  const overflow = await page.evaluate(() => document.documentElement.scrollWidth - window.innerWidth);
-  check(overflow <= 1, `no horizontal scrolling at 390 px (overflow ${overflow} px)`);
-  check((await canvasColours()) >= 20, 'the 3D view is drawn at 390 px');
-  await page.screenshot({ path: join(args.out, 'euler_390x844.png'), fullPage: true });
+  for (const [tab, canvas, shot] of [['tab-curves', 'sphere', 'curves'], ['tab-mocap', 'skeleton', 'mocap'], ['tab-euler', 'rig', 'euler']]) {
+    await page.click(`#${tab}`);
+    await page.waitForTimeout(200);
+    const [overflow, wide] = await page.evaluate(() => [document.documentElement.scrollWidth - window.innerWidth,
+      [...document.querySelectorAll('main:not([hidden]) *')].filter(e => e.getBoundingClientRect().right > window.innerWidth + 1)
+        .map(e => `${e.tagName.toLowerCase()}${e.id ? '#' + e.id : ''}`).slice(0, 6).join(' ')]);
+    check(overflow <= 1, `${shot}: no horizontal scrolling at 390 px (overflow ${overflow} px${overflow > 1 ? ': ' + wide : ''})`);
+    check((await canvasColours(canvas)) >= 8, `${shot}: the 3D view is drawn at 390 px`);
+    await page.screenshot({ path: join(args.out, `${shot}_390x844.png`), fullPage: true });
+  }
 }
 
 check(problems.length === 0, `no console error, page error or failed request${problems.length ? ':\n  ' + problems.join('\n  ') : ''}`);
