@@ -434,7 +434,42 @@ TEST(Cli, InterpolateShowsTheDeCasteljauConstruction) {
     std::filesystem::remove(svg);
     const Outcome m = run("interpolate --method slerp --keys - --show-construction 1", keys);
     EXPECT_EQ(m.status, 2);
-    EXPECT_NE(m.err.find("--show-construction: error: applies to --method bezier"), std::string::npos) << m.err;
+    EXPECT_NE(m.err.find("--show-construction: error: applies to --method bezier or bezier-curve"), std::string::npos)
+        << m.err;
+}
+
+TEST(Cli, InterpolateBezierCurveTakesTheKeysAsControls) {
+    // Three keys: a quadratic Bézier curve from the first (at t = 1) to the last (at t = 5);
+    // the middle key is a control the curve does not pass through.
+    const std::string keys = "1 1 0 0 0\n2 0 0 0 1\n5 0 1 0 0\n";
+    const Outcome r =
+        run("interpolate --method bezier-curve --keys - --at 0,1,3,5,6 --json --show-construction 3", keys);
+    ASSERT_EQ(r.status, 0) << r.err;
+    const auto out = lines(r.out);
+    ASSERT_EQ(out.size(), 6u);
+    const auto q = [&](std::size_t i) { return nlohmann::json::parse(out[i])["wxyz"]; };
+    EXPECT_EQ(q(0), q(1));  // clamped before the first key's time
+    EXPECT_NEAR(q(1)[0].get<double>(), 1, 1e-15);
+    EXPECT_NEAR(q(3)[1].get<double>(), 1, 1e-15);  // the last key at its time
+    EXPECT_EQ(q(3), q(4));
+    // Halfway: the slerps at ½ from (1,0,0,0) to (0,0,0,1) and from there to (0,1,0,0) are
+    // (1,0,0,1)/√2 and (0,1,0,1)/√2, 60° apart; halfway between them is (1,1,0,2)/√6.
+    const double half[] = {1 / std::sqrt(6.0), 1 / std::sqrt(6.0), 0, 2 / std::sqrt(6.0)};
+    for (std::size_t i = 0; i < 4; ++i) EXPECT_NEAR(q(2)[i].get<double>(), half[i], 2e-15) << i;
+    const auto c = nlohmann::json::parse(out[5])["construction"];
+    EXPECT_EQ(c["segment"], 0);
+    EXPECT_EQ(c["u"], 0.5);
+    ASSERT_EQ(c["levels"].size(), 3u);
+    EXPECT_EQ(c["levels"][2][0], q(2));
+    // Two keys: slerp.
+    const Outcome two = run("interpolate --method bezier-curve --keys - --at 0.25", "0 1 0 0 0\n1 0 0 0 1\n");
+    const Outcome slerp = run("interpolate --method slerp --keys - --at 0.25", "0 1 0 0 0\n1 0 0 0 1\n");
+    ASSERT_EQ(two.status, 0) << two.err;
+    const auto a = numbers(two.out), b = numbers(slerp.out);
+    for (std::size_t i = 0; i < 5; ++i) EXPECT_NEAR(a[i], b[i], 1e-15);
+    const Outcome one = run("interpolate --method bezier-curve --keys -", "0 1 0 0 0\n");
+    EXPECT_EQ(one.status, 2);
+    EXPECT_NE(one.err.find("bezier-curve needs at least 2 keys"), std::string::npos) << one.err;
 }
 
 TEST(Cli, InterpolateRejectsBadKeyFiles) {

@@ -9,6 +9,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include <algorithm>
 #include <cerrno>
 #include <cmath>
 #include <cstring>
@@ -17,6 +18,7 @@
 #include <functional>
 #include <numbers>
 #include <optional>
+#include <span>
 
 namespace orient::cli {
 
@@ -56,9 +58,11 @@ bool parse_end_velocity(const std::string& text, const char* option, double unit
     return true;
 }
 
-// De Casteljau's construction of the Bézier spline through the keys at time t: the segment,
-// t's parameter on it, the levels (the four controls, then the slerps between them at u), and
-// the arcs those slerps run along (each neighbouring pair of a level but the last, sampled).
+// De Casteljau's construction at time t, of the Bézier spline through the keys (`bezier`: the
+// segment there and its four controls) or of the Bézier curve whose controls are the keys
+// (`bezier-curve`: segment 0): the segment, t's parameter u on it, the levels (the controls,
+// then the slerps between them at u), and the arcs those slerps run along (each neighbouring
+// pair of a level but the last, sampled).
 struct Construction {
     double t = 0, u = 0;
     std::size_t segment = 0;
@@ -67,14 +71,23 @@ struct Construction {
 };
 constexpr int arc_samples = 16;  // intervals per arc
 
-std::optional<Construction> construct(const Keyed& k, double t, const std::string& name, std::FILE* err) {
-    auto s = BezierSpline<double>::create(k.keys, k.times);
-    if (!s) {
-        report(err, name, s.error().message);
-        return std::nullopt;
+std::optional<Construction> construct(const Keyed& k, bool whole_curve, double t, const std::string& name,
+                                      std::FILE* err) {
+    BezierSpline<double>::Segment seg;
+    std::span<const Quat<double>> controls = k.keys;
+    if (whole_curve) {
+        const double t0 = k.times.front(), t1 = k.times.back();
+        seg.u = std::clamp((t - t0) / (t1 - t0), 0.0, 1.0);
+    } else {
+        auto s = BezierSpline<double>::create(k.keys, k.times);
+        if (!s) {
+            report(err, name, s.error().message);
+            return std::nullopt;
+        }
+        seg = s->segment_at(t);
+        controls = seg.controls;
     }
-    const auto seg = s->segment_at(t);
-    auto levels = de_casteljau_levels<double>(seg.controls, seg.u);
+    auto levels = de_casteljau_levels<double>(controls, seg.u);
     if (!levels) {
         report(err, name, levels.error().message);
         return std::nullopt;
@@ -128,11 +141,13 @@ void print_construction(const Construction& c, bool json, std::string& buf) {
 }  // namespace
 
 int run_interpolate(const InterpolateOptions& opt, std::FILE* in, std::FILE* out, std::FILE* err) {
-    static const char* methods[] = {"slerp", "nlerp", "squad", "bezier", "bspline", "spline", "hermite"};
+    static const char* methods[] = {"slerp",        "nlerp",   "squad",  "bezier",
+                                    "bezier-curve", "bspline", "spline", "hermite"};
     if (std::find_if(std::begin(methods), std::end(methods), [&](const char* m) { return opt.method == m; }) ==
         std::end(methods)) {
         report(err, "--method",
-               "unknown method '" + opt.method + "': use slerp, nlerp, squad, bezier, bspline, spline or hermite");
+               "unknown method '" + opt.method +
+                   "': use slerp, nlerp, squad, bezier, bezier-curve, bspline, spline or hermite");
         return 2;
     }
     auto rep = parse_representation(opt.from);
@@ -157,9 +172,10 @@ int run_interpolate(const InterpolateOptions& opt, std::FILE* in, std::FILE* out
     if (!parse_end_velocity(opt.start_velocity, "--start-velocity", rate_unit, ends.start_velocity, err) ||
         !parse_end_velocity(opt.end_velocity, "--end-velocity", rate_unit, ends.end_velocity, err))
         return 2;
-    if (opt.construction && opt.method != "bezier") {
+    const bool bezier_curve = opt.method == "bezier-curve";
+    if (opt.construction && opt.method != "bezier" && !bezier_curve) {
         report(err, "--show-construction",
-               "applies to --method bezier (de Casteljau's construction), not " + opt.method);
+               "applies to --method bezier or bezier-curve (de Casteljau's construction), not " + opt.method);
         return 2;
     }
     if (opt.construction && !std::isfinite(*opt.construction)) {
@@ -244,7 +260,22 @@ int run_interpolate(const InterpolateOptions& opt, std::FILE* in, std::FILE* out
     std::function<CurvePoint<double>(double)> curve;
     std::optional<RotationTrack<double>> track;
     std::optional<CumulativeBSpline<double>> bspline;
-    if (opt.method == "bspline") {
+    std::optional<BezierCurve<double>> bezier;
+    if (bezier_curve) {
+        // One curve with the keys as its controls, over the first key's time to the last's (the
+        // inner keys' times are not used: a control has no time of its own).
+        if (k.keys.size() < 2 || !(k.times.front() < k.times.back())) {
+            report(err, name, "bezier-curve needs at least 2 keys, the last one's time after the first one's");
+            return 2;
+        }
+        auto b = BezierCurve<double>::create(k.keys, k.times.front(), k.times.back());
+        if (!b) {
+            report(err, name, b.error().message);
+            return 2;
+        }
+        bezier = std::move(b).value();
+        curve = [&](double t) { return bezier->evaluate(t); };
+    } else if (opt.method == "bspline") {
         const double dt = k.times.size() > 1 ? k.times[1] - k.times[0] : 1.0;
         for (std::size_t i = 1; i < k.times.size(); ++i)
             if (!(std::fabs((k.times[i] - k.times[i - 1]) - dt) <= 1e-9 * std::max(1.0, std::fabs(dt)))) {
@@ -275,8 +306,8 @@ int run_interpolate(const InterpolateOptions& opt, std::FILE* in, std::FILE* out
         track = std::move(t).value();
         curve = [&](double s) { return track->evaluate(s); };
     }
-    const double t0 = bspline ? bspline->start_time() : track->start_time();
-    const double t1 = bspline ? bspline->end_time() : track->end_time();
+    const double t0 = bezier ? bezier->start_time() : bspline ? bspline->start_time() : track->start_time();
+    const double t1 = bezier ? bezier->end_time() : bspline ? bspline->end_time() : track->end_time();
 
     std::vector<double> at;
     if (!opt.at.empty()) {
@@ -323,7 +354,7 @@ int run_interpolate(const InterpolateOptions& opt, std::FILE* in, std::FILE* out
     }
     std::optional<Construction> construction;
     if (opt.construction) {
-        construction = construct(k, *opt.construction, name, err);
+        construction = construct(k, bezier_curve, *opt.construction, name, err);
         if (!construction) return 2;
         print_construction(*construction, opt.json, buf);
     }

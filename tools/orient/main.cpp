@@ -54,7 +54,11 @@ int main(int argc, char** argv) {
     orient::cli::InterpolateOptions interp;
     auto* interpolate = app.add_subcommand(
         "interpolate", "Sample a curve through (or near) key rotations: rotation, angular velocity and acceleration");
-    interpolate->add_option("--method", interp.method, "slerp, nlerp, squad, bezier, bspline, spline or hermite")
+    interpolate
+        ->add_option(
+            "--method", interp.method,
+            "slerp, nlerp, squad, bezier (a spline through the keys), bezier-curve (one Bézier curve, the keys "
+            "its control points, over the first key's time to the last's), bspline, spline or hermite")
         ->required();
     interpolate
         ->add_option("--keys", interp.keys,
@@ -74,7 +78,7 @@ int main(int argc, char** argv) {
     interpolate->add_option("--end-velocity", interp.end_velocity,
                             "spline: angular velocity WX,WY,WZ at the last key, or natural (the default)");
     interpolate->add_option("--show-construction", interp.construction,
-                            "bezier: de Casteljau's construction at time T (the segment's four controls and the "
+                            "bezier, bezier-curve: de Casteljau's construction at time T (the controls and the "
                             "slerps between them), printed after the samples (--json: one more object) and drawn "
                             "in the --svg");
 

@@ -10,7 +10,8 @@ export const METHODS = [
   { name: 'slerp', color: '#d33a2c', label: 'slerp (piecewise, shortest arc)' },
   { name: 'nlerp', color: '#e38a00', label: 'nlerp (normalised linear)' },
   { name: 'squad', color: '#2f9e44', label: 'squad (Shoemake)' },
-  { name: 'bezier', color: '#3366cc', label: 'Bézier spline (de Casteljau)' },
+  { name: 'bezier', color: '#3366cc', label: 'Bézier spline through the keys (Shoemake; de Casteljau)' },
+  { name: 'bezier-curve', color: '#5c940d', label: 'Bézier curve with the keys as its control points' },
   { name: 'bspline', color: '#9c36b5', label: 'cumulative B-spline (approximating)' },
   { name: 'spline', color: '#0c8599', label: 'C² spline (end conditions below)' },
   { name: 'hermite', color: '#495057', label: 'Hermite (key angular velocities)' },
@@ -166,8 +167,9 @@ export function initCurves(orient) {
     return m.out.trim().split('\n').map(l => JSON.parse(l).matrix).map(a => [a[0], a[3], a[6]]);
   }
 
-  // De Casteljau's construction at the chosen time: drawn from the JSON of `orient interpolate
-  // --method bezier --show-construction T`, listed as its text.
+  // De Casteljau's construction at the chosen time, of the Bézier spline's segment there or of
+  // the Bézier curve: drawn from the JSON of `orient interpolate --method bezier|bezier-curve
+  // --show-construction T`, listed as its text.
   function construction(from, degrees, keyTimes) {
     const slider = $('construction-t');
     if (keyTimes.length >= 2 && keyTimes.every(Number.isFinite)) {
@@ -181,8 +183,9 @@ export function initCurves(orient) {
       $('construction-text').textContent = '';
       return null;
     }
-    const r = sample('bezier', from, degrees, 1, true, { construction: t });
-    const text = sample('bezier', from, degrees, 1, false, { construction: t });
+    const of = $('construction-of').value;
+    const r = sample(of, from, degrees, 1, true, { construction: t });
+    const text = sample(of, from, degrees, 1, false, { construction: t });
     $('construction-text').textContent = text.status === 0 ? text.out.split('\n').filter(l => l.startsWith('#')).join('\n') : text.err;
     if (r.status !== 0) return `construction: ${r.err.trim()}`;
     const c = JSON.parse(r.out.trim().split('\n').pop()).construction;
@@ -245,7 +248,7 @@ export function initCurves(orient) {
   }
 
   $('curves-update').addEventListener('click', update);
-  for (const id of ['keys-from', 'keys-degrees', 'spline-start', 'spline-end', 'construction-on']) $(id).addEventListener('change', update);
+  for (const id of ['keys-from', 'keys-degrees', 'spline-start', 'spline-end', 'construction-on', 'construction-of']) $(id).addEventListener('change', update);
   $('construction-t').addEventListener('input', () => {
     const error = construction($('keys-from').value, $('keys-degrees').checked, []);
     if (error) $('curves-error').textContent = error;

@@ -171,7 +171,7 @@ await page.screenshot({ path: join(args.out, 'euler_1280x720.png') });
   });
   const methods = await page.$$eval('#methods input', bs => bs.map(b => b.value));
   let curveWorst = 0;
-  check(methods.length === 7, `7 methods offered (${methods.join(', ')})`);
+  check(methods.length === 8, `8 methods offered (${methods.join(', ')})`);
   const keys = await page.$eval('#keys', t => t.value), velocities = await page.$eval('#velocities', t => t.value);
   const keyLines = t => t.split('\n').map(l => l.trim()).filter(l => l && !l.startsWith('#'));
   for (const m of methods) {
@@ -192,7 +192,7 @@ await page.screenshot({ path: join(args.out, 'euler_1280x720.png') });
   }
   console.log(`curves: largest difference from orient interpolate ${curveWorst.toExponential(2)} (relative to max(1, |value|))`);
   const paths = await page.$$eval('#speed-plot path[data-method]', ps => ps.map(p => p.getAttribute('d').length));
-  check(paths.length === 7 && paths.every(n => n > 1000), `the speed plot has a curve per method (${paths.length})`);
+  check(paths.length === 8 && paths.every(n => n > 1000), `the speed plot has a curve per method (${paths.length})`);
   check(await page.$$eval('#speed-plot .key-time', ls => ls.length) === 5, 'the key times are marked on the speed plot');
   check(await page.$eval('#curves-error', e => e.textContent) === '', 'no error for the default keys');
   const colours = await canvasColours('sphere');
@@ -223,19 +223,23 @@ await page.screenshot({ path: join(args.out, 'euler_1280x720.png') });
   }
 
   // De Casteljau's construction at a chosen t: the text is orient interpolate
-  // --show-construction's, and the construction is drawn (its orange on the sphere).
-  {
+  // --show-construction's (for the spline's segment and for the curve of all five keys), and
+  // the construction is drawn on the sphere.
+  for (const [of, head, count] of [['bezier', '# de Casteljau at t = 2.3: segment 2, u = ', 4 * 10], ['bezier-curve', '# de Casteljau at t = 2.3: segment 0, u = 0.575', 4 * 15]]) {
+    await page.$eval('#construction-of', (s, v) => { s.value = v; s.dispatchEvent(new Event('change')); }, of);
     await page.$eval('#construction-t', s => { s.value = '2.3'; s.dispatchEvent(new Event('input')); });
     const shown = await page.$eval('#construction-text', p => p.textContent);
-    const file = join(args.out, 'keys_bezier.txt');
-    const expected = execFileSync(args.orient, ['interpolate', '--method', 'bezier', '--keys', file, '--from', 'wxyz', '--samples', '1',
+    const file = join(args.out, `keys_${of}.txt`);
+    const expected = execFileSync(args.orient, ['interpolate', '--method', of, '--keys', file, '--from', 'wxyz', '--samples', '1',
       '--show-construction', '2.3'], { encoding: 'utf8' }).split('\n').filter(l => l.startsWith('#'));
     const nums = t => t.split(/[\s|:,;=]+/).filter(x => x !== '' && !Number.isNaN(Number(x))).map(Number);
     const a = nums(shown), b = nums(expected.join('\n'));
-    let worst = a.length === b.length && a.length > 40 ? 0 : Infinity;
+    let worst = a.length === b.length && a.length > count ? 0 : Infinity;
     if (worst === 0) a.forEach((v, k) => { worst = Math.max(worst, Math.abs(v - b[k])); });
-    check(shown.startsWith('# de Casteljau at t = 2.3: segment 2, u = ') && worst <= 1e-12,
-      `the construction at t = 2.3 is orient interpolate --show-construction's (${a.length} numbers, largest difference ${worst.toExponential(2)})`);
+    check(shown.startsWith(head) && worst <= 1e-12,
+      `${of}: the construction at t = 2.3 is orient interpolate --show-construction's (${a.length} numbers, largest difference ${worst.toExponential(2)})`);
+  }
+  {
     // Drawn: the sphere's pixels change when the construction is switched off and on.
     const pixels = () => page.evaluate(() => {
       const c = document.createElement('canvas');
