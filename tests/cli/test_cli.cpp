@@ -740,6 +740,41 @@ TEST(CliBvh, BadOptionsExitTwoAndNameTheOption) {
     EXPECT_NE(r.err.find("--lenient"), std::string::npos) << r.err;
 }
 
+TEST(Cli, ConvertFlagsNearGimbalLock) {
+    // ZYX with the middle angle at 88.5°: 1.5° from the singularity; zyz (proper) at 179°: 1°.
+    auto r =
+        run("convert --from euler:ZYX --degrees --to euler:ZYX,euler:zyz,euler:XYZ --json --lock-degrees 2 30 88.5 20");
+    ASSERT_EQ(r.status, 0) << r.err;
+    const auto j = nlohmann::json::parse(r.out);
+    EXPECT_EQ(j.at("gimbal_lock"), false);
+    EXPECT_EQ(j.at("near_gimbal_lock"), true);
+    EXPECT_NEAR(j.at("lock_distance_degrees").at("euler:ZYX").get<double>(), 1.5, 1e-9);
+    // The same rotation's middle angle in zyz and XYZ, and the distances they give.
+    const double zyz = j.at("euler:zyz")[1].get<double>(), xyz = j.at("euler:XYZ")[1].get<double>();
+    EXPECT_NEAR(j.at("lock_distance_degrees").at("euler:zyz").get<double>(), std::min(zyz, 180 - zyz), 1e-12);
+    EXPECT_NEAR(j.at("lock_distance_degrees").at("euler:XYZ").get<double>(), 90 - std::fabs(xyz), 1e-12);
+    nlohmann::json near = nlohmann::json::array({"euler:ZYX"});
+    for (const char* name : {"euler:zyz", "euler:XYZ"})
+        if (j.at("lock_distance_degrees").at(name).get<double>() <= 2) near.push_back(name);
+    EXPECT_EQ(j.at("near_gimbal_lock_in"), near);
+    // Without the option, no such keys; a threshold below the distance flags nothing.
+    EXPECT_FALSE(nlohmann::json::parse(run("convert --from euler:ZYX --degrees --to euler:ZYX --json 30 88.5 20").out)
+                     .contains("near_gimbal_lock"));
+    r = run("convert --from euler:ZYX --degrees --to euler:ZYX --json --lock-degrees 1 30 88.5 20");
+    EXPECT_EQ(nlohmann::json::parse(r.out).at("near_gimbal_lock"), false);
+    // Text: a note on standard error naming the output and its distance; --quiet-lock silences it.
+    r = run("convert --from euler:ZYX --degrees --to euler:ZYX --lock-degrees 2", "30 40 20\n30 88.5 20\n");
+    ASSERT_EQ(r.status, 0) << r.err;
+    EXPECT_EQ(r.err,
+              "<stdin>:2: note: near gimbal lock in euler:ZYX (1.5°): the middle angle is within 2° of its "
+              "singularity, where small changes of the rotation move the other two angles a lot\n");
+    EXPECT_EQ(run("convert --from euler:ZYX --degrees --to euler:ZYX --lock-degrees 2 --quiet-lock 30 88.5 20").err,
+              "");
+    r = run("convert --from euler:ZYX --to wxyz --lock-degrees 95 0 0 0");
+    EXPECT_EQ(r.status, 2);
+    EXPECT_EQ(r.err, "--lock-degrees: error: must be between 0 and 90 degrees, got 95\n");
+}
+
 TEST(CliBvh, TextOutputsSayWhatTheyAre) {
     // Gimbal lock in text output: a note on stderr per line, unless --quiet-lock; JSON always
     // carries the keys with an Euler output.

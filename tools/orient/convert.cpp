@@ -37,10 +37,12 @@ struct Converter {
         if (opt.json) {
             nlohmann::ordered_json j;
             bool any_lock = false, has_euler = false;
-            nlohmann::json locked = nlohmann::json::array();
+            nlohmann::json locked = nlohmann::json::array(), near = nlohmann::json::array();
+            nlohmann::ordered_json distance = nlohmann::ordered_json::object();
             for (const auto& rep : outputs) {
                 bool lock = false;
-                const auto nums = from_rotation(rep, *q, opt.degrees, opt.canonical, &lock);
+                double d = 0;
+                const auto nums = from_rotation(rep, *q, opt.degrees, opt.canonical, &lock, &d);
                 nlohmann::json arr = nlohmann::json::array();
                 for (double v : nums) arr.push_back(rounded(v, opt.precision));
                 j[rep.name()] = std::move(arr);
@@ -48,25 +50,35 @@ struct Converter {
                     has_euler = true;
                     any_lock = any_lock || lock;
                     if (lock) locked.push_back(rep.name());
+                    if (opt.lock_degrees && (lock || d <= *opt.lock_degrees)) near.push_back(rep.name());
+                    distance[rep.name()] = d;
                 }
             }
             if (has_euler) {  // both keys with every Euler output, locked or not
                 j["gimbal_lock"] = any_lock;
                 j["gimbal_lock_in"] = locked;
+                if (opt.lock_degrees) {  // and with --lock-degrees, the three near-lock keys
+                    j["near_gimbal_lock"] = !near.empty();
+                    j["near_gimbal_lock_in"] = near;
+                    j["lock_distance_degrees"] = distance;
+                }
             }
             buffer += j.dump();
             buffer += '\n';
         } else {
             bool first = true;
-            std::string locked;
+            std::string locked, near;
             for (const auto& rep : outputs) {
                 bool lock = false;
-                for (double v : from_rotation(rep, *q, opt.degrees, opt.canonical, &lock)) {
+                double d = 0;
+                for (double v : from_rotation(rep, *q, opt.degrees, opt.canonical, &lock, &d)) {
                     if (!first) buffer += ' ';
                     first = false;
                     append_number(buffer, v, opt.precision);
                 }
                 if (lock) locked += (locked.empty() ? "" : ", ") + rep.name();
+                if (!lock && rep.kind == RepKind::euler && opt.lock_degrees && d <= *opt.lock_degrees)
+                    near += (near.empty() ? "" : ", ") + rep.name() + " (" + format_number(d, 4) + "°)";
             }
             buffer += '\n';
             // On stderr, once per line: the angles printed are one choice among many.
@@ -77,6 +89,13 @@ struct Converter {
                              "difference of the other two is defined, and the third is set to 0 (--quiet-lock to "
                              "silence)\n",
                              where.c_str(), locked.c_str());
+            }
+            if (!near.empty() && !opt.quiet_lock) {
+                flush();
+                std::fprintf(err,
+                             "%s: note: near gimbal lock in %s: the middle angle is within %s° of its singularity, "
+                             "where small changes of the rotation move the other two angles a lot\n",
+                             where.c_str(), near.c_str(), format_number(*opt.lock_degrees).c_str());
             }
         }
         if (buffer.size() > (1u << 16)) flush();
@@ -108,6 +127,10 @@ int run_convert(const ConvertOptions& opt, std::FILE* in, std::FILE* out, std::F
     }
     if (!(opt.tolerance > 0)) {
         report(err, "--tolerance", "must be positive, got " + format_number(opt.tolerance));
+        return 2;
+    }
+    if (opt.lock_degrees && !(*opt.lock_degrees >= 0 && *opt.lock_degrees <= 90)) {
+        report(err, "--lock-degrees", "must be between 0 and 90 degrees, got " + format_number(*opt.lock_degrees));
         return 2;
     }
     if (opt.precision < 0 || opt.precision > 17) {

@@ -5,6 +5,7 @@
 #include "representation.hpp"
 
 #include <cstdio>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -19,7 +20,9 @@ struct ConvertOptions {
     bool canonical = false;
     bool orthonormalize = false;
     double tolerance = 1e-6;
-    bool quiet_lock = false;  // no stderr note for text output at gimbal lock
+    bool quiet_lock = false;  // no stderr note for text output at (or near) gimbal lock
+    // flag Euler outputs whose middle angle is within this many degrees of its singularity
+    std::optional<double> lock_degrees;
     std::vector<std::string> values;  // empty: read standard input
 };
 

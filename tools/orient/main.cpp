@@ -47,8 +47,12 @@ int main(int argc, char** argv) {
     convert->add_option("--tolerance", conv.tolerance,
                         "Largest accepted entry of |M^T M - I| for input matrices (default 1e-6)");
     convert->add_flag("--quiet-lock", conv.quiet_lock,
-                      "No note on standard error when a text Euler output is at gimbal lock (JSON carries "
-                      "\"gimbal_lock\" always)");
+                      "No note on standard error when a text Euler output is at (or near) gimbal lock (JSON "
+                      "carries \"gimbal_lock\" always)");
+    convert->add_option("--lock-degrees", conv.lock_degrees,
+                        "Flag Euler outputs whose middle angle is within D degrees of its singularity: a note on "
+                        "standard error (text), \"near_gimbal_lock\", \"near_gimbal_lock_in\" and "
+                        "\"lock_distance_degrees\" (JSON)");
     convert->add_option("values", conv.values, "The numbers of one rotation (otherwise read from standard input)");
 
     orient::cli::InterpolateOptions interp;

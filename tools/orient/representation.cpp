@@ -2,6 +2,7 @@
 
 #include "numbers.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <numbers>
 
@@ -133,7 +134,7 @@ Result<Quat<double>> to_rotation(const Representation& rep, std::span<const doub
 }
 
 std::vector<double> from_rotation(const Representation& rep, const Quat<double>& q0, bool degrees, bool canonical_q,
-                                  bool* gimbal_lock) {
+                                  bool* gimbal_lock, double* lock_distance_degrees) {
     const Quat<double> q = canonical_q ? canonical(q0) : q0;
     const double unit = degrees ? 1.0 / deg : 1.0;
     switch (rep.kind) {
@@ -158,6 +159,10 @@ std::vector<double> from_rotation(const Representation& rep, const Quat<double>&
         case RepKind::euler: {
             const auto e = to_euler(q, rep.order);
             if (gimbal_lock) *gimbal_lock = e.gimbal_lock;
+            if (lock_distance_degrees) {
+                const double beta = e.euler.angles[1] / deg;
+                *lock_distance_degrees = rep.order.is_proper() ? std::min(beta, 180 - beta) : 90 - std::fabs(beta);
+            }
             return {e.euler.angles[0] * unit, e.euler.angles[1] * unit, e.euler.angles[2] * unit};
         }
     }

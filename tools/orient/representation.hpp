@@ -40,8 +40,10 @@ Result<Quat<double>> to_rotation(const Representation& rep, std::span<const doub
                                  std::size_t* field = nullptr);
 
 /// The numbers of `q` in `rep`. For Euler outputs, `gimbal_lock` is set when the sequence
-/// is at its singularity. `canonical` makes quaternion outputs w ≥ 0.
+/// is at its singularity, and `lock_distance_degrees` to how far the middle angle β (as
+/// returned) is from it, in degrees: 90 − |β| for Tait–Bryan orders, min(β, 180 − β) for
+/// proper ones. `canonical` makes quaternion outputs w ≥ 0.
 std::vector<double> from_rotation(const Representation& rep, const Quat<double>& q, bool degrees, bool canonical,
-                                  bool* gimbal_lock = nullptr);
+                                  bool* gimbal_lock = nullptr, double* lock_distance_degrees = nullptr);
 
 }  // namespace orient::cli

@@ -28,14 +28,6 @@ function describe(conv) {
     : `Extrinsic ${conv}: turn by α about the fixed ${a}, then by β about the fixed ${b}, then by γ about the fixed ${c}: ${reversed} (the same matrix as intrinsic ${(c + b + a).toUpperCase()} with the angles reversed). ${kind}.`;
 }
 
-// How far the middle angle (degrees) is from its singularity: ±90° for Tait–Bryan, 0° or 180°
-// for proper Euler angles.
-function distanceToLock(conv, middle) {
-  const wrap = d => Math.abs(((d + 180) % 360 + 360) % 360 - 180);
-  const proper = conv[0].toLowerCase() === conv[2].toLowerCase();
-  return proper ? Math.min(wrap(middle), wrap(middle - 180)) : Math.min(wrap(middle - 90), wrap(middle + 90));
-}
-
 class Rig extends View3D {
   constructor(canvas) {
     super(canvas, { fov: 40, distance: 7.5, height: 4.2, azimuth: 0.6 });
@@ -183,7 +175,7 @@ async function main() {
     const nesting = conv === conv.toUpperCase() ? letters : [...letters].reverse();
     const locked = r.locked.includes(`euler:${conv}`);
     rig.show(frames, nesting, locked);
-    showLock(conv, values, r, locked);
+    showLock(conv, r, locked);
   }
 
   function showReadouts(r, conv) {
@@ -214,9 +206,9 @@ async function main() {
     }
   }
 
-  function showLock(conv, values, r, locked) {
+  function showLock(conv, r, locked) {
     const box = $('lock');
-    const d = distanceToLock(conv, Number(values[1]));
+    const name = `euler:${conv}`, d = r.distance[name];
     const answer = r.text[`euler:${conv}`].join(', ');
     if (locked) {
       box.className = 'locked';
@@ -224,7 +216,7 @@ async function main() {
       box.textContent = `Gimbal lock in ${conv}: the middle angle is at its singularity, so the outer and inner rings turn about ` +
         `one axis (highlighted) and the dashed direction cannot be reached. Only the sum or difference of the first and third ` +
         `angles is defined; orient's answer sets the third to 0: (${answer}).`;
-    } else if (d < 10) {
+    } else if (r.near.includes(name)) {
       box.className = 'near';
       box.dataset.state = 'near';
       box.textContent = `Near gimbal lock: the middle angle is ${d.toFixed(2)}° from its singularity; small changes of the ` +

@@ -21,10 +21,10 @@ export class Orient {
     names.delete();
   }
 
-  // `orient convert --from FROM --to TO [--degrees] [--json]` over `lines` (an array of
-  // strings, one rotation each): { status, out, err }.
-  convert(from, to, lines, { degrees = false, json = false } = {}) {
-    return this.module.convert(from, to, lines.join('\n') + '\n', degrees, json);
+  // `orient convert --from FROM --to TO [--degrees] [--json] [--lock-degrees D]` over `lines`
+  // (an array of strings, one rotation each): { status, out, err }.
+  convert(from, to, lines, { degrees = false, json = false, lockDegrees = NaN } = {}) {
+    return this.module.convert(from, to, lines.join('\n') + '\n', degrees, json, lockDegrees);
   }
 
   // `orient interpolate --method METHOD --from FROM --keys - --samples N [--degrees] [--json]
@@ -73,22 +73,29 @@ export class Orient {
   }
 
   // One rotation in many representations: the text tokens `orient convert` prints for each
-  // (an object keyed by representation name), and the conventions in gimbal lock. Throws an
-  // Error with orient's message when the input is rejected.
-  readouts(from, values, outputs, { degrees = false } = {}) {
+  // (an object keyed by representation name), the conventions in gimbal lock, those within
+  // `lockDegrees` of it, and each Euler output's distance from it (degrees). Throws an Error
+  // with orient's message when the input is rejected.
+  readouts(from, values, outputs, { degrees = false, lockDegrees = 10 } = {}) {
     const line = values.join(' ');
     const text = this.convert(from, outputs.map(o => o.name).join(','), [line], { degrees });
     if (text.status !== 0) throw new Error(text.err.trim());
     const tokens = text.out.trim().split(/\s+/);
-    const result = { text: {}, locked: [] };
+    const result = { text: {}, locked: [], near: [], distance: {} };
     let at = 0;
     for (const o of outputs) {
       result.text[o.name] = tokens.slice(at, at + o.count);
       at += o.count;
     }
-    // The lock flags come with the JSON form (`gimbal_lock_in`), from the same conversion.
-    const json = this.convert(from, outputs.map(o => o.name).join(','), [line], { degrees, json: true });
-    if (json.status === 0) result.locked = JSON.parse(json.out).gimbal_lock_in || [];
+    // The lock flags come with the JSON form (`gimbal_lock_in`, `near_gimbal_lock_in`,
+    // `lock_distance_degrees`), from the same conversion.
+    const json = this.convert(from, outputs.map(o => o.name).join(','), [line], { degrees, json: true, lockDegrees });
+    if (json.status === 0) {
+      const j = JSON.parse(json.out);
+      result.locked = j.gimbal_lock_in || [];
+      result.near = j.near_gimbal_lock_in || [];
+      result.distance = j.lock_distance_degrees || {};
+    }
     return result;
   }
 

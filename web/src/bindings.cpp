@@ -22,11 +22,13 @@ namespace {
 using orient::web::Run;
 using orient::web::run_on;
 
-// `orient convert --from FROM --to TO [--degrees] [--json]`, one rotation per line of `input`
-// (its standard input).
-Run convert(const std::string& from, const std::string& to, const std::string& input, bool degrees, bool json) {
+// `orient convert --from FROM --to TO [--degrees] [--json] [--lock-degrees D]`, one rotation
+// per line of `input` (its standard input); D NaN leaves the option out.
+Run convert(const std::string& from, const std::string& to, const std::string& input, bool degrees, bool json,
+            double lock_degrees) {
     orient::cli::ConvertOptions o;
     o.from = from, o.to = to, o.degrees = degrees, o.json = json;
+    if (!std::isnan(lock_degrees)) o.lock_degrees = lock_degrees;
     return run_on(input, [&](std::FILE* in, std::FILE* out, std::FILE* err) {
         return orient::cli::run_convert(o, in, out, err);
     });

@@ -118,7 +118,11 @@ console.log(`compared ${compared} values with orient convert`);
   check(shown.all.find(r => r.convention === 'ZYX').locked, 'the ZYX row is marked locked');
   await page.screenshot({ path: join(args.out, 'euler_lock_1280x720.png') });
   const near = await setAndRead('ZYX', ['30', '86', '20']);
-  check(near.lock === 'near', `ZYX at 86° is near the lock (state ${near.lock})`);
+  const nativeNear = JSON.parse(execFileSync(args.orient, ['convert', '--from', 'euler:ZYX', '--to', 'euler:ZYX', '--degrees', '--json',
+    '--lock-degrees', '10', '30', '86', '20'], { encoding: 'utf8' }));
+  const distance = nativeNear.lock_distance_degrees['euler:ZYX'];
+  check(near.lock === 'near' && nativeNear.near_gimbal_lock && near.lockText.includes(`${distance.toFixed(2)}°`),
+    `ZYX at 86° is near the lock, ${distance.toFixed(2)}° away as orient convert --lock-degrees 10 says (state ${near.lock})`);
   const free = await setAndRead('ZYX', ['30', '40', '20']);
   check(free.lock === 'free', `ZYX at 40° is free (state ${free.lock})`);
 }
