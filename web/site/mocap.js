@@ -86,13 +86,14 @@ class Stage extends View3D {
 }
 
 // One joint's three channels against the frame number: the near-lock frames shaded, the
-// jumps ticked, the current frame a cursor (the function returned moves it).
-function channelPlot(svg, c, title) {
+// jumps ticked, the current frame a cursor (the function returned moves it). `under`, if
+// given, is drawn faint beneath (the channels without the filter).
+function channelPlot(svg, c, title, under = null) {
   const W = 560, H = 160, L = 44, R = 8, T = 18, B = 22;
   const el = svgCanvas(svg, W, H);
   const n = c.degrees.length / 3;
   let lo = Infinity, hi = -Infinity;
-  for (const v of c.degrees) lo = Math.min(lo, v), hi = Math.max(hi, v);
+  for (const s of [c, under]) if (s) for (const v of s.degrees) lo = Math.min(lo, v), hi = Math.max(hi, v);
   if (!(hi > lo)) lo -= 1, hi += 1;
   const x = f => L + (W - L - R) * f / Math.max(1, n - 1), y = v => H - B - (H - B - T) * (v - lo) / (hi - lo);
   const band = Math.max(1, (W - L - R) / Math.max(1, n - 1));
@@ -105,11 +106,13 @@ function channelPlot(svg, c, title) {
   el('text', { x: L, y: H - 6, 'font-size': 10 }, 'frame 0');
   el('text', { x: W - R - 40, y: H - 6, 'font-size': 10 }, `${n - 1}`);
   el('text', { x: L + 4, y: 12, 'font-size': 10, fill: '#444' }, title);
-  c.names.forEach((name, k) => {
+  const lines = (s, attrs) => s.names.forEach((name, k) => {
     const d = [];
-    for (let f = 0; f < n; ++f) d.push(`${f ? 'L' : 'M'}${x(f).toFixed(1)},${y(c.degrees[3 * f + k]).toFixed(1)}`);
-    el('path', { d: d.join(''), fill: 'none', stroke: AXIS_COLOR[name[0]], 'stroke-width': 1.4, 'data-channel': name });
+    for (let f = 0; f < n; ++f) d.push(`${f ? 'L' : 'M'}${x(f).toFixed(1)},${y(s.degrees[3 * f + k]).toFixed(1)}`);
+    el('path', { d: d.join(''), fill: 'none', stroke: AXIS_COLOR[name[0]], 'data-channel': name, ...attrs });
   });
+  if (under) lines(under, { 'stroke-width': 1, 'stroke-opacity': 0.35, 'stroke-dasharray': '3 2', 'data-unfiltered': '' });
+  lines(c, { 'stroke-width': 1.4 });
   const cursor = el('line', { x1: L, y1: T, x2: L, y2: H - B, stroke: '#111', 'stroke-dasharray': '2 2', class: 'cursor' });
   return f => { cursor.setAttribute('x1', x(f)), cursor.setAttribute('x2', x(f)); };
 }
@@ -176,13 +179,15 @@ export function initMocap(orient) {
     const other = $('mocap-order').value;
     const a = orient.jointChannels(clip.name, joint, '', filter, lock);
     const b = orient.jointChannels(clip.name, joint, other, filter, lock);
+    // With the filter, the channels without it too, drawn faint beneath.
+    const raw = filter ? [orient.jointChannels(clip.name, joint, '', false, lock), orient.jointChannels(clip.name, joint, other, false, lock)] : [null, null];
     const errors = [a, b].filter(r => r.status !== 0).map(r => r.err.trim());
     $('mocap-error').textContent = errors.join('\n');
-    const what = c => `${c.near_lock.length} near-lock frames, ${c.jumps.length} jumps, ${filter ? 'with' : 'without'} the Euler filter`;
-    for (const [svg, c, label] of [[$('channels-file'), a, "the file's order"], [$('channels-other'), b, 'another order']]) {
+    const what = c => `${c.near_lock.length} near-lock frames, ${c.jumps.length} jumps, ${filter ? 'with the Euler filter (faint: without)' : 'without the Euler filter'}`;
+    for (const [svg, c, label, under] of [[$('channels-file'), a, "the file's order", raw[0]], [$('channels-other'), b, 'another order', raw[1]]]) {
       svg.dataset.order = c.status === 0 ? c.order : '';
       if (c.status !== 0) { svg.replaceChildren(); continue; }
-      cursors.push(channelPlot(svg, c, `${joint} in ${label}, ${c.order}: ${what(c)}`));
+      cursors.push(channelPlot(svg, c, `${joint} in ${label}, ${c.order}: ${what(c)}`, under && under.status === 0 ? under : null));
       plotted.push({ id: svg.id, c });
       svg.setAttribute('aria-label', `${joint}'s channels ${c.names.join(', ')} in degrees against the frame, ${what(c)}`);
     }

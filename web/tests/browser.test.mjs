@@ -374,6 +374,8 @@ await page.screenshot({ path: join(args.out, 'euler_1280x720.png') });
     });
     if (!filter) check(marks[1].near.length > 0 && marks[1].jumps.length > 0, `the arm in YZX comes near the lock and jumps (${marks[1].near.length}, ${marks[1].jumps.length})`);
     else check(marks[1].jumps.length === 0, `the filter removes the jumps in YZX (${marks[1].jumps.length} left)`);
+    const faint = await page.evaluate(() => ['channels-file', 'channels-other'].map(id => document.querySelectorAll(`#${id} path[data-unfiltered]`).length));
+    check(faint.every(n => n === (filter ? 3 : 0)), `${what}: the unfiltered channels are drawn faint beneath ${filter ? 'both plots' : 'neither'} (${faint})`);
     for (const f of [0, 100, 343]) {
       await setFrame(f);
       const rows = await page.$$eval('#mocap-angles tbody tr', rs => rs.map(r => [...r.querySelectorAll('td.num')].map(td => td.textContent.split(' ')[1])));
