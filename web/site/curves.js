@@ -199,6 +199,7 @@ export function initCurves(orient) {
     const errors = [], paths = [], speed = [], accel = [], tables = $('samples');
     tables.replaceChildren();
     played = null;
+    const playing = $('play-method').value, drawn = [];
     for (const m of chosen) {
       const r = sample(m.name, from, degrees, PLOT_SAMPLES, true);
       const text = sample(m.name, from, degrees, TABLE_SAMPLES, false);
@@ -219,8 +220,13 @@ export function initCurves(orient) {
       paths.push({ color: m.color, axes: [0, 1, 2].map(c => ms.map(a => [a[c], a[3 + c], a[6 + c]])) });
       speed.push({ name: m.name, color: m.color, points: rows.map(s => [s.t, Math.hypot(...s.angular_velocity)]) });
       accel.push({ name: m.name, color: m.color, points: rows.map(s => [s.t, Math.hypot(...s.angular_acceleration)]) });
-      if (!played) played = { method: m.name, rows, xyzw: orient.quaternions('wxyz', rows.map(s => s.wxyz)) };
+      drawn.push(m.name);
+      if (m.name === playing || !played) played = { method: m.name, rows, xyzw: orient.quaternions('wxyz', rows.map(s => s.wxyz)) };
     }
+    // The curve the body plays along: one of those drawn (the one chosen, while it is drawn).
+    const select = $('play-method');
+    select.replaceChildren(...drawn.map(name => new Option(name, name)));
+    if (played) select.value = played.method;
     // The keys themselves: their times, and the body's x axis at each.
     const keyLines = lines($('keys').value);
     const keyTimes = keyLines.map(l => Number(l.split(/[\s,]+/)[0]));
@@ -235,7 +241,6 @@ export function initCurves(orient) {
     svgPlot($('speed-plot'), speed, keyTimes, '|ω| (rad/s, or °/s with degrees)');
     svgPlot($('accel-plot'), accel, keyTimes, '|α| (rad/s², or °/s²)');
     $('scrub').max = played ? played.rows.length - 1 : 0;
-    $('play-method').textContent = played ? played.method : '—';
     scrub(Number($('scrub').value));
     view.dataset.updated = String(Number(view.dataset.updated || 0) + 1);
   }
@@ -248,7 +253,7 @@ export function initCurves(orient) {
   }
 
   $('curves-update').addEventListener('click', update);
-  for (const id of ['keys-from', 'keys-degrees', 'spline-start', 'spline-end', 'construction-on', 'construction-of']) $(id).addEventListener('change', update);
+  for (const id of ['keys-from', 'keys-degrees', 'spline-start', 'spline-end', 'construction-on', 'construction-of', 'play-method']) $(id).addEventListener('change', update);
   $('construction-t').addEventListener('input', () => {
     const error = construction($('keys-from').value, $('keys-degrees').checked, []);
     if (error) $('curves-error').textContent = error;

@@ -201,10 +201,13 @@ await page.screenshot({ path: join(args.out, 'euler_1280x720.png') });
   check(await page.$eval('#curves-error', e => e.textContent) === '', 'no error for the default keys');
   const colours = await canvasColours('sphere');
   check(colours >= 20, `the sphere is drawn (${colours} colours)`);
+  await page.$eval('#play-method', s => { s.value = 'squad'; s.dispatchEvent(new Event('change')); });
   await page.click('#play');
   await page.waitForTimeout(300);
   await page.click('#play');
   check(Number(await page.$eval('#scrub', s => s.value)) > 0, 'Play moves the body along the curve');
+  const along = await page.$$eval('#play-method option', os => os.map(o => o.value));
+  check(await page.$eval('#play-method', s => s.value) === 'squad' && along.length === 8, `the body plays along the curve chosen (squad, of ${along.length})`);
   await page.screenshot({ path: join(args.out, 'curves_1280x720.png') });
   // The C² spline's end conditions: the samples with given end velocities are orient
   // interpolate's with --start-velocity/--end-velocity.
