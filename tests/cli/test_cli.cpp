@@ -179,6 +179,78 @@ TEST(Cli, BadLinesAreReportedWithLineAndColumnAndSkipped) {
     EXPECT_NE(r.err.find("<stdin>:5:1: error: value nan is not finite"), std::string::npos) << r.err;
 }
 
+TEST(Cli, ConvertKeepsRowsAlignedForPipelines) {
+    const std::string input = "1 0 0 0\n0 0 0 0\n# a comment line\n0 1 0 0 # a trailing comment\n1 2 x 3\n";
+    // skip (the default): bad rows reported and left out, exit 2 at the end.
+    Outcome r = run("convert --from wxyz --to wxyz", input);
+    EXPECT_EQ(r.status, 2);
+    EXPECT_EQ(r.out, "1 0 0 0\n0 1 0 0\n");
+    // nan: a row of nan in place of each bad one, so `paste input output` lines up.
+    r = run("convert --from wxyz --to wxyz,rotvec --on-error nan --line-numbers", input);
+    EXPECT_EQ(r.status, 2);
+    EXPECT_EQ(r.out,
+              "1 1 0 0 0 0 0 0\n2 nan nan nan nan nan nan nan\n4 0 1 0 0 3.141592653589793 0 0\n"
+              "5 nan nan nan nan nan nan nan\n");
+    EXPECT_NE(r.err.find("<stdin>:2:1: error: quaternion (0 0 0 0) has zero norm"), std::string::npos) << r.err;
+    EXPECT_NE(r.err.find("<stdin>:5:5: error: 'x' is not a number"), std::string::npos) << r.err;
+    r = run("convert --from wxyz --to wxyz --on-error nan --json --line-numbers", "0 0 0 0\n");
+    const auto j = nlohmann::json::parse(lines(r.out).at(0));
+    EXPECT_EQ(j.at("line"), 1);
+    EXPECT_EQ(j.at("wxyz"), nlohmann::json::array({nullptr, nullptr, nullptr, nullptr}));
+    EXPECT_EQ(j.at("error"), "quaternion (0 0 0 0) has zero norm");
+    // fail: nothing read after the first bad row.
+    r = run("convert --from wxyz --to wxyz --on-error fail", input);
+    EXPECT_EQ(r.status, 2);
+    EXPECT_EQ(r.out, "1 0 0 0\n");
+    EXPECT_EQ(lines(r.err).size(), 1u);
+    r = run("convert --from wxyz --to wxyz --on-error maybe 1 0 0 0");
+    EXPECT_EQ(r.status, 2);
+    EXPECT_NE(r.err.find("--on-error"), std::string::npos) << r.err;
+}
+
+TEST(Cli, ConvertPassesColumnsThroughAndNamesTheOutput) {
+    // A log with a timestamp and an id: kept as text, the quaternion converted to ROS-style
+    // roll, pitch, yaw (extrinsic xyz), with a header naming every column.
+    const std::string log = "t w x y z\n0.000 1 0 0 0\n0.010 0.7071067811865476 0 0 0.7071067811865476\n";
+    Outcome r = run("convert --from wxyz --to euler:xyz --degrees --keep 1 --header", log);
+    ASSERT_EQ(r.status, 0) << r.err;
+    EXPECT_EQ(r.out, "t x y z\n0.000 0 0 0\n0.010 0 0 90\n");
+    // The rotation picked out of a wider row; the fields after it are not part of it.
+    r = run("convert --from wxyz --to wxyz --keep 2 --columns 4-7 --header",
+            "t id flag w x y z extra\n1.5 a7 ok 0 0 1 0 junk\n");
+    ASSERT_EQ(r.status, 0) << r.err;
+    EXPECT_EQ(r.out, "t id w x y z\n1.5 a7 0 0 1 0\n");
+    // Each mistake named, with where it is.
+    const struct {
+        const char *args, *input, *error;
+    } bad[] = {
+        {"--columns 2,3,4,9", "1 0 0 0 1\n", "<stdin>:1:1: error: no field 9 (--columns): the row has 5\n"},
+        {"--columns 3-1", "1 0 0 0\n", "--columns: error: '3-1' is not a field number or range (such as 5 or 5-8)\n"},
+        {"--keep 1 1 0 0 0", "", "are for rows read from standard input, not for VALUES"},
+        {"--keep 3", "1 2\n", "<stdin>:1:1: error: expected at least 3 fields to keep (--keep), got 2\n"},
+        {"--csv", "\"1,0,0,0\n", "<stdin>:1:1: error: the quoted field is not closed\n"},
+        {"--csv", "\"1\" 2,0,0,0\n", "<stdin>:1:5: error: text after a quoted field\n"},
+    };
+    for (const auto& b : bad) {
+        r = run(std::string("convert --from wxyz --to wxyz ") + b.args, b.input);
+        EXPECT_EQ(r.status, 2) << b.args;
+        EXPECT_NE(r.err.find(b.error), std::string::npos) << b.args << ": " << r.err;
+    }
+    // Shared names are qualified by their representation.
+    r = run("convert --from wxyz --to wxyz,xyzw --header", "w x y z\n1 0 0 0\n");
+    EXPECT_EQ(lines(r.out).at(0), "wxyz.w wxyz.x wxyz.y wxyz.z xyzw.x xyzw.y xyzw.z xyzw.w");
+    r = run("convert --from wxyz --to matrix,axis-angle,euler:ZXZ --header", "h\n");
+    EXPECT_EQ(r.out, "r11 r12 r13 r21 r22 r23 r31 r32 r33 axis_x axis_y axis_z angle Z1 X Z3\n");
+    // CSV in and out, with a byte order mark, quoted fields (a comma inside one), a comment.
+    r = run("convert --csv --from wxyz --to wxyz --keep 2 --header",
+            "\xEF\xBB\xBFtime,\"label\",w,x,y,z\n0.5,\"left, arm\",0,1,0,0 # ok\n0.6,\"say \"\"hi\"\"\",1,0,0,0\n");
+    ASSERT_EQ(r.status, 0) << r.err;
+    EXPECT_EQ(r.out, "time,label,w,x,y,z\n0.5,\"left, arm\",0,1,0,0\n0.6,\"say \"\"hi\"\"\",1,0,0,0\n");
+    // JSON carries the kept fields.
+    r = run("convert --from wxyz --to wxyz --json --keep 1", "stamp 1 0 0 0\n");
+    EXPECT_EQ(nlohmann::json::parse(r.out).at("keep"), nlohmann::json::array({"stamp"}));
+}
+
 TEST(Cli, MalformedTextIsReportedPrecisely) {
     std::string garbage = "1 0 \x01\xff";
     garbage += std::string(500, 'A');
@@ -289,7 +361,8 @@ TEST(Cli, VersionAndHelp) {
 }
 
 // The examples in README.md and docs/*.md are true: every `$ orient convert …` line in a code
-// block is run, and its output must be the lines that follow it in the document.
+// block is run (with `< FILE`, FILE from the source tree is its standard input), and its output
+// must be the lines that follow it in the document.
 TEST(Cli, DocumentedExamplesAreTrue) {
     int checked = 0;
     for (const char* doc : {"README.md", "docs/conventions.md"}) {
@@ -312,7 +385,13 @@ TEST(Cli, DocumentedExamplesAreTrue) {
                 if (l.rfind("```", 0) == 0 || l.rfind("$ ", 0) == 0 || l.empty()) break;
                 expected += l + "\n";
             }
-            const Outcome r = run(args);
+            std::string input;
+            if (const auto lt = args.find(" < "); lt != std::string::npos) {
+                input = slurp(std::filesystem::path(ORIENT_SOURCE_DIR) / args.substr(lt + 3));
+                ASSERT_FALSE(input.empty()) << doc << ": " << args;
+                args.resize(lt);
+            }
+            const Outcome r = run(args, input);
             EXPECT_EQ(r.status, 0) << doc << ": " << args << "\n" << r.err;
             EXPECT_EQ(r.out, expected) << doc << ": " << args;
             ++checked;

@@ -23,6 +23,13 @@ struct ConvertOptions {
     bool quiet_lock = false;  // no stderr note for text output at (or near) gimbal lock
     // flag Euler outputs whose middle angle is within this many degrees of its singularity
     std::optional<double> lock_degrees;
+    // Rows of standard input (docs: README, "Logs and pipelines"):
+    std::string on_error = "skip";  // skip (report, no row), nan (report, a row of nan), fail (stop)
+    bool line_numbers = false;  // the input line number first (JSON: "line")
+    int keep = 0;  // the first N fields copied to the output as text (JSON: "keep")
+    std::string columns;  // the rotation's fields, 1-based: "5-8" or "5,6,7,8" (default: after --keep)
+    bool header = false;  // the input's first row names its fields; print a header of the output's
+    bool csv = false;  // comma-separated values in and out, fields in double quotes allowed
     std::vector<std::string> values;  // empty: read standard input
 };
 

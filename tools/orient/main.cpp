@@ -53,6 +53,24 @@ int main(int argc, char** argv) {
                         "Flag Euler outputs whose middle angle is within D degrees of its singularity: a note on "
                         "standard error (text), \"near_gimbal_lock\", \"near_gimbal_lock_in\" and "
                         "\"lock_distance_degrees\" (JSON)");
+    convert
+        ->add_option("--on-error", conv.on_error,
+                     "A row that cannot be read: skip (the default: reported on standard error, no output row, "
+                     "exit 2 at the end), nan (reported, and a row of nan so that the rows stay aligned), or fail "
+                     "(reported, and nothing read after it)")
+        ->check(CLI::IsMember({"skip", "nan", "fail"}));
+    convert->add_flag("--line-numbers", conv.line_numbers,
+                      "Start each output row with its input line number (JSON: \"line\")");
+    convert->add_option("--keep", conv.keep,
+                        "Copy the first N fields of each row to the output, as text, before the converted values "
+                        "(timestamps, ids; JSON: \"keep\"); the rotation is the fields after them");
+    convert->add_option("--columns", conv.columns,
+                        "The rotation's fields in a wider row, 1-based: 5-8 or 5,6,7,8 (default: those after --keep)");
+    convert->add_flag("--header", conv.header,
+                      "The input's first row is a header: skip it, and print one naming every output column "
+                      "(the kept fields by the input header's names; not with --json)");
+    convert->add_flag("--csv", conv.csv,
+                      "Comma-separated values in and out (RFC 4180: fields in double quotes may hold commas)");
     convert->add_option("values", conv.values, "The numbers of one rotation (otherwise read from standard input)");
 
     orient::cli::InterpolateOptions interp;

@@ -27,6 +27,29 @@ struct Field {
 /// `column` where (1-based).
 bool split_numbers(std::string_view line, std::vector<Field>& out, std::string& problem, std::size_t& column);
 
+/// A field of a line as text, with the 1-based column where it starts.
+struct Token {
+    std::string text;
+    std::size_t column = 0;
+};
+
+/// Splits `line` into fields: as `split_numbers` does (white space or single commas), or with
+/// `csv` as comma-separated values (RFC 4180: a field in double quotes may hold commas, and ""
+/// for a quote; white space around a field is dropped; a field may be empty). Errors as
+/// `split_numbers`'s, and for a quoted field left open or followed by other text.
+bool split_tokens(std::string_view line, bool csv, std::vector<Token>& out, std::string& problem, std::size_t& column);
+
+/// Reads one number (a leading '+' allowed); false with the problem ("'x' is not a number",
+/// "empty value", out of range).
+bool parse_number(std::string_view text, double& value, std::string& problem);
+
+/// `line` without its comment: from the first '#' (outside double quotes with `csv`) on.
+std::string_view strip_comment(std::string_view line, bool csv);
+
+/// `text` as one CSV field: as it is, or in double quotes (with "" for a quote) when it holds a
+/// comma, a quote or white space at its ends.
+std::string csv_field(std::string_view text);
+
 /// `text` for an error message: at most `limit` characters, non-printable bytes as \xNN.
 std::string printable(std::string_view text, std::size_t limit = 40);
 

@@ -133,6 +133,24 @@ Result<Quat<double>> to_rotation(const Representation& rep, std::span<const doub
     return value_error("unsupported representation", 0);
 }
 
+std::vector<std::string> column_names(const Representation& rep) {
+    switch (rep.kind) {
+        case RepKind::wxyz: return {"w", "x", "y", "z"};
+        case RepKind::xyzw: return {"x", "y", "z", "w"};
+        case RepKind::matrix: return {"r11", "r12", "r13", "r21", "r22", "r23", "r31", "r32", "r33"};
+        case RepKind::axis_angle: return {"axis_x", "axis_y", "axis_z", "angle"};
+        case RepKind::rotvec: return {"rotvec_x", "rotvec_y", "rotvec_z"};
+        case RepKind::mrp: return {"mrp_1", "mrp_2", "mrp_3"};
+        case RepKind::euler: {
+            const std::string seq = to_string(rep.order);
+            std::vector<std::string> names{seq.substr(0, 1), seq.substr(1, 1), seq.substr(2, 1)};
+            if (rep.order.is_proper()) names[0] += '1', names[2] += '3';
+            return names;
+        }
+    }
+    return {};
+}
+
 std::vector<double> from_rotation(const Representation& rep, const Quat<double>& q0, bool degrees, bool canonical_q,
                                   bool* gimbal_lock, double* lock_distance_degrees) {
     const Quat<double> q = canonical_q ? canonical(q0) : q0;

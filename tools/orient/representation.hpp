@@ -33,6 +33,11 @@ struct ReadOptions {
     double tolerance = 1e-6;  // largest accepted |MᵀM − I| entry for a matrix input
 };
 
+/// Names for the numbers of `rep`, as a header row has them: `w x y z`, `x y z w`, `r11` … `r33`
+/// (row, column), `axis_x axis_y axis_z angle`, `rotvec_x` …, `mrp_1` …, and for `euler:SEQ`
+/// the axis of each angle in the sequence's case (`Z Y X`; `z1 x z3` for a proper sequence).
+std::vector<std::string> column_names(const Representation& rep);
+
 /// Validates `values` as `rep` and returns the unit quaternion. Errors name the problem:
 /// wrong count, non-finite value, zero quaternion or axis, reflection, non-rotation matrix;
 /// `field`, if given, is set to the 1-based index of the number to blame (0 when none is).
