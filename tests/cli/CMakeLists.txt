@@ -1,6 +1,7 @@
 find_package(nlohmann_json 3 REQUIRED)
-add_executable(orient_cli_tests test_cli.cpp)
-target_link_libraries(orient_cli_tests PRIVATE orient_test_support orient_warnings nlohmann_json::nlohmann_json)
+add_executable(orient_cli_tests test_cli.cpp test_conventions.cpp)
+target_link_libraries(orient_cli_tests PRIVATE orient_test_support orient_warnings nlohmann_json::nlohmann_json Eigen3::Eigen
+                                               glm::glm)
 target_compile_definitions(orient_cli_tests PRIVATE ORIENT_BIN="$<TARGET_FILE:orient_cli>"
   ORIENT_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 add_dependencies(orient_cli_tests orient_cli)

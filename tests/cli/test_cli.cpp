@@ -6,6 +6,8 @@
 #include <orient/io/bvh_report.hpp>
 #include <orient/orient.hpp>
 
+#include "cli_support.hpp"
+
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
@@ -20,49 +22,11 @@
 
 namespace {
 
-struct Outcome {
-    int status = -1;
-    std::string out, err;
-};
-
-std::string slurp(const std::filesystem::path& p) {
-    std::ifstream f(p, std::ios::binary);
-    std::stringstream s;
-    s << f.rdbuf();
-    return s.str();
-}
-
-Outcome run(const std::string& args, const std::string& input = "") {
-    static int counter = 0;
-    const auto dir = std::filesystem::temp_directory_path() /
-        ("orient_cli_test_" + std::to_string(::getpid()) + "_" + std::to_string(counter++));
-    std::filesystem::create_directories(dir);
-    { std::ofstream(dir / "in", std::ios::binary) << input; }
-    const std::string cmd = std::string("'") + ORIENT_BIN + "' " + args + " < '" + (dir / "in").string() + "' > '" +
-        (dir / "out").string() + "' 2> '" + (dir / "err").string() + "'";
-    const int rc = std::system(cmd.c_str());
-    Outcome r;
-    r.status = WIFEXITED(rc) ? WEXITSTATUS(rc) : -1;
-    r.out = slurp(dir / "out");
-    r.err = slurp(dir / "err");
-    std::filesystem::remove_all(dir);
-    return r;
-}
-
-std::vector<std::string> lines(const std::string& s) {
-    std::vector<std::string> v;
-    std::istringstream in(s);
-    for (std::string l; std::getline(in, l);) v.push_back(l);
-    return v;
-}
-
-std::vector<double> numbers(const std::string& line) {
-    std::vector<double> v;
-    std::istringstream in(line);
-    for (double d; in >> d;) v.push_back(d);
-    return v;
-}
-
+using orient::test::lines;
+using orient::test::numbers;
+using orient::test::Outcome;
+using orient::test::run;
+using orient::test::slurp;
 using namespace orient;
 constexpr double deg = std::numbers::pi / 180;
 

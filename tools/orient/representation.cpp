@@ -36,6 +36,7 @@ std::size_t Representation::count() const noexcept {
 }
 
 std::string Representation::name() const {
+    if (!tool.empty()) return tool;
     switch (kind) {
         case RepKind::wxyz: return "wxyz";
         case RepKind::xyzw: return "xyzw";
@@ -49,21 +50,54 @@ std::string Representation::name() const {
 }
 
 Result<Representation> parse_representation(std::string_view text) {
-    if (text == "wxyz" || text == "quat") return Representation{RepKind::wxyz, {}};
-    if (text == "xyzw") return Representation{RepKind::xyzw, {}};
-    if (text == "matrix") return Representation{RepKind::matrix, {}};
-    if (text == "axis-angle") return Representation{RepKind::axis_angle, {}};
-    if (text == "rotvec") return Representation{RepKind::rotvec, {}};
-    if (text == "mrp") return Representation{RepKind::mrp, {}};
+    if (text == "wxyz" || text == "quat") return Representation{RepKind::wxyz, {}, {}, false};
+    if (text == "xyzw") return Representation{RepKind::xyzw, {}, {}, false};
+    if (text == "matrix") return Representation{RepKind::matrix, {}, {}, false};
+    if (text == "axis-angle") return Representation{RepKind::axis_angle, {}, {}, false};
+    if (text == "rotvec") return Representation{RepKind::rotvec, {}, {}, false};
+    if (text == "mrp") return Representation{RepKind::mrp, {}, {}, false};
     if (text.substr(0, 6) == "euler:") {
         auto order = parse_euler_order(text.substr(6));
         if (!order) return order.error();
-        return Representation{RepKind::euler, *order};
+        return Representation{RepKind::euler, *order, {}, false};
+    }
+    // Other tools' conventions, as orient's own representations (docs/conventions.md).
+    const std::string name(text);
+    const auto euler = [&](std::string_view seq, bool per_axis) -> Result<Representation> {
+        auto order = parse_euler_order(seq);
+        if (!order) return order.error();
+        return Representation{RepKind::euler, *order, name, per_axis};
+    };
+    if (text == "ros:rpy") return euler("xyz", false);  // roll, pitch, yaw about the fixed x, y, z
+    if (text == "aerospace") return euler("ZYX", false);  // yaw, pitch, roll (3-2-1)
+    if (text == "glm" || text == "eigen") return Representation{RepKind::xyzw, {}, name, false};
+    const std::size_t colon = text.find(':');
+    const std::string_view tool = text.substr(0, colon),
+                           seq = colon == std::string_view::npos ? "" : text.substr(colon + 1);
+    const bool upper = seq.size() == 3 && seq.find_first_not_of("XYZ") == std::string_view::npos;
+    const bool lower = seq.size() == 3 && seq.find_first_not_of("xyz") == std::string_view::npos;
+    const bool tait_bryan = seq.size() == 3 && seq[0] != seq[1] && seq[1] != seq[2] && seq[0] != seq[2];
+    if ((tool == "threejs" || tool == "blender") && !(upper && tait_bryan))
+        return Error{ErrorCode::invalid_argument,
+                     "'" + name + "': " + std::string(tool) +
+                         " takes an order of the three axes in capitals, such as " + std::string(tool) + ":XYZ",
+                     0, 0};
+    if (tool == "maya" && !(lower && tait_bryan))
+        return Error{ErrorCode::invalid_argument,
+                     "'" + name + "': maya takes a rotate order in small letters, such as maya:xyz", 0, 0};
+    // three.js: intrinsic in the order named (Euler 'XYZ' is Rx·Ry·Rz); Blender and Maya: the
+    // rotations applied in the order named about the parent's axes (extrinsic; 'XYZ' is Rz·Ry·Rx).
+    if (tool == "threejs") return euler(seq, true);
+    if (tool == "blender" || tool == "maya") {
+        std::string extrinsic(seq);
+        for (char& c : extrinsic) c = char(c | 0x20);
+        return euler(extrinsic, true);
     }
     return Error{ErrorCode::invalid_argument,
-                 "unknown representation '" + std::string(text) +
+                 "unknown representation '" + name +
                      "': use wxyz (or quat), xyzw, matrix, axis-angle, rotvec, mrp or euler:SEQ (e.g. euler:ZYX "
-                     "intrinsic, euler:zyx extrinsic)",
+                     "intrinsic, euler:zyx extrinsic), or another tool's: ros:rpy, aerospace, threejs:XYZ, "
+                     "blender:XYZ, maya:xyz, glm, eigen",
                  0, 0};
 }
 
@@ -128,7 +162,11 @@ Result<Quat<double>> to_rotation(const Representation& rep, std::span<const doub
             return to_quat(RotationVector<double>{Vec3<double>{v[0], v[1], v[2]} * unit});
         }
         case RepKind::mrp: return normalize(to_quat(ModifiedRodrigues<double>{Vec3<double>{v[0], v[1], v[2]}}));
-        case RepKind::euler: return to_quat(EulerAngles<double>{{v[0] * unit, v[1] * unit, v[2] * unit}, rep.order});
+        case RepKind::euler: {
+            // Per axis: the angle about each axis of the sequence is that axis's number.
+            const auto at = [&](int k) { return v[rep.per_axis ? std::size_t(rep.order.axis(k)) : std::size_t(k)]; };
+            return to_quat(EulerAngles<double>{{at(0) * unit, at(1) * unit, at(2) * unit}, rep.order});
+        }
     }
     return value_error("unsupported representation", 0);
 }
@@ -142,6 +180,9 @@ std::vector<std::string> column_names(const Representation& rep) {
         case RepKind::rotvec: return {"rotvec_x", "rotvec_y", "rotvec_z"};
         case RepKind::mrp: return {"mrp_1", "mrp_2", "mrp_3"};
         case RepKind::euler: {
+            if (rep.tool == "ros:rpy") return {"roll", "pitch", "yaw"};
+            if (rep.tool == "aerospace") return {"yaw", "pitch", "roll"};
+            if (rep.per_axis) return {"x", "y", "z"};
             const std::string seq = to_string(rep.order);
             std::vector<std::string> names{seq.substr(0, 1), seq.substr(1, 1), seq.substr(2, 1)};
             if (rep.order.is_proper()) names[0] += '1', names[2] += '3';
@@ -181,7 +222,11 @@ std::vector<double> from_rotation(const Representation& rep, const Quat<double>&
                 const double beta = e.euler.angles[1] / deg;
                 *lock_distance_degrees = rep.order.is_proper() ? std::min(beta, 180 - beta) : 90 - std::fabs(beta);
             }
-            return {e.euler.angles[0] * unit, e.euler.angles[1] * unit, e.euler.angles[2] * unit};
+            std::vector<double> out(3);
+            for (int k = 0; k < 3; ++k)
+                out[rep.per_axis ? std::size_t(rep.order.axis(k)) : std::size_t(k)] =
+                    e.euler.angles[std::size_t(k)] * unit;
+            return out;
         }
     }
     return {};

@@ -17,13 +17,20 @@ enum class RepKind { wxyz, xyzw, matrix, axis_angle, rotvec, mrp, euler };
 struct Representation {
     RepKind kind = RepKind::wxyz;
     EulerOrder order{};  // for RepKind::euler
+    // Another tool's convention (docs/conventions.md, "Other tools' conventions"): its name
+    // (`ros:rpy`, `threejs:ZYX`, …; empty for orient's own), and for Euler angles whether its
+    // numbers are the angles about x, y and z in that order (as three.js, Blender and Maya store
+    // them) rather than in the order of the sequence.
+    std::string tool;
+    bool per_axis = false;
 
     [[nodiscard]] std::size_t count() const noexcept;  // how many numbers it has
-    [[nodiscard]] std::string name() const;  // canonical spelling, e.g. "euler:ZYX"
+    [[nodiscard]] std::string name() const;  // canonical spelling, e.g. "euler:ZYX", "ros:rpy"
 };
 
 /// Parses a representation name: wxyz (alias quat), xyzw, matrix, axis-angle, rotvec, mrp,
-/// euler:SEQ. The error says what is accepted.
+/// euler:SEQ, or another tool's convention: ros:rpy, aerospace, threejs:ORDER, blender:ORDER,
+/// maya:order, glm, eigen. The error says what is accepted.
 Result<Representation> parse_representation(std::string_view text);
 
 /// How input numbers are read and checked.

@@ -11,6 +11,7 @@ import { createServer } from 'node:http';
 import { mkdirSync, readFileSync, statSync, writeFileSync } from 'node:fs';
 import { dirname, extname, join, normalize } from 'node:path';
 import { chromium } from 'playwright-core';
+import * as THREE from 'three';
 
 const args = Object.fromEntries(process.argv.slice(2).reduce((a, v, i, all) => (v.startsWith('--') ? [...a, [v.slice(2), all[i + 1]]] : a), []));
 for (const k of ['site', 'orient', 'out', 'data', 'validator', 'validator-modules']) if (!args[k]) { console.error(`browser.test: --${k} is required`); process.exit(2); }
@@ -42,6 +43,33 @@ function native(conv, angles, conventions) {
   const to = [...REPS, ...conventions.map(c => `euler:${c}`)].join(',');
   const out = execFileSync(args.orient, ['convert', '--from', `euler:${conv}`, '--to', to, '--degrees', '--quiet-lock', '--', ...angles], { encoding: 'utf8' });
   return out.trim().split(/\s+/);
+}
+
+// three.js's own Euler angles against `orient convert --from threejs:ORDER` (docs/conventions.md):
+// for each of its six orders, 20 random rotations each way, with three.js computing in node.
+{
+  let worst = 0, worstBack = 0;
+  let s3 = 7;
+  const rnd = (lo, hi) => lo + (hi - lo) * ((s3 = (s3 * 16807) % 2147483647) / 2147483647);
+  for (const order of ['XYZ', 'XZY', 'YXZ', 'YZX', 'ZXY', 'ZYX']) {
+    const rows = [];
+    for (let i = 0; i < 20; ++i) {
+      const a = { X: rnd(-3, 3), Y: rnd(-3, 3), Z: rnd(-3, 3) };
+      a[order[1]] = rnd(-1.3, 1.3);  // the middle rotation within ±75°, away from the lock
+      rows.push([a.X, a.Y, a.Z]);
+    }
+    const out = execFileSync(args.orient, ['convert', '--from', `threejs:${order}`, '--to', `xyzw,threejs:${order}`],
+      { input: rows.map(r => r.join(' ')).join('\n') + '\n', encoding: 'utf8' }).trim().split('\n').map(l => l.split(' ').map(Number));
+    rows.forEach((r, i) => {
+      const q = new THREE.Quaternion().setFromEuler(new THREE.Euler(r[0], r[1], r[2], order));
+      const mine = out[i].slice(0, 4), sign = Math.sign(mine[3] * q.w) || 1;
+      worst = Math.max(worst, ...[q.x, q.y, q.z, q.w].map((v, k) => Math.abs(sign * v - mine[k])));
+      const back = new THREE.Euler().setFromQuaternion(q, order);
+      worstBack = Math.max(worstBack, ...[back.x, back.y, back.z].map((v, k) => Math.abs(v - out[i][4 + k])));
+    });
+  }
+  console.log(`three.js: quaternions within ${worst.toExponential(1)}, Euler angles back within ${worstBack.toExponential(1)}`);
+  check(worst <= 1e-15 && worstBack <= 1e-9, `threejs:ORDER is three.js's Euler: quaternions to ${worst.toExponential(1)}, angles back to ${worstBack.toExponential(1)} (6 orders × 20)`);
 }
 
 const browser = await chromium.launch({
