@@ -9,6 +9,7 @@
 #include <glm/gtc/type_ptr.hpp>
 #include <gtest/gtest.h>
 
+#include <array>
 #include <cmath>
 #include <numbers>
 #include <random>
@@ -152,9 +153,87 @@ TEST(CliConventions, GlmAndEigenAreTheirMemoryOrder) {
     }
 }
 
+namespace {
+// Quaternions (w, x, y, z) as the left-handed engines compute them: the Hamilton product and
+// q v q*, the same arithmetic whatever the handedness of the numbers' frame.
+using Q = std::array<double, 4>;
+Q qmul(const Q& a, const Q& b) {
+    return {
+        a[0] * b[0] - a[1] * b[1] - a[2] * b[2] - a[3] * b[3], a[0] * b[1] + a[1] * b[0] + a[2] * b[3] - a[3] * b[2],
+        a[0] * b[2] - a[1] * b[3] + a[2] * b[0] + a[3] * b[1], a[0] * b[3] + a[1] * b[2] - a[2] * b[1] + a[3] * b[0]};
+}
+std::array<double, 3> qrot(const Q& q, const std::array<double, 3>& v) {
+    const Q r = qmul(qmul(q, {0, v[0], v[1], v[2]}), {q[0], -q[1], -q[2], -q[3]});
+    return {r[1], r[2], r[3]};
+}
+Q angle_axis(double degrees, int axis) {
+    Q q{std::cos(degrees * deg / 2), 0, 0, 0};
+    q[std::size_t(axis + 1)] = std::sin(degrees * deg / 2);
+    return q;
+}
+
+// `orient convert --from REP --to matrix` applied to v.
+std::array<double, 3> orient_rotates(const std::string& rep, const double (&a)[3], const std::array<double, 3>& v) {
+    const auto m = numbers(run("convert --from " + rep + " --to matrix --degrees -- " + args3(a[0], a[1], a[2])).out);
+    std::array<double, 3> out{};
+    for (std::size_t i = 0; i < 3 && m.size() == 9; ++i)
+        out[i] = m[3 * i] * v[0] + m[3 * i + 1] * v[1] + m[3 * i + 2] * v[2];
+    return out;
+}
+}  // namespace
+
+// Unity: Quaternion.Euler(x, y, z) "rotates z degrees around the z axis, x degrees around the x
+// axis, and y degrees around the y axis", Qy·Qx·Qz, in Unity's left-handed frame (x right, y up,
+// z forward). orient's frame is that one with z mirrored: what Unity does to a vector, orient's
+// rotation does to the mirrored vector.
+TEST(CliConventions, UnityIsQuaternionEulerInAMirroredFrame) {
+    Angles angle;
+    for (int n = 0; n < 30; ++n) {
+        const double a[3] = {angle(-80, 80), angle(-180, 180), angle(-180, 180)};  // x, y, z in degrees
+        const Q q = qmul(qmul(angle_axis(a[1], 1), angle_axis(a[0], 0)), angle_axis(a[2], 2));
+        const std::array<double, 3> v{angle(-1, 1), angle(-1, 1), angle(-1, 1)};
+        const auto unity = qrot(q, v);
+        const auto mine = orient_rotates("unity", a, {v[0], v[1], -v[2]});
+        EXPECT_NEAR(mine[0], unity[0], 1e-12);
+        EXPECT_NEAR(mine[1], unity[1], 1e-12);
+        EXPECT_NEAR(mine[2], -unity[2], 1e-12);
+        const auto back = numbers(run("convert --from unity --to unity --degrees -- " + args3(a[0], a[1], a[2])).out);
+        for (std::size_t i = 0; i < 3; ++i) EXPECT_NEAR(back.at(i), a[i], 1e-9);
+    }
+    // Turning right (y +90°) takes forward to right: in orient's frame, −z to +x.
+    const auto m = numbers(run("convert --from unity --to matrix --degrees 0 90 0").out);
+    EXPECT_NEAR(-m.at(2), 1, 1e-15);  // column z of R, negated: R·(0, 0, −1) = (1, 0, 0)
+}
+
+// Unreal: FRotator(pitch, yaw, roll)'s quaternion (FRotator::Quaternion: with the half angles'
+// sines and cosines, X = cr·sp·sy − sr·cp·cy, Y = −cr·sp·cy − sr·cp·sy, Z = cr·cp·sy − sr·sp·cy,
+// W = cr·cp·cy + sr·sp·sy) in Unreal's left-handed frame (x forward, y right, z up). orient's
+// frame is that one with y mirrored (x forward, y left, z up, as ROS).
+TEST(CliConventions, UnrealIsFRotatorInAMirroredFrame) {
+    Angles angle;
+    for (int n = 0; n < 30; ++n) {
+        const double a[3] = {angle(-80, 80), angle(-180, 180), angle(-180, 180)};  // pitch, yaw, roll in degrees
+        const double sp = std::sin(a[0] * deg / 2), cp = std::cos(a[0] * deg / 2), sy = std::sin(a[1] * deg / 2),
+                     cy = std::cos(a[1] * deg / 2), sr = std::sin(a[2] * deg / 2), cr = std::cos(a[2] * deg / 2);
+        const Q q{cr * cp * cy + sr * sp * sy, cr * sp * sy - sr * cp * cy, -cr * sp * cy - sr * cp * sy,
+                  cr * cp * sy - sr * sp * cy};
+        const std::array<double, 3> v{angle(-1, 1), angle(-1, 1), angle(-1, 1)};
+        const auto unreal = qrot(q, v);
+        const auto mine = orient_rotates("unreal", a, {v[0], -v[1], v[2]});
+        EXPECT_NEAR(mine[0], unreal[0], 1e-12);
+        EXPECT_NEAR(mine[1], -unreal[1], 1e-12);
+        EXPECT_NEAR(mine[2], unreal[2], 1e-12);
+        const auto back = numbers(run("convert --from unreal --to unreal --degrees -- " + args3(a[0], a[1], a[2])).out);
+        for (std::size_t i = 0; i < 3; ++i) EXPECT_NEAR(back.at(i), a[i], 1e-9);
+    }
+    // Yaw +90° turns right: forward (x) to right, which is −y in orient's frame; ROS calls it yaw −90°.
+    EXPECT_EQ(run("convert --from unreal --to ros:rpy --degrees --precision 12 0 90 0").out, "0 0 -90\n");
+}
+
 TEST(CliConventions, NamesAreCheckedAndHeadersUseTheToolsWords) {
     EXPECT_EQ(run("convert --from wxyz --to ros:rpy,threejs:ZYX --header", "h\n").out, "roll pitch yaw x y z\n");
     EXPECT_EQ(run("convert --from wxyz --to aerospace,eigen --header", "h\n").out, "yaw pitch roll x y z w\n");
+    EXPECT_EQ(run("convert --from wxyz --to unreal --header", "h\n").out, "pitch yaw roll\n");
     // Names two outputs share are qualified by the outputs' names.
     EXPECT_EQ(run("convert --from wxyz --to ros:rpy,aerospace --header", "h\n").out,
               "ros:rpy.roll ros:rpy.pitch ros:rpy.yaw aerospace.yaw aerospace.pitch aerospace.roll\n");

@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cmath>
 #include <numbers>
+#include <optional>
 
 namespace orient::cli {
 
@@ -19,6 +20,18 @@ std::string shown(std::span<const double> v) {
         append_number(s, v[i], 6);
     }
     return s + (v.size() > 12 ? " …)" : ")");
+}
+// A representation with its numbers in orient's order and frame.
+Representation plain(RepKind kind, EulerOrder order = {}, std::string tool = {}) {
+    Representation r;
+    r.kind = kind, r.order = order, r.tool = std::move(tool);
+    return r;
+}
+
+// A quaternion carried between a tool's frame and orient's (the same signs both ways).
+Quat<double> in_frame(const Representation& rep, const Quat<double>& q) {
+    const auto& s = rep.frame_signs;
+    return Quat<double>::from_wxyz(q.w, s[0] * q.x, s[1] * q.y, s[2] * q.z);
 }
 }  // namespace
 
@@ -50,27 +63,43 @@ std::string Representation::name() const {
 }
 
 Result<Representation> parse_representation(std::string_view text) {
-    if (text == "wxyz" || text == "quat") return Representation{RepKind::wxyz, {}, {}, false};
-    if (text == "xyzw") return Representation{RepKind::xyzw, {}, {}, false};
-    if (text == "matrix") return Representation{RepKind::matrix, {}, {}, false};
-    if (text == "axis-angle") return Representation{RepKind::axis_angle, {}, {}, false};
-    if (text == "rotvec") return Representation{RepKind::rotvec, {}, {}, false};
-    if (text == "mrp") return Representation{RepKind::mrp, {}, {}, false};
+    if (text == "wxyz" || text == "quat") return plain(RepKind::wxyz);
+    if (text == "xyzw") return plain(RepKind::xyzw);
+    if (text == "matrix") return plain(RepKind::matrix);
+    if (text == "axis-angle") return plain(RepKind::axis_angle);
+    if (text == "rotvec") return plain(RepKind::rotvec);
+    if (text == "mrp") return plain(RepKind::mrp);
     if (text.substr(0, 6) == "euler:") {
         auto order = parse_euler_order(text.substr(6));
         if (!order) return order.error();
-        return Representation{RepKind::euler, *order, {}, false};
+        return plain(RepKind::euler, *order);
     }
     // Other tools' conventions, as orient's own representations (docs/conventions.md).
     const std::string name(text);
-    const auto euler = [&](std::string_view seq, bool per_axis) -> Result<Representation> {
+    using Slots = std::array<std::uint8_t, 3>;
+    using Signs = std::array<std::int8_t, 3>;
+    const auto euler = [&](std::string_view seq, std::optional<Slots> slots = {},
+                           Signs signs = {1, 1, 1}) -> Result<Representation> {
         auto order = parse_euler_order(seq);
         if (!order) return order.error();
-        return Representation{RepKind::euler, *order, name, per_axis};
+        Representation r = plain(RepKind::euler, *order, name);
+        // Stored per axis unless said otherwise: the k-th angle is the number of its axis.
+        r.slots =
+            slots.value_or(Slots{std::uint8_t(order->first), std::uint8_t(order->second), std::uint8_t(order->third)});
+        r.frame_signs = signs;
+        return r;
     };
-    if (text == "ros:rpy") return euler("xyz", false);  // roll, pitch, yaw about the fixed x, y, z
-    if (text == "aerospace") return euler("ZYX", false);  // yaw, pitch, roll (3-2-1)
-    if (text == "glm" || text == "eigen") return Representation{RepKind::xyzw, {}, name, false};
+    if (text == "ros:rpy") return euler("xyz", Slots{0, 1, 2});  // roll, pitch, yaw about the fixed x, y, z
+    if (text == "aerospace") return euler("ZYX", Slots{0, 1, 2});  // yaw, pitch, roll (3-2-1)
+    // Unity (left-handed, y up, z forward): Quaternion.Euler(x, y, z) = Qy·Qx·Qz in Unity's
+    // numbers; orient's frame mirrors z (x right, y up, z back), which negates x and y of a
+    // quaternion.
+    if (text == "unity") return euler("YXZ", {}, Signs{-1, -1, 1});
+    // Unreal (left-handed, x forward, y right, z up): FRotator(pitch, yaw, roll)'s quaternion is
+    // the z-mirror of intrinsic ZYX (yaw, pitch, roll); orient's frame mirrors y (x forward,
+    // y left, z up, as ROS): together a half turn about x, which negates y and z.
+    if (text == "unreal") return euler("ZYX", Slots{1, 0, 2}, Signs{1, -1, -1});
+    if (text == "glm" || text == "eigen") return plain(RepKind::xyzw, {}, name);
     const std::size_t colon = text.find(':');
     const std::string_view tool = text.substr(0, colon),
                            seq = colon == std::string_view::npos ? "" : text.substr(colon + 1);
@@ -87,17 +116,17 @@ Result<Representation> parse_representation(std::string_view text) {
                      "'" + name + "': maya takes a rotate order in small letters, such as maya:xyz", 0, 0};
     // three.js: intrinsic in the order named (Euler 'XYZ' is Rx·Ry·Rz); Blender and Maya: the
     // rotations applied in the order named about the parent's axes (extrinsic; 'XYZ' is Rz·Ry·Rx).
-    if (tool == "threejs") return euler(seq, true);
+    if (tool == "threejs") return euler(seq);
     if (tool == "blender" || tool == "maya") {
         std::string extrinsic(seq);
         for (char& c : extrinsic) c = char(c | 0x20);
-        return euler(extrinsic, true);
+        return euler(extrinsic);
     }
     return Error{ErrorCode::invalid_argument,
                  "unknown representation '" + name +
                      "': use wxyz (or quat), xyzw, matrix, axis-angle, rotvec, mrp or euler:SEQ (e.g. euler:ZYX "
                      "intrinsic, euler:zyx extrinsic), or another tool's: ros:rpy, aerospace, threejs:XYZ, "
-                     "blender:XYZ, maya:xyz, glm, eigen",
+                     "blender:XYZ, maya:xyz, unity, unreal, glm, eigen",
                  0, 0};
 }
 
@@ -163,9 +192,9 @@ Result<Quat<double>> to_rotation(const Representation& rep, std::span<const doub
         }
         case RepKind::mrp: return normalize(to_quat(ModifiedRodrigues<double>{Vec3<double>{v[0], v[1], v[2]}}));
         case RepKind::euler: {
-            // Per axis: the angle about each axis of the sequence is that axis's number.
-            const auto at = [&](int k) { return v[rep.per_axis ? std::size_t(rep.order.axis(k)) : std::size_t(k)]; };
-            return to_quat(EulerAngles<double>{{at(0) * unit, at(1) * unit, at(2) * unit}, rep.order});
+            const auto at = [&](std::size_t k) { return v[rep.slots[k]] * unit; };
+            const Quat<double> q = to_quat(EulerAngles<double>{{at(0), at(1), at(2)}, rep.order});
+            return in_frame(rep, q);
         }
     }
     return value_error("unsupported representation", 0);
@@ -182,7 +211,8 @@ std::vector<std::string> column_names(const Representation& rep) {
         case RepKind::euler: {
             if (rep.tool == "ros:rpy") return {"roll", "pitch", "yaw"};
             if (rep.tool == "aerospace") return {"yaw", "pitch", "roll"};
-            if (rep.per_axis) return {"x", "y", "z"};
+            if (rep.tool == "unreal") return {"pitch", "yaw", "roll"};
+            if (!rep.tool.empty()) return {"x", "y", "z"};  // stored per axis
             const std::string seq = to_string(rep.order);
             std::vector<std::string> names{seq.substr(0, 1), seq.substr(1, 1), seq.substr(2, 1)};
             if (rep.order.is_proper()) names[0] += '1', names[2] += '3';
@@ -216,16 +246,14 @@ std::vector<double> from_rotation(const Representation& rep, const Quat<double>&
             return {p.x, p.y, p.z};
         }
         case RepKind::euler: {
-            const auto e = to_euler(q, rep.order);
+            const auto e = to_euler(in_frame(rep, q), rep.order);
             if (gimbal_lock) *gimbal_lock = e.gimbal_lock;
             if (lock_distance_degrees) {
                 const double beta = e.euler.angles[1] / deg;
                 *lock_distance_degrees = rep.order.is_proper() ? std::min(beta, 180 - beta) : 90 - std::fabs(beta);
             }
             std::vector<double> out(3);
-            for (int k = 0; k < 3; ++k)
-                out[rep.per_axis ? std::size_t(rep.order.axis(k)) : std::size_t(k)] =
-                    e.euler.angles[std::size_t(k)] * unit;
+            for (std::size_t k = 0; k < 3; ++k) out[rep.slots[k]] = e.euler.angles[k] * unit;
             return out;
         }
     }

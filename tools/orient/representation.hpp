@@ -5,6 +5,8 @@
 
 #include <orient/orient.hpp>
 
+#include <array>
+#include <cstdint>
 #include <span>
 #include <string>
 #include <string_view>
@@ -18,11 +20,13 @@ struct Representation {
     RepKind kind = RepKind::wxyz;
     EulerOrder order{};  // for RepKind::euler
     // Another tool's convention (docs/conventions.md, "Other tools' conventions"): its name
-    // (`ros:rpy`, `threejs:ZYX`, …; empty for orient's own), and for Euler angles whether its
-    // numbers are the angles about x, y and z in that order (as three.js, Blender and Maya store
-    // them) rather than in the order of the sequence.
+    // (`ros:rpy`, `threejs:ZYX`, …; empty for orient's own); for Euler angles, which of its
+    // numbers is the sequence's k-th angle (three.js, Blender and Maya store them per axis,
+    // Unreal as pitch, yaw, roll); and the signs that carry the vector part of a quaternion in
+    // the tool's own frame over to orient's right-handed one (Unity and Unreal are left-handed).
     std::string tool;
-    bool per_axis = false;
+    std::array<std::uint8_t, 3> slots{0, 1, 2};
+    std::array<std::int8_t, 3> frame_signs{1, 1, 1};
 
     [[nodiscard]] std::size_t count() const noexcept;  // how many numbers it has
     [[nodiscard]] std::string name() const;  // canonical spelling, e.g. "euler:ZYX", "ros:rpy"
