@@ -26,15 +26,16 @@ inline std::string slurp(const std::filesystem::path& p) {
     return s.str();
 }
 
-/// `orient ARGS` (a shell command line) with `input` as its standard input.
-inline Outcome run(const std::string& args, const std::string& input = "") {
+/// `orient ARGS` (a shell command line) with `input` as its standard input, in the working
+/// directory `cwd` (empty: the test's own).
+inline Outcome run(const std::string& args, const std::string& input = "", const std::string& cwd = "") {
     static int counter = 0;
     const auto dir = std::filesystem::temp_directory_path() /
         ("orient_cli_test_" + std::to_string(::getpid()) + "_" + std::to_string(counter++));
     std::filesystem::create_directories(dir);
     { std::ofstream(dir / "in", std::ios::binary) << input; }
-    const std::string cmd = std::string("'") + ORIENT_BIN + "' " + args + " < '" + (dir / "in").string() + "' > '" +
-        (dir / "out").string() + "' 2> '" + (dir / "err").string() + "'";
+    const std::string cmd = (cwd.empty() ? std::string() : "cd '" + cwd + "' && ") + "'" + ORIENT_BIN + "' " + args +
+        " < '" + (dir / "in").string() + "' > '" + (dir / "out").string() + "' 2> '" + (dir / "err").string() + "'";
     const int rc = std::system(cmd.c_str());
     Outcome r;
     r.status = WIFEXITED(rc) ? WEXITSTATUS(rc) : -1;

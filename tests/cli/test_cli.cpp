@@ -355,7 +355,7 @@ TEST(Cli, DocumentedExamplesAreTrue) {
                 ASSERT_FALSE(input.empty()) << doc << ": " << args;
                 args.resize(lt);
             }
-            const Outcome r = run(args, input);
+            const Outcome r = run(args, input, ORIENT_SOURCE_DIR);  // paths in the examples are the tree's
             EXPECT_EQ(r.status, 0) << doc << ": " << args << "\n" << r.err;
             EXPECT_EQ(r.out, expected) << doc << ": " << args;
             ++checked;
@@ -574,6 +574,74 @@ TEST(CliBvh, InfoReportsHierarchyOrdersAndJumps) {
     EXPECT_GT(jumps1, 0u);
     EXPECT_EQ(jumps2, 0u);
     EXPECT_EQ(j1["frames"], 344);
+}
+
+TEST(CliBvh, PositionsPicksFramesJointsAndRotations) {
+    const std::string walk = "'" + data("walk01.bvh") + "'";
+    // Frames 3 to 5 of two joints, with their world rotations as ROS angles, as CSV.
+    auto r = run("bvh positions " + walk + " --frames 3:6 --joint Head,Hips --rotations ros:rpy --csv");
+    ASSERT_EQ(r.status, 0) << r.err;
+    const auto l = lines(r.out);
+    ASSERT_EQ(l.size(), 7u);
+    EXPECT_EQ(l[0], "frame,joint,x,y,z,roll,pitch,yaw");
+    EXPECT_EQ(l[1].rfind("3,Head,", 0), 0u) << l[1];
+    EXPECT_EQ(l[2].rfind("3,Hips,", 0), 0u) << l[2];  // in the order asked
+    EXPECT_EQ(l[6].rfind("5,Hips,", 0), 0u) << l[6];
+    // The same numbers as the whole frame's text output, and the rotation is the model-space one.
+    const auto all = lines(run("bvh positions " + walk + " --frame 4").out);
+    std::string head4;
+    for (const auto& line : all)
+        if (line.rfind("4 Head ", 0) == 0) head4 = line.substr(7);
+    std::string csv4 = l[3].substr(std::string("4,Head,").size());
+    std::string xyz = csv4.substr(0, csv4.find(',', csv4.find(',', csv4.find(',') + 1) + 1));
+    for (char& c : xyz) c = c == ',' ? ' ' : c;
+    EXPECT_EQ(xyz, head4);
+    const auto json =
+        nlohmann::json::parse(run("bvh positions " + walk + " --frames 4:5 --joint Head --rotations --json").out);
+    const auto q = json.at(0).at("rotations").at("Head");
+    ASSERT_EQ(q.size(), 4u);  // wxyz by default
+    const auto rpy =
+        nlohmann::json::parse(run("convert --from wxyz --to ros:rpy --json -- " + std::to_string(q[0].get<double>()) +
+                                  " " + std::to_string(q[1].get<double>()) + " " + std::to_string(q[2].get<double>()) +
+                                  " " + std::to_string(q[3].get<double>()))
+                                  .out)
+            .at("ros:rpy");
+    const auto csv_rpy = numbers([&] {
+        std::string t = csv4.substr(xyz.size() + 1);
+        for (char& c : t) c = c == ',' ? ' ' : c;
+        return t;
+    }());
+    ASSERT_EQ(csv_rpy.size(), 3u);
+    for (std::size_t i = 0; i < 3; ++i) EXPECT_NEAR(csv_rpy[i], rpy[i].get<double>(), 1e-5);
+    // Mistakes, named.
+    r = run("bvh positions " + walk + " --frames 5:3");
+    EXPECT_EQ(r.status, 2);
+    EXPECT_NE(r.err.find("--frames: error: '5:3' is not a range of the file's frames"), std::string::npos) << r.err;
+    r = run("bvh positions " + walk + " --joint Nose");
+    EXPECT_EQ(r.status, 2);
+    EXPECT_NE(r.err.find("--joint: error: no joint called 'Nose'"), std::string::npos) << r.err;
+    r = run("bvh positions " + walk + " --rotations quaternion");
+    EXPECT_EQ(r.status, 2);
+    EXPECT_NE(r.err.find("--rotations: error: unknown representation"), std::string::npos) << r.err;
+}
+
+TEST(CliBvh, ConvertTrimsToAFrameRange) {
+    const auto out = scratch("trimmed.bvh");
+    auto r = run("bvh convert '" + data("walk01.bvh") + "' '" + out.string() + "' --force --frames 10:30");
+    ASSERT_EQ(r.status, 0) << r.err;
+    EXPECT_NE(r.out.find("20 frames"), std::string::npos) << r.out;
+    // Its frame 0 is the input's frame 10.
+    const auto a = lines(run("bvh positions '" + out.string() + "' --frame 0").out);
+    const auto b = lines(run("bvh positions '" + data("walk01.bvh") + "' --frame 10").out);
+    ASSERT_EQ(a.size(), b.size());
+    for (std::size_t i = 1; i < a.size(); ++i) {
+        const auto x = numbers(a[i].substr(a[i].find(' ', 2))), y = numbers(b[i].substr(b[i].find(' ', 3)));
+        ASSERT_EQ(x.size(), 3u);
+        for (std::size_t k = 0; k < 3; ++k) EXPECT_NEAR(x[k], y[k], 1e-9) << a[i];
+    }
+    r = run("bvh convert '" + data("walk01.bvh") + "' '" + out.string() + "' --force --frames 90:200");
+    EXPECT_EQ(r.status, 2);
+    EXPECT_NE(r.err.find("0 ≤ A < B ≤ 101"), std::string::npos) << r.err;
 }
 
 TEST(CliBvh, ConvertKeepsTheMotionAndNeverLeavesAPartialFile) {

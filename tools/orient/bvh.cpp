@@ -3,6 +3,7 @@
 #include "common.hpp"
 #include "files.hpp"
 #include "numbers.hpp"
+#include "representation.hpp"
 
 #include <orient/anim/blend.hpp>
 #include <orient/io/bvh_animation.hpp>
@@ -169,6 +170,31 @@ std::string quoted_name(const std::string& name) {
     return s + '"';
 }
 
+// "A:B" (either side may be empty) into frames [first, last) of `count`; false after reporting.
+bool parse_frames(const std::string& text, std::size_t count, std::size_t& first, std::size_t& last, std::FILE* err) {
+    const std::size_t colon = text.find(':');
+    const auto number = [](const std::string& t, std::size_t& n) {
+        if (t.empty() || t.size() > 12 || t.find_first_not_of("0123456789") != std::string::npos) return false;
+        n = std::size_t(std::stoull(t));
+        return true;
+    };
+    first = 0, last = count;
+    const std::string a = colon == std::string::npos ? text : text.substr(0, colon);
+    const std::string b = colon == std::string::npos ? "" : text.substr(colon + 1);
+    const bool ok = colon != std::string::npos && (a.empty() || number(a, first)) && (b.empty() || number(b, last));
+    if (!ok || first >= last || last > count) {
+        // Built by appending (GCC 12's -Wrestrict misfires on "'" + s + "'").
+        std::string why(1, '\'');
+        why += printable(text);
+        why += "' is not a range of the file's frames: use A:B for frames A to B − 1, with 0 ≤ A < B ≤ ";
+        why += std::to_string(count);
+        why += " (either may be left out)";
+        report(err, "--frames", why);
+        return false;
+    }
+    return true;
+}
+
 }  // namespace
 
 int run_bvh_info(const BvhInfoOptions& o, std::FILE* out, std::FILE* err) {
@@ -254,8 +280,16 @@ int run_bvh_info(const BvhInfoOptions& o, std::FILE* out, std::FILE* err) {
 int run_bvh_convert(const BvhConvertOptions& o, std::FILE* out, std::FILE* err) {
     if (!check_fps(o.resampling, err) || !method(o.resampling.method, err)) return 2;
     if (!check_output(o.output, {o.input.path}, err)) return 2;
-    const auto b = load(o.input, err);
+    auto b = load(o.input, err);
     if (!b) return 1;
+    if (!o.frames.empty()) {  // trim to frames [first, last)
+        std::size_t first = 0, last = 0;
+        if (!parse_frames(o.frames, b->frames, first, last, err)) return 2;
+        const std::size_t n = b->channel_count();
+        b->motion = std::vector<double>(b->motion.begin() + std::ptrdiff_t(first * n),
+                                        b->motion.begin() + std::ptrdiff_t(last * n));
+        b->frames = last - first;
+    }
     io::BvhFromClipOptions co;
     if (!parse_orders(o.order, *b, co, err)) return 2;
     const auto a = animate(*b, o.input.path, o.resampling.method, err);
@@ -353,13 +387,42 @@ int run_bvh_blend(const BvhBlendOptions& o, std::FILE* out, std::FILE* err) {
 }
 
 int run_bvh_positions(const BvhPositionsOptions& o, std::FILE* out, std::FILE* err) {
+    if (o.csv && o.json) {
+        report(err, "--csv", "choose one of --csv and --json");
+        return 2;
+    }
+    std::optional<Representation> rep;
+    if (o.rotations) {
+        auto r = parse_representation(o.rotations->empty() ? "wxyz" : *o.rotations);
+        if (!r) {
+            report(err, "--rotations", r.error().message);
+            return 2;
+        }
+        rep = *r;
+    }
     const auto b = load(o.input, err);
     if (!b) return 1;
-    if (!o.all && (o.frame < 0 || std::size_t(o.frame) >= std::max<std::size_t>(b->frames, 1))) {
-        report(err, "--frame",
-               "frame " + std::to_string(o.frame) + " is not in the file (frames 0 to " +
-                   std::to_string(b->frames == 0 ? 0 : b->frames - 1) + ")");
+    const std::size_t count = std::max<std::size_t>(b->frames, 1);
+    std::size_t first = o.all ? 0 : std::size_t(o.frame), last = o.all ? count : first + 1;
+    if (!o.frames.empty() && !parse_frames(o.frames, count, first, last, err)) return 2;
+    if (o.frames.empty() && !o.all && (o.frame < 0 || std::size_t(o.frame) >= count)) {
+        report(
+            err, "--frame",
+            "frame " + std::to_string(o.frame) + " is not in the file (frames 0 to " + std::to_string(count - 1) + ")");
         return 2;
+    }
+    // The joints to print, in file order.
+    std::vector<std::size_t> joints;
+    if (o.joints.empty())
+        for (std::size_t j = 0; j < b->joints.size(); ++j) joints.push_back(j);
+    for (const std::string& name : o.joints.empty() ? std::vector<std::string>{} : split_list(o.joints)) {
+        std::size_t j = 0;
+        while (j < b->joints.size() && b->joints[j].name != name) ++j;
+        if (j == b->joints.size()) {
+            report(err, "--joint", "no joint called '" + printable(name) + "' in " + o.input.path);
+            return 2;
+        }
+        joints.push_back(j);
     }
     auto a = io::to_animation<double>(*b, Interpolation::linear);
     if (!a) {
@@ -369,26 +432,36 @@ int run_bvh_positions(const BvhPositionsOptions& o, std::FILE* out, std::FILE* e
     anim::ClipSampler<double> sampler(a->clip);
     anim::Pose<double> pose = anim::Pose<double>::rest(a->skeleton);
     std::vector<anim::Transform<double>> model(b->joints.size());
-    const std::size_t first = o.all ? 0 : std::size_t(o.frame);
-    const std::size_t last = o.all ? std::max<std::size_t>(b->frames, 1) : first + 1;
     nlohmann::ordered_json doc = nlohmann::ordered_json::array();
-    if (!o.json)
+    const char sep = o.csv ? ',' : ' ';
+    if (o.csv) {
+        std::string head = "frame,joint,x,y,z";
+        if (rep)
+            for (const std::string& n : column_names(*rep)) head += ',' + n;
+        std::fprintf(out, "%s\n", head.c_str());
+    } else if (!o.json) {
         std::fprintf(out,
-                     "# frame joint x y z (model space, the file's units; a joint name with spaces in \"quotes\")\n");
+                     "# frame joint x y z%s (model space, the file's units; a joint name with spaces in \"quotes\")\n",
+                     rep ? (" " + rep->name() + " (the joint's world rotation)").c_str() : "");
+    }
     std::string line;
     for (std::size_t f = first; f < last; ++f) {
         sampler.sample(double(f) * b->frame_time, pose);
         anim::local_to_model(a->skeleton, pose, std::span<anim::Transform<double>>(model));
         nlohmann::ordered_json frame;
         if (o.json) frame["frame"] = f;
-        for (std::size_t j = 0; j < model.size(); ++j) {
+        for (std::size_t j : joints) {
             const Vec3<double>& p = model[j].translation;
+            const std::vector<double> r =
+                rep ? from_rotation(*rep, model[j].rotation, o.degrees, false) : std::vector<double>{};
             if (o.json) {
                 frame["positions"][b->joints[j].name] = {p.x, p.y, p.z};
+                if (rep) frame["rotations"][b->joints[j].name] = r;
                 continue;
             }
-            line = std::to_string(f) + ' ' + quoted_name(b->joints[j].name);
-            for (double v : {p.x, p.y, p.z}) line += ' ', append_number(line, v, o.precision);
+            line = std::to_string(f) + sep + (o.csv ? csv_field(b->joints[j].name) : quoted_name(b->joints[j].name));
+            for (double v : {p.x, p.y, p.z}) line += sep, append_number(line, v, o.precision);
+            for (double v : r) line += sep, append_number(line, v, o.precision);
             std::fprintf(out, "%s\n", line.c_str());
         }
         if (o.json) doc.push_back(frame);

@@ -39,6 +39,7 @@ struct BvhConvertOptions {
     OutputFile output;
     Resampling resampling;
     std::string order;  // SEQ for every joint and/or JOINT=SEQ, comma-separated
+    std::string frames;  // "A:B": keep frames A to B − 1 only
     bool filter_euler = false;
     int precision = 0;
 };
@@ -57,6 +58,11 @@ struct BvhPositionsOptions {
     BvhInput input;
     int frame = 0;
     bool all = false;
+    std::string frames;  // "A:B": frames A to B − 1 (either may be left out)
+    std::string joints;  // comma-separated; empty: every joint
+    std::optional<std::string> rotations;  // also each joint's world rotation, in this representation
+    bool degrees = false;  // for the rotations
+    bool csv = false;  // one comma-separated row per frame and joint, after a header
     bool json = false;
     int precision = 0;
 };

@@ -142,6 +142,8 @@ int main(int argc, char** argv) {
                             "default: keep each joint's");
     resampling(bvh_convert, conv_bvh.resampling,
                "Frame rate of the output (default: the input's frames, one to one; the whole duration is kept)");
+    bvh_convert->add_option("--frames", conv_bvh.frames,
+                            "Keep frames A:B only, that is A to B − 1 (either may be left out: 10:, :20)");
     bvh_convert->add_flag("--filter-euler", conv_bvh.filter_euler,
                           "Make every joint's Euler angles continuous over time");
     bvh_convert->add_option("--precision", conv_bvh.precision, "Significant digits (default: shortest exact)");
@@ -161,7 +163,19 @@ int main(int argc, char** argv) {
     auto* bvh_positions = bvh_cmd->add_subcommand("positions", "World-space joint positions by forward kinematics");
     input(bvh_positions, positions.input, "FILE", "The BVH file");
     auto* frame_opt = bvh_positions->add_option("--frame", positions.frame, "The frame (default 0)");
-    bvh_positions->add_flag("--all", positions.all, "Every frame")->excludes(frame_opt);
+    auto* all_opt = bvh_positions->add_flag("--all", positions.all, "Every frame")->excludes(frame_opt);
+    bvh_positions
+        ->add_option("--frames", positions.frames, "Frames A:B, that is A to B − 1 (either may be left out: 10:, :20)")
+        ->excludes(frame_opt)
+        ->excludes(all_opt);
+    bvh_positions->add_option("--joint", positions.joints, "Only these joints, comma-separated (file order otherwise)");
+    bvh_positions
+        ->add_option("--rotations", positions.rotations,
+                     "Also each joint's world rotation, in REP (as for convert: wxyz, the default, euler:ZYX, "
+                     "ros:rpy, ...)")
+        ->expected(0, 1);
+    bvh_positions->add_flag("--degrees", positions.degrees, "Rotation angles in degrees");
+    bvh_positions->add_flag("--csv", positions.csv, "Comma-separated rows (frame, joint, x, y, z, ...) after a header");
     bvh_positions->add_flag("--json", positions.json, "One JSON document");
     bvh_positions->add_option("--precision", positions.precision, "Significant digits (default: shortest exact)");
 
