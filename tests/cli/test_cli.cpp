@@ -515,6 +515,30 @@ TEST(Cli, InterpolateBezierCurveTakesTheKeysAsControls) {
     EXPECT_NE(one.err.find("bezier-curve needs at least 2 keys"), std::string::npos) << one.err;
 }
 
+TEST(Cli, InterpolateKeysWithoutTimesOrVelocities) {
+    // No time column: the keys at 0, 1, 2, …; --header names the columns.
+    const Outcome a = run("interpolate --method slerp --keys - --at 0.5,2 --header", "1 0 0 0\n0 0 0 1\n0 1 0 0\n");
+    ASSERT_EQ(a.status, 0) << a.err;
+    const auto l = lines(a.out);
+    ASSERT_EQ(l.size(), 3u);
+    EXPECT_EQ(l[0], "t w x y z omega_x omega_y omega_z alpha_x alpha_y alpha_z");
+    EXPECT_EQ(l[1], lines(run("interpolate --method slerp --keys - --at 0.5", "0 1 0 0 0\n1 0 0 0 1\n").out).at(0));
+    EXPECT_EQ(numbers(l[2])[2], 1);  // the third key, at t = 2
+    // Hermite without velocities: central differences. Keys turning at a constant 0.5 rad/s
+    // about z get exactly that velocity, so the curve is that turn.
+    std::string keys;
+    for (int i = 0; i < 5; ++i)
+        keys += std::to_string(0.5 * i) + " " + std::to_string(std::cos(0.25 * 0.5 * i)) + " 0 0 " +
+            std::to_string(std::sin(0.25 * 0.5 * i)) + "\n";
+    const Outcome h = run("interpolate --method hermite --keys - --at 0.2,0.75,1.9 --json", keys);
+    ASSERT_EQ(h.status, 0) << h.err;
+    for (const auto& line : lines(h.out)) {
+        const auto j = nlohmann::json::parse(line);
+        EXPECT_NEAR(j["angular_velocity"][2].get<double>(), 0.5, 1e-5) << line;
+        EXPECT_NEAR(j["angular_velocity"][0].get<double>(), 0, 1e-5) << line;
+    }
+}
+
 TEST(Cli, InterpolateRejectsBadKeyFiles) {
     const Outcome m = run("interpolate --method cubic --keys -", "0 1 0 0 0\n");
     EXPECT_EQ(m.status, 2);
@@ -523,9 +547,14 @@ TEST(Cli, InterpolateRejectsBadKeyFiles) {
     EXPECT_EQ(z.status, 2);
     EXPECT_NE(z.err.find("<stdin>:2:3: error: quaternion (0 0 0 0) has zero norm"), std::string::npos) << z.err;
     EXPECT_TRUE(z.out.empty());  // nothing is printed when reading failed
-    const Outcome c = run("interpolate --method slerp --keys -", "0 1 0 0\n");
+    const Outcome c = run("interpolate --method slerp --keys -", "0 1 0\n");
     EXPECT_EQ(c.status, 2);
-    EXPECT_NE(c.err.find("expected 5 numbers (time, wxyz), got 4"), std::string::npos) << c.err;
+    EXPECT_NE(c.err.find("expected 5 numbers (time, wxyz) or 4 without the time, got 3"), std::string::npos) << c.err;
+    const Outcome mixed = run("interpolate --method slerp --keys -", "0 1 0 0 0\n1 0 1 0\n");
+    EXPECT_EQ(mixed.status, 2);
+    EXPECT_NE(mixed.err.find("<stdin>:2:1: error: expected 5 numbers (time, wxyz) as the first key has, got 4"),
+              std::string::npos)
+        << mixed.err;
     const Outcome f = run("interpolate --method slerp --keys /nonexistent/keys.txt");
     EXPECT_EQ(f.status, 2);
     EXPECT_NE(f.err.find("cannot open"), std::string::npos);

@@ -42,6 +42,20 @@ struct Keyed {
     std::vector<Vec3<double>> velocities;  // hermite only
 };
 
+// Hermite keys without angular velocities: central differences of the keys, the world-frame
+// rotation vector of q_{i+1}·q_{i−1}⁻¹ over t_{i+1} − t_{i−1} (one-sided at the two ends).
+// Exact for a constant angular velocity; for others a second-order estimate.
+std::vector<Vec3<double>> estimated_velocities(const Keyed& k) {
+    const std::size_t n = k.keys.size();
+    std::vector<Vec3<double>> w(n, Vec3<double>{0, 0, 0});
+    for (std::size_t i = 0; n > 1 && i < n; ++i) {
+        const std::size_t a = i == 0 ? 0 : i - 1, b = i + 1 == n ? i : i + 1;
+        const double dt = k.times[b] - k.times[a];
+        if (dt > 0) w[i] = to_rotation_vector(k.keys[b] * conjugate(k.keys[a])).vector / dt;
+    }
+    return w;
+}
+
 // --start-velocity/--end-velocity: "WX,WY,WZ" (× unit), or empty or "natural" for none; false
 // after reporting the problem.
 bool parse_end_velocity(const std::string& text, const char* option, double unit, std::optional<Vec3<double>>& out,
@@ -195,7 +209,15 @@ int run_interpolate(const InterpolateOptions& opt, std::FILE* in, std::FILE* out
     }
     Keyed k;
     ReadOptions read{opt.degrees, false, 1e-6};
-    const std::size_t want = rep->count() + (given_times.empty() ? 1 : 0) + (hermite ? 3 : 0);
+    // The layout of a key line, from the first one: a time column unless --times gives the
+    // times or the line has none (times 0, 1, 2, …); for hermite, the angular velocity unless
+    // the line has none (then estimated from the keys).
+    std::optional<bool> timed, with_velocity;
+    std::size_t want = 0;
+    const auto layout = [&] {
+        return std::to_string(want) + " numbers (" + (*timed ? "time, " : "") + rep->name() +
+            (*with_velocity ? ", angular velocity" : "") + ")";
+    };
     char* line = nullptr;
     std::size_t cap = 0, line_no = 0;
     ssize_t len;
@@ -214,15 +236,35 @@ int run_interpolate(const InterpolateOptions& opt, std::FILE* in, std::FILE* out
             status = 2;
             continue;
         }
+        if (!timed) {
+            for (const bool t : {true, false})
+                for (const bool w : {true, false}) {
+                    if ((t && !given_times.empty()) || (w && !hermite)) continue;
+                    if (fields.size() == rep->count() + (t ? 1 : 0) + (w ? 3 : 0) && !timed)
+                        timed = t, with_velocity = w;
+                }
+            if (!timed) {
+                const std::size_t n = rep->count();
+                report(err, where + ":1",
+                       "expected " + std::to_string(n + (given_times.empty() ? 1 : 0)) + " numbers (" +
+                           (given_times.empty() ? "time, " : "") + rep->name() + ")" +
+                           (hermite ? ", with 3 more for the angular velocity," : "") +
+                           (given_times.empty() ? " or " + std::to_string(n + (hermite ? 3 : 0)) + " without the time"
+                                                : "") +
+                           ", got " + std::to_string(fields.size()));
+                status = 2;
+                continue;
+            }
+            want = fields.size();
+        }
         if (fields.size() != want) {
             report(err, where + ":1",
-                   "expected " + std::to_string(want) + " numbers (" + (given_times.empty() ? "time, " : "") +
-                       rep->name() + (hermite ? ", angular velocity" : "") + "), got " + std::to_string(fields.size()));
+                   "expected " + layout() + " as the first key has, got " + std::to_string(fields.size()));
             status = 2;
             continue;
         }
         std::size_t o = 0;
-        if (given_times.empty()) k.times.push_back(fields[o++].value);
+        k.times.push_back(*timed ? fields[o++].value : double(k.keys.size()));
         std::vector<double> v;
         for (std::size_t i = 0; i < rep->count(); ++i) v.push_back(fields[o++].value);
         std::size_t field = 0;
@@ -236,10 +278,11 @@ int run_interpolate(const InterpolateOptions& opt, std::FILE* in, std::FILE* out
             continue;
         }
         k.keys.push_back(*q);
-        if (hermite)
+        if (*with_velocity)
             k.velocities.push_back(
                 {fields[o].value * rate_unit, fields[o + 1].value * rate_unit, fields[o + 2].value * rate_unit});
     }
+    if (hermite && with_velocity && !*with_velocity) k.velocities = estimated_velocities(k);
     std::free(line);
     if (f != in) std::fclose(f);
     if (status) return status;  // nothing is written when reading failed
@@ -322,6 +365,7 @@ int run_interpolate(const InterpolateOptions& opt, std::FILE* in, std::FILE* out
 
     const double unit = opt.degrees ? 1 / deg : 1.0;
     std::string buf;
+    if (opt.header && !opt.json) buf = "t w x y z omega_x omega_y omega_z alpha_x alpha_y alpha_z\n";
     std::vector<CurvePoint<double>> points;
     for (double t : at) {
         const CurvePoint<double> p = curve(t);

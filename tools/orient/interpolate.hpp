@@ -16,6 +16,7 @@ struct InterpolateOptions {
     int samples = 0;  // or this many evenly spaced samples
     bool degrees = false;
     bool json = false;
+    bool header = false;  // text: a first line naming the columns
     std::string svg;  // write a picture here
     // spline: the angular velocity (world frame) at the first and last key, "WX,WY,WZ"; empty
     // or "natural" for zero angular acceleration there

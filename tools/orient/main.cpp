@@ -85,7 +85,8 @@ int main(int argc, char** argv) {
     interpolate
         ->add_option("--keys", interp.keys,
                      "Key file, one key per line: [time] rotation [angular velocity for hermite]; - for "
-                     "standard input")
+                     "standard input. Without a time column the keys are at 0, 1, 2, ...; hermite without "
+                     "velocities estimates them by central differences of the keys")
         ->required();
     interpolate->add_option("--from", interp.from, "Representation of the keys (as for convert; default wxyz)");
     interpolate->add_option("--times", interp.times, "Key times T0,T1,... (otherwise a leading time column)");
@@ -93,6 +94,9 @@ int main(int argc, char** argv) {
     interpolate->add_option("--samples", interp.samples, "Number of evenly spaced samples (default 11)")->excludes(at);
     interpolate->add_flag("--degrees", interp.degrees, "Angles and angular rates in degrees");
     interpolate->add_flag("--json", interp.json, "One JSON object per sample");
+    interpolate->add_flag("--header", interp.header,
+                          "Start the text output with a line naming its columns (t, w x y z, the angular velocity "
+                          "omega_*, the angular acceleration alpha_*)");
     interpolate->add_option("--svg", interp.svg, "Draw the path of the body x axis and the angular speed to this file");
     interpolate->add_option("--start-velocity", interp.start_velocity,
                             "spline: angular velocity WX,WY,WZ (world frame) at the first key, or natural (zero "
