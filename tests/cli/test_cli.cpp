@@ -537,6 +537,13 @@ TEST(Cli, InterpolateKeysWithoutTimesOrVelocities) {
         EXPECT_NEAR(j["angular_velocity"][2].get<double>(), 0.5, 1e-5) << line;
         EXPECT_NEAR(j["angular_velocity"][0].get<double>(), 0, 1e-5) << line;
     }
+    // The same keys with their times from --times: the estimate uses those times.
+    std::string untimed;
+    for (const auto& line : lines(keys)) untimed += line.substr(line.find(' ') + 1) + "\n";
+    const Outcome g = run("interpolate --method hermite --keys - --times 0,0.5,1,1.5,2 --at 0.2,1.9 --json", untimed);
+    ASSERT_EQ(g.status, 0) << g.err;
+    for (const auto& line : lines(g.out))
+        EXPECT_NEAR(nlohmann::json::parse(line)["angular_velocity"][2].get<double>(), 0.5, 1e-5) << line;
 }
 
 TEST(Cli, InterpolateRejectsBadKeyFiles) {

@@ -146,14 +146,13 @@ bool parse_orders(const std::string& list, const io::Bvh& b, io::BvhFromClipOpti
             continue;
         }
         const std::string joint = item.substr(0, eq);
-        std::size_t j = 0;
-        while (j < b.joints.size() && b.joints[j].name != joint) ++j;
-        if (j == b.joints.size()) {
+        const auto j = b.find(joint);
+        if (!j) {
             report(err, "--order", "no joint called '" + printable(joint) + "' in the input");
             return false;
         }
         co.joint_orders.resize(b.joints.size());
-        co.joint_orders[j] = intrinsic;
+        co.joint_orders[*j] = intrinsic;
     }
     return true;
 }
@@ -173,15 +172,11 @@ std::string quoted_name(const std::string& name) {
 // "A:B" (either side may be empty) into frames [first, last) of `count`; false after reporting.
 bool parse_frames(const std::string& text, std::size_t count, std::size_t& first, std::size_t& last, std::FILE* err) {
     const std::size_t colon = text.find(':');
-    const auto number = [](const std::string& t, std::size_t& n) {
-        if (t.empty() || t.size() > 12 || t.find_first_not_of("0123456789") != std::string::npos) return false;
-        n = std::size_t(std::stoull(t));
-        return true;
-    };
     first = 0, last = count;
     const std::string a = colon == std::string::npos ? text : text.substr(0, colon);
     const std::string b = colon == std::string::npos ? "" : text.substr(colon + 1);
-    const bool ok = colon != std::string::npos && (a.empty() || number(a, first)) && (b.empty() || number(b, last));
+    const bool ok =
+        colon != std::string::npos && (a.empty() || parse_count(a, first)) && (b.empty() || parse_count(b, last));
     if (!ok || first >= last || last > count) {
         // Built by appending (GCC 12's -Wrestrict misfires on "'" + s + "'").
         std::string why(1, '\'');
@@ -411,18 +406,17 @@ int run_bvh_positions(const BvhPositionsOptions& o, std::FILE* out, std::FILE* e
             "frame " + std::to_string(o.frame) + " is not in the file (frames 0 to " + std::to_string(count - 1) + ")");
         return 2;
     }
-    // The joints to print, in file order.
+    // The joints to print: those --joint names, in its order, or every joint in file order.
     std::vector<std::size_t> joints;
     if (o.joints.empty())
         for (std::size_t j = 0; j < b->joints.size(); ++j) joints.push_back(j);
     for (const std::string& name : o.joints.empty() ? std::vector<std::string>{} : split_list(o.joints)) {
-        std::size_t j = 0;
-        while (j < b->joints.size() && b->joints[j].name != name) ++j;
-        if (j == b->joints.size()) {
+        const auto j = b->find(name);
+        if (!j) {
             report(err, "--joint", "no joint called '" + printable(name) + "' in " + o.input.path);
             return 2;
         }
-        joints.push_back(j);
+        joints.push_back(*j);
     }
     auto a = io::to_animation<double>(*b, Interpolation::linear);
     if (!a) {

@@ -9,6 +9,7 @@
 #include <cstdio>
 #include <cstdlib>
 #include <string_view>
+#include <utility>
 
 namespace orient::cli {
 
@@ -24,11 +25,7 @@ double rounded(double v, int precision) {
 bool parse_columns(const std::string& text, std::vector<std::size_t>& out, std::string& problem) {
     for (const std::string& item : split_list(text)) {
         const std::size_t dash = item.find('-');
-        const auto number = [](const std::string& s, std::size_t& n) {
-            if (s.empty() || s.size() > 9 || s.find_first_not_of("0123456789") != std::string::npos) return false;
-            n = std::stoul(s);
-            return n >= 1;
-        };
+        const auto number = [](std::string_view s, std::size_t& n) { return parse_count(s, n) && n >= 1; };
         std::size_t a = 0, b = 0;
         bool ok = false;
         if (dash == std::string::npos)
@@ -300,71 +297,61 @@ int run_convert(const ConvertOptions& opt, std::FILE* in, std::FILE* out, std::F
         const std::string where = "<stdin>:" + std::to_string(line_no);
         Prefix prefix;
         if (opt.line_numbers) prefix.line = line_no;
-        // Reports a row's error at `col`; with --on-error nan writes its row of nan.
-        const auto fail_row = [&](std::size_t col, const std::string& message) {
-            report(err, where + ":" + std::to_string(col), message);
-            status = 2;
-            if (opt.on_error == "nan") {
-                prefix.kept.resize(keep);
-                conv.nan_row(prefix, message);
+        // Reads and converts the row; on failure, the column to blame and the problem.
+        const auto row = [&]() -> std::optional<std::pair<std::size_t, std::string>> {
+            if (!split_tokens(text, opt.csv, tokens, problem, problem_col)) return std::pair{problem_col, problem};
+            for (std::size_t i = 0; i < keep && i < tokens.size(); ++i) prefix.kept.push_back(tokens[i].text);
+            if (tokens.size() < keep)
+                return std::pair{std::size_t(1),
+                                 "expected at least " + std::to_string(keep) + " fields to keep (--keep), got " +
+                                     std::to_string(tokens.size())};
+            // The rotation's fields: those --columns names, or every one after the kept ones.
+            std::vector<const Token*> rotation;
+            if (picked.empty())
+                for (std::size_t i = keep; i < tokens.size(); ++i) rotation.push_back(&tokens[i]);
+            for (std::size_t c : picked) {
+                if (c >= tokens.size())
+                    return std::pair{std::size_t(1),
+                                     "no field " + std::to_string(c + 1) + " (--columns): the row has " +
+                                         std::to_string(tokens.size())};
+                rotation.push_back(&tokens[c]);
             }
-        };
-        if (!split_tokens(text, opt.csv, tokens, problem, problem_col)) {
-            fail_row(problem_col, problem);
-            if (opt.on_error == "fail") break;
-            continue;
-        }
-        if (!header_seen) {
-            header_seen = true;
-            if (!opt.json) conv.header(tokens);
-            continue;
-        }
-        for (std::size_t i = 0; i < keep && i < tokens.size(); ++i) prefix.kept.push_back(tokens[i].text);
-        if (tokens.size() < keep) {
-            fail_row(1,
-                     "expected at least " + std::to_string(keep) + " fields to keep (--keep), got " +
-                         std::to_string(tokens.size()));
-            if (opt.on_error == "fail") break;
-            continue;
-        }
-        // The rotation's fields: those --columns names, or every one after the kept ones.
-        std::vector<const Token*> rotation;
-        if (picked.empty())
-            for (std::size_t i = keep; i < tokens.size(); ++i) rotation.push_back(&tokens[i]);
-        for (std::size_t c : picked) {
-            if (c >= tokens.size()) break;
-            rotation.push_back(&tokens[c]);
-        }
-        if (!picked.empty() && rotation.size() < picked.size()) {
-            fail_row(1,
-                     "no field " + std::to_string(picked[rotation.size()] + 1) + " (--columns): the row has " +
-                         std::to_string(tokens.size()));
-            if (opt.on_error == "fail") break;
-            continue;
-        }
-        values.clear();
-        bool ok = true;
-        for (const Token* t : rotation) {
-            double v = 0;
-            if (!parse_number(t->text, v, problem)) {
-                fail_row(t->column, problem);
-                ok = false;
-                break;
+            values.clear();
+            for (const Token* t : rotation) {
+                double v = 0;
+                if (!parse_number(t->text, v, problem)) return std::pair{t->column, problem};
+                values.push_back(v);
             }
-            values.push_back(v);
-        }
-        std::size_t field = 0;
-        if (ok) {
+            std::size_t field = 0;
             if (auto e = conv.convert(*from, values, where, field, prefix)) {
                 // Point at the number to blame, or at the rotation's first number.
                 const std::size_t col = field && field <= rotation.size() ? rotation[field - 1]->column
                     : rotation.empty()                                    ? 1
                                                                           : rotation[0]->column;
-                fail_row(col, e->message);
-                ok = false;
+                return std::pair{col, e->message};
             }
+            return std::nullopt;
+        };
+        if (!header_seen) {
+            header_seen = true;
+            if (!split_tokens(text, opt.csv, tokens, problem, problem_col)) {
+                report(err, where + ":" + std::to_string(problem_col), problem);
+                status = 2;
+            } else if (!opt.json) {
+                conv.header(tokens);
+            }
+            continue;
         }
-        if (!ok && opt.on_error == "fail") break;
+        if (const auto e = row()) {
+            // Reported; with --on-error nan a row of nan in its place, with fail the end.
+            report(err, where + ":" + std::to_string(e->first), e->second);
+            status = 2;
+            if (opt.on_error == "nan") {
+                prefix.kept.resize(keep);
+                conv.nan_row(prefix, e->second);
+            }
+            if (opt.on_error == "fail") break;
+        }
     }
     std::free(line);
     conv.flush();

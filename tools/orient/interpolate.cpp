@@ -240,8 +240,8 @@ int run_interpolate(const InterpolateOptions& opt, std::FILE* in, std::FILE* out
             for (const bool t : {true, false})
                 for (const bool w : {true, false}) {
                     if ((t && !given_times.empty()) || (w && !hermite)) continue;
-                    if (fields.size() == rep->count() + (t ? 1 : 0) + (w ? 3 : 0) && !timed)
-                        timed = t, with_velocity = w;
+                    // The four counts differ (a time is 1 number, a velocity 3): one layout fits.
+                    if (fields.size() == rep->count() + (t ? 1 : 0) + (w ? 3 : 0)) timed = t, with_velocity = w;
                 }
             if (!timed) {
                 const std::size_t n = rep->count();
@@ -282,7 +282,6 @@ int run_interpolate(const InterpolateOptions& opt, std::FILE* in, std::FILE* out
             k.velocities.push_back(
                 {fields[o].value * rate_unit, fields[o + 1].value * rate_unit, fields[o + 2].value * rate_unit});
     }
-    if (hermite && with_velocity && !*with_velocity) k.velocities = estimated_velocities(k);
     std::free(line);
     if (f != in) std::fclose(f);
     if (status) return status;  // nothing is written when reading failed
@@ -294,6 +293,8 @@ int run_interpolate(const InterpolateOptions& opt, std::FILE* in, std::FILE* out
         }
         k.times = given_times;
     }
+    // Hermite keys without velocities: estimated once the keys' times are final.
+    if (hermite && with_velocity && !*with_velocity) k.velocities = estimated_velocities(k);
     if (k.keys.empty()) {
         report(err, name, "no keys");
         return 2;

@@ -177,6 +177,14 @@ bool split_numbers(std::string_view line, std::vector<Field>& out, std::string& 
     return true;
 }
 
+bool parse_count(std::string_view text, std::size_t& value) {
+    if (text.empty() || text.size() > 12 || text.find_first_not_of("0123456789") != std::string_view::npos)
+        return false;
+    value = 0;
+    for (char c : text) value = 10 * value + std::size_t(c - '0');
+    return true;
+}
+
 std::string_view strip_comment(std::string_view line, bool csv) {
     bool quoted_text = false;
     for (std::size_t i = 0; i < line.size(); ++i) {

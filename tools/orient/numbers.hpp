@@ -43,6 +43,10 @@ bool split_tokens(std::string_view line, bool csv, std::vector<Token>& out, std:
 /// "empty value", out of range).
 bool parse_number(std::string_view text, double& value, std::string& problem);
 
+/// Reads a count or index written in decimal digits only (no sign, no spaces, at most 12
+/// digits); false otherwise.
+bool parse_count(std::string_view text, std::size_t& value);
+
 /// `line` without its comment: from the first '#' (outside double quotes with `csv`) on.
 std::string_view strip_comment(std::string_view line, bool csv);
 

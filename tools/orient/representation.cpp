@@ -78,49 +78,48 @@ Result<Representation> parse_representation(std::string_view text) {
     const std::string name(text);
     using Slots = std::array<std::uint8_t, 3>;
     using Signs = std::array<std::int8_t, 3>;
-    const auto euler = [&](std::string_view seq, std::optional<Slots> slots = {},
-                           Signs signs = {1, 1, 1}) -> Result<Representation> {
-        auto order = parse_euler_order(seq);
-        if (!order) return order.error();
-        Representation r = plain(RepKind::euler, *order, name);
+    const auto euler = [&](EulerOrder order, std::vector<std::string> names, std::optional<Slots> slots = {},
+                           Signs signs = {1, 1, 1}) {
+        Representation r = plain(RepKind::euler, order, name);
         // Stored per axis unless said otherwise: the k-th angle is the number of its axis.
         r.slots =
-            slots.value_or(Slots{std::uint8_t(order->first), std::uint8_t(order->second), std::uint8_t(order->third)});
+            slots.value_or(Slots{std::uint8_t(order.first), std::uint8_t(order.second), std::uint8_t(order.third)});
         r.frame_signs = signs;
+        r.names = std::move(names);
         return r;
     };
-    if (text == "ros:rpy") return euler("xyz", Slots{0, 1, 2});  // roll, pitch, yaw about the fixed x, y, z
-    if (text == "aerospace") return euler("ZYX", Slots{0, 1, 2});  // yaw, pitch, roll (3-2-1)
+    const std::vector<std::string> per_axis{"x", "y", "z"};
+    // roll, pitch, yaw about the fixed x, y, z
+    if (text == "ros:rpy") return euler(euler_order::xyz, {"roll", "pitch", "yaw"}, Slots{0, 1, 2});
+    // yaw, pitch, roll (3-2-1)
+    if (text == "aerospace") return euler(euler_order::ZYX, {"yaw", "pitch", "roll"}, Slots{0, 1, 2});
     // Unity (left-handed, y up, z forward): Quaternion.Euler(x, y, z) = Qy·Qx·Qz in Unity's
     // numbers; orient's frame mirrors z (x right, y up, z back), which negates x and y of a
     // quaternion.
-    if (text == "unity") return euler("YXZ", {}, Signs{-1, -1, 1});
+    if (text == "unity")
+        return euler(EulerOrder{Axis::y, Axis::x, Axis::z, Frame::intrinsic}, per_axis, {}, Signs{-1, -1, 1});
     // Unreal (left-handed, x forward, y right, z up): FRotator(pitch, yaw, roll)'s quaternion is
     // the z-mirror of intrinsic ZYX (yaw, pitch, roll); orient's frame mirrors y (x forward,
     // y left, z up, as ROS): together a half turn about x, which negates y and z.
-    if (text == "unreal") return euler("ZYX", Slots{1, 0, 2}, Signs{1, -1, -1});
+    if (text == "unreal") return euler(euler_order::ZYX, {"pitch", "yaw", "roll"}, Slots{1, 0, 2}, Signs{1, -1, -1});
     if (text == "glm" || text == "eigen") return plain(RepKind::xyzw, {}, name);
-    const std::size_t colon = text.find(':');
-    const std::string_view tool = text.substr(0, colon),
-                           seq = colon == std::string_view::npos ? "" : text.substr(colon + 1);
-    const bool upper = seq.size() == 3 && seq.find_first_not_of("XYZ") == std::string_view::npos;
-    const bool lower = seq.size() == 3 && seq.find_first_not_of("xyz") == std::string_view::npos;
-    const bool tait_bryan = seq.size() == 3 && seq[0] != seq[1] && seq[1] != seq[2] && seq[0] != seq[2];
-    if ((tool == "threejs" || tool == "blender") && !(upper && tait_bryan))
-        return Error{ErrorCode::invalid_argument,
-                     "'" + name + "': " + std::string(tool) +
-                         " takes an order of the three axes in capitals, such as " + std::string(tool) + ":XYZ",
-                     0, 0};
-    if (tool == "maya" && !(lower && tait_bryan))
-        return Error{ErrorCode::invalid_argument,
-                     "'" + name + "': maya takes a rotate order in small letters, such as maya:xyz", 0, 0};
     // three.js: intrinsic in the order named (Euler 'XYZ' is Rx·Ry·Rz); Blender and Maya: the
     // rotations applied in the order named about the parent's axes (extrinsic; 'XYZ' is Rz·Ry·Rx).
-    if (tool == "threejs") return euler(seq);
-    if (tool == "blender" || tool == "maya") {
-        std::string extrinsic(seq);
-        for (char& c : extrinsic) c = char(c | 0x20);
-        return euler(extrinsic);
+    // Each names a Tait–Bryan order, three.js and Blender in capitals, Maya in small letters.
+    const std::size_t colon = text.find(':');
+    const std::string_view tool = text.substr(0, colon);
+    if (colon != std::string_view::npos && (tool == "threejs" || tool == "blender" || tool == "maya")) {
+        const bool capitals = tool != "maya";
+        const auto order = parse_euler_order(text.substr(colon + 1));
+        if (!order || order->is_proper() || (order->frame == Frame::intrinsic) != capitals)
+            return Error{ErrorCode::invalid_argument,
+                         "'" + name + "': " + std::string(tool) + " takes an order of the three axes " +
+                             (capitals ? "in capitals, such as " : "in small letters, such as ") + std::string(tool) +
+                             (capitals ? ":XYZ" : ":xyz"),
+                         0, 0};
+        EulerOrder o = *order;
+        if (tool == "blender") o.frame = Frame::extrinsic;
+        return euler(o, per_axis);
     }
     return Error{ErrorCode::invalid_argument,
                  "unknown representation '" + name +
@@ -209,10 +208,7 @@ std::vector<std::string> column_names(const Representation& rep) {
         case RepKind::rotvec: return {"rotvec_x", "rotvec_y", "rotvec_z"};
         case RepKind::mrp: return {"mrp_1", "mrp_2", "mrp_3"};
         case RepKind::euler: {
-            if (rep.tool == "ros:rpy") return {"roll", "pitch", "yaw"};
-            if (rep.tool == "aerospace") return {"yaw", "pitch", "roll"};
-            if (rep.tool == "unreal") return {"pitch", "yaw", "roll"};
-            if (!rep.tool.empty()) return {"x", "y", "z"};  // stored per axis
+            if (!rep.names.empty()) return rep.names;
             const std::string seq = to_string(rep.order);
             std::vector<std::string> names{seq.substr(0, 1), seq.substr(1, 1), seq.substr(2, 1)};
             if (rep.order.is_proper()) names[0] += '1', names[2] += '3';

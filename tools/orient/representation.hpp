@@ -27,6 +27,7 @@ struct Representation {
     std::string tool;
     std::array<std::uint8_t, 3> slots{0, 1, 2};
     std::array<std::int8_t, 3> frame_signs{1, 1, 1};
+    std::vector<std::string> names;  // the numbers' names in the tool's words (empty: orient's)
 
     [[nodiscard]] std::size_t count() const noexcept;  // how many numbers it has
     [[nodiscard]] std::string name() const;  // canonical spelling, e.g. "euler:ZYX", "ros:rpy"

@@ -160,12 +160,8 @@ export function initCurves(orient) {
     return orient.interpolate(method, from, keys.join('\n') + '\n', samples, degrees, json, { ...ends, ...extra });
   }
 
-  // The x axes (first matrix columns) of rotations given as wxyz rows, from orient's matrices.
-  function xAxes(rows) {
-    const m = orient.convert('wxyz', 'matrix', rows.map(q => q.join(' ')), { json: true });
-    if (m.status !== 0) throw new Error(m.err.trim());
-    return m.out.trim().split('\n').map(l => JSON.parse(l).matrix).map(a => [a[0], a[3], a[6]]);
-  }
+  // The x axes (first matrix columns) of rotations given as rows in `from`, from orient's matrices.
+  const xAxes = (rows, from = 'wxyz', degrees = false) => orient.matrices(from, rows, { degrees }).map(a => [a[0], a[3], a[6]]);
 
   // De Casteljau's construction at the chosen time, of the Bézier spline's segment there or of
   // the Bézier curve: drawn from the JSON of `orient interpolate --method bezier|bezier-curve
@@ -189,7 +185,7 @@ export function initCurves(orient) {
     $('construction-text').textContent = text.status === 0 ? text.out.split('\n').filter(l => l.startsWith('#')).join('\n') : text.err;
     if (r.status !== 0) return `construction: ${r.err.trim()}`;
     const c = JSON.parse(r.out.trim().split('\n').pop()).construction;
-    sphere.showConstruction(c.arcs.map(xAxes), c.levels.map(xAxes));
+    sphere.showConstruction(c.arcs.map(arc => xAxes(arc)), c.levels.map(level => xAxes(level)));
     return null;
   }
 
@@ -215,8 +211,7 @@ export function initCurves(orient) {
       }
       const rows = r.out.trim().split('\n').map(l => JSON.parse(l));
       // The body's axes: the columns of orient's matrices of the sampled rotations.
-      const mats = orient.convert('wxyz', 'matrix', rows.map(s => s.wxyz.join(' ')), { json: true });
-      const ms = mats.out.trim().split('\n').map(l => JSON.parse(l).matrix);
+      const ms = orient.matrices('wxyz', rows.map(s => s.wxyz));
       paths.push({ color: m.color, axes: [0, 1, 2].map(c => ms.map(a => [a[c], a[3 + c], a[6 + c]])) });
       speed.push({ name: m.name, color: m.color, points: rows.map(s => [s.t, Math.hypot(...s.angular_velocity)]) });
       accel.push({ name: m.name, color: m.color, points: rows.map(s => [s.t, Math.hypot(...s.angular_acceleration)]) });
@@ -231,9 +226,11 @@ export function initCurves(orient) {
     const keyLines = lines($('keys').value);
     const keyTimes = keyLines.map(l => Number(l.split(/[\s,]+/)[0]));
     keyAxes = [];
-    const km = orient.convert(from, 'matrix', keyLines.map(l => l.split(/[\s,]+/).slice(1).join(' ')), { degrees, json: true });
-    if (km.status === 0) keyAxes = km.out.trim().split('\n').map(l => JSON.parse(l).matrix).map(a => [a[0], a[3], a[6]]);
-    else errors.push(`keys: ${km.err.trim()}`);
+    try {
+      keyAxes = xAxes(keyLines.map(l => l.split(/[\s,]+/).slice(1)), from, degrees);
+    } catch (e) {
+      errors.push(`keys: ${e.message}`);
+    }
     const built = construction(from, degrees, keyTimes);
     if (built) errors.push(built);
     $('curves-error').textContent = errors.join('\n');

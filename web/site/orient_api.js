@@ -101,9 +101,20 @@ export class Orient {
 
   // Unit quaternions [x, y, z, w] of several rotations given in one representation.
   quaternions(from, rows, { degrees = false } = {}) {
-    const r = this.convert(from, 'xyzw', rows.map(v => v.join(' ')), { degrees, json: true });
+    return this.numbers(from, 'xyzw', rows, { degrees });
+  }
+
+  // Row-major matrices [9 numbers] of several rotations given in one representation.
+  matrices(from, rows, { degrees = false } = {}) {
+    return this.numbers(from, 'matrix', rows, { degrees });
+  }
+
+  // The numbers of several rotations (`rows`: arrays of numbers or of their text) in one output
+  // representation. Throws an Error with orient's message when one is rejected.
+  numbers(from, to, rows, { degrees = false } = {}) {
+    const r = this.convert(from, to, rows.map(v => v.join(' ')), { degrees, json: true });
     if (r.status !== 0) throw new Error(r.err.trim());
-    return r.out.trim().split('\n').map(l => JSON.parse(l).xyzw);
+    return r.out.trim().split('\n').map(l => JSON.parse(l)[to]);
   }
 }
 

@@ -105,9 +105,9 @@ val joint_channels(const std::string& name, const std::string& joint, const std:
     if (source == converted) std::remove(converted.c_str());
     if (!read) return fail(failed(name + ": " + read.error().message));
     const orient::io::Bvh& b = read->bvh;
-    std::size_t j = 0;
-    while (j < b.joints.size() && b.joints[j].name != joint) ++j;
-    if (j == b.joints.size()) return fail(failed("no joint called '" + joint + "' in " + name));
+    const auto found = b.find(joint);
+    if (!found) return fail(failed("no joint called '" + joint + "' in " + name));
+    const std::size_t j = *found;
     const auto seq = orient::io::rotation_order(b.joints[j]);
     if (!seq) return fail(failed("joint '" + joint + "' has no three rotation channels in a valid order"));
     std::vector<std::size_t> channels;

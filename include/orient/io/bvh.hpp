@@ -50,6 +50,12 @@ struct Bvh {
     [[nodiscard]] std::size_t channel_count() const noexcept {
         return joints.empty() ? 0 : joints.back().first_channel + joints.back().channels.size();
     }
+    /// The index of the (first) joint called `name`, if there is one.
+    [[nodiscard]] std::optional<std::size_t> find(std::string_view name) const noexcept {
+        for (std::size_t j = 0; j < joints.size(); ++j)
+            if (joints[j].name == name) return j;
+        return std::nullopt;
+    }
     /// The value of `channel` (a joint's `first_channel` + its index) in `frame`.
     [[nodiscard]] double value(std::size_t frame, std::size_t channel) const noexcept {
         return motion[frame * channel_count() + channel];
