@@ -80,7 +80,7 @@ set(ORIENT_INSTALLED_TARGETS orient)
 if(ORIENT_WITH_GLTF)
   find_package(TinyGLTF REQUIRED)
   find_package(nlohmann_json 3 REQUIRED)
-  add_library(orient_gltf src/io/gltf.cpp)
+  add_library(orient_gltf src/io/gltf.cpp src/io/gltf_read.cpp)
   add_library(orient::gltf ALIAS orient_gltf)
   target_link_libraries(orient_gltf PUBLIC orient PRIVATE TinyGLTF::TinyGLTF nlohmann_json::nlohmann_json
                                                           $<BUILD_INTERFACE:orient_warnings>)

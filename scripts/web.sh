@@ -55,7 +55,7 @@ case "$mode" in
     mkdir -p "$npm_dir/tests"
     cp "$ORIENT_ROOT"/web/tests/*.mjs "$npm_dir/tests/"  # beside node_modules, where node finds playwright-core
     node "$npm_dir/tests/browser.test.mjs" --site "$site" --orient "$ORIENT_BUILD/bin/orient" --out "$web/artefacts" --data "$ORIENT_ROOT/data/bvh" \
-      --validator "$ORIENT_ROOT/tests/gltf/validate.cjs" --validator-modules "$ORIENT_BUILD/gltf-validator"
+      --validator "$ORIENT_ROOT/tools/orient/validate_gltf.cjs" --validator-modules "$ORIENT_BUILD/gltf-validator"
     if [ "$mode" = figures ]; then
       mkdir -p "$ORIENT_ROOT/docs/figures"
       for f in euler_lock_1280x720 euler_390x844 curves_1280x720 mocap_1280x720; do cp "$web/artefacts/$f.png" "$ORIENT_ROOT/docs/figures/web_$f.png"; done

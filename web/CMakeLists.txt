@@ -4,27 +4,22 @@ cmake_minimum_required(VERSION 3.25)
 project(orient_web LANGUAGES CXX)
 
 set(ORIENT_ROOT ${CMAKE_CURRENT_SOURCE_DIR}/.. CACHE PATH "orient's source tree")
-# The core library; the SIMD kernels need Highway, a host library. glTF is built below: tinygltf
-# is a host shared library too, but also a header that compiles for WebAssembly.
+# The core library; the SIMD kernels need Highway, a host library. The glTF export is built
+# below (it writes its JSON with nlohmann; tinygltf, a host library, is only for reading).
 set(ORIENT_WITH_BATCH OFF CACHE BOOL "" FORCE)
 set(ORIENT_WITH_GLTF OFF CACHE BOOL "" FORCE)
 add_subdirectory(${ORIENT_ROOT} orient EXCLUDE_FROM_ALL)
 
-# nlohmann-json (header-only, Debian's nlohmann-json3-dev) for the JSON output, and tinygltf's
-# header (libtinygltf-dev): linked one by one into the build tree, so that no other host header
-# is on the path.
+# nlohmann-json (header-only, Debian's nlohmann-json3-dev) for the JSON output: linked into the
+# build tree, so that no other host header is on the path.
 find_path(ORIENT_NLOHMANN_DIR nlohmann/json.hpp PATHS /usr/include NO_CMAKE_FIND_ROOT_PATH REQUIRED)
-find_path(ORIENT_TINYGLTF_DIR tiny_gltf.h PATHS /usr/include NO_CMAKE_FIND_ROOT_PATH REQUIRED)
 file(MAKE_DIRECTORY ${CMAKE_BINARY_DIR}/host-include)
 file(CREATE_LINK ${ORIENT_NLOHMANN_DIR}/nlohmann ${CMAKE_BINARY_DIR}/host-include/nlohmann SYMBOLIC)
-file(CREATE_LINK ${ORIENT_TINYGLTF_DIR}/tiny_gltf.h ${CMAKE_BINARY_DIR}/host-include/tiny_gltf.h SYMBOLIC)
 
-# orient::gltf (the export of `orient bvh to-gltf`) with tinygltf compiled in.
-add_library(tinygltf_web STATIC src/tinygltf.cpp)  # not our code: not under our warnings
-target_include_directories(tinygltf_web PUBLIC ${CMAKE_BINARY_DIR}/host-include)
-target_compile_options(tinygltf_web PRIVATE -O2)
+# The glTF export of `orient bvh to-gltf` (src/io/gltf.cpp; the import, with tinygltf, stays out).
 add_library(orient_web_gltf STATIC ${ORIENT_ROOT}/src/io/gltf.cpp)
-target_link_libraries(orient_web_gltf PUBLIC orient::orient PRIVATE tinygltf_web orient_warnings)
+target_include_directories(orient_web_gltf PRIVATE ${CMAKE_BINARY_DIR}/host-include)
+target_link_libraries(orient_web_gltf PUBLIC orient::orient PRIVATE orient_warnings)
 target_compile_options(orient_web_gltf PRIVATE -O2)
 
 set(cli ${ORIENT_ROOT}/tools/orient)

@@ -81,6 +81,29 @@ Result<Animation<T>> to_animation(const Bvh& bvh, Interpolation mode) {
                         frames > 1 ? double(frames - 1) * bvh.frame_time_resolution : 0.0};
 }
 
+template <std::floating_point T>
+Bvh bvh_hierarchy(const anim::Skeleton<T>& skeleton) {
+    Bvh out;
+    out.frames = 0;
+    std::size_t channel = 0;
+    for (std::size_t j = 0; j < skeleton.size(); ++j) {
+        BvhJoint n;
+        n.name = skeleton.name(j);
+        for (char& c : n.name)
+            if (static_cast<unsigned char>(c) < 0x20 || c == 0x7f) c = '_';
+        n.parent = skeleton.parent(j);
+        const Vec3<T>& t = skeleton.rest(j).translation;
+        n.offset = {double(t.x), double(t.y), double(t.z)};
+        if (n.parent < 0) n.channels = {BvhChannel::x_position, BvhChannel::y_position, BvhChannel::z_position};
+        for (BvhChannel c : {BvhChannel::z_rotation, BvhChannel::x_rotation, BvhChannel::y_rotation})
+            n.channels.push_back(c);
+        n.first_channel = channel;
+        channel += n.channels.size();
+        out.joints.push_back(std::move(n));
+    }
+    return out;
+}
+
 namespace {
 
 std::optional<EulerOrder> order_of(const BvhFromClipOptions& options, std::size_t j) {
@@ -196,6 +219,8 @@ Result<Bvh> to_bvh(const Bvh& like, const anim::BakedClip<T>& frames, const BvhF
     return write_frames(like, frames, frames.frames, none, none, options);
 }
 
+template Bvh bvh_hierarchy(const anim::Skeleton<float>&);
+template Bvh bvh_hierarchy(const anim::Skeleton<double>&);
 template Result<Animation<float>> to_animation(const Bvh&, Interpolation);
 template Result<Animation<double>> to_animation(const Bvh&, Interpolation);
 template Result<Bvh> to_bvh(const Bvh&, const anim::Clip<float>&, const BvhFromClipOptions&);

@@ -45,6 +45,16 @@ inline Outcome run(const std::string& args, const std::string& input = "", const
     return r;
 }
 
+/// A BVH file of the project's data/bvh/.
+inline std::string data(const std::string& name) { return std::string(ORIENT_SOURCE_DIR) + "/data/bvh/" + name; }
+
+/// A path in this test process's scratch directory (created).
+inline std::filesystem::path scratch(const std::string& name) {
+    const auto dir = std::filesystem::temp_directory_path() / ("orient_cli_files_" + std::to_string(::getpid()));
+    std::filesystem::create_directories(dir);
+    return dir / name;
+}
+
 inline std::vector<std::string> lines(const std::string& s) {
     std::vector<std::string> v;
     std::istringstream in(s);

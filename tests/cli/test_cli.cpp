@@ -22,10 +22,12 @@
 
 namespace {
 
+using orient::test::data;
 using orient::test::lines;
 using orient::test::numbers;
 using orient::test::Outcome;
 using orient::test::run;
+using orient::test::scratch;
 using orient::test::slurp;
 using namespace orient;
 constexpr double deg = std::numbers::pi / 180;
@@ -572,15 +574,6 @@ TEST(Cli, InterpolateRejectsBadKeyFiles) {
 
 // ---- orient bvh ---------------------------------------------------------------------------
 
-namespace {
-std::string data(const std::string& name) { return std::string(ORIENT_SOURCE_DIR) + "/data/bvh/" + name; }
-std::filesystem::path scratch(const std::string& name) {
-    const auto dir = std::filesystem::temp_directory_path() / ("orient_bvh_test_" + std::to_string(::getpid()));
-    std::filesystem::create_directories(dir);
-    return dir / name;
-}
-}  // namespace
-
 TEST(CliBvh, InfoReportsHierarchyOrdersAndJumps) {
     const auto r = run("bvh info '" + data("walk01.bvh") + "'");
     ASSERT_EQ(r.status, 0) << r.err;
@@ -821,7 +814,11 @@ TEST(CliBvh, ResamplingKeepsTheWholeDurationAndTheOwnRateIsOneToOne) {
     for (const std::string fps : {"", " --fps 30"}) {
         const auto r = run("bvh convert '" + data("mixed_orders.bvh") + "' '" + out.string() + "'" + fps);
         ASSERT_EQ(r.status, 0) << r.err;
-        EXPECT_EQ(r.out, "wrote " + out.string() + ": 3 frames at 30 fps (the input's frames, one to one)\n");
+        EXPECT_EQ(r.out,
+                  "wrote " + out.string() + ": 3 frames at 30 fps (the input's frames, one to one)\n" +
+                      (fps.empty() ? ""
+                                   : "the input's Frame Time 0.0333333 s (± 5e-08 as written) is 30 fps to its "
+                                     "precision; Frame Time written as 0.03333333333333333\n"));
         const auto back = orient::io::read_bvh_file(out.string());
         ASSERT_TRUE(back.ok());
         ASSERT_EQ(back->bvh.frames, 3u) << fps;

@@ -11,6 +11,7 @@
 #include <array>
 #include <cmath>
 #include <filesystem>
+#include <limits>
 #include <fstream>
 #include <numbers>
 #include <sstream>
@@ -379,3 +380,25 @@ TEST(Bvh, RealFiles) {
 }
 
 // A different rotation order per joint: each joint gets its own, the motion stays.
+
+TEST(Bvh, NominalFrameRateIsTheOneRateTheRoundedFrameTimeAllows) {
+    // Whole rates, as files write them.
+    EXPECT_EQ(nominal_frame_rate(0.033333, 5e-7), 30.0);
+    EXPECT_EQ(nominal_frame_rate(0.0333333, 5e-8), 30.0);
+    EXPECT_EQ(nominal_frame_rate(0.0083333, 5e-8), 120.0);
+    EXPECT_EQ(nominal_frame_rate(0.0416667, 5e-8), 24.0);
+    EXPECT_EQ(nominal_frame_rate(1.0 / 30, 0), 30.0);  // exact: a double's rounding only
+    // NTSC: 1001/30000 = 0.03336666… written to 7 digits; no whole rate is that close.
+    const auto ntsc = nominal_frame_rate(0.0333667, 5e-8);
+    ASSERT_TRUE(ntsc.has_value());
+    EXPECT_DOUBLE_EQ(*ntsc, 30000.0 / 1001);
+    // Not precise enough to tell: 0.03 ± 0.005 s is 28.6 to 40 fps.
+    EXPECT_FALSE(nominal_frame_rate(0.03, 5e-3).has_value());
+    // Precise and not a nominal rate: 0.0123 ± 5e-5 is 80.97 to 81.63 fps, which holds 81 only.
+    EXPECT_EQ(nominal_frame_rate(0.0123, 5e-5), 81.0);
+    EXPECT_FALSE(nominal_frame_rate(0.01234567, 5e-9).has_value());  // 81.0000 fps is not whole
+    // Nothing for a frame time that is not one.
+    for (double bad : {0.0, -0.1, std::numeric_limits<double>::infinity(), std::numeric_limits<double>::quiet_NaN()})
+        EXPECT_FALSE(nominal_frame_rate(bad, 0).has_value()) << bad;
+    EXPECT_FALSE(nominal_frame_rate(0.001, 0.002).has_value());
+}

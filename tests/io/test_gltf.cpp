@@ -36,7 +36,7 @@ void write(const std::vector<GltfFile>& files) {
 std::pair<int, std::string> validate(const std::vector<std::string>& files) {
     const fs::path out = scratch() / "validator.txt";
     std::string cmd =
-        "node '" + std::string(ORIENT_SOURCE_DIR) + "/tests/gltf/validate.cjs' '" + ORIENT_GLTF_VALIDATOR_DIR + "'";
+        "node '" + std::string(ORIENT_SOURCE_DIR) + "/tools/orient/validate_gltf.cjs' '" + ORIENT_GLTF_VALIDATOR_DIR + "'";
     for (const auto& f : files) cmd += " '" + f + "'";
     cmd += " > '" + out.string() + "' 2>&1";
     const int rc = std::system(cmd.c_str());

@@ -50,10 +50,6 @@ std::string channel_list(const io::BvhJoint& j) {
     return s;
 }
 
-std::string plural(std::size_t n, const char* one, const char* many) {
-    return std::to_string(n) + ' ' + (n == 1 ? one : many);
-}
-
 // The clip of `in`: keys at its frames, interpolated between them by the method.
 std::optional<io::Animation<double>> animate(const io::Bvh& in, const std::string& path, const std::string& how,
                                              std::FILE* err) {
@@ -67,29 +63,43 @@ std::optional<io::Animation<double>> animate(const io::Bvh& in, const std::strin
     return std::move(a).value();
 }
 
-bool check_fps(const Resampling& r, std::FILE* err) {
-    if (r.fps && !(*r.fps > 0 && std::isfinite(*r.fps))) {
-        report(err, "--fps", "the frame rate must be positive and finite, got " + format_number(*r.fps));
-        return false;
-    }
-    return true;
-}
+bool check_fps(const Resampling& r, std::FILE* err) { return parse_fps(r.fps, true, err).has_value(); }
 
 // Where the output frames fall: at the input's own frames, one to one, unless --fps asks for
-// another rate (a rate within the precision of the file's Frame Time is its own). Errors when
-// the output would be larger than baking allows.
+// another rate (a rate within the precision of the file's Frame Time is its own: the frames
+// stay, and the Frame Time written is the one of the rate asked for). Errors when the output
+// would be larger than baking allows.
 struct OutputRate {
     anim::BakeOptions bake;
     double frame_time = 0;  // written to the output
     bool one_to_one = true;
+    std::string note;  // what was done to the rate, when it was not simply kept or resampled
 };
 
 std::optional<OutputRate> output_rate(const Resampling& r, const io::Bvh& in, const io::Animation<double>& a,
                                       std::FILE* err) {
     const double file_time = in.frame_time > 0 ? in.frame_time : 1.0 / 30;
+    const std::string written = "Frame Time " + format_number(file_time) + " s (± " +
+        format_number(in.frame_time_resolution, 2) + " as written)";
     OutputRate o;
-    o.frame_time = r.fps ? 1 / *r.fps : file_time;
-    o.one_to_one = !r.fps || std::abs(o.frame_time - file_time) <= in.frame_time_resolution;
+    o.frame_time = file_time;
+    if (r.fps && *r.fps == "nominal") {
+        const auto nominal = io::nominal_frame_rate(file_time, in.frame_time_resolution);
+        if (nominal) {
+            o.frame_time = 1 / *nominal;
+            o.note = "--fps nominal: the input's " + written + " is " + format_number(*nominal, 6) +
+                " fps; Frame Time written as " + format_number(o.frame_time);
+        } else {
+            o.note = "--fps nominal: the input's " + written +
+                " stands for no single whole or NTSC frame rate, so it is kept";
+        }
+    } else if (r.fps) {
+        o.frame_time = 1 / *parse_fps(r.fps, true, err).value();
+        o.one_to_one = std::abs(o.frame_time - file_time) <= in.frame_time_resolution;
+        if (o.one_to_one && o.frame_time != file_time)
+            o.note = "the input's " + written + " is " + *r.fps + " fps to its precision; Frame Time written as " +
+                format_number(o.frame_time);
+    }
     o.bake = a.bake_options(o.one_to_one ? file_time : o.frame_time);
     if (!anim::frame_count(a.clip, o.bake)) {
         const std::size_t per_frame = 7 * a.clip.joint_count();
@@ -106,7 +116,60 @@ std::optional<OutputRate> output_rate(const Resampling& r, const io::Bvh& in, co
 
 std::string rate_note(const OutputRate& r, std::size_t frames) {
     return plural(frames, "frame", "frames") + " at " + format_number(1 / r.frame_time, 6) + " fps" +
-        (r.one_to_one ? " (the input's frames, one to one)" : "");
+        (r.one_to_one ? " (the input's frames, one to one)" : "") + (r.note.empty() ? "" : "\n" + r.note);
+}
+
+// A joint name in the text output of `positions`: as is, or in double quotes (with \" and \\)
+// when it has white space, quotes or backslashes, so that a line always splits into 5 fields.
+std::string quoted_name(const std::string& name) {
+    if (!name.empty() && name.find_first_of(" \t\"\\") == std::string::npos) return name;
+    std::string s = "\"";
+    for (char c : name) {
+        if (c == '"' || c == '\\') s += '\\';
+        s += c;
+    }
+    return s + '"';
+}
+
+// "A:B" (either side may be empty) into frames [first, last) of `count`; false after reporting.
+bool parse_frames(const std::string& text, std::size_t count, std::size_t& first, std::size_t& last, std::FILE* err) {
+    const std::size_t colon = text.find(':');
+    first = 0, last = count;
+    const std::string a = colon == std::string::npos ? text : text.substr(0, colon);
+    const std::string b = colon == std::string::npos ? "" : text.substr(colon + 1);
+    const bool ok =
+        colon != std::string::npos && (a.empty() || parse_count(a, first)) && (b.empty() || parse_count(b, last));
+    if (!ok || first >= last || last > count) {
+        // Built by appending (GCC 12's -Wrestrict misfires on "'" + s + "'").
+        std::string why(1, '\'');
+        why += printable(text);
+        why += "' is not a range of the file's frames: use A:B for frames A to B − 1, with 0 ≤ A < B ≤ ";
+        why += std::to_string(count);
+        why += " (either may be left out)";
+        report(err, "--frames", why);
+        return false;
+    }
+    return true;
+}
+
+}  // namespace
+
+std::string plural(std::size_t n, const char* one, const char* many) {
+    return std::to_string(n) + ' ' + (n == 1 ? one : many);
+}
+
+std::optional<std::optional<double>> parse_fps(const std::optional<std::string>& fps, bool nominal, std::FILE* err) {
+    if (!fps || (nominal && *fps == "nominal")) return std::optional<double>{};
+    double v = 0;
+    std::string problem;
+    if (!parse_number(*fps, v, problem))
+        report(err, "--fps",
+               std::string("the frame rate must be a number") + (nominal ? " or 'nominal'" : "") + ": " + problem);
+    else if (!(v > 0 && std::isfinite(v)))
+        report(err, "--fps", "the frame rate must be positive and finite, got " + format_number(v));
+    else
+        return std::optional<double>{v};
+    return std::nullopt;
 }
 
 std::optional<std::string> write_bvh_file(const OutputFile& o, int precision, const io::Bvh& b) {
@@ -157,46 +220,12 @@ bool parse_orders(const std::string& list, const io::Bvh& b, io::BvhFromClipOpti
     return true;
 }
 
-// A joint name in the text output of `positions`: as is, or in double quotes (with \" and \\)
-// when it has white space, quotes or backslashes, so that a line always splits into 5 fields.
-std::string quoted_name(const std::string& name) {
-    if (!name.empty() && name.find_first_of(" \t\"\\") == std::string::npos) return name;
-    std::string s = "\"";
-    for (char c : name) {
-        if (c == '"' || c == '\\') s += '\\';
-        s += c;
-    }
-    return s + '"';
-}
-
-// "A:B" (either side may be empty) into frames [first, last) of `count`; false after reporting.
-bool parse_frames(const std::string& text, std::size_t count, std::size_t& first, std::size_t& last, std::FILE* err) {
-    const std::size_t colon = text.find(':');
-    first = 0, last = count;
-    const std::string a = colon == std::string::npos ? text : text.substr(0, colon);
-    const std::string b = colon == std::string::npos ? "" : text.substr(colon + 1);
-    const bool ok =
-        colon != std::string::npos && (a.empty() || parse_count(a, first)) && (b.empty() || parse_count(b, last));
-    if (!ok || first >= last || last > count) {
-        // Built by appending (GCC 12's -Wrestrict misfires on "'" + s + "'").
-        std::string why(1, '\'');
-        why += printable(text);
-        why += "' is not a range of the file's frames: use A:B for frames A to B − 1, with 0 ≤ A < B ≤ ";
-        why += std::to_string(count);
-        why += " (either may be left out)";
-        report(err, "--frames", why);
-        return false;
-    }
-    return true;
-}
-
-}  // namespace
-
 int run_bvh_info(const BvhInfoOptions& o, std::FILE* out, std::FILE* err) {
     const auto b = load(o.input, err);
     if (!b) return 1;
     const auto reports = io::analyze(*b, o.lock_degrees);
     const double fps = b->frame_time > 0 ? 1 / b->frame_time : 0;
+    const auto nominal = io::nominal_frame_rate(b->frame_time, b->frame_time_resolution);
     const double duration = b->frames > 0 ? double(b->frames - 1) * b->frame_time : 0;
     std::vector<std::size_t> depth(b->joints.size(), 0);
     for (std::size_t j = 0; j < b->joints.size(); ++j)
@@ -209,6 +238,7 @@ int run_bvh_info(const BvhInfoOptions& o, std::FILE* out, std::FILE* err) {
         doc["frames"] = b->frames;
         doc["frame_time"] = b->frame_time;
         doc["fps"] = fps;
+        doc["nominal_fps"] = nominal ? nlohmann::ordered_json(*nominal) : nullptr;
         doc["duration"] = duration;
         auto& list = doc["hierarchy"] = nlohmann::ordered_json::array();
         for (std::size_t j = 0; j < b->joints.size(); ++j) {
@@ -239,11 +269,15 @@ int run_bvh_info(const BvhInfoOptions& o, std::FILE* out, std::FILE* err) {
         std::fprintf(out, "%s\n", doc.dump(2).c_str());
         return 0;
     }
-    std::fprintf(out, "%s: %s, %s, %s at %s fps (frame time %s s), %s s\n", o.input.path.c_str(),
+    // "30 fps to its precision" where the rounded frame time stands for a rate it does not give exactly.
+    const std::string stands_for = nominal && *nominal != fps ? ", " + format_number(fps, 8) +
+            " fps as written: --fps nominal makes it " + format_number(*nominal, 6) + " exactly"
+                                                              : std::string();
+    std::fprintf(out, "%s: %s, %s, %s at %s fps (frame time %s s%s), %s s\n", o.input.path.c_str(),
                  plural(b->joints.size(), "joint", "joints").c_str(),
                  plural(b->channel_count(), "channel", "channels").c_str(),
                  plural(b->frames, "frame", "frames").c_str(), format_number(fps, 6).c_str(),
-                 format_number(b->frame_time).c_str(), format_number(duration, 6).c_str());
+                 format_number(b->frame_time).c_str(), stands_for.c_str(), format_number(duration, 6).c_str());
     std::fprintf(out,
                  "near-lock: frames with the middle angle within %s° of its singularity; closest: the nearest it comes "
                  "(degrees); jumps: a frame where the "

@@ -5,6 +5,12 @@
 #include <cstdio>
 #include <optional>
 #include <string>
+#include <vector>
+
+namespace orient::io {
+struct Bvh;
+struct BvhFromClipOptions;
+}  // namespace orient::io
 
 namespace orient::cli {
 
@@ -21,10 +27,11 @@ struct OutputFile {
     bool force = false;
 };
 
-/// How a clip is sampled for output: the rate (unset: the input's own frames, one to one)
-/// and the interpolation between the input's frames.
+/// How a clip is sampled for output: the rate (unset: the input's own frames, one to one;
+/// "nominal": the whole or NTSC rate the input's rounded Frame Time stands for) and the
+/// interpolation between the input's frames.
 struct Resampling {
-    std::optional<double> fps;
+    std::optional<std::string> fps;
     std::string method = "slerp";
 };
 
@@ -73,6 +80,20 @@ struct BvhToGltfOptions {
     Resampling resampling;
     double scale = 1;  // multiply lengths (e.g. 0.01 for centimetres to metres)
 };
+
+// Parts the glTF commands share.
+
+/// "1 frame", "2 frames".
+std::string plural(std::size_t n, const char* one, const char* many);
+/// The rate `--fps` asks for: a positive finite number, or unset (for no --fps, and, where
+/// `nominal` allows it, for "nominal"); none after reporting anything else.
+std::optional<std::optional<double>> parse_fps(const std::optional<std::string>& fps, bool nominal, std::FILE* err);
+/// Whether `out` may be written (not one of `inputs` unless --force); false after reporting.
+bool check_output(const OutputFile& out, const std::vector<std::string>& inputs, std::FILE* err);
+/// `--order SEQ` and/or `JOINT=SEQ,…` into the orders of `co` for joints of `b`; false after reporting.
+bool parse_orders(const std::string& list, const io::Bvh& b, io::BvhFromClipOptions& co, std::FILE* err);
+/// Writes `b` to `o` atomically at `precision` significant digits (0: shortest exact); the error, if any.
+std::optional<std::string> write_bvh_file(const OutputFile& o, int precision, const io::Bvh& b);
 
 int run_bvh_info(const BvhInfoOptions& o, std::FILE* out, std::FILE* err);
 int run_bvh_convert(const BvhConvertOptions& o, std::FILE* out, std::FILE* err);

@@ -1,5 +1,6 @@
 // orient: the command-line tool. Subcommands live in their own files.
 #include "bvh.hpp"
+#include "gltf.hpp"
 #include "convert.hpp"
 #include "demo.hpp"
 #include "interpolate.hpp"
@@ -145,7 +146,9 @@ int main(int argc, char** argv) {
                             "Rotation order for every joint (ZXY), and/or for single joints (Hips=ZYX,LeftArm=XZY); "
                             "default: keep each joint's");
     resampling(bvh_convert, conv_bvh.resampling,
-               "Frame rate of the output (default: the input's frames, one to one; the whole duration is kept)");
+               "Frame rate of the output (default: the input's frames, one to one; the whole duration is kept), "
+               "or 'nominal': the whole or NTSC rate the input's rounded Frame Time stands for (0.033333: 30), "
+               "its frames kept");
     bvh_convert->add_option("--frames", conv_bvh.frames,
                             "Keep frames A:B only, that is A to B − 1 (either may be left out: 10:, :20)");
     bvh_convert->add_flag("--filter-euler", conv_bvh.filter_euler,
@@ -188,8 +191,41 @@ int main(int argc, char** argv) {
         bvh_cmd->add_subcommand("to-gltf", "Export the skeleton and motion to glTF 2.0 (.gltf + .bin, or .glb)");
     input(bvh_gltf, gltf.input, "IN", "The BVH file to read");
     output(bvh_gltf, gltf.output, "OUT", "OUT.gltf (with OUT.bin beside it) or OUT.glb");
-    resampling(bvh_gltf, gltf.resampling, "Frame rate of the exported keys (default: the input's frames, one to one)");
+    resampling(bvh_gltf, gltf.resampling,
+               "Frame rate of the exported keys (default: the input's frames, one to one), or 'nominal' "
+               "(as for bvh convert)");
     bvh_gltf->add_option("--scale", gltf.scale, "Multiply lengths by this (glTF is in metres: 0.01 for centimetres)");
+
+    auto* gltf_cmd = app.add_subcommand("gltf", "glTF 2.0 files: report, convert an animation to BVH, validate");
+    gltf_cmd->require_subcommand(1);
+    GltfInfoOptions gltf_info;
+    auto* gltf_info_cmd = gltf_cmd->add_subcommand(
+        "info", "Asset, node hierarchy, and per animation: channels, their paths, interpolation, keys and times");
+    gltf_info_cmd->add_option("FILE", gltf_info.path, "The .gltf or .glb file")->required();
+    gltf_info_cmd->add_flag("--json", gltf_info.json, "One JSON document");
+    GltfToBvhOptions to_bvh;
+    auto* gltf_bvh = gltf_cmd->add_subcommand(
+        "to-bvh",
+        "Convert one animation to BVH: the default scene's nodes as joints, its rotation and translation channels "
+        "(STEP, LINEAR and CUBICSPLINE as glTF defines them) sampled at a fixed rate");
+    gltf_bvh->add_option("IN", to_bvh.input, "The .gltf or .glb file")->required();
+    output(gltf_bvh, to_bvh.output, "OUT", "The BVH file to write (replaced only once complete)");
+    gltf_bvh->add_option("--animation", to_bvh.animation, "The animation, by index or name (default 0)");
+    gltf_bvh->add_option("--fps", to_bvh.fps,
+                         "Frame rate of the BVH (default: the keys' own rate when they are evenly spaced, else 30)");
+    gltf_bvh->add_option("--order", to_bvh.order,
+                         "Rotation order for every joint (ZXY, the default), and/or for single joints (Hips=ZYX)");
+    gltf_bvh->add_option("--scale", to_bvh.scale, "Multiply lengths by this (100 for metres to centimetres)");
+    gltf_bvh->add_flag("--filter-euler", to_bvh.filter_euler, "Make every joint's Euler angles continuous over time");
+    gltf_bvh->add_option("--precision", to_bvh.precision, "Significant digits (default: shortest exact)");
+    GltfValidateOptions validate;
+    auto* gltf_validate = gltf_cmd->add_subcommand(
+        "validate",
+        "Check files with the Khronos glTF-Validator (it runs in node; the message says how to install it)");
+    gltf_validate->add_option("FILE", validate.files, "The .gltf or .glb files")->required();
+    gltf_validate->add_option("--validator", validate.validator,
+                              "The directory where 'npm install gltf-validator' was run (default: "
+                              "$ORIENT_GLTF_VALIDATOR, then beside the tool)");
 
     try {
         app.parse(argc, argv);
@@ -205,5 +241,8 @@ int main(int argc, char** argv) {
     if (bvh_blend->parsed()) return run_bvh_blend(blend, stdout, stderr);
     if (bvh_positions->parsed()) return run_bvh_positions(positions, stdout, stderr);
     if (bvh_gltf->parsed()) return run_bvh_to_gltf(gltf, stdout, stderr);
+    if (gltf_info_cmd->parsed()) return run_gltf_info(gltf_info, stdout, stderr);
+    if (gltf_bvh->parsed()) return run_gltf_to_bvh(to_bvh, stdout, stderr);
+    if (gltf_validate->parsed()) return run_gltf_validate(validate, stdout, stderr);
     return 2;
 }

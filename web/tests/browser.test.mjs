@@ -2,7 +2,7 @@
 // browser download). Run by `bash scripts/web.sh --test` (and so by the README's test command):
 //
 //     node web/tests/browser.test.mjs --site build/web/site --orient build/release/bin/orient --out build/web/artefacts \
-//       --data data/bvh --validator tests/gltf/validate.cjs --validator-modules build/release/gltf-validator
+//       --data data/bvh --validator tools/orient/validate_gltf.cjs --validator-modules build/release/gltf-validator
 //
 // Every value the page shows is compared with what the native `orient convert` prints for the
 // same input, as text. Screenshots go to --out. Exits 1 if any check fails.

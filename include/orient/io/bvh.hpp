@@ -98,4 +98,11 @@ struct BvhWriteOptions {
 /// forming a valid sequence (`ZXY`, or a proper one such as `ZXZ`); otherwise none.
 [[nodiscard]] std::optional<EulerOrder> rotation_order(const BvhJoint& joint) noexcept;
 
+/// The nominal frame rate a rounded frame time stands for: the one whole number of frames per
+/// second whose frame time lies within `resolution` of `frame_time` (0.033333 ± 5·10⁻⁷: 30),
+/// or else the one NTSC rate n · 1000/1001 that does (0.0333667: 29.97…). None when no such
+/// rate lies within it, or more than one does (0.03 ± 0.005 could be 29 to 40 fps); a
+/// `resolution` of 0 allows the rounding of a double.
+[[nodiscard]] std::optional<double> nominal_frame_rate(double frame_time, double resolution) noexcept;
+
 }  // namespace orient::io

@@ -38,6 +38,15 @@ struct Animation {
 template <std::floating_point T>
 [[nodiscard]] Result<Animation<T>> to_animation(const Bvh& bvh, Interpolation mode = Interpolation::linear);
 
+/// A BVH hierarchy (no motion) for a skeleton from elsewhere (glTF), to write a clip of it with
+/// `to_bvh`: the skeleton's joints in its order, their rest translations as OFFSETs, position
+/// channels on the roots and rotation channels (ZXY until `to_bvh` chooses) on every joint, as
+/// BVH files have them; a BVH has no rest rotation, so the rest rotations live in the rotation
+/// channels. Names keep their text, with each control character (a tab, a line break) replaced
+/// by '_' (a BVH name ends at the line's end).
+template <std::floating_point T>
+[[nodiscard]] Bvh bvh_hierarchy(const anim::Skeleton<T>& skeleton);
+
 struct BvhFromClipOptions {
     /// The frames written (`anim::bake`): their frame time (becomes the file's `Frame Time`),
     /// the slack of the clip's duration, and a progress callback.

@@ -10,6 +10,7 @@
 #include <orient/anim/skeleton.hpp>
 #include <orient/result.hpp>
 
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -54,5 +55,46 @@ struct GltfAnimation {
 /// clip runs from 0 to the last key). Float and normalised-integer accessors are read.
 template <std::floating_point T>
 [[nodiscard]] Result<GltfAnimation<T>> read_gltf(const std::string& path, std::size_t animation = 0);
+
+/// One channel of an animation, as the file holds it.
+struct GltfChannelInfo {
+    std::size_t node = 0;  ///< the target node's index
+    std::string path;  ///< "rotation", "translation", "scale" or "weights"
+    std::string interpolation;  ///< "STEP", "LINEAR" or "CUBICSPLINE"
+    std::size_t keys = 0;
+    double start = 0, end = 0;  ///< its first and last key time (seconds)
+};
+
+struct GltfAnimationInfo {
+    std::string name;
+    std::vector<GltfChannelInfo> channels;
+    double start = 0, end = 0;  ///< the first and last key time over its channels
+    /// Frames per second, when the keys of every channel with two or more keys are evenly spaced
+    /// (each within a thousandth of a frame of its place), all at one spacing: snapped to the
+    /// whole or NTSC rate that spacing stands for within float precision (`nominal_frame_rate`),
+    /// or else 1 / spacing. None otherwise.
+    std::optional<double> key_rate;
+};
+
+struct GltfNodeInfo {
+    std::string name;  ///< for a node of the default scene, its joint's name in `read_gltf`
+    int parent = -1;  ///< the parent node, −1 for a root
+    int joint = -1;  ///< its joint in `read_gltf`'s skeleton, −1 for a node outside the scene
+    bool mesh = false, camera = false, skin = false;  ///< what the node carries
+};
+
+/// What a glTF file holds, for a report: the asset, its nodes, and every animation's channels.
+struct GltfInfo {
+    std::string version, generator;
+    std::size_t scenes = 0, meshes = 0, skins = 0;
+    std::vector<GltfNodeInfo> nodes;
+    std::vector<GltfAnimationInfo> animations;
+    std::vector<std::string> warnings;  ///< the loader's
+};
+
+/// Reads `.gltf` or `.glb` and reports what it holds (`GltfInfo`). Errors: an unreadable file, a
+/// hierarchy `read_gltf` cannot read, a channel with no target node or sampler, or key times it
+/// cannot read.
+[[nodiscard]] Result<GltfInfo> describe_gltf(const std::string& path);
 
 }  // namespace orient::io

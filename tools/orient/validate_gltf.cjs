@@ -1,6 +1,6 @@
 // Validates glTF files with the Khronos glTF-Validator and prints one line per file:
 // "<file>: N errors, N warnings, N infos", then each error. Exits 1 if any file has errors.
-// Usage: node validate.cjs MODULE_DIR FILE...
+// Usage: node validate_gltf.cjs MODULE_DIR FILE... (orient gltf validate runs it; so do the tests)
 'use strict';
 const fs = require('fs');
 const path = require('path');
