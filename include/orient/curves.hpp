@@ -69,23 +69,34 @@ protected:
 
 /// Cumulative cubic B-spline on the unit quaternions (Kim, Kim & Shin, "A general
 /// construction scheme for unit quaternion curves with simple high order derivatives",
-/// SIGGRAPH 1995): `q(t) = c_i · Π_{j=1..3} exp(B̃_j(u) Ω_{i+j})` with `Ω_k = log(c_{k−1}⁻¹ c_k)`
-/// taken the short way, and the cumulative basis `B̃_j` of the uniform cubic B-spline. C² (so
-/// angular acceleration is continuous), approximating (it does not pass through the control
-/// rotations), local (each control moves four segments), bi-invariant, and blind to the signs
-/// of the controls. Angular velocity and acceleration come from the product rule in closed
-/// form. Knots are uniform: segment i covers `[t0 + i·dt, t0 + (i + 1)·dt]` and is shaped by
-/// controls i … i + 3, so n controls give n − 3 segments; times outside are clamped to the
+/// SIGGRAPH 1995): `q(t) = c_i · Π_{j=1..3} exp(B̃_j(t) Ω_{i+j})` with `Ω_k = log(c_{k−1}⁻¹ c_k)`
+/// taken the short way, and `B̃_j` the cumulative basis (the sum of the cubic B-spline basis
+/// functions from j on). C² (so angular acceleration is continuous), approximating (it does not
+/// pass through the control rotations), local (each control moves four segments), bi-invariant,
+/// and blind to the signs of the controls. Angular velocity and acceleration come from the
+/// product rule in closed form. n controls give n − 3 segments; times outside are clamped to the
 /// curve's range.
+///
+/// Knots: uniform (`create(controls, t0, dt)`: segment i covers `[t0 + i·dt, t0 + (i + 1)·dt]`
+/// and is shaped by controls i … i + 3), or at the controls' own times (`create(controls,
+/// times)`: control i belongs to time t_i, the centre of its basis function, and the curve covers
+/// `[t_1, t_{n−2}]`; Kim, Kim & Shin's construction holds for any B-spline basis, here the
+/// non-uniform cubic one by the Cox–de Boor recursion, with the knots before t_0 and after
+/// t_{n−1} reflected). With evenly spaced times the two are the same curve.
 template <std::floating_point T>
 class CumulativeBSpline : public CurveAccessors<CumulativeBSpline<T>, T> {
 public:
     /// Validates and builds: at least 4 controls, each finite and non-zero (normalised here),
     /// `dt` positive and finite, `t0` finite. The error names the offending control.
     static Result<CumulativeBSpline> create(std::span<const Quat<T>> controls, T t0 = T(0), T dt = T(1));
+    /// The same with control i at `times[i]` (as many times as controls, finite, increasing):
+    /// the curve covers `[times[1], times[n − 2]]`. The error names the offending control or time.
+    static Result<CumulativeBSpline> create(std::span<const Quat<T>> controls, std::span<const T> times);
 
-    [[nodiscard]] T start_time() const noexcept { return t0_; }
-    [[nodiscard]] T end_time() const noexcept { return t0_ + T(segments()) * dt_; }
+    [[nodiscard]] T start_time() const noexcept { return knots_.empty() ? t0_ : knots_[3]; }
+    [[nodiscard]] T end_time() const noexcept {
+        return knots_.empty() ? t0_ + T(segments()) * dt_ : knots_[controls_.size()];
+    }
     [[nodiscard]] std::size_t segments() const noexcept { return controls_.size() - 3; }
 
     /// Rotation, angular velocity and angular acceleration at time `t` (clamped to the range).
@@ -96,6 +107,7 @@ private:
     std::vector<Quat<T>> controls_;
     std::vector<Quat<T>> logs_;  // logs_[k] = log(c_{k}⁻¹ c_{k+1}), short way
     T t0_ = T(0), dt_ = T(1);
+    std::vector<T> knots_;  // non-uniform: u_0 … u_{n+3}, u_{i+2} = t_i; empty when uniform
 };
 
 /// Bézier curve of any degree on the unit quaternions, evaluated by de Casteljau's algorithm

@@ -172,12 +172,17 @@ class BezierCurve(_Curve):
 
 
 class CumulativeBSpline(_Curve):
-    """Kim, Kim & Shin's cumulative cubic B-spline of rotations (C², approximating), knots
-    `dt` apart from `t0`."""
+    """Kim, Kim & Shin's cumulative cubic B-spline of rotations (C², approximating): knots `dt`
+    apart from `t0`, or with `times`, control i at times[i] (any increasing times; the curve
+    covers times[1] to times[-2])."""
 
-    def __init__(self, controls, t0=0.0, dt=1.0):
-        self._state = (controls, t0, dt)
-        super().__init__(_core.cumulative_bspline(_keys(controls, "controls"), float(t0), float(dt)))
+    def __init__(self, controls, t0=0.0, dt=1.0, times=None):
+        self._state = (controls, t0, dt, times)
+        keys = _keys(controls, "controls")
+        if times is None:
+            super().__init__(_core.cumulative_bspline(keys, float(t0), float(dt)))
+        else:
+            super().__init__(_core.cumulative_bspline_at(keys, _times(times, len(keys))))
 
 
 class BezierSpline(_Curve):

@@ -203,6 +203,12 @@ void bind_curves(py::module_& m) {
         },
         py::arg("controls"), py::arg("t0"), py::arg("dt"));
     m.def(
+        "cumulative_bspline_at",
+        [](const Array<double>& controls, const Array<double>& times) {
+            return unkeyed(value_or_throw(CumulativeBSpline<double>::create(quats_of(controls), doubles_of(times))));
+        },
+        py::arg("controls"), py::arg("times"));
+    m.def(
         "bezier_spline",
         [](const Array<double>& keys, const Array<double>& times) {
             return keyed(value_or_throw(BezierSpline<double>::create(quats_of(keys), doubles_of(times))));

@@ -567,9 +567,11 @@ TEST(Cli, InterpolateRejectsBadKeyFiles) {
     const Outcome f = run("interpolate --method slerp --keys /nonexistent/keys.txt");
     EXPECT_EQ(f.status, 2);
     EXPECT_NE(f.err.find("cannot open"), std::string::npos);
-    const Outcome u = run("interpolate --method bspline --keys -", "0 1 0 0 0\n1 1 0 0 0\n3 1 0 0 0\n4 1 0 0 0\n");
+    const Outcome u = run("interpolate --method bspline --keys -", "0 1 0 0 0\n1 1 0 0 0\n3 1 0 0 0\n");
     EXPECT_EQ(u.status, 2);
-    EXPECT_NE(u.err.find("evenly spaced"), std::string::npos);
+    EXPECT_NE(u.err.find("<stdin>: error: bspline: a cubic B-spline needs at least 4 control rotations, got 3"),
+              std::string::npos)
+        << u.err;
 }
 
 // ---- orient bvh ---------------------------------------------------------------------------

@@ -216,7 +216,8 @@ def test_orient_curves_have_the_call_shape():
     times = [0.0, 1.0, 2.5, 3.0, 4.0]
     for curve in (orient.Squad(times, keys), orient.BezierSpline(times, keys), orient.InterpolatingSpline(times, keys),
                   orient.RotationTrack(times, keys, "spline"), orient.BezierCurve(keys, 0, 4),
-                  orient.CumulativeBSpline(keys, 0, 1), orient.HermiteSpline(times, keys, np.zeros((5, 3)))):
+                  orient.CumulativeBSpline(keys, 0, 1), orient.CumulativeBSpline(keys, times=times),
+                  orient.HermiteSpline(times, keys, np.zeros((5, 3)))):
         r = curve(np.linspace(0, 1, 7))
         assert len(r) == 7 and curve(0.5).single
         assert curve(np.linspace(0, 1, 7), 1).shape == (7, 3)
@@ -224,6 +225,19 @@ def test_orient_curves_have_the_call_shape():
         assert pickle.loads(pickle.dumps(curve))(0.5).approx_equal(curve(0.5))
     for curve in (orient.Squad(times, keys), orient.InterpolatingSpline(times, keys)):
         same_rotation(curve(times).as_quat(), keys.as_quat(), 1e-14)  # through the keys
+
+
+def test_bspline_at_key_times():
+    keys = R.random(6, random_state=11)
+    even = orient.CumulativeBSpline(keys, times=[0.0, 0.5, 1.0, 1.5, 2.0, 2.5])
+    uniform = orient.CumulativeBSpline(keys, 0.5, 0.5)
+    t = np.linspace(0.5, 2.0, 9)
+    same_rotation(even(t).as_quat(), uniform(t).as_quat(), 1e-13)
+    assert_allclose(even(t, 1), uniform(t, 1), atol=1e-12)
+    uneven = orient.CumulativeBSpline(keys, times=[0.0, 0.2, 1.0, 1.1, 3.0, 3.5])
+    assert uneven(0.2).approx_equal(uneven(-1.0)) and uneven(3.0).approx_equal(uneven(9.0))  # covers [t1, t4]
+    with pytest.raises(ValueError, match="strictly increasing"):  # scipy's words, as for every curve
+        orient.CumulativeBSpline(keys, times=[0.0, 1.0, 1.0, 2.0, 3.0, 4.0])
 
 
 def test_groups_and_reduce():

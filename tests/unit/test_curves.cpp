@@ -289,6 +289,101 @@ TYPED_TEST(CurveTest, BSplineIsC2AtTheKnots) {
     }
 }
 
+TYPED_TEST(CurveTest, BSplineAtEvenTimesIsTheUniformOne) {
+    using T = TypeParam;
+    test::Random rng(108);
+    const auto c = random_controls<T>(rng, 7, 1.3);
+    std::vector<T> times;
+    for (int i = 0; i < 7; ++i) times.push_back(T(-0.5) + T(0.75) * T(i));
+    const auto u = CumulativeBSpline<T>::create(c, T(-0.5) + T(0.75), T(0.75));
+    const auto n = CumulativeBSpline<T>::create(c, std::span<const T>(times));
+    ASSERT_TRUE(u.ok() && n.ok());
+    EXPECT_EQ(n->start_time(), times[1]);
+    EXPECT_EQ(n->end_time(), times[5]);
+    EXPECT_NEAR(double(u->end_time()), double(n->end_time()), 8 * double(eps<T>));
+    const T tol = sizeof(T) == 4 ? T(2e-6) : T(1e-13);
+    for (int k = 0; k <= 60; ++k) {
+        const T t = n->start_time() + (n->end_time() - n->start_time()) * T(k) / T(60);
+        const auto a = u->evaluate(t), b = n->evaluate(t);
+        EXPECT_LT(angular_distance(a.rotation, b.rotation), tol) << t;
+        EXPECT_LT(vdiff(a.angular_velocity, b.angular_velocity), 10 * tol) << t;
+        EXPECT_LT(vdiff(a.angular_acceleration, b.angular_acceleration), 100 * tol) << t;
+    }
+}
+
+TYPED_TEST(CurveTest, BSplineAtUnevenTimesIsC2WithExactDerivatives) {
+    using T = TypeParam;
+    test::Random rng(109);
+    for (int trial = 0; trial < 10; ++trial) {
+        const std::size_t count = 4 + std::size_t(trial % 5);
+        const auto c = random_controls<T>(rng, count, 1.2);
+        std::vector<T> times{T(rng.uniform(-1, 1))};
+        while (times.size() < count) times.push_back(times.back() + T(rng.uniform(0.3, 2.5)));
+        const auto s = CumulativeBSpline<T>::create(c, std::span<const T>(times));
+        ASSERT_TRUE(s.ok()) << s.error().message;
+        EXPECT_EQ(s->start_time(), times[1]);
+        EXPECT_EQ(s->end_time(), times[count - 2]);
+        const std::vector<T> knots(times.begin() + 1, times.end() - 1);
+        check_derivatives<CumulativeBSpline<T>, T>(*s, rng, knots);
+        // C² across the inner knots: the one-sided limits agree to O(d).
+        const T d = sizeof(T) == 4 ? T(1e-3) : T(1e-7);
+        for (std::size_t i = 1; i + 1 < knots.size(); ++i) {
+            const auto l = s->evaluate(knots[i] - d), r = s->evaluate(knots[i] + d);
+            EXPECT_LT(angular_distance(l.rotation, r.rotation), 20 * d);
+            EXPECT_LT(vdiff(l.angular_velocity, r.angular_velocity), 40 * d);
+            EXPECT_LT(vdiff(l.angular_acceleration, r.angular_acceleration), 400 * d);
+        }
+    }
+}
+
+namespace {
+// de Boor's algorithm: the degree-p B-spline with control values P on knots u at t in the span
+// [u_k, u_{k+1}] (a different road from the library's basis functions).
+template <class T>
+T de_boor(std::size_t k, T t, const std::vector<T>& u, const std::vector<T>& P, std::size_t p) {
+    std::vector<T> d(p + 1);
+    for (std::size_t j = 0; j <= p; ++j) d[j] = P[j + k - p];
+    for (std::size_t r = 1; r <= p; ++r)
+        for (std::size_t j = p; j >= r; --j) {
+            const T alpha = (t - u[j + k - p]) / (u[j + 1 + k - r] - u[j + k - p]);
+            d[j] = (1 - alpha) * d[j - 1] + alpha * d[j];
+        }
+    return d[p];
+}
+}  // namespace
+
+TYPED_TEST(CurveTest, BSplineAtUnevenTimesAboutOneAxisIsTheScalarBSplineOfTheAngles) {
+    using T = TypeParam;
+    // Controls about one axis at angles θ_i: rotations about one axis commute, so the curve
+    // turns about it by the scalar cubic B-spline of the angles on the same knots, and at its
+    // derivative's rate: both computed here by de Boor's algorithm, on the knots the header
+    // documents (u_{i+2} = t_i, two more reflected at each end).
+    const Vec3<T> z{0, 0, 1};
+    const std::vector<T> times{T(0), T(0.5), T(2), T(2.25), T(4), T(4.5), T(7)};
+    const std::vector<T> theta{T(0), T(0.3), T(-0.4), T(1.1), T(0.9), T(2.0), T(1.5)};
+    std::vector<Quat<T>> c;
+    for (T a : theta) c.push_back(to_quat(AxisAngle<T>{z, a}));
+    const auto s = *CumulativeBSpline<T>::create(c, std::span<const T>(times));
+    const std::size_t n = times.size();
+    std::vector<T> u(n + 4);
+    for (std::size_t i = 0; i < n; ++i) u[i + 2] = times[i];
+    u[1] = 2 * u[2] - u[3], u[0] = 2 * u[1] - u[2], u[n + 2] = 2 * u[n + 1] - u[n], u[n + 3] = 2 * u[n + 2] - u[n + 1];
+    // The derivative: degree 2 on the inner knots, controls 3 (θ_{i+1} − θ_i) / (u_{i+4} − u_{i+1}).
+    const std::vector<T> du(u.begin() + 1, u.end() - 1);
+    std::vector<T> dtheta;
+    for (std::size_t i = 0; i + 1 < n; ++i) dtheta.push_back(3 * (theta[i + 1] - theta[i]) / (u[i + 4] - u[i + 1]));
+    const T tol = sizeof(T) == 4 ? T(4e-6) : T(1e-13);
+    for (int step = 0; step <= 50; ++step) {
+        const T t = s.start_time() + (s.end_time() - s.start_time()) * T(step) / T(50);
+        std::size_t k = 3;
+        while (k + 1 < n && t >= u[k + 1]) ++k;
+        const auto p = s.evaluate(t);
+        const T angle = de_boor(k, t, u, theta, 3), rate = de_boor(k - 1, t, du, dtheta, 2);
+        EXPECT_LT(angular_distance(p.rotation, to_quat(AxisAngle<T>{z, angle})), tol) << t;
+        EXPECT_LT(vdiff(p.angular_velocity, Vec3<T>{0, 0, rate}), 10 * tol) << t;
+    }
+}
+
 TYPED_TEST(CurveTest, BSplineIsBiInvariantAndSignBlind) {
     using T = TypeParam;
     test::Random rng(102);
@@ -351,6 +446,14 @@ TYPED_TEST(CurveTest, BSplineRejectsBadControls) {
     const std::vector<Quat<T>> four{id, id, id, id};
     EXPECT_FALSE(CumulativeBSpline<T>::create(four, T(0), T(0)).ok());
     EXPECT_FALSE(CumulativeBSpline<T>::create(four, std::numeric_limits<T>::infinity(), T(1)).ok());
+    const std::vector<T> uneven{T(0), T(1), T(1), T(2)}, short_times{T(0), T(1), T(2)};
+    const auto same = CumulativeBSpline<T>::create(four, std::span<const T>(uneven));
+    ASSERT_FALSE(same.ok());
+    EXPECT_NE(same.error().message.find("key 2: time 1 is not after key 1's 1"), std::string::npos)
+        << same.error().message;
+    const auto few_times = CumulativeBSpline<T>::create(four, std::span<const T>(short_times));
+    ASSERT_FALSE(few_times.ok());
+    EXPECT_NE(few_times.error().message.find("4 control rotations but 3 times"), std::string::npos);
 }
 
 TYPED_TEST(CurveTest, HermiteHitsKeysWithTheGivenVelocities) {

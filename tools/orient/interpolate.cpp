@@ -2,6 +2,7 @@
 
 #include "common.hpp"
 #include "numbers.hpp"
+#include "curve_build.hpp"
 #include "representation.hpp"
 #include "svg.hpp"
 
@@ -36,26 +37,6 @@ bool parse_list(const std::string& text, std::vector<double>& out, std::string& 
     return true;
 }
 
-struct Keyed {
-    std::vector<double> times;
-    std::vector<Quat<double>> keys;
-    std::vector<Vec3<double>> velocities;  // hermite only
-};
-
-// Hermite keys without angular velocities: central differences of the keys, the world-frame
-// rotation vector of q_{i+1}·q_{i−1}⁻¹ over t_{i+1} − t_{i−1} (one-sided at the two ends).
-// Exact for a constant angular velocity; for others a second-order estimate.
-std::vector<Vec3<double>> estimated_velocities(const Keyed& k) {
-    const std::size_t n = k.keys.size();
-    std::vector<Vec3<double>> w(n, Vec3<double>{0, 0, 0});
-    for (std::size_t i = 0; n > 1 && i < n; ++i) {
-        const std::size_t a = i == 0 ? 0 : i - 1, b = i + 1 == n ? i : i + 1;
-        const double dt = k.times[b] - k.times[a];
-        if (dt > 0) w[i] = to_rotation_vector(k.keys[b] * conjugate(k.keys[a])).vector / dt;
-    }
-    return w;
-}
-
 // --start-velocity/--end-velocity: "WX,WY,WZ" (× unit), or empty or "natural" for none; false
 // after reporting the problem.
 bool parse_end_velocity(const std::string& text, const char* option, double unit, std::optional<Vec3<double>>& out,
@@ -72,101 +53,101 @@ bool parse_end_velocity(const std::string& text, const char* option, double unit
     return true;
 }
 
-// De Casteljau's construction at time t, of the Bézier spline through the keys (`bezier`: the
-// segment there and its four controls) or of the Bézier curve whose controls are the keys
-// (`bezier-curve`: segment 0): the segment, t's parameter u on it, the levels (the controls,
-// then the slerps between them at u), and the arcs those slerps run along (each neighbouring
-// pair of a level but the last, sampled).
-struct Construction {
-    double t = 0, u = 0;
-    std::size_t segment = 0;
-    std::vector<std::vector<Quat<double>>> levels;
-    std::vector<std::vector<Quat<double>>> arcs;
-};
-constexpr int arc_samples = 16;  // intervals per arc
-
-std::optional<Construction> construct(const Keyed& k, bool whole_curve, double t, const std::string& name,
-                                      std::FILE* err) {
-    BezierSpline<double>::Segment seg;
-    std::span<const Quat<double>> controls = k.keys;
-    if (whole_curve) {
-        const double t0 = k.times.front(), t1 = k.times.back();
-        seg.u = std::clamp((t - t0) / (t1 - t0), 0.0, 1.0);
-    } else {
-        auto s = BezierSpline<double>::create(k.keys, k.times);
-        if (!s) {
-            report(err, name, s.error().message);
-            return std::nullopt;
+// The picture: each curve densely sampled over its own range, the keys, the construction, and
+// with --svg-euler the curves' Euler angles in that convention.
+SvgFigure figure(const InterpolateOptions& opt, const std::vector<std::string>& methods,
+                 const std::vector<BuiltCurve>& curves, const Keyed& k, const std::optional<Construction>& construction,
+                 const std::optional<Representation>& euler) {
+    const double unit = opt.degrees ? 1 / deg : 1.0;
+    SvgFigure fig;
+    fig.title = "orient interpolate --method " + opt.method + " (" + std::to_string(k.keys.size()) + " keys)";
+    for (std::size_t m = 0; m < curves.size(); ++m) {
+        const BuiltCurve& c = curves[m];
+        SvgCurve& sc = fig.curves.emplace_back();
+        sc.label = methods[m];
+        if (!c.domain.empty()) fig.notes.push_back(c.domain);
+        for (int i = 0; i <= 400; ++i) {
+            const double t = c.t0 + (c.t1 - c.t0) * i / 400.0;
+            const CurvePoint<double> p = c.at(t);
+            sc.path.push_back(rotate(p.rotation, Vec3<double>{1, 0, 0}));
+            sc.times.push_back(t);
+            sc.speeds.push_back(norm(p.angular_velocity) * unit);
+            if (euler) {
+                bool lock = false;
+                double distance = 90;
+                const auto a = from_rotation(*euler, p.rotation, true, false, &lock, &distance);
+                sc.euler.push_back({a[0], a[1], a[2]});
+                sc.near_lock.push_back(lock || distance <= opt.lock_degrees);
+            }
         }
-        seg = s->segment_at(t);
-        controls = seg.controls;
     }
-    auto levels = de_casteljau_levels<double>(controls, seg.u);
-    if (!levels) {
-        report(err, name, levels.error().message);
-        return std::nullopt;
+    for (const auto& q : k.keys) fig.keys.push_back(rotate(q, Vec3<double>{1, 0, 0}));
+    fig.key_times = k.times;
+    if (construction) {
+        // Each intermediate slerp of the construction, as the x axis's path along it.
+        for (const auto& arc : construction->arcs) {
+            std::vector<Vec3<double>>& path = fig.construction.arcs.emplace_back();
+            for (const auto& q : arc) path.push_back(rotate(q, Vec3<double>{1, 0, 0}));
+        }
+        for (const auto& level : construction->levels)
+            for (const auto& q : level) fig.construction.points.push_back(rotate(q, Vec3<double>{1, 0, 0}));
+        fig.construction.label = "de Casteljau at t = " + format_number(construction->t, 6) + " (segment " +
+            std::to_string(construction->segment) + ", u = " + format_number(construction->u, 4) + ")";
     }
-    Construction c{t, seg.u, seg.index, std::move(levels).value(), {}};
-    for (std::size_t l = 0; l + 1 < c.levels.size(); ++l)
-        for (std::size_t i = 0; i + 1 < c.levels[l].size(); ++i) {
-            // The construction's slerps go straight along the great circle of S³ between the
-            // two points (as BezierCurve's), which for a negative dot product is slerp's long way.
-            const Quat<double>& a = c.levels[l][i];
-            const Quat<double>& b = c.levels[l][i + 1];
-            const Path path = dot(a, b) < 0 ? Path::longest : Path::shortest;
-            auto& arc = c.arcs.emplace_back();
-            for (int n = 0; n <= arc_samples; ++n) arc.push_back(slerp(a, b, double(n) / arc_samples, path));
-        }
-    return c;
-}
-
-void print_construction(const Construction& c, bool json, std::string& buf) {
-    if (json) {
-        nlohmann::ordered_json j, levels = nlohmann::ordered_json::array();
-        for (const auto& level : c.levels) {
-            auto& l = levels.emplace_back(nlohmann::ordered_json::array());
-            for (const auto& q : level) l.push_back({q.w, q.x, q.y, q.z});
-        }
-        nlohmann::ordered_json arcs = nlohmann::ordered_json::array();
-        for (const auto& arc : c.arcs) {
-            auto& a = arcs.emplace_back(nlohmann::ordered_json::array());
-            for (const auto& q : arc) a.push_back({q.w, q.x, q.y, q.z});
-        }
-        j["construction"] = {{"t", c.t}, {"segment", c.segment}, {"u", c.u}, {"levels", levels}, {"arcs", arcs}};
-        buf += j.dump() + "\n";
-        return;
+    fig.speed_unit = opt.degrees ? "°/s" : "rad/s";
+    if (euler) {
+        fig.euler_name = euler->name();
+        const auto names = column_names(*euler);
+        for (std::size_t i = 0; i < 3; ++i) fig.euler_axes[i] = names[i];
+        fig.lock_degrees = opt.lock_degrees;
     }
-    buf += "# de Casteljau at t = ";
-    append_number(buf, c.t);
-    buf += ": segment " + std::to_string(c.segment) + ", u = ";
-    append_number(buf, c.u);
-    buf += "; each level's points (w x y z), separated by |\n";
-    for (std::size_t l = 0; l < c.levels.size(); ++l) {
-        buf += "# level " + std::to_string(l) + ":";
-        for (std::size_t i = 0; i < c.levels[l].size(); ++i) {
-            const auto& q = c.levels[l][i];
-            buf += i ? " |" : "";
-            for (double v : {q.w, q.x, q.y, q.z}) buf += ' ', append_number(buf, v);
-        }
-        buf += '\n';
-    }
+    return fig;
 }
 
 }  // namespace
 
 int run_interpolate(const InterpolateOptions& opt, std::FILE* in, std::FILE* out, std::FILE* err) {
-    static const char* methods[] = {"slerp",        "nlerp",   "squad",  "bezier",
-                                    "bezier-curve", "bspline", "spline", "hermite"};
-    if (std::find_if(std::begin(methods), std::end(methods), [&](const char* m) { return opt.method == m; }) ==
-        std::end(methods)) {
-        report(err, "--method",
-               "unknown method '" + opt.method +
-                   "': use slerp, nlerp, squad, bezier, bezier-curve, bspline, spline or hermite");
-        return 2;
+    // The methods: one, or several drawn together (each printed in its own block).
+    const std::vector<std::string> methods = split_list(opt.method);
+    for (std::size_t i = 0; i < methods.size(); ++i) {
+        const std::string& m = methods[i];
+        if (std::none_of(std::begin(curve_methods), std::end(curve_methods), [&](const char* c) { return m == c; })) {
+            report(err, "--method",
+                   "unknown method '" + printable(m) +
+                       "': use slerp, nlerp, squad, bezier, bezier-curve, bspline, spline or hermite (or several, "
+                       "comma-separated)");
+            return 2;
+        }
+        if (std::find(methods.begin(), methods.begin() + std::ptrdiff_t(i), m) != methods.begin() + std::ptrdiff_t(i)) {
+            report(err, "--method", "'" + m + "' is listed twice");
+            return 2;
+        }
     }
+    const auto uses = [&](const char* m) { return std::find(methods.begin(), methods.end(), m) != methods.end(); };
     auto rep = parse_representation(opt.from);
     if (!rep) {
         report(err, "--from", rep.error().message);
+        return 2;
+    }
+    std::optional<Representation> euler;
+    if (!opt.svg_euler.empty()) {
+        auto e = parse_representation(opt.svg_euler);
+        if (!e || e->kind != RepKind::euler) {
+            report(err, "--svg-euler",
+                   e ? "'" + e->name() +
+                           "' is not Euler angles: use euler:SEQ or a tool's angles (ros:rpy, "
+                           "threejs:XYZ, …)"
+                     : e.error().message);
+            return 2;
+        }
+        if (opt.svg.empty()) {
+            report(err, "--svg-euler", "draws in the --svg picture: give --svg FILE too");
+            return 2;
+        }
+        euler = *e;
+    }
+    if (!(opt.lock_degrees >= 0 && opt.lock_degrees <= 90)) {
+        report(err, "--lock-degrees", "must be between 0 and 90, got " + format_number(opt.lock_degrees));
         return 2;
     }
     std::vector<double> given_times;
@@ -175,10 +156,10 @@ int run_interpolate(const InterpolateOptions& opt, std::FILE* in, std::FILE* out
         report(err, "--times", problem);
         return 2;
     }
-    const bool hermite = opt.method == "hermite";
+    const bool hermite = uses("hermite");
     SplineEnds<double> ends;
     const double rate_unit = opt.degrees ? deg : 1.0;
-    if ((!opt.start_velocity.empty() || !opt.end_velocity.empty()) && opt.method != "spline") {
+    if ((!opt.start_velocity.empty() || !opt.end_velocity.empty()) && !uses("spline")) {
         report(err, opt.start_velocity.empty() ? "--end-velocity" : "--start-velocity",
                "applies to --method spline (the C² spline's end conditions), not " + opt.method);
         return 2;
@@ -186,8 +167,10 @@ int run_interpolate(const InterpolateOptions& opt, std::FILE* in, std::FILE* out
     if (!parse_end_velocity(opt.start_velocity, "--start-velocity", rate_unit, ends.start_velocity, err) ||
         !parse_end_velocity(opt.end_velocity, "--end-velocity", rate_unit, ends.end_velocity, err))
         return 2;
-    const bool bezier_curve = opt.method == "bezier-curve";
-    if (opt.construction && opt.method != "bezier" && !bezier_curve) {
+    // The construction belongs to the first Bézier method listed.
+    const auto bezier_method = std::find_if(methods.begin(), methods.end(),
+                                            [](const std::string& m) { return m == "bezier" || m == "bezier-curve"; });
+    if (opt.construction && bezier_method == methods.end()) {
         report(err, "--show-construction",
                "applies to --method bezier or bezier-curve (de Casteljau's construction), not " + opt.method);
         return 2;
@@ -300,136 +283,75 @@ int run_interpolate(const InterpolateOptions& opt, std::FILE* in, std::FILE* out
         return 2;
     }
 
-    // Build the curve: a track for the interpolating methods, the B-spline on its own.
-    std::function<CurvePoint<double>(double)> curve;
-    std::optional<RotationTrack<double>> track;
-    std::optional<CumulativeBSpline<double>> bspline;
-    std::optional<BezierCurve<double>> bezier;
-    if (bezier_curve) {
-        // One curve with the keys as its controls, over the first key's time to the last's (the
-        // inner keys' times are not used: a control has no time of its own).
-        if (k.keys.size() < 2 || !(k.times.front() < k.times.back())) {
-            report(err, name, "bezier-curve needs at least 2 keys, the last one's time after the first one's");
-            return 2;
-        }
-        auto b = BezierCurve<double>::create(k.keys, k.times.front(), k.times.back());
-        if (!b) {
-            report(err, name, b.error().message);
-            return 2;
-        }
-        bezier = std::move(b).value();
-        curve = [&](double t) { return bezier->evaluate(t); };
-    } else if (opt.method == "bspline") {
-        const double dt = k.times.size() > 1 ? k.times[1] - k.times[0] : 1.0;
-        for (std::size_t i = 1; i < k.times.size(); ++i)
-            if (!(std::fabs((k.times[i] - k.times[i - 1]) - dt) <= 1e-9 * std::max(1.0, std::fabs(dt)))) {
-                report(err, name,
-                       "bspline needs evenly spaced key times; key " + std::to_string(i) + " breaks the spacing");
-                return 2;
-            }
-        // Control i sits at time t_i: the curve covers [t_1, t_{n−2}].
-        auto b = CumulativeBSpline<double>::create(k.keys, k.times.empty() ? 0.0 : k.times[0] + dt, dt);
-        if (!b) {
-            report(err, name, b.error().message);
-            return 2;
-        }
-        bspline = std::move(b).value();
-        curve = [&](double t) { return bspline->evaluate(t); };
-    } else {
-        const Interpolation mode = opt.method == "slerp" ? Interpolation::linear
-            : opt.method == "nlerp"                      ? Interpolation::nlerp
-            : opt.method == "squad"                      ? Interpolation::squad
-            : opt.method == "bezier"                     ? Interpolation::bezier
-            : opt.method == "spline"                     ? Interpolation::spline
-                                                         : Interpolation::hermite;
-        auto t = RotationTrack<double>::create(k.times, k.keys, mode, Extrapolation::clamp, k.velocities, ends);
-        if (!t) {
-            report(err, name, t.error().message);
-            return 2;
-        }
-        track = std::move(t).value();
-        curve = [&](double s) { return track->evaluate(s); };
+    // Build every curve before printing anything.
+    std::vector<BuiltCurve> curves;
+    for (const std::string& m : methods) {
+        auto c = build_curve(m, k, ends, name, err);
+        if (!c) return 2;
+        curves.push_back(std::move(*c));
     }
-    const double t0 = bezier ? bezier->start_time() : bspline ? bspline->start_time() : track->start_time();
-    const double t1 = bezier ? bezier->end_time() : bspline ? bspline->end_time() : track->end_time();
-
     std::vector<double> at;
-    if (!opt.at.empty()) {
-        if (!parse_list(opt.at, at, problem)) {
-            report(err, "--at", problem);
-            return 2;
-        }
-    } else {
-        const int n = opt.samples > 0 ? opt.samples : 11;
-        for (int i = 0; i < n; ++i) at.push_back(n == 1 ? t0 : t0 + (t1 - t0) * i / (n - 1));
+    if (!opt.at.empty() && !parse_list(opt.at, at, problem)) {
+        report(err, "--at", problem);
+        return 2;
+    }
+    std::optional<Construction> construction;
+    if (opt.construction) {
+        construction = construct(k, *bezier_method == "bezier-curve", *opt.construction, name, err);
+        if (!construction) return 2;
     }
 
     const double unit = opt.degrees ? 1 / deg : 1.0;
     std::string buf;
     if (opt.header && !opt.json) buf = "t w x y z omega_x omega_y omega_z alpha_x alpha_y alpha_z\n";
-    std::vector<CurvePoint<double>> points;
-    for (double t : at) {
-        const CurvePoint<double> p = curve(t);
-        points.push_back(p);
-        const double nums[] = {t,
-                               p.rotation.w,
-                               p.rotation.x,
-                               p.rotation.y,
-                               p.rotation.z,
-                               p.angular_velocity.x * unit,
-                               p.angular_velocity.y * unit,
-                               p.angular_velocity.z * unit,
-                               p.angular_acceleration.x * unit,
-                               p.angular_acceleration.y * unit,
-                               p.angular_acceleration.z * unit};
-        if (opt.json) {
-            nlohmann::ordered_json j;
-            j["t"] = nums[0];
-            j["wxyz"] = {nums[1], nums[2], nums[3], nums[4]};
-            j["angular_velocity"] = {nums[5], nums[6], nums[7]};
-            j["angular_acceleration"] = {nums[8], nums[9], nums[10]};
-            buf += j.dump() + "\n";
-        } else {
-            for (std::size_t i = 0; i < 11; ++i) {
-                if (i) buf += ' ';
-                append_number(buf, nums[i]);
+    for (std::size_t m = 0; m < methods.size(); ++m) {
+        const BuiltCurve& curve = curves[m];
+        std::vector<double> times = at;
+        if (opt.at.empty()) {  // evenly spaced over this curve's own range
+            const int n = opt.samples > 0 ? opt.samples : 11;
+            for (int i = 0; i < n; ++i)
+                times.push_back(n == 1 ? curve.t0 : curve.t0 + (curve.t1 - curve.t0) * i / (n - 1));
+        }
+        if (methods.size() > 1 && !opt.json) buf += "# method " + methods[m] + "\n";
+        for (double t : times) {
+            const CurvePoint<double> p = curve.at(t);
+            const double nums[] = {t,
+                                   p.rotation.w,
+                                   p.rotation.x,
+                                   p.rotation.y,
+                                   p.rotation.z,
+                                   p.angular_velocity.x * unit,
+                                   p.angular_velocity.y * unit,
+                                   p.angular_velocity.z * unit,
+                                   p.angular_acceleration.x * unit,
+                                   p.angular_acceleration.y * unit,
+                                   p.angular_acceleration.z * unit};
+            if (opt.json) {
+                nlohmann::ordered_json j;
+                if (methods.size() > 1) j["method"] = methods[m];
+                j["t"] = nums[0];
+                j["wxyz"] = {nums[1], nums[2], nums[3], nums[4]};
+                j["angular_velocity"] = {nums[5], nums[6], nums[7]};
+                j["angular_acceleration"] = {nums[8], nums[9], nums[10]};
+                buf += j.dump() + "\n";
+            } else {
+                for (std::size_t i = 0; i < 11; ++i) {
+                    if (i) buf += ' ';
+                    append_number(buf, nums[i]);
+                }
+                buf += '\n';
             }
-            buf += '\n';
         }
     }
-    std::optional<Construction> construction;
-    if (opt.construction) {
-        construction = construct(k, bezier_curve, *opt.construction, name, err);
-        if (!construction) return 2;
-        print_construction(*construction, opt.json, buf);
-    }
+    if (construction) print_construction(*construction, opt.json, buf);
     std::fwrite(buf.data(), 1, buf.size(), out);
+    // A curve that does not cover the keys' times says so (the B-spline), on stderr: the
+    // samples on stdout stay plain.
+    for (const BuiltCurve& c : curves)
+        if (!c.domain.empty()) std::fprintf(err, "note: %s\n", c.domain.c_str());
 
     if (!opt.svg.empty()) {
-        // A dense sampling for the picture, whatever was asked to print.
-        SvgFigure fig;
-        fig.title = "orient interpolate --method " + opt.method + " (" + std::to_string(k.keys.size()) + " keys)";
-        for (int i = 0; i <= 400; ++i) {
-            const double t = t0 + (t1 - t0) * i / 400.0;
-            const CurvePoint<double> p = curve(t);
-            fig.path.push_back(rotate(p.rotation, Vec3<double>{1, 0, 0}));
-            fig.times.push_back(t);
-            fig.speeds.push_back(norm(p.angular_velocity) * unit);
-        }
-        for (const auto& q : k.keys) fig.keys.push_back(rotate(q, Vec3<double>{1, 0, 0}));
-        if (construction) {
-            // Each intermediate slerp of the construction, as the x axis's path along it.
-            for (const auto& arc : construction->arcs) {
-                std::vector<Vec3<double>>& path = fig.construction.arcs.emplace_back();
-                for (const auto& q : arc) path.push_back(rotate(q, Vec3<double>{1, 0, 0}));
-            }
-            for (const auto& level : construction->levels)
-                for (const auto& q : level) fig.construction.points.push_back(rotate(q, Vec3<double>{1, 0, 0}));
-            fig.construction.label = "de Casteljau at t = " + format_number(construction->t, 6) + " (segment " +
-                std::to_string(construction->segment) + ", u = " + format_number(construction->u, 4) + ")";
-        }
-        fig.speed_unit = opt.degrees ? "°/s" : "rad/s";
-        if (auto e = write_svg_atomically(opt.svg, fig)) {
+        if (auto e = write_svg_atomically(opt.svg, figure(opt, methods, curves, k, construction, euler))) {
             report(err, opt.svg, *e);
             return 2;
         }

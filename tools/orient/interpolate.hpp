@@ -8,7 +8,7 @@
 namespace orient::cli {
 
 struct InterpolateOptions {
-    std::string method = "slerp";
+    std::string method = "slerp";  // or several, comma-separated
     std::string keys = "-";  // file, or - for standard input
     std::string from = "wxyz";  // representation of the keys
     std::string times;  // comma-separated; otherwise a leading time column
@@ -18,6 +18,8 @@ struct InterpolateOptions {
     bool json = false;
     bool header = false;  // text: a first line naming the columns
     std::string svg;  // write a picture here
+    std::string svg_euler;  // and in it the Euler angles in this representation
+    double lock_degrees = 1;  // near gimbal lock, for the Euler plot
     // spline: the angular velocity (world frame) at the first and last key, "WX,WY,WZ"; empty
     // or "natural" for zero angular acceleration there
     std::string start_velocity, end_velocity;

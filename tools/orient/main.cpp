@@ -81,7 +81,9 @@ int main(int argc, char** argv) {
         ->add_option(
             "--method", interp.method,
             "slerp, nlerp, squad, bezier (a spline through the keys), bezier-curve (one Bézier curve, the keys "
-            "its control points, over the first key's time to the last's), bspline, spline or hermite")
+            "its control points, over the first key's time to the last's), bspline (approximating: it covers "
+            "the second key's time to the last but one's), spline or hermite; several, comma-separated "
+            "(slerp,squad,spline), are printed one after another and drawn together")
         ->required();
     interpolate
         ->add_option("--keys", interp.keys,
@@ -98,7 +100,14 @@ int main(int argc, char** argv) {
     interpolate->add_flag("--header", interp.header,
                           "Start the text output with a line naming its columns (t, w x y z, the angular velocity "
                           "omega_*, the angular acceleration alpha_*)");
-    interpolate->add_option("--svg", interp.svg, "Draw the path of the body x axis and the angular speed to this file");
+    interpolate->add_option("--svg", interp.svg,
+                            "Draw the path of the body x axis and the angular speed, the key times marked, to this "
+                            "file");
+    interpolate->add_option("--svg-euler", interp.svg_euler,
+                            "Also plot the Euler angles in this convention (euler:ZYX, ros:rpy, threejs:XYZ, …), "
+                            "with the stretches near gimbal lock shaded and the ±180° wraps marked");
+    interpolate->add_option("--lock-degrees", interp.lock_degrees,
+                            "Near gimbal lock, for --svg-euler: within this many degrees (default 1)");
     interpolate->add_option("--start-velocity", interp.start_velocity,
                             "spline: angular velocity WX,WY,WZ (world frame) at the first key, or natural (zero "
                             "angular acceleration there; the default)");
