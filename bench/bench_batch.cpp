@@ -6,6 +6,7 @@
 // docs/performance.md.
 #include <orient/axis_angle.hpp>
 #include <orient/batch.hpp>
+#include <orient/fast.hpp>
 #include <orient/euler.hpp>
 #include <orient/interpolate.hpp>
 #include <orient/quat.hpp>
@@ -273,36 +274,32 @@ void orient_batch_fast_vectors(benchmark::State& s) {
     orient_batch<T, op>(s, batch::Accuracy::fast, Placement::vectors);
 }
 
-// The scalar functions in a loop. `fast`: the scalar fast variant, where there is one (matrix →
-// quaternion: `to_quat_fast`, Shepperd's method, the peers' algorithm).
+// The scalar functions in a loop: the default tier, or with `fast` the fast tier
+// (orient/fast.hpp, `Accuracy::fast`) for the operations it has.
 template <class T, Op op, bool fast = false>
 void orient_scalar(benchmark::State& s) {
     const auto n = static_cast<std::size_t>(s.range(0));
     Data<T>& d = Data<T>::get(n);
+    constexpr Accuracy a = fast ? Accuracy::fast : Accuracy::accurate;
     for (auto _ : s) {
         for (std::size_t i = 0; i < n; ++i) {
-            if constexpr (fast) {
-                static_assert(op == Op::matrix_to_quat);
-                d.qo[i] = to_quat_fast(d.mm[i]);
-                continue;
-            }
-            if constexpr (op == Op::multiply) d.qo[i] = d.qa[i] * d.qb[i];
+            if constexpr (op == Op::multiply) d.qo[i] = multiply(d.qa[i], d.qb[i], a);
             if constexpr (op == Op::rotate) d.vo[i] = rotate(d.qa[i], d.vv[i]);
             if constexpr (op == Op::normalize) d.qo[i] = normalize(d.qa[i]);
-            if constexpr (op == Op::quat_to_matrix) d.mo[i] = to_matrix(d.qa[i]);
-            if constexpr (op == Op::matrix_to_quat) d.qo[i] = to_quat(d.mm[i]);
+            if constexpr (op == Op::quat_to_matrix) d.mo[i] = to_matrix(d.qa[i], a);
+            if constexpr (op == Op::matrix_to_quat) d.qo[i] = to_quat(d.mm[i], a);
             if constexpr (op == Op::euler_to_quat)
-                d.qo[i] = to_quat(EulerAngles<T>{{d.ve[i].x, d.ve[i].y, d.ve[i].z}, kOrder});
+                d.qo[i] = to_quat(EulerAngles<T>{{d.ve[i].x, d.ve[i].y, d.ve[i].z}, kOrder}, a);
             if constexpr (op == Op::quat_to_euler) {
-                const auto a = to_euler(d.qa[i], kOrder).euler.angles;
-                d.vo[i] = {a[0], a[1], a[2]};
+                const auto e = to_euler(d.qa[i], kOrder, a).euler.angles;
+                d.vo[i] = {e[0], e[1], e[2]};
             }
-            if constexpr (op == Op::rotvec_to_quat) d.qo[i] = to_quat(RotationVector<T>{d.vr[i]});
-            if constexpr (op == Op::quat_to_rotvec) d.vo[i] = to_rotation_vector(d.qa[i]).vector;
-            if constexpr (op == Op::nlerp) d.qo[i] = nlerp(d.qa[i], d.qb[i], d.t[i]);
-            if constexpr (op == Op::nlerp_shared_t) d.qo[i] = nlerp(d.qa[i], d.qb[i], T(kSharedT));
-            if constexpr (op == Op::slerp) d.qo[i] = slerp(d.qa[i], d.qb[i], d.t[i]);
-            if constexpr (op == Op::slerp_shared_t) d.qo[i] = slerp(d.qa[i], d.qb[i], T(kSharedT));
+            if constexpr (op == Op::rotvec_to_quat) d.qo[i] = to_quat(RotationVector<T>{d.vr[i]}, a);
+            if constexpr (op == Op::quat_to_rotvec) d.vo[i] = to_rotation_vector(d.qa[i], a).vector;
+            if constexpr (op == Op::nlerp) d.qo[i] = nlerp(d.qa[i], d.qb[i], d.t[i], a);
+            if constexpr (op == Op::nlerp_shared_t) d.qo[i] = nlerp(d.qa[i], d.qb[i], T(kSharedT), a);
+            if constexpr (op == Op::slerp) d.qo[i] = slerp(d.qa[i], d.qb[i], d.t[i], a);
+            if constexpr (op == Op::slerp_shared_t) d.qo[i] = slerp(d.qa[i], d.qb[i], T(kSharedT), a);
             if constexpr (op == Op::angular_distance) d.out[0][i] = angular_distance(d.qa[i], d.qb[i]);
         }
         benchmark::ClobberMemory();
@@ -513,13 +510,20 @@ BENCHMARK(orient_batch_fast<double, Op::matrix_to_quat>)
     ->Arg(256)
     ->Arg(1024)
     ->Arg(4000000);
-BENCHMARK(orient_scalar<float, Op::matrix_to_quat, true>)
-    ->Name("matrix_to_quat/float/orient_scalar_fast")
-    ->Arg(1024)
-    ->Arg(4000000);
-BENCHMARK(orient_scalar<double, Op::matrix_to_quat, true>)
-    ->Name("matrix_to_quat/double/orient_scalar_fast")
-    ->Arg(1024)
-    ->Arg(4000000);
+// The scalar fast tier, for the operations it has.
+#define ORIENT_BENCH_FAST(OP)                                                                                      \
+    BENCHMARK(orient_scalar<float, Op::OP, true>)->Name(#OP "/float/orient_scalar_fast")->Arg(1024)->Arg(4000000); \
+    BENCHMARK(orient_scalar<double, Op::OP, true>)->Name(#OP "/double/orient_scalar_fast")->Arg(1024)->Arg(4000000);
+ORIENT_BENCH_FAST(multiply)
+ORIENT_BENCH_FAST(quat_to_matrix)
+ORIENT_BENCH_FAST(matrix_to_quat)
+ORIENT_BENCH_FAST(euler_to_quat)
+ORIENT_BENCH_FAST(quat_to_euler)
+ORIENT_BENCH_FAST(rotvec_to_quat)
+ORIENT_BENCH_FAST(quat_to_rotvec)
+ORIENT_BENCH_FAST(nlerp)
+ORIENT_BENCH_FAST(nlerp_shared_t)
+ORIENT_BENCH_FAST(slerp)
+ORIENT_BENCH_FAST(slerp_shared_t)
 
 }  // namespace

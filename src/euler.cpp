@@ -1,5 +1,6 @@
 // Euler angles for all 24 conventions, table-driven: parsing, Euler → quaternion/matrix,
 // and quaternion → Euler by the direct method of Bernardes & Viollet (PLoS ONE, 2022).
+#include <orient/detail/axis_quat.hpp>
 #include <orient/euler.hpp>
 #include <orient/rotation_matrix.hpp>
 
@@ -69,20 +70,6 @@ T wrap_angle(T angle) noexcept {
 }
 
 namespace {
-
-// q ⊗ (c + s·e) (right) or (c + s·e) ⊗ q (left) for the unit axis quaternion e of `axis`:
-// eight multiplications instead of a full product with six zero terms.
-template <std::floating_point C>
-ORIENT_ALWAYS_INLINE Quat<C> times_axis(const Quat<C>& q, Axis axis, C c, C s, bool right) noexcept {
-    const C g = right ? s : -s;  // the sign of the terms that differ between the two sides
-    switch (axis) {
-        case Axis::x:
-            return Quat<C>::from_wxyz(c * q.w - s * q.x, c * q.x + s * q.w, c * q.y + g * q.z, c * q.z - g * q.y);
-        case Axis::y:
-            return Quat<C>::from_wxyz(c * q.w - s * q.y, c * q.x - g * q.z, c * q.y + s * q.w, c * q.z + g * q.x);
-        default: return Quat<C>::from_wxyz(c * q.w - s * q.z, c * q.x + g * q.y, c * q.y - g * q.x, c * q.z + s * q.w);
-    }
-}
 
 // (c0 + s0·e_i) ⊗ (c1 + s1·e_j) (right) or (c1 + s1·e_j) ⊗ (c0 + s0·e_i) (left) for i ≠ j: four
 // multiplications. e_i e_j = ±e_k, + when (i, j, k) is cyclic; e_j e_i = −e_i e_j.
@@ -207,8 +194,8 @@ Quat<T> to_quat(const EulerAngles<T>& e) noexcept {
     // Intrinsic q1 ⊗ q2 ⊗ q3 multiplies each next axis on the right, extrinsic q3 ⊗ q2 ⊗ q1
     // on the left.
     const bool right = e.order.frame == Frame::intrinsic;
-    const Quat<C> q = times_axis(axis_pair(e.order.first, e.order.second, c[0], s[0], c[1], s[1], right), e.order.third,
-                                 c[2], s[2], right);
+    const Quat<C> q = detail::times_axis(axis_pair(e.order.first, e.order.second, c[0], s[0], c[1], s[1], right),
+                                         e.order.third, c[2], s[2], right);
     return Quat<T>::from_xyzw(T(q.x), T(q.y), T(q.z), T(q.w));
 }
 

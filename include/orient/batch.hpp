@@ -17,6 +17,7 @@
 /// kernel's range alone through the scalar function), so equal inputs give equal outputs
 /// wherever they sit in an array, whatever its length.
 
+#include <orient/accuracy.hpp>
 #include <orient/euler.hpp>
 #include <orient/mat3.hpp>
 #include <orient/quat.hpp>
@@ -88,7 +89,7 @@ struct ConstMats {
 /// 6 ε for quaternion and matrix components, 8 ε for angles and rotation vectors. Measured
 /// (tests/batch/test_batch_convert.cpp prints them): ≤ 0.5 ε accurate float (angular distance
 /// 0.9 ε: up to π, one ulp is 2 ε), ≤ 4 ε otherwise.
-enum class Accuracy : unsigned char { accurate, fast };
+using orient::Accuracy;  // orient/accuracy.hpp: the same tag as the scalar fast tier's
 
 /// `q / |q|`, per element. Within 2 ε (components) of `normalize(q)`. Zero gives NaN, as there.
 void normalize(ConstQuats<float> q, Quats<float> out) noexcept;

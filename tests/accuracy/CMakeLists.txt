@@ -1,6 +1,6 @@
 # The accuracy suite: a program that measures, asserts the targets and writes the table.
 add_executable(orient_accuracy accuracy.cpp)
-target_link_libraries(orient_accuracy PRIVATE orient::orient orient_warnings Eigen3::Eigen)
+target_link_libraries(orient_accuracy PRIVATE orient::orient orient_warnings Eigen3::Eigen glm::glm)
 find_package(Threads REQUIRED)
 target_link_libraries(orient_accuracy PRIVATE Threads::Threads)
 # The test writes its table into the build tree; docs/accuracy.md is written only by

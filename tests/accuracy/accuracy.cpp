@@ -1,7 +1,7 @@
 // The accuracy suite: max and RMS error of every conversion, round trip, slerp and log/exp,
 // for float and double, over ORIENT_ACCURACY_SAMPLES (default 10⁶) random inputs plus the
 // hard cases of docs/design.md §6, against independent long double references (reference.hpp),
-// with Eigen 3.4 run on the same inputs. Asserts the targets of docs/design.md §2, checks that no
+// with orient's fast tier (orient/fast.hpp), Eigen 3.4 and GLM run on the same inputs. Asserts the targets of docs/design.md §2, checks that no
 // finite valid input gives NaN, and writes the table (docs/accuracy.md).
 //
 // Errors are in units of ε of the type measured (float 2⁻²³, double 2⁻⁵²). A quaternion's
@@ -12,9 +12,12 @@
 
 #include <orient/align.hpp>
 #include <orient/davenport.hpp>
+#include <orient/fast.hpp>
 #include <orient/orient.hpp>
 
 #include <Eigen/Geometry>
+#include <glm/gtc/quaternion.hpp>
+#include <glm/gtx/quaternion.hpp>
 
 #include <algorithm>
 #include <cmath>
@@ -52,10 +55,10 @@ struct Stat {
 };
 
 struct Measured {
-    Stat orient, eigen;
+    Stat orient, fast, eigen, glm;
 };
 
-// One table row per operation; per type, orient and Eigen side by side.
+// One table row per operation; per type, orient's two tiers, Eigen and GLM side by side.
 using Table = std::map<std::string, Measured>;
 
 template <class T>
@@ -124,6 +127,31 @@ Mat3<T> om(const EM<T>& m) {
 template <class T>
 EV<T> unit_axis(Axis a) {
     return EV<T>(a == Axis::x ? 1 : 0, a == Axis::y ? 1 : 0, a == Axis::z ? 1 : 0);
+}
+
+template <class T>
+using GQ = glm::qua<T, glm::defaultp>;
+template <class T>
+GQ<T> gq(const Quat<T>& q) {
+    return GQ<T>(q.w, q.x, q.y, q.z);
+}
+template <class T>
+Quat<T> og(const GQ<T>& q) {
+    return Quat<T>::from_wxyz(q.w, q.x, q.y, q.z);
+}
+template <class T>
+glm::mat<3, 3, T, glm::defaultp> gm(const Mat3<T>& m) {
+    glm::mat<3, 3, T, glm::defaultp> r;
+    for (int i = 0; i < 3; ++i)
+        for (int j = 0; j < 3; ++j) r[j][i] = m(i, j);  // column-major
+    return r;
+}
+template <class T>
+Mat3<T> og(const glm::mat<3, 3, T, glm::defaultp>& m) {
+    Mat3<T> r;
+    for (int i = 0; i < 3; ++i)
+        for (int j = 0; j < 3; ++j) r(i, j) = m[j][i];
+    return r;
 }
 
 // Eigen's Euler angles are intrinsic only (R = R_i(a0) R_j(a1) R_k(a2)); an extrinsic
@@ -207,7 +235,28 @@ Table measure(std::size_t n, std::uint64_t seed) {
     auto q2m = [&](const Quat<T>& q) {
         const Mat3<L> r = ref::matrix(ref::from(q));
         tab["quaternion → matrix"].orient.add(merr(to_matrix(q), r));
+        tab["quaternion → matrix"].fast.add(merr(to_matrix(q, Accuracy::fast), r));
         tab["quaternion → matrix"].eigen.add(merr(om<T>(eq(q).toRotationMatrix()), r));
+        tab["quaternion → matrix"].glm.add(merr(og<T>(glm::mat3_cast(gq(q))), r));
+    };
+    // The Hamilton product of two unit quaternions, and nlerp between them.
+    auto products = [&](const Quat<T>& a, const Quat<T>& b, T t) {
+        const ref::Q pa = ref::from(a), pb = ref::from(b);
+        const ref::Q r = ref::mul(pa, pb);
+        tab["quaternion product"].orient.add(qerr(a * b, r));
+        tab["quaternion product"].fast.add(qerr(multiply(a, b, Accuracy::fast), r));
+        tab["quaternion product"].eigen.add(qerr(EQ<T>(eq(a) * eq(b)), r));
+        tab["quaternion product"].glm.add(qerr(og<T>(gq(a) * gq(b)), r));
+        const L sb = pa.w * pb.w + pa.x * pb.x + pa.y * pb.y + pa.z * pb.z < 0 ? -1 : 1;
+        const L u = 1 - L(t), v = sb * L(t);
+        const ref::Q nl =
+            ref::unit({u * pa.w + v * pb.w, u * pa.x + v * pb.x, u * pa.y + v * pb.y, u * pa.z + v * pb.z});
+        tab["nlerp"].orient.add(qerr(nlerp(a, b, t), nl));
+        tab["nlerp"].fast.add(qerr(nlerp(a, b, t, Accuracy::fast), nl));
+        const EQ<T> eb = eq(a).dot(eq(b)) < 0 ? EQ<T>(-eq(b).coeffs()) : eq(b);
+        tab["nlerp"].eigen.add(qerr(EQ<T>((eq(a).coeffs() * (T(1) - t) + eb.coeffs() * t).normalized()), nl));
+        const GQ<T> gb = glm::dot(gq(a), gq(b)) < T(0) ? -gq(b) : gq(b);
+        tab["nlerp"].glm.add(qerr(og<T>(glm::normalize(glm::lerp(gq(a), gb, t))), nl));
     };
     // Round trips through each representation, back to the quaternion of the same rotation.
     auto round_trips = [&](const Quat<T>& q) {
@@ -227,7 +276,9 @@ Table measure(std::size_t n, std::uint64_t seed) {
         for (unsigned i = 0; i < 9; ++i) m.data[i] = T(ml.data[i]);
         const ref::Q r = ref::quat_of_nearest_rotation(m);
         tab["matrix → quaternion"].orient.add(qerr(to_quat(m), r));
+        tab["matrix → quaternion"].fast.add(qerr(to_quat(m, Accuracy::fast), r));
         tab["matrix → quaternion"].eigen.add(qerr(EQ<T>(em(m)), r));
+        tab["matrix → quaternion"].glm.add(qerr(og<T>(glm::quat_cast(gm(m))), r));
         tab["matrix → quaternion (fast variant)"].orient.add(qerr(to_quat_fast(m), r));
     };
     auto aa = [&](const Quat<T>& q) {
@@ -245,8 +296,16 @@ Table measure(std::size_t n, std::uint64_t seed) {
         // Eigen's angle is in [0, π] too.
         tab["quaternion → axis–angle"].eigen.add(err({ea.axis()[0], ea.axis()[1], ea.axis()[2]}, ea.angle()));
         tab["quaternion → rotation vector"].orient.add(verr(to_rotation_vector(q).vector, rv));
+        tab["quaternion → rotation vector"].fast.add(verr(to_rotation_vector(q, Accuracy::fast).vector, rv));
         const EV<T> er = ea.axis() * ea.angle();
         tab["quaternion → rotation vector"].eigen.add(verr(Vec3<T>{er[0], er[1], er[2]}, rv));
+        // GLM's angle is in [0, 2π): beyond π its vector is the same rotation the long way,
+        // taken back to the short one (r (1 − 2π/|r|)) before it is compared.
+        const T gangle = glm::angle(gq(q));
+        const auto gaxis = glm::axis(gq(q));
+        Vec3<T> gr{gangle * gaxis.x, gangle * gaxis.y, gangle * gaxis.z};
+        if (gangle > std::numbers::pi_v<T>) gr = (T(1) - T(2) * std::numbers::pi_v<T> / gangle) * gr;
+        tab["quaternion → rotation vector"].glm.add(verr(gr, rv));
     };
     auto aa2q = [&](const Vec3<T>& axis, T angle) {
         const Vec3<T> r = angle * axis;
@@ -261,6 +320,10 @@ Table measure(std::size_t n, std::uint64_t seed) {
         const T len = norm(r);
         const EQ<T> e = len > 0 ? EQ<T>(Eigen::AngleAxis<T>(len, EV<T>(r.x, r.y, r.z) / len)) : EQ<T>::Identity();
         tab["rotation vector → quaternion"].eigen.add(qerr(e, ref_q));
+        tab["rotation vector → quaternion"].fast.add(qerr(to_quat(RotationVector<T>{r}, Accuracy::fast), ref_q));
+        const GQ<T> g =
+            len > 0 ? glm::angleAxis(len, glm::vec<3, T, glm::defaultp>(r.x, r.y, r.z) / len) : GQ<T>(1, 0, 0, 0);
+        tab["rotation vector → quaternion"].glm.add(qerr(og<T>(g), ref_q));
     };
     // Modified Rodrigues parameters both ways: the |p| ≤ 1 set of q, and sets of any length
     // (shadows beyond 1) back to the quaternion.
@@ -324,6 +387,8 @@ Table measure(std::size_t n, std::uint64_t seed) {
             std::fabs(std::sqrt(ref::from(s).w * L(s.w) + L(s.x) * s.x + L(s.y) * s.y + L(s.z) * s.z) - 1) / eps<T>);
         const EQ<T> e = eq(a).slerp(t, eq(b));
         tab["slerp"].eigen.add(qerr(e, r));
+        tab["slerp"].fast.add(qerr(slerp(a, b, t, Accuracy::fast), r));
+        tab["slerp"].glm.add(qerr(og<T>(glm::slerp(gq(a), gq(b), t)), r));
         tab["slerp: norm error, abs(norm − 1)"].eigen.add(
             std::fabs(std::sqrt(L(e.w()) * e.w() + L(e.x()) * e.x() + L(e.y()) * e.y() + L(e.z()) * e.z()) - 1) /
             eps<T>);
@@ -351,7 +416,9 @@ Table measure(std::size_t n, std::uint64_t seed) {
         const Quat<T> b = (i % 8 == 0)
             ? normalize(q * to_quat(RotationVector<T>{T(std::pow(10.0L, -in.uniform(3, 7))) * in.unit_vec<T>()}))
             : in.quat<T>();
-        sl(q, b, T(in.uniform(0, 1)));
+        const T t = T(in.uniform(0, 1));
+        sl(q, b, t);
+        products(q, b, t);
         tv(T(in.uniform(0.1L, 10)) * in.unit_vec<T>(), T(in.uniform(0.1L, 10)) * in.unit_vec<T>());
         // From a stream of their own, as the MRP rows (every 4th sample: these cost more).
         if (i % 4 == 0) {
@@ -386,6 +453,17 @@ Table measure(std::size_t n, std::uint64_t seed) {
             const ref::Q qr = ref::unit(ref::from(q));
             const EulerResult<T> e = to_euler(q, o);
             tab["quaternion → Euler (all 24)"].orient.add(qdiff(ref::euler(e.euler), qr) / eps<T>);
+            tab["quaternion → Euler (all 24)"].fast.add(qdiff(ref::euler(to_euler(q, o, Accuracy::fast).euler), qr) /
+                                                        eps<T>);
+            if (o == euler_order::ZYX) {  // GLM's one convention: q = qz qy qx, eulerAngles gives (x, y, z)
+                const auto g = glm::eulerAngles(gq(q));
+                const EulerAngles<T> ge{{g.z, g.y, g.x}, o};
+                tab["quaternion → Euler (ZYX)"].orient.add(qdiff(ref::euler(e.euler), qr) / eps<T>);
+                tab["quaternion → Euler (ZYX)"].fast.add(qdiff(ref::euler(to_euler(q, o, Accuracy::fast).euler), qr) /
+                                                         eps<T>);
+                tab["quaternion → Euler (ZYX)"].eigen.add(qdiff(ref::euler(eigen_to_euler(eq(q), o)), qr) / eps<T>);
+                tab["quaternion → Euler (ZYX)"].glm.add(qdiff(ref::euler(ge), qr) / eps<T>);
+            }
             const Quat<T> back = to_quat(e.euler);
             tab[rt_row].orient.add(qerr(back, qr));
             tab["quaternion → Euler → quaternion (all 24)"].orient.add(qerr(back, qr));
@@ -410,6 +488,14 @@ Table measure(std::size_t n, std::uint64_t seed) {
             const ref::Q r = ref::euler(e);
             tab["Euler → quaternion (all 24)"].orient.add(qerr(to_quat(e), r));
             tab["Euler → quaternion (all 24)"].eigen.add(qerr(eigen_from_euler(e), r));
+            tab["Euler → quaternion (all 24)"].fast.add(qerr(to_quat(e, Accuracy::fast), r));
+            if (o == euler_order::ZYX) {
+                tab["Euler → quaternion (ZYX)"].orient.add(qerr(to_quat(e), r));
+                tab["Euler → quaternion (ZYX)"].fast.add(qerr(to_quat(e, Accuracy::fast), r));
+                tab["Euler → quaternion (ZYX)"].eigen.add(qerr(eigen_from_euler(e), r));
+                tab["Euler → quaternion (ZYX)"].glm.add(
+                    qerr(og<T>(GQ<T>(glm::vec<3, T, glm::defaultp>(e.angles[2], e.angles[1], e.angles[0]))), r));
+            }
             tab["Euler → matrix (all 24)"].orient.add(merr(to_matrix(e), ref::matrix(r)));
         }
         const L locks[2] = {o.is_proper() ? 0 : -pi / 2, o.is_proper() ? pi : pi / 2};
@@ -489,7 +575,25 @@ int main(int argc, char** argv) {
         check(td.at(row).orient.max <= 4, row + " double max " + fmt(td.at(row).orient.max) + " > 4");
     }
     for (auto* tab : {&tf, &td})
-        for (const auto& [row, m] : *tab) check(m.orient.nan == 0, row + ": orient gave NaN for a valid input");
+        for (const auto& [row, m] : *tab) {
+            check(m.orient.nan == 0, row + ": orient gave NaN for a valid input");
+            check(m.fast.nan == 0, row + ": orient's fast tier gave NaN for a valid input");
+        }
+    // The fast tier is no less accurate than the peers (its max within 10 % + 0.5 ε of the
+    // better peer's: the same algorithm rounds differently); for quaternion → rotation vector,
+    // than GLM, the faster peer it is measured against (docs/performance.md), whose angle() is
+    // wrong beyond w < −cos ½ (Eigen's atan2 is slower and rounds one step less).
+    for (auto [name, tab] : {std::pair{"float", &tf}, std::pair{"double", &td}})
+        for (const auto& [row, m] : *tab) {
+            if (!m.fast.used()) continue;
+            L best = std::numeric_limits<L>::infinity();
+            for (const Stat* p : {&m.eigen, &m.glm})
+                if (p->used() && p->nan == 0 && !(row == "quaternion → rotation vector" && p == &m.eigen))
+                    best = std::min(best, p->max);
+            if (std::isfinite(best))
+                check(m.fast.max <= best * L(1.1) + L(0.5),
+                      row + " (" + name + "): fast " + fmt(m.fast.max) + " ε, the better peer " + fmt(best) + " ε");
+        }
 
     std::ostringstream md;
     md << "# Accuracy\n\n"
@@ -524,8 +628,14 @@ int main(int argc, char** argv) {
           "libm's elsewhere. Reproduce with `bash scripts/accuracy.sh`, which rewrites this page, or run\n"
           "`build/release/tests/accuracy/orient_accuracy [OUT.md]` (environment: `ORIENT_SEED`,\n"
           "`ORIENT_ACCURACY_SAMPLES`).\n\n"
-          "| operation | float: orient | float: Eigen | double: orient | double: Eigen | target (float / double) |\n"
-          "|---|---|---|---|---|---|\n";
+          "The *fast* columns are orient's fast tier (`orient/fast.hpp`, `Accuracy::fast`: float in float,\n"
+          "the peers' cheaper algorithms); GLM 0.9.9 (Debian's `libglm-dev`) ran where it has the operation\n"
+          "(Euler angles in its one convention, ZYX). The fast tier is never less accurate than the\n"
+          "faster peer it is measured against (asserted: within 10 % + 0.5 ε of the better of Eigen and GLM,\n"
+          "except quaternion → rotation vector, where the faster peer is GLM).\n\n"
+          "| operation | float: orient | float: fast | float: Eigen | float: GLM | double: orient | double: fast | "
+          "double: Eigen | double: GLM | target (float / double) |\n"
+          "|---|---|---|---|---|---|---|---|---|---|\n";
     std::vector<std::string> rows;
     for (const auto& [row, m] : td)
         if (row.rfind("Euler round trip ", 0) != 0) rows.push_back(row);
@@ -533,8 +643,10 @@ int main(int argc, char** argv) {
         std::string target = "";
         for (const Target& t : targets)
             if (row == t.row) target = fmt(t.float_max) + " / " + fmt(t.double_max);
-        md << "| " << row << " | " << cell(tf.at(row).orient) << " | " << cell(tf.at(row).eigen) << " | "
-           << cell(td.at(row).orient) << " | " << cell(td.at(row).eigen) << " | " << target << " |\n";
+        md << "| " << row << " | " << cell(tf.at(row).orient) << " | " << cell(tf.at(row).fast) << " | "
+           << cell(tf.at(row).eigen) << " | " << cell(tf.at(row).glm) << " | " << cell(td.at(row).orient) << " | "
+           << cell(td.at(row).fast) << " | " << cell(td.at(row).eigen) << " | " << cell(td.at(row).glm) << " | "
+           << target << " |\n";
     }
     md << "\n## Quaternion → Euler → quaternion, per convention\n\n"
           "Upper case intrinsic, lower case extrinsic (docs/conventions.md). Includes the gimbal-lock inputs.\n"

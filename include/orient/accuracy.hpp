@@ -1,0 +1,12 @@
+#pragma once
+/// \file accuracy.hpp
+/// Which tier of a function: `accurate` (the default: float computed in double and rounded
+/// once, the bounds of docs/accuracy.md) or `fast` (float computed in float with the peers'
+/// cheaper algorithms, never slower than Eigen or GLM; bounds per function). The batch
+/// functions (`orient/batch.hpp`) and the scalar ones (`orient/fast.hpp`) take the same tag.
+
+namespace orient {
+
+enum class Accuracy : unsigned char { accurate, fast };
+
+}  // namespace orient

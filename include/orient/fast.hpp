@@ -1,0 +1,253 @@
+#pragma once
+/// \file fast.hpp
+/// The scalar fast tier: each function of the default tier that is slower than the faster of
+/// Eigen and GLM in the benchmark, again with an `Accuracy` argument (orient/accuracy.hpp, the
+/// batch API's tag). `Accuracy::accurate` is the default function itself; `Accuracy::fast`
+/// computes float in float with the peers' cheaper algorithms, inline, so that it is never
+/// slower than the faster peer (docs/performance.md) and never less accurate than it
+/// (docs/accuracy.md), with the same conventions and never NaN for valid input. The tag is
+/// meant to be a constant at the call, where the choice costs nothing.
+///
+/// Bounds against the default tier, in ε of T, on unit inputs (tests/unit/test_fast.cpp):
+/// components of quaternions and matrices 8 ε; Euler angles 8 ε where the middle angle is at
+/// least 0.1 rad from gimbal lock (nearer, the outer angles are ill conditioned in any tier),
+/// and the rotation they give within 8 ε of the input's everywhere (at the lock only the sum or
+/// difference of the outer angles is defined); rotation vectors 8 ε relative to max(1, |r|);
+/// slerp 16 ε (acos of the dot product, as the peers).
+
+#include <orient/accuracy.hpp>
+#include <orient/axis_angle.hpp>
+#include <orient/detail/axis_quat.hpp>
+#include <orient/euler.hpp>
+#include <orient/interpolate.hpp>
+#include <orient/quat.hpp>
+#include <orient/rotation_matrix.hpp>
+
+#include <cmath>
+#include <limits>
+#include <numbers>
+
+namespace orient {
+
+namespace detail::fast {
+
+// Unit q: the products twice over, as GLM and Eigen (no division by |q|²).
+template <std::floating_point T>
+[[nodiscard]] inline Mat3<T> to_matrix(const Quat<T>& q) noexcept {
+    const T x2 = q.x + q.x, y2 = q.y + q.y, z2 = q.z + q.z;
+    const T xx = q.x * x2, yy = q.y * y2, zz = q.z * z2, xy = q.x * y2, xz = q.x * z2, yz = q.y * z2;
+    const T wx = q.w * x2, wy = q.w * y2, wz = q.w * z2;
+    return Mat3<T>::from_rows(T(1) - (yy + zz), xy - wz, xz + wy, xy + wz, T(1) - (xx + zz), yz - wx, xz - wy, yz + wx,
+                              T(1) - (xx + yy));
+}
+
+// Shepperd's method (1978) in T: the largest of 1 + trace and the 1 + 2 m_ii − trace picks the
+// component computed from a square root; the others come from the off-diagonal sums. w ≥ 0.
+template <std::floating_point T>
+[[nodiscard]] inline Quat<T> to_quat(const Mat3<T>& m) noexcept {
+    const T m00 = m(0, 0), m11 = m(1, 1), m22 = m(2, 2), tr = m00 + m11 + m22;
+    Quat<T> q;
+    if (tr > T(0)) {
+        const T s = std::sqrt(tr + T(1)), h = T(0.5) / s;
+        q = Quat<T>::from_wxyz(T(0.5) * s, (m(2, 1) - m(1, 2)) * h, (m(0, 2) - m(2, 0)) * h, (m(1, 0) - m(0, 1)) * h);
+    } else if (m00 >= m11 && m00 >= m22) {
+        const T s = std::sqrt(T(1) + m00 - m11 - m22), h = T(0.5) / s;
+        q = Quat<T>::from_wxyz((m(2, 1) - m(1, 2)) * h, T(0.5) * s, (m(0, 1) + m(1, 0)) * h, (m(0, 2) + m(2, 0)) * h);
+    } else if (m11 >= m22) {
+        const T s = std::sqrt(T(1) + m11 - m00 - m22), h = T(0.5) / s;
+        q = Quat<T>::from_wxyz((m(0, 2) - m(2, 0)) * h, (m(0, 1) + m(1, 0)) * h, T(0.5) * s, (m(1, 2) + m(2, 1)) * h);
+    } else {
+        const T s = std::sqrt(T(1) + m22 - m00 - m11), h = T(0.5) / s;
+        q = Quat<T>::from_wxyz((m(1, 0) - m(0, 1)) * h, (m(0, 2) + m(2, 0)) * h, (m(1, 2) + m(2, 1)) * h, T(0.5) * s);
+    }
+    return q.w < T(0) ? -q : q;
+}
+
+// The product of the three axis rotations, the half-angle sines and cosines in T.
+template <std::floating_point T>
+[[nodiscard]] inline Quat<T> to_quat(const EulerAngles<T>& e) noexcept {
+    const bool right = e.order.frame == Frame::intrinsic;
+    Quat<T> q = Quat<T>::identity();
+    for (int i = 0; i < 3; ++i) {
+        const T h = e.angles[std::size_t(i)] * T(0.5);
+        q = detail::times_axis(q, e.order.axis(i), std::cos(h), std::sin(h), right);
+    }
+    return q;
+}
+
+// Bernardes & Viollet's direct method (PLoS ONE, 2022) in T, as the default tier's but with
+// T's functions: the outer angles each from one atan2 of products; the middle one, for
+// Tait–Bryan sequences, from its sine 2(w q_j − ± q_i q_k) by asin within 30° (as GLM, where
+// asin is well conditioned) and by atan2 beyond, for proper ones as 2 atan2 of the half-norms.
+// The lock is told from the squared half-norms, which cost no square root.
+template <std::floating_point T>
+[[nodiscard]] inline EulerResult<T> to_euler(const Quat<T>& q, EulerOrder order, GimbalZero zero) noexcept {
+    const bool intrinsic = order.frame == Frame::intrinsic;
+    const int i = static_cast<int>(intrinsic ? order.third : order.first), j = static_cast<int>(order.second);
+    int k = static_cast<int>(intrinsic ? order.first : order.third);
+    const bool proper = i == k;
+    if (proper) k = 3 - i - j;
+    const T sign = T((i - j) * (j - k) * (k - i) / 2);
+    const T v[3] = {q.x, q.y, q.z};
+    T a, b, c, d;
+    if (proper)
+        a = q.w, b = v[i], c = v[j], d = v[k] * sign;
+    else
+        a = q.w - v[j], b = v[i] + v[k] * sign, c = v[j] + q.w, d = v[k] * sign - v[i];
+    const T ab2 = a * a + b * b, cd2 = c * c + d * d;
+    constexpr T lock_tol2 = T(16) * std::numeric_limits<T>::epsilon() * std::numeric_limits<T>::epsilon();
+    const bool at_zero = cd2 <= lock_tol2 * ab2, at_pi = ab2 <= lock_tol2 * cd2;
+    const bool zero_first_slot = intrinsic == (zero == GimbalZero::third);
+    constexpr T pi = std::numbers::pi_v<T>;
+    T t1, t3, t2;
+    if (at_zero || at_pi) {
+        T w = at_zero ? T(2) * std::atan2(b, a) : T(2) * std::atan2(d, c);
+        w = w > pi ? w - T(2) * pi : (w <= -pi ? w + T(2) * pi : w);
+        if (at_pi) w = -w;
+        t1 = zero_first_slot ? T(0) : w;
+        t3 = zero_first_slot ? (at_zero ? w : -w) : T(0);
+        t2 = proper ? (at_zero ? T(0) : pi) : (at_zero ? -pi / T(2) : pi / T(2));
+    } else {
+        t1 = std::atan2(b * c - a * d, a * c + b * d);
+        t3 = std::atan2(b * c + a * d, a * c - b * d);
+        if (proper) {
+            t2 = T(2) * std::atan2(std::sqrt(cd2), std::sqrt(ab2));
+        } else {
+            // sin β; asin where it is well conditioned (|β| ≤ 30°), else atan2 over cos β =
+            // |ab||cd|, accurate up to the lock.
+            const T s = T(2) * (q.w * v[j] - sign * v[i] * v[k]);
+            t2 = std::fabs(s) <= T(0.5) ? std::asin(s) : std::atan2(s, std::sqrt(ab2 * cd2));
+        }
+    }
+    if (!proper && sign < T(0)) t3 = -t3;
+    const auto to_range = [](T x) { return x <= -pi ? pi : x + T(0); };
+    EulerResult<T> r;
+    r.euler.order = order;
+    r.euler.angles =
+        intrinsic ? std::array<T, 3>{to_range(t3), t2, to_range(t1)} : std::array<T, 3>{to_range(t1), t2, to_range(t3)};
+    r.gimbal_lock = at_zero || at_pi;
+    return r;
+}
+
+// exp((0, r/2)): the sine and cosine of half the angle in T; for θ² below √ε, their series
+// (the first terms left out are below θ⁴/384 < ε).
+template <std::floating_point T>
+[[nodiscard]] inline Quat<T> to_quat(const RotationVector<T>& rv) noexcept {
+    const Vec3<T>& r = rv.vector;
+    const T t2 = r.x * r.x + r.y * r.y + r.z * r.z;
+    T w, s;
+    if (t2 < std::sqrt(std::numeric_limits<T>::epsilon())) {
+        w = T(1) - t2 * T(0.125), s = T(0.5) - t2 * T(1.0 / 48);
+    } else {
+        const T t = std::sqrt(t2), h = T(0.5) * t;
+        w = std::cos(h), s = std::sin(h) / t;
+    }
+    return Quat<T>::from_wxyz(w, s * r.x, s * r.y, s * r.z);
+}
+
+// The angle 2 atan2(|v|, |w|) as 2 asin |v| where |v| ≤ |w| and 2 acos |w| elsewhere (each
+// well conditioned where it is used, and cheaper than atan2), times v/|v| with the sign of w
+// folded in; 2 v (1 + |v|²/6) for tiny |v|.
+template <std::floating_point T>
+[[nodiscard]] inline RotationVector<T> to_rotation_vector(const Quat<T>& q) noexcept {
+    const T sw = q.w < T(0) ? T(-1) : T(1), aw = q.w * sw;
+    const T n2 = q.x * q.x + q.y * q.y + q.z * q.z;
+    T f;
+    if (n2 < std::numeric_limits<T>::epsilon()) {
+        f = sw * T(2) * (T(1) + n2 / T(6));
+    } else {
+        const T n = std::sqrt(n2);
+        f = sw * T(2) * (n <= aw ? std::asin(n) : std::acos(aw)) / n;
+    }
+    return {Vec3<T>{f * q.x, f * q.y, f * q.z}};
+}
+
+// Shoemake's weights from acos of the dot product (as Eigen and GLM); nlerp when the dot
+// product is within ε of 1 (the angle below √(2ε), where nlerp is exact to ε and sin θ would
+// be rounding). acos loses precision near 1, but the weights depend on θ only to second
+// order there, so the result keeps its ε. The shorter arc.
+template <std::floating_point T>
+[[nodiscard]] inline Quat<T> slerp(const Quat<T>& a, const Quat<T>& b, T t) noexcept {
+    T d = dot(a, b);
+    const T sb = d < T(0) ? T(-1) : T(1);
+    d *= sb;
+    T wa, wb;
+    if (d > T(1) - std::numeric_limits<T>::epsilon()) {
+        wa = T(1) - t, wb = t * sb;
+        const Quat<T> l = wa * a + wb * b;
+        return (T(1) / std::sqrt(dot(l, l))) * l;
+    }
+    const T theta = std::acos(d), inv = T(1) / std::sin(theta);
+    wa = std::sin((T(1) - t) * theta) * inv, wb = std::sin(t * theta) * inv * sb;
+    return wa * a + wb * b;
+}
+
+// The Hamilton product as four lane-parallel sums over the components in memory order (x, y,
+// z, w): each a scalar of `a` times a signed permutation of `b`, a form the compiler's SLP
+// vectoriser turns into broadcasts, shuffles and fused multiply-adds.
+template <std::floating_point T>
+[[nodiscard]] inline Quat<T> multiply(const Quat<T>& a, const Quat<T>& b) noexcept {
+    const T bw[4] = {b.x, b.y, b.z, b.w}, bx[4] = {b.w, -b.z, b.y, -b.x}, by[4] = {b.z, b.w, -b.x, -b.y},
+            bz[4] = {-b.y, b.x, b.w, -b.z};
+    T r[4];
+    for (int i = 0; i < 4; ++i) r[i] = a.w * bw[i] + a.x * bx[i] + a.y * by[i] + a.z * bz[i];
+    return Quat<T>::from_xyzw(r[0], r[1], r[2], r[3]);
+}
+
+template <std::floating_point T>
+[[nodiscard]] inline Quat<T> nlerp(const Quat<T>& a, const Quat<T>& b, T t) noexcept {
+    const T wb = dot(a, b) < T(0) ? -t : t;
+    const Quat<T> l = (T(1) - t) * a + wb * b;
+    return (T(1) / std::sqrt(dot(l, l))) * l;
+}
+
+}  // namespace detail::fast
+
+/// The tiers of the Hamilton product `a * b` (the same sums; fast in an order that vectorises).
+template <std::floating_point T>
+[[nodiscard]] inline Quat<T> multiply(const Quat<T>& a, const Quat<T>& b, Accuracy acc) noexcept {
+    return acc == Accuracy::fast ? detail::fast::multiply(a, b) : a * b;
+}
+/// The tiers of `to_matrix(q)`: fast assumes a unit `q` (as the peers).
+template <std::floating_point T>
+[[nodiscard]] inline Mat3<T> to_matrix(const Quat<T>& q, Accuracy a) noexcept {
+    return a == Accuracy::fast ? detail::fast::to_matrix(q) : to_matrix(q);
+}
+/// The tiers of `to_quat(m)`: fast is Shepperd's method in T (w ≥ 0).
+template <std::floating_point T>
+[[nodiscard]] inline Quat<T> to_quat(const Mat3<T>& m, Accuracy a) noexcept {
+    return a == Accuracy::fast ? detail::fast::to_quat(m) : to_quat(m);
+}
+/// The tiers of `to_quat(e)`, any of the 24 conventions.
+template <std::floating_point T>
+[[nodiscard]] inline Quat<T> to_quat(const EulerAngles<T>& e, Accuracy a) noexcept {
+    return a == Accuracy::fast ? detail::fast::to_quat(e) : to_quat(e);
+}
+/// The tiers of `to_euler(q, order, zero)`: the same angles and gimbal-lock convention.
+template <std::floating_point T>
+[[nodiscard]] inline EulerResult<T> to_euler(const Quat<T>& q, EulerOrder order, Accuracy a,
+                                             GimbalZero zero = GimbalZero::third) noexcept {
+    return a == Accuracy::fast ? detail::fast::to_euler(q, order, zero) : to_euler(q, order, zero);
+}
+/// The tiers of `to_quat(r)` for a rotation vector.
+template <std::floating_point T>
+[[nodiscard]] inline Quat<T> to_quat(const RotationVector<T>& r, Accuracy a) noexcept {
+    return a == Accuracy::fast ? detail::fast::to_quat(r) : to_quat(r);
+}
+/// The tiers of `to_rotation_vector(q)` (angle in [0, π]).
+template <std::floating_point T>
+[[nodiscard]] inline RotationVector<T> to_rotation_vector(const Quat<T>& q, Accuracy a) noexcept {
+    return a == Accuracy::fast ? detail::fast::to_rotation_vector(q) : to_rotation_vector(q);
+}
+/// The tiers of `slerp(a, b, t)` along the shorter arc.
+template <std::floating_point T>
+[[nodiscard]] inline Quat<T> slerp(const Quat<T>& a, const Quat<T>& b, T t, Accuracy acc) noexcept {
+    return acc == Accuracy::fast ? detail::fast::slerp(a, b, t) : slerp(a, b, t);
+}
+/// The tiers of `nlerp(a, b, t)`.
+template <std::floating_point T>
+[[nodiscard]] inline Quat<T> nlerp(const Quat<T>& a, const Quat<T>& b, T t, Accuracy acc) noexcept {
+    return acc == Accuracy::fast ? detail::fast::nlerp(a, b, t) : nlerp(a, b, t);
+}
+
+}  // namespace orient
