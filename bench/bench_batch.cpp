@@ -476,9 +476,9 @@ void nt_copy(benchmark::State& s) {
 #define ORIENT_BENCH_TYPE(T, OP)                                                                                      \
     BENCHMARK(orient_batch_accurate<T, Op::OP>)->Name(#OP "/" #T "/orient_batch")->Arg(256)->Arg(1024)->Arg(4000000); \
     BENCHMARK(orient_batch_rows<T, Op::OP>)->Name(#OP "/" #T "/orient_batch_rows")->Arg(1024)->Arg(4000000);          \
-    BENCHMARK(orient_scalar<T, Op::OP>)->Name(#OP "/" #T "/orient_scalar")->Arg(1024)->Arg(4000000);                  \
-    BENCHMARK(eigen<T, Op::OP>)->Name(#OP "/" #T "/eigen")->Arg(1024)->Arg(4000000);                                  \
-    BENCHMARK(glm_<T, Op::OP>)->Name(#OP "/" #T "/glm")->Arg(1024)->Arg(4000000);                                     \
+    BENCHMARK(orient_scalar<T, Op::OP>)->Name(#OP "/" #T "/orient_scalar")->Arg(1024)->Arg(16384)->Arg(4000000);      \
+    BENCHMARK(eigen<T, Op::OP>)->Name(#OP "/" #T "/eigen")->Arg(1024)->Arg(16384)->Arg(4000000);                      \
+    BENCHMARK(glm_<T, Op::OP>)->Name(#OP "/" #T "/glm")->Arg(1024)->Arg(16384)->Arg(4000000);                         \
     BENCHMARK(nt_copy<T, Op::OP>)->Name(#OP "/" #T "/nt_copy")->Arg(4000000);
 #define ORIENT_BENCH(OP)                        \
     ORIENT_BENCH_TYPE(float, OP)                \
@@ -511,9 +511,17 @@ BENCHMARK(orient_batch_fast<double, Op::matrix_to_quat>)
     ->Arg(1024)
     ->Arg(4000000);
 // The scalar fast tier, for the operations it has.
-#define ORIENT_BENCH_FAST(OP)                                                                                      \
-    BENCHMARK(orient_scalar<float, Op::OP, true>)->Name(#OP "/float/orient_scalar_fast")->Arg(1024)->Arg(4000000); \
-    BENCHMARK(orient_scalar<double, Op::OP, true>)->Name(#OP "/double/orient_scalar_fast")->Arg(1024)->Arg(4000000);
+#define ORIENT_BENCH_FAST(OP)                      \
+    BENCHMARK(orient_scalar<float, Op::OP, true>)  \
+        ->Name(#OP "/float/orient_scalar_fast")    \
+        ->Arg(1024)                                \
+        ->Arg(16384)                               \
+        ->Arg(4000000);                            \
+    BENCHMARK(orient_scalar<double, Op::OP, true>) \
+        ->Name(#OP "/double/orient_scalar_fast")   \
+        ->Arg(1024)                                \
+        ->Arg(16384)                               \
+        ->Arg(4000000);
 ORIENT_BENCH_FAST(multiply)
 ORIENT_BENCH_FAST(quat_to_matrix)
 ORIENT_BENCH_FAST(matrix_to_quat)

@@ -17,7 +17,7 @@ from collections import defaultdict
 OPS = ["multiply", "rotate", "normalize", "quat_to_matrix", "matrix_to_quat", "euler_to_quat", "quat_to_euler",
        "rotvec_to_quat", "quat_to_rotvec", "nlerp", "nlerp_shared_t", "slerp", "slerp_shared_t", "angular_distance"]
 PEERS = ("eigen", "glm", "scipy")
-CACHE, MEMORY, SMALL = 1024, 4000000, 256
+CACHE, MEMORY, SMALL, SPREAD = 1024, 4000000, 256, 16384
 # How closely the fastest repetition of a benchmark reproduces from one full run to the next here
 # (measured: the scalar and peer loops at N = 1024 agree to within 1–2 % between runs). Ratios
 # within it of 1 are reported as level, not as slower or faster.
@@ -92,8 +92,8 @@ def main():
             rates[(op, typ, int(n))][impl] = b["items_per_second"]
 
     def best_scalar(r):
-        """The faster scalar variant (only matrix → quaternion has two: to_quat and to_quat_fast)."""
-        return max(r.get("orient_scalar") or 0, r.get("orient_scalar_fast") or 0) or None
+        """The default scalar tier (the fast tier has columns of its own)."""
+        return r.get("orient_scalar")
 
     def peer(r):
         vals = [(r[k], k) for k in PEERS if r.get(k)]
@@ -115,15 +115,15 @@ def main():
          "Columns: *batch* is the default (accurate) variant — for float computed in double lanes and",
          "rounded once, as the scalar functions do; *fast* computes float in float lanes (bounds in",
          "`orient/batch.hpp`); for double only matrix → quaternion has a fast variant (Shepperd's method).",
-         "*scalar* is orient's scalar function in a loop; for matrix → quaternion also its fast variant",
-         "`to_quat_fast` (Shepperd's method, as GLM and Eigen), and *scalar / peer* is the faster of the two.",
+         "*scalar* is orient's default scalar function in a loop, *scalar fast* its fast tier",
+         "(`orient/fast.hpp`, `Accuracy::fast`: float in float, the peers' algorithms, inline) where it has one.",
          "*rows* is the accurate variant on arrays of structures (`Quat`, `Vec3`, `Mat3` arrays, the layout",
          "the scalar and peer columns read), through batch.hpp's row functions.",
          "The ratios are against the fastest of Eigen, GLM and scipy.", ""]
     for typ in ("float", "double"):
         L += [f"## {typ}", "",
-              "| operation | N | batch | rows | fast | scalar | Eigen | GLM | scipy | batch / peer | rows / peer | fast / peer | scalar / peer | batch / copy |",
-              "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|"]
+              "| operation | N | batch | rows | fast | scalar | scalar fast | Eigen | GLM | scipy | batch / peer | rows / peer | fast / peer | scalar / peer | scalar fast / peer | batch / copy |",
+              "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|"]
         for op in OPS:
             for n in (CACHE, MEMORY):
                 r = rates.get((op, typ, n))
@@ -132,16 +132,44 @@ def main():
                 best, _ = peer(r)
                 fast = r.get("orient_batch_fast")  # double: matrix → quaternion only (the rest equal accurate)
                 copy = r.get("nt_copy")
-                scalar = fmt(r.get('orient_scalar'))
-                if r.get("orient_scalar_fast"):
-                    scalar += f" (fast {fmt(r['orient_scalar_fast'])})"
+                sf = r.get("orient_scalar_fast")
                 rows = r.get("orient_batch_rows")
-                L.append(f"| {op} | {n:,} | {fmt(r.get('orient_batch'))} | {fmt(rows)} | {fmt(fast)} | {scalar} | "
+                L.append(f"| {op} | {n:,} | {fmt(r.get('orient_batch'))} | {fmt(rows)} | {fmt(fast)} | "
+                         f"{fmt(r.get('orient_scalar'))} | {fmt(sf)} | "
                          f"{fmt(r.get('eigen'))} | {fmt(r.get('glm'))} | {fmt(r.get('scipy'))} | "
                          f"{ratio(r.get('orient_batch'), best)} | {ratio(rows, best)} | {ratio(fast, best)} | "
-                         f"{ratio(best_scalar(r), best, 2)} | "
+                         f"{ratio(best_scalar(r), best, 2)} | {ratio(sf, best, 2)} | "
                          f"{ratio(max(r.get('orient_batch') or 0, fast or 0), copy, 2) if copy else '—'} |")
         L.append("")
+
+    # The scalar tiers against Eigen and GLM: in cache (1024 elements, repeated: a branchy loop
+    # learns its branches), random in cache (16384, which the branch predictor cannot learn) and
+    # from memory.
+    L += ["## The scalar tiers", "",
+          "orient's default scalar functions and its fast tier against the faster of Eigen and GLM, at",
+          f"N = {CACHE:,} (in cache; the same 1024 inputs every pass, so a branchy loop such as GLM's matrix →",
+          f"quaternion learns its branches), N = {SPREAD:,} (random inputs, still in L2: no pattern to learn) and",
+          f"N = {MEMORY:,} (from memory). Ratios within {100 * LEVEL:.0f} % of 1 are level (the reproducibility of",
+          "the fastest repetition).", "",
+          "| operation | type | N | default | fast | Eigen | GLM | default / peer | fast / peer |",
+          "|---|---|---|---|---|---|---|---|---|"]
+    fast_slower, fast_level = [], []
+    for op in OPS:
+        for typ in ("float", "double"):
+            for n in (CACHE, SPREAD, MEMORY):
+                r = rates.get((op, typ, n))
+                if not r or not r.get("orient_scalar_fast"):
+                    continue
+                best, who = peer({k: v for k, v in r.items() if k in ("eigen", "glm")})
+                sf = r["orient_scalar_fast"]
+                L.append(f"| {op} | {typ} | {n:,} | {fmt(r.get('orient_scalar'))} | {fmt(sf)} | {fmt(r.get('eigen'))} | "
+                         f"{fmt(r.get('glm'))} | {ratio(r.get('orient_scalar'), best, 2)} | {ratio(sf, best, 2)} |")
+                if best and sf < best:
+                    (fast_level if sf >= (1 - LEVEL) * best else fast_slower).append(
+                        f"{op} {typ} N = {n:,} ({sf / best:.3f}× {who})")
+    L += ["", f"Fast tier slower than the faster peer by more than {100 * LEVEL:.0f} %: "
+          + ("; ".join(fast_slower) if fast_slower else "none") + ".",
+          f"Level (within {100 * LEVEL:.0f} %): " + ("; ".join(fast_level) if fast_level else "none") + ".", ""]
 
     L += ["## Where the arrays live", "",
           "The batch columns above use component arrays each aligned to 64 bytes with a gap of 7 cache",

@@ -71,17 +71,6 @@ T wrap_angle(T angle) noexcept {
 
 namespace {
 
-// (c0 + s0·e_i) ⊗ (c1 + s1·e_j) (right) or (c1 + s1·e_j) ⊗ (c0 + s0·e_i) (left) for i ≠ j: four
-// multiplications. e_i e_j = ±e_k, + when (i, j, k) is cyclic; e_j e_i = −e_i e_j.
-template <std::floating_point C>
-ORIENT_ALWAYS_INLINE Quat<C> axis_pair(Axis i, Axis j, C c0, C s0, C c1, C s1, bool right) noexcept {
-    const int a = static_cast<int>(i), b = static_cast<int>(j);
-    const bool cyclic = (b - a + 3) % 3 == 1;
-    const C si = s0 * c1, sj = c0 * s1, sk = cyclic == right ? s0 * s1 : -(s0 * s1);
-    const auto part = [&](int axis) { return axis == a ? si : axis == b ? sj : sk; };
-    return Quat<C>::from_wxyz(c0 * c1, part(0), part(1), part(2));
-}
-
 template <std::floating_point T>
 Mat3<T> axis_matrix(Axis axis, T angle) noexcept {
     const T s = std::sin(angle), c = std::cos(angle);
@@ -194,8 +183,9 @@ Quat<T> to_quat(const EulerAngles<T>& e) noexcept {
     // Intrinsic q1 ⊗ q2 ⊗ q3 multiplies each next axis on the right, extrinsic q3 ⊗ q2 ⊗ q1
     // on the left.
     const bool right = e.order.frame == Frame::intrinsic;
-    const Quat<C> q = detail::times_axis(axis_pair(e.order.first, e.order.second, c[0], s[0], c[1], s[1], right),
-                                         e.order.third, c[2], s[2], right);
+    const Quat<C> q =
+        detail::times_axis(detail::axis_pair(e.order.first, e.order.second, c[0], s[0], c[1], s[1], right),
+                           e.order.third, c[2], s[2], right);
     return Quat<T>::from_xyzw(T(q.x), T(q.y), T(q.z), T(q.w));
 }
 

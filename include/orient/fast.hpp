@@ -63,21 +63,25 @@ template <std::floating_point T>
     return q.w < T(0) ? -q : q;
 }
 
-// The product of the three axis rotations, the half-angle sines and cosines in T.
+// The product of the three axis rotations, the half-angle sines and cosines in T: the first
+// two in four multiplications, the third in eight (as the default tier, in T's libm). For
+// double the default tier is faster already (its own sine series): it is used.
 template <std::floating_point T>
 [[nodiscard]] inline Quat<T> to_quat(const EulerAngles<T>& e) noexcept {
-    const bool right = e.order.frame == Frame::intrinsic;
-    Quat<T> q = Quat<T>::identity();
-    for (int i = 0; i < 3; ++i) {
-        const T h = e.angles[std::size_t(i)] * T(0.5);
-        q = detail::times_axis(q, e.order.axis(i), std::cos(h), std::sin(h), right);
+    if constexpr (sizeof(T) > 4) {
+        return orient::to_quat(e);
+    } else {
+        const bool right = e.order.frame == Frame::intrinsic;
+        const T h0 = e.angles[0] * T(0.5), h1 = e.angles[1] * T(0.5), h2 = e.angles[2] * T(0.5);
+        const Quat<T> p =
+            axis_pair(e.order.first, e.order.second, std::cos(h0), std::sin(h0), std::cos(h1), std::sin(h1), right);
+        return times_axis(p, e.order.third, std::cos(h2), std::sin(h2), right);
     }
-    return q;
 }
 
 // Bernardes & Viollet's direct method (PLoS ONE, 2022) in T, as the default tier's but with
 // T's functions: the outer angles each from one atan2 of products; the middle one, for
-// Tait–Bryan sequences, from its sine 2(w q_j − ± q_i q_k) by asin within 30° (as GLM, where
+// Tait–Bryan sequences, from its sine 2(w q_j − ± q_i q_k) by asin within 64° (as GLM, where
 // asin is well conditioned) and by atan2 beyond, for proper ones as 2 atan2 of the half-norms.
 // The lock is told from the squared half-norms, which cost no square root.
 template <std::floating_point T>
@@ -113,10 +117,11 @@ template <std::floating_point T>
         if (proper) {
             t2 = T(2) * std::atan2(std::sqrt(cd2), std::sqrt(ab2));
         } else {
-            // sin β; asin where it is well conditioned (|β| ≤ 30°), else atan2 over cos β =
-            // |ab||cd|, accurate up to the lock.
+            // sin β; asin where it is well conditioned (|β| ≤ 64°: its error at most 2.3 times
+            // that of sin β), else atan2 over cos β = |ab||cd|, accurate up to the lock. 90 % of
+            // random rotations take the first way, so the branch is mostly predicted.
             const T s = T(2) * (q.w * v[j] - sign * v[i] * v[k]);
-            t2 = std::fabs(s) <= T(0.5) ? std::asin(s) : std::atan2(s, std::sqrt(ab2 * cd2));
+            t2 = std::fabs(s) <= T(0.9) ? std::asin(s) : std::atan2(s, std::sqrt(ab2 * cd2));
         }
     }
     if (!proper && sign < T(0)) t3 = -t3;
@@ -145,9 +150,10 @@ template <std::floating_point T>
     return Quat<T>::from_wxyz(w, s * r.x, s * r.y, s * r.z);
 }
 
-// The angle 2 atan2(|v|, |w|) as 2 asin |v| where |v| ≤ |w| and 2 acos |w| elsewhere (each
-// well conditioned where it is used, and cheaper than atan2), times v/|v| with the sign of w
-// folded in; 2 v (1 + |v|²/6) for tiny |v|.
+// The angle 2 atan2(|v|, |w|) as 2 asin |v| where |v| < ½ and 2 acos |w| elsewhere (as GLM;
+// each well conditioned where it is used, its error at most 2.1 times its argument's, and
+// cheaper than atan2; few random rotations take the first way, so the branch is mostly
+// predicted), times v/|v| with the sign of w folded in; 2 v (1 + |v|²/6) for tiny |v|.
 template <std::floating_point T>
 [[nodiscard]] inline RotationVector<T> to_rotation_vector(const Quat<T>& q) noexcept {
     const T sw = q.w < T(0) ? T(-1) : T(1), aw = q.w * sw;
@@ -157,7 +163,7 @@ template <std::floating_point T>
         f = sw * T(2) * (T(1) + n2 / T(6));
     } else {
         const T n = std::sqrt(n2);
-        f = sw * T(2) * (n <= aw ? std::asin(n) : std::acos(aw)) / n;
+        f = sw * T(2) * (n < T(0.5) ? std::asin(n) : std::acos(aw)) / n;
     }
     return {Vec3<T>{f * q.x, f * q.y, f * q.z}};
 }
@@ -183,22 +189,25 @@ template <std::floating_point T>
 }
 
 // The Hamilton product as four lane-parallel sums over the components in memory order (x, y,
-// z, w): each a scalar of `a` times a signed permutation of `b`, a form the compiler's SLP
-// vectoriser turns into broadcasts, shuffles and fused multiply-adds.
+// z, w): a.w b + a.x b_wzyx s₁ + a.y b_zwxy s₂ + a.z b_yxwz s₃ for fixed permutations and signs
+// s of b (the signs multiply exactly), a form the compiler's SLP vectoriser turns into
+// broadcasts, shuffles and lane-wise products, as Eigen's SSE product.
 template <std::floating_point T>
 [[nodiscard]] inline Quat<T> multiply(const Quat<T>& a, const Quat<T>& b) noexcept {
-    const T bw[4] = {b.x, b.y, b.z, b.w}, bx[4] = {b.w, -b.z, b.y, -b.x}, by[4] = {b.z, b.w, -b.x, -b.y},
-            bz[4] = {-b.y, b.x, b.w, -b.z};
+    const T pb[4] = {b.x, b.y, b.z, b.w};
+    constexpr int p1[4] = {3, 2, 1, 0}, p2[4] = {2, 3, 0, 1}, p3[4] = {1, 0, 3, 2};
+    constexpr T s1[4] = {1, -1, 1, -1}, s2[4] = {1, 1, -1, -1}, s3[4] = {-1, 1, 1, -1};
     T r[4];
-    for (int i = 0; i < 4; ++i) r[i] = a.w * bw[i] + a.x * bx[i] + a.y * by[i] + a.z * bz[i];
+    for (int i = 0; i < 4; ++i)
+        r[i] = a.w * pb[i] + a.x * (s1[i] * pb[p1[i]]) + a.y * (s2[i] * pb[p2[i]]) + a.z * (s3[i] * pb[p3[i]]);
     return Quat<T>::from_xyzw(r[0], r[1], r[2], r[3]);
 }
 
+// nlerp: the default tier's own formula measured fastest of the forms tried (a lane-by-lane one
+// that the compiler vectorises ran 12–37 % slower, its horizontal sums serial).
 template <std::floating_point T>
 [[nodiscard]] inline Quat<T> nlerp(const Quat<T>& a, const Quat<T>& b, T t) noexcept {
-    const T wb = dot(a, b) < T(0) ? -t : t;
-    const Quat<T> l = (T(1) - t) * a + wb * b;
-    return (T(1) / std::sqrt(dot(l, l))) * l;
+    return orient::nlerp(a, b, t);
 }
 
 }  // namespace detail::fast
