@@ -11,7 +11,7 @@
 #include <cmath>
 #include <filesystem>
 #include <numbers>
-#include <regex>
+#include <cstring>
 #include <string>
 #include <vector>
 
@@ -43,24 +43,26 @@ std::size_t code_points(const std::string& s) {
     return n;
 }
 
+// The value of attribute `name` in the tag text `tag` (empty when absent).
+std::string attribute(const std::string& tag, const std::string& name) {
+    const std::string key = " " + name + "=\"";
+    const std::size_t at = tag.find(key);
+    if (at == std::string::npos) return "";
+    const std::size_t start = at + key.size();
+    return tag.substr(start, tag.find('"', start) - start);
+}
+
 // Every <text> of the document with its box: 0.62 em per character, from 0.8 em above the
 // baseline to 0.2 below (the rule the picture is laid out by, tools/orient/svg.hpp).
 std::vector<Label> labels(const std::string& doc) {
     std::vector<Label> out;
-    const std::regex text("<text ([^>]*)>([^<]*)</text>");
-    const std::regex attr("([a-z-]+)=\"([^\"]*)\"");
-    for (auto it = std::sregex_iterator(doc.begin(), doc.end(), text); it != std::sregex_iterator(); ++it) {
-        double x = 0, y = 0, size = 13;
-        std::string anchor = "start";
-        const std::string attrs = (*it)[1];
-        for (auto a = std::sregex_iterator(attrs.begin(), attrs.end(), attr); a != std::sregex_iterator(); ++a) {
-            const std::string name = (*a)[1], value = (*a)[2];
-            if (name == "x") x = std::stod(value);
-            if (name == "y") y = std::stod(value);
-            if (name == "font-size") size = std::stod(value);
-            if (name == "text-anchor") anchor = value;
-        }
-        std::string t = (*it)[2];
+    for (std::size_t at = doc.find("<text "); at != std::string::npos; at = doc.find("<text ", at + 1)) {
+        const std::size_t close = doc.find('>', at), end = doc.find("</text>", close);
+        const std::string tag = doc.substr(at, close - at);
+        std::string t = doc.substr(close + 1, end - close - 1);
+        const double x = std::stod(attribute(tag, "x")), y = std::stod(attribute(tag, "y"));
+        const std::string fs = attribute(tag, "font-size"), anchor = attribute(tag, "text-anchor");
+        const double size = fs.empty() ? 13 : std::stod(fs);
         for (const auto& [entity, c] : {std::pair{"&amp;", "&"}, {"&lt;", "<"}, {"&gt;", ">"}, {"&quot;", "\""}})
             for (std::size_t p; (p = t.find(entity)) != std::string::npos;) t.replace(p, std::strlen(entity), c);
         const double w = 0.62 * size * double(code_points(t));
@@ -81,9 +83,10 @@ void expect_no_overlap(const std::string& doc, const std::string& what) {
                 << what << ": '" << l[i].text << "' and '" << l[j].text << "' overlap";
     }
     // Nor a key's number over a key's dot (radius 5).
-    const std::regex dot("<circle class=\"key\" cx=\"([-0-9.]+)\" cy=\"([-0-9.]+)\"");
-    for (auto it = std::sregex_iterator(doc.begin(), doc.end(), dot); it != std::sregex_iterator(); ++it) {
-        const double x = std::stod((*it)[1]), y = std::stod((*it)[2]);
+    for (std::size_t at = doc.find("<circle class=\"key\""); at != std::string::npos;
+         at = doc.find("<circle class=\"key\"", at + 1)) {
+        const std::string tag = doc.substr(at, doc.find('>', at) - at);
+        const double x = std::stod(attribute(tag, "cx")), y = std::stod(attribute(tag, "cy"));
         for (const auto& b : l)
             EXPECT_FALSE(b.x0 < x + 5 && x - 5 < b.x1 && b.y0 < y + 5 && y - 5 < b.y1)
                 << what << ": '" << b.text << "' is over the key at " << x << "," << y;
