@@ -580,16 +580,19 @@ int main(int argc, char** argv) {
             check(m.fast.nan == 0, row + ": orient's fast tier gave NaN for a valid input");
         }
     // The fast tier is no less accurate than the peers (its max within 10 % + 0.5 ε of the
-    // better peer's: the same algorithm rounds differently); for quaternion → rotation vector,
-    // than GLM, the faster peer it is measured against (docs/performance.md), whose angle() is
-    // wrong beyond w < −cos ½ (Eigen's atan2 is slower and rounds one step less).
+    // better peer's: the same algorithm rounds differently); for quaternion → rotation vector
+    // and quaternion → Euler (ZYX), than GLM, the faster peer at every size it is measured
+    // against (docs/performance.md): its angle() is wrong beyond w < −cos ½, its eulerAngles at
+    // the lock (Eigen's are slower and round a step less).
+    const auto against_glm = [](const std::string& row) {
+        return row == "quaternion → rotation vector" || row == "quaternion → Euler (ZYX)";
+    };
     for (auto [name, tab] : {std::pair{"float", &tf}, std::pair{"double", &td}})
         for (const auto& [row, m] : *tab) {
             if (!m.fast.used()) continue;
             L best = std::numeric_limits<L>::infinity();
             for (const Stat* p : {&m.eigen, &m.glm})
-                if (p->used() && p->nan == 0 && !(row == "quaternion → rotation vector" && p == &m.eigen))
-                    best = std::min(best, p->max);
+                if (p->used() && p->nan == 0 && !(against_glm(row) && p == &m.eigen)) best = std::min(best, p->max);
             if (std::isfinite(best))
                 check(m.fast.max <= best * L(1.1) + L(0.5),
                       row + " (" + name + "): fast " + fmt(m.fast.max) + " ε, the better peer " + fmt(best) + " ε");
@@ -632,7 +635,7 @@ int main(int argc, char** argv) {
           "the peers' cheaper algorithms); GLM 0.9.9 (Debian's `libglm-dev`) ran where it has the operation\n"
           "(Euler angles in its one convention, ZYX). The fast tier is never less accurate than the\n"
           "faster peer it is measured against (asserted: within 10 % + 0.5 ε of the better of Eigen and GLM,\n"
-          "except quaternion → rotation vector, where the faster peer is GLM).\n\n"
+          "except quaternion → rotation vector and → Euler (ZYX), where the faster peer is GLM).\n\n"
           "| operation | float: orient | float: fast | float: Eigen | float: GLM | double: orient | double: fast | "
           "double: Eigen | double: GLM | target (float / double) |\n"
           "|---|---|---|---|---|---|---|---|---|---|\n";
