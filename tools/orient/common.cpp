@@ -26,6 +26,13 @@ std::vector<std::string> split_list(std::string_view text, char sep) {
     }
 }
 
+std::filesystem::path beside_executable(std::string_view relative) {
+    namespace fs = std::filesystem;
+    std::error_code ec;
+    const fs::path exe = fs::read_symlink("/proc/self/exe", ec);
+    return ((ec ? fs::path("bin") : exe.parent_path()) / ".." / relative).lexically_normal();
+}
+
 std::string refuse_overwrite(const std::string& output, const std::vector<std::string>& inputs, bool force) {
     if (force) return {};
     namespace fs = std::filesystem;

@@ -4,6 +4,7 @@
 #include <orient/result.hpp>
 
 #include <cstdio>
+#include <filesystem>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -21,5 +22,9 @@ std::vector<std::string> split_list(std::string_view text, char sep = ',');
 /// Why `output` may not be written over: it is one of `inputs` (the same file, by whatever
 /// path), unless `force`. Empty when writing is fine.
 std::string refuse_overwrite(const std::string& output, const std::vector<std::string>& inputs, bool force);
+
+/// `relative` to the folder above the running executable's `bin/` (the install or build tree:
+/// `share/orient/cmu_walk.bvh`), or to `bin/..` when the executable's path is unknown.
+std::filesystem::path beside_executable(std::string_view relative);
 
 }  // namespace orient::cli

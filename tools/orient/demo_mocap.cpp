@@ -35,14 +35,7 @@ std::size_t total_near_lock(const std::vector<io::BvhJointReport>& r) {
 
 }  // namespace
 
-std::string bundled_clip() {
-    namespace fs = std::filesystem;
-    std::error_code ec;
-    const fs::path exe = fs::read_symlink("/proc/self/exe", ec);
-    return ((ec ? fs::path("bin") : exe.parent_path()) / ".." / "share" / "orient" / "cmu_walk.bvh")
-        .lexically_normal()
-        .string();
-}
+std::string bundled_clip() { return beside_executable("share/orient/cmu_walk.bvh").string(); }
 
 int run_mocap_tour(const DemoOptions& options, std::string& s, std::FILE* err) {
     namespace fs = std::filesystem;

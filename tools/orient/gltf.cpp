@@ -40,8 +40,6 @@ std::optional<std::size_t> find_animation(const io::GltfInfo& info, const std::s
     return std::nullopt;
 }
 
-std::string node_label(const io::GltfInfo& info, std::size_t node) { return info.nodes[node].name; }
-
 // The nodes below `parent` (−1: the roots), indented by depth, into `out`.
 void print_tree(const io::GltfInfo& info, int parent, int depth, std::FILE* out) {
     for (std::size_t n = 0; n < info.nodes.size(); ++n) {
@@ -93,7 +91,7 @@ int run_gltf_info(const GltfInfoOptions& o, std::FILE* out, std::FILE* err) {
             auto& chans = e["channels"] = nlohmann::ordered_json::array();
             for (const auto& c : a.channels)
                 chans.push_back({{"node", c.node},
-                                 {"node_name", node_label(*info, c.node)},
+                                 {"node_name", info->nodes[c.node].name},
                                  {"path", c.path},
                                  {"interpolation", c.interpolation},
                                  {"keys", c.keys},
@@ -120,11 +118,11 @@ int run_gltf_info(const GltfInfoOptions& o, std::FILE* out, std::FILE* err) {
                      a.key_rate ? (", keys evenly spaced at " + format_number(*a.key_rate, 6) + " fps").c_str()
                                 : ", keys not evenly spaced at one rate");
         std::size_t width = 4;
-        for (const auto& c : a.channels) width = std::max(width, node_label(*info, c.node).size());
+        for (const auto& c : a.channels) width = std::max(width, info->nodes[c.node].name.size());
         std::fprintf(out, "  %-*s  %-11s  %-13s  %6s  %-9s  %s\n", int(width), "node", "path", "interpolation", "keys",
                      "from (s)", "to (s)");
         for (const auto& c : a.channels)
-            std::fprintf(out, "  %-*s  %-11s  %-13s  %6zu  %-9s  %s\n", int(width), node_label(*info, c.node).c_str(),
+            std::fprintf(out, "  %-*s  %-11s  %-13s  %6zu  %-9s  %s\n", int(width), info->nodes[c.node].name.c_str(),
                          c.path.c_str(), c.interpolation.c_str(), c.keys, format_number(c.start, 6).c_str(),
                          format_number(c.end, 6).c_str());
     }
@@ -213,13 +211,6 @@ namespace {
 
 namespace fs = std::filesystem;
 
-// The running executable's directory (empty when unknown).
-fs::path executable_dir() {
-    std::error_code ec;
-    const fs::path exe = fs::read_symlink("/proc/self/exe", ec);
-    return ec ? fs::path() : exe.parent_path();
-}
-
 bool has_validator(const fs::path& dir) {
     std::error_code ec;
     return !dir.empty() && fs::exists(dir / "node_modules" / "gltf-validator" / "package.json", ec);
@@ -242,15 +233,12 @@ int run_gltf_validate(const GltfValidateOptions& o, std::FILE* out, std::FILE* e
     // Where the validator may be: --validator, $ORIENT_GLTF_VALIDATOR, then beside the tool
     // (the build tree's gltf-validator/, where scripts/setup.sh installs it, or an install's
     // share/orient/gltf-validator/).
-    const fs::path bin = executable_dir();
     std::vector<std::pair<fs::path, std::string>> places;
     if (!o.validator.empty()) places.push_back({o.validator, "--validator"});
     if (const char* env = std::getenv("ORIENT_GLTF_VALIDATOR"); env && *env)
         places.push_back({env, "ORIENT_GLTF_VALIDATOR"});
-    if (!bin.empty()) {
-        places.push_back({(bin / ".." / "gltf-validator").lexically_normal(), "the build tree"});
-        places.push_back({(bin / ".." / "share" / "orient" / "gltf-validator").lexically_normal(), "the install"});
-    }
+    places.push_back({beside_executable("gltf-validator"), "the build tree"});
+    places.push_back({beside_executable("share/orient/gltf-validator"), "the install"});
     std::optional<fs::path> modules;
     std::string looked;
     for (const auto& [dir, why] : places) {
@@ -261,7 +249,7 @@ int run_gltf_validate(const GltfValidateOptions& o, std::FILE* out, std::FILE* e
         looked += "\n  " + dir.string() + " (" + why + ")";
         if (!o.validator.empty()) break;  // asked for this one: no other
     }
-    const fs::path script = (bin / ".." / "share" / "orient" / "validate_gltf.cjs").lexically_normal();
+    const fs::path script = beside_executable("share/orient/validate_gltf.cjs");
     const auto node = on_path("node");
     const char* install =
         "\nThe Khronos glTF-Validator runs in node: install node (apt-get install nodejs npm), then "
