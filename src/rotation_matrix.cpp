@@ -1,6 +1,8 @@
 // Matrix → quaternion (accurate and fast), orthonormality checks, nearest rotation.
 #include <orient/rotation_matrix.hpp>
 
+#include <orient/detail/shepperd.hpp>
+
 #include "numeric.hpp"
 
 #include <algorithm>
@@ -25,30 +27,6 @@ T magnitude(T t, T n) noexcept {
     return t > T(-0.5) ? T(0.5) * std::sqrt(T(1) + t) : T(0.5) * std::sqrt(n / (T(3) - t));
 }
 
-// Shepperd's method: the largest of 4w², 4x², 4y², 4z² (less 1) from the diagonal, the other
-// components from the row of sums and differences that contains it, one normalisation. The
-// pivot is picked without branches (for random rotations a branch on it is unpredictable):
-// its index k is found by comparisons and each component read from its own four-entry table
-// at k (one 4×4 table of rows read at row k compiles to a much slower copy through memory).
-template <std::floating_point T>
-ORIENT_ALWAYS_INLINE Quat<T> shepperd(const Mat3<T>& m) noexcept {
-    const T r11 = m(0, 0), r22 = m(1, 1), r33 = m(2, 2);
-    const T d32 = m(2, 1) - m(1, 2), d13 = m(0, 2) - m(2, 0), d21 = m(1, 0) - m(0, 1);
-    const T s12 = m(0, 1) + m(1, 0), s13 = m(0, 2) + m(2, 0), s23 = m(1, 2) + m(2, 1);
-    const T p[4] = {T(1) + r11 + r22 + r33, T(1) + r11 - r22 - r33, T(1) - r11 + r22 - r33, T(1) - r11 - r22 + r33};
-    unsigned k = 0;
-    k = p[1] > p[k] ? 1u : k;
-    k = p[2] > p[k] ? 2u : k;
-    k = p[3] > p[k] ? 3u : k;
-    // Row k of the symmetric table {p0 d32 d13 d21; d32 p1 s12 s13; d13 s12 p2 s23; d21 s13 s23 p3}
-    // is (w, x, y, z) up to a common factor 4·pivot.
-    const T tw[4] = {p[0], d32, d13, d21}, tx[4] = {d32, p[1], s12, s13}, ty[4] = {d13, s12, p[2], s23},
-            tz[4] = {d21, s13, s23, p[3]};
-    const T w = tw[k], x = tx[k], y = ty[k], z = tz[k];
-    const T scale = (w < T(0) ? T(-1) : T(1)) / std::sqrt(w * w + x * x + y * y + z * z);
-    return Quat<T>::from_wxyz(scale * w, scale * x, scale * y, scale * z);
-}
-
 }  // namespace
 
 template <std::floating_point T>
@@ -59,8 +37,8 @@ Quat<T> to_quat(const Mat3<T>& mt) noexcept {
         // differ in how that noise reaches the quaternion: measured (docs/accuracy.md) 0.42 ε
         // against 0.35 ε for Sarabandi–Thomas in double, both within the 0.75 ε target, at a
         // third of the cost (four square roots).
-        const Quat<double> q = shepperd(Mat3<double>::from_rows(mt(0, 0), mt(0, 1), mt(0, 2), mt(1, 0), mt(1, 1),
-                                                                mt(1, 2), mt(2, 0), mt(2, 1), mt(2, 2)));
+        const Quat<double> q = detail::shepperd<double, true>(Mat3<double>::from_rows(
+            mt(0, 0), mt(0, 1), mt(0, 2), mt(1, 0), mt(1, 1), mt(1, 2), mt(2, 0), mt(2, 1), mt(2, 2)));
         return Quat<T>::from_xyzw(T(q.x), T(q.y), T(q.z), T(q.w));
     }
     // double and long double: computed in themselves.
@@ -93,7 +71,7 @@ Quat<T> to_quat(const Mat3<T>& mt) noexcept {
 
 template <std::floating_point T>
 Quat<T> to_quat_fast(const Mat3<T>& m) noexcept {
-    return shepperd(m);
+    return detail::shepperd(m);
 }
 
 template <std::floating_point T>

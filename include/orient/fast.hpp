@@ -18,6 +18,7 @@
 #include <orient/accuracy.hpp>
 #include <orient/axis_angle.hpp>
 #include <orient/detail/axis_quat.hpp>
+#include <orient/detail/shepperd.hpp>
 #include <orient/euler.hpp>
 #include <orient/interpolate.hpp>
 #include <orient/quat.hpp>
@@ -41,26 +42,12 @@ template <std::floating_point T>
                               T(1) - (xx + yy));
 }
 
-// Shepperd's method (1978) in T: the largest of 1 + trace and the 1 + 2 m_ii − trace picks the
-// component computed from a square root; the others come from the off-diagonal sums. w ≥ 0.
+// Shepperd's method in T with the branch-free pivot of to_quat_fast (detail/shepperd.hpp): a
+// branch on the pivot, as GLM's, is as fast where the same inputs repeat and the branch is learnt,
+// and mispredicts on random matrices.
 template <std::floating_point T>
 [[nodiscard]] inline Quat<T> to_quat(const Mat3<T>& m) noexcept {
-    const T m00 = m(0, 0), m11 = m(1, 1), m22 = m(2, 2), tr = m00 + m11 + m22;
-    Quat<T> q;
-    if (tr > T(0)) {
-        const T s = std::sqrt(tr + T(1)), h = T(0.5) / s;
-        q = Quat<T>::from_wxyz(T(0.5) * s, (m(2, 1) - m(1, 2)) * h, (m(0, 2) - m(2, 0)) * h, (m(1, 0) - m(0, 1)) * h);
-    } else if (m00 >= m11 && m00 >= m22) {
-        const T s = std::sqrt(T(1) + m00 - m11 - m22), h = T(0.5) / s;
-        q = Quat<T>::from_wxyz((m(2, 1) - m(1, 2)) * h, T(0.5) * s, (m(0, 1) + m(1, 0)) * h, (m(0, 2) + m(2, 0)) * h);
-    } else if (m11 >= m22) {
-        const T s = std::sqrt(T(1) + m11 - m00 - m22), h = T(0.5) / s;
-        q = Quat<T>::from_wxyz((m(0, 2) - m(2, 0)) * h, (m(0, 1) + m(1, 0)) * h, T(0.5) * s, (m(1, 2) + m(2, 1)) * h);
-    } else {
-        const T s = std::sqrt(T(1) + m22 - m00 - m11), h = T(0.5) / s;
-        q = Quat<T>::from_wxyz((m(1, 0) - m(0, 1)) * h, (m(0, 2) + m(2, 0)) * h, (m(1, 2) + m(2, 1)) * h, T(0.5) * s);
-    }
-    return q.w < T(0) ? -q : q;
+    return shepperd(m);
 }
 
 // The product of the three axis rotations, the half-angle sines and cosines in T: the first
