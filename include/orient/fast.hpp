@@ -150,7 +150,7 @@ template <std::floating_point T>
         f = sw * T(2) * (T(1) + n2 / T(6));
     } else {
         const T n = std::sqrt(n2);
-        f = sw * T(2) * (n < T(0.5) ? std::asin(n) : std::acos(aw)) / n;
+        f = sw * T(2) * (n2 < T(0.25) ? std::asin(n) : std::acos(aw)) / n;
     }
     return {Vec3<T>{f * q.x, f * q.y, f * q.z}};
 }
@@ -190,11 +190,18 @@ template <std::floating_point T>
     return Quat<T>::from_xyzw(r[0], r[1], r[2], r[3]);
 }
 
-// nlerp: the default tier's own formula measured fastest of the forms tried (a lane-by-lane one
-// that the compiler vectorises ran 12–37 % slower, its horizontal sums serial).
+// nlerp with the hemisphere taken by the sign of t's weight (copysign, no branch: for
+// unrelated pairs the sign of the dot product is a coin toss, and a mispredicted branch makes
+// each element wait for its inputs from memory). Without the branch each element is one chain
+// of dependent operations, kept short by summing the dot products as trees.
 template <std::floating_point T>
 [[nodiscard]] inline Quat<T> nlerp(const Quat<T>& a, const Quat<T>& b, T t) noexcept {
-    return orient::nlerp(a, b, t);
+    // + 0 makes a dot product of −0 positive, as `dot < 0` in the default tier.
+    const T d = (a.x * b.x + a.y * b.y) + (a.z * b.z + a.w * b.w) + T(0);
+    const T wa = T(1) - t, wb = std::copysign(t, d);
+    const T x = wa * a.x + wb * b.x, y = wa * a.y + wb * b.y, z = wa * a.z + wb * b.z, w = wa * a.w + wb * b.w;
+    const T inv = T(1) / std::sqrt((x * x + y * y) + (z * z + w * w));
+    return Quat<T>::from_xyzw(inv * x, inv * y, inv * z, inv * w);
 }
 
 }  // namespace detail::fast

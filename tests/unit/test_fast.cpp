@@ -185,6 +185,14 @@ TYPED_TEST(FastTest, SlerpAndNlerp) {
                 worst_n = std::max(worst_n, quat_diff(nlerp(a, b, t), fn));
             }
     }
+    // Orthogonal pairs, one with a dot product of −0 (every product −0): the tiers take the same
+    // hemisphere (`dot < 0` is false for −0).
+    const Quat<T> id = Quat<T>::identity(), minus_x = Quat<T>::from_xyzw(T(-1), T(-0.0), T(-0.0), T(-0.0));
+    for (const auto& [a, b] : {std::pair{id, minus_x}, std::pair{id, Quat<T>::from_xyzw(T(1), T(0), T(0), T(0))}})
+        for (T t : {T(0.25), T(0.5), T(0.75)}) {
+            worst_s = std::max(worst_s, quat_diff(slerp(a, b, t), slerp(a, b, t, Accuracy::fast)));
+            worst_n = std::max(worst_n, quat_diff(nlerp(a, b, t), nlerp(a, b, t, Accuracy::fast)));
+        }
     EXPECT_LE(worst_s, 16 * eps<T>);
     EXPECT_LE(worst_n, 8 * eps<T>);
     report("slerp", worst_s);
