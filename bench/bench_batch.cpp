@@ -4,6 +4,8 @@
 // copy moving the same bytes (the memory floor). N = 1024 (in cache) and N = 4·10⁶ (memory).
 // Names are operation/type/implementation/N; scripts/performance.py turns the JSON into
 // docs/performance.md.
+#include "call_overhead.hpp"
+
 #include <orient/axis_angle.hpp>
 #include <orient/batch.hpp>
 #include <orient/fast.hpp>
@@ -307,6 +309,23 @@ void orient_scalar(benchmark::State& s) {
     finish(s, n);
 }
 
+// The product through a call (bench/call_overhead.cpp): plain C++, or (float) SSE2 intrinsics.
+template <class T, bool sse>
+void orient_call(benchmark::State& s) {
+    const auto n = static_cast<std::size_t>(s.range(0));
+    Data<T>& d = Data<T>::get(n);
+    for (auto _ : s) {
+        for (std::size_t i = 0; i < n; ++i) {
+            if constexpr (sse)
+                d.qo[i] = orient::bench::multiply_call_sse(d.qa[i], d.qb[i]);
+            else
+                d.qo[i] = orient::bench::multiply_call_plain(d.qa[i], d.qb[i]);
+        }
+        benchmark::ClobberMemory();
+    }
+    finish(s, n);
+}
+
 template <class T>
 struct EigenData {
     using Q = Eigen::Quaternion<T>;
@@ -533,5 +552,8 @@ ORIENT_BENCH_FAST(nlerp)
 ORIENT_BENCH_FAST(nlerp_shared_t)
 ORIENT_BENCH_FAST(slerp)
 ORIENT_BENCH_FAST(slerp_shared_t)
+BENCHMARK(orient_call<float, false>)->Name("multiply/float/call_plain")->Arg(1024)->Arg(4000000);
+BENCHMARK(orient_call<double, false>)->Name("multiply/double/call_plain")->Arg(1024)->Arg(4000000);
+BENCHMARK(orient_call<float, true>)->Name("multiply/float/call_sse")->Arg(1024)->Arg(4000000);
 
 }  // namespace

@@ -148,9 +148,13 @@ def main():
     L += ["## The scalar tiers", "",
           "orient's default scalar functions and its fast tier against the faster of Eigen and GLM, at",
           f"N = {CACHE:,} (in cache; the same 1024 inputs every pass, so a branchy loop such as GLM's matrix →",
-          f"quaternion learns its branches), N = {SPREAD:,} (random inputs, still in L2: no pattern to learn) and",
-          f"N = {MEMORY:,} (from memory). Ratios within {100 * LEVEL:.0f} % of 1 are level (the reproducibility of",
-          "the fastest repetition).", "",
+          f"quaternion learns its branches), N = {SPREAD:,} (random inputs, still in L2) and N = {MEMORY:,}",
+          "(from memory). This machine's branch predictor still learns much of a 16,384-element pass",
+          "repeated: GLM's branchy matrix → quaternion keeps nearly its N = 1,024 speed there (table",
+          "below), so the branches are truly unpredictable only at N = 4·10⁶, where each mispredicted",
+          "element also waits for its inputs from memory. The fast tier has no branch on data that",
+          "random inputs make unpredictable: its speed does not depend on the order of the inputs.",
+          f"Ratios within {100 * LEVEL:.0f} % of 1 are level (the reproducibility of the fastest repetition).", "",
           "| operation | type | N | default | fast | Eigen | GLM | default / peer | fast / peer |",
           "|---|---|---|---|---|---|---|---|---|"]
     fast_slower, fast_level = [], []
@@ -170,6 +174,23 @@ def main():
     L += ["", f"Fast tier slower than the faster peer by more than {100 * LEVEL:.0f} %: "
           + ("; ".join(fast_slower) if fast_slower else "none") + ".",
           f"Level (within {100 * LEVEL:.0f} %): " + ("; ".join(fast_level) if fast_level else "none") + ".", ""]
+
+    # The call's cost: the Hamilton product inline (fast tier) against the same product out of
+    # line, plain or with SSE2 intrinsics (bench/call_overhead.cpp), and Eigen's inline SSE.
+    L += ["## What a call costs", "",
+          "The Hamilton product, where Eigen's header computes one quaternion in one SSE register:",
+          "orient's inline product, the same product through a call (`noinline`, in its own source file),",
+          "and through a call to a body written with SSE2 intrinsics (`bench/call_overhead.cpp`), the",
+          "form the design allows (intrinsics only inside sources):", "",
+          "| type | N | inline (fast tier) | call, plain | call, SSE2 | Eigen | GLM |", "|---|---|---|---|---|---|---|"]
+    for typ in ("float", "double"):
+        for n in (CACHE, MEMORY):
+            r = rates.get(("multiply", typ, n), {})
+            if r.get("call_plain"):
+                L.append(f"| {typ} | {n:,} | {fmt(r.get('orient_scalar_fast'))} | {fmt(r.get('call_plain'))} | "
+                         f"{fmt(r.get('call_sse')) if r.get('call_sse') else '—'} | {fmt(r.get('eigen'))} | "
+                         f"{fmt(r.get('glm'))} |")
+    L.append("")
 
     L += ["## Where the arrays live", "",
           "The batch columns above use component arrays each aligned to 64 bytes with a gap of 7 cache",

@@ -175,19 +175,12 @@ template <std::floating_point T>
     return wa * a + wb * b;
 }
 
-// The Hamilton product as four lane-parallel sums over the components in memory order (x, y,
-// z, w): a.w b + a.x b_wzyx s₁ + a.y b_zwxy s₂ + a.z b_yxwz s₃ for fixed permutations and signs
-// s of b (the signs multiply exactly), a form the compiler's SLP vectoriser turns into
-// broadcasts, shuffles and lane-wise products, as Eigen's SSE product.
+// The Hamilton product: the default tier's own (a lane-by-lane form that GCC's SLP vectoriser
+// packs ran no faster in cache and 18 % slower from memory; an out-of-line product with SSE2
+// intrinsics pays more for the call than it saves, bench/call_overhead.cpp).
 template <std::floating_point T>
 [[nodiscard]] inline Quat<T> multiply(const Quat<T>& a, const Quat<T>& b) noexcept {
-    const T pb[4] = {b.x, b.y, b.z, b.w};
-    constexpr int p1[4] = {3, 2, 1, 0}, p2[4] = {2, 3, 0, 1}, p3[4] = {1, 0, 3, 2};
-    constexpr T s1[4] = {1, -1, 1, -1}, s2[4] = {1, 1, -1, -1}, s3[4] = {-1, 1, 1, -1};
-    T r[4];
-    for (int i = 0; i < 4; ++i)
-        r[i] = a.w * pb[i] + a.x * (s1[i] * pb[p1[i]]) + a.y * (s2[i] * pb[p2[i]]) + a.z * (s3[i] * pb[p3[i]]);
-    return Quat<T>::from_xyzw(r[0], r[1], r[2], r[3]);
+    return a * b;
 }
 
 // nlerp with the hemisphere taken by the sign of t's weight (copysign, no branch: for
@@ -206,7 +199,7 @@ template <std::floating_point T>
 
 }  // namespace detail::fast
 
-/// The tiers of the Hamilton product `a * b` (the same sums; fast in an order that vectorises).
+/// The tiers of the Hamilton product `a * b` (both the default product: see docs/performance.md).
 template <std::floating_point T>
 [[nodiscard]] inline Quat<T> multiply(const Quat<T>& a, const Quat<T>& b, Accuracy acc) noexcept {
     return acc == Accuracy::fast ? detail::fast::multiply(a, b) : a * b;
