@@ -3,10 +3,12 @@
 /// The scalar fast tier: each function of the default tier that is slower than the faster of
 /// Eigen and GLM in the benchmark, again with an `Accuracy` argument (orient/accuracy.hpp, the
 /// batch API's tag). `Accuracy::accurate` is the default function itself; `Accuracy::fast`
-/// computes float in float with the peers' cheaper algorithms, inline, so that it is never
-/// slower than the faster peer (docs/performance.md) and never less accurate than it
-/// (docs/accuracy.md), with the same conventions and never NaN for valid input. The tag is
-/// meant to be a constant at the call, where the choice costs nothing.
+/// computes float in float with the peers' cheaper algorithms, inline, aiming never to be
+/// slower than the faster peer (docs/performance.md measures it and names each case where it
+/// is, with the reason) and never less accurate than it (docs/accuracy.md), with the same
+/// conventions and never NaN for valid input. It has no branch on data that random inputs make
+/// unpredictable, so its speed does not depend on the order of the inputs. The tag is meant to
+/// be a constant at the call, where the choice costs nothing.
 ///
 /// Bounds against the default tier, in ε of T, on unit inputs (tests/unit/test_fast.cpp):
 /// components of quaternions and matrices 8 ε; Euler angles 8 ε where the middle angle is at
@@ -176,7 +178,7 @@ template <std::floating_point T>
 }
 
 // The Hamilton product: the default tier's own (a lane-by-lane form that GCC's SLP vectoriser
-// packs ran no faster in cache and 18 % slower from memory; an out-of-line product with SSE2
+// packs ran no faster in cache and 17 % slower from memory; an out-of-line product with SSE2
 // intrinsics pays more for the call than it saves, bench/call_overhead.cpp).
 template <std::floating_point T>
 [[nodiscard]] inline Quat<T> multiply(const Quat<T>& a, const Quat<T>& b) noexcept {
