@@ -44,14 +44,6 @@ template <std::floating_point T>
                               T(1) - (xx + yy));
 }
 
-// Shepperd's method in T with the branch-free pivot of to_quat_fast (detail/shepperd.hpp): a
-// branch on the pivot, as GLM's, is as fast where the same inputs repeat and the branch is learnt,
-// and mispredicts on random matrices.
-template <std::floating_point T>
-[[nodiscard]] inline Quat<T> to_quat(const Mat3<T>& m) noexcept {
-    return shepperd(m);
-}
-
 // The product of the three axis rotations, the half-angle sines and cosines in T: the first
 // two in four multiplications, the third in eight (as the default tier, in T's libm). For
 // double the default tier is faster already (its own sine series): it is used.
@@ -177,14 +169,6 @@ template <std::floating_point T>
     return wa * a + wb * b;
 }
 
-// The Hamilton product: the default tier's own (a lane-by-lane form that GCC's SLP vectoriser
-// packs ran no faster in cache and 17 % slower from memory; an out-of-line product with SSE2
-// intrinsics pays more for the call than it saves, bench/call_overhead.cpp).
-template <std::floating_point T>
-[[nodiscard]] inline Quat<T> multiply(const Quat<T>& a, const Quat<T>& b) noexcept {
-    return a * b;
-}
-
 // nlerp with the hemisphere taken by the sign of t's weight (copysign, no branch: for
 // unrelated pairs the sign of the dot product is a coin toss, and a mispredicted branch makes
 // each element wait for its inputs from memory). Without the branch each element is one chain
@@ -201,20 +185,25 @@ template <std::floating_point T>
 
 }  // namespace detail::fast
 
-/// The tiers of the Hamilton product `a * b` (both the default product: see docs/performance.md).
+/// The tiers of the Hamilton product `a * b`: both are the default product. A lane-by-lane form
+/// that GCC's SLP vectoriser packs ran no faster in cache and 17 % slower from memory, and an
+/// out-of-line product with SSE2 intrinsics pays more for the call than it saves
+/// (bench/call_overhead.cpp, docs/performance.md "What a call costs").
 template <std::floating_point T>
-[[nodiscard]] inline Quat<T> multiply(const Quat<T>& a, const Quat<T>& b, Accuracy acc) noexcept {
-    return acc == Accuracy::fast ? detail::fast::multiply(a, b) : a * b;
+[[nodiscard]] inline Quat<T> multiply(const Quat<T>& a, const Quat<T>& b, Accuracy) noexcept {
+    return a * b;
 }
 /// The tiers of `to_matrix(q)`: fast assumes a unit `q` (as the peers).
 template <std::floating_point T>
 [[nodiscard]] inline Mat3<T> to_matrix(const Quat<T>& q, Accuracy a) noexcept {
     return a == Accuracy::fast ? detail::fast::to_matrix(q) : to_matrix(q);
 }
-/// The tiers of `to_quat(m)`: fast is Shepperd's method in T (w ≥ 0).
+/// The tiers of `to_quat(m)`: fast is Shepperd's method in T without a branch on the pivot
+/// (detail/shepperd.hpp, as `to_quat_fast`; a branch, as GLM's, is faster where the same inputs
+/// repeat and it is learnt, and mispredicts on random matrices). w ≥ 0.
 template <std::floating_point T>
 [[nodiscard]] inline Quat<T> to_quat(const Mat3<T>& m, Accuracy a) noexcept {
-    return a == Accuracy::fast ? detail::fast::to_quat(m) : to_quat(m);
+    return a == Accuracy::fast ? detail::shepperd(m) : to_quat(m);
 }
 /// The tiers of `to_quat(e)`, any of the 24 conventions.
 template <std::floating_point T>

@@ -9,9 +9,9 @@
 #include <nlohmann/json.hpp>
 
 #include <cmath>
+#include <cstring>
 #include <filesystem>
 #include <numbers>
-#include <cstring>
 #include <string>
 #include <vector>
 

@@ -32,13 +32,13 @@ template <std::floating_point T, bool by_row_norm = false>
                      m(0, 2) + m(2, 0),      m(1, 2) + m(2, 1)};
     const auto negative = [](T a) { return unsigned(std::signbit(a)); };
     const unsigned k01 = negative(v[0] - v[1]), k23 = 2u + negative(v[2] - v[3]);
-    const T b01 = v[0] < v[1] ? v[1] : v[0], b23 = v[2] < v[3] ? v[3] : v[2];
+    const T b01 = v[0] < v[1] ? v[1] : v[0], b23 = v[2] < v[3] ? v[3] : v[2], pivot = b01 < b23 ? b23 : b01;
     const unsigned k = k01 + negative(b01 - b23) * (k23 - k01);
     // Row k's (w, x, y, z) as positions in v: k = 0 (0 4 5 6), 1 (4 1 7 8), 2 (5 7 2 9), 3 (6 8 9 3).
     const auto row = unsigned(0x3986'9275'8714'6540ULL >> (16u * k));
     const T w = v[row & 15u], x = v[(row >> 4) & 15u], y = v[(row >> 8) & 15u], z = v[(row >> 12) & 15u];
-    const T norm = by_row_norm ? std::sqrt(w * w + x * x + y * y + z * z) : T(2) * std::sqrt(b01 < b23 ? b23 : b01);
-    const T scale = (w < T(0) ? T(-1) : T(1)) / norm;
+    const T norm = by_row_norm ? std::sqrt(w * w + x * x + y * y + z * z) : T(2) * std::sqrt(pivot);
+    const T scale = std::copysign(T(1), w) / norm;  // copysign: GCC may turn a select into a branch
     return Quat<T>::from_wxyz(scale * w, scale * x, scale * y, scale * z);
 }
 
