@@ -134,39 +134,45 @@ template <std::floating_point T>
 // The angle 2 atan2(|v|, |w|) as 2 asin |v| where |v| < ½ and 2 acos |w| elsewhere (as GLM;
 // each well conditioned where it is used, its error at most 2.1 times its argument's, and
 // cheaper than atan2; few random rotations take the first way, so the branch is mostly
-// predicted), times v/|v| with the sign of w folded in; 2 v (1 + |v|²/6) for tiny |v|.
+// predicted), times v/|v|; 2 v (1 + |v|²/6) for tiny |v|. The sign of w is folded in by
+// copysign, not by a branch: for random rotations it is a coin toss. (+ 0 makes w = −0 count as
+// positive, as `w < 0` in the default tier.)
 template <std::floating_point T>
 [[nodiscard]] inline RotationVector<T> to_rotation_vector(const Quat<T>& q) noexcept {
-    const T sw = q.w < T(0) ? T(-1) : T(1), aw = q.w * sw;
     const T n2 = q.x * q.x + q.y * q.y + q.z * q.z;
-    T f;
+    const T sw = std::copysign(T(1), q.w + T(0));
     if (n2 < std::numeric_limits<T>::epsilon()) {
-        f = sw * T(2) * (T(1) + n2 / T(6));
-    } else {
-        const T n = std::sqrt(n2);
-        f = sw * T(2) * (n2 < T(0.25) ? std::asin(n) : std::acos(aw)) / n;
+        const T f = sw * T(2) * (T(1) + n2 / T(6));
+        return {Vec3<T>{f * q.x, f * q.y, f * q.z}};
     }
-    return {Vec3<T>{f * q.x, f * q.y, f * q.z}};
+    // The axis (times 2) before the angle's call, so that its division runs beside it.
+    const T n = std::sqrt(n2), s = T(2) / n;
+    const T ax = s * q.x, ay = s * q.y, az = s * q.z;
+    const T angle = sw * (n2 < T(0.25) ? std::asin(n) : std::acos(std::fabs(q.w)));
+    return {Vec3<T>{angle * ax, angle * ay, angle * az}};
 }
 
-// Shoemake's weights from acos of the dot product (as Eigen and GLM); nlerp when the dot
-// product is within ε of 1 (the angle below √(2ε), where nlerp is exact to ε and sin θ would
-// be rounding). acos loses precision near 1, but the weights depend on θ only to second
-// order there, so the result keeps its ε. The shorter arc.
+// Shoemake's slerp from the angle θ = acos |d| of the dot product d, the weights written with
+// one sine and cosine pair (one sincos call, where the peers call sin three times):
+// sin((1 − t)θ)/sin θ = cos tθ − cos θ · sin tθ / sin θ, with cos θ = |d| itself and
+// sin θ = √((1 − |d|)(1 + |d|)) (1 − |d| exact for |d| ≥ ½; below, well conditioned). Measured:
+// 1.66 / 1.63 ε, float / double, where Eigen's three sines give 1.78 and GLM's 1.93 / 1.86
+// (docs/accuracy.md). nlerp when |d| is within ε of 1 (θ below √(2ε), where nlerp is exact to ε
+// and sin θ would be rounding). The shorter arc: b's weight takes the sign of d by copysign (+ 0
+// as in nlerp), not by a branch on what random pairs make a coin toss; d is summed in order, as
+// the default tier's `dot`, which decides near-orthogonal pairs as it does.
 template <std::floating_point T>
 [[nodiscard]] inline Quat<T> slerp(const Quat<T>& a, const Quat<T>& b, T t) noexcept {
-    T d = dot(a, b);
-    const T sb = d < T(0) ? T(-1) : T(1);
-    d *= sb;
-    T wa, wb;
+    const T dot_ab = dot(a, b) + T(0), d = std::fabs(dot_ab);
     if (d > T(1) - std::numeric_limits<T>::epsilon()) {
-        wa = T(1) - t, wb = t * sb;
+        const T wa = T(1) - t, wb = std::copysign(t, dot_ab);
         const Quat<T> l = wa * a + wb * b;
         return (T(1) / std::sqrt(dot(l, l))) * l;
     }
-    const T theta = std::acos(d), inv = T(1) / std::sin(theta);
-    wa = std::sin((T(1) - t) * theta) * inv, wb = std::sin(t * theta) * inv * sb;
-    return wa * a + wb * b;
+    const T theta = std::acos(d), sin_theta = std::sqrt((T(1) - d) * (T(1) + d));
+    const T s = std::sin(t * theta), c = std::cos(t * theta);  // one sincos
+    const T wb = s / sin_theta, wa = c - d * wb;
+    return wa * a + std::copysign(wb, dot_ab) * b;
 }
 
 // nlerp with the hemisphere taken by the sign of t's weight (copysign, no branch: for
