@@ -1,7 +1,8 @@
 // Every batch operation against the scalar path and the peers, on the same data in one run:
 // orient batch (structure of arrays; float both accurate and fast), orient scalar (one value
 // at a time), Eigen 3.4 and GLM (their own types, arrays of structures), and a non-temporal
-// copy moving the same bytes (the memory floor). N = 1024 (in cache) and N = 4·10⁶ (memory).
+// copy moving the same bytes (the memory floor). N = 1024 (in cache) and N = 4·10⁶ (memory);
+// the scalar and peer loops also at N = 1024 visited in a random order (`Visit::shuffled`).
 // Names are operation/type/implementation/N; scripts/performance.py turns the JSON into
 // docs/performance.md.
 #include "call_overhead.hpp"
@@ -205,6 +206,41 @@ void finish(benchmark::State& s, std::size_t n) {
     s.SetItemsProcessed(s.iterations() * static_cast<benchmark::IterationCount>(n));
 }
 
+// The order in which the scalar and peer loops visit their N elements. `sequential`: 0 … N − 1
+// every pass, so at N = 1024 each pass repeats the last and a branchy loop (GLM's matrix →
+// quaternion) learns its branches. `shuffled`: the same N elements, in cache, in the order of a
+// stream of 2^20 random indices that each pass continues, so no pattern of branch outcomes
+// repeats within a million elements and a branch on the data is as unpredictable as from
+// memory, while the inputs stay in L1. The index costs every implementation the same one load.
+enum class Visit { sequential, shuffled };
+
+// The next N indices of the stream (each in [0, N)), for N dividing 2^20.
+const std::uint32_t* shuffled_indices(std::size_t n) {
+    constexpr std::size_t kStream = std::size_t(1) << 20;
+    static std::map<std::size_t, std::pair<std::vector<std::uint32_t>, std::size_t>> streams;
+    auto& [stream, next] = streams[n];
+    if (stream.empty()) {
+        std::mt19937_64 g(29);
+        std::uniform_int_distribution<std::uint32_t> u(0, static_cast<std::uint32_t>(n - 1));
+        stream.resize(kStream);
+        for (auto& x : stream) x = u(g);
+    }
+    const std::uint32_t* p = stream.data() + next;
+    next = (next + n) % kStream;
+    return p;
+}
+
+// Runs body(i) for the N elements of one pass in the order `visit` names.
+template <Visit visit, class Body>
+inline void for_each_element(std::size_t n, Body&& body) {
+    if constexpr (visit == Visit::sequential) {
+        for (std::size_t i = 0; i < n; ++i) body(i);
+    } else {
+        const std::uint32_t* order = shuffled_indices(n);
+        for (std::size_t k = 0; k < n; ++k) body(std::size_t(order[k]));
+    }
+}
+
 template <class T, Op op>
 void orient_batch(benchmark::State& s, batch::Accuracy acc, Placement placement = Placement::arena) {
     const auto n = static_cast<std::size_t>(s.range(0));
@@ -278,13 +314,14 @@ void orient_batch_fast_vectors(benchmark::State& s) {
 
 // The scalar functions in a loop: the default tier, or with `fast` the fast tier
 // (orient/fast.hpp, `Accuracy::fast`) for the operations it has.
-template <class T, Op op, bool fast = false>
+template <class T, Op op, bool fast = false, Visit visit = Visit::sequential>
 void orient_scalar(benchmark::State& s) {
     const auto n = static_cast<std::size_t>(s.range(0));
     Data<T>& d = Data<T>::get(n);
     constexpr Accuracy a = fast ? Accuracy::fast : Accuracy::accurate;
+    if constexpr (visit == Visit::shuffled) shuffled_indices(n);  // the stream is built outside the timing
     for (auto _ : s) {
-        for (std::size_t i = 0; i < n; ++i) {
+        for_each_element<visit>(n, [&](std::size_t i) {
             if constexpr (op == Op::multiply) d.qo[i] = multiply(d.qa[i], d.qb[i], a);
             if constexpr (op == Op::rotate) d.vo[i] = rotate(d.qa[i], d.vv[i]);
             if constexpr (op == Op::normalize) d.qo[i] = normalize(d.qa[i]);
@@ -303,24 +340,25 @@ void orient_scalar(benchmark::State& s) {
             if constexpr (op == Op::slerp) d.qo[i] = slerp(d.qa[i], d.qb[i], d.t[i], a);
             if constexpr (op == Op::slerp_shared_t) d.qo[i] = slerp(d.qa[i], d.qb[i], T(kSharedT), a);
             if constexpr (op == Op::angular_distance) d.out[0][i] = angular_distance(d.qa[i], d.qb[i]);
-        }
+        });
         benchmark::ClobberMemory();
     }
     finish(s, n);
 }
 
 // The product through a call (bench/call_overhead.cpp): plain C++, or (float) SSE2 intrinsics.
-template <class T, bool sse>
+template <class T, bool sse, Visit visit = Visit::sequential>
 void orient_call(benchmark::State& s) {
     const auto n = static_cast<std::size_t>(s.range(0));
     Data<T>& d = Data<T>::get(n);
+    if constexpr (visit == Visit::shuffled) shuffled_indices(n);  // the stream is built outside the timing
     for (auto _ : s) {
-        for (std::size_t i = 0; i < n; ++i) {
+        for_each_element<visit>(n, [&](std::size_t i) {
             if constexpr (sse)
                 d.qo[i] = orient::bench::multiply_call_sse(d.qa[i], d.qb[i]);
             else
                 d.qo[i] = orient::bench::multiply_call_plain(d.qa[i], d.qb[i]);
-        }
+        });
         benchmark::ClobberMemory();
     }
     finish(s, n);
@@ -356,15 +394,16 @@ struct EigenData {
     }
 };
 
-template <class T, Op op>
+template <class T, Op op, Visit visit = Visit::sequential>
 void eigen(benchmark::State& s) {
     const auto n = static_cast<std::size_t>(s.range(0));
     auto& d = EigenData<T>::get(n);
     using Q = typename EigenData<T>::Q;
     using V = typename EigenData<T>::V;
     using AA = Eigen::AngleAxis<T>;
+    if constexpr (visit == Visit::shuffled) shuffled_indices(n);  // the stream is built outside the timing
     for (auto _ : s) {
-        for (std::size_t i = 0; i < n; ++i) {
+        for_each_element<visit>(n, [&](std::size_t i) {
             if constexpr (op == Op::multiply) d.o[i] = d.a[i] * d.b[i];
             if constexpr (op == Op::rotate) d.vo[i] = d.a[i] * d.v[i];
             if constexpr (op == Op::normalize) d.o[i] = d.a[i].normalized();
@@ -390,7 +429,7 @@ void eigen(benchmark::State& s) {
             if constexpr (op == Op::slerp) d.o[i] = d.a[i].slerp(d.t[i], d.b[i]);
             if constexpr (op == Op::slerp_shared_t) d.o[i] = d.a[i].slerp(T(kSharedT), d.b[i]);
             if constexpr (op == Op::angular_distance) d.s[i] = d.a[i].angularDistance(d.b[i]);
-        }
+        });
         benchmark::ClobberMemory();
     }
     finish(s, n);
@@ -428,13 +467,14 @@ struct GlmData {
     }
 };
 
-template <class T, Op op>
+template <class T, Op op, Visit visit = Visit::sequential>
 void glm_(benchmark::State& s) {
     const auto n = static_cast<std::size_t>(s.range(0));
     auto& d = GlmData<T>::get(n);
     using Q = typename GlmData<T>::Q;
+    if constexpr (visit == Visit::shuffled) shuffled_indices(n);  // the stream is built outside the timing
     for (auto _ : s) {
-        for (std::size_t i = 0; i < n; ++i) {
+        for_each_element<visit>(n, [&](std::size_t i) {
             if constexpr (op == Op::multiply) d.o[i] = d.a[i] * d.b[i];
             if constexpr (op == Op::rotate) d.vo[i] = d.a[i] * d.v[i];
             if constexpr (op == Op::normalize) d.o[i] = glm::normalize(d.a[i]);
@@ -455,7 +495,7 @@ void glm_(benchmark::State& s) {
             if constexpr (op == Op::slerp) d.o[i] = glm::slerp(d.a[i], d.b[i], d.t[i]);
             if constexpr (op == Op::slerp_shared_t) d.o[i] = glm::slerp(d.a[i], d.b[i], T(kSharedT));
             if constexpr (op == Op::angular_distance) d.s[i] = glm::angle(glm::inverse(d.a[i]) * d.b[i]);
-        }
+        });
         benchmark::ClobberMemory();
     }
     finish(s, n);
@@ -495,9 +535,14 @@ void nt_copy(benchmark::State& s) {
 #define ORIENT_BENCH_TYPE(T, OP)                                                                                      \
     BENCHMARK(orient_batch_accurate<T, Op::OP>)->Name(#OP "/" #T "/orient_batch")->Arg(256)->Arg(1024)->Arg(4000000); \
     BENCHMARK(orient_batch_rows<T, Op::OP>)->Name(#OP "/" #T "/orient_batch_rows")->Arg(1024)->Arg(4000000);          \
-    BENCHMARK(orient_scalar<T, Op::OP>)->Name(#OP "/" #T "/orient_scalar")->Arg(1024)->Arg(16384)->Arg(4000000);      \
-    BENCHMARK(eigen<T, Op::OP>)->Name(#OP "/" #T "/eigen")->Arg(1024)->Arg(16384)->Arg(4000000);                      \
-    BENCHMARK(glm_<T, Op::OP>)->Name(#OP "/" #T "/glm")->Arg(1024)->Arg(16384)->Arg(4000000);                         \
+    BENCHMARK(orient_scalar<T, Op::OP>)->Name(#OP "/" #T "/orient_scalar")->Arg(1024)->Arg(4000000);                  \
+    BENCHMARK(eigen<T, Op::OP>)->Name(#OP "/" #T "/eigen")->Arg(1024)->Arg(4000000);                                  \
+    BENCHMARK(glm_<T, Op::OP>)->Name(#OP "/" #T "/glm")->Arg(1024)->Arg(4000000);                                     \
+    BENCHMARK(orient_scalar<T, Op::OP, false, Visit::shuffled>)                                                       \
+        ->Name(#OP "/" #T "/orient_scalar_shuffled")                                                                  \
+        ->Arg(1024);                                                                                                  \
+    BENCHMARK(eigen<T, Op::OP, Visit::shuffled>)->Name(#OP "/" #T "/eigen_shuffled")->Arg(1024);                      \
+    BENCHMARK(glm_<T, Op::OP, Visit::shuffled>)->Name(#OP "/" #T "/glm_shuffled")->Arg(1024);                         \
     BENCHMARK(nt_copy<T, Op::OP>)->Name(#OP "/" #T "/nt_copy")->Arg(4000000);
 #define ORIENT_BENCH(OP)                        \
     ORIENT_BENCH_TYPE(float, OP)                \
@@ -530,17 +575,15 @@ BENCHMARK(orient_batch_fast<double, Op::matrix_to_quat>)
     ->Arg(1024)
     ->Arg(4000000);
 // The scalar fast tier, for the operations it has.
-#define ORIENT_BENCH_FAST(OP)                      \
-    BENCHMARK(orient_scalar<float, Op::OP, true>)  \
-        ->Name(#OP "/float/orient_scalar_fast")    \
-        ->Arg(1024)                                \
-        ->Arg(16384)                               \
-        ->Arg(4000000);                            \
-    BENCHMARK(orient_scalar<double, Op::OP, true>) \
-        ->Name(#OP "/double/orient_scalar_fast")   \
-        ->Arg(1024)                                \
-        ->Arg(16384)                               \
-        ->Arg(4000000);
+#define ORIENT_BENCH_FAST(OP)                                                                                        \
+    BENCHMARK(orient_scalar<float, Op::OP, true>)->Name(#OP "/float/orient_scalar_fast")->Arg(1024)->Arg(4000000);   \
+    BENCHMARK(orient_scalar<double, Op::OP, true>)->Name(#OP "/double/orient_scalar_fast")->Arg(1024)->Arg(4000000); \
+    BENCHMARK(orient_scalar<float, Op::OP, true, Visit::shuffled>)                                                   \
+        ->Name(#OP "/float/orient_scalar_fast_shuffled")                                                             \
+        ->Arg(1024);                                                                                                 \
+    BENCHMARK(orient_scalar<double, Op::OP, true, Visit::shuffled>)                                                  \
+        ->Name(#OP "/double/orient_scalar_fast_shuffled")                                                            \
+        ->Arg(1024);
 ORIENT_BENCH_FAST(multiply)
 ORIENT_BENCH_FAST(quat_to_matrix)
 ORIENT_BENCH_FAST(matrix_to_quat)
@@ -555,5 +598,8 @@ ORIENT_BENCH_FAST(slerp_shared_t)
 BENCHMARK(orient_call<float, false>)->Name("multiply/float/call_plain")->Arg(1024)->Arg(4000000);
 BENCHMARK(orient_call<double, false>)->Name("multiply/double/call_plain")->Arg(1024)->Arg(4000000);
 BENCHMARK(orient_call<float, true>)->Name("multiply/float/call_sse")->Arg(1024)->Arg(4000000);
+BENCHMARK(orient_call<float, false, Visit::shuffled>)->Name("multiply/float/call_plain_shuffled")->Arg(1024);
+BENCHMARK(orient_call<double, false, Visit::shuffled>)->Name("multiply/double/call_plain_shuffled")->Arg(1024);
+BENCHMARK(orient_call<float, true, Visit::shuffled>)->Name("multiply/float/call_sse_shuffled")->Arg(1024);
 
 }  // namespace

@@ -17,7 +17,10 @@ from collections import defaultdict
 OPS = ["multiply", "rotate", "normalize", "quat_to_matrix", "matrix_to_quat", "euler_to_quat", "quat_to_euler",
        "rotvec_to_quat", "quat_to_rotvec", "nlerp", "nlerp_shared_t", "slerp", "slerp_shared_t", "angular_distance"]
 PEERS = ("eigen", "glm", "scipy")
-CACHE, MEMORY, SMALL, SPREAD = 1024, 4000000, 256, 16384
+CACHE, MEMORY, SMALL = 1024, 4000000, 256
+# The scalar and peer loops at N = CACHE also visit their elements in a random order: the
+# implementations' names then end in this (bench/bench_batch.cpp, `Visit::shuffled`).
+SHUFFLED = "_shuffled"
 # How closely the fastest repetition of a benchmark reproduces from one full run to the next here
 # (measured: the scalar and peer loops at N = 1024 agree to within 1–2 % between runs). Ratios
 # within it of 1 are reported as level, not as slower or faster.
@@ -142,35 +145,38 @@ def main():
                          f"{ratio(max(r.get('orient_batch') or 0, fast or 0), copy, 2) if copy else '—'} |")
         L.append("")
 
-    # The scalar tiers against Eigen and GLM: in cache (1024 elements, repeated: a branchy loop
-    # learns its branches), random in cache (16384, which the branch predictor cannot learn) and
-    # from memory.
+    # The scalar tiers against Eigen and GLM: in cache in order (1024 elements, the same every
+    # pass: a branchy loop learns its branches, and a loop of plain inline code may be vectorised
+    # across elements), in cache in a random order (neither can happen) and from memory.
     L += ["## The scalar tiers", "",
-          "orient's default scalar functions and its fast tier against the faster of Eigen and GLM, at",
-          f"N = {CACHE:,} (in cache; the same 1024 inputs every pass, so a branchy loop such as GLM's matrix →",
-          f"quaternion learns its branches), N = {SPREAD:,} (random inputs, still in L2) and N = {MEMORY:,}",
-          "(from memory). This machine's branch predictor still learns much of a 16,384-element pass",
-          "repeated: GLM's branchy matrix → quaternion keeps nearly its N = 1,024 speed there (table",
-          "below), so the branches are truly unpredictable only at N = 4·10⁶, where each mispredicted",
-          "element also waits for its inputs from memory. The fast tier has no branch on data that",
-          "random inputs make unpredictable: its speed does not depend on the order of the inputs.",
+          "orient's default scalar functions and its fast tier against the faster of Eigen and GLM, three",
+          "ways: *in order*, N = 1,024 in cache visited 0 … N − 1 (every pass the same inputs in the same",
+          "order, so a branchy loop such as GLM's matrix → quaternion learns its branches, and the compiler",
+          "may vectorise a loop of inline plain code across elements); *shuffled*, the same 1,024 elements",
+          "in cache visited in the order of a stream of 2²⁰ random indices that each pass continues (no",
+          "pattern of branch outcomes repeats, no vectorising across elements: the cost of one call on",
+          "random inputs in cache; every implementation pays the same one index load); and *from memory*,",
+          f"N = {MEMORY:,} in order. The fast tier has no branch on data that random inputs make",
+          "unpredictable: its speed does not depend on the order of the inputs.",
           f"Ratios within {100 * LEVEL:.0f} % of 1 are level (the reproducibility of the fastest repetition).", "",
-          "| operation | type | N | default | fast | Eigen | GLM | default / peer | fast / peer |",
+          "| operation | type | inputs | default | fast | Eigen | GLM | default / peer | fast / peer |",
           "|---|---|---|---|---|---|---|---|---|"]
     fast_slower, fast_level = [], []
+    views = [("in order", CACHE, ""), ("shuffled", CACHE, SHUFFLED), ("from memory", MEMORY, "")]
     for op in OPS:
         for typ in ("float", "double"):
-            for n in (CACHE, SPREAD, MEMORY):
-                r = rates.get((op, typ, n))
-                if not r or not r.get("orient_scalar_fast"):
+            for label, n, suffix in views:
+                r = rates.get((op, typ, n), {})
+                r = {k[: len(k) - len(suffix)]: v for k, v in r.items() if k.endswith(suffix)} if suffix else r
+                if not r.get("orient_scalar_fast"):
                     continue
                 best, who = peer({k: v for k, v in r.items() if k in ("eigen", "glm")})
                 sf = r["orient_scalar_fast"]
-                L.append(f"| {op} | {typ} | {n:,} | {fmt(r.get('orient_scalar'))} | {fmt(sf)} | {fmt(r.get('eigen'))} | "
+                L.append(f"| {op} | {typ} | {label} | {fmt(r.get('orient_scalar'))} | {fmt(sf)} | {fmt(r.get('eigen'))} | "
                          f"{fmt(r.get('glm'))} | {ratio(r.get('orient_scalar'), best, 2)} | {ratio(sf, best, 2)} |")
                 if best and sf < best:
                     (fast_level if sf >= (1 - LEVEL) * best else fast_slower).append(
-                        f"{op} {typ} N = {n:,} ({sf / best:.3f}× {who})")
+                        f"{op} {typ} {label} ({sf / best:.3f}× {who})")
     L += ["", f"Fast tier slower than the faster peer by more than {100 * LEVEL:.0f} %: "
           + ("; ".join(fast_slower) if fast_slower else "none") + ".",
           f"Level (within {100 * LEVEL:.0f} %): " + ("; ".join(fast_level) if fast_level else "none") + ".", ""]
@@ -182,12 +188,13 @@ def main():
           "orient's inline product, the same product through a call (`noinline`, in its own source file),",
           "and through a call to a body written with SSE2 intrinsics (`bench/call_overhead.cpp`), the",
           "form the design allows (intrinsics only inside sources):", "",
-          "| type | N | inline (fast tier) | call, plain | call, SSE2 | Eigen | GLM |", "|---|---|---|---|---|---|---|"]
+          "| type | inputs | inline (fast tier) | call, plain | call, SSE2 | Eigen | GLM |", "|---|---|---|---|---|---|---|"]
     for typ in ("float", "double"):
-        for n in (CACHE, MEMORY):
+        for label, n, suffix in views:
             r = rates.get(("multiply", typ, n), {})
+            r = {k[: len(k) - len(suffix)]: v for k, v in r.items() if k.endswith(suffix)} if suffix else r
             if r.get("call_plain"):
-                L.append(f"| {typ} | {n:,} | {fmt(r.get('orient_scalar_fast'))} | {fmt(r.get('call_plain'))} | "
+                L.append(f"| {typ} | {label} | {fmt(r.get('orient_scalar_fast'))} | {fmt(r.get('call_plain'))} | "
                          f"{fmt(r.get('call_sse')) if r.get('call_sse') else '—'} | {fmt(r.get('eigen'))} | "
                          f"{fmt(r.get('glm'))} |")
     L.append("")
