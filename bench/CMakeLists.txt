@@ -10,3 +10,7 @@ target_link_libraries(orient_bench PRIVATE orient::orient orient::batch orient_w
 # Fixed work for instruction counting under callgrind (scripts/instructions.py).
 add_executable(orient_instructions instructions.cpp)
 target_link_libraries(orient_instructions PRIVATE orient::orient orient::batch orient_warnings)
+
+# The scalar fast tier's and the peers' instruction counts (scripts/instructions.py): no libhwy.
+add_executable(orient_scalar_instructions scalar_instructions.cpp)
+target_link_libraries(orient_scalar_instructions PRIVATE orient::orient orient_warnings Eigen3::Eigen glm::glm)

@@ -6,6 +6,7 @@
 // Names are operation/type/implementation/N; scripts/performance.py turns the JSON into
 // docs/performance.md.
 #include "call_overhead.hpp"
+#include "elements.hpp"
 
 #include <orient/axis_angle.hpp>
 #include <orient/batch.hpp>
@@ -15,12 +16,7 @@
 #include <orient/quat.hpp>
 #include <orient/rotation_matrix.hpp>
 
-#include <Eigen/Geometry>
 #include <benchmark/benchmark.h>
-#define GLM_FORCE_XYZW_ONLY
-#define GLM_ENABLE_EXPERIMENTAL
-#include <glm/gtc/quaternion.hpp>
-#include <glm/gtx/quaternion.hpp>
 
 #if defined(__SSE2__)
 #include <emmintrin.h>
@@ -76,24 +72,7 @@ struct Spaced {
 template <class T>
 using Vector = std::vector<T, Spaced<T>>;
 
-enum class Op {
-    multiply,
-    rotate,
-    normalize,
-    quat_to_matrix,
-    matrix_to_quat,
-    euler_to_quat,
-    quat_to_euler,
-    rotvec_to_quat,
-    quat_to_rotvec,
-    nlerp,
-    nlerp_shared_t,
-    slerp,
-    slerp_shared_t,
-    angular_distance
-};
-constexpr EulerOrder kOrder = euler_order::ZYX;  // intrinsic z–y–x: what Eigen and GLM compute below
-constexpr double kSharedT = 0.3;
+using namespace orient::bench;  // the element bodies, Op, kOrder, kSharedT (elements.hpp)
 
 // Per element: bytes read and written by the operation in SoA (for the copy floor).
 struct Bytes {
@@ -132,6 +111,7 @@ enum class Placement { arena, vectors };
 template <class T>
 struct Data {
     std::span<T> a[4], b[4], v[3], m[9], e[3], r[3], t, out[9];
+    std::span<T> s;  // the scalar loops' scalar output: out[0]
     Vector<Quat<T>> qa, qb, qo;
     Vector<Vec3<T>> vv, ve, vr, vo;
     Vector<Mat3<T>> mm, mo;
@@ -179,6 +159,7 @@ struct Data {
             r[0][i] = vr[i].x, r[1][i] = vr[i].y, r[2][i] = vr[i].z;
             t[i] = T(ud(g));
         }
+        s = out[0];
     }
     static Data& get(std::size_t n, Placement placement = Placement::arena) {
         static std::map<std::pair<std::size_t, Placement>, std::unique_ptr<Data>> cache;
@@ -321,26 +302,7 @@ void orient_scalar(benchmark::State& s) {
     constexpr Accuracy a = fast ? Accuracy::fast : Accuracy::accurate;
     if constexpr (visit == Visit::shuffled) shuffled_indices(n);  // the stream is built outside the timing
     for (auto _ : s) {
-        for_each_element<visit>(n, [&](std::size_t i) {
-            if constexpr (op == Op::multiply) d.qo[i] = multiply(d.qa[i], d.qb[i], a);
-            if constexpr (op == Op::rotate) d.vo[i] = rotate(d.qa[i], d.vv[i]);
-            if constexpr (op == Op::normalize) d.qo[i] = normalize(d.qa[i]);
-            if constexpr (op == Op::quat_to_matrix) d.mo[i] = to_matrix(d.qa[i], a);
-            if constexpr (op == Op::matrix_to_quat) d.qo[i] = to_quat(d.mm[i], a);
-            if constexpr (op == Op::euler_to_quat)
-                d.qo[i] = to_quat(EulerAngles<T>{{d.ve[i].x, d.ve[i].y, d.ve[i].z}, kOrder}, a);
-            if constexpr (op == Op::quat_to_euler) {
-                const auto e = to_euler(d.qa[i], kOrder, a).euler.angles;
-                d.vo[i] = {e[0], e[1], e[2]};
-            }
-            if constexpr (op == Op::rotvec_to_quat) d.qo[i] = to_quat(RotationVector<T>{d.vr[i]}, a);
-            if constexpr (op == Op::quat_to_rotvec) d.vo[i] = to_rotation_vector(d.qa[i], a).vector;
-            if constexpr (op == Op::nlerp) d.qo[i] = nlerp(d.qa[i], d.qb[i], d.t[i], a);
-            if constexpr (op == Op::nlerp_shared_t) d.qo[i] = nlerp(d.qa[i], d.qb[i], T(kSharedT), a);
-            if constexpr (op == Op::slerp) d.qo[i] = slerp(d.qa[i], d.qb[i], d.t[i], a);
-            if constexpr (op == Op::slerp_shared_t) d.qo[i] = slerp(d.qa[i], d.qb[i], T(kSharedT), a);
-            if constexpr (op == Op::angular_distance) d.out[0][i] = angular_distance(d.qa[i], d.qb[i]);
-        });
+        for_each_element<visit>(n, [&](std::size_t i) { orient_element<op, a>(d, i); });
         benchmark::ClobberMemory();
     }
     finish(s, n);
@@ -398,38 +360,9 @@ template <class T, Op op, Visit visit = Visit::sequential>
 void eigen(benchmark::State& s) {
     const auto n = static_cast<std::size_t>(s.range(0));
     auto& d = EigenData<T>::get(n);
-    using Q = typename EigenData<T>::Q;
-    using V = typename EigenData<T>::V;
-    using AA = Eigen::AngleAxis<T>;
     if constexpr (visit == Visit::shuffled) shuffled_indices(n);  // the stream is built outside the timing
     for (auto _ : s) {
-        for_each_element<visit>(n, [&](std::size_t i) {
-            if constexpr (op == Op::multiply) d.o[i] = d.a[i] * d.b[i];
-            if constexpr (op == Op::rotate) d.vo[i] = d.a[i] * d.v[i];
-            if constexpr (op == Op::normalize) d.o[i] = d.a[i].normalized();
-            if constexpr (op == Op::quat_to_matrix) d.mo[i] = d.a[i].toRotationMatrix();
-            if constexpr (op == Op::matrix_to_quat) d.o[i] = Q(d.m[i]);
-            if constexpr (op == Op::euler_to_quat)
-                d.o[i] = AA(d.e[i].x(), V::UnitZ()) * AA(d.e[i].y(), V::UnitY()) * AA(d.e[i].z(), V::UnitX());
-            if constexpr (op == Op::quat_to_euler) d.vo[i] = d.a[i].toRotationMatrix().eulerAngles(2, 1, 0);
-            if constexpr (op == Op::rotvec_to_quat) {
-                const T angle = d.r[i].norm();
-                d.o[i] = angle > T(0) ? Q(AA(angle, d.r[i] / angle)) : Q::Identity();
-            }
-            if constexpr (op == Op::quat_to_rotvec) {
-                const AA aa(d.a[i]);
-                d.vo[i] = aa.angle() * aa.axis();
-            }
-            if constexpr (op == Op::nlerp || op == Op::nlerp_shared_t) {
-                const T t = op == Op::nlerp ? d.t[i] : T(kSharedT);
-                const Q& b = d.b[i];
-                d.o[i] =
-                    Q((d.a[i].coeffs() * (T(1) - t) + (d.a[i].dot(b) < 0 ? -b.coeffs() : b.coeffs()) * t).normalized());
-            }
-            if constexpr (op == Op::slerp) d.o[i] = d.a[i].slerp(d.t[i], d.b[i]);
-            if constexpr (op == Op::slerp_shared_t) d.o[i] = d.a[i].slerp(T(kSharedT), d.b[i]);
-            if constexpr (op == Op::angular_distance) d.s[i] = d.a[i].angularDistance(d.b[i]);
-        });
+        for_each_element<visit>(n, [&](std::size_t i) { eigen_element<op>(d, i); });
         benchmark::ClobberMemory();
     }
     finish(s, n);
@@ -471,31 +404,9 @@ template <class T, Op op, Visit visit = Visit::sequential>
 void glm_(benchmark::State& s) {
     const auto n = static_cast<std::size_t>(s.range(0));
     auto& d = GlmData<T>::get(n);
-    using Q = typename GlmData<T>::Q;
     if constexpr (visit == Visit::shuffled) shuffled_indices(n);  // the stream is built outside the timing
     for (auto _ : s) {
-        for_each_element<visit>(n, [&](std::size_t i) {
-            if constexpr (op == Op::multiply) d.o[i] = d.a[i] * d.b[i];
-            if constexpr (op == Op::rotate) d.vo[i] = d.a[i] * d.v[i];
-            if constexpr (op == Op::normalize) d.o[i] = glm::normalize(d.a[i]);
-            if constexpr (op == Op::quat_to_matrix) d.mo[i] = glm::mat3_cast(d.a[i]);
-            if constexpr (op == Op::matrix_to_quat) d.o[i] = glm::quat_cast(d.m[i]);
-            if constexpr (op == Op::euler_to_quat) d.o[i] = Q(d.e[i]);
-            if constexpr (op == Op::quat_to_euler) d.vo[i] = glm::eulerAngles(d.a[i]);
-            if constexpr (op == Op::rotvec_to_quat) {
-                const T angle = glm::length(d.r[i]);
-                d.o[i] = angle > T(0) ? glm::angleAxis(angle, d.r[i] / angle) : Q(1, 0, 0, 0);
-            }
-            if constexpr (op == Op::quat_to_rotvec) d.vo[i] = glm::angle(d.a[i]) * glm::axis(d.a[i]);
-            if constexpr (op == Op::nlerp || op == Op::nlerp_shared_t) {
-                const T t = op == Op::nlerp ? d.t[i] : T(kSharedT);
-                const Q& b = d.b[i];
-                d.o[i] = glm::normalize(glm::lerp(d.a[i], glm::dot(d.a[i], b) < 0 ? -b : b, t));
-            }
-            if constexpr (op == Op::slerp) d.o[i] = glm::slerp(d.a[i], d.b[i], d.t[i]);
-            if constexpr (op == Op::slerp_shared_t) d.o[i] = glm::slerp(d.a[i], d.b[i], T(kSharedT));
-            if constexpr (op == Op::angular_distance) d.s[i] = glm::angle(glm::inverse(d.a[i]) * d.b[i]);
-        });
+        for_each_element<visit>(n, [&](std::size_t i) { glm_element<op>(d, i); });
         benchmark::ClobberMemory();
     }
     finish(s, n);

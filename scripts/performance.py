@@ -11,6 +11,7 @@ was measured. Run through scripts/performance.sh, which also runs the benchmarks
 import argparse
 import json
 import platform
+import re
 import sys
 from collections import defaultdict
 
@@ -286,10 +287,10 @@ def main():
         L += ["", "Targets: sampling + local → model ≥ 115 M joints/s on one core (2× ozz-animation 0.16's",
               "58 M measured on this machine) and ≥ 200 M on both.", ""]
 
-    if a.instructions:
-        ins = json.load(open(a.instructions))
-        L += ["## Instruction counts", "",
-              f"Instructions per element under callgrind (`bash scripts/performance.sh --callgrind`), "
+    ins = json.load(open(a.instructions)) if a.instructions else {}
+    L += ["## Instruction counts", ""]
+    if ins.get("ops"):
+        L += [f"Instructions per element under callgrind (`bash scripts/performance.sh --callgrind`), "
               f"{ins['elements']:,} elements per operation, counting only inside `orient::batch`, on the",
               f"{ins.get('target', '?')} target (valgrind does not run AVX-512). Identical from run to run: a change",
               "in these is a change in the code.", "", "| operation | float | double |", "|---|---|---|"]
@@ -297,12 +298,24 @@ def main():
         for op in names:
             L.append(f"| {op} | {ins['ops'].get(op + '/float', 0):.1f} | {ins['ops'].get(op + '/double', 0):.1f} |")
         L.append("")
-
+    elif ins:
+        where = re.search(r"at 0x[0-9A-Fa-f]+: (\S+)", ins.get("batch_error", ""))
+        L += ["The batch kernels' counts are not in this run: valgrind stopped at an instruction it does not",
+              f"know in libhwy's start-up ({where.group(1) if where else ins.get('batch_error', '?')}).", ""]
     else:
-        L += ["## Instruction counts", "",
-              "Not measured in this run: `bash scripts/performance.sh --callgrind` adds them (valgrind 3.19",
-              "stopped at an instruction it does not know, RDTSCP in libhwy's start-up, on the machine of the",
-              "last run).", ""]
+        L += ["Not measured in this run: `bash scripts/performance.sh --callgrind` adds them.", ""]
+    if ins.get("scalar"):
+        L += ["The scalar fast tier beside Eigen and GLM (`bench/scalar_instructions.cpp`): instructions per",
+              f"element, {ins['elements']:,} elements one at a time in order, the bodies the tables above time,",
+              "libm's calls included. Where neither a mispredicted branch nor memory holds a loop up, its",
+              "speed in cache follows this count.", "",
+              "| operation | float: fast | float: Eigen | float: GLM | double: fast | double: Eigen | double: GLM |",
+              "|---|---|---|---|---|---|---|"]
+        for op in OPS:
+            f, d = ins["scalar"].get(op + "/float"), ins["scalar"].get(op + "/double")
+            if f and d:
+                L.append(f"| {op} | " + " | ".join(f"{row[k]:.1f}" for row in (f, d) for k in ("fast", "eigen", "glm")) + " |")
+        L.append("")
 
     # The hand-written part (the kernels' design and limits) follows the marker and is kept.
     kept = ""

@@ -2,7 +2,8 @@
 # The performance table: installs what is missing (as scripts/setup.sh, plus Debian's scipy and
 # valgrind), builds the release preset with the benchmarks, runs orient_bench (orient batch,
 # orient scalar, Eigen, GLM, non-temporal copy), scipy's Rotation on the same operations and,
-# with --callgrind, the instruction counts; writes docs/performance.md.
+# with --callgrind, the instruction counts (the batch kernels', and the scalar fast tier's beside
+# the peers'); writes docs/performance.md.
 #
 #     bash scripts/performance.sh [--callgrind] [--quick]
 #
@@ -20,7 +21,7 @@ extra_packages="python3 python3-scipy"
 [ "$callgrind" = 1 ] && extra_packages+=" valgrind"
 export ORIENT_EXTRA_PACKAGES="$extra_packages"
 source "$(dirname "${BASH_SOURCE[0]}")/setup.sh"
-cmake --build --preset "$ORIENT_PRESET" --target orient_bench orient_instructions
+cmake --build --preset "$ORIENT_PRESET" --target orient_bench orient_instructions orient_scalar_instructions
 py=/usr/bin/python3  # Debian's, which has the scipy installed above
 # Repetitions interleaved at random across all benchmarks (a slow spell of this shared machine
 # then spreads over orient and its peers alike); performance.py reports each one's fastest.
@@ -31,7 +32,8 @@ min_time=0.1 reps=9
 "$py" scripts/bench_scipy.py --out "$ORIENT_BUILD/scipy.json" --min-time "$min_time"
 extra=()
 if [ "$callgrind" = 1 ]; then
-  "$py" scripts/instructions.py --bin "$ORIENT_BUILD/bench/orient_instructions" --json "$ORIENT_BUILD/instructions.json"
+  "$py" scripts/instructions.py --bin "$ORIENT_BUILD/bench/orient_instructions" \
+    --scalar-bin "$ORIENT_BUILD/bench/orient_scalar_instructions" --json "$ORIENT_BUILD/instructions.json"
   extra=(--instructions "$ORIENT_BUILD/instructions.json")
 fi
 "$py" scripts/performance.py --json "$ORIENT_BUILD/bench.json" --scipy "$ORIENT_BUILD/scipy.json" "${extra[@]}" --out docs/performance.md
