@@ -144,6 +144,14 @@ TYPED_TEST(FastTest, RotationVectorsBothWays) {
         const T dq = quat_diff(to_quat(RotationVector<T>{a}), to_quat(RotationVector<T>{f}));
         worst_r = std::max(worst_r, std::min(d, dq));
     }
+    // Half turns with w = +0 and w = −0: the tiers give the same vector of the two of length π,
+    // not its opposite (the sign of w is taken with −0 counted positive, as `w < 0` does).
+    for (const T w : {T(0), T(-0.0)})
+        for (const auto& v : {Vec3<T>{1, 0, 0}, Vec3<T>{0, T(-0.6), T(0.8)}}) {
+            const Quat<T> q = Quat<T>::from_wxyz(w, v.x, v.y, v.z);
+            const Vec3<T> a = to_rotation_vector(q).vector, f = to_rotation_vector(q, Accuracy::fast).vector;
+            worst_r = std::max(worst_r, norm(a - f) / norm(a));
+        }
     EXPECT_LE(worst_q, 8 * eps<T>);
     EXPECT_LE(worst_r, 8 * eps<T>);
     report("rotvec -> quat", worst_q);
