@@ -185,8 +185,10 @@ template <std::floating_point T>
     const T d = (a.x * b.x + a.y * b.y) + (a.z * b.z + a.w * b.w) + T(0);
     const T wa = T(1) - t, wb = std::copysign(t, d);
     const T x = wa * a.x + wb * b.x, y = wa * a.y + wb * b.y, z = wa * a.z + wb * b.z, w = wa * a.w + wb * b.w;
-    const T inv = T(1) / std::sqrt((x * x + y * y) + (z * z + w * w));
-    return Quat<T>::from_xyzw(inv * x, inv * y, inv * z, inv * w);
+    // Divided by the norm, not multiplied by its inverse: one rounding fewer, Eigen's 1.09 ε
+    // where the inverse gave 1.29.
+    const T n = std::sqrt((x * x + y * y) + (z * z + w * w));
+    return Quat<T>::from_xyzw(x / n, y / n, z / n, w / n);
 }
 
 }  // namespace detail::fast
@@ -194,7 +196,9 @@ template <std::floating_point T>
 /// The tiers of the Hamilton product `a * b`: both are the default product. A lane-by-lane form
 /// that GCC's SLP vectoriser packs ran no faster in cache and 17 % slower from memory, and an
 /// out-of-line product with SSE2 intrinsics pays more for the call than it saves
-/// (bench/call_overhead.cpp, docs/performance.md "What a call costs").
+/// (bench/call_overhead.cpp, docs/performance.md "What a call costs"). Summing each component's
+/// products in pairs, as Eigen's SSE product does, gives Eigen's 0.97 ε where this gives 1.07,
+/// but GCC then stops vectorising a loop of products (measured 434 against 737 M/s, float).
 template <std::floating_point T>
 [[nodiscard]] inline Quat<T> multiply(const Quat<T>& a, const Quat<T>& b, Accuracy) noexcept {
     return a * b;

@@ -27,9 +27,12 @@ namespace orient::detail {
 template <std::floating_point T, bool by_row_norm = false>
 [[nodiscard]] inline Quat<T> shepperd(const Mat3<T>& m) noexcept {
     const T r11 = m(0, 0), r22 = m(1, 1), r33 = m(2, 2);
-    const T v[10] = {T(1) + r11 + r22 + r33, T(1) + r11 - r22 - r33, T(1) - r11 + r22 - r33, T(1) - r11 - r22 + r33,
-                     m(2, 1) - m(1, 2),      m(0, 2) - m(2, 0),      m(1, 0) - m(0, 1),      m(0, 1) + m(1, 0),
-                     m(0, 2) + m(2, 0),      m(1, 2) + m(2, 1)};
+    // 4w² … 4z² as the diagonal's sum or differences plus one (as GLM: adding the one last is
+    // 1.10 ε against 1.19 ε adding it first).
+    const T sum12 = r11 + r22, diff12 = r11 - r22;
+    const T v[10] = {(sum12 + r33) + T(1), (diff12 - r33) + T(1), T(1) - (diff12 + r33), (r33 - sum12) + T(1),
+                     m(2, 1) - m(1, 2),    m(0, 2) - m(2, 0),     m(1, 0) - m(0, 1),     m(0, 1) + m(1, 0),
+                     m(0, 2) + m(2, 0),    m(1, 2) + m(2, 1)};
     const auto negative = [](T a) { return unsigned(std::signbit(a)); };
     const unsigned k01 = negative(v[0] - v[1]), k23 = 2u + negative(v[2] - v[3]);
     const T b01 = v[0] < v[1] ? v[1] : v[0], b23 = v[2] < v[3] ? v[3] : v[2], pivot = b01 < b23 ? b23 : b01;
