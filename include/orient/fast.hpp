@@ -5,7 +5,8 @@
 /// batch API's tag). `Accuracy::accurate` is the default function itself; `Accuracy::fast`
 /// computes float in float with the peers' cheaper algorithms, inline, aiming never to be
 /// slower than the faster peer (docs/performance.md measures it and names each case where it
-/// is, with the reason) and never less accurate than it (docs/accuracy.md), with the same
+/// is, with the reason) and no less accurate than it (docs/accuracy.md lists where its largest
+/// error is above the peer's at all; the accuracy suite allows 10 % + 0.5 ε), with the same
 /// conventions and never NaN for valid input. It has no branch on data that random inputs make
 /// unpredictable, so its speed does not depend on the order of the inputs. The tag is meant to
 /// be a constant at the call, where the choice costs nothing.

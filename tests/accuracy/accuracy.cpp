@@ -587,12 +587,16 @@ int main(int argc, char** argv) {
     const auto against_glm = [](const std::string& row) {
         return row == "quaternion → rotation vector" || row == "quaternion → Euler (ZYX)";
     };
+    const auto better_peer = [&](const std::string& row, const Measured& m) {
+        L best = std::numeric_limits<L>::infinity();
+        for (const Stat* p : {&m.eigen, &m.glm})
+            if (p->used() && p->nan == 0 && !(against_glm(row) && p == &m.eigen)) best = std::min(best, p->max);
+        return best;
+    };
     for (auto [name, tab] : {std::pair{"float", &tf}, std::pair{"double", &td}})
         for (const auto& [row, m] : *tab) {
             if (!m.fast.used()) continue;
-            L best = std::numeric_limits<L>::infinity();
-            for (const Stat* p : {&m.eigen, &m.glm})
-                if (p->used() && p->nan == 0 && !(against_glm(row) && p == &m.eigen)) best = std::min(best, p->max);
+            const L best = better_peer(row, m);
             if (std::isfinite(best))
                 check(m.fast.max <= best * L(1.1) + L(0.5),
                       row + " (" + name + "): fast " + fmt(m.fast.max) + " ε, the better peer " + fmt(best) + " ε");
@@ -633,9 +637,10 @@ int main(int argc, char** argv) {
           "`ORIENT_ACCURACY_SAMPLES`).\n\n"
           "The *fast* columns are orient's fast tier (`orient/fast.hpp`, `Accuracy::fast`: float in float,\n"
           "the peers' cheaper algorithms); GLM 0.9.9 (Debian's `libglm-dev`) ran where it has the operation\n"
-          "(Euler angles in its one convention, ZYX). The fast tier is never less accurate than the\n"
-          "faster peer it is measured against (asserted: within 10 % + 0.5 ε of the better of Eigen and GLM,\n"
-          "except quaternion → rotation vector and → Euler (ZYX), where the faster peer is GLM).\n\n"
+          "(Euler angles in its one convention, ZYX). The fast tier aims never to be less accurate than the\n"
+          "faster peer: its largest error is asserted within 10 % + 0.5 ε of the better of Eigen's and GLM's\n"
+          "(GLM's alone for quaternion → rotation vector and → Euler (ZYX), where GLM is the faster peer),\n"
+          "and the rows where it is above that peer's at all are listed below the table.\n\n"
           "| operation | float: orient | float: fast | float: Eigen | float: GLM | double: orient | double: fast | "
           "double: Eigen | double: GLM | target (float / double) |\n"
           "|---|---|---|---|---|---|---|---|---|---|\n";
@@ -651,6 +656,17 @@ int main(int argc, char** argv) {
            << cell(td.at(row).fast) << " | " << cell(td.at(row).eigen) << " | " << cell(td.at(row).glm) << " | "
            << target << " |\n";
     }
+    md << "\nWhere the fast tier's largest error is above the better peer's: ";
+    std::string above;
+    for (const auto& row : rows)
+        for (auto [name, tab] : {std::pair{"float", &tf}, std::pair{"double", &td}}) {
+            const Measured& m = tab->at(row);
+            const L best = better_peer(row, m);
+            if (m.fast.used() && std::isfinite(best) && m.fast.max > best)
+                above += std::string(above.empty() ? "" : "; ") + row + " (" + name + ", " + fmt(m.fast.max) +
+                    " against " + fmt(best) + " ε)";
+        }
+    md << (above.empty() ? "none" : above) << ".\n";
     md << "\n## Quaternion → Euler → quaternion, per convention\n\n"
           "Upper case intrinsic, lower case extrinsic (docs/conventions.md). Includes the gimbal-lock inputs.\n"
           "Target: ≤ 6 ε (float), ≤ 4 ε (double).\n\n"
