@@ -194,12 +194,11 @@ template <std::floating_point T>
 
 }  // namespace detail::fast
 
-/// The tiers of the Hamilton product `a * b`: both are the default product. A lane-by-lane form
-/// that GCC's SLP vectoriser packs ran no faster in cache and 17 % slower from memory, and an
-/// out-of-line product with SSE2 intrinsics pays more for the call than it saves
-/// (bench/call_overhead.cpp, docs/performance.md "What a call costs"). Summing each component's
-/// products in pairs, as Eigen's SSE product does, gives Eigen's 0.97 ε where this gives 1.07,
-/// but GCC then stops vectorising a loop of products (measured 434 against 737 M/s, float).
+/// The tiers of the Hamilton product `a * b`: both are the default product, whose pairing of
+/// the sums (quat.hpp) gives Eigen's accuracy and is the fastest of the forms measured. A
+/// lane-by-lane form that GCC's SLP vectoriser packs ran no faster in cache and 17 % slower from
+/// memory, and an out-of-line product with SSE2 intrinsics pays more for the call than it saves
+/// (bench/call_overhead.cpp, docs/performance.md "What a call costs").
 template <std::floating_point T>
 [[nodiscard]] inline Quat<T> multiply(const Quat<T>& a, const Quat<T>& b, Accuracy) noexcept {
     return a * b;

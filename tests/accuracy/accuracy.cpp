@@ -602,6 +602,14 @@ int main(int argc, char** argv) {
                       row + " (" + name + "): fast " + fmt(m.fast.max) + " ε, the better peer " + fmt(best) + " ε");
         }
 
+    // The product (both tiers) sums in Eigen's pairs (quat.hpp): no less accurate than Eigen's.
+    for (auto [name, tab] : {std::pair{"float", &tf}, std::pair{"double", &td}}) {
+        const Measured& m = tab->at("quaternion product");
+        check(m.orient.max <= m.eigen.max,
+              std::string("quaternion product (") + name + "): orient " + fmt(m.orient.max) + " ε, Eigen " +
+                  fmt(m.eigen.max) + " ε");
+    }
+
     std::ostringstream md;
     md << "# Accuracy\n\n"
           "Measured by `tests/accuracy/accuracy.cpp`, which the test suite runs (ctest `accuracy`, asserting\n"
