@@ -3,6 +3,8 @@
 #include <orient/construct.hpp>
 #include <orient/rotation_matrix.hpp>
 
+#include <orient/detail/charconv.hpp>
+
 #include "jacobi.hpp"
 #include "numeric.hpp"
 
@@ -12,6 +14,13 @@
 #include <string>
 
 namespace orient {
+
+namespace {
+std::string shortest(double v) {
+    char buf[64];
+    return std::string(buf, detail::to_chars_shortest(buf, buf + sizeof buf, v).ptr);
+}
+}  // namespace
 
 template <std::floating_point T>
 Result<Alignment<T>> align_vectors(std::span<const Vec3<T>> a, std::span<const Vec3<T>> b, std::span<const T> weights) {
@@ -31,10 +40,11 @@ Result<Alignment<T>> align_vectors(std::span<const Vec3<T>> a, std::span<const V
     for (std::size_t i = 0; i < a.size(); ++i) {
         const C w = weights.empty() ? C(1) : C(weights[i]);
         if (!(w >= 0) || !std::isfinite(w))
-            return error("align_vectors: weight " + std::to_string(i) + " is negative or not finite");
+            return error("align_vectors: weight at index " + std::to_string(i) + " is " + shortest(double(w)) +
+                         ": negative or not finite");
         const V ai{C(a[i].x), C(a[i].y), C(a[i].z)}, bi{C(b[i].x), C(b[i].y), C(b[i].z)};
         if (!std::isfinite(ai.x + ai.y + ai.z + bi.x + bi.y + bi.z))
-            return error("align_vectors: pair " + std::to_string(i) + " is not finite");
+            return error("align_vectors: the pair at index " + std::to_string(i) + " is not finite");
         const C av[3] = {ai.x, ai.y, ai.z}, bv[3] = {bi.x, bi.y, bi.z};
         for (std::size_t r = 0; r < 3; ++r)
             for (std::size_t c = 0; c < 3; ++c) B[r][c] += w * av[r] * bv[c];

@@ -53,7 +53,8 @@ template <std::floating_point T>
 CurvePoint<T> BezierCurve<T>::evaluate(T t) const noexcept {
     using C = detail::Compute<T>;
     const C u = unit_parameter(C(t), C(t0_), C(t1_) - C(t0_));
-    return detail::curve_point<T>(detail::de_casteljau<C, T>(controls_, u), C(1) / (C(t1_) - C(t0_)));
+    return detail::held_outside(
+        detail::curve_point<T>(detail::de_casteljau<C, T>(controls_, u), C(1) / (C(t1_) - C(t0_))), t, t0_, t1_);
 }
 
 namespace {
@@ -116,7 +117,9 @@ CurvePoint<T> BezierSpline<T>::evaluate(T t, std::size_t& cursor) const noexcept
     using C = detail::Compute<T>;
     const auto [i, u] = detail::locate<C>(times_, t, cursor);
     const std::span<const Quat<T>> seg(controls_.data() + 4 * i, 4);
-    return detail::curve_point<T>(detail::de_casteljau<C, T>(seg, u), C(1) / (C(times_[i + 1]) - C(times_[i])));
+    return detail::held_outside(
+        detail::curve_point<T>(detail::de_casteljau<C, T>(seg, u), C(1) / (C(times_[i + 1]) - C(times_[i]))), t,
+        this->start_time(), this->end_time());
 }
 
 template <std::floating_point T>
@@ -195,7 +198,9 @@ CurvePoint<T> Squad<T>::evaluate(T t, std::size_t& cursor) const noexcept {
     const QJ inner =
         detail::slerp(QJ::constant(detail::convert<C>(inner_[i])), QJ::constant(detail::convert<C>(inner_[i + 1])), h);
     const J g = C(2) * h * (J::constant(C(1)) - h);
-    return detail::curve_point<T>(detail::slerp(outer, inner, g), C(1) / (C(times_[i + 1]) - C(times_[i])));
+    return detail::held_outside(
+        detail::curve_point<T>(detail::slerp(outer, inner, g), C(1) / (C(times_[i + 1]) - C(times_[i]))), t,
+        this->start_time(), this->end_time());
 }
 
 template class BezierCurve<float>;

@@ -122,7 +122,7 @@ CurvePoint<T> CumulativeBSpline<T>::evaluate(T t) const noexcept {
             const Q a = exp(b[j] * om);
             q = q * detail::QuatJet<C>{a, (d1[j] * om) * a, (d2[j] * om + (d1[j] * d1[j]) * (om * om)) * a};
         }
-        return detail::curve_point<T>(q, C(1));
+        return detail::held_outside(detail::curve_point<T>(q, C(1)), t, start_time(), end_time());
     }
 
     // Segment and local parameter u ∈ [0, 1].
@@ -148,7 +148,7 @@ CurvePoint<T> CumulativeBSpline<T>::evaluate(T t) const noexcept {
         const Q a = exp(b[j] * om);
         q = q * detail::QuatJet<C>{a, (d1[j] * om) * a, (d2[j] * om + (d1[j] * d1[j]) * (om * om)) * a};
     }
-    return detail::curve_point<T>(q, C(1) / C(dt_));
+    return detail::held_outside(detail::curve_point<T>(q, C(1) / C(dt_)), t, start_time(), end_time());
 }
 
 template class CumulativeBSpline<float>;

@@ -64,7 +64,9 @@ CurvePoint<T> HermiteSpline<T>::evaluate(T t, std::size_t& cursor) const noexcep
     using C = detail::Compute<T>;
     const auto [i, u] = detail::locate<C>(times_, t, cursor);
     const std::span<const Quat<T>> seg(controls_.data() + 4 * i, 4);
-    return detail::curve_point<T>(detail::de_casteljau<C, T>(seg, u), C(1) / (C(times_[i + 1]) - C(times_[i])));
+    return detail::held_outside(
+        detail::curve_point<T>(detail::de_casteljau<C, T>(seg, u), C(1) / (C(times_[i + 1]) - C(times_[i]))), t,
+        this->start_time(), this->end_time());
 }
 
 template <std::floating_point T>
@@ -107,7 +109,7 @@ CurvePoint<T> GltfCubicSpline<T>::evaluate(T t, std::size_t& cursor) const noexc
         h01 * QJ::constant(detail::convert<C>(values_[k + 1])) +
         (td * h11) * QJ::constant(detail::convert<C>(in_[k + 1]));
     const J inv = one / sqrt(dot(p, p));
-    return detail::curve_point<T>(inv * p, C(1) / td);
+    return detail::held_outside(detail::curve_point<T>(inv * p, C(1) / td), t, this->start_time(), this->end_time());
 }
 
 template class HermiteSpline<float>;

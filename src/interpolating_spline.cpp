@@ -224,7 +224,8 @@ CurvePoint<T> InterpolatingSpline<T>::evaluate(T t, std::size_t& cursor) const n
     };
     const J p[3] = {poly(&Vec3<T>::x), poly(&Vec3<T>::y), poly(&Vec3<T>::z)};
     const auto q = detail::QuatJet<C>::constant(detail::convert<C>(mid_[i])) * detail::exp_rotation_vector(p);
-    return detail::curve_point<T>(q, C(1) / h);
+    const CurvePoint<T> point = detail::curve_point<T>(q, C(1) / h);
+    return outside_ == Outside::extend ? point : detail::held_outside(point, t, this->start_time(), this->end_time());
 }
 
 template class InterpolatingSpline<float>;

@@ -190,6 +190,15 @@ CurvePoint<T> curve_point(const QuatJet<C>& j, C rate) {
     return p;
 }
 
+/// A curve held at its end outside its time range [t0, t1]: the rotation evaluated at the
+/// clamped time, with angular velocity and acceleration 0, since a held rotation does not turn
+/// (docs/design.md: a curve's rotation and its derivatives agree everywhere). NaN stays NaN.
+template <std::floating_point T>
+CurvePoint<T> held_outside(CurvePoint<T> p, T t, T t0, T t1) {
+    if (t < t0 || t > t1) p.angular_velocity = p.angular_acceleration = Vec3<T>{T(0), T(0), T(0)};
+    return p;
+}
+
 }  // namespace orient::detail
 
 namespace orient::detail {

@@ -1,5 +1,5 @@
 """Process a folder of BVH files in parallel with Dask: per file the info report (gimbal lock,
-Euler jumps) and a .glb export, aggregated into one table (CSV, and Parquet when pyarrow is
+Euler jumps, the reader's warnings) and a .glb export, aggregated into one table (CSV, and Parquet when pyarrow is
 installed).
 
     python3 examples/python/bvh_corpus.py FOLDER OUT_DIR [--workers 2] [--scheduler ADDRESS]
@@ -31,11 +31,12 @@ def process(path: str, out_dir: str) -> dict:
         b.to_gltf(glb, overwrite=True)
         row.update(joints=info["joints"], frames=info["frames"], frame_time=info["frame_time"],
                    duration=info["duration"], frames_near_lock=info["frames_near_lock"],
-                   discontinuities=info["discontinuities"], glb=os.path.basename(glb),
-                   glb_bytes=os.path.getsize(glb), error="")
-    except Exception as e:  # noqa: BLE001 — reported per file
+                   discontinuities=info["discontinuities"], frames_filter_changes=info["frames_filter_changes"],
+                   glb=os.path.basename(glb), glb_bytes=os.path.getsize(glb),
+                   warnings="; ".join(b.warnings), error="")
+    except Exception as e:  # noqa: BLE001 — reported per file, with the exception's type
         row.update(joints=0, frames=0, frame_time=0.0, duration=0.0, frames_near_lock=0, discontinuities=0,
-                   glb="", glb_bytes=0, error=str(e))
+                   frames_filter_changes=0, glb="", glb_bytes=0, warnings="", error=f"{type(e).__name__}: {e}")
     return row
 
 
@@ -63,12 +64,14 @@ def main(argv=None):
         print(f"{a.folder}: no .bvh files", file=sys.stderr)
         return 1
     if a.scheduler:
-        client = Client(a.scheduler)
+        with Client(a.scheduler) as client:
+            rows = run(files, a.out_dir, client)
     else:
-        client = Client(LocalCluster(n_workers=a.workers, threads_per_worker=1, processes=True,
-                                     dashboard_address=None))
-    with client:
-        rows = run(files, a.out_dir, client)
+        # The cluster in its own context manager, closed after the client: no workers left
+        # talking to a closed scheduler at exit.
+        with LocalCluster(n_workers=a.workers, threads_per_worker=1, processes=True,
+                          dashboard_address=None) as cluster, Client(cluster) as client:
+            rows = run(files, a.out_dir, client)
     table = pd.DataFrame(rows)
     table.to_csv(os.path.join(a.out_dir, "corpus.csv"), index=False)
     try:

@@ -75,7 +75,7 @@ protected:
 /// pass through the control rotations), local (each control moves four segments), bi-invariant,
 /// and blind to the signs of the controls. Angular velocity and acceleration come from the
 /// product rule in closed form. n controls give n − 3 segments; times outside are clamped to the
-/// curve's range.
+/// curve's range (the end held, with angular velocity and acceleration 0).
 ///
 /// Knots: uniform (`create(controls, t0, dt)`: segment i covers `[t0 + i·dt, t0 + (i + 1)·dt]`
 /// and is shaped by controls i … i + 3), or at the controls' own times (`create(controls,
@@ -99,7 +99,8 @@ public:
     }
     [[nodiscard]] std::size_t segments() const noexcept { return controls_.size() - 3; }
 
-    /// Rotation, angular velocity and angular acceleration at time `t` (clamped to the range).
+    /// Rotation, angular velocity and angular acceleration at time `t` (clamped to the range:
+    /// outside it the end is held, with angular velocity and acceleration 0).
     [[nodiscard]] CurvePoint<T> evaluate(T t) const noexcept;
 
 private:
@@ -115,7 +116,8 @@ private:
 /// curves", SIGGRAPH 1985). Control points are flipped to the short way at build time (each in
 /// the hemisphere of the one before), so their signs do not matter. It starts at the first
 /// control and ends at the last, tangent there to the first and last legs; degree 1 is slerp.
-/// Defined on `[t0, t1]`; times outside are clamped. Angular velocity and acceleration are
+/// Defined on `[t0, t1]`; times outside are clamped (the end held, with angular velocity and
+/// acceleration 0). Angular velocity and acceleration are
 /// exact derivatives of the de Casteljau recursion (forward-mode, no finite differences).
 template <std::floating_point T>
 class BezierCurve : public CurveAccessors<BezierCurve<T>, T> {
@@ -143,7 +145,8 @@ private:
 /// neighbour. For unevenly spaced times the tangent at a key is taken per unit time over the
 /// mean of its two intervals, and each leg scaled to its segment, so the angular velocity stays
 /// continuous in time (for even spacing this is Shoemake's construction exactly). Keys are
-/// flipped to the short way; times outside are clamped.
+/// flipped to the short way; times outside are clamped (the end held, with angular velocity and
+/// acceleration 0).
 template <std::floating_point T>
 class BezierSpline : public KeyedCurve<BezierSpline<T>, T> {
 public:
@@ -189,7 +192,7 @@ template <std::floating_point T>
 /// ends). For even spacing that is Shoemake's `−(L₊ + L₋)/4`; for uneven spacing the weights make
 /// the angular velocity continuous in time. Passes through every key, C¹ (angular velocity
 /// continuous at the keys, acceleration not). Keys are flipped to the short way at build time.
-/// Times outside the range are clamped.
+/// Times outside the range are clamped (the end held, with angular velocity and acceleration 0).
 template <std::floating_point T>
 class Squad : public KeyedCurve<Squad<T>, T> {
 public:
@@ -215,7 +218,8 @@ private:
 /// construction that makes a Bézier curve's end tangents the given ones. Passes through every
 /// key with exactly the given angular velocity there (C¹); symmetric in time (the keys read
 /// backwards with negated velocities give the same curve backwards). Keys are flipped to the
-/// short way; times outside are clamped.
+/// short way; times outside are clamped (the end held, with angular velocity and
+/// acceleration 0).
 template <std::floating_point T>
 class HermiteSpline : public KeyedCurve<HermiteSpline<T>, T> {
 public:

@@ -14,9 +14,12 @@ __all__ = ["Slerp", "RotationSpline", "BezierCurve", "BezierSpline", "Squad", "C
 
 
 def _keys(rotations, name="rotations"):
+    """The keys as float64 rows (the curves compute in float64), and the dtype results are
+    given back in: the rotations' own (float32 only where they were made so)."""
     if not isinstance(rotations, Rotation):
         raise TypeError(f"`{name}` must be a `Rotation` instance.")
-    return np.ascontiguousarray(rotations.as_quat().reshape(-1, 4), dtype=np.float64)
+    q = rotations.as_quat().reshape(-1, 4)
+    return np.ascontiguousarray(q, dtype=np.float64), q.dtype
 
 
 def _times(times, n, what="rotations"):
@@ -37,7 +40,14 @@ def _sample_times(times):
     t = np.asarray(times, dtype=float)
     if t.ndim > 1:
         raise ValueError("`times` must be at most 1-dimensional.")
-    return np.ascontiguousarray(np.atleast_1d(t)), t.ndim == 0
+    single = t.ndim == 0
+    t = np.ascontiguousarray(np.atleast_1d(t))
+    if not np.all(np.isfinite(t)):
+        # A NaN time has no rotation: raise, as from_quat does for a NaN quaternion, rather
+        # than return a NaN rotation.
+        bad = int(np.flatnonzero(~np.isfinite(t))[0])
+        raise ValueError(f"Interpolation times must be finite, got {t[bad]} at index {bad}.")
+    return t, single
 
 
 class Slerp:
@@ -56,21 +66,27 @@ class Slerp:
     """
 
     def __init__(self, times, rotations):
-        keys = _keys(rotations)
-        if rotations.single or len(keys) == 1:
+        keys, self._dtype = _keys(rotations)
+        if rotations.single:
             raise ValueError("`rotations` must be a sequence of rotations.")
+        if len(keys) == 1:
+            raise ValueError("`rotations` must contain at least 2 rotations.")
         self.times = _times(times, len(keys))
         self.timedelta = np.diff(self.times)
         self.rotations = rotations
         self._keys = keys
 
     def __call__(self, times):
-        t, single = _sample_times(times)
+        t = np.asarray(times, dtype=float)
+        if t.ndim > 1:
+            raise ValueError("`times` must be at most 1-dimensional.")
+        single = t.ndim == 0
+        t = np.ascontiguousarray(np.atleast_1d(t))
         if np.any((t < self.times[0]) | (t > self.times[-1])) or np.any(np.isnan(t)):
             raise ValueError("Interpolation times must be within the range [{}, {}], both inclusive."
                              .format(self.times[0], self.times[-1]))
         q = _core.slerp_keys(self._keys, self.times, t)
-        r = Rotation._wrap(q, False)
+        r = Rotation._wrap(q.astype(self._dtype, copy=False), False)
         return r[0] if single else r
 
 
@@ -81,8 +97,9 @@ class _Curve:
 
     _body_default = False
 
-    def __init__(self, curve):
+    def __init__(self, curve, dtype=np.float64):
         self._curve = curve
+        self._dtype = dtype  # of the rotations the curve was built from: results come back in it
 
     @property
     def start_time(self):
@@ -97,7 +114,7 @@ class _Curve:
             raise ValueError("`order` must be 0, 1 or 2.")
         t, single = _sample_times(times)
         body = self._body_default if body is None else bool(body)
-        out = self._curve.evaluate(t, order, body)
+        out = self._curve.evaluate(t, order, body).astype(self._dtype, copy=False)
         if order == 0:
             r = Rotation._wrap(out, False)
             return r[0] if single else r
@@ -133,7 +150,7 @@ class RotationSpline(_Curve):
     _body_default = True
 
     def __init__(self, times, rotations):
-        keys = _keys(rotations)
+        keys, dtype = _keys(rotations)
         if rotations.single:
             raise ValueError("`rotations` must be a sequence of rotations.")
         if len(keys) == 1:
@@ -144,7 +161,7 @@ class RotationSpline(_Curve):
         self.rotations = rotations
         # End conditions: at each end, the angular velocity of the end segment's geodesic, as
         # scipy's spline has (computed in C++).
-        super().__init__(_core.interpolating_spline(keys, t, None, None, True, True, True))
+        super().__init__(_core.interpolating_spline(keys, t, None, None, True, True, True), dtype)
 
 
 class InterpolatingSpline(_Curve):
@@ -154,12 +171,12 @@ class InterpolatingSpline(_Curve):
     ``extend=True`` continue the end segments. Angular rates in the world frame by default."""
 
     def __init__(self, times, rotations, start_velocity=None, end_velocity=None, extend=False):
-        keys = _keys(rotations)
+        keys, dtype = _keys(rotations)
         t = _times(times, len(keys))
         sv = None if start_velocity is None else np.ascontiguousarray(start_velocity, dtype=float)
         ev = None if end_velocity is None else np.ascontiguousarray(end_velocity, dtype=float)
         self._state = (times, rotations, start_velocity, end_velocity, extend)
-        super().__init__(_core.interpolating_spline(keys, t, sv, ev, bool(extend), False, False))
+        super().__init__(_core.interpolating_spline(keys, t, sv, ev, bool(extend), False, False), dtype)
 
 
 class BezierCurve(_Curve):
@@ -168,7 +185,8 @@ class BezierCurve(_Curve):
 
     def __init__(self, controls, t0=0.0, t1=1.0):
         self._state = (controls, t0, t1)
-        super().__init__(_core.bezier_curve(_keys(controls, "controls"), float(t0), float(t1)))
+        keys, dtype = _keys(controls, "controls")
+        super().__init__(_core.bezier_curve(keys, float(t0), float(t1)), dtype)
 
 
 class CumulativeBSpline(_Curve):
@@ -178,29 +196,29 @@ class CumulativeBSpline(_Curve):
 
     def __init__(self, controls, t0=0.0, dt=1.0, times=None):
         self._state = (controls, t0, dt, times)
-        keys = _keys(controls, "controls")
+        keys, dtype = _keys(controls, "controls")
         if times is None:
-            super().__init__(_core.cumulative_bspline(keys, float(t0), float(dt)))
+            super().__init__(_core.cumulative_bspline(keys, float(t0), float(dt)), dtype)
         else:
-            super().__init__(_core.cumulative_bspline_at(keys, _times(times, len(keys))))
+            super().__init__(_core.cumulative_bspline_at(keys, _times(times, len(keys))), dtype)
 
 
 class BezierSpline(_Curve):
     """Cubic Bézier segments through the keys (Shoemake), C¹."""
 
     def __init__(self, times, rotations):
-        keys = _keys(rotations)
+        keys, dtype = _keys(rotations)
         self._state = (times, rotations)
-        super().__init__(_core.bezier_spline(keys, _times(times, len(keys))))
+        super().__init__(_core.bezier_spline(keys, _times(times, len(keys))), dtype)
 
 
 class Squad(_Curve):
     """Shoemake's squad through the keys, weighted for uneven spacing, C¹."""
 
     def __init__(self, times, rotations):
-        keys = _keys(rotations)
+        keys, dtype = _keys(rotations)
         self._state = (times, rotations)
-        super().__init__(_core.squad(keys, _times(times, len(keys))))
+        super().__init__(_core.squad(keys, _times(times, len(keys))), dtype)
 
 
 class HermiteSpline(_Curve):
@@ -208,10 +226,10 @@ class HermiteSpline(_Curve):
     shape (N, 3)) at each, C¹."""
 
     def __init__(self, times, rotations, velocities):
-        keys = _keys(rotations)
+        keys, dtype = _keys(rotations)
         v = np.ascontiguousarray(np.asarray(velocities, dtype=float).reshape(-1, 3))
         self._state = (times, rotations, velocities)
-        super().__init__(_core.hermite_spline(keys, _times(times, len(keys)), v))
+        super().__init__(_core.hermite_spline(keys, _times(times, len(keys)), v), dtype)
 
 
 class RotationTrack(_Curve):
@@ -220,7 +238,7 @@ class RotationTrack(_Curve):
     'ping_pong')."""
 
     def __init__(self, times, rotations, interpolation="linear", extrapolation="clamp", velocities=None):
-        keys = _keys(rotations)
+        keys, dtype = _keys(rotations)
         v = None if velocities is None else np.ascontiguousarray(np.asarray(velocities, dtype=float).reshape(-1, 3))
         self._state = (times, rotations, interpolation, extrapolation, velocities)
-        super().__init__(_core.rotation_track(_times(times, len(keys)), keys, interpolation, extrapolation, v))
+        super().__init__(_core.rotation_track(_times(times, len(keys)), keys, interpolation, extrapolation, v), dtype)

@@ -1,9 +1,11 @@
 """orient.Rotation: scipy's ``Rotation`` interface over orient's C++ kernels.
 
-Rotations are stored as an (N, 4) array of unit quaternions, scalar last (x, y, z, w), in the
-dtype the user gave (float32 stays float32; anything else becomes float64). Every operation
-on many rotations is one call into orient._core, which runs orient's SIMD batch kernels over
-the whole array (docs/python.md).
+Rotations are stored as an (N, 4) array of unit quaternions, scalar last (x, y, z, w), in
+float64 whatever the input's dtype (as scipy computes on NumPy arrays), or in float32 when a
+constructor is given ``dtype=np.float32`` — an explicit choice, kept by every operation on
+those rotations and by the curves built from them. Every operation on many rotations is one
+call into orient._core, which runs orient's SIMD batch kernels over the whole array
+(docs/python.md).
 """
 
 from __future__ import annotations
@@ -21,27 +23,66 @@ _GIMBAL_WARNING = ("Gimbal lock detected. Setting third angle to zero since it i
                    "determine all angles.")
 
 
-def _dtype_of(a):
-    """float32 for float32 input, float64 for everything else."""
-    return np.float32 if getattr(a, "dtype", None) == np.float32 else np.float64
+_FLOAT64 = np.dtype(np.float64)
+_FLOAT32 = np.dtype(np.float32)
 
 
-def _as_array(value):
-    a = np.asarray(value)
-    return np.asarray(a, dtype=_dtype_of(a), order="C")
+def _dtype(dtype):
+    """The storage dtype a constructor's `dtype=` asks for: float64 by default (whatever the
+    input's dtype, as scipy), float32 only when asked for by name."""
+    if dtype is None:
+        return _FLOAT64
+    try:
+        d = np.dtype(dtype)
+    except TypeError:
+        raise TypeError(f"`dtype` must be numpy.float32 or numpy.float64, got {dtype!r}") from None
+    if d not in (_FLOAT32, _FLOAT64):
+        raise ValueError(f"`dtype` must be numpy.float32 or numpy.float64, got {d}")
+    return d
 
 
-def _rows(a, width):
-    """(N, width) C-contiguous view of a (width,) or (N, width) array."""
-    return a.reshape(-1, width)
+def _as_array(value, dtype=None, name="input"):
+    """`value` as a C-contiguous array of real numbers in the storage dtype. Anything that is
+    not an array of real numbers (strings, objects, complex numbers) is a TypeError naming
+    `name`, never NumPy's conversion error from deep inside."""
+    d = _dtype(dtype)
+    if type(value) is np.ndarray and value.dtype == d and value.flags.c_contiguous:
+        return value
+    try:
+        a = np.asarray(value)
+    except ValueError as e:  # ragged nested sequences
+        raise ValueError(f"`{name}` is not a rectangular array of numbers: {e}") from None
+    if a.dtype.kind not in "biuf":
+        raise TypeError(f"`{name}` must be real numbers, got an array of dtype {a.dtype}")
+    return np.asarray(a, dtype=d, order="C")  # (ascontiguousarray would make a 0-d array 1-d)
 
 
-def _stack(value, width, name):
+def _stack(value, width, name, dtype=None):
     """`value` as (N, width) rows and whether it was one row, or scipy's shape error."""
-    a = _as_array(value)
+    a = _as_array(value, dtype, name)
     if a.ndim not in (1, 2) or a.shape[-1] != width:
         raise ValueError(f"Expected `{name}` to have shape ({width},) or (N, {width}), got {a.shape}")
-    return _rows(a, width), a.ndim == 1
+    return a.reshape(-1, width), a.ndim == 1
+
+
+def _is_float32(value):
+    return getattr(value, "dtype", None) == _FLOAT32
+
+
+def _common(a, b):
+    """Two arrays in one dtype: float32 only if both are (an explicit choice on both sides)."""
+    if a.dtype == b.dtype:
+        return a, b
+    return a.astype(np.float64), b.astype(np.float64)
+
+
+def _count(num):
+    """A number of rotations: a non-negative whole number."""
+    if isinstance(num, (bool, np.bool_)) or not isinstance(num, (int, np.integer)):
+        raise TypeError(f"`num` must be a whole number or None, got {num!r}")
+    if num < 0:
+        raise ValueError(f"`num` must be non-negative, got {num}")
+    return int(num)
 
 
 def _check_seq(seq):
@@ -112,19 +153,28 @@ class Rotation:
     They compose with ``*`` (``p * q`` applies q first), invert with ``inv``, act on vectors
     with ``apply``, index and slice like arrays, and pickle.
 
-    Quaternions are scalar-last (x, y, z, w) unless ``scalar_first=True``. float32 input
-    stays float32; everything else is float64. Many rotations are processed by orient's
-    SIMD batch kernels in one call.
+    Quaternions are scalar-last (x, y, z, w) unless ``scalar_first=True``. Rotations are
+    stored and computed in float64 whatever the input's dtype, as scipy's; every constructor
+    takes ``dtype=np.float32`` to store and compute them in float32 instead (half the memory,
+    about 1e-7 relative error), and every operation on them, and every curve through them,
+    keeps that choice (float64 wherever float32 meets float64). Many rotations are processed
+    by orient's SIMD batch kernels in one call.
     """
 
     __slots__ = ("_quat", "_single")
+    # NumPy defers to Rotation's own operators (so ``array * rotation`` is a TypeError naming
+    # Rotation, not an element-wise loop over the array).
+    __array_ufunc__ = None
 
-    def __init__(self, quat, normalize=True, copy=True):
-        rows, single = _stack(quat, 4, "quat")
+    def __init__(self, quat, normalize=True, copy=True, *, dtype=None):
+        rows, single = _stack(quat, 4, "quat", dtype)
         if normalize:
             rows = _core.normalize(rows)
-        elif copy:
-            rows = rows.copy()
+        else:
+            if copy:
+                rows = rows.copy()
+            if rows.size and not np.all(np.isfinite(rows)):
+                raise ValueError("Found non-finite quaternion.")
         self._quat = rows
         self._single = single
 
@@ -137,7 +187,7 @@ class Rotation:
 
     # -- construction ----------------------------------------------------------------------
     @classmethod
-    def from_quat(cls, quat, *, scalar_first=False):
+    def from_quat(cls, quat, *, scalar_first=False, dtype=None):
         """Initialize from quaternions.
 
         Parameters
@@ -148,19 +198,22 @@ class Rotation:
             that names its index.
         scalar_first : bool, optional
             Read each row as (w, x, y, z). Default False.
+        dtype : {None, numpy.float64, numpy.float32}, optional
+            Storage and computation dtype: float64 by default, whatever `quat`'s dtype (as
+            scipy); float32 only when asked for. Every constructor takes it.
 
         Returns
         -------
         rotation : Rotation
             A single rotation for input of shape (4,), else a stack of N rotations.
         """
-        rows, single = _stack(quat, 4, "quat")
+        rows, single = _stack(quat, 4, "quat", dtype)
         if scalar_first:
             rows = np.ascontiguousarray(np.roll(rows, -1, axis=1))
         return cls._wrap(_core.normalize(rows), single)
 
     @classmethod
-    def from_matrix(cls, matrix):
+    def from_matrix(cls, matrix, *, dtype=None):
         """Initialize from rotation matrices.
 
         Parameters
@@ -175,13 +228,13 @@ class Rotation:
         -------
         rotation : Rotation
         """
-        m = _as_array(matrix)
+        m = _as_array(matrix, dtype, "matrix")
         if m.ndim not in (2, 3) or m.shape[-2:] != (3, 3):
             raise ValueError(f"Expected `matrix` to have shape (3, 3) or (N, 3, 3), got {m.shape}")
         return cls._wrap(_core.from_matrix(m.reshape(-1, 3, 3)), m.ndim == 2)
 
     @classmethod
-    def from_rotvec(cls, rotvec, degrees=False):
+    def from_rotvec(cls, rotvec, degrees=False, *, dtype=None):
         """Initialize from rotation vectors (axis times angle).
 
         Parameters
@@ -195,13 +248,13 @@ class Rotation:
         -------
         rotation : Rotation
         """
-        rows, single = _stack(rotvec, 3, "rot_vec")
+        rows, single = _stack(rotvec, 3, "rot_vec", dtype)
         if degrees:
             rows = np.deg2rad(rows)
         return cls._wrap(_core.from_rotvec(rows), single)
 
     @classmethod
-    def from_mrp(cls, mrp):
+    def from_mrp(cls, mrp, *, dtype=None):
         """Initialize from Modified Rodrigues Parameters (MRPs).
 
         Parameters
@@ -213,11 +266,11 @@ class Rotation:
         -------
         rotation : Rotation
         """
-        rows, single = _stack(mrp, 3, "mrp")
+        rows, single = _stack(mrp, 3, "mrp", dtype)
         return cls._wrap(_core.from_mrp(rows), single)
 
     @classmethod
-    def from_euler(cls, seq, angles, degrees=False):
+    def from_euler(cls, seq, angles, degrees=False, *, dtype=None):
         """Initialize from Euler angles.
 
         Parameters
@@ -238,8 +291,7 @@ class Rotation:
         rotation : Rotation
         """
         seq, _ = _check_seq(seq)
-        a = np.asarray(angles)
-        a = np.asarray(a, dtype=_dtype_of(a), order="C")
+        a = _as_array(angles, dtype, "angles")
         n_axes = len(seq)
         single = False
         if n_axes == 1:
@@ -269,14 +321,14 @@ class Rotation:
         return cls._wrap(_core.from_euler(np.ascontiguousarray(a), seq), single)
 
     @classmethod
-    def identity(cls, num=None):
+    def identity(cls, num=None, *, dtype=None):
         """The identity rotation: one (``num=None``) or a stack of `num`."""
-        q = np.zeros((1 if num is None else num, 4))
+        q = np.zeros((1 if num is None else _count(num), 4), dtype=_dtype(dtype))
         q[:, 3] = 1
         return cls._wrap(q, num is None)
 
     @classmethod
-    def random(cls, num=None, random_state=None, *, rng=None):
+    def random(cls, num=None, random_state=None, *, rng=None, dtype=None):
         """Uniformly distributed rotations (Shoemake's subgroup algorithm on uniforms drawn
         from NumPy's generator).
 
@@ -293,20 +345,26 @@ class Rotation:
         random_rotation : Rotation
         """
         gen = _generator(rng, False) if rng is not None else _generator(random_state, True)
-        u = np.ascontiguousarray(gen.uniform(size=(1 if num is None else num, 3)))
-        return cls._wrap(_core.from_uniforms64(u), num is None)
+        u = np.ascontiguousarray(gen.uniform(size=(1 if num is None else _count(num), 3)))
+        q = _core.from_uniforms64(u)
+        return cls._wrap(q if _dtype(dtype) == _FLOAT64 else q.astype(np.float32), num is None)
 
     @classmethod
     def concatenate(cls, rotations):
-        """Concatenate a sequence of Rotation objects into one (never single)."""
+        """Concatenate a sequence of Rotation objects (or a single one) into one, never single;
+        float32 only if every part is."""
+        if isinstance(rotations, Rotation):
+            rotations = [rotations]
         if not all(isinstance(x, Rotation) for x in rotations):
             raise TypeError("input must contain Rotation objects only")
         quats = [x._quat for x in rotations]
+        if not quats:
+            return cls._wrap(np.zeros((0, 4)), False)
         dtype = np.float32 if quats and all(q.dtype == np.float32 for q in quats) else np.float64
         return cls._wrap(np.ascontiguousarray(np.concatenate(quats).astype(dtype, copy=False)), False)
 
     @classmethod
-    def from_davenport(cls, axes, order, angles, degrees=False):
+    def from_davenport(cls, axes, order, angles, degrees=False, *, dtype=None):
         """Initialize from Davenport angles: rotations about three arbitrary axes, each
         perpendicular to the next (Euler angles are the case of coordinate axes).
 
@@ -323,7 +381,7 @@ class Rotation:
         """
         ax, extrinsic = _davenport_axes(axes, order)
         n_axes = len(ax)
-        a = np.asarray(angles, dtype=np.float64)
+        a = _as_array(angles, None, "angles")
         single = False
         if n_axes == 1 and a.ndim == 0:
             a, single = a.reshape(1, 1), True
@@ -341,18 +399,20 @@ class Rotation:
             last = ax[-1]
             other = np.eye(3)[np.argmin(np.abs(last))]
             ax = np.vstack([ax, np.cross(last, other)])
-        return cls._wrap(_core.from_davenport(np.ascontiguousarray(ax), extrinsic, np.ascontiguousarray(full)),
-                         single)
+        q = _core.from_davenport(np.ascontiguousarray(ax), extrinsic, np.ascontiguousarray(full))
+        return cls._wrap(q if _dtype(dtype) == _FLOAT64 else q.astype(np.float32), single)
 
     @classmethod
-    def create_group(cls, group, axis="Z"):
+    def create_group(cls, group, axis="Z", *, dtype=None):
         """A finite group of rotations: 'I' (icosahedral, 60), 'O' (octahedral, 24), 'T'
-        (tetrahedral, 12), 'Cn' (cyclic, n) or 'Dn' (dihedral, 2n) about `axis` ('X', 'Y', 'Z')."""
+        (tetrahedral, 12), 'Cn' (cyclic, n) or 'Dn' (dihedral, 2n) about `axis` ('X', 'Y',
+        'Z', or in lower case, as scipy accepts)."""
         if not isinstance(group, str):
             raise ValueError("`group` argument must be a string")
-        if not isinstance(axis, str) or axis not in ("X", "Y", "Z"):
+        if not isinstance(axis, str) or axis.upper() not in ("X", "Y", "Z"):
             raise ValueError("`axis` must be one of 'X', 'Y', 'Z'")
-        return cls._wrap(_core.rotation_group(group, axis), False)
+        q = _core.rotation_group(group, axis.upper())
+        return cls._wrap(q if _dtype(dtype) == _FLOAT64 else q.astype(np.float32), False)
 
     @classmethod
     def align_vectors(cls, a, b, weights=None, return_sensitivity=False):
@@ -509,37 +569,54 @@ class Rotation:
         rq = empty if right is None else right._quat.astype(np.float64).reshape(-1, 4)
         q, li, ri = _core.reduce(self._quat.astype(np.float64, copy=False), np.ascontiguousarray(lq),
                                  np.ascontiguousarray(rq))
-        reduced = Rotation._wrap(q, self._single)
+        reduced = Rotation._wrap(q if self._quat.dtype == _FLOAT64 else q.astype(self._quat.dtype), self._single)
         if not return_indices:
             return reduced
-        li = None if left is None else (li[0] if self._single else li)
-        ri = None if right is None else (ri[0] if self._single else ri)
-        return reduced, li, ri
+        if left is None and right is None:
+            return reduced, None, None  # no group at all: no indices (as scipy)
+        # A group left out is the identity alone: its index is 0 for every rotation (as scipy),
+        # an array like the other side's, never None.
+        li = np.zeros(len(q), dtype=li.dtype) if left is None else li
+        ri = np.zeros(len(q), dtype=ri.dtype) if right is None else ri
+        return reduced, self._out(li), self._out(ri)
 
     # -- algebra ---------------------------------------------------------------------------
-    def _same_dtype(self, other):
-        if self._quat.dtype == other._quat.dtype:
-            return self._quat, other._quat
-        return self._quat.astype(np.float64), other._quat.astype(np.float64)
-
-    def __mul__(self, other):
-        """Composition: ``p * q`` applies q first, then p."""
-        if not isinstance(other, Rotation):
-            return NotImplemented
+    def _pair(self, other):
+        """The rows of a binary operation with `other` (equal counts, or one single rotation or
+        a stack of one broadcast against the other: 0 against 1 is 0), in one dtype."""
         n, m = len(self._quat), len(other._quat)
         if n != m and n != 1 and m != 1:
             raise ValueError("Expected equal number of rotations in both or a single rotation in either object, "
                              f"got {n} rotations in first and {m} rotations in second object.")
-        a, b = self._same_dtype(other)
+        return _common(self._quat, other._quat)
+
+    def __mul__(self, other):
+        """Composition: ``p * q`` applies q first, then p."""
+        if not isinstance(other, Rotation):
+            raise TypeError(f"unsupported operand type(s) for *: 'Rotation' and '{type(other).__name__}': a Rotation "
+                            "composes with another Rotation; rotate vectors with Rotation.apply")
+        a, b = self._pair(other)
         return Rotation._wrap(_core.multiply(a, b), self._single and other._single)
+
+    def __rmul__(self, other):
+        raise TypeError(f"unsupported operand type(s) for *: '{type(other).__name__}' and 'Rotation': a Rotation "
+                        "composes with another Rotation; rotate vectors with Rotation.apply")
 
     def __pow__(self, n, modulus=None):
         """The rotation n times (any real n: the same axis, n times the angle); n = −1 is the
         inverse, n = 0 the identity."""
         if modulus is not None:
             raise NotImplementedError("modulus not supported")
+        if isinstance(n, (bool, np.bool_)) or np.ndim(n) != 0 or not isinstance(
+                n.item() if isinstance(n, (np.ndarray, np.generic)) else n, (int, float)):
+            raise TypeError(f"unsupported operand type(s) for ** or pow(): 'Rotation' and '{type(n).__name__}'"
+                            + (f" of shape {np.shape(n)}" if np.ndim(n) else "") + ": the exponent is one real number")
+        n = float(n)
+        if not np.isfinite(n):
+            raise ValueError(f"the exponent must be finite, got {n}")
         if n == 0:
-            return Rotation.identity(None if self._single else len(self._quat))
+            return Rotation._wrap(np.tile(np.array([0, 0, 0, 1], dtype=self._quat.dtype), (len(self._quat), 1)),
+                                  self._single)
         if n == -1:
             return self.inv()
         if n == 1:
@@ -559,6 +636,8 @@ class Rotation:
     def approx_equal(self, other, atol=None, degrees=False):
         """True where `other` is within `atol` of this rotation (angle of ``other * self.inv()``);
         `atol` defaults to 1e-8 rad (or its value in degrees with ``degrees=True``)."""
+        if not isinstance(other, Rotation):
+            raise TypeError(f"`other` must be a Rotation, got {type(other).__name__}")
         if atol is None:
             atol = 1e-8
         elif degrees:
@@ -580,8 +659,9 @@ class Rotation:
         rotated_vectors : ndarray, shape (3,) or (N, 3)
             Shape (3,) for a single rotation and a single vector.
         """
-        v = np.asarray(vectors)
-        if v.ndim > 2 or v.shape[-1] != 3:
+        # float32 only when the rotations and the vectors both are; float64 otherwise.
+        v = _as_array(vectors, self._quat.dtype if _is_float32(vectors) else None, "vectors")
+        if v.ndim not in (1, 2) or v.shape[-1] != 3:
             raise ValueError(f"Expected input of shape (3,) or (P, 3), got {v.shape}.")
         single_vector = v.shape == (3,)
         rows = v.reshape(-1, 3)
@@ -589,8 +669,8 @@ class Rotation:
         if m != 1 and n != 1 and m != n:
             raise ValueError("Expected equal numbers of rotations and vectors, or a single rotation, or a single "
                              f"vector, got {n} rotations and {m} vectors.")
-        dtype = np.float32 if (self._quat.dtype == np.float32 and v.dtype == np.float32) else np.float64
-        out = _core.rotate(self._quat.astype(dtype, copy=False), np.ascontiguousarray(rows, dtype=dtype), bool(inverse))
+        q, rows = _common(self._quat, rows)
+        out = _core.rotate(q, np.ascontiguousarray(rows), bool(inverse))
         return out[0] if (self._single and single_vector) else out
 
     def mean(self, weights=None):
@@ -653,5 +733,9 @@ class Rotation:
         self._quat, self._single = state
 
     def __repr__(self):
-        body = np.array2string(self.as_quat(), separator=", ", prefix="Rotation.from_quat(")
+        """``Rotation.from_quat(...)`` with every component's shortest exact text, so that
+        evaluating it gives the same quaternions back; the dtype named when it is not float64."""
+        body = np.array2string(self.as_quat(), separator=", ", prefix="Rotation.from_quat(", floatmode="unique")
+        if self._quat.dtype != _FLOAT64:
+            body += ", dtype=numpy." + self._quat.dtype.name
         return f"Rotation.from_quat({body})"

@@ -29,9 +29,11 @@ class Animation:
     ``orient.gltf.read``; pickles (a BVH-made one as the file and the method).
     """
 
-    def __init__(self, core, source=None):
+    def __init__(self, core, source=None, warnings=()):
         self._a = core
         self._source = source  # (BvhFile, method) when made from a BVH, for pickling
+        #: What the reader accepted but reported (a lenient BVH's, a glTF's unused channels).
+        self.warnings = list(warnings)
 
     @property
     def names(self):
@@ -104,6 +106,16 @@ class Animation:
         return _animation_of, (bvh, method)
 
 
+def unknown_joint(name, names):
+    """The message for a joint `name` that is not among `names`, with the closest names
+    ('mixamorig:Hips' for 'Hips'), as the command line words it."""
+    close = _core.similar_names(list(names), str(name))
+    message = f"no joint called {name!r}"
+    if close:
+        message += "; the closest: " + ", ".join(repr(c) for c in close)
+    return message
+
+
 def subtree_mask(skeleton, names):
     """Per-joint weights: 1 for the joints named (anything with ``names`` and ``parents``) and
     everything below them, 0 elsewhere; an empty list for None (no mask)."""
@@ -115,7 +127,7 @@ def subtree_mask(skeleton, names):
     mask = [0.0] * len(all_names)
     for name in names:
         if name not in all_names:
-            raise ValueError(f"no joint called {name!r}")
+            raise ValueError(unknown_joint(name, all_names))
         mask[all_names.index(name)] = 1.0
     for j, p in enumerate(parents):  # parents come before their children
         if p >= 0 and mask[p] == 1.0:

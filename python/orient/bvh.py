@@ -7,6 +7,7 @@ Errors in a file raise ``orient.FileFormatError`` with its path, line and column
 
 from __future__ import annotations
 
+import errno
 import os
 
 import numpy as np
@@ -98,7 +99,12 @@ class BvhFile:
     # -- arrays of the motion --------------------------------------------------------------
     def _baked(self):
         if self._frames is None:
-            self._frames = self.animation().bake()
+            if self.frame_count == 0:
+                # No frames: nothing to bake (a clip of no duration would still give one).
+                joints = len(self.names)
+                self._frames = (np.zeros(0), np.zeros((0, joints, 4)), np.zeros((0, joints, 3)))
+            else:
+                self._frames = self.animation().bake()
         return self._frames
 
     @property
@@ -121,13 +127,17 @@ class BvhFile:
 
     def positions(self):
         """World joint positions (F, J, 3) at every frame: forward kinematics."""
+        if self.frame_count == 0:
+            return np.zeros((0, len(self.names), 3))
         return self.animation().positions(self._baked()[0])
 
     def animation(self, method="slerp"):
         """The skeleton and the motion as an ``orient.anim.Animation``, interpolated between
         frames by `method` ('step', 'slerp', 'nlerp', 'squad', 'bezier', 'spline')."""
         _check_method(method)
-        return Animation(self._b.animation(method), source=(self, method))
+        result = Animation(self._b.animation(method), source=(self, method))
+        result.warnings = list(self.warnings)
+        return result
 
     # -- analysis and conversion -----------------------------------------------------------
     def info(self, lock_degrees=1.0):
@@ -145,6 +155,7 @@ class BvhFile:
             "lock_degrees": float(lock_degrees),
             "frames_near_lock": sum(j["frames_near_lock"] for j in joints),
             "discontinuities": sum(j["discontinuities"] for j in joints),
+            "frames_filter_changes": sum(j["frames_filter_changes"] for j in joints),
             "per_joint": joints,
         }
 
@@ -175,14 +186,20 @@ class BvhFile:
 
     def write(self, path, precision=0, overwrite=False):
         """Write the BVH text to `path`, whole or not at all; refuses to replace an existing file
-        unless `overwrite`."""
+        unless `overwrite` (FileExistsError), and a symbolic link is written through (its target
+        replaced, the link kept). Names keep the bytes they were read with."""
         path = os.fspath(path)
-        if os.path.exists(path) and not overwrite:
-            raise FileExistsError(f"{path}: exists; pass overwrite=True to replace it")
-        tmp = path + ".orient-tmp"
-        with open(tmp, "w", encoding="utf-8", newline="\n") as f:
-            f.write(self.text(precision))
-        os.replace(tmp, path)
+        _check_writable(path, overwrite)
+        target = os.path.realpath(path) if os.path.islink(path) else path
+        tmp = target + ".orient-tmp"
+        try:
+            with open(tmp, "wb") as f:
+                f.write(self.text(precision).encode("utf-8", "surrogateescape"))
+            os.replace(tmp, target)
+        except OSError as e:
+            if os.path.exists(tmp):
+                os.remove(tmp)
+            raise type(e)(e.errno, e.strerror, path) from None
 
     def to_gltf(self, path, fps=None, method="slerp", scale=1.0, overwrite=False):
         """Write the motion as glTF (.glb, or .gltf with its .bin), keyed at `fps` (default the
@@ -197,27 +214,51 @@ class BvhFile:
                 f"{self.frame_time:g} s>")
 
 
+def _check_writable(path, overwrite):
+    if os.path.exists(path) and not overwrite:
+        raise FileExistsError(errno.EEXIST, "exists; pass overwrite=True to replace it", path)
+    folder = os.path.dirname(path) or "."
+    if not os.path.isdir(folder):
+        raise FileNotFoundError(errno.ENOENT, f"no such folder: {folder}", path)
+
+
+def _check_readable(path):
+    if not os.path.exists(path):
+        raise FileNotFoundError(errno.ENOENT, os.strerror(errno.ENOENT), path)
+    if os.path.isdir(path):
+        raise IsADirectoryError(errno.EISDIR, os.strerror(errno.EISDIR), path)
+
+
 def _check_method(method):
     if method not in _METHODS:
         raise ValueError(f"unknown method {method!r}: use " + ", ".join(_METHODS))
 
 
 def read(path, lenient=False):
-    """Read a BVH file. With `lenient`, a ``Frames:`` count that disagrees with the motion lines
-    is reported in ``warnings`` instead of raising. Raises ``orient.FileFormatError`` with
-    path, line and column for anything else wrong, OSError-derived messages for unreadable
-    files."""
-    core, warnings = _core.read_bvh(os.fspath(path), bool(lenient))
+    """Read a BVH file. With `lenient`, a ``Frames:`` count that disagrees with the motion lines,
+    and a last line cut short, are reported in ``warnings`` instead of raising. Raises
+    ``FileNotFoundError`` (or ``IsADirectoryError``) for a path that is not a file, and
+    ``orient.FileFormatError`` (a ``ValueError``) with path, line and column for anything
+    wrong in the file."""
+    path = os.fspath(path)
+    _check_readable(path)
+    core, warnings = _core.read_bvh(path, bool(lenient))
     return BvhFile(core, warnings)
 
 
-def parse(text, source="<bvh>"):
-    """Parse BVH text (`source` names it in errors)."""
-    return BvhFile(_core.parse_bvh(text, source))
+def parse(text, source="<bvh>", lenient=False):
+    """Parse BVH text (str or bytes; `source` names it in errors), `lenient` as in ``read``."""
+    core, warnings = _core.parse_bvh(_bytes(text), str(source), bool(lenient))
+    return BvhFile(core, warnings)
+
+
+def _bytes(text):
+    return text.encode("utf-8", "surrogateescape") if isinstance(text, str) else bytes(text)
 
 
 def _parse_with_warnings(text, source, warnings):
-    return BvhFile(_core.parse_bvh(text, source), warnings)
+    core, _ = _core.parse_bvh(_bytes(text), source, False)
+    return BvhFile(core, warnings)
 
 
 __all__.append("FileFormatError")

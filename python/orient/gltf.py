@@ -6,6 +6,7 @@ import os
 
 from . import _core
 from .anim import Animation
+from .bvh import _check_readable
 
 __all__ = ["read", "write"]
 
@@ -14,10 +15,10 @@ def read(path, animation=0):
     """Read animation number `animation` of a .gltf or .glb file: the default scene's nodes as
     the skeleton, its rotation and translation channels as the clip. Raises
     ``orient.FileFormatError`` (with the path) on a file orient cannot read."""
-    a, warnings = _core.read_gltf(os.fspath(path), int(animation))
-    result = Animation(a)
-    result.warnings = list(warnings)
-    return result
+    path = os.fspath(path)
+    _check_readable(path)
+    a, warnings = _core.read_gltf(path, int(animation))
+    return Animation(a, warnings=warnings)
 
 
 def write(animation, path, fps=None, scale=1.0, overwrite=False):

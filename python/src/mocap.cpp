@@ -16,7 +16,9 @@
 
 #include <pybind11/stl.h>
 
+#include <cerrno>
 #include <cmath>
+#include <filesystem>
 #include <fstream>
 #include <optional>
 #include <string>
@@ -33,9 +35,35 @@ struct Failure {
     std::size_t line = 0, column = 0;
 };
 
+// Text from a file (a joint name, a message quoting one) as a Python str: UTF-8, with any
+// byte that is not UTF-8 (a Latin-1 name) kept as a lone surrogate (Python's
+// "surrogateescape", as os.fsdecode does), so that nothing raises UnicodeDecodeError and the
+// bytes come back unchanged when the text is written with the same error handler.
+py::str text_of(const std::string& s, const char* errors = "surrogateescape") {
+    PyObject* o = PyUnicode_DecodeUTF8(s.data(), static_cast<Py_ssize_t>(s.size()), errors);
+    if (!o) throw py::error_already_set();
+    return py::reinterpret_steal<py::str>(o);
+}
+
+// A message (an error, a warning) that quotes a file's bytes: those that are not UTF-8 shown as
+// \xNN, so that the message prints and writes anywhere (a log, a CSV).
+py::str message_of(const std::string& s) { return text_of(s, "backslashreplace"); }
+
+py::list texts_of(const std::vector<std::string>& v) {
+    py::list out;
+    for (const auto& s : v) out.append(message_of(s));
+    return out;
+}
+
 [[noreturn]] void fail(const Error& e, const std::string& path) {
     py::object cls = py::module_::import("orient._errors").attr("FileFormatError");
-    PyErr_SetObject(cls.ptr(), cls(e.message, path, e.line, e.column).ptr());
+    PyErr_SetObject(cls.ptr(), cls(message_of(e.message), message_of(path), e.line, e.column).ptr());
+    throw py::error_already_set();
+}
+
+// Raises the OSError subclass `type` (FileExistsError, FileNotFoundError…) naming `path`.
+[[noreturn]] void raise_os_error(PyObject* type, int error, const std::string& message, const std::string& path) {
+    PyErr_SetObject(type, py::make_tuple(error, message_of(message), text_of(path)).ptr());
     throw py::error_already_set();
 }
 
@@ -54,11 +82,17 @@ Interpolation method_of(const std::string& m) {
     throw py::value_error("unknown method '" + m + "': use step, slerp, nlerp, squad, bezier or spline");
 }
 
+// A rotation order for BVH channels: intrinsic Tait–Bryan, or extrinsic (the same rotations
+// with the channels reversed, as the command line takes it); anything else is a ValueError.
 std::optional<EulerOrder> order_of(const std::optional<std::string>& s) {
     if (!s) return std::nullopt;
     auto o = parse_euler_order(*s);
     if (!o) throw py::value_error("order '" + *s + "': " + o.error().message);
-    return *o;
+    if (o->is_proper())
+        throw py::value_error("order '" + *s +
+                              "': BVH channels take a Tait–Bryan order (such as 'ZXY'): a file names each axis's "
+                              "channel once");
+    return o->frame == Frame::intrinsic ? *o : reversed(*o);
 }
 
 anim::BakeOptions bake_at(double seconds_per_frame, double slack) {
@@ -70,22 +104,37 @@ anim::BakeOptions bake_at(double seconds_per_frame, double slack) {
     return b;
 }
 
-// Writes files that must not exist yet (unless `overwrite`), each whole or not at all.
+// Writes files that must not exist yet (unless `overwrite`), each whole or not at all: as
+// BvhFile.write does, FileExistsError for an existing file, FileNotFoundError for a missing
+// folder, both naming the file asked for; a symbolic link is written through (its target
+// replaced, the link kept).
 void write_files(const std::vector<io::GltfFile>& files, bool overwrite) {
-    if (!overwrite)
-        for (const auto& f : files)
-            if (std::ifstream(f.path).good())
-                throw py::value_error(f.path + ": exists; pass overwrite=True to replace it");
+    namespace fs = std::filesystem;
+    std::vector<std::string> targets;
     for (const auto& f : files) {
-        const std::string tmp = f.path + ".orient-tmp";
+        std::error_code ec;
+        const fs::path p(f.path);
+        if (fs::exists(p, ec) && !overwrite)
+            raise_os_error(PyExc_FileExistsError, EEXIST, "exists; pass overwrite=True to replace it", f.path);
+        const fs::path folder = p.has_parent_path() ? p.parent_path() : fs::path(".");
+        if (!fs::is_directory(folder, ec))
+            raise_os_error(PyExc_FileNotFoundError, ENOENT, "no such folder: " + folder.string(), f.path);
+        targets.push_back(fs::is_symlink(p, ec) ? fs::weakly_canonical(p, ec).string() : f.path);
+    }
+    for (std::size_t k = 0; k < files.size(); ++k) {
+        const auto& f = files[k];
+        const std::string tmp = targets[k] + ".orient-tmp";
         {
             std::ofstream out(tmp, std::ios::binary);
             out.write(f.bytes.data(), static_cast<std::streamsize>(f.bytes.size()));
-            if (!out) throw py::value_error(f.path + ": cannot write");
+            if (!out) {
+                std::remove(tmp.c_str());
+                raise_os_error(PyExc_OSError, EIO, "cannot write", f.path);
+            }
         }
-        if (std::rename(tmp.c_str(), f.path.c_str()) != 0) {
+        if (std::rename(tmp.c_str(), targets[k].c_str()) != 0) {
             std::remove(tmp.c_str());
-            throw py::value_error(f.path + ": cannot write");
+            raise_os_error(PyExc_OSError, errno, "cannot write", f.path);
         }
     }
 }
@@ -207,9 +256,9 @@ struct Animation {
         write_files(take(io::to_gltf(skeleton, clip, path, o), path), overwrite);
     }
 
-    [[nodiscard]] std::vector<std::string> names() const {
-        std::vector<std::string> n;
-        for (std::size_t j = 0; j < skeleton.size(); ++j) n.push_back(skeleton.name(j));
+    [[nodiscard]] py::list names() const {
+        py::list n;
+        for (std::size_t j = 0; j < skeleton.size(); ++j) n.append(text_of(skeleton.name(j)));
         return n;
     }
     [[nodiscard]] std::vector<int> parents() const { return {skeleton.parents().begin(), skeleton.parents().end()}; }
@@ -255,10 +304,10 @@ struct BvhFile {
         std::copy(bvh.motion.begin(), bvh.motion.end(), out.mutable_data());
         return out;
     }
-    [[nodiscard]] std::vector<std::string> channel_labels() const {
-        std::vector<std::string> l;
+    [[nodiscard]] py::list channel_labels() const {
+        py::list l;
         for (const auto& j : bvh.joints)
-            for (auto c : j.channels) l.push_back(j.name + "." + std::string(io::to_string(c)));
+            for (auto c : j.channels) l.append(text_of(j.name + "." + std::string(io::to_string(c))));
         return l;
     }
     [[nodiscard]] std::vector<std::optional<std::string>> orders() const {
@@ -286,7 +335,7 @@ struct BvhFile {
         for (std::size_t j = 0; j < reports.size(); ++j) {
             const auto& r = reports[j];
             py::dict d;
-            d["joint"] = bvh.joints[j].name;
+            d["joint"] = text_of(bvh.joints[j].name);
             d["order"] = r.order ? py::object(py::str(to_string(*r.order))) : py::object(py::none());
             const auto first = [](const std::vector<std::size_t>& frames) {
                 return frames.empty() ? py::object(py::none()) : py::object(py::int_(frames.front()));
@@ -296,6 +345,7 @@ struct BvhFile {
             d["first_near_lock"] = first(r.near_lock);
             d["discontinuities"] = r.discontinuities.size();
             d["first_discontinuity"] = first(r.discontinuities);
+            d["frames_filter_changes"] = r.filter_changes.size();
             out.append(d);
         }
         return out;
@@ -324,10 +374,10 @@ struct BvhFile {
         return BvhFile{take(io::to_bvh(bvh, frames, o), path), path};
     }
 
-    [[nodiscard]] std::string text(int precision) const {
+    [[nodiscard]] py::str text(int precision) const {
         io::BvhWriteOptions o;
         o.precision = precision;
-        return io::write_bvh(bvh, o);
+        return text_of(io::write_bvh(bvh, o));
     }
 };
 
@@ -335,17 +385,20 @@ py::tuple read_bvh(const std::string& path, bool lenient) {
     io::BvhReadOptions o;
     o.lenient_frame_count = lenient;
     auto r = take(io::read_bvh_file(path, o), path);
-    return py::make_tuple(BvhFile{std::move(r.bvh), path}, r.warnings);
+    return py::make_tuple(BvhFile{std::move(r.bvh), path}, texts_of(r.warnings));
 }
 
-BvhFile parse_bvh(const std::string& text, const std::string& source) {
-    auto r = take(io::read_bvh(text, source), source);
-    return BvhFile{std::move(r.bvh), source};
+py::tuple parse_bvh(const std::string& text, const std::string& source, bool lenient) {
+    io::BvhReadOptions o;
+    o.lenient_frame_count = lenient;
+    auto r = take(io::read_bvh(text, source, o), source);
+    return py::make_tuple(BvhFile{std::move(r.bvh), source}, texts_of(r.warnings));
 }
 
 py::tuple read_gltf(const std::string& path, std::size_t index) {
     auto g = take(io::read_gltf<double>(path, index), path);
-    return py::make_tuple(Animation{std::move(g.skeleton), std::move(g.clip), 0, 0}, g.warnings);
+    return py::make_tuple(Animation{std::move(g.skeleton), std::move(g.clip), 0, g.duration_slack},
+                          texts_of(g.warnings));
 }
 
 }  // namespace
@@ -366,11 +419,11 @@ void bind_mocap(py::module_& m) {
              py::arg("overwrite"));
 
     py::class_<BvhFile>(m, "BvhFile")
-        .def_property_readonly("path", [](const BvhFile& b) { return b.path; })
+        .def_property_readonly("path", [](const BvhFile& b) { return text_of(b.path); })
         .def_property_readonly("names",
                                [](const BvhFile& b) {
-                                   std::vector<std::string> n;
-                                   for (const auto& j : b.bvh.joints) n.push_back(j.name);
+                                   py::list n;
+                                   for (const auto& j : b.bvh.joints) n.append(text_of(j.name));
                                    return n;
                                })
         .def_property_readonly("parents",
@@ -392,8 +445,12 @@ void bind_mocap(py::module_& m) {
              py::arg("mask"))
         .def("text", &BvhFile::text, py::arg("precision"));
 
+    m.def(
+        "similar_names",
+        [](const std::vector<std::string>& names, const std::string& name) { return anim::similar_names(names, name); },
+        py::arg("names"), py::arg("name"));
     m.def("read_bvh", &read_bvh, py::arg("path"), py::arg("lenient"));
-    m.def("parse_bvh", &parse_bvh, py::arg("text"), py::arg("source"));
+    m.def("parse_bvh", &parse_bvh, py::arg("text"), py::arg("source"), py::arg("lenient"));
     m.def("read_gltf", &read_gltf, py::arg("path"), py::arg("animation"));
 }
 

@@ -196,8 +196,9 @@ py::tuple as_euler(const Array<T>& q, const std::string& seq) {
 template <class R>
 class Broadcast {
 public:
-    Broadcast(const R* rows, std::size_t count, std::size_t n)
-        : rows_(rows), copies_(count == 1 && n > 1 ? std::min(n, block) : 0, rows[0]) {}
+    Broadcast(const R* rows, std::size_t count, std::size_t n) : rows_(rows) {
+        if (count == 1 && n > 1) copies_.assign(std::min(n, block), rows[0]);
+    }
     [[nodiscard]] std::span<const R> at(std::size_t first, std::size_t k) const {
         return copies_.empty() ? std::span<const R>(rows_ + first, k) : std::span<const R>(copies_.data(), k);
     }
@@ -207,11 +208,21 @@ private:
     std::vector<R> copies_;
 };
 
+// The number of rows of a binary operation's result: equal counts, or one side a single row
+// broadcast against the other — so a single row against none gives none (0 against 1 is 0, as
+// in NumPy), never a row read from an empty array. Other counts are a ValueError.
+std::size_t broadcast_rows(std::size_t na, std::size_t nb, const char* what) {
+    if (na == nb || nb == 1) return na;
+    if (na == 1) return nb;
+    throw py::value_error(std::string(what) + ": " + std::to_string(na) + " against " + std::to_string(nb) +
+                          " rows (equal counts, or one of them 1)");
+}
+
 // a * b per row, normalised (so that long chains of compositions stay unit, as scipy's do);
 // either side may be a single row, broadcast against the other.
 template <class T>
 Array<T> multiply(const Array<T>& a, const Array<T>& b) {
-    const std::size_t na = rows(a, 4), nb = rows(b, 4), n = std::max(na, nb);
+    const std::size_t na = rows(a, 4), nb = rows(b, 4), n = broadcast_rows(na, nb, "multiply");
     auto out = empty<T>({static_cast<py::ssize_t>(n), 4});
     const Broadcast<Quat<T>> x(as_rows<Quat<T>>(a), na, n), y(as_rows<Quat<T>>(b), nb, n);
     Quat<T>* o = as_rows<Quat<T>>(out);
@@ -227,7 +238,7 @@ Array<T> multiply(const Array<T>& a, const Array<T>& b) {
 // q v q* (or q* v q, `inverse`) per row; either side may be a single row.
 template <class T>
 Array<T> rotate(const Array<T>& q, const Array<T>& v, bool inverse) {
-    const std::size_t nq = rows(q, 4), nv = rows(v, 3), n = std::max(nq, nv);
+    const std::size_t nq = rows(q, 4), nv = rows(v, 3), n = broadcast_rows(nq, nv, "rotate");
     auto out = empty<T>({static_cast<py::ssize_t>(n), 3});
     const Broadcast<Quat<T>> x(as_rows<Quat<T>>(q), nq, n);
     const Broadcast<Vec3<T>> y(as_rows<Vec3<T>>(v), nv, n);

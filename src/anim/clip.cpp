@@ -167,9 +167,11 @@ std::optional<std::size_t> frame_count(double duration, double frame_time, doubl
         !(slack >= 0))
         return std::nullopt;
     const double n = duration / frame_time;
-    // The slack, in frames, plus the rounding of the division itself (a few ε of n), so that a
-    // duration of exactly K frames never gains a frame.
-    const double k = std::ceil(n - slack / frame_time - 8 * std::numeric_limits<double>::epsilon() * n);
+    // The slack, in frames (never more than half a frame, however long the clip: a slack that
+    // grew with the clip once dropped frames by the hundred), plus the rounding of the division
+    // itself (a few ε of n), so that a duration of exactly K frames never gains a frame.
+    const double frames_slack = std::min(slack / frame_time, 0.5);
+    const double k = std::ceil(n - frames_slack - 8 * std::numeric_limits<double>::epsilon() * n);
     if (!(k < double(max_frames))) return std::nullopt;
     return static_cast<std::size_t>(std::max(k, 0.0)) + 1;
 }

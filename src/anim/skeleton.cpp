@@ -114,4 +114,54 @@ ORIENT_ANIM_SKELETON(float)
 ORIENT_ANIM_SKELETON(double)
 #undef ORIENT_ANIM_SKELETON
 
+namespace {
+std::string_view without_namespace(std::string_view s) {
+    const std::size_t k = s.find_last_of(":|");
+    return k == std::string_view::npos ? s : s.substr(k + 1);
+}
+char lower(char c) { return c >= 'A' && c <= 'Z' ? char(c - 'A' + 'a') : c; }
+bool same_ignoring_case(std::string_view a, std::string_view b) {
+    if (a.size() != b.size()) return false;
+    for (std::size_t i = 0; i < a.size(); ++i)
+        if (lower(a[i]) != lower(b[i])) return false;
+    return true;
+}
+// Levenshtein distance, ignoring case (two rows of the dynamic programme).
+std::size_t edit_distance(std::string_view a, std::string_view b) {
+    std::vector<std::size_t> prev(b.size() + 1), row(b.size() + 1);
+    for (std::size_t j = 0; j <= b.size(); ++j) prev[j] = j;
+    for (std::size_t i = 1; i <= a.size(); ++i) {
+        row[0] = i;
+        for (std::size_t j = 1; j <= b.size(); ++j)
+            row[j] = std::min({prev[j] + 1, row[j - 1] + 1, prev[j - 1] + (lower(a[i - 1]) == lower(b[j - 1]) ? 0 : 1)});
+        std::swap(prev, row);
+    }
+    return prev[b.size()];
+}
+}  // namespace
+
+std::vector<std::string> similar_names(std::span<const std::string> names, std::string_view name, std::size_t count) {
+    // Rank 0: the same name without namespaces or case; then 1 + the edit distance.
+    std::vector<std::pair<std::size_t, std::size_t>> ranked;  // (rank, index)
+    const std::string_view bare = without_namespace(name);
+    for (std::size_t i = 0; i < names.size(); ++i) {
+        const std::string_view n = names[i];
+        if (n == name) continue;
+        if (same_ignoring_case(without_namespace(n), bare) || same_ignoring_case(n, name)) {
+            ranked.emplace_back(0, i);
+            continue;
+        }
+        const std::size_t limit = std::max<std::size_t>(2, std::max(n.size(), name.size()) / 3);
+        // Long names cannot be near: skip the quadratic work when the lengths alone say so.
+        const std::size_t gap = n.size() > name.size() ? n.size() - name.size() : name.size() - n.size();
+        if (gap > limit) continue;
+        const std::size_t d = edit_distance(n, name);
+        if (d <= limit) ranked.emplace_back(1 + d, i);
+    }
+    std::stable_sort(ranked.begin(), ranked.end(), [](const auto& a, const auto& b) { return a.first < b.first; });
+    std::vector<std::string> out;
+    for (std::size_t k = 0; k < ranked.size() && k < count; ++k) out.push_back(names[ranked[k].second]);
+    return out;
+}
+
 }  // namespace orient::anim

@@ -146,6 +146,8 @@ Bvh write_frames(const Bvh& like, const anim::BakedClip<T>& frames, std::size_t 
                  const std::vector<bool>& rotates, const std::vector<bool>& moves, const BvhFromClipOptions& options) {
     Bvh out;
     out.frame_time = frames.frame_time;
+    // At the frame time of `like`, its precision too (the Frame Time is written as it was read).
+    if (frames.frame_time == like.frame_time) out.frame_time_resolution = like.frame_time_resolution;
     out.frames = written;
     std::size_t channel = 0;
     std::vector<EulerOrder> orders(like.joints.size());

@@ -304,7 +304,16 @@ private:
         bvh_.motion.reserve(std::min(declared * c, text_size_ / 2 + 1));
         std::vector<Token> line;
         std::size_t lineno = 0, frames = 0;
+        // Lenient: a last line cut short (a file truncated mid-write) is dropped with a warning;
+        // a short line with more lines after it is an error all the same.
+        std::optional<Token> cut;
+        std::size_t cut_values = 0;
+        const auto wrong_count = [&](const Token& at, std::size_t values, std::size_t frame) {
+            return error(at, "frame " + std::to_string(frame) + " has " + std::to_string(values) +
+                                 " values, but the hierarchy declares " + std::to_string(c) + " channels");
+        };
         while (lex_.next_line(line, lineno)) {
+            if (cut) return wrong_count(*cut, cut_values, frames + 1);
             if (frames == declared) {
                 if (!options_.lenient_frame_count)
                     return error(line.front(),
@@ -314,9 +323,11 @@ private:
             }
             if (line.size() != c) {
                 const Token& at = line.size() > c ? line[c] : line.back();
-                return error(at,
-                             "frame " + std::to_string(frames + 1) + " has " + std::to_string(line.size()) +
-                                 " values, but the hierarchy declares " + std::to_string(c) + " channels");
+                if (options_.lenient_frame_count && line.size() < c) {
+                    cut = at, cut_values = line.size();
+                    continue;
+                }
+                return wrong_count(at, line.size(), frames + 1);
             }
             for (const Token& v : line) {
                 double x = 0;
@@ -325,6 +336,10 @@ private:
             }
             ++frames;
         }
+        if (cut)
+            warnings_.push_back(std::string(source_) + ":" + std::to_string(cut->line) + ": warning: frame " +
+                                std::to_string(frames + 1) + " is cut short (" + std::to_string(cut_values) + " of " +
+                                std::to_string(c) + " values): dropped");
         if (frames != declared) {
             const std::string what = "'Frames: " + std::to_string(declared) + "' but the file has " +
                 std::to_string(frames) + " motion lines";

@@ -31,14 +31,19 @@ std::vector<BvhJointReport> analyze(const Bvh& bvh, double lock_degrees) {
             if (dist <= lock_degrees) r.near_lock.push_back(f);
         }
         euler_filter<double>(angles, filtered);
-        for (std::size_t f = 1; f < bvh.frames; ++f) {
-            bool changed = false;
+        for (std::size_t f = 0; f < bvh.frames; ++f) {
+            bool changed = false, jumped = false;
             for (std::size_t a = 0; a < 3; ++a) {
-                const double before = angles[f - 1].angles[a] - filtered[f - 1].angles[a];
                 const double now = angles[f].angles[a] - filtered[f].angles[a];
-                changed = changed || std::fabs(now - before) > 1e-6 * deg;
+                changed = changed || std::fabs(now) > 1e-6 * deg;
+                // Within a stretch the filter rewrites, the difference moves with the motion (the
+                // middle angle of the alternate solution is reflected); at a jump it changes by a
+                // half or a whole turn.
+                if (f > 0)
+                    jumped = jumped || std::fabs(now - (angles[f - 1].angles[a] - filtered[f - 1].angles[a])) > 90 * deg;
             }
-            if (changed) r.discontinuities.push_back(f);
+            if (changed) r.filter_changes.push_back(f);
+            if (jumped) r.discontinuities.push_back(f);
         }
     }
     return out;

@@ -5,6 +5,8 @@
 #include <orient/detail/charconv.hpp>
 
 #include <charconv>
+#include <cmath>
+#include <cstdio>
 
 namespace orient::io {
 
@@ -15,6 +17,28 @@ void put_number(std::string& out, double v, int precision) {
     const auto r = precision > 0 ? detail::to_chars_general(buf, buf + sizeof buf, v, precision)
                                  : detail::to_chars_shortest(buf, buf + sizeof buf, v);
     out.append(buf, r.ptr);
+}
+
+// The Frame Time as text that reads back as the same double with the same resolution
+// (`Bvh::frame_time_resolution`, half a unit in its last digit): a time read as "0.010000"
+// is written with its six decimals, not as "0.01" (whose resolution, 0.005 s, would be another
+// file's). Without a resolution, or where the decimals do not give the same double back, the
+// shortest exact text.
+void put_frame_time(std::string& out, double t, double resolution) {
+    if (resolution > 0 && std::isfinite(t)) {
+        const double d = std::round(-std::log10(2 * resolution));
+        if (d >= 0 && d <= 20 && std::fabs(0.5 * std::pow(10.0, -d) / resolution - 1) < 1e-6) {
+            char buf[64];
+            const int n = std::snprintf(buf, sizeof buf, "%.*f", int(d), t);
+            double back = 0;
+            if (n > 0 && n < int(sizeof buf) && detail::from_chars_double(buf, buf + n, back).ec == std::errc{} &&
+                back == t) {
+                out.append(buf, std::size_t(n));
+                return;
+            }
+        }
+    }
+    put_number(out, t, 0);
 }
 
 struct Writer {
@@ -71,7 +95,7 @@ std::string write_bvh(const Bvh& bvh, const BvhWriteOptions& options) {
     for (std::size_t j = 0; j < bvh.joints.size(); ++j)
         if (bvh.joints[j].parent < 0) w.joint(j, 0);
     w.out += "MOTION\nFrames: " + std::to_string(bvh.frames) + "\nFrame Time: ";
-    put_number(w.out, bvh.frame_time, 0);
+    put_frame_time(w.out, bvh.frame_time, bvh.frame_time_resolution);
     w.out += '\n';
     for (std::size_t f = 0; f < bvh.frames; ++f) {
         bool first = true;

@@ -272,7 +272,10 @@ Result<GltfAnimation<T>> read_gltf(const std::string& path, std::size_t animatio
     }
     auto clip = anim::Clip<T>::create(*skeleton, duration, std::move(tracks));
     if (!clip) return clip.error();
-    return GltfAnimation<T>{std::move(skeleton).value(), std::move(clip).value(), std::move(warnings)};
+    // Key times are float32: the duration is known to a float's rounding (half an ulp, 2^-24 of
+    // it; twice that for the time's own conversion from text or arithmetic in the exporter).
+    const double slack = std::ldexp(double(duration), -23);
+    return GltfAnimation<T>{std::move(skeleton).value(), std::move(clip).value(), std::move(warnings), slack};
 }
 
 namespace {

@@ -88,7 +88,7 @@ def test_errors_carry_file_line_and_column():
     assert f":{e.value.line}:{e.value.column}:" in str(e.value)
     with pytest.raises(orient.FileFormatError):
         orient.bvh.read(DATA / "truncated_hierarchy.bvh")
-    with pytest.raises(orient.FileFormatError, match="no-such"):
+    with pytest.raises(FileNotFoundError, match="no-such"):  # an OSError, as open() raises
         orient.bvh.read(DATA / "no-such.bvh")
     with pytest.raises(ValueError, match="unknown method"):
         orient.bvh.read(DATA / "cmu_walk.bvh").convert(method="cubic")
@@ -104,7 +104,7 @@ def test_gltf_round_trip(walk, tmp_path):
     d = np.minimum(np.abs(q - walk.rotations).max(-1), np.abs(q + walk.rotations).max(-1))
     assert d.max() < 1e-6  # glTF stores float32
     assert_allclose(t, walk.translations, atol=1e-4)
-    with pytest.raises(ValueError, match="exists"):
+    with pytest.raises(FileExistsError, match="exists"):  # as BvhFile.write
         walk.to_gltf(path)
 
 

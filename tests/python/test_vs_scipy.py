@@ -14,6 +14,7 @@ from scipy.spatial.transform import RotationSpline as SSpline
 
 import orient
 from orient import Rotation as R
+from orient import RotationSpline, Slerp
 
 SEQS = ["".join(p) for p in itertools.permutations("xyz")] + [a + b + a for a in "xyz" for b in "xyz" if a != b]
 SEQS = SEQS + [s.upper() for s in SEQS]
@@ -110,14 +111,45 @@ def test_align_vectors_agrees():
         assert_allclose(so, ss, rtol=1e-9, atol=1e-12)
 
 
-def test_float32_stays_float32(quats):
-    q32 = quats.astype(np.float32)
-    r = R.from_quat(q32)
+def test_float64_by_default_whatever_the_input_dtype(quats):
+    # A float32 log: scipy computes in float64 on NumPy arrays, and so does orient by default —
+    # relative rotations between close float32 samples keep their magnitudes (float32 storage
+    # gave 1.9e-4 relative error on these).
+    rng = np.random.default_rng(7)
+    base = quats.astype(np.float32)
+    near = (SR.from_quat(quats) * SR.from_rotvec(1e-3 * rng.normal(size=(len(quats), 3)))).as_quat().astype(np.float32)
+    a = R.from_matrix(SR.from_quat(base).as_matrix().astype(np.float32))
+    assert a.as_quat().dtype == np.float64 and a.as_matrix().dtype == np.float64
+    theirs = (SR.from_quat(base).inv() * SR.from_quat(near)).magnitude()
+    mine = (R.from_quat(base).inv() * R.from_quat(near)).magnitude()
+    assert np.max(np.abs(mine - theirs) / theirs) < 1e-9
+    for f in (lambda d: R.from_euler("xyz", base[:, :3], dtype=d), lambda d: R.from_rotvec(base[:, :3], dtype=d),
+              lambda d: R.from_mrp(0.1 * base[:, :3], dtype=d), lambda d: R.identity(3, dtype=d),
+              lambda d: R.random(3, random_state=1, dtype=d), lambda d: R.create_group("O", dtype=d)):
+        assert f(None).as_quat().dtype == np.float64
+        assert f(np.float32).as_quat().dtype == np.float32
+
+
+def test_float32_only_by_choice_and_every_class_keeps_it(quats):
+    r = R.from_quat(quats, dtype=np.float32)
     assert r.as_quat().dtype == np.float32 and r.as_matrix().dtype == np.float32
-    assert R.from_euler("xyz", q32[:, :3]).as_quat().dtype == np.float32
-    assert r.as_euler("ZYX").dtype == np.float32
+    assert r.as_euler("ZYX").dtype == np.float32 and r.as_rotvec().dtype == np.float32
+    assert (r * r).as_quat().dtype == np.float32 and r.inv().as_quat().dtype == np.float32
+    assert r.apply(np.ones((len(quats), 3), dtype=np.float32)).dtype == np.float32
+    assert (r * R.from_quat(quats)).as_quat().dtype == np.float64  # float32 meets float64: float64
     assert_allclose(r.as_matrix(), SR.from_quat(quats).as_matrix(), atol=2e-7)
-    assert R.from_quat(quats).as_quat().dtype == np.float64
+    keys = r[:5]
+    times = np.arange(5.0)
+    for curve in (Slerp(times, keys), RotationSpline(times, keys)):
+        assert curve([0.5, 1.5]).as_quat().dtype == np.float32
+    spline = RotationSpline(times, keys)
+    assert spline([0.5], 1).dtype == np.float32 and spline([0.5], 2).dtype == np.float32
+    k64 = R.from_quat(quats[:5])
+    assert Slerp(times, k64)([0.5]).as_quat().dtype == np.float64
+    assert RotationSpline(times, k64)([0.5], 1).dtype == np.float64
+    with pytest.raises(ValueError, match="float32 or numpy.float64"):
+        R.from_quat(quats, dtype=np.float16)
+    assert "dtype=numpy.float32" in repr(r[0])
 
 
 def test_shapes_and_errors():

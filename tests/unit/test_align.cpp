@@ -83,9 +83,11 @@ TEST(AlignVectors, BadInputIsAnErrorThatSaysWhich) {
     const std::vector<Vec3<double>> a{{1, 0, 0}, {0, 1, 0}}, b{{1, 0, 0}};
     EXPECT_NE(align_vectors<double>(a, b).error().message.find("2 vectors in a but 1 in b"), std::string::npos);
     const std::vector<Vec3<double>> c{{1, 0, 0}, {0, std::nan(""), 0}};
-    EXPECT_NE(align_vectors<double>(a, c).error().message.find("pair 1"), std::string::npos);
+    EXPECT_NE(align_vectors<double>(a, c).error().message.find("the pair at index 1 is not finite"), std::string::npos);
     const std::vector<double> w{1, -1};
-    EXPECT_NE(align_vectors<double>(a, a, w).error().message.find("weight 1"), std::string::npos);
+    // The index named as an index, and the value itself (not "weight 0", which reads as a value).
+    EXPECT_NE(align_vectors<double>(a, a, w).error().message.find("weight at index 1 is -1: negative"),
+              std::string::npos);
     const std::vector<double> zero{0, 0};
     EXPECT_FALSE(align_vectors<double>(a, a, zero).ok());
 }

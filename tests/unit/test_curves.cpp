@@ -717,3 +717,52 @@ TYPED_TEST(CurveTest, TimeReversalAndRightInvariance) {
         }
     }
 }
+
+namespace {
+// Outside its time range a curve holds its end: the end's rotation, and zero angular velocity
+// and acceleration (a held rotation does not turn), whatever the curve.
+template <class Curve, class T>
+void expect_held_outside(const Curve& c, const char* what, T tol) {
+    const T t0 = c.start_time(), t1 = c.end_time(), span = t1 - t0;
+    for (T out : {T(1e-3) * span, T(0.5) * span, T(10) * span}) {
+        for (const auto& [t, end] : {std::pair{t0 - out, t0}, std::pair{t1 + out, t1}}) {
+            const auto p = c.evaluate(t);
+            EXPECT_LE(test::quat_diff(p.rotation, c.evaluate(end).rotation), tol) << what << " at " << t;
+            EXPECT_EQ(norm(p.angular_velocity), T(0)) << what << " at " << t;
+            EXPECT_EQ(norm(p.angular_acceleration), T(0)) << what << " at " << t;
+        }
+    }
+    // Inside, the derivatives are the curve's own (not zeroed): somewhere they are not 0.
+    EXPECT_GT(norm(c.evaluate(t0 + T(0.37) * span).angular_velocity), T(0)) << what;
+}
+}  // namespace
+
+TYPED_TEST(CurveTest, EveryCurveHoldsItsEndsWithZeroDerivativesOutsideItsRange) {
+    using T = TypeParam;
+    test::Random rng(112);
+    for (int n = 0; n < 6; ++n) {
+        const std::size_t count = 4 + std::size_t(n);
+        const auto keys = random_controls<T>(rng, count, 1.0);
+        std::vector<T> times{T(rng.uniform(-1, 1))};
+        std::vector<Vec3<T>> vel;
+        for (std::size_t i = 0; i < count; ++i) {
+            if (i) times.push_back(times.back() + T(rng.uniform(0.2, 2)));
+            vel.push_back(T(rng.uniform(0, 2)) * rng.unit_vec<T>());
+        }
+        const std::span<const T> ts(times);
+        const T tol = 4 * eps<T>;
+        expect_held_outside(*CumulativeBSpline<T>::create(keys, ts), "bspline (uneven)", tol);
+        expect_held_outside(*CumulativeBSpline<T>::create(keys, T(0.5), T(0.7)), "bspline (uniform)", tol);
+        expect_held_outside(*BezierCurve<T>::create(keys, T(-1), T(2)), "bezier curve", tol);
+        expect_held_outside(*BezierSpline<T>::create(keys, times), "bezier spline", tol);
+        expect_held_outside(*Squad<T>::create(keys, times), "squad", tol);
+        expect_held_outside(*HermiteSpline<T>::create(keys, times, vel), "hermite", tol);
+        expect_held_outside(*InterpolatingSpline<T>::create(keys, times, SplineEnds<T>{}), "spline", tol);
+        std::vector<Quat<T>> in, out;
+        for (std::size_t i = 0; i < count; ++i) in.push_back(Quat<T>::identity()), out.push_back(Quat<T>::identity());
+        std::vector<Quat<T>> values = keys;
+        for (std::size_t i = 1; i < count; ++i)
+            if (dot(values[i], values[i - 1]) < 0) values[i] = -values[i];
+        expect_held_outside(*GltfCubicSpline<T>::create(ts, in, values, out), "glTF cubic spline", tol);
+    }
+}

@@ -31,6 +31,12 @@ std::optional<io::Bvh> load(const BvhInput& in, std::FILE* err) {
     return std::move(r).value().bvh;
 }
 
+std::vector<std::string> joint_names(const io::Bvh& b) {
+    std::vector<std::string> n;
+    for (const io::BvhJoint& j : b.joints) n.push_back(j.name);
+    return n;
+}
+
 std::optional<Interpolation> method(const std::string& m, std::FILE* err) {
     static const std::pair<const char*, Interpolation> table[] = {
         {"step", Interpolation::step},   {"slerp", Interpolation::linear},  {"nlerp", Interpolation::nlerp},
@@ -211,7 +217,7 @@ bool parse_orders(const std::string& list, const io::Bvh& b, io::BvhFromClipOpti
         const std::string joint = item.substr(0, eq);
         const auto j = b.find(joint);
         if (!j) {
-            report(err, "--order", "no joint called '" + printable(joint) + "' in the input");
+            report(err, "--order", unknown_joint(joint, "the input", joint_names(b)));
             return false;
         }
         co.joint_orders.resize(b.joints.size());
@@ -263,6 +269,8 @@ int run_bvh_info(const BvhInfoOptions& o, std::FILE* out, std::FILE* err) {
                 e["euler_discontinuities"] = r.discontinuities.size();
                 e["first_euler_discontinuity"] = first(r.discontinuities);
                 e["euler_discontinuities_at"] = r.discontinuities;
+                e["euler_filter_changes"] = r.filter_changes.size();
+                e["euler_filter_changes_at"] = r.filter_changes;
             }
             list.push_back(e);
         }
@@ -280,14 +288,14 @@ int run_bvh_info(const BvhInfoOptions& o, std::FILE* out, std::FILE* err) {
                  format_number(b->frame_time).c_str(), stands_for.c_str(), format_number(duration, 6).c_str());
     std::fprintf(out,
                  "near-lock: frames with the middle angle within %s° of its singularity; closest: the nearest it comes "
-                 "(degrees); jumps: a frame where the "
-                 "Euler filter would change the angles\n\n",
+                 "(degrees); jumps: frames where the Euler angles jump to another representation (a ±360° wrap, or "
+                 "into or out of the alternate solution); changed: the frames the Euler filter changes\n\n",
                  format_number(o.lock_degrees).c_str());
     std::size_t width = 5;
     for (std::size_t j = 0; j < b->joints.size(); ++j) width = std::max(width, 2 * depth[j] + b->joints[j].name.size());
-    std::fprintf(out, "%-*s  %-5s  %-9s  %-9s  %-9s  %s\n", int(width), "joint", "order", "near-lock", "closest",
-                 "jumps", "channels");
-    std::size_t locked = 0, jumps = 0;
+    std::fprintf(out, "%-*s  %-5s  %-9s  %-9s  %-9s  %-9s  %s\n", int(width), "joint", "order", "near-lock", "closest",
+                 "jumps", "changed", "channels");
+    std::size_t locked = 0, jumps = 0, changed = 0;
     for (std::size_t j = 0; j < b->joints.size(); ++j) {
         const auto& r = reports[j];
         const std::string name = std::string(2 * depth[j], ' ') + b->joints[j].name;
@@ -295,14 +303,19 @@ int run_bvh_info(const BvhInfoOptions& o, std::FILE* out, std::FILE* err) {
         const std::string near = r.order ? std::to_string(r.near_lock.size()) : "-";
         const std::string closest = r.order ? format_number(r.closest_to_lock_degrees, 4) : "-";
         const std::string jump = r.order ? std::to_string(r.discontinuities.size()) : "-";
-        std::fprintf(out, "%-*s  %-5s  %-9s  %-9s  %-9s  %s\n", int(width), name.c_str(), order.c_str(), near.c_str(),
-                     closest.c_str(), jump.c_str(), channel_list(b->joints[j]).c_str());
+        const std::string change = r.order ? std::to_string(r.filter_changes.size()) : "-";
+        std::fprintf(out, "%-*s  %-5s  %-9s  %-9s  %-9s  %-9s  %s\n", int(width), name.c_str(), order.c_str(),
+                     near.c_str(), closest.c_str(), jump.c_str(), change.c_str(), channel_list(b->joints[j]).c_str());
         locked += r.near_lock.size();
         jumps += r.discontinuities.size();
+        changed += r.filter_changes.size();
     }
     std::fprintf(out, "\n%s near gimbal lock, %s%s\n", plural(locked, "joint-frame", "joint-frames").c_str(),
                  plural(jumps, "Euler discontinuity", "Euler discontinuities").c_str(),
-                 jumps ? " (orient bvh convert --filter-euler removes them)" : "");
+                 jumps ? (" (" + plural(changed, "joint-frame", "joint-frames") +
+                          " that orient bvh convert --filter-euler changes to remove them)")
+                             .c_str()
+                       : "");
     return 0;
 }
 
@@ -379,7 +392,7 @@ int run_bvh_blend(const BvhBlendOptions& o, std::FILE* out, std::FILE* err) {
         for (const std::string& name : split_list(o.mask)) {
             const auto j = aa->skeleton.find(name);
             if (!j) {
-                report(err, "--mask", "no joint called '" + printable(name) + "' in " + o.a.path);
+                report(err, "--mask", unknown_joint(name, o.a.path, joint_names(*a)));
                 return 2;
             }
             mask[*j] = 1;
@@ -447,7 +460,7 @@ int run_bvh_positions(const BvhPositionsOptions& o, std::FILE* out, std::FILE* e
     for (const std::string& name : o.joints.empty() ? std::vector<std::string>{} : split_list(o.joints)) {
         const auto j = b->find(name);
         if (!j) {
-            report(err, "--joint", "no joint called '" + printable(name) + "' in " + o.input.path);
+            report(err, "--joint", unknown_joint(name, o.input.path, joint_names(*b)));
             return 2;
         }
         joints.push_back(*j);

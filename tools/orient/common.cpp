@@ -1,5 +1,9 @@
 #include "common.hpp"
 
+#include "numbers.hpp"
+
+#include <orient/anim/skeleton.hpp>
+
 #include <filesystem>
 
 namespace orient::cli {
@@ -43,6 +47,17 @@ std::string refuse_overwrite(const std::string& output, const std::vector<std::s
         if (same && !ec) return "is also the input " + in + ": refusing to write over it (--force to allow)";
     }
     return {};
+}
+
+}  // namespace orient::cli
+
+namespace orient::cli {
+
+std::string unknown_joint(std::string_view name, std::string_view where, const std::vector<std::string>& names) {
+    std::string m = "no joint called '" + printable(name) + "' in " + std::string(where);
+    const auto close = anim::similar_names(names, name);
+    for (std::size_t k = 0; k < close.size(); ++k) m += (k ? ", '" : "; the closest: '") + printable(close[k]) + "'";
+    return m;
 }
 
 }  // namespace orient::cli

@@ -16,6 +16,10 @@ namespace orient::cli {
 void report(std::FILE* err, std::string_view where, const Error& e);
 void report(std::FILE* err, std::string_view where, std::string_view message);
 
+/// "no joint called 'NAME' in WHERE", with the closest joint names (`anim::similar_names`:
+/// 'mixamorig:Hips' for 'Hips') when there are any.
+std::string unknown_joint(std::string_view name, std::string_view where, const std::vector<std::string>& names);
+
 /// The items of a `sep`-separated list ("a,b,c"), empty items included ("a,,b" has three).
 std::vector<std::string> split_list(std::string_view text, char sep = ',');
 

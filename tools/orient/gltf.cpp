@@ -170,8 +170,7 @@ int run_gltf_to_bvh(const GltfToBvhOptions& o, std::FILE* out, std::FILE* err) {
     if (!parse_orders(o.order, like, co, err)) return 2;
     co.filter_euler = o.filter_euler;
     co.bake.frame_time = 1 / rate;
-    // Key times are floats: the duration may lie a float's rounding past a whole frame.
-    co.bake.duration_slack = std::ldexp(double(g->clip.duration()), -23);
+    co.bake.duration_slack = g->duration_slack;  // key times are floats (io::GltfAnimation)
     if (!anim::frame_count(g->clip, co.bake)) {
         report(err, "--fps",
                "at " + format_number(rate, 6) + " fps the animation's " + format_number(g->clip.duration(), 6) +

@@ -133,7 +133,9 @@ struct BakeOptions {
     double frame_time = 1.0 / 30.0;
     /// Seconds by which the clip's duration may exceed a whole number of frames and still count
     /// as that number: the uncertainty of a duration read from a file whose frame time is
-    /// rounded in the text (`io::Animation::duration_slack`). 0 for an exact duration.
+    /// rounded in the text (`io::Animation::duration_slack`), or whose key times are floats
+    /// (`io::GltfAnimation::duration_slack`). 0 for an exact duration. At most half a frame
+    /// counts (`frame_count`).
     double duration_slack = 0;
     /// Frames × values per frame (7 per joint, 1 per scalar) beyond this are an error, not an
     /// allocation that the system kills.
@@ -143,10 +145,12 @@ struct BakeOptions {
 };
 
 /// The number of frames k = 0 … K that cover `duration` at `frame_time` seconds apart: K is the
-/// least whole number with K · frame_time ≥ duration − slack, so the last frame reaches the
-/// end of the clip (a duration that is not a whole number of frames gains less than one frame
-/// and never loses its end). None when `frame_time` is not positive and finite, `duration` is
-/// negative or not finite, or there would be more than `max_frames`.
+/// least whole number with K · frame_time ≥ duration − min(slack, frame_time / 2), so the last
+/// frame reaches the end of the clip (a duration that is not a whole number of frames gains less
+/// than one frame and never loses its end). The slack counts at most half a frame whatever the
+/// clip's length: a duration of K frames give or take its slack is always K + 1 frames, so a
+/// file baked at its own frame time keeps every frame. None when `frame_time` is not positive
+/// and finite, `duration` is negative or not finite, or there would be more than `max_frames`.
 [[nodiscard]] std::optional<std::size_t> frame_count(double duration, double frame_time, double slack = 0,
                                                      std::size_t max_frames = 100'000'000) noexcept;
 

@@ -115,4 +115,12 @@ void local_to_model(const Skeleton<T>& skeleton, const Pose<T>& pose, std::span<
 template <std::floating_point T>
 void local_to_model(const Skeleton<T>& skeleton, const Pose<T>& pose, std::span<Affine<T>> out) noexcept;
 
+/// The names among `names` that look most like `name`, best first, at most `count`: for the
+/// message when `name` is not a joint. First those equal to it once a namespace prefix is set
+/// aside (up to the last ':' or '|' on either side: Mixamo's "mixamorig:Hips" for "Hips") or
+/// case is ignored, then those within an edit distance (Levenshtein, ignoring case) of a third
+/// of the longer name's length, at least 2, nearest first; ties keep the order of `names`.
+[[nodiscard]] std::vector<std::string> similar_names(std::span<const std::string> names, std::string_view name,
+                                                     std::size_t count = 3);
+
 }  // namespace orient::anim

@@ -66,8 +66,10 @@ struct Bvh {
 };
 
 struct BvhReadOptions {
-    /// Accept a `Frames:` count that disagrees with the motion lines (use the lines there are)
-    /// and report it in `warnings` instead of failing.
+    /// Accept a `Frames:` count that disagrees with the motion lines (use the lines there are),
+    /// and a last motion line cut short (a file truncated mid-write: the line is dropped), and
+    /// report them in `warnings` instead of failing. A short line before the last is an error
+    /// all the same.
     bool lenient_frame_count = false;
 };
 

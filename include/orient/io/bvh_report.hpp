@@ -20,10 +20,16 @@ struct BvhJointReport {
     /// unstable.
     std::vector<std::size_t> near_lock;
     double closest_to_lock_degrees = 180;  ///< over all frames
-    /// The frames (ascending) where the Euler angles jump to another representation of nearby
-    /// rotations (a ±360° wrap or the sequence's alternate solution): where `euler_filter`
-    /// changes them.
+    /// The jumps, as events: the frames (ascending) where the Euler angles jump to another
+    /// representation of nearby rotations (a ±360° wrap, or into or out of the sequence's
+    /// alternate solution), i.e. where the difference between the angles and their
+    /// `euler_filter`ed curve changes by more than 90° in some angle from one frame to the next.
+    /// A stretch of frames written in the alternate solution is two events, its entry and its
+    /// exit, however long it is.
     std::vector<std::size_t> discontinuities;
+    /// The frames (ascending) whose angles `euler_filter` changes (by more than 10⁻⁶°): every
+    /// frame after a wrap until it is undone, every frame of an alternate-solution stretch.
+    std::vector<std::size_t> filter_changes;
 };
 
 /// One report per joint (in joint order); `lock_degrees` is the near-lock threshold.

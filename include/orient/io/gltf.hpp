@@ -45,6 +45,10 @@ struct GltfAnimation {
     anim::Skeleton<T> skeleton;
     anim::Clip<T> clip;
     std::vector<std::string> warnings;  ///< what was read but not used (scale channels, morph weights)
+    /// The uncertainty of the clip's duration (seconds): key times are float32 in glTF, so the
+    /// last key may lie a float's rounding past a whole frame. Pass it as
+    /// `anim::BakeOptions::duration_slack` when baking at the keys' rate.
+    double duration_slack = 0;
 };
 
 /// Reads `.gltf` or `.glb`: the default scene's node hierarchy (depth first; names made unique
