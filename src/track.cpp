@@ -106,7 +106,9 @@ Quat<T> RotationTrack<T>::sample(T time, std::size_t& cursor) const noexcept {
     const Mapped m = map_time(time);
     if (keys_.size() == 1) return keys_[0];
     const auto [i, u] = detail::locate<detail::Compute<T>>(times_, m.t, cursor);
-    if (m.held || mode_ == Interpolation::step) return m.t >= times_[i + 1] ? keys_[i + 1] : keys_[i];
+    // At a key's own time, the key itself (slerp at u = 1 need not round to it).
+    if (m.held || mode_ == Interpolation::step || m.t >= times_[i + 1]) return m.t >= times_[i + 1] ? keys_[i + 1] : keys_[i];
+    if (u == 0) return keys_[i];
     return mode_ == Interpolation::linear ? slerp(keys_[i], keys_[i + 1], T(u)) : nlerp(keys_[i], keys_[i + 1], T(u));
 }
 
@@ -151,6 +153,9 @@ CurvePoint<T> RotationTrack<T>::evaluate(T time, std::size_t& cursor) const noex
                 const QJ l = (J::constant(C(1)) - h) * a + h * b;
                 p = detail::curve_point<T>(J::constant(C(1)) / detail::sqrt(dot(l, l)) * l, rate);
             }
+            // At a key's own time, the key itself, as `sample` gives it.
+            if (!held && mode_ != Interpolation::step && (u == C(0) || t >= times_[i + 1]))
+                p.rotation = t >= times_[i + 1] ? keys_[i + 1] : keys_[i];
             break;
         }
     }

@@ -93,7 +93,8 @@ V ValueTrack<T, V>::evaluate(T t, std::size_t& cursor) const noexcept {
     const T h = times_[i + 1] - times_[i], u = (tc - times_[i]) / h;
     switch (mode_) {
         case ValueInterpolation::step: return tc >= times_[i + 1] ? values_[i + 1] : values_[i];
-        case ValueInterpolation::linear: return values_[i] + u * (values_[i + 1] - values_[i]);
+        // At the later key's own time its value exactly (a + 1·(b − a) need not round to b).
+        case ValueInterpolation::linear: return tc >= times_[i + 1] ? values_[i + 1] : values_[i] + u * (values_[i + 1] - values_[i]);
         case ValueInterpolation::cubic:
         case ValueInterpolation::cubic_spline: break;
     }

@@ -2,6 +2,7 @@
 #include <orient/euler_filter.hpp>
 #include <orient/io/bvh_animation.hpp>
 
+#include <algorithm>
 #include <cmath>
 #include <numbers>
 
@@ -138,9 +139,34 @@ std::optional<Error> check_joints(const Bvh& like, std::size_t joints) {
         0};
 }
 
-// The BVH of the first `written` of `frames` (orders and joint count checked): a joint has
-// position channels where `like` has them or `moves[j]`, rotation channels where `like` has
-// them or `rotates[j]`.
+// A joint's rotation channels as a Tait–Bryan order to compute their angles in: its own three,
+// or its one or two extended by the axes it lacks (YX: YXZ, whose third angle must then be 0 for
+// the rotation to fit the two channels). None for no rotation channels, or an axis repeated.
+std::optional<EulerOrder> channel_order(const BvhJoint& b) {
+    Axis axes[3];
+    int n = 0;
+    for (BvhChannel ch : b.channels) {
+        if (!is_rotation(ch)) continue;
+        if (n == 3) return std::nullopt;
+        axes[n++] = static_cast<Axis>(int(ch) - int(BvhChannel::x_rotation));
+    }
+    if (n == 0) return std::nullopt;
+    for (int i = 0; i < n; ++i)
+        for (int k = 0; k < i; ++k)
+            if (axes[i] == axes[k]) return std::nullopt;
+    for (int a = 0; n < 3 && a < 3; ++a)
+        if (std::find(axes, axes + n, static_cast<Axis>(a)) == axes + n) axes[n++] = static_cast<Axis>(a);
+    return EulerOrder{axes[0], axes[1], axes[2], Frame::intrinsic};
+}
+
+// The BVH of the first `written` of `frames` (orders and joint count checked). A joint for which
+// no order is asked keeps `like`'s channels, in their order (one or two rotation channels,
+// positions among the rotations), where they can carry its motion; otherwise, and where an order
+// is asked, it has position channels x, y, z (where `like` has any or `moves[j]`) and three
+// rotation channels in the order (where `like` has any or `rotates[j]`). When the frames are
+// `like`'s own (its frame time and count), each frame's angles are, of the triples that denote
+// its rotation (2π shifts, the alternate solution, the split at gimbal lock), the one nearest to
+// `like`'s at that frame: a conversion that changes nothing writes the file's own values back.
 template <std::floating_point T>
 Bvh write_frames(const Bvh& like, const anim::BakedClip<T>& frames, std::size_t written,
                  const std::vector<bool>& rotates, const std::vector<bool>& moves, const BvhFromClipOptions& options) {
@@ -149,47 +175,103 @@ Bvh write_frames(const Bvh& like, const anim::BakedClip<T>& frames, std::size_t 
     // At the frame time of `like`, its precision too (the Frame Time is written as it was read).
     if (frames.frame_time == like.frame_time) out.frame_time_resolution = like.frame_time_resolution;
     out.frames = written;
+    const bool aligned =
+        frames.frame_time == like.frame_time && written == like.frames && like.motion.size() == like.frames * like.channel_count();
+    constexpr double deg = 180.0 / std::numbers::pi;
+
+    // Per joint: its order, its Euler angles per frame, and whether like's channels can carry them.
+    const std::size_t J = like.joints.size();
+    std::vector<EulerOrder> orders(J);
+    std::vector<std::vector<EulerAngles<double>>> angles(J);
+    std::vector<bool> own_layout(J, false), rotation(J, false), position(J, false);
+    std::vector<EulerAngles<double>> filtered(written);
+    for (std::size_t j = 0; j < J; ++j) {
+        const BvhJoint& b = like.joints[j];
+        rotation[j] = rotates[j], position[j] = moves[j];
+        for (BvhChannel ch : b.channels) (is_rotation(ch) ? rotation[j] : position[j]) = true;
+        const auto asked = order_of(options, j);
+        const auto own = channel_order(b);
+        own_layout[j] = !asked && (own || !rotation[j]);
+        orders[j] = asked ? *asked : own.value_or(rotation_order(b).value_or(euler_order::ZXY));
+        if (!rotation[j]) continue;
+        // The reference angles of like's frame f, in `orders[j]` (0 for an axis like lacks).
+        std::size_t refs[3] = {0, 0, 0};
+        int have = 0;
+        for (std::size_t k = 0; k < b.channels.size(); ++k)
+            if (is_rotation(b.channels[k])) refs[have++] = b.first_channel + k;
+        const bool reference = aligned && own && orders[j] == *own;
+        auto& a = angles[j];
+        a.resize(written);
+        for (std::size_t f = 0; f < written; ++f) {
+            const Quat<T>& r = frames.rotation(f, j);
+            a[f] = to_euler(Quat<double>::from_xyzw(double(r.x), double(r.y), double(r.z), double(r.w)), orders[j]).euler;
+            if (reference) {
+                EulerAngles<double> ref{{0, 0, 0}, orders[j]};
+                for (int i = 0; i < have; ++i) ref.angles[std::size_t(i)] = like.value(f, refs[i]) / deg;
+                const EulerAngles<double> pair[2] = {ref, a[f]};
+                EulerAngles<double> nearest[2];
+                euler_filter<double>(pair, nearest);
+                a[f] = nearest[1];
+            }
+        }
+        if (options.filter_euler) {
+            euler_filter<double>(a, filtered);
+            a.swap(filtered);
+        }
+        // One or two channels carry the rotation only where the angles they lack are 0.
+        if (own_layout[j] && have < 3)
+            for (std::size_t f = 0; f < written && own_layout[j]; ++f)
+                for (int i = have; i < 3; ++i) own_layout[j] = own_layout[j] && std::fabs(a[f].angles[std::size_t(i)]) <= 1e-12;
+    }
+    // Where like lacks a position channel, the translation must stay at the offset.
+    for (std::size_t j = 0; j < J; ++j) {
+        if (!own_layout[j] || !position[j]) continue;
+        const BvhJoint& b = like.joints[j];
+        bool has[3] = {false, false, false};
+        for (BvhChannel ch : b.channels)
+            if (!is_rotation(ch)) has[int(ch)] = true;
+        const double offset[3] = {b.offset.x, b.offset.y, b.offset.z};
+        for (std::size_t f = 0; f < written && own_layout[j]; ++f) {
+            const Vec3<T>& t = frames.translation(f, j);
+            const double v[3] = {double(t.x), double(t.y), double(t.z)};
+            for (int i = 0; i < 3; ++i) own_layout[j] = own_layout[j] && (has[i] || v[i] == offset[i]);
+        }
+    }
+
     std::size_t channel = 0;
-    std::vector<EulerOrder> orders(like.joints.size());
-    for (std::size_t j = 0; j < like.joints.size(); ++j) {
+    for (std::size_t j = 0; j < J; ++j) {
         const BvhJoint& b = like.joints[j];
         BvhJoint n{b.name, b.parent, b.offset, {}, b.end_sites, channel};
-        bool rotation = rotates[j], position = moves[j];
-        for (BvhChannel ch : b.channels) (is_rotation(ch) ? rotation : position) = true;
-        if (position) n.channels = {BvhChannel::x_position, BvhChannel::y_position, BvhChannel::z_position};
-        if (rotation) {
-            orders[j] = order_of(options, j).value_or(rotation_order(b).value_or(euler_order::ZXY));
-            for (int k = 0; k < 3; ++k)
-                n.channels.push_back(static_cast<BvhChannel>(int(BvhChannel::x_rotation) + int(orders[j].axis(k))));
+        if (own_layout[j]) {
+            n.channels = b.channels;
+        } else {
+            if (position[j]) n.channels = {BvhChannel::x_position, BvhChannel::y_position, BvhChannel::z_position};
+            if (rotation[j])
+                for (int k = 0; k < 3; ++k)
+                    n.channels.push_back(static_cast<BvhChannel>(int(BvhChannel::x_rotation) + int(orders[j].axis(k))));
         }
         channel += n.channels.size();
         out.joints.push_back(std::move(n));
     }
     out.motion.assign(out.frames * channel, 0.0);
-    std::vector<EulerAngles<double>> angles(out.frames), filtered(out.frames);
-    constexpr double deg = 180.0 / std::numbers::pi;
-    for (std::size_t j = 0; j < out.joints.size(); ++j) {
+    for (std::size_t j = 0; j < J; ++j) {
         const BvhJoint& n = out.joints[j];
-        std::size_t k = n.first_channel;
-        if (!n.channels.empty() && !is_rotation(n.channels.front())) {
+        int next_angle = 0;
+        for (std::size_t k = 0; k < n.channels.size(); ++k) {
+            const BvhChannel ch = n.channels[k];
+            const int angle = is_rotation(ch) ? next_angle++ : -1;
             for (std::size_t f = 0; f < out.frames; ++f) {
                 const Vec3<T>& t = frames.translation(f, j);
-                out.value(f, k) = double(t.x), out.value(f, k + 1) = double(t.y), out.value(f, k + 2) = double(t.z);
+                double v = 0;
+                switch (ch) {
+                    case BvhChannel::x_position: v = double(t.x); break;
+                    case BvhChannel::y_position: v = double(t.y); break;
+                    case BvhChannel::z_position: v = double(t.z); break;
+                    default: v = angles[j][f].angles[std::size_t(angle)] * deg; break;
+                }
+                out.value(f, n.first_channel + k) = v;
             }
-            k += 3;
         }
-        if (k == n.first_channel + n.channels.size()) continue;
-        for (std::size_t f = 0; f < out.frames; ++f) {
-            const Quat<T>& r = frames.rotation(f, j);
-            angles[f] =
-                to_euler(Quat<double>::from_xyzw(double(r.x), double(r.y), double(r.z), double(r.w)), orders[j]).euler;
-        }
-        if (options.filter_euler) {
-            euler_filter<double>(angles, filtered);
-            angles.swap(filtered);
-        }
-        for (std::size_t f = 0; f < out.frames; ++f)
-            for (std::size_t a = 0; a < 3; ++a) out.value(f, k + a) = angles[f].angles[a] * deg;
     }
     return out;
 }

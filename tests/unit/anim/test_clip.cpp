@@ -165,3 +165,77 @@ TYPED_TEST(ClipTest, BakeKeepsKeysExactlyAndEndsAtTheDuration) {
         }
     }
 }
+
+// The invariant defect 1 of issue 27 broke: a file's frames baked at the file's own frame time
+// are the file's frames, however many there are and however the frame time is written (its
+// resolution, half a unit in its last digit, makes a slack of (frames − 1) × resolution, which
+// may count at most half a frame). Over generated counts and frame times.
+TEST(FrameCount, AtItsOwnFrameTimeEveryFrameIsKeptWhateverTheClipsLength) {
+    test::Random rng(31);
+    const double rates[] = {8, 10, 24, 25, 30000.0 / 1001, 30, 50, 60, 100, 120, 125, 240};
+    for (double rate : rates)
+        for (int digits = 1; digits <= 9; ++digits) {
+            char text[32];
+            std::snprintf(text, sizeof text, "%.*g", digits, 1 / rate);
+            const double ft = std::strtod(text, nullptr);
+            // Half a unit in the last written digit.
+            const double resolution = 0.5 * std::pow(10.0, std::floor(std::log10(ft)) - (digits - 1));
+            for (std::size_t frames : {std::size_t(1), std::size_t(2), std::size_t(344), std::size_t(422),
+                                       std::size_t(3070), std::size_t(10000), std::size_t(100000),
+                                       std::size_t(rng.uniform(3, 200000))}) {
+                const double duration = double(frames - 1) * ft;
+                const double slack = double(frames - 1) * resolution;
+                EXPECT_EQ(frame_count(duration, ft, slack), frames) << text << " s, " << frames << " frames";
+                // The duration as a float clip holds it.
+                EXPECT_EQ(frame_count(double(float(duration)), ft, slack + 4 * 1.2e-7 * duration), frames)
+                    << text << " s, " << frames << " frames (float)";
+                // Resampling: the slack never counts more than half an output frame.
+                const double out = 1.0 / 30;
+                const auto n = frame_count(duration, out, slack);
+                ASSERT_TRUE(n);
+                EXPECT_GE(double(*n - 1) * out, duration - 0.5 * out - 1e-9) << text << " s, " << frames;
+                EXPECT_LT(double(*n - 1) * out, duration + out) << text << " s, " << frames;
+            }
+        }
+}
+
+// At a clip's own key times the frames are its keys bit for bit, for every count of keys, in the
+// modes that pass through them by construction (no rounding of a + 1·(b − a) or of slerp at 1).
+TYPED_TEST(ClipTest, BakedAtItsKeyTimesEveryFrameIsItsKeyExactly) {
+    using T = TypeParam;
+    test::Random rng(32);
+    const auto s = random_skeleton<T>(rng, 2);
+    for (std::size_t n : {std::size_t(2), std::size_t(3), std::size_t(101), std::size_t(10000)}) {
+        const double ft = rng.uniform(0.004, 0.13);
+        std::vector<T> times(n);
+        std::vector<Quat<T>> keys(n);
+        std::vector<Vec3<T>> moves(n);
+        for (std::size_t k = 0; k < n; ++k) {
+            times[k] = T(double(k) * ft);
+            keys[k] = rng.unit_quat<T>();
+            if (k && dot(keys[k], keys[k - 1]) < T(0)) keys[k] = -keys[k];
+            moves[k] = Vec3<T>{T(rng.uniform(-100, 100)), T(rng.uniform(-100, 100)), T(rng.uniform(-1e4, 1e4))};
+        }
+        for (const Interpolation mode : {Interpolation::step, Interpolation::linear, Interpolation::nlerp}) {
+            std::vector<JointTracks<T>> tracks(2);
+            tracks[0].rotation = *RotationTrack<T>::create(times, keys, mode);
+            tracks[1].translation = *TranslationTrack<T>::create(times, moves, value_interpolation(mode));
+            const auto clip = *Clip<T>::create(s, times.back(), tracks);
+            BakeOptions own;
+            own.frame_time = ft;
+            const auto b = *bake(clip, own);
+            ASSERT_EQ(b.frames, n);
+            std::size_t wrong = 0;
+            for (std::size_t k = 0; k < n; ++k) {
+                // The key as the track stores it: normalised (try_normalize), in one hemisphere.
+                const Quat<T> key = *try_normalize(keys[k]);
+                const bool bad = !(b.rotation(k, 0) == key) || !(b.translation(k, 1) == moves[k]);
+                if (bad && wrong < 3)
+                    ADD_FAILURE() << n << " keys, mode " << int(mode) << ", frame " << k << ": rotation "
+                                  << (b.rotation(k, 0) == key) << ", translation " << (b.translation(k, 1) == moves[k]);
+                wrong += bad;
+            }
+            EXPECT_EQ(wrong, 0u) << n << " keys, mode " << int(mode);
+        }
+    }
+}
