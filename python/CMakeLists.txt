@@ -52,6 +52,8 @@ if(ORIENT_BUILD_TESTS)
   # ORIENT_TOOL: the CLI, which test_mocap.py compares the package's blending with.
   set(orient_python_env "PYTHONPATH=${PROJECT_BINARY_DIR}/python" "ORIENT_SOURCE_DIR=${PROJECT_SOURCE_DIR}"
                         "PYTHONDONTWRITEBYTECODE=1")
+  # The BVH variant generator (tests/variants): test_variants.py runs the package over its files.
+  list(APPEND orient_python_env "ORIENT_BVH_VARIANTS=$<TARGET_FILE:orient_bvh_variants>")
   if(TARGET orient_cli)
     list(APPEND orient_python_env "ORIENT_TOOL=$<TARGET_FILE:orient_cli>")
   endif()

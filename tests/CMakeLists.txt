@@ -49,6 +49,13 @@ add_executable(orient_batch_tests batch/test_batch.cpp batch/test_batch_convert.
 target_link_libraries(orient_batch_tests PRIVATE orient_test_support orient_warnings orient::batch hwy::hwy)
 gtest_discover_tests(orient_batch_tests DISCOVERY_TIMEOUT 60)
 
+# The BVH variant generator as a program (tests/support/bvh_variants.hpp): the Python suite and
+# the fuzzers' seed corpora take their variants from it.
+add_executable(orient_bvh_variants variants/make_bvh_variants.cpp)
+target_link_libraries(orient_bvh_variants PRIVATE orient_test_support orient_warnings)
+target_compile_definitions(orient_bvh_variants PRIVATE ORIENT_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+  ORIENT_SHARED_BVH_DIR="${PROJECT_SOURCE_DIR}/../shared/data/bvh")
+
 add_executable(orient_property_tests property/test_properties.cpp)
 target_link_libraries(orient_property_tests PRIVATE orient_test_support orient_warnings rapidcheck rapidcheck_gtest)
 # A fixed seed, so that runs are reproducible; run the binary with RC_PARAMS="seed=N" for others.

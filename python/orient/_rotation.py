@@ -733,9 +733,13 @@ class Rotation:
         self._quat, self._single = state
 
     def __repr__(self):
-        """``Rotation.from_quat(...)`` with every component's shortest exact text, so that
-        evaluating it gives the same quaternions back; the dtype named when it is not float64."""
-        body = np.array2string(self.as_quat(), separator=", ", prefix="Rotation.from_quat(", floatmode="unique")
-        if self._quat.dtype != _FLOAT64:
-            body += ", dtype=numpy." + self._quat.dtype.name
-        return f"Rotation.from_quat({body})"
+        """``Rotation([...], normalize=False)`` with every component's shortest exact text, so that
+        evaluating it gives the same quaternions back bit for bit (``from_quat`` would normalise
+        them again); the dtype named when it is not float64."""
+        if len(self._quat) == 0:
+            body = "numpy.zeros((0, 4))"
+        else:
+            body = np.array2string(self._out(self._quat), separator=", ", prefix="Rotation(", floatmode="unique",
+                                   threshold=np.inf if len(self._quat) <= 1000 else 1000)
+        dtype = "" if self._quat.dtype == _FLOAT64 else ", dtype=numpy." + self._quat.dtype.name
+        return f"Rotation({body}, normalize=False{dtype})"

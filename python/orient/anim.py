@@ -106,7 +106,7 @@ class Animation:
         return _animation_of, (bvh, method)
 
 
-def unknown_joint(name, names):
+def _unknown_joint(name, names):
     """The message for a joint `name` that is not among `names`, with the closest names
     ('mixamorig:Hips' for 'Hips'), as the command line words it."""
     close = _core.similar_names(list(names), str(name))
@@ -127,7 +127,7 @@ def subtree_mask(skeleton, names):
     mask = [0.0] * len(all_names)
     for name in names:
         if name not in all_names:
-            raise ValueError(unknown_joint(name, all_names))
+            raise ValueError(_unknown_joint(name, all_names))
         mask[all_names.index(name)] = 1.0
     for j, p in enumerate(parents):  # parents come before their children
         if p >= 0 and mask[p] == 1.0:

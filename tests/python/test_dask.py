@@ -19,8 +19,8 @@ def load_example():
     return m
 
 
-def test_dask_matches_one_process(tmp_path):
-    from distributed import Client, LocalCluster
+def test_dask_matches_one_process(tmp_path, capsys):
+    import pandas as pd
 
     corpus = tmp_path / "corpus"
     corpus.mkdir()
@@ -31,17 +31,34 @@ def test_dask_matches_one_process(tmp_path):
             shutil.copy(f, corpus / ("shared_" + f.name))
     else:
         print(f"{SHARED} is absent: running on the bundled files only")
+    # A binary file named .bvh: its row names the file and what was wrong, not a codec.
+    (corpus / "binary.bvh").write_bytes(bytes(range(256)) * 8)
     files = sorted(str(f) for f in corpus.glob("*.bvh"))
     m = load_example()
     single = m.run(files, str(tmp_path / "single"))
-    with Client(LocalCluster(n_workers=2, threads_per_worker=1, processes=True, dashboard_address=None)) as client:
-        parallel = m.run(files, str(tmp_path / "dask"), client)
+    # The recipe's own entry point: its LocalCluster and Client in context managers, closed
+    # in order (no CommClosedError at shutdown), the table written as CSV.
+    assert m.main([str(corpus), str(tmp_path / "dask"), "--workers", "2"]) == 0
+    err = capsys.readouterr().err
+    assert "CommClosedError" not in err and "Traceback" not in err
+    table = pd.read_csv(tmp_path / "dask" / "corpus.csv", keep_default_na=False)
+    parallel = table.to_dict("records")
     assert len(parallel) == len(files)
-    assert parallel == single
-    ok = [r for r in parallel if not r["error"]]
-    bad = [r for r in parallel if r["error"]]
+    by_file = {r["file"]: r for r in single}
+    for r in parallel:
+        mine = by_file[r["file"]]
+        for k, v in mine.items():
+            assert r[k] == v or (isinstance(v, float) and abs(r[k] - v) <= 1e-12 * abs(v)), (r["file"], k)
+    ok = [r for r in single if not r["error"]]
+    bad = {r["file"]: r for r in single if r["error"]}
     assert ok and all(r["glb_bytes"] > 0 for r in ok)
-    assert {r["file"] for r in bad} >= {"bad_number.bvh", "truncated_hierarchy.bvh"}
+    assert set(bad) >= {"bad_number.bvh", "truncated_hierarchy.bvh", "binary.bvh"}
+    assert bad["binary.bvh"]["error"].startswith("FileFormatError: ") and "binary.bvh:1:" in bad["binary.bvh"]["error"]
+    # Read leniently, a file whose Frames: line disagrees with its data is not clean: its
+    # warning is in the table.
+    short = next(r for r in single if r["file"] == "short_motion.bvh")
+    assert not short["error"] and "warning" in short["warnings"] and "Frames: 3" in short["warnings"]
+    assert all(r["warnings"] == "" for r in ok if r["file"] in ("cmu_walk.bvh", "walk01.bvh"))
     for r in ok:  # the glb files are the same bytes either way
         assert (tmp_path / "single" / r["glb"]).read_bytes() == (tmp_path / "dask" / r["glb"]).read_bytes()
     print(f"{len(files)} files, {len(ok)} read, {sum(r['frames'] for r in ok)} frames")
