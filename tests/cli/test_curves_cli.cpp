@@ -128,7 +128,8 @@ TEST(CliCurves, BSplineTakesUnevenKeyTimesAndSaysWhatItCovers) {
     ASSERT_EQ(r.status, 0) << r.err;
     EXPECT_EQ(r.err,
               "note: bspline covers 0.5 to 2.25 (key 1's time to key 3's): an approximating cubic B-spline, shaped by "
-              "the first and last keys without reaching them\n");
+              "the first and last keys without reaching them; outside it the end rotation is held (angular velocity "
+              "and acceleration 0)\n");
     // The library's curve on the keys' own times, sample for sample.
     const std::vector<double> times{0, 0.5, 2, 2.25, 4};
     const std::vector<Quat<double>> q{Quat<double>::from_wxyz(1, 0, 0, 0), Quat<double>::from_wxyz(0.866, 0.5, 0, 0),

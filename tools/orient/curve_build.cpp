@@ -48,7 +48,8 @@ std::optional<BuiltCurve> build_curve(const std::string& method, const Keyed& k,
         c.t0 = curve->start_time(), c.t1 = curve->end_time();
         c.domain = "bspline covers " + format_number(c.t0, 6) + " to " + format_number(c.t1, 6) +
             " (key 1's time to key " + std::to_string(k.keys.size() - 2) +
-            "'s): an approximating cubic B-spline, shaped by the first and last keys without reaching them";
+            "'s): an approximating cubic B-spline, shaped by the first and last keys without reaching them; "
+            "outside it the end rotation is held (angular velocity and acceleration 0)";
         c.at = [curve](double t) { return curve->evaluate(t); };
         return c;
     }
