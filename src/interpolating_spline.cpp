@@ -139,61 +139,97 @@ Result<InterpolatingSpline<T>> InterpolatingSpline<T>::create(std::span<const Qu
     //   α_end_i   = −(6/h²) J(p1) d + (2/h) J(p1) J(p0)⁻¹ ω_i + (4/h) ω_{i+1} + c_end_i,
     // with d = p1 − p0 and c = (d/dt J(p)) ṗ at the ends. Row i of the block-tridiagonal system
     // L_i ω_{i−1} + D_i ω_i + U_i ω_{i+1} = rhs_i: α_end_{i−1} = α_start_i at inner keys, the end
-    // conditions in the first and last rows. The c terms are quadratic in ω and are iterated.
-    std::vector<V<C>> w(n, V<C>{}), c0(n - 1, V<C>{}), c1(n - 1, V<C>{});
+    // conditions in the first and last rows. The c terms are quadratic in ω, and row i's depend
+    // on ω_i alone (c_end of segment i − 1 and c_start of segment i), so the system is
+    //   F_i(ω) = L_i ω_{i−1} + D_i ω_i + U_i ω_{i+1} − r_i + g_i(ω_i) = 0,  g_i = c_end_{i−1} − c_start_i,
+    // solved by Newton's method from the linear solution (g = 0): each step solves the
+    // block-tridiagonal system with D_i + G_i, G_i = ∂g_i/∂ω_i, which for a quadratic g is exact
+    // by polarisation, G δ = g(ω + δ) − g(ω) − g(δ). (A fixed-point iteration on the c terms, as
+    // before, diverged where neighbouring segments' rates differ by orders of magnitude: keys
+    // 0.5 rad apart at 1 ms next to 0.25 s.)
     const bool fixed0 = ends.start_velocity.has_value(), fixed1 = ends.end_velocity.has_value();
     std::vector<M<C>> L(n), D(n), U(n);
-    std::vector<V<C>> rhs(n);
+    std::vector<V<C>> r(n);
     const M<C> I = M<C>::identity(), Z{};
-    constexpr int max_iterations = 200;  // convergence is linear; ~10–25 steps for keys ≤ 1.5 rad apart
+    const auto fixed = [&](std::size_t i) { return (i == 0 && fixed0) || (i + 1 == n && fixed1); };
+    for (std::size_t i = 0; i < n; ++i) {
+        L[i] = Z, U[i] = Z, D[i] = Z, r[i] = V<C>{};
+        if (i > 0) {  // the end of segment i − 1
+            const std::size_t k = i - 1;
+            const C h = dt[k];
+            L[i] = scaled(J1[k] * Jinv0[k], C(2) / h);
+            D[i] = scaled(I, C(4) / h);
+            r[i] = (C(6) / (h * h)) * (J1[k] * (p1[k] - p0[k]));
+        }
+        if (i + 1 < n) {  // the start of segment i
+            const C h = dt[i];
+            U[i] = scaled(J0[i] * Jinv1[i], C(2) / h);
+            D[i] = plus(D[i], scaled(I, C(4) / h));
+            r[i] = r[i] + (C(6) / (h * h)) * (J0[i] * (p1[i] - p0[i]));
+        }
+        // Natural ends (α = 0 there) are the one-sided rows above; given velocities replace them.
+        if (fixed(i)) {
+            L[i] = Z, U[i] = Z, D[i] = I;
+            r[i] = body(i, i == 0 ? *ends.start_velocity : *ends.end_velocity);
+        }
+    }
+    // g_i(v) for row i at ω_i = v.
+    const auto g = [&](std::size_t i, const V<C>& v) {
+        V<C> out{};
+        if (fixed(i)) return out;
+        if (i > 0) out = out + jacobian_rate_times(p1[i - 1], Jinv1[i - 1] * v);
+        if (i + 1 < n) out = out - jacobian_rate_times(p0[i], Jinv0[i] * v);
+        return out;
+    };
+    // Block Thomas algorithm: solves L_i x_{i−1} + diag_i x_i + U_i x_{i+1} = b_i.
+    const auto solve = [&](const std::vector<M<C>>& diag, const std::vector<V<C>>& b) {
+        std::vector<M<C>> Up(n);
+        std::vector<V<C>> rp(n), x(n);
+        M<C> inv = inverse3(diag[0]);
+        Up[0] = inv * U[0], rp[0] = inv * b[0];
+        for (std::size_t i = 1; i < n; ++i) {
+            inv = inverse3(plus(diag[i], scaled(L[i] * Up[i - 1], C(-1))));
+            Up[i] = inv * U[i];
+            rp[i] = inv * (b[i] - L[i] * rp[i - 1]);
+        }
+        x[n - 1] = rp[n - 1];
+        for (std::size_t i = n - 1; i-- > 0;) x[i] = rp[i] - Up[i] * x[i + 1];
+        return x;
+    };
+    std::vector<V<C>> w = solve(D, r);
+    constexpr int max_iterations = 60;  // quadratic convergence: a handful of steps
     bool converged = false;
+    C last_change = std::numeric_limits<C>::infinity();
+    std::vector<M<C>> DG(n);
+    std::vector<V<C>> minus_f(n);
     for (int iter = 0; iter < max_iterations && !converged; ++iter) {
         for (std::size_t i = 0; i < n; ++i) {
-            L[i] = Z, U[i] = Z, D[i] = Z, rhs[i] = V<C>{};
-            if (i > 0) {  // the end of segment i − 1
-                const std::size_t k = i - 1;
-                const C h = dt[k];
-                L[i] = scaled(J1[k] * Jinv0[k], C(2) / h);
-                D[i] = scaled(I, C(4) / h);
-                rhs[i] = (C(6) / (h * h)) * (J1[k] * (p1[k] - p0[k])) - c1[k];
+            const V<C> gi = g(i, w[i]);
+            M<C> G;
+            for (int k = 0; k < 3; ++k) {
+                V<C> e{};
+                (k == 0 ? e.x : k == 1 ? e.y : e.z) = C(1);
+                const V<C> col = g(i, w[i] + e) - gi - g(i, e);
+                G(0, k) = col.x, G(1, k) = col.y, G(2, k) = col.z;
             }
-            if (i + 1 < n) {  // the start of segment i
-                const C h = dt[i];
-                U[i] = scaled(J0[i] * Jinv1[i], C(2) / h);
-                D[i] = plus(D[i], scaled(I, C(4) / h));
-                rhs[i] = rhs[i] + (C(6) / (h * h)) * (J0[i] * (p1[i] - p0[i])) + c0[i];
-            }
-            // Natural ends (α = 0 there) are the one-sided rows above; given velocities replace them.
-            if ((i == 0 && fixed0) || (i + 1 == n && fixed1)) {
-                L[i] = Z, U[i] = Z, D[i] = I;
-                rhs[i] = body(i, i == 0 ? *ends.start_velocity : *ends.end_velocity);
-            }
+            DG[i] = plus(D[i], G);
+            V<C> f = D[i] * w[i] + gi - r[i];
+            if (i > 0) f = f + L[i] * w[i - 1];
+            if (i + 1 < n) f = f + U[i] * w[i + 1];
+            minus_f[i] = C(-1) * f;
         }
-        // Block Thomas algorithm.
-        std::vector<M<C>> Up(n);
-        std::vector<V<C>> rp(n);
-        M<C> inv = inverse3(D[0]);
-        Up[0] = inv * U[0], rp[0] = inv * rhs[0];
-        for (std::size_t i = 1; i < n; ++i) {
-            const M<C> denom = plus(D[i], scaled(L[i] * Up[i - 1], C(-1)));
-            inv = inverse3(denom);
-            Up[i] = inv * U[i];
-            rp[i] = inv * (rhs[i] - L[i] * rp[i - 1]);
-        }
-        std::vector<V<C>> next(n);
-        next[n - 1] = rp[n - 1];
-        for (std::size_t i = n - 1; i-- > 0;) next[i] = rp[i] - Up[i] * next[i + 1];
+        const std::vector<V<C>> delta = solve(DG, minus_f);
         C change = 0, scale = 1;
-        for (std::size_t i = 0; i < n; ++i)
-            change = std::max(change, norm(next[i] - w[i])), scale = std::max(scale, norm(next[i]));
-        w = next;
-        for (std::size_t i = 0; i + 1 < n; ++i) {
-            c0[i] = jacobian_rate_times(p0[i], Jinv0[i] * w[i]);
-            c1[i] = jacobian_rate_times(p1[i], Jinv1[i] * w[i + 1]);
+        for (std::size_t i = 0; i < n; ++i) {
+            w[i] = w[i] + delta[i];
+            change = std::max(change, norm(delta[i])), scale = std::max(scale, norm(w[i]));
         }
         if (!std::isfinite(change))
             return Error{ErrorCode::invalid_argument, "the spline equations have no solution", 0, 0};
-        converged = change <= C(8) * std::numeric_limits<C>::epsilon() * scale && iter > 0;
+        // Converged at 8 ε of the rates, or where the steps stop shrinking at the rounding floor.
+        converged = change <= C(8) * std::numeric_limits<C>::epsilon() * scale ||
+            (iter > 2 && change >= last_change && change <= C(1e-9) * scale);
+        last_change = change;
     }
     if (!converged)
         return Error{ErrorCode::invalid_argument,

@@ -52,9 +52,26 @@ def _as_array(value, dtype=None, name="input"):
         a = np.asarray(value)
     except ValueError as e:  # ragged nested sequences
         raise ValueError(f"`{name}` is not a rectangular array of numbers: {e}") from None
-    if a.dtype.kind not in "biuf":
+    if a.dtype.kind == "c":
+        # NumPy would drop the imaginary parts with a warning; a rotation has no use for them.
         raise TypeError(f"`{name}` must be real numbers, got an array of dtype {a.dtype}")
+    if a.dtype.kind not in "biuf":
+        # Strings and objects: NumPy's own conversion (ValueError for text that is not a number,
+        # TypeError for an object that is not one), as scipy's.
+        try:
+            a = np.asarray(a, dtype=d)
+        except (TypeError, ValueError) as e:
+            raise type(e)(f"`{name}` must be real numbers: {e}") from None
     return np.asarray(a, dtype=d, order="C")  # (ascontiguousarray would make a 0-d array 1-d)
+
+
+def _finite(rows, name):
+    """`rows` unchanged, or a ValueError naming the first row that is not finite: a constructor
+    never turns NaN or infinity into a NaN rotation (scipy would)."""
+    if rows.size and not np.isfinite(rows).all():
+        bad = int(np.flatnonzero(~np.isfinite(rows.reshape(len(rows), -1)).all(axis=1))[0])
+        raise ValueError(f"Found non-finite values in `{name}`: row {bad} is {rows[bad].tolist()}.")
+    return rows
 
 
 def _stack(value, width, name, dtype=None):
@@ -231,6 +248,7 @@ class Rotation:
         m = _as_array(matrix, dtype, "matrix")
         if m.ndim not in (2, 3) or m.shape[-2:] != (3, 3):
             raise ValueError(f"Expected `matrix` to have shape (3, 3) or (N, 3, 3), got {m.shape}")
+        _finite(m.reshape(-1, 9), "matrix")
         return cls._wrap(_core.from_matrix(m.reshape(-1, 3, 3)), m.ndim == 2)
 
     @classmethod
@@ -249,6 +267,7 @@ class Rotation:
         rotation : Rotation
         """
         rows, single = _stack(rotvec, 3, "rot_vec", dtype)
+        _finite(rows, "rot_vec")
         if degrees:
             rows = np.deg2rad(rows)
         return cls._wrap(_core.from_rotvec(rows), single)
@@ -267,6 +286,7 @@ class Rotation:
         rotation : Rotation
         """
         rows, single = _stack(mrp, 3, "mrp", dtype)
+        _finite(rows, "mrp")
         return cls._wrap(_core.from_mrp(rows), single)
 
     @classmethod
@@ -292,6 +312,7 @@ class Rotation:
         """
         seq, _ = _check_seq(seq)
         a = _as_array(angles, dtype, "angles")
+        _finite(a.reshape(1, -1), "angles")
         n_axes = len(seq)
         single = False
         if n_axes == 1:
@@ -359,7 +380,7 @@ class Rotation:
             raise TypeError("input must contain Rotation objects only")
         quats = [x._quat for x in rotations]
         if not quats:
-            return cls._wrap(np.zeros((0, 4)), False)
+            raise ValueError("need at least one Rotation to concatenate")
         dtype = np.float32 if quats and all(q.dtype == np.float32 for q in quats) else np.float64
         return cls._wrap(np.ascontiguousarray(np.concatenate(quats).astype(dtype, copy=False)), False)
 
@@ -382,6 +403,7 @@ class Rotation:
         ax, extrinsic = _davenport_axes(axes, order)
         n_axes = len(ax)
         a = _as_array(angles, None, "angles")
+        _finite(a.reshape(1, -1), "angles")
         single = False
         if n_axes == 1 and a.ndim == 0:
             a, single = a.reshape(1, 1), True
