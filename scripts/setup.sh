@@ -17,7 +17,7 @@ packages=(cmake make g++ libcli11-dev nlohmann-json3-dev libtinygltf-dev libgtes
 # The Python package (release and clang presets): pybind11 and NumPy; its tests run pytest,
 # scipy's own rotation tests (from the installed scipy) and a Dask run.
 case "$ORIENT_PRESET" in release|clang)
-  packages+=(python3-dev pybind11-dev python3-numpy python3-pytest python3-scipy python3-dask python3-distributed python3-pandas) ;;
+  packages+=(python3-dev pybind11-dev python3-numpy python3-pytest python3-hypothesis python3-scipy python3-dask python3-distributed python3-pandas) ;;
 esac
 # The tests also run the Khronos glTF-Validator, an npm package, under Node.js.
 [ "${ORIENT_WITH_NODE:-0}" = 1 ] && ! command -v npm >/dev/null && packages+=(nodejs npm)

@@ -82,18 +82,45 @@ if(ORIENT_BUILD_TOOLS)
 endif()
 add_subdirectory(package)
 
-# A short libFuzzer run over the BVH reader (Clang presets), seeded with the fixtures in
-# data/bvh; new inputs go to a corpus in the build directory, never into the source tree.
+# libFuzzer targets (Clang presets), one per parser: the BVH reader, the glTF importer (.gltf
+# and .glb, with an external buffer), the command line's row reader (`orient convert`) and the
+# key-file reader of `orient interpolate`. Each runs for a bounded time as a test, seeded with
+# the project's files, the generated BVH variants (orient_bvh_variants) and the regression
+# inputs kept in tests/fuzz/corpus/<target>/; new inputs go to a corpus in the build directory,
+# never into the source tree. An input slower than 1 s is a failure (a hang), as is a leak.
 if(ORIENT_FUZZ)
-  add_executable(fuzz_bvh fuzz/fuzz_bvh.cpp)
-  target_compile_options(fuzz_bvh PRIVATE -fsanitize=fuzzer,address,undefined -fno-sanitize-recover=all)
-  target_link_options(fuzz_bvh PRIVATE -fsanitize=fuzzer,address,undefined)
-  # The library itself instrumented too, so that coverage guides the search through the reader.
-  target_sources(fuzz_bvh PRIVATE ${PROJECT_SOURCE_DIR}/src/io/bvh.cpp ${PROJECT_SOURCE_DIR}/src/io/bvh_read.cpp ${PROJECT_SOURCE_DIR}/src/io/bvh_write.cpp
-                                  ${PROJECT_SOURCE_DIR}/src/io/bvh_report.cpp)
-  target_link_libraries(fuzz_bvh PRIVATE orient::orient)
-  add_test(NAME fuzz_bvh_short
-           COMMAND ${CMAKE_COMMAND} -E env ASAN_OPTIONS=detect_leaks=1
-                   sh -c "mkdir -p '${CMAKE_CURRENT_BINARY_DIR}/fuzz_corpus' && exec '$<TARGET_FILE:fuzz_bvh>' -max_total_time=30 -max_len=65536 -rss_limit_mb=2048 -timeout=10 -print_final_stats=1 '${CMAKE_CURRENT_BINARY_DIR}/fuzz_corpus' '${PROJECT_SOURCE_DIR}/data/bvh'")
-  set_tests_properties(fuzz_bvh_short PROPERTIES TIMEOUT 120)
+  set(orient_fuzz_flags -fsanitize=fuzzer-no-link,address,undefined -fno-sanitize-recover=all)
+  set(orient_fuzz_link -fsanitize=fuzzer,address,undefined)
+  # The code under test, instrumented once so that coverage guides every search through it:
+  # the readers' library sources and the command line's (all but main.cpp).
+  find_package(CLI11 REQUIRED)
+  find_package(nlohmann_json 3 REQUIRED)
+  find_package(TinyGLTF REQUIRED)
+  set(orient_cli_dir ${PROJECT_SOURCE_DIR}/tools/orient)
+  add_library(orient_fuzz_code STATIC
+    ${PROJECT_SOURCE_DIR}/src/io/bvh.cpp ${PROJECT_SOURCE_DIR}/src/io/bvh_read.cpp ${PROJECT_SOURCE_DIR}/src/io/bvh_write.cpp
+    ${PROJECT_SOURCE_DIR}/src/io/bvh_report.cpp ${PROJECT_SOURCE_DIR}/src/io/bvh_animation.cpp
+    ${PROJECT_SOURCE_DIR}/src/io/gltf.cpp ${PROJECT_SOURCE_DIR}/src/io/gltf_read.cpp
+    ${orient_cli_dir}/bvh.cpp ${orient_cli_dir}/common.cpp ${orient_cli_dir}/convert.cpp ${orient_cli_dir}/curve_build.cpp
+    ${orient_cli_dir}/demo.cpp ${orient_cli_dir}/demo_mocap.cpp ${orient_cli_dir}/files.cpp ${orient_cli_dir}/gltf.cpp
+    ${orient_cli_dir}/interpolate.cpp ${orient_cli_dir}/numbers.cpp ${orient_cli_dir}/representation.cpp
+    ${orient_cli_dir}/svg.cpp)
+  target_compile_options(orient_fuzz_code PRIVATE ${orient_fuzz_flags})
+  target_link_libraries(orient_fuzz_code PUBLIC orient::orient CLI11::CLI11 nlohmann_json::nlohmann_json
+                                                TinyGLTF::TinyGLTF)
+  set(orient_fuzz_time 25)  # seconds per target per run (ctest runs two at a time)
+  foreach(target bvh gltf rows keys)
+    add_executable(fuzz_${target} fuzz/fuzz_${target}.cpp)
+    target_compile_options(fuzz_${target} PRIVATE ${orient_fuzz_flags})
+    target_link_options(fuzz_${target} PRIVATE ${orient_fuzz_link})
+    target_link_libraries(fuzz_${target} PRIVATE orient_fuzz_code)
+    set(corpus ${CMAKE_CURRENT_BINARY_DIR}/fuzz_corpus/${target})
+    set(seeds ${CMAKE_CURRENT_BINARY_DIR}/fuzz_seeds/${target})
+    add_test(NAME fuzz_${target}_short
+             COMMAND ${CMAKE_COMMAND} -DTARGET=${target} -DFUZZER=$<TARGET_FILE:fuzz_${target}>
+                     -DVARIANTS=$<TARGET_FILE:orient_bvh_variants> -DTOOL=$<TARGET_FILE:orient_cli>
+                     -DSOURCE=${PROJECT_SOURCE_DIR} -DCORPUS=${corpus} -DSEEDS=${seeds} -DSECONDS=${orient_fuzz_time}
+                     -P ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/run_fuzzer.cmake)
+    set_tests_properties(fuzz_${target}_short PROPERTIES TIMEOUT 300)
+  endforeach()
 endif()

@@ -102,6 +102,41 @@ def _count(num):
     return int(num)
 
 
+_HUGE = 1e100  # beyond this a component's square is near overflow: such rows are reduced first
+
+
+def _reduced_rotvecs(rows):
+    """Rotation vectors whose norm would overflow (a component near 1e300), each replaced by the
+    same rotation with its angle reduced modulo 2π (the quaternion's sign may flip, the rotation
+    does not); the others unchanged. A huge angle has lost its digits, but it is still a rotation."""
+    big = np.abs(rows).max(axis=-1) > _HUGE if rows.size else np.zeros(0, dtype=bool)
+    if not big.any():
+        return rows
+    rows = rows.copy()
+    v = rows[big].astype(np.float64)
+    scale = np.abs(v).max(axis=-1, keepdims=True)
+    unit = v / scale
+    length = np.linalg.norm(unit, axis=-1, keepdims=True)
+    # θ mod 2π with θ = scale · length, which may itself overflow: (scale mod 2π/length) · length.
+    angle = np.fmod(scale, 2 * np.pi / length) * length
+    rows[big] = unit / length * angle
+    return rows
+
+
+def _reduced_mrps(rows):
+    """Modified Rodrigues parameters too large to square, each replaced by its shadow p/|p|² (the
+    same rotation, by the other set), computed without overflow; the others unchanged."""
+    big = np.abs(rows).max(axis=-1) > _HUGE if rows.size else np.zeros(0, dtype=bool)
+    if not big.any():
+        return rows
+    rows = rows.copy()
+    p = rows[big].astype(np.float64)
+    scale = np.abs(p).max(axis=-1, keepdims=True)
+    unit = p / scale
+    rows[big] = -unit / (np.sum(unit * unit, axis=-1, keepdims=True) * scale)
+    return rows
+
+
 def _check_seq(seq):
     """scipy's rule for an axis sequence: 1–3 of x, y, z, all lower case (extrinsic) or all
     upper case (intrinsic), consecutive axes different. Returns (seq, extrinsic)."""
@@ -270,6 +305,7 @@ class Rotation:
         _finite(rows, "rot_vec")
         if degrees:
             rows = np.deg2rad(rows)
+        rows = _reduced_rotvecs(rows)
         return cls._wrap(_core.from_rotvec(rows), single)
 
     @classmethod
@@ -287,6 +323,7 @@ class Rotation:
         """
         rows, single = _stack(mrp, 3, "mrp", dtype)
         _finite(rows, "mrp")
+        rows = _reduced_mrps(rows)
         return cls._wrap(_core.from_mrp(rows), single)
 
     @classmethod

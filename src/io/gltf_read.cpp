@@ -27,6 +27,12 @@ bool ends_with(const std::string& s, const char* suffix) {
 // The file into `m` (a .glb as binary, anything else as JSON); tinygltf's warnings appended.
 std::optional<Error> load(const std::string& path, tinygltf::Model& m, std::vector<std::string>& warnings) {
     tinygltf::TinyGLTF loader;
+    // Images are not decoded: orient uses none of them, and a decoder is attack surface.
+    loader.SetImageLoader(
+        [](tinygltf::Image*, const int, std::string*, std::string*, int, int, const unsigned char*, int, void*) {
+            return true;
+        },
+        nullptr);
     std::string err, warn;
     const bool ok = ends_with(path, ".glb") ? loader.LoadBinaryFromFile(&m, &err, &warn, path)
                                             : loader.LoadASCIIFromFile(&m, &err, &warn, path);
@@ -107,11 +113,14 @@ std::optional<std::string> read_accessor(const tinygltf::Model& m, int index, in
     if (csize <= 0) return "accessor " + std::to_string(index) + " has an unknown component type";
     const std::size_t elem = std::size_t(csize) * std::size_t(components);
     const std::size_t stride = v.byteStride ? v.byteStride : elem;
-    const std::size_t start = v.byteOffset + a.byteOffset;
-    if (a.count > 0 &&
-        (start + stride * (a.count - 1) + elem > data.size() ||
-         start + stride * (a.count - 1) + elem > v.byteOffset + v.byteLength))
-        return "accessor " + std::to_string(index) + " reaches past the end of its buffer";
+    // The last element's end, start + stride · (count − 1) + elem, within the view and the
+    // buffer — computed without overflow (a count or offset near 2^64 must not wrap to pass).
+    const auto past_end = [&] { return "accessor " + std::to_string(index) + " reaches past the end of its buffer"; };
+    if (v.byteOffset > data.size()) return past_end();
+    const std::size_t view_end = v.byteOffset + std::min(v.byteLength, data.size() - v.byteOffset);
+    if (a.byteOffset > view_end - v.byteOffset) return past_end();
+    const std::size_t start = v.byteOffset + a.byteOffset, room = view_end - start;
+    if (a.count > 0 && (room < elem || (a.count - 1) > (room - elem) / stride)) return past_end();
     out.resize(a.count * std::size_t(components));
     for (std::size_t i = 0; i < a.count; ++i)
         for (std::size_t c = 0; c < std::size_t(components); ++c) {

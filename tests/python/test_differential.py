@@ -50,6 +50,8 @@ DIFFERENCES = {
                "scipy 1.10's formula on the raw matrix is not scale-free",
     "pow-array": "r ** n takes a 0-d array or NumPy scalar as n (scipy 1.10 has no **; 1.11's takes a float)",
     "reflection": "from_matrix of a matrix with a non-positive determinant is a ValueError, as scipy ≥ 1.15",
+    "mean-tie": "mean() of rotations with no single mean (two equally good answers) is a ValueError",
+    "spline-convergence": "RotationSpline's rates are the converged ones where scipy stops after 10 rounds",
 }
 
 SPECIAL = [0.0, -0.0, 1.0, -1.0, 0.5, -0.5, 1e-7, -1e-7, 5e-324, -5e-324, 1e-310, 1e300, 3.0]
@@ -279,7 +281,15 @@ def test_every_representation_and_unary_operation(pair):
     if not mine.single:
         assert len(mine) == len(theirs)
         same_rotations(mine[::-1], theirs[::-1])
-        same_rotations(mine.mean(), theirs.mean(), tol=1e-9)
+        mean = outcome(mine.mean)
+        if mean is ValueError:
+            # DIFFERENCES["mean-tie"]: no single mean (the two largest eigenvalues of Σ q qᵀ are
+            # equal), where scipy picks one.
+            q = np.atleast_2d(mine.as_quat())
+            top = np.linalg.eigvalsh(q.T @ q)[-2:]
+            assert top[1] - top[0] <= 1e-9 * max(top[1], 1e-300)
+        else:
+            same_rotations(mean, theirs.mean(), tol=1e-9)
 
 
 PAIRINGS = [("single", None), ("batch", 0), ("batch", 1), ("batch", 3)]
@@ -348,17 +358,52 @@ def test_slerp_and_rotation_spline_through_generated_keys(n, spread, data):
         same_rotations(mine_s(t[0]), theirs_s(t[0]), tol=1e-11)
     mine = outcome(lambda: RotationSpline(times, R.from_quat(keys_q)))
     theirs = outcome(lambda: SSpline(times, SR.from_quat(keys_q)))
-    if isinstance(theirs, type):  # keys too far apart for scipy: orient raises or gives a finite curve
-        assert mine is ValueError or (len(t) == 0 or np.all(np.isfinite(mine(t).as_quat())))
+
+    def sane(spline):  # passes through its keys and is C² (scipy's is not, where it stopped early)
+        try:
+            with warnings.catch_warnings():
+                warnings.simplefilter("ignore")
+                same_rotations(spline(times), SR.from_quat(keys_q), tol=1e-9)
+                assert_c2(spline, times)
+            return True
+        except AssertionError:
+            return False
+
+    if mine is ValueError:
+        # orient finds no C² spline (keys far apart, rates far apart): nor does scipy.
+        assert isinstance(theirs, type) or not sane(theirs)
         return
     assert not isinstance(mine, type), f"orient: {mine.__name__} where scipy makes a spline"
+    # orient's passes through every key with continuous rates, always.
+    same_rotations(mine(times), R.from_quat(keys_q), tol=1e-9)
+    assert_c2(mine, times)
+    if isinstance(theirs, type) or not sane(theirs):
+        return  # DIFFERENCES["spline-convergence"]: scipy's iteration stopped far from a solution
+    # Keys far apart, or spacings far apart, are where scipy's 10 rounds stop short (up to ~1e-2
+    # rad, both splines C² to the eye): a loose comparison there, a tight one elsewhere.
+    mild = spread <= 0.5 and gaps.max() / gaps.min() <= 10
     if len(t):
-        same_rotations(mine(t), theirs(t), tol=1e-8)
+        same_rotations(mine(t), theirs(t), tol=1e-8 if mild else 1e-4)
         for order in (1, 2):
             a, b = mine(t, order), theirs(t, order)
             assert a.shape == b.shape and a.dtype == b.dtype
             scale = max(1.0, np.abs(b).max())
-            np.testing.assert_allclose(a, b, atol=1e-6 * scale, rtol=1e-6)
+            tol = 1e-6 if mild else 1e-1
+            np.testing.assert_allclose(a, b, atol=tol * scale, rtol=tol)
+
+
+def assert_c2(spline, times):
+    """Angular rate and acceleration continuous at the inner keys (one-sided limits)."""
+    def jump(k, d, order):
+        return np.abs(spline([k - d], order)[0] - spline([k + d], order)[0]).max()
+
+    for k in times[1:-1]:
+        d = 1e-6 * (times[-1] - times[0])
+        for order in (1, 2):
+            # Continuous: the difference across the key shrinks with the distance (a jump would
+            # not), down to the rounding of the values.
+            scale = max(1.0, np.abs(spline([k], order)).max())
+            assert jump(k, d / 100, order) <= jump(k, d, order) / 20 + 1e-9 * scale, (k, order)
 
 
 # -- the boundary: garbage in, an exception with a message out ----------------------------------
