@@ -31,6 +31,10 @@ N = 10 ** 6
 # Targets from issue 14 (ratios scipy time / orient time).
 TARGETS = {"from_euler": 50, "as_euler": 50, "from_matrix": 5, "as_matrix": 5, "from_rotvec": 5, "as_rotvec": 5,
            "apply": 5, "multiply": 5, "inv": 5, "magnitude": 5, "Slerp": 20, "mean": 5, "single": 1}
+# One rotation per call (issue 27: no single call slower than scipy's): target 1×.
+SINGLE = ["from_quat", "from_quat (array)", "magnitude", "as_quat", "as_matrix", "as_rotvec", "from_rotvec",
+          "from_euler", "as_euler", "apply", "multiply", "inv"]
+TARGETS.update({"single " + name: 1 for name in SINGLE})
 
 
 def best(f, reps):
@@ -67,7 +71,28 @@ def cases():
         ("Slerp", lambda: slo(t), lambda: sls(t)),
         ("mean", so.mean, ss.mean),
         ("single", lambda: OR.from_quat([0, 0, 0, 1]).as_euler("ZYX"), lambda: SR.from_quat([0, 0, 0, 1]).as_euler("ZYX")),
-    ]
+    ] + single_cases()
+
+
+def single_cases():
+    """One rotation per call, each method alone."""
+    q = [0.1, 0.2, 0.3, 0.9]
+    qa = np.array(q)
+    o, s = OR.from_quat(q), SR.from_quat(q)
+    return [("single " + name, fo, fs) for name, fo, fs in [
+        ("from_quat", lambda: OR.from_quat(q), lambda: SR.from_quat(q)),
+        ("from_quat (array)", lambda: OR.from_quat(qa), lambda: SR.from_quat(qa)),
+        ("magnitude", o.magnitude, s.magnitude),
+        ("as_quat", o.as_quat, s.as_quat),
+        ("as_matrix", o.as_matrix, s.as_matrix),
+        ("as_rotvec", o.as_rotvec, s.as_rotvec),
+        ("from_rotvec", lambda: OR.from_rotvec([0.1, 0.2, 0.3]), lambda: SR.from_rotvec([0.1, 0.2, 0.3])),
+        ("from_euler", lambda: OR.from_euler("xyz", [0.1, 0.2, 0.3]), lambda: SR.from_euler("xyz", [0.1, 0.2, 0.3])),
+        ("as_euler", lambda: o.as_euler("xyz"), lambda: s.as_euler("xyz")),
+        ("apply", lambda: o.apply([1.0, 2.0, 3.0]), lambda: s.apply([1.0, 2.0, 3.0])),
+        ("multiply", lambda: o * o, lambda: s * s),
+        ("inv", o.inv, s.inv),
+    ]]
 
 
 def main():
@@ -78,7 +103,7 @@ def main():
     a = p.parse_args()
     rows = []
     for name, fo, fs in cases():
-        n = 2000 if name == "single" else 1
+        n = 2000 if name.startswith("single") else 1
         to = ts = float("inf")
         for _ in range(2):  # two rounds of a block of repetitions each
             to = min(to, best(lambda: [fo() for _ in range(n)], a.reps) / n)

@@ -45,13 +45,22 @@ def _as_array(value, dtype=None, name="input"):
     """`value` as a C-contiguous array of real numbers in the storage dtype. Anything that is
     not an array of real numbers (strings, objects, complex numbers) is a TypeError naming
     `name`, never NumPy's conversion error from deep inside."""
-    d = _dtype(dtype)
-    if type(value) is np.ndarray and value.dtype == d and value.flags.c_contiguous:
-        return value
-    try:
-        a = np.asarray(value)
-    except ValueError as e:  # ragged nested sequences
-        raise ValueError(f"`{name}` is not a rectangular array of numbers: {e}") from None
+    d = _FLOAT64 if dtype is None else _dtype(dtype)
+    if type(value) is np.ndarray:
+        if value.dtype == d and value.flags.c_contiguous:
+            return value
+        a = value
+    else:
+        try:
+            # Lists and tuples of numbers straight to the dtype (one conversion); anything NumPy
+            # cannot read as numbers falls through to the checks below.
+            return np.asarray(value, dtype=d, order="C")
+        except (TypeError, ValueError):
+            pass
+        try:
+            a = np.asarray(value)
+        except ValueError as e:  # ragged nested sequences
+            raise ValueError(f"`{name}` is not a rectangular array of numbers: {e}") from None
     if a.dtype.kind == "c":
         # NumPy would drop the imaginary parts with a warning; a rotation has no use for them.
         raise TypeError(f"`{name}` must be real numbers, got an array of dtype {a.dtype}")
@@ -100,41 +109,6 @@ def _count(num):
     if num < 0:
         raise ValueError(f"`num` must be non-negative, got {num}")
     return int(num)
-
-
-_HUGE = 1e100  # beyond this a component's square is near overflow: such rows are reduced first
-
-
-def _reduced_rotvecs(rows):
-    """Rotation vectors whose norm would overflow (a component near 1e300), each replaced by the
-    same rotation with its angle reduced modulo 2π (the quaternion's sign may flip, the rotation
-    does not); the others unchanged. A huge angle has lost its digits, but it is still a rotation."""
-    big = np.abs(rows).max(axis=-1) > _HUGE if rows.size else np.zeros(0, dtype=bool)
-    if not big.any():
-        return rows
-    rows = rows.copy()
-    v = rows[big].astype(np.float64)
-    scale = np.abs(v).max(axis=-1, keepdims=True)
-    unit = v / scale
-    length = np.linalg.norm(unit, axis=-1, keepdims=True)
-    # θ mod 2π with θ = scale · length, which may itself overflow: (scale mod 2π/length) · length.
-    angle = np.fmod(scale, 2 * np.pi / length) * length
-    rows[big] = unit / length * angle
-    return rows
-
-
-def _reduced_mrps(rows):
-    """Modified Rodrigues parameters too large to square, each replaced by its shadow p/|p|² (the
-    same rotation, by the other set), computed without overflow; the others unchanged."""
-    big = np.abs(rows).max(axis=-1) > _HUGE if rows.size else np.zeros(0, dtype=bool)
-    if not big.any():
-        return rows
-    rows = rows.copy()
-    p = rows[big].astype(np.float64)
-    scale = np.abs(p).max(axis=-1, keepdims=True)
-    unit = p / scale
-    rows[big] = -unit / (np.sum(unit * unit, axis=-1, keepdims=True) * scale)
-    return rows
 
 
 def _check_seq(seq):
@@ -259,6 +233,15 @@ class Rotation:
         rotation : Rotation
             A single rotation for input of shape (4,), else a stack of N rotations.
         """
+        if dtype is None and type(quat) in (list, tuple, np.ndarray) and len(quat) == 4 and not scalar_first:
+            # One quaternion as four numbers (the commonest single call): the same kernel, without arrays.
+            try:
+                x, y, z, w = (float(c) for c in (quat.tolist() if type(quat) is np.ndarray else quat))
+            except (TypeError, ValueError):
+                pass
+            else:
+                if not isinstance(quat, np.ndarray) or (quat.ndim == 1 and quat.dtype.kind in "biuf"):
+                    return cls._wrap(np.array([_core.normalize_one(x, y, z, w)]), True)
         rows, single = _stack(quat, 4, "quat", dtype)
         if scalar_first:
             rows = np.ascontiguousarray(np.roll(rows, -1, axis=1))
@@ -283,7 +266,6 @@ class Rotation:
         m = _as_array(matrix, dtype, "matrix")
         if m.ndim not in (2, 3) or m.shape[-2:] != (3, 3):
             raise ValueError(f"Expected `matrix` to have shape (3, 3) or (N, 3, 3), got {m.shape}")
-        _finite(m.reshape(-1, 9), "matrix")
         return cls._wrap(_core.from_matrix(m.reshape(-1, 3, 3)), m.ndim == 2)
 
     @classmethod
@@ -302,10 +284,8 @@ class Rotation:
         rotation : Rotation
         """
         rows, single = _stack(rotvec, 3, "rot_vec", dtype)
-        _finite(rows, "rot_vec")
         if degrees:
             rows = np.deg2rad(rows)
-        rows = _reduced_rotvecs(rows)
         return cls._wrap(_core.from_rotvec(rows), single)
 
     @classmethod
@@ -322,8 +302,6 @@ class Rotation:
         rotation : Rotation
         """
         rows, single = _stack(mrp, 3, "mrp", dtype)
-        _finite(rows, "mrp")
-        rows = _reduced_mrps(rows)
         return cls._wrap(_core.from_mrp(rows), single)
 
     @classmethod
@@ -349,7 +327,6 @@ class Rotation:
         """
         seq, _ = _check_seq(seq)
         a = _as_array(angles, dtype, "angles")
-        _finite(a.reshape(1, -1), "angles")
         n_axes = len(seq)
         single = False
         if n_axes == 1:
@@ -557,6 +534,9 @@ class Rotation:
 
     def as_rotvec(self, degrees=False):
         """The rotations as rotation vectors (axis × angle, angle in [0, π]), shape (3,) or (N, 3)."""
+        if self._single and self._quat.dtype == _FLOAT64:
+            v = np.array(_core.as_rotvec_one(*self._quat[0].tolist()))  # the same kernel, without arrays
+            return np.rad2deg(v) if degrees else v
         v = _core.as_rotvec(self._quat)
         if degrees:
             v = np.rad2deg(v)
@@ -689,6 +669,8 @@ class Rotation:
 
     def magnitude(self):
         """The rotation angles in radians, in [0, π]: a float, or shape (N,)."""
+        if self._single and self._quat.dtype == _FLOAT64:
+            return _core.magnitude_one(*self._quat[0].tolist())  # the same kernel, without arrays
         m = _core.magnitude(self._quat)
         return m[0] if self._single else m
 

@@ -16,10 +16,12 @@
 #include <orient/random.hpp>
 #include <orient/rotation_matrix.hpp>
 
+#include <algorithm>
 #include <array>
 #include <atomic>
 #include <cmath>
 #include <limits>
+#include <numbers>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -124,9 +126,13 @@ Array<T> from_matrix(const Array<T>& m) {
     }
     if (const auto i = bad.get(); i != FirstBad::none) {
         const T* r = in + 9 * i;
+        bool finite = true;
+        for (int k = 0; k < 9; ++k) finite = finite && std::isfinite(r[k]);
         std::ostringstream s;
-        s << "Non-positive determinant (left-handed or null coordinate frame) in rotation matrix " << i << ": ["
-          << format_row(r, 3) << ", " << format_row(r + 3, 3) << ", " << format_row(r + 6, 3) << "].";
+        s << (finite ? "Non-positive determinant (left-handed or null coordinate frame) in rotation matrix "
+                     : "Found non-finite values in `matrix`: matrix ")
+          << i << (finite ? ": [" : " is [") << format_row(r, 3) << ", " << format_row(r + 3, 3) << ", "
+          << format_row(r + 6, 3) << "].";
         throw py::value_error(s.str());
     }
     return out;
@@ -137,9 +143,67 @@ Array<T> as_matrix(const Array<T>& q) {
     return map_batch<Quat<T>, Mat3<T>>(q, {3, 3}, [](auto in, auto out) { batch::to_matrix(in, out); });
 }
 
+// The boundary of the vector constructors (rotation vectors, MRPs, Euler angles): every row is
+// checked in the kernels' own pass — a row that is not finite is a ValueError naming it (never a
+// NaN rotation), and a row too large to square (a component beyond 1e100) is first replaced by
+// `reduce(row)`, the same rotation in a form the kernel computes (`identity` where none is
+// needed). Rows are the kernels' input type R (Vec3).
+template <class T, class F, class Reduce>
+Array<T> checked_vectors(const Array<T>& input, const char* name, F kernel, Reduce reduce) {
+    const std::size_t n = rows(input, 3);
+    auto out = empty<T>({static_cast<py::ssize_t>(n), 4});
+    const Vec3<T>* in = as_rows<Vec3<T>>(input);
+    Quat<T>* o = as_rows<Quat<T>>(out);
+    FirstBad bad;
+    {
+        py::gil_scoped_release release;
+        for_blocks(n, [&](std::size_t first, std::size_t k) {
+            std::span<const Vec3<T>> rows_in(in + first, k);
+            std::vector<Vec3<T>> reduced;  // only for a block with a huge row
+            for (std::size_t i = 0; i < k; ++i) {
+                const Vec3<T>& v = rows_in[i];
+                if (!std::isfinite(v.x) || !std::isfinite(v.y) || !std::isfinite(v.z)) {
+                    bad.note(first + i);
+                } else if (std::max({std::fabs(v.x), std::fabs(v.y), std::fabs(v.z)}) > T(1e100)) {
+                    if (reduced.empty()) reduced.assign(rows_in.begin(), rows_in.end());
+                    reduced[i] = reduce(v);
+                }
+            }
+            if (!reduced.empty()) rows_in = reduced;
+            kernel(rows_in, std::span<Quat<T>>(o + first, k));
+        });
+    }
+    if (const auto i = bad.get(); i != FirstBad::none)
+        throw py::value_error(std::string("Found non-finite values in `") + name + "`: row " + std::to_string(i) +
+                              " is " + format_row(input.data() + 3 * i, 3) + ".");
+    return out;
+}
+
+// A rotation vector too large to square, as the same rotation with its angle reduced modulo 2π
+// (the quaternion's sign may flip; the rotation does not). Its angle has lost its digits, but it
+// is still a rotation.
+template <class T>
+Vec3<T> reduced_rotvec(const Vec3<T>& v) {
+    const T scale = std::max({std::fabs(v.x), std::fabs(v.y), std::fabs(v.z)});
+    const Vec3<T> unit = v / scale;
+    const T length = norm(unit);
+    // θ mod 2π with θ = scale · length, which may itself overflow: (scale mod 2π/length) · length.
+    const T angle = std::fmod(scale, T(2) * std::numbers::pi_v<T> / length) * length;
+    return (angle / length) * unit;
+}
+
+// MRPs too large to square, as their shadow −p/|p|² (the same rotation), without overflow.
+template <class T>
+Vec3<T> reduced_mrp(const Vec3<T>& p) {
+    const T scale = std::max({std::fabs(p.x), std::fabs(p.y), std::fabs(p.z)});
+    const Vec3<T> unit = p / scale;
+    return (T(-1) / (dot(unit, unit) * scale)) * unit;
+}
+
 template <class T>
 Array<T> from_rotvec(const Array<T>& v) {
-    return map_batch<Vec3<T>, Quat<T>>(v, {4}, [](auto in, auto out) { batch::from_rotation_vector(in, out); });
+    return checked_vectors(
+        v, "rot_vec", [](auto in, auto out) { batch::from_rotation_vector(in, out); }, reduced_rotvec<T>);
 }
 
 template <class T>
@@ -149,10 +213,12 @@ Array<T> as_rotvec(const Array<T>& q) {
 
 template <class T>
 Array<T> from_mrp(const Array<T>& p) {
-    return map_rows<T, T, 3, 4>(p, {4}, [](const T* in, T* o) {
-        const Quat<T> q = to_quat(ModifiedRodrigues<T>{{in[0], in[1], in[2]}});
-        o[0] = q.x, o[1] = q.y, o[2] = q.z, o[3] = q.w;
-    });
+    return checked_vectors(
+        p, "mrp",
+        [](auto in, auto out) {
+            for (std::size_t i = 0; i < in.size(); ++i) out[i] = to_quat(ModifiedRodrigues<T>{in[i]});
+        },
+        reduced_mrp<T>);
 }
 
 template <class T>
@@ -166,7 +232,13 @@ Array<T> as_mrp(const Array<T>& q) {
 template <class T>
 Array<T> from_euler(const Array<T>& angles, const std::string& seq) {
     const EulerOrder order = parse_order(seq);
-    return map_batch<Vec3<T>, Quat<T>>(angles, {4}, [order](auto in, auto out) { batch::to_quat(in, order, out); });
+    // Huge angles: the same angles modulo 2π (each rotation's period).
+    return checked_vectors(
+        angles, "angles", [order](auto in, auto out) { batch::to_quat(in, order, out); },
+        [](const Vec3<T>& a) {
+            const T turn = T(2) * std::numbers::pi_v<T>;
+            return Vec3<T>{std::fmod(a.x, turn), std::fmod(a.y, turn), std::fmod(a.z, turn)};
+        });
 }
 
 // Euler angles, and a flag per rotation: 1 where the middle angle sits on its singularity
@@ -445,10 +517,48 @@ py::tuple as_davenport(const Array<double>& q, const Array<double>& axes, bool e
 
 }  // namespace
 
+// One float64 rotation as plain numbers, through the same batch kernels on a span of one (so the
+// bits are those of the same rotation in any array): a single call without NumPy arrays, for
+// Rotation's single-rotation paths, which would otherwise be slower than scipy's per call.
+double magnitude_one(double x, double y, double z, double w) {
+    const Quat<double> q[1] = {Quat<double>::from_xyzw(x, y, z, w)}, id[1] = {Quat<double>::identity()};
+    double out[1];
+    batch::angular_distance(std::span(q), std::span(id), std::span(out));
+    return out[0];
+}
+
+py::tuple normalize_one(double x, double y, double z, double w) {
+    const Quat<double> q[1] = {Quat<double>::from_xyzw(x, y, z, w)};
+    Quat<double> u[1];
+    batch::normalize(std::span(q), std::span(u));
+    if (!std::isfinite(u[0].x + u[0].y + u[0].z + u[0].w)) {
+        const auto r = try_normalize(q[0]);  // zero, tiny, huge or not finite: the careful path
+        if (!r) {
+            const double row[4] = {x, y, z, w};
+            const bool finite = std::isfinite(x) && std::isfinite(y) && std::isfinite(z) && std::isfinite(w);
+            throw py::value_error(
+                std::string(finite ? "Found zero norm quaternions in `quat`" : "Found non-finite values in `quat`") +
+                ": quaternion 0 is " + format_row(row, 4) + ".");
+        }
+        u[0] = *r;
+    }
+    return py::make_tuple(u[0].x, u[0].y, u[0].z, u[0].w);
+}
+
+py::tuple as_rotvec_one(double x, double y, double z, double w) {
+    const Quat<double> q[1] = {Quat<double>::from_xyzw(x, y, z, w)};
+    Vec3<double> v[1];
+    batch::to_rotation_vector(std::span(q), std::span(v));
+    return py::make_tuple(v[0].x, v[0].y, v[0].z);
+}
+
 void bind_rotation(py::module_& m) {
     // float64 first: with an exact dtype match required, float32 arrays fall through to theirs.
     bind_typed<double>(m);
     bind_typed<float>(m);
+    m.def("magnitude_one", &magnitude_one);
+    m.def("normalize_one", &normalize_one);
+    m.def("as_rotvec_one", &as_rotvec_one);
     m.def("from_uniforms64", &from_uniforms<double>, py::arg("uniforms"));
     m.def("from_uniforms32", &from_uniforms<float>, py::arg("uniforms"));
     m.def("align_vectors", &align, py::arg("a"), py::arg("b"), py::arg("weights"));
