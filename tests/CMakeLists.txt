@@ -117,7 +117,7 @@ if(ORIENT_FUZZ)
     set(corpus ${CMAKE_CURRENT_BINARY_DIR}/fuzz_corpus/${target})
     set(seeds ${CMAKE_CURRENT_BINARY_DIR}/fuzz_seeds/${target})
     add_test(NAME fuzz_${target}_short
-             COMMAND ${CMAKE_COMMAND} -DTARGET=${target} -DFUZZER=$<TARGET_FILE:fuzz_${target}>
+             COMMAND ${CMAKE_COMMAND} -DFUZZ_TARGET=${target} -DFUZZER=$<TARGET_FILE:fuzz_${target}>
                      -DVARIANTS=$<TARGET_FILE:orient_bvh_variants> -DTOOL=$<TARGET_FILE:orient_cli>
                      -DSOURCE=${PROJECT_SOURCE_DIR} -DCORPUS=${corpus} -DSEEDS=${seeds} -DSECONDS=${orient_fuzz_time}
                      -P ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/run_fuzzer.cmake)

@@ -166,3 +166,24 @@ TEST(CliEdges, ANearlyNamedJointGetsItsClosestNames) {
     EXPECT_EQ(r.status, 2);
     EXPECT_EQ(r.err.find("closest"), std::string::npos) << r.err;  // nothing near: no list
 }
+
+TEST(CliEdges, JsonOutputCarriesTextThatIsNotUtf8) {
+    // A Latin-1 joint name, and a row of bytes that are not UTF-8: the JSON written is valid
+    // (the bytes as U+FFFD) instead of the tool stopping on an exception (the row fuzzer's find).
+    const auto in = scratch("latin1.bvh");
+    {
+        std::string t = capture(2, "0.033333");
+        t.replace(t.find("ROOT Hips"), 9, "ROOT H\xedps");
+        std::ofstream(in, std::ios::binary) << t;
+    }
+    Outcome r = run("bvh info --json " + quoted(in));
+    ASSERT_EQ(r.status, 0) << r.err;
+    const auto j = nlohmann::json::parse(r.out);
+    EXPECT_EQ(j["hierarchy"][0]["name"], "H\xef\xbf\xbdps");
+    r = run("convert --from wxyz --to wxyz --json --on-error nan", "1 0 0 0\n1 \xf9 0 0\n");
+    EXPECT_EQ(r.status, 2);  // a bad row was reported (<stdin>:2:3), and written as a row of nulls
+    EXPECT_NE(r.err.find("<stdin>:2:3: error: '\\xf9' is not a number"), std::string::npos) << r.err;
+    const auto l = lines(r.out);
+    ASSERT_EQ(l.size(), 2u);
+    for (const auto& line : l) EXPECT_TRUE(nlohmann::json::accept(line)) << line;
+}

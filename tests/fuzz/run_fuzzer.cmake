@@ -1,14 +1,14 @@
 # One bounded libFuzzer run (ctest's fuzz_<target>_short): gathers the seeds into SEEDS, runs
 # FUZZER for SECONDS over CORPUS (new inputs, in the build tree) and SEEDS, and fails on any
-# crash, hang (an input slower than 1 s), leak or sanitizer report. Variables: TARGET, FUZZER,
+# crash, hang (an input slower than 1 s), leak or sanitizer report. Variables: FUZZ_TARGET, FUZZER,
 # VARIANTS (the BVH variant generator), TOOL (the orient CLI), SOURCE, CORPUS, SEEDS, SECONDS.
 file(REMOVE_RECURSE ${SEEDS})
 file(MAKE_DIRECTORY ${SEEDS} ${CORPUS})
 # The regression inputs kept in the source tree (every defect a fuzzer found, and hand seeds).
-file(GLOB kept ${SOURCE}/tests/fuzz/corpus/${TARGET}/*)
+file(GLOB kept ${SOURCE}/tests/fuzz/corpus/${FUZZ_TARGET}/*)
 file(COPY ${kept} DESTINATION ${SEEDS})
 set(max_len 65536)
-if(TARGET STREQUAL "bvh")
+if(FUZZ_TARGET STREQUAL "bvh")
   file(GLOB files ${SOURCE}/data/bvh/*.bvh)
   file(COPY ${files} DESTINATION ${SEEDS})
   # The generated variants (tests/support/bvh_variants.hpp), those small enough to be inputs.
@@ -24,7 +24,7 @@ if(TARGET STREQUAL "bvh")
     endif()
   endforeach()
   file(REMOVE_RECURSE ${SEEDS}/variants)
-elseif(TARGET STREQUAL "gltf")
+elseif(FUZZ_TARGET STREQUAL "gltf")
   set(max_len 262144)
   file(GLOB files ${SOURCE}/data/gltf/*.gltf)
   file(COPY ${files} DESTINATION ${SEEDS})
@@ -46,7 +46,7 @@ execute_process(COMMAND ${FUZZER} -max_total_time=${SECONDS} -max_len=${max_len}
                         -print_final_stats=1 ${CORPUS} ${SEEDS}
                 RESULT_VARIABLE rc)
 if(NOT rc EQUAL 0)
-  message(FATAL_ERROR "fuzz_${TARGET}: libFuzzer stopped with ${rc}: a crash, hang, leak or sanitizer report "
+  message(FATAL_ERROR "fuzz_${FUZZ_TARGET}: libFuzzer stopped with ${rc}: a crash, hang, leak or sanitizer report "
                       "(its input is in the working directory as crash-*, timeout-* or leak-*; fix it and keep the "
-                      "input in tests/fuzz/corpus/${TARGET}/)")
+                      "input in tests/fuzz/corpus/${FUZZ_TARGET}/)")
 endif()

@@ -1,4 +1,5 @@
 #include "bvh.hpp"
+#include "json.hpp"
 
 #include "common.hpp"
 #include "files.hpp"
@@ -274,7 +275,7 @@ int run_bvh_info(const BvhInfoOptions& o, std::FILE* out, std::FILE* err) {
             }
             list.push_back(e);
         }
-        std::fprintf(out, "%s\n", doc.dump(2).c_str());
+        std::fprintf(out, "%s\n", json_text(doc, 2).c_str());
         return 0;
     }
     // "30 fps to its precision" where the rounded frame time stands for a rate it does not give exactly.
@@ -507,7 +508,7 @@ int run_bvh_positions(const BvhPositionsOptions& o, std::FILE* out, std::FILE* e
         }
         if (o.json) doc.push_back(frame);
     }
-    if (o.json) std::fprintf(out, "%s\n", doc.dump(2).c_str());
+    if (o.json) std::fprintf(out, "%s\n", json_text(doc, 2).c_str());
     return 0;
 }
 

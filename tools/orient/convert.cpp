@@ -1,4 +1,5 @@
 #include "convert.hpp"
+#include "json.hpp"
 
 #include "common.hpp"
 #include "numbers.hpp"
@@ -85,7 +86,7 @@ struct Converter {
             begin_json_row(j, p);
             j["error"] = message;
             for (const auto& rep : outputs) j[rep.name()] = std::vector<std::nullptr_t>(rep.count(), nullptr);
-            buffer += j.dump();
+            buffer += json_text(j);
         } else {
             begin_text_row(p);
             for (const auto& rep : outputs)
@@ -134,7 +135,7 @@ struct Converter {
                     j["lock_distance_degrees"] = distance;
                 }
             }
-            buffer += j.dump();
+            buffer += json_text(j);
             buffer += '\n';
         } else {
             begin_text_row(prefix);

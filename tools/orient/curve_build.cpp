@@ -1,4 +1,5 @@
 #include "curve_build.hpp"
+#include "json.hpp"
 
 #include "numbers.hpp"
 #include "common.hpp"
@@ -132,7 +133,7 @@ void print_construction(const Construction& c, bool json, std::string& buf) {
             for (const auto& q : arc) a.push_back({q.w, q.x, q.y, q.z});
         }
         j["construction"] = {{"t", c.t}, {"segment", c.segment}, {"u", c.u}, {"levels", levels}, {"arcs", arcs}};
-        buf += j.dump() + "\n";
+        buf += json_text(j) + "\n";
         return;
     }
     buf += "# de Casteljau at t = ";

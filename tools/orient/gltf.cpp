@@ -1,4 +1,5 @@
 #include "gltf.hpp"
+#include "json.hpp"
 
 #include "common.hpp"
 #include "numbers.hpp"
@@ -99,7 +100,7 @@ int run_gltf_info(const GltfInfoOptions& o, std::FILE* out, std::FILE* err) {
                                  {"end", c.end}});
             anims.push_back(std::move(e));
         }
-        std::fprintf(out, "%s\n", doc.dump(2).c_str());
+        std::fprintf(out, "%s\n", json_text(doc, 2).c_str());
         return 0;
     }
     std::fprintf(out, "%s: glTF %s%s, %s, %s, %s, %s, %s\n", o.path.c_str(), info->version.c_str(),

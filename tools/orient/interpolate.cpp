@@ -1,4 +1,5 @@
 #include "interpolate.hpp"
+#include "json.hpp"
 
 #include "common.hpp"
 #include "numbers.hpp"
@@ -333,7 +334,7 @@ int run_interpolate(const InterpolateOptions& opt, std::FILE* in, std::FILE* out
                 j["wxyz"] = {nums[1], nums[2], nums[3], nums[4]};
                 j["angular_velocity"] = {nums[5], nums[6], nums[7]};
                 j["angular_acceleration"] = {nums[8], nums[9], nums[10]};
-                buf += j.dump() + "\n";
+                buf += json_text(j) + "\n";
             } else {
                 for (std::size_t i = 0; i < 11; ++i) {
                     if (i) buf += ' ';
