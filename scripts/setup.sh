@@ -14,9 +14,9 @@ ORIENT_BUILD="$ORIENT_ROOT/build/$ORIENT_PRESET"
 # only for the clang preset.
 packages=(cmake make g++ libcli11-dev nlohmann-json3-dev libtinygltf-dev libgtest-dev libgmock-dev librapidcheck-dev libeigen3-dev libglm-dev libbenchmark-dev libhwy-dev)
 [ "$ORIENT_PRESET" = clang ] && packages+=(clang libclang-rt-14-dev)  # libFuzzer for the fuzz test
-# The Python package (release and clang presets): pybind11 and NumPy; its tests run pytest,
+# The Python package (release preset): pybind11 and NumPy; its tests run pytest, hypothesis,
 # scipy's own rotation tests (from the installed scipy) and a Dask run.
-case "$ORIENT_PRESET" in release|clang)
+case "$ORIENT_PRESET" in release)
   packages+=(python3-dev pybind11-dev python3-numpy python3-pytest python3-hypothesis python3-scipy python3-dask python3-distributed python3-pandas) ;;
 esac
 # The tests also run the Khronos glTF-Validator, an npm package, under Node.js.

@@ -30,7 +30,7 @@ elseif(FUZZ_TARGET STREQUAL "gltf")
   file(COPY ${files} DESTINATION ${SEEDS})
   # .glb files the tool writes from the bundled BVH files and two generated variants.
   execute_process(COMMAND ${VARIANTS} ${SEEDS}/variants ${SOURCE}/data/bvh RESULT_VARIABLE rc OUTPUT_QUIET)
-  foreach(name walk01 mixed_orders.frames2 walk01.ft125-3 zero_frames mixed_orders)
+  foreach(name walk01 mixed_orders.frames2 walk01.ft125-1 zero_frames mixed_orders)
     set(in ${SOURCE}/data/bvh/${name}.bvh)
     if(NOT EXISTS ${in})
       set(in ${SEEDS}/variants/${name}.bvh)
