@@ -366,7 +366,7 @@ def test_slerp_and_rotation_spline_through_generated_keys(n, spread, data):
                 same_rotations(spline(times), SR.from_quat(keys_q), tol=1e-9)
                 assert_c2(spline, times)
             return True
-        except AssertionError:
+        except (AssertionError, ValueError):  # scipy's spline may not even evaluate at its keys
             return False
 
     if mine is ValueError:
