@@ -76,7 +76,14 @@ endforeach()
 add_library(orient_headers_alone OBJECT ${orient_header_units})
 target_link_libraries(orient_headers_alone PRIVATE orient::orient orient_warnings Eigen3::Eigen glm::glm)
 
-add_subdirectory(accuracy)
+# The accuracy suite measures (and asserts) errors against long-double references; under the
+# sanitizers it would measure the same arithmetic again at several times the cost (its one large
+# file alone took five minutes to compile under ASan), so the asan preset leaves it out
+# (ORIENT_BUILD_ACCURACY=OFF) and the release and clang runs keep it.
+option(ORIENT_BUILD_ACCURACY "Build and run the accuracy suite" ON)
+if(ORIENT_BUILD_ACCURACY)
+  add_subdirectory(accuracy)
+endif()
 if(ORIENT_BUILD_TOOLS)
   add_subdirectory(cli)
 endif()
@@ -92,7 +99,7 @@ if(ORIENT_FUZZ)
   set(orient_fuzz_flags -fsanitize=fuzzer-no-link,address,undefined -fno-sanitize-recover=all)
   set(orient_fuzz_link -fsanitize=fuzzer,address,undefined)
   # The code under test, instrumented once so that coverage guides every search through it:
-  # the readers' library sources and the command line's (all but main.cpp).
+  # the readers' library sources and the command line's (all but main.cpp and the demo).
   find_package(CLI11 REQUIRED)
   find_package(nlohmann_json 3 REQUIRED)
   find_package(TinyGLTF REQUIRED)
@@ -102,13 +109,13 @@ if(ORIENT_FUZZ)
     ${PROJECT_SOURCE_DIR}/src/io/bvh_report.cpp ${PROJECT_SOURCE_DIR}/src/io/bvh_animation.cpp
     ${PROJECT_SOURCE_DIR}/src/io/gltf.cpp ${PROJECT_SOURCE_DIR}/src/io/gltf_read.cpp
     ${orient_cli_dir}/bvh.cpp ${orient_cli_dir}/common.cpp ${orient_cli_dir}/convert.cpp ${orient_cli_dir}/curve_build.cpp
-    ${orient_cli_dir}/demo.cpp ${orient_cli_dir}/demo_mocap.cpp ${orient_cli_dir}/files.cpp ${orient_cli_dir}/gltf.cpp
+    ${orient_cli_dir}/files.cpp ${orient_cli_dir}/gltf.cpp
     ${orient_cli_dir}/interpolate.cpp ${orient_cli_dir}/numbers.cpp ${orient_cli_dir}/representation.cpp
     ${orient_cli_dir}/svg.cpp)
   target_compile_options(orient_fuzz_code PRIVATE ${orient_fuzz_flags})
   target_link_libraries(orient_fuzz_code PUBLIC orient::orient CLI11::CLI11 nlohmann_json::nlohmann_json
                                                 TinyGLTF::TinyGLTF)
-  set(orient_fuzz_time 25)  # seconds per target per run (ctest runs two at a time)
+  set(orient_fuzz_time 20)  # seconds per target per run (ctest runs two at a time)
   foreach(target bvh gltf rows keys)
     add_executable(fuzz_${target} fuzz/fuzz_${target}.cpp)
     target_compile_options(fuzz_${target} PRIVATE ${orient_fuzz_flags})

@@ -23,6 +23,7 @@
 #include <cctype>
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <limits>
 #include <map>
 #include <numbers>
@@ -37,6 +38,20 @@ namespace {
 constexpr double eps = std::numeric_limits<double>::epsilon();
 
 std::string quoted(const std::filesystem::path& p) { return "'" + p.string() + "'"; }
+
+std::vector<std::string> split(const std::string& list) {
+    std::vector<std::string> out;
+    std::string item;
+    for (char c : list + ",") {
+        if (c == ',') {
+            if (!item.empty()) out.push_back(item);
+            item.clear();
+        } else {
+            item += c;
+        }
+    }
+    return out;
+}
 
 // The sources: data/bvh's valid files, and ../shared/data/bvh's that are not byte for byte one
 // of them.
@@ -173,6 +188,18 @@ struct Tally {
     std::size_t variants = 0, checks = 0;
 };
 
+// ORIENT_VARIANT_DIGITS ("2,5,9"): only the frame-time variants written with those significant
+// digits (and every variant of the other kinds). The ASan preset sets it: the same code paths
+// at a third of the cost under the sanitizers, where every variant runs in the release preset.
+bool digits_wanted(const BvhVariant& v) {
+    const char* env = std::getenv("ORIENT_VARIANT_DIGITS");
+    if (!env || v.kind != "frame-time") return true;
+    const std::string digits = v.name.substr(v.name.rfind('-') + 1);
+    for (const std::string& d : split(env))
+        if (d == digits) return true;
+    return false;
+}
+
 void check_source(const std::string& name, const std::string& text, Tally& tally) {
     const auto dir = scratch("variants_" + name);
     std::filesystem::create_directories(dir);
@@ -181,8 +208,11 @@ void check_source(const std::string& name, const std::string& text, Tally& tally
     const std::size_t long_frames = text.size() < 100'000 ? 10000 : 0;
     const auto variants = bvh_variants(name, text, long_frames);
     ASSERT_FALSE(variants.empty()) << name << ": no MOTION section";
-    std::map<std::string, int> digits_seen;
+    std::map<double, int> per_rate;  // frame-time variants of each rate
+    for (const BvhVariant& v : variants)
+        if (v.kind == "frame-time") ++per_rate[v.rate];
     for (const BvhVariant& v : variants) {
+        if (!digits_wanted(v)) continue;
         SCOPED_TRACE(v.name + " (Frame Time " + v.frame_time_text + ", " + std::to_string(v.frames) + " frames)");
         ++tally.variants;
         const auto in_path = dir / (v.name + ".bvh"), out_path = dir / (v.name + ".out.bvh");
@@ -233,9 +263,10 @@ void check_source(const std::string& name, const std::string& text, Tally& tally
             tally.checks += 3;
         }
 
-        // Some digits only from here (the costlier round trips): 2, 5 and 9 significant digits.
-        const int digits = ++digits_seen[std::to_string(v.rate)];
-        if (digits != 2 && digits != 5 && digits != 9) continue;
+        // Some digits only from here (the costlier round trips): 2, 5 and 9 significant digits,
+        // and a rate whose Frame Time is the same text at every count of digits (125 fps: 0.008).
+        const std::string digits = v.name.substr(v.name.rfind('-') + 1);
+        if (digits != "2" && digits != "5" && digits != "9" && per_rate[v.rate] > 1) continue;
 
         // Resampling to another rate and back.
         const auto& rates = variant_rates();
