@@ -111,10 +111,6 @@ def same_rotations(mine, theirs, tol=1e-12):
         assert np.all(np.abs(np.abs(np.sum(a * b, axis=-1)) - 1) <= tol), (a, b)
 
 
-def scipy_empty_bug(theirs):
-    return theirs is ValueError
-
-
 def compare_arrays(mine, theirs, tol, what):
     assert isinstance(mine, np.ndarray) or np.isscalar(mine), (what, mine)
     m, t = np.asarray(mine), np.asarray(theirs)
