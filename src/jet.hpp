@@ -69,8 +69,11 @@ Jet<C> cos(const Jet<C>& a) {
 }
 template <class C>
 Jet<C> sqrt(const Jet<C>& a) {  // requires a.v > 0
+    // r' = a'/(2r) and r'' = a''/(2r) − r'²/r: no a^(3/2) is formed, which would underflow to 0
+    // for tiny a (keys 1e-114 apart) and turn a constant a (a' = 0) into 0·∞ = NaN.
     const C r = std::sqrt(a.v);
-    return chain(a, r, C(0.5) / r, C(-0.25) / (r * a.v));
+    const C d = a.d / (C(2) * r);
+    return {r, d, a.dd / (C(2) * r) - d * d / r};
 }
 template <class C>
 Jet<C> atan2(const Jet<C>& y, const Jet<C>& x) {

@@ -5,6 +5,8 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
+#include <limits>
 #include <vector>
 
 using namespace orient;
@@ -764,5 +766,48 @@ TYPED_TEST(CurveTest, EveryCurveHoldsItsEndsWithZeroDerivativesOutsideItsRange) 
         for (std::size_t i = 1; i < count; ++i)
             if (dot(values[i], values[i - 1]) < 0) values[i] = -values[i];
         expect_held_outside(*GltfCubicSpline<T>::create(ts, in, values, out), "glTF cubic spline", tol);
+    }
+}
+
+TYPED_TEST(CurveTest, EveryCurveIsFiniteOnKeysThatNearlyCoincide) {
+    // Keys a tiny angle apart (down to the smallest the type can tell from 0, as a key file
+    // whose second key has one huge component gives them: (0,1,0,0) and (9,2e114,1,1)): every curve's rotation, angular
+    // velocity and acceleration stay finite, and the rotation stays a unit quaternion.
+    using T = TypeParam;
+    test::Random rng(113);
+    const int smallest = std::numeric_limits<T>::min_exponent10;
+    for (int e = -1; e >= smallest; e -= (e > -20 ? 1 : 7)) {
+        const T angle = T(std::pow(10.0, e)) * T(rng.uniform(1, 9));
+        // An axis-aligned first key, so that the keys' small components can be that small.
+        const Quat<T> bases[] = {Quat<T>::identity(), Quat<T>::from_xyzw(T(1), T(0), T(0), T(0)),
+                                 Quat<T>::from_xyzw(T(0), T(1), T(0), T(0)), Quat<T>::from_xyzw(T(0), T(0), T(1), T(0))};
+        const Quat<T> a = bases[(-e) % 4];
+        const Quat<T> step = to_quat(AxisAngle<T>{rng.unit_vec<T>(), angle});
+        const std::vector<Quat<T>> keys{a, a * step, a * step * step, a};
+        const std::vector<T> times{T(0), T(1), T(2.5), T(3)};
+        const std::vector<Vec3<T>> vel(keys.size(), Vec3<T>{T(0), T(0), T(0)});
+        const auto check = [&](const char* what, const auto& c) {
+            for (T t : {T(0), T(0.3), T(1), T(1.7), T(2.9), T(3)}) {
+                const auto p = c.evaluate(t);
+                const T r[] = {p.rotation.w, p.rotation.x, p.rotation.y, p.rotation.z};
+                const T v[] = {p.angular_velocity.x, p.angular_velocity.y, p.angular_velocity.z,
+                               p.angular_acceleration.x, p.angular_acceleration.y, p.angular_acceleration.z};
+                for (T x : r) ASSERT_TRUE(std::isfinite(x)) << what << " angle " << angle << " t " << t;
+                for (T x : v) ASSERT_TRUE(std::isfinite(x)) << what << " angle " << angle << " t " << t;
+                EXPECT_NEAR(norm(p.rotation), 1, 4 * eps<T>) << what << " angle " << angle;
+            }
+        };
+        const std::span<const T> ts(times);
+        check("bspline", *CumulativeBSpline<T>::create(keys, ts));
+        check("bezier curve", *BezierCurve<T>::create(keys, T(0), T(3)));
+        check("bezier spline", *BezierSpline<T>::create(keys, times));
+        check("squad", *Squad<T>::create(keys, times));
+        check("hermite", *HermiteSpline<T>::create(keys, times, vel));
+        check("spline", *InterpolatingSpline<T>::create(keys, times, SplineEnds<T>{}));
+        const std::vector<Quat<T>> ident(keys.size(), Quat<T>::identity());
+        check("glTF cubic spline", *GltfCubicSpline<T>::create(ts, ident, keys, ident));
+        for (Interpolation mode : {Interpolation::linear, Interpolation::nlerp, Interpolation::squad,
+                                   Interpolation::bezier, Interpolation::spline})
+            check("track", *RotationTrack<T>::create(ts, keys, mode));
     }
 }
