@@ -9,15 +9,17 @@ if(NOT DEFINED Python_EXECUTABLE AND EXISTS /usr/bin/python3)
   set(Python_EXECUTABLE /usr/bin/python3)
 endif()
 set(PYBIND11_FINDPYTHON ON)
-find_package(Python 3.9 REQUIRED COMPONENTS Interpreter Development.Module)
+# NumPy: its C API for the one-rotation fast paths (src/single.cpp).
+find_package(Python 3.9 REQUIRED COMPONENTS Interpreter Development.Module NumPy)
 find_package(pybind11 2.10 CONFIG REQUIRED)
 
 # NO_EXTRAS: without pybind11's link-time optimisation, whose serial LTRANS step cost the test
 # command about a minute and a half for nothing measurable (the kernels live in the static
 # libraries, which are not LTO-built); the hidden visibility it would set is set here.
-pybind11_add_module(orient_python MODULE NO_EXTRAS src/module.cpp src/rotation.cpp src/curves.cpp src/mocap.cpp)
+pybind11_add_module(orient_python MODULE NO_EXTRAS src/module.cpp src/rotation.cpp src/curves.cpp src/mocap.cpp
+                    src/single.cpp)
 set_target_properties(orient_python PROPERTIES CXX_VISIBILITY_PRESET hidden VISIBILITY_INLINES_HIDDEN ON)
-target_link_libraries(orient_python PRIVATE orient::orient orient::batch orient::gltf orient_warnings)
+target_link_libraries(orient_python PRIVATE orient::orient orient::batch orient::gltf orient_warnings Python::NumPy)
 set_target_properties(orient_python PROPERTIES OUTPUT_NAME _core
                                                LIBRARY_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/python/orient)
 

@@ -233,15 +233,11 @@ class Rotation:
         rotation : Rotation
             A single rotation for input of shape (4,), else a stack of N rotations.
         """
-        if dtype is None and type(quat) in (list, tuple, np.ndarray) and len(quat) == 4 and not scalar_first:
-            # One quaternion as four numbers (the commonest single call): the same kernel, without arrays.
-            try:
-                x, y, z, w = (float(c) for c in (quat.tolist() if type(quat) is np.ndarray else quat))
-            except (TypeError, ValueError):
-                pass
-            else:
-                if not isinstance(quat, np.ndarray) or (quat.ndim == 1 and quat.dtype.kind in "biuf"):
-                    return cls._wrap(np.array([_core.normalize_one(x, y, z, w)]), True)
+        if dtype is None:
+            # One quaternion of four plain numbers: the same kernel, in one C call (None otherwise).
+            r = _core.from_quat1(cls, quat, scalar_first)
+            if r is not None:
+                return r
         rows, single = _stack(quat, 4, "quat", dtype)
         if scalar_first:
             rows = np.ascontiguousarray(np.roll(rows, -1, axis=1))
@@ -283,6 +279,10 @@ class Rotation:
         -------
         rotation : Rotation
         """
+        if dtype is None:
+            r = _core.from_rotvec1(cls, rotvec, degrees)
+            if r is not None:
+                return r
         rows, single = _stack(rotvec, 3, "rot_vec", dtype)
         if degrees:
             rows = np.deg2rad(rows)
@@ -325,6 +325,10 @@ class Rotation:
         -------
         rotation : Rotation
         """
+        if dtype is None:
+            r = _core.from_euler1(cls, seq, angles, degrees)  # plain numbers, one per axis (None otherwise)
+            if r is not None:
+                return r
         seq, _ = _check_seq(seq)
         a = _as_array(angles, dtype, "angles")
         n_axes = len(seq)
@@ -380,6 +384,10 @@ class Rotation:
         random_rotation : Rotation
         """
         gen = _generator(rng, False) if rng is not None else _generator(random_state, True)
+        if num is None and dtype is None:
+            r = _core.from_uniforms1(cls, gen.uniform(size=3))  # the same draws as one row below
+            if r is not None:
+                return r
         u = np.ascontiguousarray(gen.uniform(size=(1 if num is None else _count(num), 3)))
         q = _core.from_uniforms64(u)
         return cls._wrap(q if _dtype(dtype) == _FLOAT64 else q.astype(np.float32), num is None)
@@ -523,6 +531,10 @@ class Rotation:
         scalar_first : bool, optional
             Rows (w, x, y, z) instead of (x, y, z, w). Default False.
         """
+        if self._single:
+            q = _core.as_quat1(self._quat, canonical, scalar_first)
+            if q is not None:
+                return q
         q = _core.canonical(self._quat) if canonical else self._quat.copy()
         if scalar_first:
             q = np.ascontiguousarray(np.roll(q, 1, axis=1))
@@ -530,13 +542,18 @@ class Rotation:
 
     def as_matrix(self):
         """The rotations as 3×3 matrices, shape (3, 3) or (N, 3, 3)."""
+        if self._single:
+            m = _core.as_matrix1(self._quat)
+            if m is not None:
+                return m
         return self._out(_core.as_matrix(self._quat))
 
     def as_rotvec(self, degrees=False):
         """The rotations as rotation vectors (axis × angle, angle in [0, π]), shape (3,) or (N, 3)."""
-        if self._single and self._quat.dtype == _FLOAT64:
-            v = np.array(_core.as_rotvec_one(*self._quat[0].tolist()))  # the same kernel, without arrays
-            return np.rad2deg(v) if degrees else v
+        if self._single:
+            v = _core.as_rotvec1(self._quat)
+            if v is not None:
+                return np.rad2deg(v) if degrees else v
         v = _core.as_rotvec(self._quat)
         if degrees:
             v = np.rad2deg(v)
@@ -572,6 +589,10 @@ class Rotation:
         gimbal_lock : ndarray of bool, shape () or (N,)
             Only with `return_gimbal_lock`.
         """
+        if self._single and not return_gimbal_lock:
+            a = _core.as_euler1(self._quat, seq)  # None also at gimbal lock (the general path warns)
+            if a is not None:
+                return np.rad2deg(a) if degrees else a
         if not isinstance(seq, str) or len(seq) != 3:
             raise ValueError(f"Expected 3 axes, got {seq}.")
         _check_seq(seq)
@@ -634,6 +655,10 @@ class Rotation:
         if not isinstance(other, Rotation):
             raise TypeError(f"unsupported operand type(s) for *: 'Rotation' and '{type(other).__name__}': a Rotation "
                             "composes with another Rotation; rotate vectors with Rotation.apply")
+        if self._single and other._single:
+            r = _core.multiply1(self._quat, other._quat)
+            if r is not None:
+                return r
         a, b = self._pair(other)
         return Rotation._wrap(_core.multiply(a, b), self._single and other._single)
 
@@ -665,12 +690,18 @@ class Rotation:
 
     def inv(self):
         """The inverse rotations."""
+        if self._single:
+            r = _core.inverse1(self._quat)
+            if r is not None:
+                return r
         return Rotation._wrap(_core.inverse(self._quat), self._single)
 
     def magnitude(self):
         """The rotation angles in radians, in [0, π]: a float, or shape (N,)."""
-        if self._single and self._quat.dtype == _FLOAT64:
-            return _core.magnitude_one(*self._quat[0].tolist())  # the same kernel, without arrays
+        if self._single:
+            m = _core.magnitude1(self._quat)
+            if m is not None:
+                return m
         m = _core.magnitude(self._quat)
         return m[0] if self._single else m
 
@@ -700,6 +731,10 @@ class Rotation:
         rotated_vectors : ndarray, shape (3,) or (N, 3)
             Shape (3,) for a single rotation and a single vector.
         """
+        if self._single:
+            out = _core.apply1(self._quat, vectors, inverse)  # one vector of three plain numbers
+            if out is not None:
+                return out
         # float32 only when the rotations and the vectors both are; float64 otherwise.
         v = _as_array(vectors, self._quat.dtype if _is_float32(vectors) else None, "vectors")
         if v.ndim not in (1, 2) or v.shape[-1] != 3:
@@ -739,6 +774,8 @@ class Rotation:
         return Rotation._wrap(_core.mean(q, w)[None, :], True)
 
     # -- container protocol ----------------------------------------------------------------
+    # Replaced at import by a read-only C member over the `_single` slot (as fast as scipy's
+    # attribute; python/src/single.cpp).
     @property
     def single(self):
         """Whether this is a single rotation (not a stack)."""
@@ -784,3 +821,7 @@ class Rotation:
                                    threshold=np.inf if len(self._quat) <= 1000 else 1000)
         dtype = "" if self._quat.dtype == _FLOAT64 else ", dtype=numpy." + self._quat.dtype.name
         return f"Rotation({body}, normalize=False{dtype})"
+
+
+# Operations on single rotations in C (python/src/single.cpp) return this class.
+_core.set_rotation_class(Rotation)

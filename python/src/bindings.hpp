@@ -8,5 +8,6 @@ namespace orient::python {
 void bind_rotation(pybind11::module_& m);
 void bind_curves(pybind11::module_& m);
 void bind_mocap(pybind11::module_& m);
+void bind_single(pybind11::module_& m);  // single.cpp: the one-rotation fast paths
 
 }  // namespace orient::python

@@ -11,4 +11,5 @@ PYBIND11_MODULE(_core, m) {
     orient::python::bind_rotation(m);
     orient::python::bind_curves(m);
     orient::python::bind_mocap(m);
+    orient::python::bind_single(m);
 }

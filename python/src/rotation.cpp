@@ -517,48 +517,10 @@ py::tuple as_davenport(const Array<double>& q, const Array<double>& axes, bool e
 
 }  // namespace
 
-// One float64 rotation as plain numbers, through the same batch kernels on a span of one (so the
-// bits are those of the same rotation in any array): a single call without NumPy arrays, for
-// Rotation's single-rotation paths, which would otherwise be slower than scipy's per call.
-double magnitude_one(double x, double y, double z, double w) {
-    const Quat<double> q[1] = {Quat<double>::from_xyzw(x, y, z, w)}, id[1] = {Quat<double>::identity()};
-    double out[1];
-    batch::angular_distance(std::span(q), std::span(id), std::span(out));
-    return out[0];
-}
-
-py::tuple normalize_one(double x, double y, double z, double w) {
-    const Quat<double> q[1] = {Quat<double>::from_xyzw(x, y, z, w)};
-    Quat<double> u[1];
-    batch::normalize(std::span(q), std::span(u));
-    if (!std::isfinite(u[0].x + u[0].y + u[0].z + u[0].w)) {
-        const auto r = try_normalize(q[0]);  // zero, tiny, huge or not finite: the careful path
-        if (!r) {
-            const double row[4] = {x, y, z, w};
-            const bool finite = std::isfinite(x) && std::isfinite(y) && std::isfinite(z) && std::isfinite(w);
-            throw py::value_error(
-                std::string(finite ? "Found zero norm quaternions in `quat`" : "Found non-finite values in `quat`") +
-                ": quaternion 0 is " + format_row(row, 4) + ".");
-        }
-        u[0] = *r;
-    }
-    return py::make_tuple(u[0].x, u[0].y, u[0].z, u[0].w);
-}
-
-py::tuple as_rotvec_one(double x, double y, double z, double w) {
-    const Quat<double> q[1] = {Quat<double>::from_xyzw(x, y, z, w)};
-    Vec3<double> v[1];
-    batch::to_rotation_vector(std::span(q), std::span(v));
-    return py::make_tuple(v[0].x, v[0].y, v[0].z);
-}
-
 void bind_rotation(py::module_& m) {
     // float64 first: with an exact dtype match required, float32 arrays fall through to theirs.
     bind_typed<double>(m);
     bind_typed<float>(m);
-    m.def("magnitude_one", &magnitude_one);
-    m.def("normalize_one", &normalize_one);
-    m.def("as_rotvec_one", &as_rotvec_one);
     m.def("from_uniforms64", &from_uniforms<double>, py::arg("uniforms"));
     m.def("from_uniforms32", &from_uniforms<float>, py::arg("uniforms"));
     m.def("align_vectors", &align, py::arg("a"), py::arg("b"), py::arg("weights"));

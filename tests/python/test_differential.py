@@ -7,7 +7,7 @@ apart). Each result agrees with scipy's in value (to the tolerance stated), shap
 both raise the same exception type. Where orient differs on purpose, the test asserts orient's
 documented answer (docs/python.md, "Where orient differs from scipy"); `DIFFERENCES` lists them.
 
-Profiles: "ci" (the default: a fixed seed, a bounded number of examples, no deadline, no example
+Profiles (tests/python/conftest.py): "ci" (the default: a fixed seed, a bounded number of examples, no deadline, no example
 database written anywhere) and "long" (ORIENT_HYPOTHESIS_PROFILE=long: 20× the examples, random
 seeds); docs/python.md gives the command."""
 
@@ -16,7 +16,7 @@ import warnings
 
 import numpy as np
 import pytest
-from hypothesis import HealthCheck, assume, given, settings
+from hypothesis import assume, given, settings
 from hypothesis import strategies as st
 from scipy.spatial.transform import Rotation as SR
 from scipy.spatial.transform import RotationSpline as SSpline
@@ -25,11 +25,6 @@ from scipy.spatial.transform import Slerp as SSlerp
 from orient import Rotation as R
 from orient import RotationSpline, Slerp
 
-settings.register_profile("ci", max_examples=60, deadline=None, derandomize=True, database=None,
-                          suppress_health_check=[HealthCheck.too_slow, HealthCheck.filter_too_much])
-settings.register_profile("long", max_examples=1200, deadline=None, database=None,
-                          suppress_health_check=[HealthCheck.too_slow, HealthCheck.filter_too_much])
-settings.load_profile(os.environ.get("ORIENT_HYPOTHESIS_PROFILE", "ci"))
 
 SEQS = ["xyz", "xzy", "yxz", "yzx", "zxy", "zyx", "xyx", "xzx", "yxy", "yzy", "zxz", "zyz"]
 SEQS = SEQS + [s.upper() for s in SEQS]
