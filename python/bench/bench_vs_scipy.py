@@ -21,10 +21,12 @@ import time
 import numpy as np
 import scipy
 from scipy.spatial.transform import Rotation as SR
+from scipy.spatial.transform import RotationSpline as SRS
 from scipy.spatial.transform import Slerp as SS
 
 import orient
 from orient import Rotation as OR
+from orient import RotationSpline as ORS
 from orient import Slerp as OS
 
 N = 10 ** 6
@@ -32,8 +34,10 @@ N = 10 ** 6
 TARGETS = {"from_euler": 50, "as_euler": 50, "from_matrix": 5, "as_matrix": 5, "from_rotvec": 5, "as_rotvec": 5,
            "apply": 5, "multiply": 5, "inv": 5, "magnitude": 5, "Slerp": 20, "mean": 5, "single": 1}
 # One rotation per call (issue 27: no single call slower than scipy's): target 1×.
-SINGLE = ["from_quat", "from_quat (array)", "magnitude", "as_quat", "as_matrix", "as_rotvec", "from_rotvec",
-          "from_euler", "as_euler", "apply", "multiply", "inv"]
+SINGLE = ["from_quat", "from_quat (array)", "from_matrix", "from_rotvec", "from_rotvec (degrees)", "from_mrp",
+          "from_euler", "from_euler (one axis)", "from_euler (degrees)", "identity", "random", "magnitude", "as_quat",
+          "as_matrix", "as_rotvec", "as_mrp", "as_euler", "as_euler (degrees)", "apply", "multiply", "inv",
+          "Slerp (one time)", "RotationSpline (one time)"]
 TARGETS.update({"single " + name: 1 for name in SINGLE})
 
 
@@ -79,19 +83,36 @@ def single_cases():
     q = [0.1, 0.2, 0.3, 0.9]
     qa = np.array(q)
     o, s = OR.from_quat(q), SR.from_quat(q)
+    m, v = s.as_matrix(), [0.1, 0.2, 0.3]
+    go, gs = np.random.default_rng(3), np.random.default_rng(3)
+    keys, times = SR.random(5, random_state=4), np.arange(5.0)
+    slo, sls = OS(times, OR.from_quat(keys.as_quat())), SS(times, keys)
+    spo, sps = ORS(times, OR.from_quat(keys.as_quat())), SRS(times, keys)
     return [("single " + name, fo, fs) for name, fo, fs in [
         ("from_quat", lambda: OR.from_quat(q), lambda: SR.from_quat(q)),
         ("from_quat (array)", lambda: OR.from_quat(qa), lambda: SR.from_quat(qa)),
+        ("from_matrix", lambda: OR.from_matrix(m), lambda: SR.from_matrix(m)),
+        ("from_rotvec", lambda: OR.from_rotvec(v), lambda: SR.from_rotvec(v)),
+        ("from_rotvec (degrees)", lambda: OR.from_rotvec(v, degrees=True), lambda: SR.from_rotvec(v, degrees=True)),
+        ("from_mrp", lambda: OR.from_mrp(v), lambda: SR.from_mrp(v)),
+        ("from_euler", lambda: OR.from_euler("xyz", v), lambda: SR.from_euler("xyz", v)),
+        ("from_euler (one axis)", lambda: OR.from_euler("z", 0.3), lambda: SR.from_euler("z", 0.3)),
+        ("from_euler (degrees)", lambda: OR.from_euler("ZYX", v, degrees=True),
+         lambda: SR.from_euler("ZYX", v, degrees=True)),
+        ("identity", OR.identity, SR.identity),
+        ("random", lambda: OR.random(random_state=go), lambda: SR.random(random_state=gs)),
         ("magnitude", o.magnitude, s.magnitude),
         ("as_quat", o.as_quat, s.as_quat),
         ("as_matrix", o.as_matrix, s.as_matrix),
         ("as_rotvec", o.as_rotvec, s.as_rotvec),
-        ("from_rotvec", lambda: OR.from_rotvec([0.1, 0.2, 0.3]), lambda: SR.from_rotvec([0.1, 0.2, 0.3])),
-        ("from_euler", lambda: OR.from_euler("xyz", [0.1, 0.2, 0.3]), lambda: SR.from_euler("xyz", [0.1, 0.2, 0.3])),
+        ("as_mrp", o.as_mrp, s.as_mrp),
         ("as_euler", lambda: o.as_euler("xyz"), lambda: s.as_euler("xyz")),
+        ("as_euler (degrees)", lambda: o.as_euler("xyz", degrees=True), lambda: s.as_euler("xyz", degrees=True)),
         ("apply", lambda: o.apply([1.0, 2.0, 3.0]), lambda: s.apply([1.0, 2.0, 3.0])),
         ("multiply", lambda: o * o, lambda: s * s),
         ("inv", o.inv, s.inv),
+        ("Slerp (one time)", lambda: slo(1.5), lambda: sls(1.5)),
+        ("RotationSpline (one time)", lambda: spo(1.5), lambda: sps(1.5)),
     ]]
 
 
