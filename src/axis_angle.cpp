@@ -4,7 +4,10 @@
 
 #include "numeric.hpp"
 
+#include <algorithm>
 #include <cmath>
+#include <limits>
+#include <numbers>
 
 namespace orient {
 
@@ -52,7 +55,19 @@ AxisAngle<T> to_axis_angle(const Mat3<T>& m) noexcept {
 
 template <std::floating_point T>
 Quat<T> to_quat(const RotationVector<T>& r) noexcept {
-    const Vec3<T> h = r.vector / T(2);
+    Vec3<T> h = r.vector / T(2);
+    // A vector too long to square (a double component beyond about 1e154): the same quaternion
+    // with |h| reduced modulo 2π, its period, computed after scaling. Its angle has lost its
+    // digits (consecutive doubles there are far more than 2π apart), but it is a rotation, never
+    // NaN. NaN and infinity stay as they are.
+    static const T too_long = std::sqrt(std::numeric_limits<T>::max()) / T(2);
+    const T m = std::max({std::fabs(h.x), std::fabs(h.y), std::fabs(h.z)});
+    if (m > too_long && m <= std::numeric_limits<T>::max()) {
+        const Vec3<T> u = h / m;
+        const T length = norm(u);  // in [1, √3]
+        const T angle = std::fmod(m, T(2) * std::numbers::pi_v<T> / length) * length;
+        h = (angle / length) * u;
+    }
     T c, k;
     detail::cos_sinc_of_length(h.x, h.y, h.z, c, k);
     return Quat<T>::from_wxyz(c, k * h.x, k * h.y, k * h.z);

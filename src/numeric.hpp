@@ -346,8 +346,10 @@ C atan2_for(C y, C x) noexcept {
 /// θ = π/2 (every principal rotation vector's half angle) from the series above in θ², with
 /// neither the square root nor a division; beyond, from θ. For double, sin and cos of θ rounded
 /// to double, corrected to first order by the rounding δ = θ − double(θ) (the second-order term
-/// δ²/2 is below ε²): as accurate as the long double functions, at the cost of the double ones
-/// (x87 sine and cosine are ~10× slower).
+/// δ²/2 is below ε² while θ < 2²⁰): as accurate as the long double functions, at the cost of the
+/// double ones (x87 sine and cosine are ~10× slower). Beyond 2²⁰, where δ grows with θ (it
+/// reaches whole radians near 1e16, and the correction then made quaternions of norm 25), the
+/// long double functions themselves.
 template <std::floating_point T>
 void cos_sinc_of_length(T x, T y, T z, T& cos_out, T& sinc_out) noexcept {
     using W = Wider<T>;
@@ -367,6 +369,11 @@ void cos_sinc_of_length(T x, T y, T z, T& cos_out, T& sinc_out) noexcept {
         sinc_out = T(sinc(theta));
     } else {
         const W theta = std::sqrt(theta2);
+        if (theta >= W(1 << 20)) {
+            cos_out = T(std::cos(theta));
+            sinc_out = T(std::sin(theta) / theta);
+            return;
+        }
         const T t = T(theta);
         const T delta = T(theta - W(t));
         T s, c;

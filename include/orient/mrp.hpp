@@ -44,7 +44,9 @@ template <std::floating_point T>
     using C = std::conditional_t<std::is_same_v<T, float>, double, T>;  // float in double: ½ ε
     const Vec3<C> p{C(mrp.vector.x), C(mrp.vector.y), C(mrp.vector.z)};
     const C s = squared_norm(p);
-    if (std::isinf(s) && std::isfinite(p.x + p.y + p.z)) return Quat<T>::from_wxyz(T(-1), T(0), T(0), T(0));
+    // |p|² overflows: p is beyond 1e154 (double), a rotation within 4/|p| of a whole turn.
+    if (std::isinf(s) && std::isfinite(p.x) && std::isfinite(p.y) && std::isfinite(p.z))
+        return Quat<T>::from_wxyz(T(-1), T(0), T(0), T(0));
     const C k = C(2) / (C(1) + s);
     return Quat<T>::from_wxyz(T((C(1) - s) / (C(1) + s)), T(k * p.x), T(k * p.y), T(k * p.z));
 }

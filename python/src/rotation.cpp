@@ -21,7 +21,6 @@
 #include <atomic>
 #include <cmath>
 #include <limits>
-#include <numbers>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -145,11 +144,11 @@ Array<T> as_matrix(const Array<T>& q) {
 
 // The boundary of the vector constructors (rotation vectors, MRPs, Euler angles): every row is
 // checked in the kernels' own pass — a row that is not finite is a ValueError naming it (never a
-// NaN rotation), and a row too large to square (a component beyond 1e100) is first replaced by
-// `reduce(row)`, the same rotation in a form the kernel computes (`identity` where none is
-// needed). Rows are the kernels' input type R (Vec3).
-template <class T, class F, class Reduce>
-Array<T> checked_vectors(const Array<T>& input, const char* name, F kernel, Reduce reduce) {
+// NaN rotation), and a row too large for the batch kernels (a component beyond 1e100) is
+// converted by `scalar(row)`, the library's own conversion, which takes any finite size; the
+// kernel meanwhile sees a zero row in its place.
+template <class T, class F, class Scalar>
+Array<T> checked_vectors(const Array<T>& input, const char* name, F kernel, Scalar scalar) {
     const std::size_t n = rows(input, 3);
     auto out = empty<T>({static_cast<py::ssize_t>(n), 4});
     const Vec3<T>* in = as_rows<Vec3<T>>(input);
@@ -159,18 +158,22 @@ Array<T> checked_vectors(const Array<T>& input, const char* name, F kernel, Redu
         py::gil_scoped_release release;
         for_blocks(n, [&](std::size_t first, std::size_t k) {
             std::span<const Vec3<T>> rows_in(in + first, k);
-            std::vector<Vec3<T>> reduced;  // only for a block with a huge row
+            std::vector<Vec3<T>> replaced;  // only for a block with a huge row
+            std::vector<std::size_t> huge;
             for (std::size_t i = 0; i < k; ++i) {
                 const Vec3<T>& v = rows_in[i];
                 if (!std::isfinite(v.x) || !std::isfinite(v.y) || !std::isfinite(v.z)) {
                     bad.note(first + i);
                 } else if (std::max({std::fabs(v.x), std::fabs(v.y), std::fabs(v.z)}) > T(1e100)) {
-                    if (reduced.empty()) reduced.assign(rows_in.begin(), rows_in.end());
-                    reduced[i] = reduce(v);
+                    if (replaced.empty()) replaced.assign(rows_in.begin(), rows_in.end());
+                    replaced[i] = Vec3<T>{};
+                    huge.push_back(i);
                 }
             }
-            if (!reduced.empty()) rows_in = reduced;
+            const std::span<const Vec3<T>> original = rows_in;
+            if (!replaced.empty()) rows_in = replaced;
             kernel(rows_in, std::span<Quat<T>>(o + first, k));
+            for (std::size_t i : huge) o[first + i] = scalar(original[i]);
         });
     }
     if (const auto i = bad.get(); i != FirstBad::none)
@@ -179,31 +182,11 @@ Array<T> checked_vectors(const Array<T>& input, const char* name, F kernel, Redu
     return out;
 }
 
-// A rotation vector too large to square, as the same rotation with its angle reduced modulo 2π
-// (the quaternion's sign may flip; the rotation does not). Its angle has lost its digits, but it
-// is still a rotation.
-template <class T>
-Vec3<T> reduced_rotvec(const Vec3<T>& v) {
-    const T scale = std::max({std::fabs(v.x), std::fabs(v.y), std::fabs(v.z)});
-    const Vec3<T> unit = v / scale;
-    const T length = norm(unit);
-    // θ mod 2π with θ = scale · length, which may itself overflow: (scale mod 2π/length) · length.
-    const T angle = std::fmod(scale, T(2) * std::numbers::pi_v<T> / length) * length;
-    return (angle / length) * unit;
-}
-
-// MRPs too large to square, as their shadow −p/|p|² (the same rotation), without overflow.
-template <class T>
-Vec3<T> reduced_mrp(const Vec3<T>& p) {
-    const T scale = std::max({std::fabs(p.x), std::fabs(p.y), std::fabs(p.z)});
-    const Vec3<T> unit = p / scale;
-    return (T(-1) / (dot(unit, unit) * scale)) * unit;
-}
-
 template <class T>
 Array<T> from_rotvec(const Array<T>& v) {
     return checked_vectors(
-        v, "rot_vec", [](auto in, auto out) { batch::from_rotation_vector(in, out); }, reduced_rotvec<T>);
+        v, "rot_vec", [](auto in, auto out) { batch::from_rotation_vector(in, out); },
+        [](const Vec3<T>& r) { return to_quat(RotationVector<T>{r}); });
 }
 
 template <class T>
@@ -218,7 +201,7 @@ Array<T> from_mrp(const Array<T>& p) {
         [](auto in, auto out) {
             for (std::size_t i = 0; i < in.size(); ++i) out[i] = to_quat(ModifiedRodrigues<T>{in[i]});
         },
-        reduced_mrp<T>);
+        [](const Vec3<T>& m) { return to_quat(ModifiedRodrigues<T>{m}); });
 }
 
 template <class T>
@@ -232,13 +215,9 @@ Array<T> as_mrp(const Array<T>& q) {
 template <class T>
 Array<T> from_euler(const Array<T>& angles, const std::string& seq) {
     const EulerOrder order = parse_order(seq);
-    // Huge angles: the same angles modulo 2π (each rotation's period).
     return checked_vectors(
         angles, "angles", [order](auto in, auto out) { batch::to_quat(in, order, out); },
-        [](const Vec3<T>& a) {
-            const T turn = T(2) * std::numbers::pi_v<T>;
-            return Vec3<T>{std::fmod(a.x, turn), std::fmod(a.y, turn), std::fmod(a.z, turn)};
-        });
+        [order](const Vec3<T>& a) { return to_quat(EulerAngles<T>{{a.x, a.y, a.z}, order}); });
 }
 
 // Euler angles, and a flag per rotation: 1 where the middle angle sits on its singularity

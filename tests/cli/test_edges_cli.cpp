@@ -1,7 +1,8 @@
 // The edges users found in the command line (issue 27), each as the invariant it broke: a real
 // 125 fps capture keeps its last frames and says so truthfully; a held B-spline does not turn;
 // the Frame Time keeps its digits; jumps are events and the frames the filter changes are
-// counted apart; a joint that is nearly named gets its closest names.
+// counted apart; a joint that is nearly named gets its closest names; every finite vector is a
+// rotation.
 #include "cli_support.hpp"
 
 #include <orient/io/bvh.hpp>
@@ -10,7 +11,9 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <cstdio>
+#include <sstream>
 #include <string>
 
 using namespace orient;
@@ -186,4 +189,28 @@ TEST(CliEdges, JsonOutputCarriesTextThatIsNotUtf8) {
     const auto l = lines(r.out);
     ASSERT_EQ(l.size(), 2u);
     for (const auto& line : l) EXPECT_TRUE(nlohmann::json::accept(line)) << line;
+}
+
+TEST(CliEdges, EveryFiniteVectorIsARotationNotNaN) {
+    // Rotation vectors and MRPs of any finite size convert to rotations (the row fuzzer's find:
+    // rotation vectors beyond 1e154 gave NaN matrices with status 0, MRPs of 1e308 NaN
+    // quaternions; a rotation vector of 1e18 a quaternion of norm 25).
+    const std::string rows = "1e301 1e301 1e301\n1e201 1e201 1e201\n1e10 1e18 0\n1e308 1e308 1e308\n-1e308 0 5e-324\n";
+    for (const char* from : {"rotvec", "mrp", "euler:ZYX", "euler:xzx"}) {
+        const Outcome r = run(std::string("convert --from ") + from + " --to wxyz,matrix,rotvec", rows);
+        ASSERT_EQ(r.status, 0) << from << ": " << r.err;
+        const auto l = lines(r.out);
+        ASSERT_EQ(l.size(), 5u) << from;
+        for (const auto& line : l) {
+            std::istringstream s(line);
+            double q[4], x = 0;
+            int count = 0;
+            for (; s >> x; ++count) {
+                ASSERT_TRUE(std::isfinite(x)) << from << ": " << line;
+                if (count < 4) q[count] = x;
+            }
+            EXPECT_EQ(count, 16) << from << ": " << line;
+            EXPECT_NEAR(std::sqrt(q[0] * q[0] + q[1] * q[1] + q[2] * q[2] + q[3] * q[3]), 1, 1e-15) << from << ": " << line;
+        }
+    }
 }

@@ -1,10 +1,17 @@
 // convert.hpp: every representation reaches every other, through the quaternion, and agrees
 // with the direct conversions — for all 24 Euler conventions and the hard rotations.
 #include <orient/convert.hpp>
+#include <orient/mrp.hpp>
 
 #include <gtest/gtest.h>
 
 #include "support/support.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <utility>
+#include <vector>
 
 using namespace orient;
 
@@ -54,4 +61,34 @@ TYPED_TEST(ConvertTest, HalfTurnsAndTheLockKeepTheirFlagsAndAngles) {
     // The caller's choice of the zeroed angle reaches through convert.hpp too.
     const auto first = to_euler(pitch90, euler_order::ZYX, GimbalZero::first);
     EXPECT_EQ(first.euler.angles[0], T(0));
+}
+
+TYPED_TEST(ConvertTest, EveryFiniteVectorGivesAFiniteUnitQuaternion) {
+    // Rotation vectors, MRPs and Euler angles of any finite size, down to subnormals and up to
+    // the largest finite value: a unit quaternion, never NaN (the CLI printed NaN matrices for
+    // rotation vectors beyond 1e154, and MRPs of 1e308 — the rows fuzzer's find). A rotation
+    // vector's quaternion keeps its axis: the vector part is parallel to the input.
+    using T = TypeParam;
+    const T big = std::numeric_limits<T>::max();
+    const T values[] = {T(0), T(-0.0), std::numeric_limits<T>::denorm_min(), T(1e-30), T(1), T(-3), T(1e10),
+                        T(1e18), T(2e19), std::sqrt(big), T(0.5) * big, -big, big};
+    const T tol = T(8) * test::eps<T>;
+    for (T x : values)
+        for (T y : values)
+            for (T z : {T(0), T(1), -big, big}) {
+                const Vec3<T> v{x, y, z};
+                std::vector<std::pair<const char*, Quat<T>>> results{
+                    {"rotation vector", to_quat(RotationVector<T>{v})}, {"mrp", to_quat(ModifiedRodrigues<T>{v})}};
+                for (const EulerOrder order : euler_order::all)
+                    results.emplace_back("euler", to_quat(EulerAngles<T>{{x, y, z}, order}));
+                for (const auto& [what, q] : results) {
+                    ASSERT_TRUE(std::isfinite(q.w) && std::isfinite(q.x) && std::isfinite(q.y) && std::isfinite(q.z))
+                        << what << " of " << x << " " << y << " " << z;
+                    EXPECT_NEAR(norm(q), T(1), tol) << what << " of " << x << " " << y << " " << z;
+                }
+                const Quat<T> q = results[0].second;
+                const Vec3<T> u = v / std::max({std::fabs(x), std::fabs(y), std::fabs(z), T(1)});
+                const Vec3<T> part{q.x, q.y, q.z};
+                EXPECT_LE(norm(cross(part, u)), tol * norm(u)) << "axis of " << x << " " << y << " " << z;
+            }
 }
