@@ -23,14 +23,16 @@ C unit_parameter(C t, C t0, C dt) {
     return std::isnan(s) ? s : std::fmin(std::fmax(s, C(0)), C(1));
 }
 
-// Shoemake's "double" (p reflected through q on the great circle) and "bisect".
+// Shoemake's "double" (p reflected through q on the great circle) and "bisect". Antipodal p and
+// q have no midpoint (every point of a great sphere is halfway): then `fallback`.
 template <std::floating_point T>
 Quat<T> reflect_through(const Quat<T>& p, const Quat<T>& q) {
     return normalize(T(2) * dot(p, q) * q - p);
 }
 template <std::floating_point T>
-Quat<T> bisect(const Quat<T>& p, const Quat<T>& q) {
-    return normalize(p + q);
+Quat<T> bisect(const Quat<T>& p, const Quat<T>& q, const Quat<T>& fallback) {
+    const Quat<T> s = p + q;
+    return s.w == T(0) && s.x == T(0) && s.y == T(0) && s.z == T(0) ? fallback : normalize(s);
 }
 
 }  // namespace
@@ -88,7 +90,10 @@ Result<BezierSpline<T>> BezierSpline<T>::create(std::span<const Quat<T>> keys, s
             (i == 0 ? a[i] : b[i]) = slerp(q[i], q[i == 0 ? 1 : i - 1], T(1) / T(3));
             continue;
         }
-        const Quat<T> mid = bisect(reflect_through(q[i - 1], q[i]), q[i + 1]);
+        // Where the reflection is q[i + 1]'s antipode, both neighbours lie a quarter turn from
+        // q[i] (in one hemisphere, as the keys are), the motion reverses there (X, Z, X), and the
+        // tangent is 0: mid = q[i]. (The bisector was 0/0, and the spline NaN from key i on.)
+        const Quat<T> mid = bisect(reflect_through(q[i - 1], q[i]), q[i + 1], q[i]);
         a[i] = slerp(q[i], mid, T(1) / T(3));
         b[i] = reflect_through(a[i], q[i]);
         const T h0 = times[i] - times[i - 1], h1 = times[i + 1] - times[i];
@@ -165,6 +170,7 @@ template <std::floating_point T>
 Result<Squad<T>> Squad<T>::create(std::span<const Quat<T>> keys, std::span<const T> times) {
     Squad s;
     if (auto e = detail::check_keyed("squad", keys, times, s.keys_)) return *e;
+    if (auto e = detail::check_below_half_turns<T>(s.keys_)) return *e;
     s.times_.assign(times.begin(), times.end());
     const std::size_t n = s.keys_.size();
     for (std::size_t i = 0; i < n; ++i) {

@@ -98,6 +98,8 @@ Result<InterpolatingSpline<T>> InterpolatingSpline<T>::create(std::span<const Qu
     InterpolatingSpline s;
     s.outside_ = form.outside;
     if (auto e = detail::check_keyed("a spline", keys, times, s.keys_)) return *e;
+    if (form.frame == SegmentFrame::midpoint)
+        if (auto e = detail::check_below_half_turns<T>(s.keys_)) return *e;
     for (const auto& w : {ends.start_velocity, ends.end_velocity})
         if (w && !std::isfinite(w->x + w->y + w->z))
             return Error{ErrorCode::invalid_argument, "end angular velocity is not finite", 0, 0};
@@ -113,11 +115,9 @@ Result<InterpolatingSpline<T>> InterpolatingSpline<T>::create(std::span<const Qu
     std::vector<M<C>> J0(n - 1), J1(n - 1), Jinv0(n - 1), Jinv1(n - 1);
     for (std::size_t i = 0; i + 1 < n; ++i) {
         const Quat<C> qa = detail::convert<C>(s.keys_[i]), qb = detail::convert<C>(s.keys_[i + 1]);
-        // The midpoint of keys half a turn apart is undefined; anchored at the first key, the
-        // segment takes the turn of canonical(R_i⁻¹ R_{i+1}), whichever way a half turn goes.
-        if (form.frame == SegmentFrame::midpoint &&
-            !(norm(to_rotation_vector(canonical(conjugate(qa) * qb)).vector) < std::numbers::pi_v<C> * C(0.999)))
-            return detail::key_error(i + 1, "turns by π or more from the previous key: the shorter way is undefined");
+        // The midpoint of keys half a turn apart is undefined (refused below, before the loop);
+        // anchored at the first key, the segment takes the turn of canonical(R_i⁻¹ R_{i+1}),
+        // whichever way a half turn goes.
         // With SegmentFrame::start the "midpoint" is the first key, so p0 = 0 exactly.
         const Quat<T> mid =
             form.frame == SegmentFrame::start ? s.keys_[i] : normalize(detail::convert<T>(normalize(qa + qb)));

@@ -8,6 +8,7 @@
 #include "numeric.hpp"
 
 #include <cmath>
+#include <numbers>
 #include <optional>
 #include <span>
 #include <string>
@@ -42,6 +43,24 @@ std::optional<Error> aligned_keys(std::span<const Quat<T>> in, std::vector<Quat<
         if (!n) return key_error(i, "rotation is zero or not finite", noun);
         if (!out.empty() && dot(out.back(), *n) < T(0)) *n = -*n;
         out.push_back(*n);
+    }
+    return std::nullopt;
+}
+
+/// The first of aligned keys that turns by π (less 0.1 %) or more from the one before, as an
+/// error naming it: whichever way such a step goes is as short as the other, so curves whose
+/// construction needs the shorter way refuse it (squad's inner points are then antipodal, and
+/// its inner slerp undefined; the C² spline's segment midpoint is undefined).
+template <std::floating_point T>
+std::optional<Error> check_below_half_turns(std::span<const Quat<T>> aligned) {
+    using C = Compute<T>;
+    for (std::size_t i = 0; i + 1 < aligned.size(); ++i) {
+        const Quat<C> a = convert<C>(aligned[i]), b = convert<C>(aligned[i + 1]);
+        // The step's rotation angle, 4 atan2(|a − b|, |a + b|) (twice the angle between the unit
+        // quaternions), accurate near π.
+        const C angle = C(4) * std::atan2(norm(a - b), norm(a + b));
+        if (!(angle < std::numbers::pi_v<C> * C(0.999)))
+            return key_error(i + 1, "turns by π or more from the previous key: the shorter way is undefined");
     }
     return std::nullopt;
 }

@@ -191,7 +191,8 @@ template <std::floating_point T>
 /// `L± = log(q_i⁻¹ q_{i±1})` and h₀, h₁ are the intervals before and after key i (`s = q` at the
 /// ends). For even spacing that is Shoemake's `−(L₊ + L₋)/4`; for uneven spacing the weights make
 /// the angular velocity continuous in time. Passes through every key, C¹ (angular velocity
-/// continuous at the keys, acceleration not). Keys are flipped to the short way at build time.
+/// continuous at the keys, acceleration not). Keys are flipped to the short way at build time;
+/// consecutive keys a half turn apart (within 0.1 %) are an error, since either way is as short.
 /// Times outside the range are clamped (the end held, with angular velocity and acceleration 0).
 template <std::floating_point T>
 class Squad : public KeyedCurve<Squad<T>, T> {

@@ -811,3 +811,46 @@ TYPED_TEST(CurveTest, EveryCurveIsFiniteOnKeysThatNearlyCoincide) {
             check("track", *RotationTrack<T>::create(ts, keys, mode));
     }
 }
+
+TYPED_TEST(CurveTest, EveryCurveIsFiniteOnHalfTurnsAndReversals) {
+    // Keys among the identity and the half turns about x, y and z, with either sign — a quarter
+    // turn apart on the sphere, reversing (X, Z, X), repeating, antipodal — in every sequence of
+    // four: every curve that accepts them is finite and unit everywhere (the Bézier spline was
+    // NaN from the second key on for I, X, Z, X: the keys fuzzer's find).
+    using T = TypeParam;
+    const Quat<T> basis[] = {Quat<T>::identity(), Quat<T>::from_xyzw(1, 0, 0, 0), Quat<T>::from_xyzw(0, 1, 0, 0),
+                             Quat<T>::from_xyzw(0, 0, 1, 0), Quat<T>::from_xyzw(0, 0, 0, -1),
+                             Quat<T>::from_xyzw(-1, 0, 0, 0)};
+    const std::vector<T> times{T(0), T(1), T(2), T(3.5)};
+    const std::span<const T> ts(times);
+    const std::vector<Vec3<T>> vel(4, Vec3<T>{T(0), T(1), T(0)});
+    int accepted = 0;
+    for (int code = 0; code < 6 * 6 * 6 * 6; ++code) {
+        std::vector<Quat<T>> keys;
+        for (int k = 0, c = code; k < 4; ++k, c /= 6) keys.push_back(basis[c % 6]);
+        const auto check = [&](const char* what, const auto& curve) {
+            ++accepted;
+            for (T t = T(-0.5); t <= T(4); t += T(0.125)) {
+                const auto p = curve.evaluate(t);
+                const T v[] = {p.rotation.w, p.rotation.x, p.rotation.y, p.rotation.z,
+                               p.angular_velocity.x, p.angular_velocity.y, p.angular_velocity.z,
+                               p.angular_acceleration.x, p.angular_acceleration.y, p.angular_acceleration.z};
+                for (T x : v) ASSERT_TRUE(std::isfinite(x)) << what << " keys " << code << " t " << t;
+                ASSERT_NEAR(norm(p.rotation), 1, 8 * eps<T>) << what << " keys " << code << " t " << t;
+            }
+        };
+        const auto each = [&](const char* what, const auto& made) {
+            if (made) check(what, *made);
+        };
+        each("bspline", CumulativeBSpline<T>::create(keys, ts));
+        each("bezier curve", BezierCurve<T>::create(keys, T(0), T(3.5)));
+        each("bezier spline", BezierSpline<T>::create(keys, times));
+        each("squad", Squad<T>::create(keys, times));
+        each("hermite", HermiteSpline<T>::create(keys, times, vel));
+        each("spline", InterpolatingSpline<T>::create(keys, times, SplineEnds<T>{}));
+        for (Interpolation mode : {Interpolation::linear, Interpolation::nlerp, Interpolation::squad,
+                                   Interpolation::bezier, Interpolation::spline})
+            each("track", RotationTrack<T>::create(ts, keys, mode));
+    }
+    EXPECT_GT(accepted, 1296);  // most curves accept most of these keys
+}
