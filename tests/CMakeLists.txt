@@ -131,3 +131,14 @@ if(ORIENT_FUZZ)
     set_tests_properties(fuzz_${target}_short PROPERTIES TIMEOUT 300)
   endforeach()
 endif()
+
+# Compile-fail tests (tests/compile_fail/): what must not compile, each with the diagnostic the
+# user sees, beside the accepted form, which must compile.
+function(orient_compile_fail_test name expect)
+  add_test(NAME compile_fail_${name}
+           COMMAND ${CMAKE_COMMAND} -DCOMPILER=${CMAKE_CXX_COMPILER}
+                   -DSOURCE=${CMAKE_CURRENT_SOURCE_DIR}/compile_fail/${name}.cpp
+                   "-DINCLUDES=${PROJECT_SOURCE_DIR}/include;${PROJECT_BINARY_DIR}/include" "-DEXPECT=${expect}"
+                   -P ${CMAKE_CURRENT_SOURCE_DIR}/compile_fail/expect_failure.cmake)
+endfunction()
+orient_compile_fail_test(discarded_result "nodiscard")

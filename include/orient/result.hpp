@@ -1,10 +1,12 @@
 #pragma once
 /// \file result.hpp
 /// `Result<T>`: a value or an error that says what went wrong and where (file, line, column).
-/// Shaped like C++23's `std::expected<T, Error>`, which GCC 12 offers only in C++23 mode.
+/// Shaped like C++23's `std::expected<T, Error>` (`value`, `error`, `value_or`, `and_then`,
+/// `transform`), which GCC 12 offers only in C++23 mode; orient is C++20 (docs/design.md §4).
 
 #include <cstddef>
 #include <string>
+#include <type_traits>
 #include <utility>
 #include <variant>
 
@@ -25,27 +27,91 @@ struct Error {
     std::size_t column = 0;
 };
 
-/// Either a `T` or an `Error`. Test with `ok()` or `operator bool`, then read `value()` or
-/// `error()`; reading the wrong one is a precondition violation (it throws
-/// `std::bad_variant_access`, never undefined behaviour).
-template <class T>
-class Result {
+/// Thrown by `Result::value()` on an error (and by `error()` on a value): it carries the
+/// `Error`, and `what()` is its message with its line and column ("3:7: expected ROOT"). A
+/// `std::bad_variant_access`, so that code catching that still catches it.
+class BadResultAccess : public std::bad_variant_access {
 public:
+    explicit BadResultAccess(Error error) : error_(std::move(error)) {
+        if (error_.line) what_ = std::to_string(error_.line) + ":" + std::to_string(error_.column) + ": ";
+        what_ += error_.message;
+    }
+    [[nodiscard]] const char* what() const noexcept override { return what_.c_str(); }
+    /// The error that was read as a value.
+    [[nodiscard]] const Error& error() const noexcept { return error_; }
+
+private:
+    Error error_;
+    std::string what_;
+};
+
+/// Either a `T` or an `Error`. Test with `ok()` or `operator bool`, then read `value()` (or
+/// `*`, `->`) or `error()`; reading the wrong one throws `BadResultAccess`, never undefined
+/// behaviour. A discarded `Result` is a warning (`[[nodiscard]]`): an error would be lost.
+template <class T>
+class [[nodiscard]] Result {
+public:
+    using value_type = T;
+
     Result(T value) : v_(std::in_place_index<0>, std::move(value)) {}  // NOLINT: implicit by design
     Result(Error error) : v_(std::in_place_index<1>, std::move(error)) {}  // NOLINT: implicit by design
 
     [[nodiscard]] bool ok() const noexcept { return v_.index() == 0; }
+    [[nodiscard]] bool has_value() const noexcept { return ok(); }
     explicit operator bool() const noexcept { return ok(); }
 
-    [[nodiscard]] const T& value() const& { return std::get<0>(v_); }
-    [[nodiscard]] T& value() & { return std::get<0>(v_); }
-    [[nodiscard]] T&& value() && { return std::get<0>(std::move(v_)); }
+    [[nodiscard]] const T& value() const& { return checked(), std::get<0>(v_); }
+    [[nodiscard]] T& value() & { return checked(), std::get<0>(v_); }
+    [[nodiscard]] T&& value() && { return checked(), std::get<0>(std::move(v_)); }
     const T& operator*() const& { return value(); }
+    T& operator*() & { return value(); }
+    T&& operator*() && { return std::move(*this).value(); }
     const T* operator->() const { return &value(); }
+    T* operator->() { return &value(); }
 
-    [[nodiscard]] const Error& error() const& { return std::get<1>(v_); }
+    /// The value, or `fallback` converted to T where this is an error.
+    template <class U>
+    [[nodiscard]] T value_or(U&& fallback) const& {
+        return ok() ? value() : static_cast<T>(std::forward<U>(fallback));
+    }
+    template <class U>
+    [[nodiscard]] T value_or(U&& fallback) && {
+        return ok() ? std::move(*this).value() : static_cast<T>(std::forward<U>(fallback));
+    }
+
+    [[nodiscard]] const Error& error() const& {
+        if (ok()) throw BadResultAccess(Error{ErrorCode::invalid_argument, "Result::error() of a value", 0, 0});
+        return std::get<1>(v_);
+    }
+
+    /// f(value) where it is a Result<U> itself; the error passed on unchanged otherwise.
+    template <class F>
+    auto and_then(F&& f) const& {
+        using R = std::remove_cvref_t<std::invoke_result_t<F, const T&>>;
+        return ok() ? R(std::forward<F>(f)(value())) : R(error());
+    }
+    template <class F>
+    auto and_then(F&& f) && {
+        using R = std::remove_cvref_t<std::invoke_result_t<F, T&&>>;
+        return ok() ? R(std::forward<F>(f)(std::move(*this).value())) : R(error());
+    }
+
+    /// Result<U> of f(value) where f returns a plain U; the error passed on unchanged otherwise.
+    template <class F>
+    auto transform(F&& f) const& {
+        using U = std::remove_cvref_t<std::invoke_result_t<F, const T&>>;
+        return ok() ? Result<U>(std::forward<F>(f)(value())) : Result<U>(error());
+    }
+    template <class F>
+    auto transform(F&& f) && {
+        using U = std::remove_cvref_t<std::invoke_result_t<F, T&&>>;
+        return ok() ? Result<U>(std::forward<F>(f)(std::move(*this).value())) : Result<U>(error());
+    }
 
 private:
+    void checked() const {
+        if (!ok()) throw BadResultAccess(std::get<1>(v_));
+    }
     std::variant<T, Error> v_;
 };
 
