@@ -40,7 +40,7 @@ enum class Op {
     slerp_shared_t,
     angular_distance
 };
-inline constexpr EulerOrder kOrder = euler_order::ZYX;
+inline constexpr EulerOrder kOrder = intrinsic::ZYX;
 inline constexpr double kSharedT = 0.3;
 
 template <class D>

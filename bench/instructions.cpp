@@ -42,7 +42,7 @@ int run(const std::string& op) {
         b[3][i] = q.w;
         const Mat3<T> r = to_matrix(p);
         for (unsigned k = 0; k < 9; ++k) m[k][i] = r.data[k];
-        const auto ang = to_euler(p, euler_order::ZYX).euler.angles;
+        const auto ang = to_euler(p, intrinsic::ZYX).euler.angles;
         for (int k = 0; k < 3; ++k) e[k][i] = ang[std::size_t(k)], v[k][i] = T(nd(g));
         t[i] = T(0.5 + 0.4 * std::sin(double(i)));
     }
@@ -63,10 +63,10 @@ int run(const std::string& op) {
         {"quat_to_matrix_fast", [&] { batch::to_matrix(A, OM, fast); }},
         {"matrix_to_quat", [&] { batch::to_quat(M, O); }},
         {"matrix_to_quat_fast", [&] { batch::to_quat(M, O, fast); }},
-        {"euler_to_quat", [&] { batch::to_quat(E, euler_order::ZYX, O); }},
-        {"euler_to_quat_fast", [&] { batch::to_quat(E, euler_order::ZYX, O, fast); }},
-        {"quat_to_euler", [&] { batch::to_euler(A, euler_order::ZYX, OV); }},
-        {"quat_to_euler_fast", [&] { batch::to_euler(A, euler_order::ZYX, OV, {}, fast); }},
+        {"euler_to_quat", [&] { batch::to_quat(E, intrinsic::ZYX, O); }},
+        {"euler_to_quat_fast", [&] { batch::to_quat(E, intrinsic::ZYX, O, fast); }},
+        {"quat_to_euler", [&] { batch::to_euler(A, intrinsic::ZYX, OV); }},
+        {"quat_to_euler_fast", [&] { batch::to_euler(A, intrinsic::ZYX, OV, {}, fast); }},
         {"rotvec_to_quat", [&] { batch::from_rotation_vector(V, O); }},
         {"quat_to_rotvec", [&] { batch::to_rotation_vector(A, OV); }},
         {"nlerp", [&] { batch::nlerp(A, B, std::span<const T>(t), O); }},

@@ -15,7 +15,7 @@ int main() {
     const Mat3<double> m = to_matrix(q);  // row-major, for column vectors
     const AxisAngle<double> aa = to_axis_angle(q);  // angle in [0, π]
     const RotationVector<double> rv = to_rotation_vector(q);  // axis · angle
-    const auto e = to_euler(q, euler_order::ZYX);  // intrinsic yaw, pitch, roll
+    const auto e = to_euler(q, intrinsic::ZYX);  // intrinsic yaw, pitch, roll
 
     std::printf("q      = w %.6f  x %.6f  y %.6f  z %.6f\n", q.w, q.x, q.y, q.z);
     std::printf("m row0 = %.6f %.6f %.6f\n", m(0, 0), m(0, 1), m(0, 2));

@@ -17,7 +17,7 @@ int main() {
     // The long way round, on request.
     std::printf("long path at t=0.5: %.2f° from a\n", angular_distance(a, slerp(a, b, 0.5, Path::longest)) / deg);
 
-    const EulerAngles<double> e0{{170 * deg, 0, 0}, euler_order::ZYX}, e1{{-170 * deg, 0, 0}, euler_order::ZYX};
+    const EulerAngles<double> e0{{170 * deg, 0, 0}, intrinsic::ZYX}, e1{{-170 * deg, 0, 0}, intrinsic::ZYX};
     std::printf("lerp_euler yaw at t=0.5: %.1f° (through 180°, not 0°)\n", lerp_euler(e0, e1, 0.5).angles[0] / deg);
     return 0;
 }

@@ -70,13 +70,55 @@ constexpr std::array<EulerOrder, 24> make_all() noexcept {
 /// All 24 conventions: the 6 Tait–Bryan then the 6 proper sequences, intrinsic then extrinsic.
 inline constexpr std::array<EulerOrder, 24> all = detail::make_all();
 
+}  // namespace euler_order
+
+/// The 12 intrinsic conventions by name: rotations about the moving (body) axes, the first
+/// letter applied first (`intrinsic::ZYX` is yaw, pitch, roll). Upper case, as in the string
+/// form `parse_euler_order("ZYX")`.
+namespace intrinsic {
 inline constexpr EulerOrder XYZ{Axis::x, Axis::y, Axis::z, Frame::intrinsic};
-inline constexpr EulerOrder ZYX{Axis::z, Axis::y, Axis::x, Frame::intrinsic};
+inline constexpr EulerOrder XZY{Axis::x, Axis::z, Axis::y, Frame::intrinsic};
+inline constexpr EulerOrder YXZ{Axis::y, Axis::x, Axis::z, Frame::intrinsic};
+inline constexpr EulerOrder YZX{Axis::y, Axis::z, Axis::x, Frame::intrinsic};
 inline constexpr EulerOrder ZXY{Axis::z, Axis::x, Axis::y, Frame::intrinsic};
+inline constexpr EulerOrder ZYX{Axis::z, Axis::y, Axis::x, Frame::intrinsic};
+inline constexpr EulerOrder XYX{Axis::x, Axis::y, Axis::x, Frame::intrinsic};
+inline constexpr EulerOrder XZX{Axis::x, Axis::z, Axis::x, Frame::intrinsic};
+inline constexpr EulerOrder YXY{Axis::y, Axis::x, Axis::y, Frame::intrinsic};
+inline constexpr EulerOrder YZY{Axis::y, Axis::z, Axis::y, Frame::intrinsic};
 inline constexpr EulerOrder ZXZ{Axis::z, Axis::x, Axis::z, Frame::intrinsic};
 inline constexpr EulerOrder ZYZ{Axis::z, Axis::y, Axis::z, Frame::intrinsic};
+}  // namespace intrinsic
+
+/// The 12 extrinsic conventions by name: rotations about the fixed (world) axes, the first
+/// letter applied first (`extrinsic::xyz` is Maya's and Blender's "XYZ"). Lower case, as in
+/// the string form `parse_euler_order("xyz")`; `extrinsic::xyz` is `intrinsic::ZYX` read in
+/// reverse.
+namespace extrinsic {
 inline constexpr EulerOrder xyz{Axis::x, Axis::y, Axis::z, Frame::extrinsic};
+inline constexpr EulerOrder xzy{Axis::x, Axis::z, Axis::y, Frame::extrinsic};
+inline constexpr EulerOrder yxz{Axis::y, Axis::x, Axis::z, Frame::extrinsic};
+inline constexpr EulerOrder yzx{Axis::y, Axis::z, Axis::x, Frame::extrinsic};
+inline constexpr EulerOrder zxy{Axis::z, Axis::x, Axis::y, Frame::extrinsic};
 inline constexpr EulerOrder zyx{Axis::z, Axis::y, Axis::x, Frame::extrinsic};
+inline constexpr EulerOrder xyx{Axis::x, Axis::y, Axis::x, Frame::extrinsic};
+inline constexpr EulerOrder xzx{Axis::x, Axis::z, Axis::x, Frame::extrinsic};
+inline constexpr EulerOrder yxy{Axis::y, Axis::x, Axis::y, Frame::extrinsic};
+inline constexpr EulerOrder yzy{Axis::y, Axis::z, Axis::y, Frame::extrinsic};
+inline constexpr EulerOrder zxz{Axis::z, Axis::x, Axis::z, Frame::extrinsic};
+inline constexpr EulerOrder zyz{Axis::z, Axis::y, Axis::z, Frame::extrinsic};
+}  // namespace extrinsic
+
+// The seven names of earlier releases, which differ only in case between intrinsic and
+// extrinsic (intrinsic::XYZ against extrinsic::xyz): deprecated for one release.
+namespace euler_order {
+[[deprecated("use orient::intrinsic::XYZ")]] inline constexpr EulerOrder XYZ = intrinsic::XYZ;
+[[deprecated("use orient::intrinsic::ZYX")]] inline constexpr EulerOrder ZYX = intrinsic::ZYX;
+[[deprecated("use orient::intrinsic::ZXY")]] inline constexpr EulerOrder ZXY = intrinsic::ZXY;
+[[deprecated("use orient::intrinsic::ZXZ")]] inline constexpr EulerOrder ZXZ = intrinsic::ZXZ;
+[[deprecated("use orient::intrinsic::ZYZ")]] inline constexpr EulerOrder ZYZ = intrinsic::ZYZ;
+[[deprecated("use orient::extrinsic::xyz")]] inline constexpr EulerOrder xyz = extrinsic::xyz;
+[[deprecated("use orient::extrinsic::zyx")]] inline constexpr EulerOrder zyx = extrinsic::zyx;
 }  // namespace euler_order
 
 /// Three angles (radians) and the convention they are written in: `angles[0]` goes with

@@ -192,7 +192,7 @@ Bvh write_frames(const Bvh& like, const anim::BakedClip<T>& frames, std::size_t 
         const auto asked = order_of(options, j);
         const auto own = channel_order(b);
         own_layout[j] = !asked && (own || !rotation[j]);
-        orders[j] = asked ? *asked : own.value_or(rotation_order(b).value_or(euler_order::ZXY));
+        orders[j] = asked ? *asked : own.value_or(rotation_order(b).value_or(intrinsic::ZXY));
         if (!rotation[j]) continue;
         // The reference angles of like's frame f, in `orders[j]` (0 for an axis like lacks).
         std::size_t refs[3] = {0, 0, 0};

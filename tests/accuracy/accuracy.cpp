@@ -455,7 +455,7 @@ Table measure(std::size_t n, std::uint64_t seed) {
             tab["quaternion → Euler (all 24)"].orient.add(qdiff(ref::euler(e.euler), qr) / eps<T>);
             tab["quaternion → Euler (all 24)"].fast.add(qdiff(ref::euler(to_euler(q, o, Accuracy::fast).euler), qr) /
                                                         eps<T>);
-            if (o == euler_order::ZYX) {  // GLM's one convention: q = qz qy qx, eulerAngles gives (x, y, z)
+            if (o == intrinsic::ZYX) {  // GLM's one convention: q = qz qy qx, eulerAngles gives (x, y, z)
                 const auto g = glm::eulerAngles(gq(q));
                 const EulerAngles<T> ge{{g.z, g.y, g.x}, o};
                 tab["quaternion → Euler (ZYX)"].orient.add(qdiff(ref::euler(e.euler), qr) / eps<T>);
@@ -489,7 +489,7 @@ Table measure(std::size_t n, std::uint64_t seed) {
             tab["Euler → quaternion (all 24)"].orient.add(qerr(to_quat(e), r));
             tab["Euler → quaternion (all 24)"].eigen.add(qerr(eigen_from_euler(e), r));
             tab["Euler → quaternion (all 24)"].fast.add(qerr(to_quat(e, Accuracy::fast), r));
-            if (o == euler_order::ZYX) {
+            if (o == intrinsic::ZYX) {
                 tab["Euler → quaternion (ZYX)"].orient.add(qerr(to_quat(e), r));
                 tab["Euler → quaternion (ZYX)"].fast.add(qerr(to_quat(e, Accuracy::fast), r));
                 tab["Euler → quaternion (ZYX)"].eigen.add(qerr(eigen_from_euler(e), r));

@@ -261,10 +261,10 @@ TYPED_TEST(BatchConvert, ForcedScalarPathIsTheScalarFunctions) {
     const std::size_t n = 41;
     Arrays<T> q(4, n), e(3, n), s(4, n);
     for (std::size_t i = 0; i < n; ++i) q.set(i, rng.unit_quat<T>());
-    batch::to_euler(q.cq(), euler_order::ZXZ, e.v());
+    batch::to_euler(q.cq(), intrinsic::ZXZ, e.v());
     batch::slerp(q.cq(), q.cq(), T(0.5), s.q());
     for (std::size_t i = 0; i < n; ++i) {
-        const EulerResult<T> want = to_euler(q.quat(i), euler_order::ZXZ);
+        const EulerResult<T> want = to_euler(q.quat(i), intrinsic::ZXZ);
         for (unsigned k = 0; k < 3; ++k) EXPECT_EQ(e(k, i), want.euler.angles[k]);
         EXPECT_EQ(s.quat(i), slerp(q.quat(i), q.quat(i), T(0.5)));
     }
@@ -281,7 +281,7 @@ TYPED_TEST(BatchConvert, NaNLanesGiveNaNAndLeaveTheOthersAlone) {
         Arrays<T> q(4, n), e(3, n), s(4, n), d(1, n);
         for (std::size_t i = 0; i < n; ++i) q.set(i, rng.unit_quat<T>());
         q(1, 9) = std::numeric_limits<T>::quiet_NaN();
-        batch::to_euler(q.cq(), euler_order::XYZ, e.v());
+        batch::to_euler(q.cq(), intrinsic::XYZ, e.v());
         batch::slerp(q.cq(), q.cq(), T(0.25), s.q());
         batch::angular_distance(q.cq(), q.cq(), d.s(0));
         for (std::size_t i = 0; i < n; ++i) {
@@ -308,11 +308,11 @@ TYPED_TEST(BatchConvert, InRangeDataStaysOnTheSimdPathOutOfRangeLanesFallBack) {
             Arrays<T> q(8, n), e(3, n), o(4, n), t(1, n), r(3, n);
             for (std::size_t i = 0; i < n; ++i) {
                 q.set(i, rng.unit_quat<T>()), q.set(i, rng.unit_quat<T>(), 4);
-                const auto ang = rng.euler<T>(euler_order::ZXZ).angles;
+                const auto ang = rng.euler<T>(intrinsic::ZXZ).angles;
                 for (unsigned k = 0; k < 3; ++k) e(k, i) = ang[k], r(k, i) = T(rng.uniform(-3, 3));
                 t(0, i) = T(rng.uniform(-0.25, 1.25));
             }
-            batch::to_quat(e.cv(), euler_order::ZXZ, o.q(), acc);
+            batch::to_quat(e.cv(), intrinsic::ZXZ, o.q(), acc);
             EXPECT_EQ(batch::scalar_fallbacks(), 0u);
             batch::from_rotation_vector(r.cv(), o.q(), acc);
             EXPECT_EQ(batch::scalar_fallbacks(), 0u);
@@ -320,9 +320,9 @@ TYPED_TEST(BatchConvert, InRangeDataStaysOnTheSimdPathOutOfRangeLanesFallBack) {
             EXPECT_EQ(batch::scalar_fallbacks(), 0u);
             // One lane far outside the sine's range: that element, and only that one, falls back.
             e(0, 17) = T(1e9);
-            batch::to_quat(e.cv(), euler_order::ZXZ, o.q(), acc);
+            batch::to_quat(e.cv(), intrinsic::ZXZ, o.q(), acc);
             EXPECT_EQ(batch::scalar_fallbacks(), 1u);
-            EXPECT_EQ(o.quat(17), to_quat(EulerAngles<T>{{e(0, 17), e(1, 17), e(2, 17)}, euler_order::ZXZ}));
+            EXPECT_EQ(o.quat(17), to_quat(EulerAngles<T>{{e(0, 17), e(1, 17), e(2, 17)}, intrinsic::ZXZ}));
         }
     }
     hwy::SetSupportedTargetsForTest(0);

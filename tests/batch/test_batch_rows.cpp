@@ -146,8 +146,8 @@ void check_rows(test::Random& rng, std::size_t n, batch::Accuracy acc, const std
         batch::slerp(a.cspan(), b.cspan(), T(0.7), o.span(), acc);
         batch::slerp(qa.quats(), qb.quats(), T(0.7), s.quats(), acc);
         expect_same(o, s, n, "slerp shared t");
-        batch::to_quat(angles.cspan(), euler_order::ZYX, o.span(), acc);
-        batch::to_quat(cangles.vecs(), euler_order::ZYX, s.quats(), acc);
+        batch::to_quat(angles.cspan(), intrinsic::ZYX, o.span(), acc);
+        batch::to_quat(cangles.vecs(), intrinsic::ZYX, s.quats(), acc);
         expect_same(o, s, n, "Euler to quat");
         batch::from_rotation_vector(rotvec.cspan(), o.span(), acc);
         batch::from_rotation_vector(crot.vecs(), s.quats(), acc);
@@ -184,11 +184,11 @@ void check_rows(test::Random& rng, std::size_t n, batch::Accuracy acc, const std
         batch::to_rotation_vector(a.cspan(), o.span(), acc), batch::to_rotation_vector(qa.quats(), s.vecs(), acc);
         expect_same(o, s, n, "quat to rotation vector");
         std::vector<T> lock(n, T(-7)), slock(n, T(-7)), ang(n), sang(n);
-        batch::to_euler(a.cspan(), euler_order::ZXZ, o.span(), lock, acc);
-        batch::to_euler(qa.quats(), euler_order::ZXZ, s.vecs(), slock, acc);
+        batch::to_euler(a.cspan(), intrinsic::ZXZ, o.span(), lock, acc);
+        batch::to_euler(qa.quats(), intrinsic::ZXZ, s.vecs(), slock, acc);
         expect_same(o, s, n, "quat to Euler");
         expect_same_scalars(lock, slock, n, "gimbal lock flags");
-        batch::to_euler(a.cspan(), euler_order::ZXZ, o.span(), {}, acc);
+        batch::to_euler(a.cspan(), intrinsic::ZXZ, o.span(), {}, acc);
         expect_same(o, s, n, "quat to Euler without flags");
         batch::to_axis_angle(a.cspan(), o.span(), ang, acc), batch::to_axis_angle(qa.quats(), s.vecs(), sang, acc);
         expect_same(o, s, n, "quat to axis-angle");
@@ -271,7 +271,7 @@ TYPED_TEST(BatchRowsTest, ResultsDoNotDependOnPosition) {
         for (unsigned k = 0; k < 9; ++k) ms.m[k] = std::span(m[k]).subspan(1);
         batch::to_matrix(batch::ConstQuats<T>{qc[0], qc[1], qc[2], qc[3]}, ms);
         std::vector<Quat<T>> out(n);
-        batch::to_quat(std::span<const Vec3<T>>(e), euler_order::XYZ, std::span(out));
+        batch::to_quat(std::span<const Vec3<T>>(e), intrinsic::XYZ, std::span(out));
         EXPECT_EQ(batch::scalar_fallbacks(), 1u);
         for (const std::size_t i :
              {std::size_t{0}, std::size_t{1}, std::size_t{5}, std::size_t{6}, std::size_t{7}, std::size_t{8},
@@ -280,7 +280,7 @@ TYPED_TEST(BatchRowsTest, ResultsDoNotDependOnPosition) {
             batch::to_matrix(std::span(q).subspan(i, 1), std::span(alone));
             for (unsigned k = 0; k < 9; ++k) EXPECT_TRUE(same(m[k][i + 1], alone[0].data[k])) << i << " " << k;
             std::array<Quat<T>, 1> qa;
-            batch::to_quat(std::span<const Vec3<T>>(e).subspan(i, 1), euler_order::XYZ, std::span(qa));
+            batch::to_quat(std::span<const Vec3<T>>(e).subspan(i, 1), intrinsic::XYZ, std::span(qa));
             EXPECT_EQ(out[i], qa[0]) << i;
         }
     }

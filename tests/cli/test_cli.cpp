@@ -39,7 +39,7 @@ TEST(Cli, ConvertsOneRotationToSeveralRepresentationsInOrder) {
     ASSERT_EQ(r.status, 0) << r.err;
     const auto v = numbers(r.out);
     ASSERT_EQ(v.size(), 4u + 9u + 3u);
-    const auto q = to_quat(EulerAngles<double>{{30 * deg, 20 * deg, 10 * deg}, euler_order::ZYX});
+    const auto q = to_quat(EulerAngles<double>{{30 * deg, 20 * deg, 10 * deg}, intrinsic::ZYX});
     // Shortest round-trip text: the numbers read back to exactly the library's values.
     EXPECT_EQ(v[0], q.w);
     EXPECT_EQ(v[1], q.x);
@@ -48,7 +48,7 @@ TEST(Cli, ConvertsOneRotationToSeveralRepresentationsInOrder) {
     for (int i = 0; i < 9; ++i) EXPECT_EQ(v[4 + std::size_t(i)], m.data[std::size_t(i)]);
     // Intrinsic ZYX(30, 20, 10) is extrinsic zyx... in reverse order of angles: xyz(10, 20, 30);
     // zyx is another convention, so just check it denotes the same rotation.
-    const EulerAngles<double> e{{v[13] * deg, v[14] * deg, v[15] * deg}, euler_order::zyx};
+    const EulerAngles<double> e{{v[13] * deg, v[14] * deg, v[15] * deg}, extrinsic::zyx};
     EXPECT_LT(angular_distance(to_quat(e), q), 1e-14);
 }
 

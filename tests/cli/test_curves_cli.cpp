@@ -187,13 +187,13 @@ TEST(CliCurves, SvgEulerPlotMarksWrapsAndNearLock) {
     for (const auto& a : {std::array{0.0, 0.0, 0.0}, {120.0, 80.0, 0.0}, {240.0, 85.0, 0.0}, {300.0, 0.0, 30.0}})
         q.push_back(to_quat(EulerAngles<double>{
             {a[0] * std::numbers::pi / 180, a[1] * std::numbers::pi / 180, a[2] * std::numbers::pi / 180},
-            euler_order::ZYX}));
+            intrinsic::ZYX}));
     const auto track = *RotationTrack<double>::create(t, q, Interpolation::linear);
     std::size_t wraps = 0, near = 0;
     std::array<double, 3> last{};
     bool last_near = false;
     for (int i = 0; i <= 400; ++i) {
-        const auto e = to_euler(track.sample(3.0 * i / 400), euler_order::ZYX);
+        const auto e = to_euler(track.sample(3.0 * i / 400), intrinsic::ZYX);
         std::array<double, 3> a{};
         for (int k = 0; k < 3; ++k) a[std::size_t(k)] = e.euler.angles[std::size_t(k)] * 180 / std::numbers::pi;
         const bool is_near = e.gimbal_lock || 90 - std::abs(a[1]) <= 8;

@@ -53,13 +53,13 @@ TYPED_TEST(ConvertTest, HalfTurnsAndTheLockKeepTheirFlagsAndAngles) {
     // Gimbal lock through the rotation-vector and axis–angle paths: flagged, third angle 0.
     const T h = T(0.7071067811865476);
     const AxisAngle<T> pitch90{{T(0), T(1), T(0)}, T(1.5707963267948966)};
-    const auto e = to_euler(pitch90, euler_order::ZYX);
+    const auto e = to_euler(pitch90, intrinsic::ZYX);
     EXPECT_TRUE(e.gimbal_lock);
     EXPECT_EQ(e.euler.angles[2], T(0));
-    EXPECT_TRUE(to_euler(RotationVector<T>{{T(0), T(1.5707963267948966), T(0)}}, euler_order::ZYX).gimbal_lock);
+    EXPECT_TRUE(to_euler(RotationVector<T>{{T(0), T(1.5707963267948966), T(0)}}, intrinsic::ZYX).gimbal_lock);
     EXPECT_LT(angular_distance(to_quat(e.euler), Quat<T>::from_wxyz(h, 0, h, 0)), T(8) * test::eps<T>);
     // The caller's choice of the zeroed angle reaches through convert.hpp too.
-    const auto first = to_euler(pitch90, euler_order::ZYX, GimbalZero::first);
+    const auto first = to_euler(pitch90, intrinsic::ZYX, GimbalZero::first);
     EXPECT_EQ(first.euler.angles[0], T(0));
 }
 

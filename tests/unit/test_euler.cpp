@@ -4,7 +4,10 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <iterator>
 #include <set>
+#include <utility>
 #include <string>
 
 using namespace orient;
@@ -13,7 +16,7 @@ using orient::test::eps;
 TEST(EulerOrder, ParsesScipyStyleStrings) {
     const auto zyx = parse_euler_order("ZYX");
     ASSERT_TRUE(zyx.ok());
-    EXPECT_EQ(*zyx, euler_order::ZYX);
+    EXPECT_EQ(*zyx, intrinsic::ZYX);
     EXPECT_EQ(zyx->frame, Frame::intrinsic);
     const auto ext = parse_euler_order("zyx");
     ASSERT_TRUE(ext.ok());
@@ -58,7 +61,7 @@ TEST(EulerOrder, AllTwentyFourDistinctAndRoundTripAsText) {
     }
     EXPECT_EQ(names.size(), 24u);
     EXPECT_EQ(proper, 12);
-    EXPECT_EQ(to_string(reversed(euler_order::XYZ)), "zyx");
+    EXPECT_EQ(to_string(reversed(intrinsic::XYZ)), "zyx");
 }
 
 template <class T>
@@ -130,16 +133,16 @@ TYPED_TEST(EulerTest, KnownValues) {
     using T = TypeParam;
     constexpr T pi = std::numbers::pi_v<T>;
     // Intrinsic ZYX (yaw, pitch, roll) = (90°, 0, 0): a quarter turn about z.
-    const auto q = to_quat(EulerAngles<T>{{pi / 2, 0, 0}, euler_order::ZYX});
+    const auto q = to_quat(EulerAngles<T>{{pi / 2, 0, 0}, intrinsic::ZYX});
     EXPECT_NEAR(q.w, std::sqrt(T(0.5)), eps<T>);
     EXPECT_NEAR(q.z, std::sqrt(T(0.5)), eps<T>);
     // Intrinsic XYZ(90°, 90°, 0): first x, then about the new y.
-    const Mat3<T> m = to_matrix(EulerAngles<T>{{pi / 2, pi / 2, 0}, euler_order::XYZ});
+    const Mat3<T> m = to_matrix(EulerAngles<T>{{pi / 2, pi / 2, 0}, intrinsic::XYZ});
     const Vec3<T> v = m * Vec3<T>{1, 0, 0};  // x → Ry: −z → Rx: y
     EXPECT_NEAR(v.x, 0, 4 * eps<T>);
     EXPECT_NEAR(v.y, 1, 4 * eps<T>);
     EXPECT_NEAR(v.z, 0, 4 * eps<T>);
-    const auto r = to_euler(q, euler_order::ZYX);
+    const auto r = to_euler(q, intrinsic::ZYX);
     EXPECT_NEAR(r.euler.angles[0], pi / 2, 4 * eps<T>);
     EXPECT_NEAR(r.euler.angles[1], 0, 4 * eps<T>);
     EXPECT_NEAR(r.euler.angles[2], 0, 4 * eps<T>);
@@ -184,8 +187,8 @@ TYPED_TEST(EulerTest, EulerToEulerBetweenAnyTwoConventions) {
                 << to_string(from) << " -> " << to_string(to);
         }
     // Intrinsic XYZ(a,b,c) is extrinsic zyx(c,b,a) exactly.
-    const EulerAngles<T> e{{T(0.1), T(0.2), T(0.3)}, euler_order::XYZ};
-    const auto r = to_euler(e, euler_order::zyx);
+    const EulerAngles<T> e{{T(0.1), T(0.2), T(0.3)}, intrinsic::XYZ};
+    const auto r = to_euler(e, extrinsic::zyx);
     EXPECT_NEAR(r.euler.angles[0], T(0.3), 8 * eps<T>);
     EXPECT_NEAR(r.euler.angles[1], T(0.2), 8 * eps<T>);
     EXPECT_NEAR(r.euler.angles[2], T(0.1), 8 * eps<T>);
@@ -220,4 +223,28 @@ TYPED_TEST(EulerTest, WrapAngle) {
         EXPECT_NEAR(std::sin(w), std::sin(a), 64 * eps<T>);
         EXPECT_NEAR(std::cos(w), std::cos(a), 64 * eps<T>);
     }
+}
+
+TEST(EulerNames, AllTwentyFourAreNamedAndEachIsItsStringForm) {
+    // intrinsic::YXZ did not exist (7 of the 24 had names); each name is its parse_euler_order
+    // string, and the 24 are distinct and are euler_order::all.
+    const std::pair<EulerOrder, const char*> named[] = {
+        {intrinsic::XYZ, "XYZ"}, {intrinsic::XZY, "XZY"}, {intrinsic::YXZ, "YXZ"}, {intrinsic::YZX, "YZX"},
+        {intrinsic::ZXY, "ZXY"}, {intrinsic::ZYX, "ZYX"}, {intrinsic::XYX, "XYX"}, {intrinsic::XZX, "XZX"},
+        {intrinsic::YXY, "YXY"}, {intrinsic::YZY, "YZY"}, {intrinsic::ZXZ, "ZXZ"}, {intrinsic::ZYZ, "ZYZ"},
+        {extrinsic::xyz, "xyz"}, {extrinsic::xzy, "xzy"}, {extrinsic::yxz, "yxz"}, {extrinsic::yzx, "yzx"},
+        {extrinsic::zxy, "zxy"}, {extrinsic::zyx, "zyx"}, {extrinsic::xyx, "xyx"}, {extrinsic::xzx, "xzx"},
+        {extrinsic::yxy, "yxy"}, {extrinsic::yzy, "yzy"}, {extrinsic::zxz, "zxz"}, {extrinsic::zyz, "zyz"}};
+    for (std::size_t i = 0; i < std::size(named); ++i) {
+        const auto& [order, text] = named[i];
+        EXPECT_EQ(*parse_euler_order(text), order) << text;
+        EXPECT_EQ(to_string(order), text);
+        EXPECT_EQ(order.frame, i < 12 ? Frame::intrinsic : Frame::extrinsic) << text;
+        EXPECT_NE(std::find(euler_order::all.begin(), euler_order::all.end(), order), euler_order::all.end()) << text;
+        for (std::size_t j = 0; j < i; ++j) EXPECT_NE(named[j].first, order) << text << " and " << named[j].second;
+    }
+    // Extrinsic xyz is intrinsic ZYX with the angles reversed (Maya's and Blender's "XYZ").
+    const Quat<double> a = to_quat(EulerAngles<double>{{0.1, 0.2, 0.3}, extrinsic::xyz});
+    const Quat<double> b = to_quat(EulerAngles<double>{{0.3, 0.2, 0.1}, intrinsic::ZYX});
+    EXPECT_LT(angular_distance(a, b), 1e-15);
 }

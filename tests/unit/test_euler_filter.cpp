@@ -140,9 +140,9 @@ TYPED_TEST(EulerFilterTest, InPlaceEmptyAndFirstSample) {
     std::vector<EulerAngles<T>> none;
     euler_filter<T>(none, none);  // no-op
     const T d = std::numbers::pi_v<T> / 180;
-    std::vector<EulerAngles<T>> v{{{170 * d, 0, 0}, euler_order::ZYX},
-                                  {{-175 * d, 0, 0}, euler_order::ZYX},
-                                  {{-160 * d, 0, 0}, euler_order::ZYX}};
+    std::vector<EulerAngles<T>> v{{{170 * d, 0, 0}, intrinsic::ZYX},
+                                  {{-175 * d, 0, 0}, intrinsic::ZYX},
+                                  {{-160 * d, 0, 0}, intrinsic::ZYX}};
     euler_filter<T>(v, v);
     EXPECT_EQ(v[0].angles[0], 170 * d);
     EXPECT_NEAR(v[1].angles[0], 185 * d, 16 * eps<T>);

@@ -34,7 +34,7 @@ TYPED_TEST(InteropTest, EigenRoundTripsAndAgrees) {
         EXPECT_EQ(from_eigen(to_eigen(to_matrix(q))), to_matrix(q));
         // eulerAngles(2, 1, 0) is intrinsic ZYX.
         const Eigen::Matrix<T, 3, 1> a = e.toRotationMatrix().eulerAngles(2, 1, 0);
-        EXPECT_LT(angular_distance(to_quat(EulerAngles<T>{{a[0], a[1], a[2]}, euler_order::ZYX}), q), 32 * eps<T>);
+        EXPECT_LT(angular_distance(to_quat(EulerAngles<T>{{a[0], a[1], a[2]}, intrinsic::ZYX}), q), 32 * eps<T>);
     }
 }
 
@@ -56,11 +56,11 @@ TYPED_TEST(InteropTest, GlmRoundTripsAndAgrees) {
         // GLM's quat(vec3(x, y, z)) is extrinsic xyz; eulerAngleXYZ is intrinsic XYZ.
         const T x = rng.angle<T>(), y = rng.angle<T>(), z = rng.angle<T>();
         EXPECT_LT(angular_distance(from_glm(glm::qua<T>(glm::vec<3, T>(x, y, z))),
-                                   to_quat(EulerAngles<T>{{x, y, z}, euler_order::xyz})),
+                                   to_quat(EulerAngles<T>{{x, y, z}, extrinsic::xyz})),
                   32 * eps<T>);
         const glm::mat<4, 4, T> m4 = glm::eulerAngleXYZ(x, y, z);
         EXPECT_LE(
-            test::mat_diff(from_glm(glm::mat<3, 3, T>(m4)), to_matrix(EulerAngles<T>{{x, y, z}, euler_order::XYZ})),
+            test::mat_diff(from_glm(glm::mat<3, 3, T>(m4)), to_matrix(EulerAngles<T>{{x, y, z}, intrinsic::XYZ})),
             16 * eps<T>);
     }
 }

@@ -92,8 +92,8 @@ TYPED_TEST(InterpolateTest, EulerLerpTakesTheShortWayAcross180) {
     using T = TypeParam;
     constexpr T pi = std::numbers::pi_v<T>;
     const T d = pi / 180;
-    const EulerAngles<T> a{{170 * d, 10 * d, -175 * d}, euler_order::ZYX};
-    const EulerAngles<T> b{{-170 * d, 20 * d, 175 * d}, euler_order::ZYX};
+    const EulerAngles<T> a{{170 * d, 10 * d, -175 * d}, intrinsic::ZYX};
+    const EulerAngles<T> b{{-170 * d, 20 * d, 175 * d}, intrinsic::ZYX};
     const auto m = lerp_euler(a, b, T(0.5));
     EXPECT_NEAR(std::fabs(m.angles[0]), pi, 8 * eps<T>);  // through 180°, not 0°
     EXPECT_NEAR(m.angles[1], 15 * d, 8 * eps<T>);
@@ -101,9 +101,9 @@ TYPED_TEST(InterpolateTest, EulerLerpTakesTheShortWayAcross180) {
     const auto q = lerp_euler(a, b, T(0.25));
     EXPECT_NEAR(q.angles[0], 175 * d, 16 * eps<T>);
     EXPECT_NEAR(q.angles[2], -177.5 * d, 16 * eps<T>);
-    EXPECT_EQ(m.order, euler_order::ZYX);
+    EXPECT_EQ(m.order, intrinsic::ZYX);
     // The naive lerp would sweep through 0: the rotations differ greatly.
-    const EulerAngles<T> naive{{0, 15 * d, 0}, euler_order::ZYX};
+    const EulerAngles<T> naive{{0, 15 * d, 0}, intrinsic::ZYX};
     EXPECT_GT(angular_distance(to_quat(m), to_quat(naive)), T(2));
     // Each step of the short-way interpolation is a small rotation.
     EulerAngles<T> prev = a;

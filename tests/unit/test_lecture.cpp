@@ -24,11 +24,11 @@ TYPED_TEST(LectureTest, EulerProductAboutFixedAxes) {
                                                 sx * sy * cz - cx * sz, sx * sy * sz + cx * cz, sx * cy,  //
                                                 cx * sy * cz + sx * sz, cx * sy * sz - sx * cz, cx * cy);
         // In orient: extrinsic xyz(x, y, z) = Rz(z) Ry(y) Rx(x) for column vectors.
-        const EulerAngles<T> e{{x, y, z}, euler_order::xyz};
+        const EulerAngles<T> e{{x, y, z}, extrinsic::xyz};
         EXPECT_LE(test::mat_diff(transpose(to_matrix(e)), lecture), 8 * eps<T>);
         EXPECT_LE(test::mat_diff(transpose(to_matrix(to_quat(e))), lecture), 8 * eps<T>);
         // And the same as intrinsic ZYX(z, y, x).
-        EXPECT_LE(test::mat_diff(transpose(to_matrix(EulerAngles<T>{{z, y, x}, euler_order::ZYX})), lecture),
+        EXPECT_LE(test::mat_diff(transpose(to_matrix(EulerAngles<T>{{z, y, x}, intrinsic::ZYX})), lecture),
                   8 * eps<T>);
     }
 }

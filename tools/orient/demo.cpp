@@ -41,7 +41,7 @@ int run_demo(const DemoOptions& options, std::FILE* out, std::FILE* err) {
          "with the body), lower case extrinsic (fixed axes); XYZ(a,b,c) = Rx(a)·Ry(b)·Rz(c).\n\n";
 
     // An aircraft attitude: heading 30°, pitch 20°, bank 10° (intrinsic ZYX, aerospace order).
-    const EulerAngles<double> attitude{{30 * deg, 20 * deg, 10 * deg}, euler_order::ZYX};
+    const EulerAngles<double> attitude{{30 * deg, 20 * deg, 10 * deg}, intrinsic::ZYX};
     const Quat<double> q = to_quat(attitude);
     s += "The rotation: intrinsic ZYX (yaw, pitch, roll) = (30°, 20°, 10°)\n\n";
     const char* reps[][2] = {{"wxyz", "quaternion, scalar first (w x y z)"},
@@ -68,17 +68,17 @@ int run_demo(const DemoOptions& options, std::FILE* out, std::FILE* err) {
     s += "  (ZYX and xyz list the same three numbers in reverse: XYZ(a,b,c) = zyx(c,b,a).)\n";
 
     s += "\nGimbal lock, worked\n-------------------\n";
-    const EulerAngles<double> locked{{40 * deg, 90 * deg, 10 * deg}, euler_order::ZYX};
+    const EulerAngles<double> locked{{40 * deg, 90 * deg, 10 * deg}, intrinsic::ZYX};
     const Quat<double> ql = to_quat(locked);
     s += "Intrinsic ZYX (40°, 90°, 10°): pitch 90° lines the roll axis up with the yaw axis, so only\n"
          "yaw − roll = 30° is defined. Every (30° + t, 90°, t) is the same rotation:\n";
     for (double t : {0.0, 10.0, -50.0}) {
-        const EulerAngles<double> e{{(30 + t) * deg, 90 * deg, t * deg}, euler_order::ZYX};
+        const EulerAngles<double> e{{(30 + t) * deg, 90 * deg, t * deg}, intrinsic::ZYX};
         s += "    (" + nums({30 + t, 90, t}, 6) +
             ")  distance from the original: " + format_number(angular_distance(to_quat(e), ql) / deg, 3) + "°\n";
     }
-    const auto r3 = to_euler(ql, euler_order::ZYX);
-    const auto r1 = to_euler(ql, euler_order::ZYX, GimbalZero::first);
+    const auto r3 = to_euler(ql, intrinsic::ZYX);
+    const auto r1 = to_euler(ql, intrinsic::ZYX, GimbalZero::first);
     s += "orient reports the lock and answers deterministically:\n";
     s += "    to_euler(q, ZYX)                    = (" + angles_deg(r3.euler) +
         ")  gimbal_lock = " + (r3.gimbal_lock ? "true" : "false") + "   (third angle set to 0)\n";
@@ -88,24 +88,24 @@ int run_demo(const DemoOptions& options, std::FILE* out, std::FILE* err) {
         "    both round-trip to the same rotation: " + format_number(angular_distance(to_quat(r3.euler), ql) / deg, 3) +
         "° and " + format_number(angular_distance(to_quat(r1.euler), ql) / deg, 3) + "° away.\n";
     const auto near =
-        to_euler(to_quat(EulerAngles<double>{{40 * deg, 89.999 * deg, 10 * deg}, euler_order::ZYX}), euler_order::ZYX);
+        to_euler(to_quat(EulerAngles<double>{{40 * deg, 89.999 * deg, 10 * deg}, intrinsic::ZYX}), intrinsic::ZYX);
     s += "    one millidegree from the lock, the angles come back exactly: (" + angles_deg(near.euler) +
         ")  gimbal_lock = " + (near.gimbal_lock ? "true" : "false") + "\n";
 
     s += "\nInterpolating across ±180°\n--------------------------\n";
-    const EulerAngles<double> ea{{170 * deg, 0, 0}, euler_order::ZYX}, eb{{-170 * deg, 0, 0}, euler_order::ZYX};
+    const EulerAngles<double> ea{{170 * deg, 0, 0}, intrinsic::ZYX}, eb{{-170 * deg, 0, 0}, intrinsic::ZYX};
     const auto mid = lerp_euler(ea, eb, 0.5);
     const auto mid_q = slerp(to_quat(ea), to_quat(eb), 0.5);
     s += "Yaw 170° → −170°: the naive average of the numbers is 0°, the wrong way round.\n";
     s += "    lerp_euler at t = 0.5: yaw " + format_number(mid.angles[0] / deg, 6) + "°\n";
-    s += "    slerp at t = 0.5:      yaw " + format_number(to_euler(mid_q, euler_order::ZYX).euler.angles[0] / deg, 6) +
+    s += "    slerp at t = 0.5:      yaw " + format_number(to_euler(mid_q, intrinsic::ZYX).euler.angles[0] / deg, 6) +
         "° (20° of turning in all, never 340°)\n";
     s += "\nInterpolating through keys\n--------------------------\n";
     // Four keys one second apart, and what each method makes between them.
     const std::vector<Quat<double>> keys = {Quat<double>::identity(),
-                                            to_quat(EulerAngles<double>{{90 * deg, 0, 0}, euler_order::ZYX}),
-                                            to_quat(EulerAngles<double>{{90 * deg, 45 * deg, 0}, euler_order::ZYX}),
-                                            to_quat(EulerAngles<double>{{0, 45 * deg, 60 * deg}, euler_order::ZYX})};
+                                            to_quat(EulerAngles<double>{{90 * deg, 0, 0}, intrinsic::ZYX}),
+                                            to_quat(EulerAngles<double>{{90 * deg, 45 * deg, 0}, intrinsic::ZYX}),
+                                            to_quat(EulerAngles<double>{{0, 45 * deg, 60 * deg}, intrinsic::ZYX})};
     const std::vector<double> times = {0, 1, 2, 3};
     s += "Keys at t = 0, 1, 2, 3 s: identity, yaw 90°, then pitch 45°, then yaw back and roll 60° (ZYX).\n";
     s += "Angular speed |ω| (°/s) just before and after t = 1, and the path length (°):\n";

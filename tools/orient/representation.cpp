@@ -90,9 +90,9 @@ Result<Representation> parse_representation(std::string_view text) {
     };
     const std::vector<std::string> per_axis{"x", "y", "z"};
     // roll, pitch, yaw about the fixed x, y, z
-    if (text == "ros:rpy") return euler(euler_order::xyz, {"roll", "pitch", "yaw"}, Slots{0, 1, 2});
+    if (text == "ros:rpy") return euler(extrinsic::xyz, {"roll", "pitch", "yaw"}, Slots{0, 1, 2});
     // yaw, pitch, roll (3-2-1)
-    if (text == "aerospace") return euler(euler_order::ZYX, {"yaw", "pitch", "roll"}, Slots{0, 1, 2});
+    if (text == "aerospace") return euler(intrinsic::ZYX, {"yaw", "pitch", "roll"}, Slots{0, 1, 2});
     // Unity (left-handed, y up, z forward): Quaternion.Euler(x, y, z) = Qy·Qx·Qz in Unity's
     // numbers; orient's frame mirrors z (x right, y up, z back), which negates x and y of a
     // quaternion.
@@ -101,7 +101,7 @@ Result<Representation> parse_representation(std::string_view text) {
     // Unreal (left-handed, x forward, y right, z up): FRotator(pitch, yaw, roll)'s quaternion is
     // the z-mirror of intrinsic ZYX (yaw, pitch, roll); orient's frame mirrors y (x forward,
     // y left, z up, as ROS): together a half turn about x, which negates y and z.
-    if (text == "unreal") return euler(euler_order::ZYX, {"pitch", "yaw", "roll"}, Slots{1, 0, 2}, Signs{1, -1, -1});
+    if (text == "unreal") return euler(intrinsic::ZYX, {"pitch", "yaw", "roll"}, Slots{1, 0, 2}, Signs{1, -1, -1});
     if (text == "glm" || text == "eigen") return plain(RepKind::xyzw, {}, name);
     // three.js: intrinsic in the order named (Euler 'XYZ' is Rx·Ry·Rz); Blender and Maya: the
     // rotations applied in the order named about the parent's axes (extrinsic; 'XYZ' is Rz·Ry·Rx).
