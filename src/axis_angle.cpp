@@ -60,9 +60,9 @@ Quat<T> to_quat(const RotationVector<T>& r) noexcept {
     // with |h| reduced modulo 2π, its period, computed after scaling. Its angle has lost its
     // digits (consecutive doubles there are far more than 2π apart), but it is a rotation, never
     // NaN. NaN and infinity stay as they are.
-    static const T too_long = std::sqrt(std::numeric_limits<T>::max()) / T(2);
+    // (4m² overflows exactly where m > √max / 2: a multiply on the common path, no static.)
     const T m = std::max({std::fabs(h.x), std::fabs(h.y), std::fabs(h.z)});
-    if (m > too_long && m <= std::numeric_limits<T>::max()) {
+    if (!(T(4) * m * m <= std::numeric_limits<T>::max()) && m <= std::numeric_limits<T>::max()) {
         const Vec3<T> u = h / m;
         const T length = norm(u);  // in [1, √3]
         const T angle = std::fmod(m, T(2) * std::numbers::pi_v<T> / length) * length;

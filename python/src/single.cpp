@@ -46,6 +46,19 @@ const Quat<double>* one_row(PyObject* a) {
     return static_cast<const Quat<double>*>(PyArray_DATA(arr));
 }
 
+// A plain number (a float, or an int a double holds: a larger one is the general path's
+// error to report), or nothing.
+std::optional<double> number(PyObject* o) {
+    if (PyFloat_Check(o)) return PyFloat_AS_DOUBLE(o);
+    if (!PyLong_CheckExact(o)) return std::nullopt;
+    const double x = PyLong_AsDouble(o);
+    if (x == -1.0 && PyErr_Occurred()) {
+        PyErr_Clear();
+        return std::nullopt;
+    }
+    return x;
+}
+
 // N plain numbers (a list or tuple of floats and ints, or a 1-D float64 array of N), or nothing.
 template <std::size_t N>
 std::optional<std::array<double, N>> numbers(PyObject* o) {
@@ -54,18 +67,9 @@ std::optional<std::array<double, N>> numbers(PyObject* o) {
         if (PySequence_Fast_GET_SIZE(o) != Py_ssize_t(N)) return std::nullopt;
         PyObject** items = PySequence_Fast_ITEMS(o);
         for (std::size_t k = 0; k < N; ++k) {
-            PyObject* x = items[k];
-            if (PyFloat_Check(x)) {
-                v[k] = PyFloat_AS_DOUBLE(x);
-            } else if (PyLong_CheckExact(x)) {
-                v[k] = PyLong_AsDouble(x);
-                if (v[k] == -1.0 && PyErr_Occurred()) {  // too large for a double: the general path says so
-                    PyErr_Clear();
-                    return std::nullopt;
-                }
-            } else {
-                return std::nullopt;
-            }
+            const auto x = number(items[k]);
+            if (!x) return std::nullopt;
+            v[k] = *x;
         }
         return v;
     }
@@ -191,18 +195,6 @@ PyObject* from_rotvec(PyObject*, PyObject* const* args, Py_ssize_t n) {
     Quat<double> q[1];
     batch::from_rotation_vector(std::span(in), std::span(q));
     return rotation(args[0], q[0]);
-}
-
-// One angle as a plain number (a float or an int), or nothing.
-std::optional<double> number(PyObject* o) {
-    if (PyFloat_Check(o)) return PyFloat_AS_DOUBLE(o);
-    if (!PyLong_CheckExact(o)) return std::nullopt;
-    const double x = PyLong_AsDouble(o);
-    if (x == -1.0 && PyErr_Occurred()) {
-        PyErr_Clear();
-        return std::nullopt;
-    }
-    return x;
 }
 
 // from_euler1(cls, seq, angles, degrees): one axis and one number, or 2–3 axes and as many.
