@@ -97,4 +97,9 @@ def test_every_frame_and_the_identities_on_every_variant(variants, tmp_path):
         assert worst <= 1e-6 * max(size, 1e-9) + 2 * far * 2.0**-24, f"{what}: world positions through glb {worst}"
         checked += 2
     print(f"{len(variants)} variants, {checked} invariants checked")
-    assert len(variants) >= 300
+    # Every source gives its full set (68 each); data/bvh alone has 4 valid sources, and
+    # ../shared/data/bvh, when beside the checkout, adds 2 (a clone without it runs the 4).
+    bases = {v["base"] for v in variants}
+    if not (pathlib.Path(os.environ.get("ORIENT_SOURCE_DIR", ".")) / ".." / "shared" / "data" / "bvh").is_dir():
+        print("../shared/data/bvh is absent: the variants of data/bvh only")
+    assert len(bases) >= 4 and len(variants) >= 60 * len(bases), (len(bases), len(variants))
