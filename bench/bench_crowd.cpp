@@ -48,7 +48,7 @@ const CrowdScene& scene() {
                 const Vec3<float> axis{float(u(gen)), float(u(gen)), float(u(gen)) + 2.0f};
                 q.push_back(to_quat(AxisAngle<float>{(1.0f / norm(axis)) * axis, float(u(gen))}));
             }
-            t.rotation = *RotationTrack<float>::create(times, q, Interpolation::linear);
+            t.rotation = *RotationTrack<float>::create(times, q, Interpolation::slerp);
         }
         std::vector<Vec3<float>> v;
         for (float t : times) v.push_back({t, 0.0f, 2.0f * t});

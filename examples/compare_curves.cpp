@@ -42,7 +42,7 @@ int main() {
     };
     const char* names[] = {
         "slerp", "nlerp", "squad", "Bézier spline", "C² spline (natural)", "Hermite (central-difference ω)"};
-    const Interpolation modes[] = {Interpolation::linear, Interpolation::nlerp,  Interpolation::squad,
+    const Interpolation modes[] = {Interpolation::slerp, Interpolation::nlerp,  Interpolation::squad,
                                    Interpolation::bezier, Interpolation::spline, Interpolation::hermite};
     for (int m = 0; m < 6; ++m) {
         auto t = track(modes[m]);

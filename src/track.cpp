@@ -23,7 +23,7 @@ Result<RotationTrack<T>> RotationTrack<T>::create(std::span<const T> times, std:
     if (times.size() != keys.size())
         return Error{ErrorCode::invalid_argument,
                      std::to_string(keys.size()) + " keys but " + std::to_string(times.size()) + " times", 0, 0};
-    const bool smooth = mode != Interpolation::step && mode != Interpolation::linear && mode != Interpolation::nlerp;
+    const bool smooth = mode != Interpolation::step && mode != Interpolation::slerp && mode != Interpolation::nlerp;
     if (smooth && keys.size() < 2)
         return Error{ErrorCode::invalid_argument, "this interpolation mode needs at least 2 keys", 0, 0};
     if (mode == Interpolation::hermite && velocities.size() != keys.size())
@@ -101,7 +101,7 @@ typename RotationTrack<T>::Mapped RotationTrack<T>::map_time(T t) const noexcept
 
 template <std::floating_point T>
 Quat<T> RotationTrack<T>::sample(T time, std::size_t& cursor) const noexcept {
-    const bool plain = mode_ == Interpolation::step || mode_ == Interpolation::linear || mode_ == Interpolation::nlerp;
+    const bool plain = mode_ == Interpolation::step || mode_ == Interpolation::slerp || mode_ == Interpolation::nlerp;
     if (std::isnan(time) || !plain) return evaluate(time, cursor).rotation;
     const Mapped m = map_time(time);
     if (keys_.size() == 1) return keys_[0];
@@ -109,7 +109,7 @@ Quat<T> RotationTrack<T>::sample(T time, std::size_t& cursor) const noexcept {
     // At a key's own time, the key itself (slerp at u = 1 need not round to it).
     if (m.held || mode_ == Interpolation::step || m.t >= times_[i + 1]) return m.t >= times_[i + 1] ? keys_[i + 1] : keys_[i];
     if (u == 0) return keys_[i];
-    return mode_ == Interpolation::linear ? slerp(keys_[i], keys_[i + 1], T(u)) : nlerp(keys_[i], keys_[i + 1], T(u));
+    return mode_ == Interpolation::slerp ? slerp(keys_[i], keys_[i + 1], T(u)) : nlerp(keys_[i], keys_[i + 1], T(u));
 }
 
 template <std::floating_point T>
@@ -133,7 +133,7 @@ CurvePoint<T> RotationTrack<T>::evaluate(T time, std::size_t& cursor) const noex
         case Interpolation::hermite: p = hermite_->evaluate(t, cursor); break;
         case Interpolation::cubic_spline: p = gltf_->evaluate(t, cursor); break;
         case Interpolation::step:
-        case Interpolation::linear:
+        case Interpolation::slerp:
         case Interpolation::nlerp: {
             if (keys_.size() == 1) {
                 p.rotation = keys_[0];
@@ -146,7 +146,7 @@ CurvePoint<T> RotationTrack<T>::evaluate(T time, std::size_t& cursor) const noex
             const QJ a = QJ::constant(detail::convert<C>(keys_[i])), b = QJ::constant(detail::convert<C>(keys_[i + 1]));
             if (held || mode_ == Interpolation::step) {  // the later key from its own time on
                 p.rotation = t >= times_[i + 1] ? keys_[i + 1] : keys_[i];
-            } else if (mode_ == Interpolation::linear) {
+            } else if (mode_ == Interpolation::slerp) {
                 p = detail::curve_point<T>(detail::slerp(a, b, J::variable(u)), rate);
             } else {
                 const J h = J::variable(u);

@@ -135,11 +135,15 @@ endif()
 # Compile-fail tests (tests/compile_fail/): what must not compile, each with the diagnostic the
 # user sees, beside the accepted form, which must compile.
 function(orient_compile_fail_test name expect)
+  cmake_parse_arguments(arg "" "CASES" "" ${ARGN})
   add_test(NAME compile_fail_${name}
-           COMMAND ${CMAKE_COMMAND} -DCOMPILER=${CMAKE_CXX_COMPILER}
+           COMMAND ${CMAKE_COMMAND} -DCOMPILER=${CMAKE_CXX_COMPILER} -DCASES=${arg_CASES}
                    -DSOURCE=${CMAKE_CURRENT_SOURCE_DIR}/compile_fail/${name}.cpp
                    "-DINCLUDES=${PROJECT_SOURCE_DIR}/include;${PROJECT_BINARY_DIR}/include" "-DEXPECT=${expect}"
                    -P ${CMAKE_CURRENT_SOURCE_DIR}/compile_fail/expect_failure.cmake)
 endfunction()
 orient_compile_fail_test(discarded_result "nodiscard")
 orient_compile_fail_test(deprecated_euler_name "use orient::intrinsic::XYZ")
+orient_compile_fail_test(positional_quat "no positional constructor: write Quat<T>::from_wxyz")
+orient_compile_fail_test(sampler_of_temporary "deleted (function|constructor)")
+orient_compile_fail_test(deprecated_names "deprecated" CASES 6)

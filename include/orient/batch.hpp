@@ -3,7 +3,7 @@
 /// Batched operations on many rotations at once, over structure-of-arrays spans (one span per
 /// component), in `float` and `double`. SIMD kernels (Google Highway) chosen at run time for
 /// the best instruction set this CPU has (SSE4, AVX2, AVX-512, NEON where built), one dispatch
-/// per call; `set_path(Path::scalar)` forces the scalar reference path. Part of the
+/// per call; `set_kernels(Kernels::scalar)` forces the scalar reference path. Part of the
 /// `orient::batch` library; nothing of Highway in this header.
 ///
 /// Each function (overloaded for float and double, so that `Quats` pass where `ConstQuats` are
@@ -245,13 +245,19 @@ void to_soa(std::span<const Vec3<double>> v, Vecs<double> out) noexcept;
 void to_aos(ConstVecs<float> v, std::span<Vec3<float>> out) noexcept;
 void to_aos(ConstVecs<double> v, std::span<Vec3<double>> out) noexcept;
 
-/// Which implementation the batch functions use.
-enum class Path : unsigned char {
+/// Which implementation the batch functions use (for every thread).
+enum class Kernels : unsigned char {
     best,  ///< the best SIMD target this CPU supports (default)
     scalar,  ///< the scalar reference: orient's one-at-a-time functions in a loop
 };
-void set_path(Path path) noexcept;
-[[nodiscard]] Path path() noexcept;
+void set_kernels(Kernels kernels) noexcept;
+[[nodiscard]] Kernels kernels() noexcept;
+
+/// The old names of `Kernels`, `set_kernels` and `kernels`, kept for one release: beside
+/// `orient::Path` (slerp's way round the circle) they read as the same thing.
+using Path [[deprecated("batch::Path is batch::Kernels")]] = Kernels;
+[[deprecated("batch::set_path is batch::set_kernels")]] inline void set_path(Kernels k) noexcept { set_kernels(k); }
+[[deprecated("batch::path is batch::kernels")]] [[nodiscard]] inline Kernels path() noexcept { return kernels(); }
 
 /// How many elements of the last call on this thread a SIMD kernel handed to the scalar
 /// function because they were outside the kernel's range (the limits stated above: large

@@ -128,6 +128,10 @@ struct EulerAngles {
     std::array<T, 3> angles{};
     EulerOrder order{};
 
+    /// Angle `i` (0: first, 1: middle, 2: third): `e[1]` for `e.angles[1]`.
+    constexpr T& operator[](std::size_t i) noexcept { return angles[i]; }
+    constexpr const T& operator[](std::size_t i) const noexcept { return angles[i]; }
+
     friend constexpr bool operator==(const EulerAngles&, const EulerAngles&) = default;
 };
 
@@ -142,6 +146,11 @@ template <std::floating_point T>
 struct EulerResult {
     EulerAngles<T> euler;
     bool gimbal_lock = false;
+
+    /// Angle `i` of the result: `to_euler(q, o)[1]` for `to_euler(q, o).euler.angles[1]`.
+    constexpr const T& operator[](std::size_t i) const noexcept { return euler.angles[i]; }
+    /// The three angles: `auto [a, b, c] = to_euler(q, o).angles();`.
+    [[nodiscard]] constexpr const std::array<T, 3>& angles() const noexcept { return euler.angles; }
 };
 
 /// Rotation of the angles as a unit quaternion (product of the three axis rotations).

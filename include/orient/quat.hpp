@@ -15,20 +15,21 @@ namespace orient {
 /// A quaternion `w + x i + y j + z k`, stored `x, y, z, w` (as Eigen, glTF, scipy, Unity and
 /// ROS store it). A rotation by θ about unit axis `a` is `(cos θ/2, a sin θ/2)`; `q` and `−q`
 /// are the same rotation. There is deliberately no positional 4-number constructor: say
-/// which order you mean with `from_wxyz` or `from_xyzw`.
+/// which order you mean with `from_wxyz` or `from_xyzw` (four numbers in braces or parentheses
+/// stop the build with a message that says so).
 template <std::floating_point T>
 struct Quat {
     T x{}, y{}, z{}, w{1};
 
-    static constexpr Quat from_wxyz(T w_, T x_, T y_, T z_) noexcept { return Quat(x_, y_, z_, w_); }
-    static constexpr Quat from_xyzw(T x_, T y_, T z_, T w_) noexcept { return Quat(x_, y_, z_, w_); }
+    static constexpr Quat from_wxyz(T w_, T x_, T y_, T z_) noexcept { return Quat(Raw{}, x_, y_, z_, w_); }
+    static constexpr Quat from_xyzw(T x_, T y_, T z_, T w_) noexcept { return Quat(Raw{}, x_, y_, z_, w_); }
     /// Reads four numbers in `w, x, y, z` order from `p[0..3]`.
-    static constexpr Quat from_wxyz(const T* p) noexcept { return Quat(p[1], p[2], p[3], p[0]); }
+    static constexpr Quat from_wxyz(const T* p) noexcept { return Quat(Raw{}, p[1], p[2], p[3], p[0]); }
     /// Reads four numbers in `x, y, z, w` order from `p[0..3]`.
-    static constexpr Quat from_xyzw(const T* p) noexcept { return Quat(p[0], p[1], p[2], p[3]); }
+    static constexpr Quat from_xyzw(const T* p) noexcept { return Quat(Raw{}, p[0], p[1], p[2], p[3]); }
     /// `(w, v)` from a scalar part and a vector part.
-    static constexpr Quat from_scalar_vector(T w_, const Vec3<T>& v) noexcept { return Quat(v.x, v.y, v.z, w_); }
-    static constexpr Quat identity() noexcept { return Quat(T(0), T(0), T(0), T(1)); }
+    static constexpr Quat from_scalar_vector(T w_, const Vec3<T>& v) noexcept { return Quat(Raw{}, v.x, v.y, v.z, w_); }
+    static constexpr Quat identity() noexcept { return Quat(Raw{}, T(0), T(0), T(0), T(1)); }
 
     /// Writes `w, x, y, z` to `p[0..3]`.
     constexpr void to_wxyz(T* p) const noexcept { p[0] = w, p[1] = x, p[2] = y, p[3] = z; }
@@ -41,10 +42,24 @@ struct Quat {
     /// Identity rotation.
     constexpr Quat() noexcept = default;
 
+    /// Not a constructor: `Quat<float>{0, 0, 0, 1}` is `w` last in Eigen's storage and `w` first
+    /// in Eigen's and GLM's constructors, so orient makes you name the order. Any four
+    /// arguments stop the build here, with the message below.
+    template <class A, class B, class C, class D>
+    constexpr Quat(A, B, C, D) noexcept {
+        static_assert(sizeof(A) == 0,
+                      "orient::Quat has no positional constructor: write Quat<T>::from_wxyz(w, x, y, z) or "
+                      "Quat<T>::from_xyzw(x, y, z, w)");
+    }
+
+    /// Composes in place: `q *= r` is `q = q * r` (`r` applied first, then the old `q`).
+    constexpr Quat& operator*=(const Quat& r) noexcept;
+
     friend constexpr bool operator==(const Quat&, const Quat&) = default;
 
 private:
-    constexpr Quat(T x_, T y_, T z_, T w_) noexcept : x(x_), y(y_), z(z_), w(w_) {}
+    struct Raw {};
+    constexpr Quat(Raw, T x_, T y_, T z_, T w_) noexcept : x(x_), y(y_), z(z_), w(w_) {}
 };
 
 /// Hamilton product: as rotations, `a * b` applies `b` first, then `a`. Each component's four
@@ -65,6 +80,11 @@ constexpr Quat<T> operator*(const Quat<T>& a, const Quat<T>& b) noexcept {
 }
 
 template <std::floating_point T>
+constexpr Quat<T>& Quat<T>::operator*=(const Quat<T>& r) noexcept {
+    return *this = *this * r;
+}
+
+template <std::floating_point T>
 constexpr Quat<T> operator-(const Quat<T>& q) noexcept {
     return Quat<T>::from_xyzw(-q.x, -q.y, -q.z, -q.w);
 }
@@ -79,6 +99,10 @@ constexpr Quat<T> operator-(const Quat<T>& a, const Quat<T>& b) noexcept {
 template <std::floating_point T>
 constexpr Quat<T> operator*(T s, const Quat<T>& q) noexcept {
     return Quat<T>::from_xyzw(s * q.x, s * q.y, s * q.z, s * q.w);
+}
+template <std::floating_point T>
+constexpr Quat<T> operator*(const Quat<T>& q, T s) noexcept {
+    return s * q;
 }
 
 /// Conjugate `(w, −v)`: for a unit quaternion, the inverse rotation.
@@ -170,6 +194,12 @@ constexpr Vec3<T> rotate(const Quat<T>& q, const Vec3<T>& v) noexcept {
         const Vec3<T> t = T(2) * cross(u, v);
         return v + q.w * t + cross(u, t);
     }
+}
+
+/// `q * v` rotates `v` by unit `q`, as in GLM and Eigen: the same as `rotate(q, v)`.
+template <std::floating_point T>
+constexpr Vec3<T> operator*(const Quat<T>& q, const Vec3<T>& v) noexcept {
+    return rotate(q, v);
 }
 
 /// Quaternion exponential `exp(w + v) = e^w (cos|v|, v sin|v|/|v|)`. For a pure

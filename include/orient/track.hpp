@@ -17,13 +17,16 @@ namespace orient {
 /// How a track interpolates between keys.
 enum class Interpolation : unsigned char {
     step,  ///< the earlier key until the next one (angular velocity 0)
-    linear,  ///< slerp: constant angular velocity on each segment
+    slerp,  ///< constant angular velocity on each segment (glTF's and BVH's LINEAR)
     nlerp,  ///< normalised lerp (cheaper, speed varies within a segment)
     squad,  ///< Shoemake's squad, weighted for uneven spacing; C¹
     bezier,  ///< cubic Bézier segments through the keys (Shoemake), tangents per unit time; C¹
     spline,  ///< the C² interpolating spline (natural ends unless given), any spacing
     hermite,  ///< Hermite with the given angular velocity (world frame) at every key, C¹
     cubic_spline,  ///< glTF 2.0 CUBICSPLINE with the file's tangents (`create_cubic_spline`)
+    /// The old name of `slerp`, kept for one release: beside `ValueInterpolation::linear`
+    /// (lerp) it read as the same thing.
+    linear [[deprecated("Interpolation::linear is slerp: write Interpolation::slerp")]] = slerp,
 };
 
 /// What a track does before its first key and after its last.
@@ -90,7 +93,7 @@ private:
     [[nodiscard]] Mapped map_time(T t) const noexcept;
     std::vector<T> times_;
     std::vector<Quat<T>> keys_;  // normalised, each in the hemisphere of the one before
-    Interpolation mode_ = Interpolation::linear;
+    Interpolation mode_ = Interpolation::slerp;
     Extrapolation extrapolation_ = Extrapolation::clamp;
     std::optional<Squad<T>> squad_;
     std::optional<BezierSpline<T>> bezier_;

@@ -130,7 +130,7 @@ Curve unkeyed(C c) {
 
 Interpolation interpolation_of(const std::string& name) {
     static const std::pair<const char*, Interpolation> names[] = {
-        {"step", Interpolation::step},      {"linear", Interpolation::linear}, {"nlerp", Interpolation::nlerp},
+        {"step", Interpolation::step},      {"linear", Interpolation::slerp}, {"nlerp", Interpolation::nlerp},
         {"squad", Interpolation::squad},    {"bezier", Interpolation::bezier}, {"spline", Interpolation::spline},
         {"hermite", Interpolation::hermite}};
     for (const auto& [n, i] : names)

@@ -75,7 +75,7 @@ auto take(R&& r, const std::string& path) {
 
 Interpolation method_of(const std::string& m) {
     static const std::pair<const char*, Interpolation> names[] = {
-        {"step", Interpolation::step},   {"slerp", Interpolation::linear},  {"nlerp", Interpolation::nlerp},
+        {"step", Interpolation::step},   {"slerp", Interpolation::slerp},  {"nlerp", Interpolation::nlerp},
         {"squad", Interpolation::squad}, {"bezier", Interpolation::bezier}, {"spline", Interpolation::spline}};
     for (const auto& [n, i] : names)
         if (m == n) return i;

@@ -8,7 +8,7 @@
 namespace orient::anim {
 
 template <std::floating_point T>
-void blend(std::span<const BlendLayer<T>> layers, Pose<T>& out) noexcept {
+void blend_poses(std::span<const BlendLayer<T>> layers, Pose<T>& out) noexcept {
     const std::size_t joints = out.size();
     for (std::size_t j = 0; j < joints; ++j) {
         Quat<T> sum = Quat<T>::from_xyzw(T(0), T(0), T(0), T(0));
@@ -82,7 +82,7 @@ void Crossfade<T>::sample(T t, Pose<T>& out) noexcept {
         return;
     }
     const BlendLayer<T> layers[2] = {{&out, T(1) - w, {}}, {&scratch_, w, {}}};
-    blend<T>(layers, out);
+    blend_poses<T>(layers, out);
 }
 
 template <std::floating_point T>
@@ -96,14 +96,14 @@ void blend_into(BakedClip<T>& frames, const Skeleton<T>& skeleton, const Clip<T>
             mine.rotations[j] = frames.rotation(f, j), mine.translations[j] = frames.translation(f, j);
         mine.scalars = theirs.scalars;  // scalars are not blended (frames keep theirs)
         const BlendLayer<T> layers[2] = {{&mine, T(1) - weight, {}}, {&theirs, weight, mask}};
-        blend<T>(layers, mixed);
+        blend_poses<T>(layers, mixed);
         for (std::size_t j = 0; j < frames.joints; ++j)
             frames.rotation(f, j) = mixed.rotations[j], frames.translation(f, j) = mixed.translations[j];
     }
 }
 
 #define ORIENT_ANIM_BLEND(T)                                                            \
-    template void blend(std::span<const BlendLayer<T>>, Pose<T>&) noexcept;             \
+    template void blend_poses(std::span<const BlendLayer<T>>, Pose<T>&) noexcept;       \
     template void difference(const Pose<T>&, const Pose<T>&, Pose<T>&) noexcept;        \
     template void apply_additive(const Pose<T>&, const Pose<T>&, T, Pose<T>&) noexcept; \
     template class Crossfade<T>;                                                        \

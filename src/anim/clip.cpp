@@ -24,7 +24,7 @@ bool finite(const Vec3<T>& v) {
 ValueInterpolation value_interpolation(Interpolation mode) noexcept {
     switch (mode) {
         case Interpolation::step: return ValueInterpolation::step;
-        case Interpolation::linear:
+        case Interpolation::slerp:
         case Interpolation::nlerp: return ValueInterpolation::linear;
         default: return ValueInterpolation::cubic;
     }
@@ -253,7 +253,7 @@ Result<Clip<T>> resample(const Skeleton<T>& skeleton, const Clip<T>& clip, const
     for (std::size_t j = 0; j < clip.joint_count(); ++j) {
         if (clip.joint(j).rotation) {
             for (std::size_t k = 0; k < frames; ++k) q[k] = b.rotation(k, j);
-            auto r = RotationTrack<T>::create(times, q, Interpolation::linear);
+            auto r = RotationTrack<T>::create(times, q, Interpolation::slerp);
             if (!r) return r.error();
             joints[j].rotation = std::move(r).value();
         }

@@ -24,8 +24,8 @@ namespace {
 using detail::Call;
 using detail::Op;
 
-std::atomic<Path> current_path{Path::best};
-bool forced_scalar() noexcept { return current_path.load(std::memory_order_relaxed) == Path::scalar; }
+std::atomic<Kernels> current_kernels{Kernels::best};
+bool forced_scalar() noexcept { return current_kernels.load(std::memory_order_relaxed) == Kernels::scalar; }
 
 #define ORIENT_CHECK_SIZE(cond) ORIENT_ASSERT(cond, "batch: an input span is shorter than the output")
 
@@ -143,8 +143,8 @@ std::span<T> mutable_span(std::span<const T> s) {
 
 }  // namespace
 
-void set_path(Path p) noexcept { current_path.store(p, std::memory_order_relaxed); }
-Path path() noexcept { return current_path.load(std::memory_order_relaxed); }
+void set_kernels(Kernels k) noexcept { current_kernels.store(k, std::memory_order_relaxed); }
+Kernels kernels() noexcept { return current_kernels.load(std::memory_order_relaxed); }
 const char* target_name() noexcept { return forced_scalar() ? "scalar" : detail::simd_target_name(); }
 std::size_t scalar_fallbacks() noexcept { return detail::fallback_elements; }
 

@@ -36,7 +36,7 @@ Result<Animation<T>> to_animation(const Bvh& bvh, Interpolation mode) {
                      0};
     if (bvh.motion.size() != frames * c)
         return Error{ErrorCode::invalid_argument, "the motion data does not have frames × channels values", 0, 0};
-    if (frames < 2 && mode != Interpolation::step) mode = Interpolation::linear;  // one key: nothing to smooth
+    if (frames < 2 && mode != Interpolation::step) mode = Interpolation::slerp;  // one key: nothing to smooth
     std::vector<T> times(frames);
     for (std::size_t f = 0; f < frames; ++f) times[f] = T(double(f) * bvh.frame_time);
     std::vector<anim::JointTracks<T>> tracks(bvh.joints.size());

@@ -251,7 +251,7 @@ Result<GltfAnimation<T>> read_gltf(const std::string& path, std::size_t animatio
                     std::vector<Quat<T>> v(n);
                     for (std::size_t k = 0; k < n; ++k) v[k] = quat(k);
                     track = RotationTrack<T>::create(
-                        times, v, smp.interpolation == "STEP" ? Interpolation::step : Interpolation::linear);
+                        times, v, smp.interpolation == "STEP" ? Interpolation::step : Interpolation::slerp);
                 }
                 if (!track) return fail(track.error());
                 tracks[j].rotation = std::move(track).value();

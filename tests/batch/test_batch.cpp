@@ -189,7 +189,7 @@ TYPED_TEST(BatchTest, NaNLanesStayInTheirLanesAndInPlaceWorks) {
 TYPED_TEST(BatchTest, ScalarPathIsTheScalarFunctionsExactly) {
     using T = TypeParam;
     test::Random rng(403);
-    batch::set_path(batch::Path::scalar);
+    batch::set_kernels(batch::Kernels::scalar);
     EXPECT_STREQ(batch::target_name(), "scalar");
     const std::size_t n = 29;
     Data<T> a(rng, n), b(rng, n);
@@ -203,7 +203,7 @@ TYPED_TEST(BatchTest, ScalarPathIsTheScalarFunctionsExactly) {
     for (unsigned k = 0; k < 9; ++k) ms.m[k] = m[k];
     batch::to_matrix(a.q(), ms);
     for (std::size_t i = 0; i < n; ++i) EXPECT_EQ(m[4][i], to_matrix(a.quat(i)).data[4]);
-    batch::set_path(batch::Path::best);
-    EXPECT_EQ(batch::path(), batch::Path::best);
+    batch::set_kernels(batch::Kernels::best);
+    EXPECT_EQ(batch::kernels(), batch::Kernels::best);
     EXPECT_STRNE(batch::target_name(), "scalar");
 }

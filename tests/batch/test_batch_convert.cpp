@@ -257,7 +257,7 @@ TYPED_TEST(BatchConvert, EveryTargetEveryLengthBothVariantsMatchScalar) {
 TYPED_TEST(BatchConvert, ForcedScalarPathIsTheScalarFunctions) {
     using T = TypeParam;
     test::Random rng(502);
-    batch::set_path(batch::Path::scalar);
+    batch::set_kernels(batch::Kernels::scalar);
     const std::size_t n = 41;
     Arrays<T> q(4, n), e(3, n), s(4, n);
     for (std::size_t i = 0; i < n; ++i) q.set(i, rng.unit_quat<T>());
@@ -268,7 +268,7 @@ TYPED_TEST(BatchConvert, ForcedScalarPathIsTheScalarFunctions) {
         for (unsigned k = 0; k < 3; ++k) EXPECT_EQ(e(k, i), want.euler.angles[k]);
         EXPECT_EQ(s.quat(i), slerp(q.quat(i), q.quat(i), T(0.5)));
     }
-    batch::set_path(batch::Path::best);
+    batch::set_kernels(batch::Kernels::best);
 }
 
 TYPED_TEST(BatchConvert, NaNLanesGiveNaNAndLeaveTheOthersAlone) {

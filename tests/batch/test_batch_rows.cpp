@@ -223,9 +223,9 @@ TYPED_TEST(BatchRowsTest, RowsEqualComponentArraysOnEveryTarget) {
         }
     }
     hwy::SetSupportedTargetsForTest(0);
-    batch::set_path(batch::Path::scalar);
+    batch::set_kernels(batch::Kernels::scalar);
     check_rows<T>(rng, 40, batch::Accuracy::accurate, "scalar path");
-    batch::set_path(batch::Path::best);
+    batch::set_kernels(batch::Kernels::best);
 }
 
 TYPED_TEST(BatchRowsTest, InPlaceOnRows) {

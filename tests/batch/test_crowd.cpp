@@ -49,7 +49,7 @@ Scene make_scene(test::Random& rng) {
         std::vector<Quat<float>> q{rng.unit_quat<float>()};
         for (std::size_t k = 1; k < times.size(); ++k)
             q.push_back(q.back() * to_quat(AxisAngle<float>{rng.unit_vec<float>(), 0.2f}));
-        tracks[j].rotation = *RotationTrack<float>::create(times, q, Interpolation::linear);
+        tracks[j].rotation = *RotationTrack<float>::create(times, q, Interpolation::slerp);
     }
     std::vector<Vec3<float>> v;
     for (float t : times) v.push_back({t, 3.0f * t, -t});

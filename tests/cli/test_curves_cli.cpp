@@ -188,7 +188,7 @@ TEST(CliCurves, SvgEulerPlotMarksWrapsAndNearLock) {
         q.push_back(to_quat(EulerAngles<double>{
             {a[0] * std::numbers::pi / 180, a[1] * std::numbers::pi / 180, a[2] * std::numbers::pi / 180},
             intrinsic::ZYX}));
-    const auto track = *RotationTrack<double>::create(t, q, Interpolation::linear);
+    const auto track = *RotationTrack<double>::create(t, q, Interpolation::slerp);
     std::size_t wraps = 0, near = 0;
     std::array<double, 3> last{};
     bool last_near = false;

@@ -806,7 +806,7 @@ TYPED_TEST(CurveTest, EveryCurveIsFiniteOnKeysThatNearlyCoincide) {
         check("spline", *InterpolatingSpline<T>::create(keys, times, SplineEnds<T>{}));
         const std::vector<Quat<T>> ident(keys.size(), Quat<T>::identity());
         check("glTF cubic spline", *GltfCubicSpline<T>::create(ts, ident, keys, ident));
-        for (Interpolation mode : {Interpolation::linear, Interpolation::nlerp, Interpolation::squad,
+        for (Interpolation mode : {Interpolation::slerp, Interpolation::nlerp, Interpolation::squad,
                                    Interpolation::bezier, Interpolation::spline})
             check("track", *RotationTrack<T>::create(ts, keys, mode));
     }
@@ -848,7 +848,7 @@ TYPED_TEST(CurveTest, EveryCurveIsFiniteOnHalfTurnsAndReversals) {
         each("squad", Squad<T>::create(keys, times));
         each("hermite", HermiteSpline<T>::create(keys, times, vel));
         each("spline", InterpolatingSpline<T>::create(keys, times, SplineEnds<T>{}));
-        for (Interpolation mode : {Interpolation::linear, Interpolation::nlerp, Interpolation::squad,
+        for (Interpolation mode : {Interpolation::slerp, Interpolation::nlerp, Interpolation::squad,
                                    Interpolation::bezier, Interpolation::spline})
             each("track", RotationTrack<T>::create(ts, keys, mode));
     }

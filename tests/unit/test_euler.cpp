@@ -248,3 +248,20 @@ TEST(EulerNames, AllTwentyFourAreNamedAndEachIsItsStringForm) {
     const Quat<double> b = to_quat(EulerAngles<double>{{0.3, 0.2, 0.1}, intrinsic::ZYX});
     EXPECT_LT(angular_distance(a, b), 1e-15);
 }
+
+TEST(EulerNames, AResultIsIndexedWithoutReachingThroughIt) {
+    // to_euler(q, o)[1] and .angles() are the angles of .euler, for every order.
+    test::Random rng(28);
+    for (const EulerOrder order : euler_order::all)
+        for (int n = 0; n < 20; ++n) {
+            const auto r = to_euler(rng.unit_quat<double>(), order);
+            const auto [a, b, c] = r.angles();
+            EXPECT_EQ(a, r.euler.angles[0]);
+            EXPECT_EQ(r[1], r.euler.angles[1]);
+            EXPECT_EQ(b, r[1]);
+            EXPECT_EQ(c, r.euler[2]);
+            EulerAngles<double> e = r.euler;
+            e[2] = 0.5;
+            EXPECT_EQ(e.angles[2], 0.5);
+        }
+}

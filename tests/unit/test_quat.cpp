@@ -37,6 +37,32 @@ TYPED_TEST(QuatTest, FactoriesNameTheOrder) {
     EXPECT_EQ(reinterpret_cast<const T*>(&b)[3], T(4));
 }
 
+TYPED_TEST(QuatTest, OperatorsPeopleTypeAreTheNamedFunctions) {
+    // q * v rotates (as in GLM and Eigen), q *= r composes in place, and q * s scales from either
+    // side: each is the same bits as the function or product it stands for.
+    using T = TypeParam;
+    test::Random rng(28);
+    for (int n = 0; n < 200; ++n) {
+        const auto q = rng.unit_quat<T>(), r = rng.unit_quat<T>();
+        const auto v = rng.unit_vec<T>();
+        EXPECT_EQ(q * v, rotate(q, v));
+        auto c = q;
+        c *= r;
+        EXPECT_EQ(c, q * r);
+        const T s = T(rng.uniform(-3, 3));
+        EXPECT_EQ(q * s, s * q);
+        EXPECT_EQ((q * s).w, s * q.w);
+    }
+    // The order of application: (a *= b) applies b first.
+    const auto qx = Quat<T>::from_wxyz(std::sqrt(T(0.5)), std::sqrt(T(0.5)), 0, 0);  // quarter turn about x
+    const auto qz = Quat<T>::from_wxyz(std::sqrt(T(0.5)), 0, 0, std::sqrt(T(0.5)));  // quarter turn about z
+    auto c = qx;
+    c *= qz;
+    const Vec3<T> y = c * Vec3<T>{1, 0, 0};  // z takes x to y, then x takes y to z
+    EXPECT_NEAR(y.z, T(1), 4 * eps<T>);
+    static_assert(!std::is_aggregate_v<Quat<T>>);
+}
+
 TYPED_TEST(QuatTest, HamiltonUnits) {
     using T = TypeParam;
     const auto i = Quat<T>::from_wxyz(0, 1, 0, 0), j = Quat<T>::from_wxyz(0, 0, 1, 0),

@@ -16,7 +16,7 @@ using Types = ::testing::Types<float, double>;
 TYPED_TEST_SUITE(TrackTest, Types);
 
 namespace {
-constexpr Interpolation all_modes[] = {Interpolation::step,   Interpolation::linear, Interpolation::nlerp,
+constexpr Interpolation all_modes[] = {Interpolation::step,   Interpolation::slerp, Interpolation::nlerp,
                                        Interpolation::squad,  Interpolation::bezier, Interpolation::spline,
                                        Interpolation::hermite};
 template <class T>
@@ -58,7 +58,7 @@ TYPED_TEST(TrackTest, EveryModePassesThroughItsKeysAndMatchesItsCurve) {
         const T tol = sizeof(T) == 4 ? T(2e-5) : T(1e-12);
         switch (mode) {
             case Interpolation::step: EXPECT_LT(angular_distance(tr->sample(mid), a), tol); break;
-            case Interpolation::linear: EXPECT_LT(angular_distance(tr->sample(mid), slerp(a, b, u)), tol); break;
+            case Interpolation::slerp: EXPECT_LT(angular_distance(tr->sample(mid), slerp(a, b, u)), tol); break;
             case Interpolation::nlerp: EXPECT_LT(angular_distance(tr->sample(mid), nlerp(a, b, u)), tol); break;
             case Interpolation::spline:
                 EXPECT_LT(
@@ -93,7 +93,7 @@ TYPED_TEST(TrackTest, EveryModePassesThroughItsKeysAndMatchesItsCurve) {
             }
         }
         // Linear: constant angular velocity on a segment, equal to the turn over the time.
-        if (mode == Interpolation::linear) {
+        if (mode == Interpolation::slerp) {
             const Vec3<T> w = tr->evaluate(mid).angular_velocity;
             EXPECT_NEAR(norm(w), angular_distance(a, b) / (k.times[3] - k.times[2]), tol * 10);
         }
@@ -186,14 +186,14 @@ TYPED_TEST(TrackTest, BadKeysAreNamed) {
     using T = TypeParam;
     const auto id = Quat<T>::identity();
     const std::vector<Quat<T>> three{id, id, id};
-    const auto unsorted = RotationTrack<T>::create(std::vector<T>{0, 2, 1}, three, Interpolation::linear);
+    const auto unsorted = RotationTrack<T>::create(std::vector<T>{0, 2, 1}, three, Interpolation::slerp);
     ASSERT_FALSE(unsorted.ok());
     EXPECT_NE(unsorted.error().message.find("key 2"), std::string::npos) << unsorted.error().message;
     const auto dup = RotationTrack<T>::create(std::vector<T>{0, 1, 1}, three, Interpolation::squad);
     ASSERT_FALSE(dup.ok());
     EXPECT_NE(dup.error().message.find("key 2"), std::string::npos);
     const T nan = std::numeric_limits<T>::quiet_NaN();
-    const auto nant = RotationTrack<T>::create(std::vector<T>{0, nan, 2}, three, Interpolation::linear);
+    const auto nant = RotationTrack<T>::create(std::vector<T>{0, nan, 2}, three, Interpolation::slerp);
     ASSERT_FALSE(nant.ok());
     EXPECT_NE(nant.error().message.find("key 1"), std::string::npos);
     const std::vector<Quat<T>> zero{id, Quat<T>::from_wxyz(0, 0, 0, 0), id};
@@ -201,11 +201,11 @@ TYPED_TEST(TrackTest, BadKeysAreNamed) {
     ASSERT_FALSE(z.ok());
     EXPECT_NE(z.error().message.find("key 1: rotation is zero"), std::string::npos);
     const std::vector<Quat<T>> one{id};
-    EXPECT_TRUE(RotationTrack<T>::create(std::vector<T>{0}, one, Interpolation::linear).ok());
+    EXPECT_TRUE(RotationTrack<T>::create(std::vector<T>{0}, one, Interpolation::slerp).ok());
     EXPECT_FALSE(RotationTrack<T>::create(std::vector<T>{0}, one, Interpolation::spline).ok());
     EXPECT_FALSE(RotationTrack<T>::create(std::vector<T>{0, 1, 2}, three, Interpolation::hermite).ok());
-    EXPECT_FALSE(RotationTrack<T>::create(std::vector<T>{0, 1}, three, Interpolation::linear).ok());
-    const auto single = *RotationTrack<T>::create(std::vector<T>{0}, one, Interpolation::linear, Extrapolation::loop);
+    EXPECT_FALSE(RotationTrack<T>::create(std::vector<T>{0, 1}, three, Interpolation::slerp).ok());
+    const auto single = *RotationTrack<T>::create(std::vector<T>{0}, one, Interpolation::slerp, Extrapolation::loop);
     EXPECT_EQ(single.sample(T(5)), id);
     EXPECT_TRUE(std::isnan(single.sample(nan).w));
 }

@@ -40,7 +40,7 @@ std::vector<std::string> joint_names(const io::Bvh& b) {
 
 std::optional<Interpolation> method(const std::string& m, std::FILE* err) {
     static const std::pair<const char*, Interpolation> table[] = {
-        {"step", Interpolation::step},   {"slerp", Interpolation::linear},  {"nlerp", Interpolation::nlerp},
+        {"step", Interpolation::step},   {"slerp", Interpolation::slerp},  {"nlerp", Interpolation::nlerp},
         {"squad", Interpolation::squad}, {"bezier", Interpolation::bezier}, {"spline", Interpolation::spline}};
     for (const auto& [name, mode] : table)
         if (m == name) return mode;
@@ -466,7 +466,7 @@ int run_bvh_positions(const BvhPositionsOptions& o, std::FILE* out, std::FILE* e
         }
         joints.push_back(*j);
     }
-    auto a = io::to_animation<double>(*b, Interpolation::linear);
+    auto a = io::to_animation<double>(*b, Interpolation::slerp);
     if (!a) {
         report(err, o.input.path, a.error());
         return 1;

@@ -54,7 +54,7 @@ std::optional<BuiltCurve> build_curve(const std::string& method, const Keyed& k,
         c.at = [curve](double t) { return curve->evaluate(t); };
         return c;
     }
-    const Interpolation mode = method == "slerp" ? Interpolation::linear
+    const Interpolation mode = method == "slerp" ? Interpolation::slerp
         : method == "nlerp"                      ? Interpolation::nlerp
         : method == "squad"                      ? Interpolation::squad
         : method == "bezier"                     ? Interpolation::bezier

@@ -109,7 +109,7 @@ int run_demo(const DemoOptions& options, std::FILE* out, std::FILE* err) {
     const std::vector<double> times = {0, 1, 2, 3};
     s += "Keys at t = 0, 1, 2, 3 s: identity, yaw 90°, then pitch 45°, then yaw back and roll 60° (ZYX).\n";
     s += "Angular speed |ω| (°/s) just before and after t = 1, and the path length (°):\n";
-    const std::pair<const char*, Interpolation> modes[] = {{"slerp ", Interpolation::linear},
+    const std::pair<const char*, Interpolation> modes[] = {{"slerp ", Interpolation::slerp},
                                                            {"squad ", Interpolation::squad},
                                                            {"bezier", Interpolation::bezier},
                                                            {"spline", Interpolation::spline}};

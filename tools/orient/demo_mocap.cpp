@@ -83,7 +83,7 @@ int run_mocap_tour(const DemoOptions& options, std::string& s, std::FILE* err) {
 
     // Gimbal lock and Euler discontinuities, in the file's order and rewritten in another.
     const auto analysis = io::analyze(bvh);
-    auto animation = io::to_animation<double>(bvh, Interpolation::linear);
+    auto animation = io::to_animation<double>(bvh, Interpolation::slerp);
     if (!animation) {
         report(err, o.clip, animation.error());
         return 1;
@@ -154,7 +154,7 @@ int run_mocap_tour(const DemoOptions& options, std::string& s, std::FILE* err) {
                 "frame 1):\n"
                      : "):\n";
         for (const auto& [label, mode] :
-             {std::pair{"slerp    ", Interpolation::linear}, std::pair{"C² spline", Interpolation::spline}}) {
+             {std::pair{"slerp    ", Interpolation::slerp}, std::pair{"C² spline", Interpolation::spline}}) {
             const auto a30 = io::to_animation<double>(*b30, mode);
             if (!a30) {
                 report(err, o.clip, a30.error());

@@ -8,12 +8,14 @@
 #include <orient/anim/clip.hpp>
 #include <orient/anim/skeleton.hpp>
 
+#include <initializer_list>
 #include <span>
 
 namespace orient::anim {
 
-/// One input of `blend`: a pose, its weight, and optionally a per-joint mask that multiplies
-/// the weight joint by joint (empty: 1 everywhere; otherwise one value per joint).
+/// One input of `blend_poses`: a pose, its weight, and optionally a per-joint mask that multiplies
+/// the weight joint by joint (empty: 1 everywhere; otherwise one value per joint). A view:
+/// the pose and the mask's values must outlive the layer.
 template <std::floating_point T>
 struct BlendLayer {
     const Pose<T>* pose = nullptr;
@@ -24,9 +26,33 @@ struct BlendLayer {
 /// `out` = the weighted blend of the layers, joint by joint. Where the weights of a joint sum
 /// to zero (every layer masked out), `out` keeps what it had there — so pre-filling `out` with
 /// a base pose makes masked joints fall back to it. Every pose, `out` included, has the same
-/// joint and scalar counts (precondition). Scalars use the unmasked weights.
+/// joint and scalar counts (precondition). Scalars use the unmasked weights. (`orient::blend`
+/// is the quaternions' blend, which this one uses joint by joint.)
 template <std::floating_point T>
-void blend(std::span<const BlendLayer<T>> layers, Pose<T>& out) noexcept;
+void blend_poses(std::span<const BlendLayer<T>> layers, Pose<T>& out) noexcept;
+
+/// The same, for the layers as written in place: `blend_poses({{&walk, 0.7f}, {&run, 0.3f}}, out)`.
+template <std::floating_point T>
+void blend_poses(std::initializer_list<BlendLayer<T>> layers, Pose<T>& out) noexcept {
+    blend_poses(std::span<const BlendLayer<T>>(layers.begin(), layers.size()), out);
+}
+
+/// The same, for any contiguous range of layers: a `std::vector`, a `std::array`, a C array, a
+/// fixed-size `std::span`.
+template <std::floating_point T, class Layers>
+    requires std::ranges::contiguous_range<Layers> && std::ranges::sized_range<Layers> &&
+             std::same_as<std::ranges::range_value_t<Layers>, BlendLayer<T>>
+void blend_poses(Layers&& layers, Pose<T>& out) noexcept {
+    blend_poses(std::span<const BlendLayer<T>>(std::ranges::data(layers), std::ranges::size(layers)), out);
+}
+
+/// The old name of `blend_poses`, kept for one release: beside `orient::blend` (quaternions) it
+/// read as the same thing.
+template <std::floating_point T>
+[[deprecated("anim::blend is anim::blend_poses (orient::blend blends quaternions)")]] void blend(
+    std::span<const BlendLayer<T>> layers, Pose<T>& out) noexcept {
+    blend_poses(layers, out);
+}
 
 /// The additive difference of `pose` from `reference`: rotations `reference⁻¹ · pose`,
 /// translations and scalars `pose − reference`.
@@ -56,7 +82,12 @@ void blend_into(BakedClip<T>& frames, const Skeleton<T>& skeleton, const Clip<T>
 template <std::floating_point T>
 class Crossfade {
 public:
+    /// Lifetime: keeps pointers to `a` and `b` (not to `skeleton`), which must outlive it.
     Crossfade(const Skeleton<T>& skeleton, const Clip<T>& a, const Clip<T>& b, T start, T duration);
+    /// Temporary clips would leave the crossfade dangling: keep them in variables first.
+    Crossfade(const Skeleton<T>&, const Clip<T>&&, const Clip<T>&, T, T) = delete;
+    Crossfade(const Skeleton<T>&, const Clip<T>&, const Clip<T>&&, T, T) = delete;
+    Crossfade(const Skeleton<T>&, const Clip<T>&&, const Clip<T>&&, T, T) = delete;
     /// b's weight at time `t`.
     [[nodiscard]] T weight(T t) const noexcept;
     /// `out` must have the skeleton's joint count and the clips' scalar count.

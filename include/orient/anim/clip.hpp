@@ -112,7 +112,11 @@ private:
 template <std::floating_point T>
 class ClipSampler {
 public:
+    /// Lifetime: the sampler keeps a pointer to `clip`, which must outlive it (and not move).
     explicit ClipSampler(const Clip<T>& clip);
+    /// A temporary clip would be destroyed at the end of the statement, leaving the sampler
+    /// dangling: keep the clip in a variable first.
+    explicit ClipSampler(const Clip<T>&& clip) = delete;
     /// Writes every joint's local rotation and translation, and every scalar, at time `t`
     /// into `out`, which must already have the clip's joint and scalar counts (e.g. from
     /// `Pose<T>::rest`); un-animated joints get their rest values.

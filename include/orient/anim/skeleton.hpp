@@ -115,6 +115,17 @@ void local_to_model(const Skeleton<T>& skeleton, const Pose<T>& pose, std::span<
 template <std::floating_point T>
 void local_to_model(const Skeleton<T>& skeleton, const Pose<T>& pose, std::span<Affine<T>> out) noexcept;
 
+/// Either of the two, into any contiguous range of `Transform`s or `Affine`s that the caller
+/// holds (a `std::vector`, a `std::array`, a C array), without spelling the span.
+template <std::floating_point T, class Out>
+    requires std::ranges::contiguous_range<Out> && std::ranges::sized_range<Out> &&
+             (std::same_as<std::ranges::range_value_t<Out>, Transform<T>> ||
+              std::same_as<std::ranges::range_value_t<Out>, Affine<T>>)
+void local_to_model(const Skeleton<T>& skeleton, const Pose<T>& pose, Out&& out) noexcept {
+    local_to_model(skeleton, pose,
+                   std::span<std::ranges::range_value_t<Out>>(std::ranges::data(out), std::ranges::size(out)));
+}
+
 /// The names among `names` that look most like `name`, best first, at most `count`: for the
 /// message when `name` is not a joint. First those equal to it once a namespace prefix is set
 /// aside (up to the last ':' or '|' on either side: Mixamo's "mixamorig:Hips" for "Hips") or

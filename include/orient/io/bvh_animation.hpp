@@ -36,7 +36,7 @@ struct Animation {
 /// whatever number and order, become one quaternion per frame (the product of the axis
 /// rotations in channel order). End Sites are not joints of the skeleton.
 template <std::floating_point T>
-[[nodiscard]] Result<Animation<T>> to_animation(const Bvh& bvh, Interpolation mode = Interpolation::linear);
+[[nodiscard]] Result<Animation<T>> to_animation(const Bvh& bvh, Interpolation mode = Interpolation::slerp);
 
 /// A BVH hierarchy (no motion) for a skeleton from elsewhere (glTF), to write a clip of it with
 /// `to_bvh`: the skeleton's joints in its order, their rest translations as OFFSETs, position

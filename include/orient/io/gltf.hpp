@@ -54,7 +54,7 @@ struct GltfAnimation {
 /// Reads `.gltf` or `.glb`: the default scene's node hierarchy (depth first; names made unique
 /// with `#index` where the file repeats them; a node matrix is split into rotation and
 /// translation) and animation `animation`'s rotation and translation channels. STEP becomes
-/// `Interpolation::step`, LINEAR `Interpolation::linear` (slerp), CUBICSPLINE
+/// `Interpolation::step`, LINEAR `Interpolation::slerp` (slerp), CUBICSPLINE
 /// `Interpolation::cubic_spline` with the file's tangents. Times are kept as they are (the
 /// clip runs from 0 to the last key). Float and normalised-integer accessors are read.
 template <std::floating_point T>

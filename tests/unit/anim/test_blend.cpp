@@ -5,6 +5,47 @@ template <class T>
 class BlendTest : public AnimTest<T> {};
 TYPED_TEST_SUITE(BlendTest, AnimTypes);
 
+TYPED_TEST(BlendTest, LayersAndOutputsAsTheCallerHoldsThem) {
+    // What a caller holds goes in as it is: layers in braces, a std::array, a fixed-size span, a
+    // vector; local_to_model into a vector or an array. Each is the span form's result, bit for bit.
+    using T = TypeParam;
+    test::Random rng(28);
+    const auto s = random_skeleton<T>(rng, 6);
+    const auto a = random_pose(rng, s, 1), b = random_pose(rng, s, 1);
+    Pose<T> expect = Pose<T>::rest(s, 1), out = expect;
+    const std::array<BlendLayer<T>, 2> held = {{{&a, T(0.3), {}}, {&b, T(0.7), {}}}};
+    blend_poses(std::span<const BlendLayer<T>>(held.data(), held.size()), expect);
+    const auto check = [&](const Pose<T>& got) {
+        EXPECT_EQ(got.rotations, expect.rotations);
+        EXPECT_EQ(got.translations, expect.translations);
+        EXPECT_EQ(got.scalars, expect.scalars);
+    };
+    blend_poses({{&a, T(0.3)}, {&b, T(0.7)}}, out);
+    check(out);
+    out = Pose<T>::rest(s, 1);
+    blend_poses(held, out);
+    check(out);
+    out = Pose<T>::rest(s, 1);
+    blend_poses(std::span(held), out);  // std::span<const BlendLayer<T>, 2>
+    check(out);
+    out = Pose<T>::rest(s, 1);
+    blend_poses(std::vector<BlendLayer<T>>(held.begin(), held.end()), out);
+    check(out);
+
+    std::vector<Transform<T>> by_span(s.size()), by_vector(s.size());
+    local_to_model(s, expect, std::span<Transform<T>>(by_span));
+    local_to_model(s, expect, by_vector);
+    std::array<Affine<T>, 6> by_array;
+    std::vector<Affine<T>> affine(s.size());
+    local_to_model(s, expect, std::span<Affine<T>>(affine));
+    local_to_model(s, expect, by_array);
+    for (std::size_t j = 0; j < s.size(); ++j) {
+        EXPECT_EQ(by_vector[j].rotation, by_span[j].rotation);
+        EXPECT_EQ(by_vector[j].translation, by_span[j].translation);
+        EXPECT_EQ(by_array[j].linear, affine[j].linear);
+    }
+}
+
 TYPED_TEST(BlendTest, BlendWeightsMasksAndAdditive) {
     using T = TypeParam;
     test::Random rng(203);
@@ -22,14 +63,14 @@ TYPED_TEST(BlendTest, BlendWeightsMasksAndAdditive) {
     counting = true;
     {
         const BlendLayer<T> l[2] = {{&a, T(1), {}}, {&b, T(0), {}}};
-        blend<T>(l, out);
+        blend_poses<T>(l, out);
     }
     counting = false;
     EXPECT_EQ(allocations.load(), 0);
     same(out, a, tol);
     {
         const BlendLayer<T> l[2] = {{&a, T(0), {}}, {&b, T(2), {}}};
-        blend<T>(l, out);
+        blend_poses<T>(l, out);
         same(out, b, tol);
         EXPECT_NEAR(out.scalars[1], b.scalars[1], tol);
     }
@@ -38,7 +79,7 @@ TYPED_TEST(BlendTest, BlendWeightsMasksAndAdditive) {
     for (std::size_t j = 0; j < 4; ++j) mask[j] = T(0);
     {
         const BlendLayer<T> l[2] = {{&a, T(0.5), {}}, {&b, T(0.5), mask}};
-        blend<T>(l, out);
+        blend_poses<T>(l, out);
         for (std::size_t j = 0; j < s.size(); ++j) {
             const Quat<T> bj = dot(a.rotations[j], b.rotations[j]) < 0 ? -b.rotations[j] : b.rotations[j];
             const Quat<T> expect = j < 4 ? a.rotations[j] : normalize(a.rotations[j] + bj);
@@ -52,8 +93,8 @@ TYPED_TEST(BlendTest, BlendWeightsMasksAndAdditive) {
     {
         const BlendLayer<T> l1[2] = {{&a, T(0.3), {}}, {&b, T(0.7), {}}};
         const BlendLayer<T> l2[2] = {{&a, T(0.3), {}}, {&neg, T(0.7), {}}};
-        blend<T>(l1, out);
-        blend<T>(l2, out2);
+        blend_poses<T>(l1, out);
+        blend_poses<T>(l2, out2);
         same(out, out2, 4 * eps<T>);
     }
     // Additive: weight 0 is the base, weight 1 of (b − a) on a is b.
@@ -77,7 +118,7 @@ TYPED_TEST(BlendTest, CrossfadeGoesFromOneClipToTheOther) {
         std::vector<JointTracks<T>> tr(s.size());
         const std::vector<T> times{T(0), T(2)};
         const std::vector<Quat<T>> q{q0, q0 * to_quat(AxisAngle<T>{Vec3<T>{0, 0, 1}, T(0.5)})};
-        tr[1].rotation = *RotationTrack<T>::create(times, q, Interpolation::linear);
+        tr[1].rotation = *RotationTrack<T>::create(times, q, Interpolation::slerp);
         return *Clip<T>::create(s, T(2), tr);
     };
     const auto a = make(rng.unit_quat<T>()), b = make(rng.unit_quat<T>());

@@ -124,7 +124,7 @@ TYPED_TEST(ClipTest, BakeKeepsKeysExactlyAndEndsAtTheDuration) {
     }
     for (std::size_t i = 1; i < keys.size(); ++i)
         if (dot(keys[i], keys[i - 1]) < T(0)) keys[i] = -keys[i];  // as stored: one hemisphere
-    for (const Interpolation mode : {Interpolation::linear, Interpolation::spline}) {
+    for (const Interpolation mode : {Interpolation::slerp, Interpolation::spline}) {
         std::vector<JointTracks<T>> tracks(3);
         tracks[1].rotation = *RotationTrack<T>::create(times, keys, mode);
         tracks[2].translation = *TranslationTrack<T>::create(times, moves, value_interpolation(mode));
@@ -216,7 +216,7 @@ TYPED_TEST(ClipTest, BakedAtItsKeyTimesEveryFrameIsItsKeyExactly) {
             if (k && dot(keys[k], keys[k - 1]) < T(0)) keys[k] = -keys[k];
             moves[k] = Vec3<T>{T(rng.uniform(-100, 100)), T(rng.uniform(-100, 100)), T(rng.uniform(-1e4, 1e4))};
         }
-        for (const Interpolation mode : {Interpolation::step, Interpolation::linear, Interpolation::nlerp}) {
+        for (const Interpolation mode : {Interpolation::step, Interpolation::slerp, Interpolation::nlerp}) {
             std::vector<JointTracks<T>> tracks(2);
             tracks[0].rotation = *RotationTrack<T>::create(times, keys, mode);
             tracks[1].translation = *TranslationTrack<T>::create(times, moves, value_interpolation(mode));
