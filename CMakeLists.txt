@@ -48,6 +48,7 @@ add_library(orient
   src/bspline.cpp
   src/construct.cpp
   src/davenport.cpp
+  src/conventions.cpp
   src/euler.cpp
   src/euler_filter.cpp
   src/groups.cpp

@@ -6,6 +6,7 @@
 #include <orient/axis_angle.hpp>
 #include <orient/construct.hpp>
 #include <orient/curves.hpp>
+#include <orient/conventions.hpp>
 #include <orient/convert.hpp>
 #include <orient/euler.hpp>
 #include <orient/euler_filter.hpp>

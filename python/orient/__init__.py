@@ -2,7 +2,8 @@
 
 A drop-in for scipy's rotations: ``from orient import Rotation, Slerp, RotationSpline``
 where scipy users write ``from scipy.spatial.transform import ...``. Arrays of rotations run on
-orient's SIMD batch kernels. Motion capture: ``orient.bvh``, ``orient.gltf``, ``orient.anim``.
+orient's SIMD batch kernels. Motion capture: ``orient.bvh``, ``orient.gltf``, ``orient.anim``. Other
+tools' conventions (Unity, Unreal, Maya, Blender, three.js, ROS, aerospace): ``orient.conventions``.
 See docs/python.md.
 """
 
@@ -16,13 +17,13 @@ __version__ = _core.version
 
 __all__ = ["Rotation", "Slerp", "RotationSpline", "BezierCurve", "BezierSpline", "CumulativeBSpline",
            "HermiteSpline", "InterpolatingSpline", "RotationTrack", "Squad", "FileFormatError", "bvh", "gltf",
-           "anim", "__version__"]
+           "anim", "conventions", "__version__"]
 
 
 def __getattr__(name):
     # The motion-capture modules load on first use (they import nothing heavy, but keep
     # `import orient` minimal for the one-rotation case).
-    if name in ("bvh", "gltf", "anim"):
+    if name in ("bvh", "gltf", "anim", "conventions"):
         import importlib
         return importlib.import_module(f".{name}", __name__)
     raise AttributeError(f"module 'orient' has no attribute {name!r}")

@@ -12,4 +12,5 @@ PYBIND11_MODULE(_core, m) {
     orient::python::bind_curves(m);
     orient::python::bind_mocap(m);
     orient::python::bind_single(m);
+    orient::python::bind_conventions(m);
 }

@@ -34,7 +34,8 @@ bool parse_columns(const std::string& text, std::vector<std::size_t>& out, std::
         else
             ok = number(item.substr(0, dash), a) && number(item.substr(dash + 1), b);
         if (!ok || b < a || b - a > 64) {
-            problem = "'" + printable(item) + "' is not a field number or range (such as 5 or 5-8)";
+            // (appended, not "'" + …: GCC 12's -Wrestrict misfires on that once inlined here)
+            problem.assign(1, '\'').append(printable(item)).append("' is not a field number or range (such as 5 or 5-8)");
             return false;
         }
         for (std::size_t c = a; c <= b; ++c) out.push_back(c - 1);

@@ -22,16 +22,10 @@ std::string shown(std::span<const double> v) {
     return s + (v.size() > 12 ? " …)" : ")");
 }
 // A representation with its numbers in orient's order and frame.
-Representation plain(RepKind kind, EulerOrder order = {}, std::string tool = {}) {
+Representation plain(RepKind kind, EulerOrder order = {}) {
     Representation r;
-    r.kind = kind, r.order = order, r.tool = std::move(tool);
+    r.kind = kind, r.order = order;
     return r;
-}
-
-// A quaternion carried between a tool's frame and orient's (the same signs both ways).
-Quat<double> in_frame(const Representation& rep, const Quat<double>& q) {
-    const auto& s = rep.frame_signs;
-    return Quat<double>::from_wxyz(q.w, s[0] * q.x, s[1] * q.y, s[2] * q.z);
 }
 }  // namespace
 
@@ -49,7 +43,7 @@ std::size_t Representation::count() const noexcept {
 }
 
 std::string Representation::name() const {
-    if (!tool.empty()) return tool;
+    if (!tool.name.empty()) return tool.name;
     switch (kind) {
         case RepKind::wxyz: return "wxyz";
         case RepKind::xyzw: return "xyzw";
@@ -74,59 +68,22 @@ Result<Representation> parse_representation(std::string_view text) {
         if (!order) return order.error();
         return plain(RepKind::euler, *order);
     }
-    // Other tools' conventions, as orient's own representations (docs/conventions.md).
-    const std::string name(text);
-    using Slots = std::array<std::uint8_t, 3>;
-    using Signs = std::array<std::int8_t, 3>;
-    const auto euler = [&](EulerOrder order, std::vector<std::string> names, std::optional<Slots> slots = {},
-                           Signs signs = {1, 1, 1}) {
-        Representation r = plain(RepKind::euler, order, name);
-        // Stored per axis unless said otherwise: the k-th angle is the number of its axis.
-        r.slots =
-            slots.value_or(Slots{std::uint8_t(order.first), std::uint8_t(order.second), std::uint8_t(order.third)});
-        r.frame_signs = signs;
-        r.names = std::move(names);
-        return r;
-    };
-    const std::vector<std::string> per_axis{"x", "y", "z"};
-    // roll, pitch, yaw about the fixed x, y, z
-    if (text == "ros:rpy") return euler(extrinsic::xyz, {"roll", "pitch", "yaw"}, Slots{0, 1, 2});
-    // yaw, pitch, roll (3-2-1)
-    if (text == "aerospace") return euler(intrinsic::ZYX, {"yaw", "pitch", "roll"}, Slots{0, 1, 2});
-    // Unity (left-handed, y up, z forward): Quaternion.Euler(x, y, z) = Qy·Qx·Qz in Unity's
-    // numbers; orient's frame mirrors z (x right, y up, z back), which negates x and y of a
-    // quaternion.
-    if (text == "unity")
-        return euler(EulerOrder{Axis::y, Axis::x, Axis::z, Frame::intrinsic}, per_axis, {}, Signs{-1, -1, 1});
-    // Unreal (left-handed, x forward, y right, z up): FRotator(pitch, yaw, roll)'s quaternion is
-    // the z-mirror of intrinsic ZYX (yaw, pitch, roll); orient's frame mirrors y (x forward,
-    // y left, z up, as ROS): together a half turn about x, which negates y and z.
-    if (text == "unreal") return euler(intrinsic::ZYX, {"pitch", "yaw", "roll"}, Slots{1, 0, 2}, Signs{1, -1, -1});
-    if (text == "glm" || text == "eigen") return plain(RepKind::xyzw, {}, name);
-    // three.js: intrinsic in the order named (Euler 'XYZ' is Rx·Ry·Rz); Blender and Maya: the
-    // rotations applied in the order named about the parent's axes (extrinsic; 'XYZ' is Rz·Ry·Rx).
-    // Each names a Tait–Bryan order, three.js and Blender in capitals, Maya in small letters.
-    const std::size_t colon = text.find(':');
-    const std::string_view tool = text.substr(0, colon);
-    if (colon != std::string_view::npos && (tool == "threejs" || tool == "blender" || tool == "maya")) {
-        const bool capitals = tool != "maya";
-        const auto order = parse_euler_order(text.substr(colon + 1));
-        if (!order || order->is_proper() || (order->frame == Frame::intrinsic) != capitals)
-            return Error{ErrorCode::invalid_argument,
-                         "'" + name + "': " + std::string(tool) + " takes an order of the three axes " +
-                             (capitals ? "in capitals, such as " : "in small letters, such as ") + std::string(tool) +
-                             (capitals ? ":XYZ" : ":xyz"),
-                         0, 0};
-        EulerOrder o = *order;
-        if (tool == "blender") o.frame = Frame::extrinsic;
-        return euler(o, per_axis);
+    // Other tools' conventions (orient/conventions.hpp).
+    auto tool = conventions::tool_convention(text);
+    if (!tool) {
+        // A known tool with an order it does not take: the library's message says which it takes.
+        for (const std::string_view prefix : {"threejs:", "blender:", "maya:"})
+            if (text.starts_with(prefix)) return tool.error();
+        return Error{ErrorCode::invalid_argument,
+                     "unknown representation '" + std::string(text) +
+                         "': use wxyz (or quat), xyzw, matrix, axis-angle, rotvec, mrp or euler:SEQ (e.g. euler:ZYX "
+                         "intrinsic, euler:zyx extrinsic), or another tool's: ros:rpy, aerospace, threejs:XYZ, "
+                         "blender:XYZ, maya:xyz, unity, unreal, glm, eigen",
+                     0, 0};
     }
-    return Error{ErrorCode::invalid_argument,
-                 "unknown representation '" + name +
-                     "': use wxyz (or quat), xyzw, matrix, axis-angle, rotvec, mrp or euler:SEQ (e.g. euler:ZYX "
-                     "intrinsic, euler:zyx extrinsic), or another tool's: ros:rpy, aerospace, threejs:XYZ, "
-                     "blender:XYZ, maya:xyz, unity, unreal, glm, eigen",
-                 0, 0};
+    Representation r = plain(tool->kind == conventions::ToolKind::xyzw ? RepKind::xyzw : RepKind::euler, tool->order);
+    r.tool = std::move(*tool);
+    return r;
 }
 
 Result<Quat<double>> to_rotation(const Representation& rep, std::span<const double> v, const ReadOptions& opt,
@@ -191,9 +148,9 @@ Result<Quat<double>> to_rotation(const Representation& rep, std::span<const doub
         }
         case RepKind::mrp: return normalize(to_quat(ModifiedRodrigues<double>{Vec3<double>{v[0], v[1], v[2]}}));
         case RepKind::euler: {
-            const auto at = [&](std::size_t k) { return v[rep.slots[k]] * unit; };
-            const Quat<double> q = to_quat(EulerAngles<double>{{at(0), at(1), at(2)}, rep.order});
-            return in_frame(rep, q);
+            const std::array<double, 3> angles{v[0] * unit, v[1] * unit, v[2] * unit};
+            if (!rep.tool.name.empty()) return conventions::from_tool(rep.tool, angles);
+            return to_quat(EulerAngles<double>{angles, rep.order});
         }
     }
     return value_error("unsupported representation", 0);
@@ -208,7 +165,7 @@ std::vector<std::string> column_names(const Representation& rep) {
         case RepKind::rotvec: return {"rotvec_x", "rotvec_y", "rotvec_z"};
         case RepKind::mrp: return {"mrp_1", "mrp_2", "mrp_3"};
         case RepKind::euler: {
-            if (!rep.names.empty()) return rep.names;
+            if (!rep.tool.name.empty()) return {rep.tool.names.begin(), rep.tool.names.end()};
             const std::string seq = to_string(rep.order);
             std::vector<std::string> names{seq.substr(0, 1), seq.substr(1, 1), seq.substr(2, 1)};
             if (rep.order.is_proper()) names[0] += '1', names[2] += '3';
@@ -242,15 +199,23 @@ std::vector<double> from_rotation(const Representation& rep, const Quat<double>&
             return {p.x, p.y, p.z};
         }
         case RepKind::euler: {
-            const auto e = to_euler(in_frame(rep, q), rep.order);
-            if (gimbal_lock) *gimbal_lock = e.gimbal_lock;
+            // The tool's numbers (in its order), and the sequence's middle angle.
+            std::array<double, 3> angles{};
+            double beta = 0;
+            if (!rep.tool.name.empty()) {
+                const auto e = conventions::to_tool(rep.tool, q);
+                if (gimbal_lock) *gimbal_lock = e.gimbal_lock;
+                angles = e.angles, beta = angles[rep.tool.slots[1]];
+            } else {
+                const auto e = to_euler(q, rep.order);
+                if (gimbal_lock) *gimbal_lock = e.gimbal_lock;
+                angles = e.angles(), beta = e[1];
+            }
             if (lock_distance_degrees) {
-                const double beta = e.euler.angles[1] / deg;
+                beta /= deg;
                 *lock_distance_degrees = rep.order.is_proper() ? std::min(beta, 180 - beta) : 90 - std::fabs(beta);
             }
-            std::vector<double> out(3);
-            for (std::size_t k = 0; k < 3; ++k) out[rep.slots[k]] = e.euler.angles[k] * unit;
-            return out;
+            return {angles[0] * unit, angles[1] * unit, angles[2] * unit};
         }
     }
     return {};

@@ -5,8 +5,6 @@
 
 #include <orient/orient.hpp>
 
-#include <array>
-#include <cstdint>
 #include <span>
 #include <string>
 #include <string_view>
@@ -19,15 +17,9 @@ enum class RepKind { wxyz, xyzw, matrix, axis_angle, rotvec, mrp, euler };
 struct Representation {
     RepKind kind = RepKind::wxyz;
     EulerOrder order{};  // for RepKind::euler
-    // Another tool's convention (docs/conventions.md, "Other tools' conventions"): its name
-    // (`ros:rpy`, `threejs:ZYX`, …; empty for orient's own); for Euler angles, which of its
-    // numbers is the sequence's k-th angle (three.js, Blender and Maya store them per axis,
-    // Unreal as pitch, yaw, roll); and the signs that carry the vector part of a quaternion in
-    // the tool's own frame over to orient's right-handed one (Unity and Unreal are left-handed).
-    std::string tool;
-    std::array<std::uint8_t, 3> slots{0, 1, 2};
-    std::array<std::int8_t, 3> frame_signs{1, 1, 1};
-    std::vector<std::string> names;  // the numbers' names in the tool's words (empty: orient's)
+    // Another tool's convention (orient/conventions.hpp; docs/conventions.md, "Other tools'
+    // conventions"): empty `tool.name` for orient's own.
+    conventions::ToolConvention tool;
 
     [[nodiscard]] std::size_t count() const noexcept;  // how many numbers it has
     [[nodiscard]] std::string name() const;  // canonical spelling, e.g. "euler:ZYX", "ros:rpy"

@@ -150,7 +150,8 @@ async function main() {
   }
   select.value = 'ZYX';
   const rig = new Rig($('rig'));
-  const outputs = [...READOUTS, ...orient.conventions.map(c => ({ name: `euler:${c}`, count: 3 }))];
+  const outputs = [...READOUTS, ...orient.conventions.map(c => ({ name: `euler:${c}`, count: 3 })),
+    ...orient.tools.map(t => ({ name: t.name, count: 3 }))];
   const angles = buildAngleControls(() => update());
 
   function update() {
@@ -203,6 +204,16 @@ async function main() {
       r.text[`euler:${c}`].forEach(t => cell(tr, t, 'num'));
       cell(tr, r.locked.includes(`euler:${c}`) ? '⚠ lock' : '');
       all.append(tr);
+    }
+    const tools = $('other-tools').tBodies[0];
+    tools.replaceChildren();
+    for (const t of orient.tools) {
+      const tr = document.createElement('tr');
+      tr.dataset.tool = t.name;
+      cell(tr, t.name);
+      r.text[t.name].forEach((v, k) => cell(tr, `${t.numbers[k]} ${v}`, 'num'));
+      cell(tr, r.locked.includes(t.name) ? '⚠ lock' : '');
+      tools.append(tr);
     }
   }
 

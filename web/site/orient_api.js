@@ -19,6 +19,14 @@ export class Orient {
     this.conventions = [];
     for (let i = 0; i < names.size(); ++i) this.conventions.push(names.get(i));
     names.delete();
+    // Other tools' Euler conventions (orient/conventions.hpp): [{ name, numbers: ['pitch', …] }].
+    const tools = module.tool_conventions();
+    this.tools = [];
+    for (let i = 0; i < tools.size(); ++i) {
+      const [name, numbers] = tools.get(i).split('|');
+      this.tools.push({ name, numbers: numbers.split(' ') });
+    }
+    tools.delete();
   }
 
   // `orient convert --from FROM --to TO [--degrees] [--json] [--lock-degrees D]` over `lines`

@@ -92,6 +92,20 @@ std::vector<std::string> conventions() {
     return names;
 }
 
+// Other tools' Euler conventions (orient/conventions.hpp), each as "name|its numbers' names":
+// "unreal|pitch yaw roll". GLM's and Eigen's are the xyzw row the page already shows.
+std::vector<std::string> tool_conventions() {
+    std::vector<std::string> out;
+    for (const std::string_view name : orient::conventions::tool_convention_examples()) {
+        const auto t = orient::conventions::tool_convention(name);
+        if (!t || t->kind != orient::conventions::ToolKind::euler) continue;
+        std::string entry = t->name + "|";
+        for (std::size_t k = 0; k < 3; ++k) entry.append(k ? " " : "").append(t->names[k]);
+        out.push_back(std::move(entry));
+    }
+    return out;
+}
+
 }  // namespace
 
 EMSCRIPTEN_BINDINGS(orient) {
@@ -101,5 +115,6 @@ EMSCRIPTEN_BINDINGS(orient) {
     em::function("convert", &convert);
     em::function("interpolate", &interpolate);
     em::function("conventions", &conventions);
+    em::function("tool_conventions", &tool_conventions);
     em::function("turn_key", &turn_key);
 }

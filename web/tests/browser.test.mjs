@@ -39,8 +39,8 @@ const check = (ok, what) => { ++checks; if (!ok) { failures.push(what); console.
 
 // The native command line: the reference for every value on the page.
 const REPS = ['wxyz', 'xyzw', 'matrix', 'axis-angle', 'rotvec'];
-function native(conv, angles, conventions) {
-  const to = [...REPS, ...conventions.map(c => `euler:${c}`)].join(',');
+function native(conv, angles, conventions, tools = []) {
+  const to = [...REPS, ...conventions.map(c => `euler:${c}`), ...tools].join(',');
   const out = execFileSync(args.orient, ['convert', '--from', `euler:${conv}`, '--to', to, '--degrees', '--quiet-lock', '--', ...angles], { encoding: 'utf8' });
   return out.trim().split(/\s+/);
 }
@@ -114,8 +114,13 @@ async function setAndRead(conv, angles) {
       values: [...tr.querySelectorAll('td.num')].map(td => td.textContent),
       locked: tr.lastChild.textContent.includes('lock'),
     }));
+    // Other tools' rows: "pitch 12.5" per cell, the value after the number's name.
+    const tools = [...document.querySelectorAll('#other-tools tbody tr')].map(tr => ({
+      tool: tr.dataset.tool,
+      values: [...tr.querySelectorAll('td.num')].map(td => td.textContent.split(' ').pop()),
+    }));
     const lock = document.getElementById('lock');
-    return { tokens: [...rows.flat(), ...all.flatMap(r => r.values)], all, lock: lock.dataset.state, lockText: lock.textContent, error: document.getElementById('error').textContent };
+    return { tokens: [...rows.flat(), ...all.flatMap(r => r.values), ...tools.flatMap(t => t.values)], all, tools, lock: lock.dataset.state, lockText: lock.textContent, error: document.getElementById('error').textContent };
   }, [conv, angles]);
 }
 
@@ -124,12 +129,15 @@ let seed = 20261217;
 const random = () => ((seed = (seed * 1103515245 + 12345) % 2147483648) / 2147483648);
 const angle = (lo, hi) => (lo + (hi - lo) * random()).toFixed(Math.floor(random() * 7));
 let compared = 0;
+const tools = (await setAndRead('ZYX', ['0', '0', '0'])).tools.map(t => t.tool);
+check(['ros:rpy', 'aerospace', 'threejs:XYZ', 'blender:XYZ', 'maya:xyz', 'unity', 'unreal'].every(t => tools.includes(t)),
+  `the page shows the other tools' conventions (got ${tools.join(' ')})`);
 for (let i = 0; i < 200; ++i) {
   const conv = conventions[Math.floor(random() * 24)];
   const proper = conv[0].toLowerCase() === conv[2].toLowerCase();
   const angles = [angle(-180, 180), proper ? angle(0, 180) : angle(-90, 90), angle(-180, 180)];
   const shown = await setAndRead(conv, angles);
-  const expected = native(conv, angles, conventions);
+  const expected = native(conv, angles, conventions, tools);
   const same = shown.error === '' && shown.tokens.length === expected.length && shown.tokens.every((t, k) => t === expected[k]);
   compared += shown.tokens.length;
   check(same, `rotation ${i}: ${conv} ${angles.join(' ')} shows orient convert's text` +

@@ -7,6 +7,7 @@
 
 #include <orient/anim/clip.hpp>
 #include <orient/anim/skeleton.hpp>
+#include <orient/detail/contiguous.hpp>
 
 #include <initializer_list>
 #include <span>
@@ -39,11 +40,9 @@ void blend_poses(std::initializer_list<BlendLayer<T>> layers, Pose<T>& out) noex
 
 /// The same, for any contiguous range of layers: a `std::vector`, a `std::array`, a C array, a
 /// fixed-size `std::span`.
-template <std::floating_point T, class Layers>
-    requires std::ranges::contiguous_range<Layers> && std::ranges::sized_range<Layers> &&
-             std::same_as<std::ranges::range_value_t<Layers>, BlendLayer<T>>
-void blend_poses(Layers&& layers, Pose<T>& out) noexcept {
-    blend_poses(std::span<const BlendLayer<T>>(std::ranges::data(layers), std::ranges::size(layers)), out);
+template <std::floating_point T, detail::contiguous_of<const BlendLayer<T>> Layers>
+void blend_poses(const Layers& layers, Pose<T>& out) noexcept {
+    blend_poses(std::span<const BlendLayer<T>>(std::data(layers), std::size(layers)), out);
 }
 
 /// The old name of `blend_poses`, kept for one release: beside `orient::blend` (quaternions) it

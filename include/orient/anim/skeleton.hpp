@@ -4,6 +4,7 @@
 /// translations, plus named scalars), and forward kinematics from local to model space —
 /// both by quaternion–translation composition and by matrices.
 
+#include <orient/detail/contiguous.hpp>
 #include <orient/mat3.hpp>
 #include <orient/quat.hpp>
 #include <orient/result.hpp>
@@ -118,12 +119,9 @@ void local_to_model(const Skeleton<T>& skeleton, const Pose<T>& pose, std::span<
 /// Either of the two, into any contiguous range of `Transform`s or `Affine`s that the caller
 /// holds (a `std::vector`, a `std::array`, a C array), without spelling the span.
 template <std::floating_point T, class Out>
-    requires std::ranges::contiguous_range<Out> && std::ranges::sized_range<Out> &&
-             (std::same_as<std::ranges::range_value_t<Out>, Transform<T>> ||
-              std::same_as<std::ranges::range_value_t<Out>, Affine<T>>)
-void local_to_model(const Skeleton<T>& skeleton, const Pose<T>& pose, Out&& out) noexcept {
-    local_to_model(skeleton, pose,
-                   std::span<std::ranges::range_value_t<Out>>(std::ranges::data(out), std::ranges::size(out)));
+    requires detail::contiguous_of<Out, Transform<T>> || detail::contiguous_of<Out, Affine<T>>
+void local_to_model(const Skeleton<T>& skeleton, const Pose<T>& pose, Out& out) noexcept {
+    local_to_model(skeleton, pose, std::span(std::data(out), std::size(out)));
 }
 
 /// The names among `names` that look most like `name`, best first, at most `count`: for the
