@@ -1,9 +1,12 @@
 // Shortest arc between two vectors; swing–twist decomposition.
 #include <orient/construct.hpp>
 
+#include <orient/rotation_matrix.hpp>
+
 #include "numeric.hpp"
 
 #include <cmath>
+#include <limits>
 
 namespace orient {
 
@@ -57,9 +60,24 @@ SwingTwist<T> swing_twist(const Quat<T>& q, const Vec3<T>& axis) noexcept {
     return {q * conjugate(twist), twist};
 }
 
+template <std::floating_point T>
+std::optional<Quat<T>> look_rotation(const Vec3<T>& forward, const Vec3<T>& up) noexcept {
+    // The frame's columns: z along forward, x = up × z, y = z × x; the matrix [x y z] is the
+    // rotation (Shepperd's method in to_quat).
+    const T f = norm(forward), u = norm(up);
+    if (!(f > T(0)) || !(u > T(0)) || !std::isfinite(f) || !std::isfinite(u)) return std::nullopt;
+    const Vec3<T> z = forward / f;
+    const Vec3<T> x0 = cross(up / u, z);
+    const T s = norm(x0);  // sin of the angle between up and forward
+    if (!(s > T(16) * std::numeric_limits<T>::epsilon())) return std::nullopt;
+    const Vec3<T> x = x0 / s, y = cross(z, x);
+    return to_quat(Mat3<T>::from_rows(x.x, y.x, z.x, x.y, y.y, z.y, x.z, y.z, z.z));
+}
+
 #define ORIENT_INST(T)                                                          \
     template Quat<T> from_two_vectors(const Vec3<T>&, const Vec3<T>&) noexcept; \
-    template SwingTwist<T> swing_twist(const Quat<T>&, const Vec3<T>&) noexcept;
+    template SwingTwist<T> swing_twist(const Quat<T>&, const Vec3<T>&) noexcept; \
+    template std::optional<Quat<T>> look_rotation(const Vec3<T>&, const Vec3<T>&) noexcept;
 ORIENT_INSTANTIATE(ORIENT_INST)
 #undef ORIENT_INST
 

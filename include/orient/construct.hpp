@@ -1,12 +1,13 @@
 #pragma once
 /// \file construct.hpp
-/// Building rotations from geometry, and splitting them: shortest arc between two vectors,
-/// swing–twist decomposition.
+/// Building rotations from geometry, and splitting them: shortest arc between two vectors, the
+/// rotation that looks along a direction, swing–twist decomposition.
 
 #include <orient/quat.hpp>
 #include <orient/vec3.hpp>
 
 #include <concepts>
+#include <optional>
 
 namespace orient {
 
@@ -18,6 +19,15 @@ namespace orient {
 /// least aligned with `from`, crossed with it). A zero or non-finite input gives NaN.
 template <std::floating_point T>
 [[nodiscard]] Quat<T> from_two_vectors(const Vec3<T>& from, const Vec3<T>& to) noexcept;
+
+/// The rotation that turns +z onto the direction of `forward` and +y as near `up` as it can go
+/// (into the plane of `forward` and `up`): the front of a glTF model or a Unity object facing
+/// `forward`. A camera looks down its −z (OpenGL, Vulkan's usual setup, glTF, GLM's
+/// `quatLookAt`), so a camera at `eye` looking at `target` is `look_rotation(eye − target, up)`.
+/// Neither needs unit length. None when either is zero or not finite, or when they are parallel
+/// (within 16 ε): then no roll is defined, and the caller keeps its last one.
+template <std::floating_point T>
+[[nodiscard]] std::optional<Quat<T>> look_rotation(const Vec3<T>& forward, const Vec3<T>& up) noexcept;
 
 /// `q == swing * twist`, where `twist` rotates about the axis and `swing` about an axis
 /// perpendicular to it.

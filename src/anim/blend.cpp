@@ -12,7 +12,7 @@ void blend_poses(std::span<const BlendLayer<T>> layers, Pose<T>& out) noexcept {
     const std::size_t joints = out.size();
     for (std::size_t j = 0; j < joints; ++j) {
         Quat<T> sum = Quat<T>::from_xyzw(T(0), T(0), T(0), T(0));
-        Vec3<T> tsum{};
+        Vec3<T> tsum{}, ssum{};
         T wsum = T(0);
         const Quat<T>* first = nullptr;
         for (const BlendLayer<T>& l : layers) {
@@ -23,12 +23,14 @@ void blend_poses(std::span<const BlendLayer<T>> layers, Pose<T>& out) noexcept {
             // Align to the first contributing rotation: q and −q are the same rotation.
             sum = sum + (dot(*first, q) < T(0) ? -w : w) * q;
             tsum = tsum + w * l.pose->translations[j];
+            ssum = ssum + w * l.pose->scales[j];
             wsum += w;
         }
         if (wsum == T(0)) continue;
         const auto n = try_normalize(sum);
         out.rotations[j] = n ? *n : *first;  // a zero sum needs opposite rotations at equal weights
         out.translations[j] = (T(1) / wsum) * tsum;
+        out.scales[j] = (T(1) / wsum) * ssum;
     }
     for (std::size_t k = 0; k < out.scalars.size(); ++k) {
         T s = T(0), wsum = T(0);
@@ -42,6 +44,8 @@ void difference(const Pose<T>& pose, const Pose<T>& reference, Pose<T>& out) noe
     for (std::size_t j = 0; j < pose.size(); ++j) {
         out.rotations[j] = conjugate(reference.rotations[j]) * pose.rotations[j];
         out.translations[j] = pose.translations[j] - reference.translations[j];
+        const Vec3<T>&a = pose.scales[j], &b = reference.scales[j];
+        out.scales[j] = {a.x / b.x, a.y / b.y, a.z / b.z};
     }
     for (std::size_t k = 0; k < pose.scalars.size(); ++k) out.scalars[k] = pose.scalars[k] - reference.scalars[k];
 }
@@ -56,6 +60,8 @@ void apply_additive(const Pose<T>& base, const Pose<T>& delta, T weight, Pose<T>
         const Quat<T> d = weight == T(1) ? delta.rotations[j] : slerp(Quat<T>::identity(), delta.rotations[j], weight);
         out.rotations[j] = base.rotations[j] * d;
         out.translations[j] = base.translations[j] + weight * delta.translations[j];
+        const Vec3<T> one{T(1), T(1), T(1)};
+        out.scales[j] = times(base.scales[j], one + weight * (delta.scales[j] - one));
     }
     for (std::size_t k = 0; k < base.scalars.size(); ++k) out.scalars[k] = base.scalars[k] + weight * delta.scalars[k];
 }
@@ -89,16 +95,21 @@ template <std::floating_point T>
 void blend_into(BakedClip<T>& frames, const Skeleton<T>& skeleton, const Clip<T>& other, T weight,
                 std::span<const T> mask) {
     ClipSampler<T> sampler(other);
+    if (frames.scales.empty() && other.scaled())  // the other clip scales: the frames gain their scales
+        frames.scales.assign(frames.frames * frames.joints, Vec3<T>{T(1), T(1), T(1)});
     Pose<T> theirs = Pose<T>::rest(skeleton, other.scalars().size()), mine = theirs, mixed = theirs;
     for (std::size_t f = 0; f < frames.frames; ++f) {
         sampler.sample(T(frames.time(f)), theirs);
         for (std::size_t j = 0; j < frames.joints; ++j)
-            mine.rotations[j] = frames.rotation(f, j), mine.translations[j] = frames.translation(f, j);
+            mine.rotations[j] = frames.rotation(f, j), mine.translations[j] = frames.translation(f, j),
+            mine.scales[j] = frames.scale(f, j);
         mine.scalars = theirs.scalars;  // scalars are not blended (frames keep theirs)
         const BlendLayer<T> layers[2] = {{&mine, T(1) - weight, {}}, {&theirs, weight, mask}};
         blend_poses<T>(layers, mixed);
-        for (std::size_t j = 0; j < frames.joints; ++j)
+        for (std::size_t j = 0; j < frames.joints; ++j) {
             frames.rotation(f, j) = mixed.rotations[j], frames.translation(f, j) = mixed.translations[j];
+            if (!frames.scales.empty()) frames.scales[f * frames.joints + j] = mixed.scales[j];
+        }
     }
 }
 

@@ -125,7 +125,11 @@ Result<Clip<T>> Clip<T>::create(const Skeleton<T>& skeleton, T duration, std::ve
     Clip c;
     c.joints_ = std::move(joints);
     c.scalars_ = std::move(scalars);
-    for (std::size_t j = 0; j < skeleton.size(); ++j) c.rest_.push_back(skeleton.rest(j));
+    for (std::size_t j = 0; j < skeleton.size(); ++j) {
+        c.rest_.push_back(skeleton.rest(j));
+        const Vec3<T>& s = skeleton.rest(j).scale;
+        if (c.joints_[j].scale || s.x != T(1) || s.y != T(1) || s.z != T(1)) c.scaled_ = true;
+    }
     c.duration_ = duration;
     c.looping_ = looping;
     return c;
@@ -147,6 +151,7 @@ ClipSampler<T>::ClipSampler(const Clip<T>& clip)
     : clip_(&clip),
       rotation_cursors_(clip.joint_count(), 0),
       translation_cursors_(clip.joint_count(), 0),
+      scale_cursors_(clip.joint_count(), 0),
       scalar_cursors_(clip.scalars().size(), 0) {}
 
 template <std::floating_point T>
@@ -157,6 +162,7 @@ void ClipSampler<T>::sample_clip_time(T ct, Pose<T>& out) noexcept {
         out.rotations[j] = jt.rotation ? jt.rotation->sample(ct, rotation_cursors_[j]) : c.rest(j).rotation;
         out.translations[j] =
             jt.translation ? jt.translation->evaluate(ct, translation_cursors_[j]) : c.rest(j).translation;
+        out.scales[j] = jt.scale ? jt.scale->evaluate(ct, scale_cursors_[j]) : c.rest(j).scale;
     }
     for (std::size_t k = 0; k < c.scalars().size(); ++k)
         out.scalars[k] = c.scalars()[k].track.evaluate(ct, scalar_cursors_[k]);
@@ -180,7 +186,7 @@ std::optional<std::size_t> frame_count(double duration, double frame_time, doubl
 namespace {
 template <std::floating_point T>
 std::size_t values_per_frame(const Clip<T>& clip) {
-    return 7 * clip.joint_count() + clip.scalars().size();
+    return (clip.scaled() ? 10 : 7) * clip.joint_count() + clip.scalars().size();
 }
 }  // namespace
 
@@ -219,10 +225,12 @@ Result<BakedClip<T>> bake(const Clip<T>& clip, const BakeOptions& options) {
     b.rotations.assign(b.frames * b.joints, Quat<T>::identity());
     b.translations.assign(b.frames * b.joints, Vec3<T>{});
     b.scalars.assign(b.frames * b.scalar_count, T(0));
+    if (clip.scaled()) b.scales.assign(b.frames * b.joints, Vec3<T>{T(1), T(1), T(1)});
     ClipSampler<T> sampler(clip);
     Pose<T> pose;
     pose.rotations.assign(b.joints, Quat<T>::identity());
     pose.translations.assign(b.joints, Vec3<T>{});
+    pose.scales.assign(b.joints, Vec3<T>{T(1), T(1), T(1)});
     pose.scalars.assign(b.scalar_count, T(0));
     for (std::size_t f = 0; f < b.frames; ++f) {
         // The last frame is the clip's end; the others are at k · frame_time, the same product
@@ -232,6 +240,8 @@ Result<BakedClip<T>> bake(const Clip<T>& clip, const BakeOptions& options) {
         std::copy(pose.translations.begin(), pose.translations.end(),
                   b.translations.begin() + std::ptrdiff_t(f * b.joints));
         std::copy(pose.scalars.begin(), pose.scalars.end(), b.scalars.begin() + std::ptrdiff_t(f * b.scalar_count));
+        if (!b.scales.empty())
+            std::copy(pose.scales.begin(), pose.scales.end(), b.scales.begin() + std::ptrdiff_t(f * b.joints));
         if (options.progress) options.progress(double(f + 1) / double(b.frames));
     }
     return b;
@@ -262,6 +272,12 @@ Result<Clip<T>> resample(const Skeleton<T>& skeleton, const Clip<T>& clip, const
             auto r = TranslationTrack<T>::create(times, v, ValueInterpolation::linear);
             if (!r) return r.error();
             joints[j].translation = std::move(r).value();
+        }
+        if (clip.joint(j).scale) {
+            for (std::size_t k = 0; k < frames; ++k) v[k] = b.scale(k, j);
+            auto r = ScaleTrack<T>::create(times, v, ValueInterpolation::linear);
+            if (!r) return r.error();
+            joints[j].scale = std::move(r).value();
         }
     }
     std::vector<NamedScalarTrack<T>> scalars;

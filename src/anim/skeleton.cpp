@@ -40,11 +40,13 @@ Result<Skeleton<T>> Skeleton<T>::create(std::span<const RawJoint<T>> joints) {
         }
         const Vec3<T>& o = j.offset;
         if (!std::isfinite(o.x + o.y + o.z)) return joint_error(i, j.name, "the offset is not finite");
+        const Vec3<T>& sc = j.rest_scale;
+        if (!std::isfinite(sc.x + sc.y + sc.z)) return joint_error(i, j.name, "the rest scale is not finite");
         const auto r = try_normalize(j.rest_rotation);
         if (!r) return joint_error(i, j.name, "the rest rotation is zero or not finite");
         s.names_.push_back(j.name);
         s.parents_.push_back(p);
-        s.rest_.push_back({*r, o});
+        s.rest_.push_back({*r, o, sc});
     }
     s.by_name_.resize(n);
     for (std::size_t i = 0; i < n; ++i) s.by_name_[i] = i;
@@ -82,6 +84,7 @@ Pose<T> Pose<T>::rest(const Skeleton<T>& skeleton, std::size_t scalar_count) {
     for (std::size_t j = 0; j < skeleton.size(); ++j) {
         p.rotations.push_back(skeleton.rest(j).rotation);
         p.translations.push_back(skeleton.rest(j).translation);
+        p.scales.push_back(skeleton.rest(j).scale);
     }
     p.scalars.assign(scalar_count, T(0));
     return p;
@@ -91,7 +94,7 @@ template <std::floating_point T>
 void local_to_model(const Skeleton<T>& skeleton, const Pose<T>& pose, std::span<Transform<T>> out) noexcept {
     const std::span<const int> parents = skeleton.parents();
     for (std::size_t j = 0; j < parents.size(); ++j) {
-        const Transform<T> local{pose.rotations[j], pose.translations[j]};
+        const Transform<T> local{pose.rotations[j], pose.translations[j], pose.scales[j]};
         out[j] = parents[j] < 0 ? local : compose(out[static_cast<std::size_t>(parents[j])], local);
     }
 }
@@ -100,7 +103,9 @@ template <std::floating_point T>
 void local_to_model(const Skeleton<T>& skeleton, const Pose<T>& pose, std::span<Affine<T>> out) noexcept {
     const std::span<const int> parents = skeleton.parents();
     for (std::size_t j = 0; j < parents.size(); ++j) {
-        const Affine<T> local{to_matrix(pose.rotations[j]), pose.translations[j]};
+        Affine<T> local{to_matrix(pose.rotations[j]), pose.translations[j]};
+        const Vec3<T>& sc = pose.scales[j];
+        for (int r = 0; r < 3; ++r) local.linear(r, 0) *= sc.x, local.linear(r, 1) *= sc.y, local.linear(r, 2) *= sc.z;
         out[j] = parents[j] < 0 ? local : compose(out[static_cast<std::size_t>(parents[j])], local);
     }
 }

@@ -26,6 +26,17 @@ Result<CrowdClip> CrowdClip::create(const Skeleton<float>& skeleton, const Clip<
     bo.frame_time = 1 / fps;
     auto baked = bake(clip, bo);
     if (!baked) return Error{ErrorCode::invalid_argument, "crowd clip: " + baked.error().message, 0, 0};
+    // Crowd playback has no scale: a clip whose scale moves off 1 would play wrong.
+    for (std::size_t f = 0; f < baked->frames && !baked->scales.empty(); ++f)
+        for (std::size_t j = 0; j < skeleton.size(); ++j) {
+            const Vec3<float> s = baked->scale(f, j);
+            if (std::fabs(s.x - 1) > 1e-6f || std::fabs(s.y - 1) > 1e-6f || std::fabs(s.z - 1) > 1e-6f)
+                return Error{ErrorCode::invalid_argument,
+                             "crowd clip: joint '" + skeleton.name(j) + "' is scaled (" + std::to_string(s.x) + " " +
+                                 std::to_string(s.y) + " " + std::to_string(s.z) + " at frame " + std::to_string(f) +
+                                 "), and crowd playback has no scale: use ClipSampler and local_to_model",
+                             0, 0};
+        }
     CrowdClip c;
     c.joints_ = skeleton.size();
     c.frames_ = baked->frames;

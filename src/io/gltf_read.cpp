@@ -173,21 +173,29 @@ Result<GltfAnimation<T>> read_gltf(const std::string& path, std::size_t animatio
         anim::RawJoint<T> r;
         r.name = h->names[j];
         r.parent = h->parents[j];
-        if (n.matrix.size() == 16) {  // column-major; rotation part normalised column by column
+        if (n.matrix.size() == 16) {  // column-major: M = T·R·S, each column's length its axis's scale
             Mat3<T> rot;
+            double len[3];
             for (int c = 0; c < 3; ++c) {
-                const double len = std::hypot(n.matrix[std::size_t(4 * c)], n.matrix[std::size_t(4 * c + 1)],
-                                              n.matrix[std::size_t(4 * c + 2)]);
+                len[c] = std::hypot(n.matrix[std::size_t(4 * c)], n.matrix[std::size_t(4 * c + 1)],
+                                    n.matrix[std::size_t(4 * c + 2)]);
                 for (int row = 0; row < 3; ++row)
-                    rot(row, c) = T(n.matrix[std::size_t(4 * c + row)] / (len > 0 ? len : 1));
+                    rot(row, c) = T(n.matrix[std::size_t(4 * c + row)] / (len[c] > 0 ? len[c] : 1));
+            }
+            // A reflection (negative determinant) is a negative scale of x.
+            if (determinant(rot) < T(0)) {
+                len[0] = -len[0];
+                for (int row = 0; row < 3; ++row) rot(row, 0) = -rot(row, 0);
             }
             r.rest_rotation = to_quat(rot);
             r.offset = {T(n.matrix[12]), T(n.matrix[13]), T(n.matrix[14])};
+            r.rest_scale = {T(len[0]), T(len[1]), T(len[2])};
         } else {
             if (n.translation.size() == 3) r.offset = {T(n.translation[0]), T(n.translation[1]), T(n.translation[2])};
             if (n.rotation.size() == 4)
                 r.rest_rotation =
                     Quat<T>::from_xyzw(T(n.rotation[0]), T(n.rotation[1]), T(n.rotation[2]), T(n.rotation[3]));
+            if (n.scale.size() == 3) r.rest_scale = {T(n.scale[0]), T(n.scale[1]), T(n.scale[2])};
         }
         raw.push_back(std::move(r));
     }
@@ -206,7 +214,7 @@ Result<GltfAnimation<T>> read_gltf(const std::string& path, std::size_t animatio
             const auto& ch = a.channels[ci];
             const std::string where =
                 "animation " + std::to_string(animation) + " channel " + std::to_string(ci) + ": ";
-            if (ch.target_path != "rotation" && ch.target_path != "translation") {
+            if (ch.target_path != "rotation" && ch.target_path != "translation" && ch.target_path != "scale") {
                 warnings.push_back(where + "'" + ch.target_path + "' channels are not read");
                 continue;
             }
@@ -275,7 +283,7 @@ Result<GltfAnimation<T>> read_gltf(const std::string& path, std::size_t animatio
                                                                   : anim::ValueInterpolation::linear);
                 }
                 if (!track) return fail(track.error());
-                tracks[j].translation = std::move(track).value();
+                (ch.target_path == "scale" ? tracks[j].scale : tracks[j].translation) = std::move(track).value();
             }
         }
     }

@@ -110,7 +110,9 @@ TEST(CliGltf, ToBvhSamplesStepLinearAndCubicSplineAsTheSpecificationDefinesThem)
     EXPECT_NE(r.out.find("the animation's keys start at 0.25 s: the frames start at 0, holding its first keys"),
               std::string::npos)
         << r.out;
-    EXPECT_NE(r.err.find("warning: animation 0 channel 3: 'scale' channels are not read"), std::string::npos) << r.err;
+    EXPECT_NE(r.err.find("warning: joint 'child' has a scale channel, which BVH cannot hold: it is not written"),
+              std::string::npos)
+        << r.err;
     const auto b = read(out);
     ASSERT_EQ(b.frames, 61u);  // 0 to 2 s at 30 fps
     const double T[] = {0.25, 0.5, 1.25, 2.0};

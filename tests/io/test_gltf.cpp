@@ -222,3 +222,113 @@ TEST(Gltf, BadFilesAreErrors) {
         EXPECT_NE(r.error().message.find("not a readable glTF file"), std::string::npos) << r.error().message;
     }
 }
+
+TEST(Gltf, ScalesAreReadAndWrittenAndEveryExportIsValid) {
+    // Rest scales and scale channels survive a write and a read, from a clip, from baked frames
+    // and as a pose; each file passes the validator.
+    const fs::path dir = scratch();
+    std::vector<anim::RawJoint<double>> raw{{"root", -1, {0, 1, 0}, Quat<double>::identity(), {2, 2, 2}},
+                                            {"arm", 0, {1, 0, 0}, Quat<double>::from_wxyz(0.8, 0.6, 0, 0), {1, 0.5, 1}},
+                                            {"hand", 1, {0.5, 0, 0}, Quat<double>::identity(), {1, 1, 1}}};
+    const auto s = *anim::Skeleton<double>::create(raw);
+    std::vector<anim::JointTracks<double>> tracks(3);
+    const double times[] = {0, 0.5, 1};
+    const Vec3<double> scales[] = {{1, 1, 1}, {1.5, 1, 0.75}, {3, 1, 0.5}};
+    tracks[2].scale = *anim::ScaleTrack<double>::create(times, scales);
+    const Quat<double> turns[] = {Quat<double>::identity(), Quat<double>::from_wxyz(0.6, 0, 0.8, 0),
+                                  Quat<double>::identity()};
+    tracks[1].rotation = *RotationTrack<double>::create(times, turns, Interpolation::slerp);
+    const auto clip = *anim::Clip<double>::create(s, 1.0, std::move(tracks));
+    GltfExportOptions o;
+    o.bake.frame_time = 0.25;
+    const auto check_rest = [&](const GltfAnimation<double>& g) {
+        ASSERT_EQ(g.skeleton.size(), 3u);
+        for (std::size_t j = 0; j < 3; ++j) EXPECT_LT(norm(g.skeleton.rest(j).scale - s.rest(j).scale), 1e-7) << j;
+    };
+    const auto check_animated = [&](const GltfAnimation<double>& g) {
+        check_rest(g);
+        ASSERT_TRUE(g.clip.joint(2).scale);
+        for (double t = 0; t <= 1; t += 0.125)
+            EXPECT_LT(norm(g.clip.joint(2).scale->evaluate(t) - clip.joint(2).scale->evaluate(t)), 1e-6) << t;
+        EXPECT_TRUE(g.warnings.empty());
+    };
+    const auto baked = *anim::bake(clip, o.bake);
+    auto pose = anim::Pose<double>::rest(s);
+    pose.scales[2] = {4, 4, 4};
+    for (const char* ext : {".gltf", ".glb"}) {
+        const std::string a = (dir / (std::string("scaled_clip") + ext)).string();
+        const std::string b = (dir / (std::string("scaled_frames") + ext)).string();
+        const std::string p = (dir / (std::string("scaled_pose") + ext)).string();
+        fs::remove(a), fs::remove(b), fs::remove(p);
+        ASSERT_TRUE(write_gltf_files(a, s, clip, o));
+        ASSERT_TRUE(write_gltf_files(b, s, baked, o));
+        ASSERT_TRUE(write_gltf_files(p, s, pose, o));
+        for (const std::string& f : {a, b, p}) {
+            const auto [rc, report] = validate({f});
+            EXPECT_EQ(rc, 0) << report;
+            EXPECT_NE(report.find(": 0 errors, 0 warnings"), std::string::npos) << report;
+        }
+        check_animated(*read_gltf<double>(a));
+        const auto from_frames = *read_gltf<double>(b);
+        check_animated(from_frames);
+        EXPECT_FALSE(from_frames.clip.joint(0).rotation);  // the root does not move: no channel
+        EXPECT_TRUE(from_frames.clip.joint(1).rotation);
+        const auto posed = *read_gltf<double>(p);
+        EXPECT_EQ(posed.skeleton.rest(2).scale, (Vec3<double>{4, 4, 4}));
+        EXPECT_FALSE(posed.clip.joint(2).scale);
+    }
+    // A node matrix with a scale (and a reflection, as a negative x scale).
+    tinygltf::Model m;
+    m.asset.version = "2.0";
+    tinygltf::Node n;
+    n.name = "mirrored";
+    n.matrix = {-2, 0, 0, 0, 0, 0, 3, 0, 0, -0.5, 0, 0, 1, 2, 3, 1};  // columns: −2x, 3z, −0.5y
+    m.nodes = {n};
+    m.scenes.resize(1);
+    m.scenes[0].nodes = {0};
+    const std::string file = (dir / "matrix.gltf").string();
+    tinygltf::TinyGLTF w;
+    ASSERT_TRUE(w.WriteGltfSceneToFile(&m, file, true, true, true, false));
+    const auto g = *read_gltf<double>(file);
+    const auto x = g.skeleton.rest(0);
+    const auto mat = anim::to_mat4(x);
+    for (std::size_t i = 0; i < 16; ++i) EXPECT_NEAR(mat[i], n.matrix[i], 1e-15) << i;
+    EXPECT_EQ(x.scale, (Vec3<double>{-2, 3, 0.5}));
+}
+
+TEST(Gltf, WritingFilesIsAllOrNothing) {
+    const fs::path dir = scratch() / "atomic";
+    fs::remove_all(dir);
+    fs::create_directories(dir);
+    const auto bvh = read_bvh_file(std::string(ORIENT_SOURCE_DIR) + "/data/bvh/walk01.bvh");
+    ASSERT_TRUE(bvh.ok());
+    const auto a = *to_animation<double>(bvh->bvh);
+    const std::string gltf = (dir / "walk.gltf").string();
+    ASSERT_TRUE(write_gltf_files(gltf, a.skeleton, a.clip));
+    EXPECT_TRUE(fs::exists(dir / "walk.bin"));
+    // Existing files are kept unless overwrite is set; the error names the file.
+    std::ofstream(dir / "walk.bin") << "kept";
+    const auto again = write_gltf_files(gltf, a.skeleton, a.clip);
+    ASSERT_FALSE(again);
+    EXPECT_NE(again.error().message.find("walk.gltf: the file exists"), std::string::npos) << again.error().message;
+    std::ifstream kept(dir / "walk.bin");
+    std::string text;
+    kept >> text;
+    EXPECT_EQ(text, "kept");
+    GltfExportOptions o;
+    o.overwrite = true;
+    ASSERT_TRUE(write_gltf_files(gltf, a.skeleton, a.clip, o));
+    EXPECT_GT(fs::file_size(dir / "walk.bin"), 1000u);
+    // A missing folder: nothing written, and no temporary left behind.
+    const auto missing = write_gltf_files((dir / "no" / "walk.glb").string(), a.skeleton, a.clip);
+    ASSERT_FALSE(missing);
+    EXPECT_NE(missing.error().message.find("no such folder"), std::string::npos);
+    // A symbolic link is written through: the target replaced, the link kept.
+    std::ofstream(dir / "target.glb") << "old";
+    fs::create_symlink(dir / "target.glb", dir / "link.glb");
+    ASSERT_TRUE(write_gltf_files((dir / "link.glb").string(), a.skeleton, a.clip, o));
+    EXPECT_TRUE(fs::is_symlink(dir / "link.glb"));
+    EXPECT_GT(fs::file_size(dir / "target.glb"), 1000u);
+    for (const auto& e : fs::directory_iterator(dir))
+        EXPECT_EQ(e.path().string().find(".tmp-orient"), std::string::npos) << e.path();
+}

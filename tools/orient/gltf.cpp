@@ -151,6 +151,15 @@ int run_gltf_to_bvh(const GltfToBvhOptions& o, std::FILE* out, std::FILE* err) {
         return 1;
     }
     for (const std::string& w : g->warnings) std::fprintf(err, "%s: warning: %s\n", o.input.c_str(), w.c_str());
+    // BVH holds no scale: say which joints lose theirs.
+    for (std::size_t j = 0; j < g->skeleton.size(); ++j) {
+        const Vec3<double>& s = g->skeleton.rest(j).scale;
+        const bool rest_scaled = s.x != 1 || s.y != 1 || s.z != 1;
+        if (g->clip.joint(j).scale || rest_scaled)
+            std::fprintf(err, "%s: warning: joint '%s' has %s, which BVH cannot hold: it is not written\n",
+                         o.input.c_str(), printable(g->skeleton.name(j)).c_str(),
+                         g->clip.joint(j).scale ? "a scale channel" : "a rest scale");
+    }
     const io::GltfAnimationInfo& a = info->animations[*index];
     // The frame rate: --fps, or the keys' own, or 30.
     std::string rate_note;

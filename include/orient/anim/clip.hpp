@@ -62,12 +62,16 @@ template <std::floating_point T>
 using TranslationTrack = ValueTrack<T, Vec3<T>>;
 template <std::floating_point T>
 using ScalarTrack = ValueTrack<T, T>;
+/// A joint's scale per axis over time (glTF's scale channels; BVH has none).
+template <std::floating_point T>
+using ScaleTrack = ValueTrack<T, Vec3<T>>;
 
 /// The tracks of one joint; a joint without a track keeps its rest value.
 template <std::floating_point T>
 struct JointTracks {
     std::optional<RotationTrack<T>> rotation;
     std::optional<TranslationTrack<T>> translation;
+    std::optional<ScaleTrack<T>> scale;
 };
 
 /// A named scalar channel.
@@ -94,6 +98,8 @@ public:
     [[nodiscard]] const JointTracks<T>& joint(std::size_t j) const noexcept { return joints_[j]; }
     [[nodiscard]] const std::vector<NamedScalarTrack<T>>& scalars() const noexcept { return scalars_; }
     [[nodiscard]] const Transform<T>& rest(std::size_t j) const noexcept { return rest_[j]; }
+    /// Whether any joint has a scale track or a rest scale other than 1.
+    [[nodiscard]] bool scaled() const noexcept { return scaled_; }
     /// The clip's time for an outside time: wrapped into [0, duration] when looping, clamped
     /// otherwise.
     [[nodiscard]] T clip_time(T t) const noexcept;
@@ -104,7 +110,7 @@ private:
     std::vector<Transform<T>> rest_;
     std::vector<NamedScalarTrack<T>> scalars_;
     T duration_ = T(0);
-    bool looping_ = false;
+    bool looping_ = false, scaled_ = false;
 };
 
 /// Samples one clip, remembering a cursor per track so that forward playback costs O(1) per
@@ -117,7 +123,7 @@ public:
     /// A temporary clip would be destroyed at the end of the statement, leaving the sampler
     /// dangling: keep the clip in a variable first.
     explicit ClipSampler(const Clip<T>&& clip) = delete;
-    /// Writes every joint's local rotation and translation, and every scalar, at time `t`
+    /// Writes every joint's local rotation, translation and scale, and every scalar, at time `t`
     /// into `out`, which must already have the clip's joint and scalar counts (e.g. from
     /// `Pose<T>::rest`); un-animated joints get their rest values.
     void sample(T t, Pose<T>& out) noexcept { sample_clip_time(clip_->clip_time(t), out); }
@@ -127,7 +133,7 @@ public:
 
 private:
     const Clip<T>* clip_;
-    std::vector<std::size_t> rotation_cursors_, translation_cursors_, scalar_cursors_;
+    std::vector<std::size_t> rotation_cursors_, translation_cursors_, scale_cursors_, scalar_cursors_;
 };
 
 /// How a clip is baked into frames at a fixed rate (`bake`).
@@ -141,7 +147,7 @@ struct BakeOptions {
     /// (`io::GltfAnimation::duration_slack`). 0 for an exact duration. At most half a frame
     /// counts (`frame_count`).
     double duration_slack = 0;
-    /// Frames × values per frame (7 per joint, 1 per scalar) beyond this are an error, not an
+    /// Frames × values per frame (7 per joint, 10 if the clip is scaled; 1 per scalar) beyond this are an error, not an
     /// allocation that the system kills.
     std::size_t max_values = 100'000'000;
     /// Called with the fraction of frames done, if set (a progress bar).
@@ -175,6 +181,9 @@ struct BakedClip {
     std::vector<Quat<T>> rotations;  ///< frames × joints, frame by frame (rest where not animated)
     std::vector<Vec3<T>> translations;  ///< frames × joints, frame by frame (rest where not animated)
     std::vector<T> scalars;  ///< frames × scalar_count, frame by frame
+    /// frames × joints, frame by frame, when the clip is `scaled()`; empty when every joint's
+    /// scale is 1 throughout (BVH's clips), which `scale()` reads as 1.
+    std::vector<Vec3<T>> scales;
 
     /// The time frame `k` was sampled at.
     [[nodiscard]] double time(std::size_t k) const noexcept {
@@ -191,6 +200,9 @@ struct BakedClip {
     }
     [[nodiscard]] Vec3<T>& translation(std::size_t frame, std::size_t joint) noexcept {
         return translations[frame * joints + joint];
+    }
+    [[nodiscard]] Vec3<T> scale(std::size_t frame, std::size_t joint) const noexcept {
+        return scales.empty() ? Vec3<T>{T(1), T(1), T(1)} : scales[frame * joints + joint];
     }
     [[nodiscard]] T scalar(std::size_t frame, std::size_t k) const noexcept {
         return scalars[frame * scalar_count + k];

@@ -4,6 +4,7 @@
 /// translations, plus named scalars), and forward kinematics from local to model space —
 /// both by quaternion–translation composition and by matrices.
 
+#include <orient/anim/transform.hpp>
 #include <orient/detail/contiguous.hpp>
 #include <orient/mat3.hpp>
 #include <orient/quat.hpp>
@@ -20,45 +21,16 @@
 
 namespace orient::anim {
 
-/// A rigid transform: rotate, then translate. `compose(a, b)` applies b first, then a.
-template <std::floating_point T>
-struct Transform {
-    Quat<T> rotation = Quat<T>::identity();
-    Vec3<T> translation{};
-};
-
-/// `a · b`: the transform that applies `b`, then `a` (a parent's model transform times a
-/// child's local one gives the child's model transform). Rotations must be unit.
-template <std::floating_point T>
-[[nodiscard]] constexpr Transform<T> compose(const Transform<T>& a, const Transform<T>& b) noexcept {
-    return {a.rotation * b.rotation, a.translation + rotate(a.rotation, b.translation)};
-}
-/// The point `p` moved by `x`.
-template <std::floating_point T>
-[[nodiscard]] constexpr Vec3<T> apply(const Transform<T>& x, const Vec3<T>& p) noexcept {
-    return x.translation + rotate(x.rotation, p);
-}
-
-/// The same transform as a 3×3 rotation matrix and a translation (the lecture's other road).
-template <std::floating_point T>
-struct Affine {
-    Mat3<T> linear = Mat3<T>::identity();
-    Vec3<T> translation{};
-};
-template <std::floating_point T>
-[[nodiscard]] constexpr Affine<T> compose(const Affine<T>& a, const Affine<T>& b) noexcept {
-    return {a.linear * b.linear, a.translation + a.linear * b.translation};
-}
-
 /// One joint as given to `Skeleton::create`: a unique non-empty name, the index of its parent
-/// (−1 for a root), and its rest transform relative to the parent (for BVH: the OFFSET and no
-/// rotation).
+/// (−1 for a root), and its rest transform relative to the parent (for BVH: the OFFSET, no
+/// rotation and no scale).
 template <std::floating_point T>
 struct RawJoint {
     std::string name;
     int parent = -1;
     Vec3<T> offset{};
     Quat<T> rest_rotation = Quat<T>::identity();
+    Vec3<T> rest_scale{T(1), T(1), T(1)};
 };
 
 /// An immutable, validated joint hierarchy: names unique and looked up by name, parents before
@@ -68,7 +40,7 @@ class Skeleton {
 public:
     /// Validates and builds. Errors name the joint: an empty or duplicate name, a parent index
     /// out of range, a cycle (joint → parent → … → joint), a parent listed after its child (not
-    /// topological), a non-finite offset or a zero/non-finite rest rotation.
+    /// topological), a non-finite offset or scale, or a zero/non-finite rest rotation.
     static Result<Skeleton> create(std::span<const RawJoint<T>> joints);
 
     [[nodiscard]] std::size_t size() const noexcept { return names_.size(); }
@@ -90,29 +62,33 @@ private:
     std::vector<std::size_t> by_name_;  // joint indices sorted by name
 };
 
-/// The pose vector: a local rotation and translation for every joint of a skeleton, and named
-/// scalar channels (their names live with whatever produces them, e.g. a `Clip`). Blending
-/// treats the rotations as quaternions, never as four independent numbers.
+/// The pose vector: a local rotation, translation and scale for every joint of a skeleton, and
+/// named scalar channels (their names live with whatever produces them, e.g. a `Clip`).
+/// Blending treats the rotations as quaternions, never as four independent numbers.
 template <std::floating_point T>
 struct Pose {
     std::vector<Quat<T>> rotations;
     std::vector<Vec3<T>> translations;
     std::vector<T> scalars;
+    /// One per joint (1, 1, 1 unless a glTF file or a clip scales it).
+    std::vector<Vec3<T>> scales;
 
     /// The skeleton's rest pose (with `scalar_count` zero scalars).
     [[nodiscard]] static Pose rest(const Skeleton<T>& skeleton, std::size_t scalar_count = 0);
     [[nodiscard]] std::size_t size() const noexcept { return rotations.size(); }
     [[nodiscard]] Transform<T> local(std::size_t joint) const noexcept {
-        return {rotations[joint], translations[joint]};
+        return {rotations[joint], translations[joint], scales[joint]};
     }
 };
 
 /// Forward kinematics by quaternion–translation composition: `model[j] = model[parent(j)] ·
-/// local[j]`. `out` has one element per joint (precondition); no allocation.
+/// local[j]` (`compose`: exact for uniform scales; the `Affine` form below is exact for any).
+/// `out` has one element per joint (precondition); no allocation.
 template <std::floating_point T>
 void local_to_model(const Skeleton<T>& skeleton, const Pose<T>& pose, std::span<Transform<T>> out) noexcept;
 
-/// The same by 3×3 matrices: each local rotation converted to a matrix, then chained.
+/// The same by 3×3 matrices: each local rotation converted to a matrix (times its scale), then
+/// chained.
 template <std::floating_point T>
 void local_to_model(const Skeleton<T>& skeleton, const Pose<T>& pose, std::span<Affine<T>> out) noexcept;
 

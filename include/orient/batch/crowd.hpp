@@ -25,8 +25,9 @@ namespace orient::anim {
 /// aligned) and translations linearly; times outside [0, duration] are clamped.
 class CrowdClip {
 public:
-    /// Errors: a clip for another skeleton (joint count), or an `fps` that is not positive
-    /// and finite or gives more values than `bake` allows.
+    /// Errors: a clip for another skeleton (joint count), a joint whose scale moves off 1 (crowd
+    /// playback has no scale), or an `fps` that is not positive and finite or gives more values
+    /// than `bake` allows.
     static Result<CrowdClip> create(const Skeleton<float>& skeleton, const Clip<float>& clip, double fps);
 
     [[nodiscard]] std::size_t joints() const noexcept { return joints_; }

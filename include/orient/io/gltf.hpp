@@ -1,7 +1,8 @@
 #pragma once
 /// \file io/gltf.hpp
-/// glTF 2.0 skeletal animation: export of a skeleton with a clip as a node hierarchy with
-/// rotation (quaternion, LINEAR) and translation channels, as `.gltf` + `.bin` or one `.glb`;
+/// glTF 2.0 skeletal animation: export of a skeleton with a clip, baked frames or a pose as a
+/// node hierarchy with rotation (quaternion, LINEAR), translation and scale channels, as
+/// `.gltf` + `.bin` or one `.glb`, and writing those files atomically;
 /// and import of a file's node hierarchy and one of its animations, with STEP, LINEAR and
 /// CUBICSPLINE tracks exactly as the specification defines them. Part of the `orient::gltf`
 /// library (tinygltf inside; nothing of it in this header).
@@ -11,6 +12,7 @@
 #include <orient/result.hpp>
 
 #include <optional>
+#include <span>
 #include <string>
 #include <vector>
 
@@ -22,6 +24,9 @@ struct GltfExportOptions {
     anim::BakeOptions bake;
     double scale = 1;  ///< lengths are multiplied by this (glTF is in metres: 0.01 for centimetres)
     std::string generator = "orient";
+    /// `write_gltf_files` replaces existing files only when this is set (otherwise an existing
+    /// file is an error and nothing is written).
+    bool overwrite = false;
 };
 
 /// A file to write: its path and its bytes.
@@ -31,20 +36,65 @@ struct GltfFile {
 };
 
 /// The glTF for `path`: a `.glb` (one file) when `path` ends in `.glb`, the `.gltf` and a
-/// `.bin` beside it with the same stem when it ends in `.gltf` (any other name is an error). One node per joint (name, rest translation and
-/// rotation, children), one scene of the roots, one animation with a LINEAR rotation channel
-/// for every joint with a rotation track and a LINEAR translation channel for every joint with
-/// a translation track, keyed at the frames of `options.bake` (the whole duration, the last key
+/// `.bin` beside it with the same stem when it ends in `.gltf` (any other name is an error).
+/// One node per joint (name, rest translation, rotation and scale, children), one scene of the
+/// roots, one animation with a LINEAR rotation, translation and scale channel for every joint
+/// with such a track, keyed at the frames of `options.bake` (the whole duration, the last key
 /// at its end); consecutive quaternions kept in one hemisphere.
 template <std::floating_point T>
 [[nodiscard]] Result<std::vector<GltfFile>> to_gltf(const anim::Skeleton<T>& skeleton, const anim::Clip<T>& clip,
                                                     const std::string& path, const GltfExportOptions& options = {});
 
+/// The same for frames already baked (`anim::bake`, or frames edited after it, as
+/// `anim::blend_into` does): keyed at the frames' times, with a channel for each joint's
+/// rotation, translation and scale that moves off its rest value in any frame.
+/// (`options.bake` is not used.)
+template <std::floating_point T>
+[[nodiscard]] Result<std::vector<GltfFile>> to_gltf(const anim::Skeleton<T>& skeleton,
+                                                    const anim::BakedClip<T>& frames, const std::string& path,
+                                                    const GltfExportOptions& options = {});
+
+/// One pose, no animation: the nodes hold the pose's local transforms (a character posed for a
+/// still, a rest pose corrected).
+template <std::floating_point T>
+[[nodiscard]] Result<std::vector<GltfFile>> to_gltf(const anim::Skeleton<T>& skeleton, const anim::Pose<T>& pose,
+                                                    const std::string& path, const GltfExportOptions& options = {});
+
+/// Writes files (`to_gltf`'s, or any path and bytes) so that none is ever left half written:
+/// each goes to a temporary beside it (`.tmp-orient`), and only when all are written are they
+/// renamed into place. A symbolic link is written through (its target replaced, the link kept).
+/// Errors, with nothing replaced: an existing file when `overwrite` is false, a missing folder,
+/// a failed write. Gives the number of files written.
+[[nodiscard]] Result<std::size_t> write_files(std::span<const GltfFile> files, bool overwrite = false);
+
+/// `to_gltf` then `write_files` (with `options.overwrite`): `path` ending in `.glb` gives one
+/// file, in `.gltf` the `.gltf` and its `.bin`, written together or not at all. (Overloads
+/// without options rather than a default argument: GCC 12 warns, wrongly, about a default
+/// `GltfExportOptions{}` built at the call.)
+template <std::floating_point T>
+[[nodiscard]] Result<std::size_t> write_gltf_files(const std::string& path, const anim::Skeleton<T>& skeleton,
+                                                   const anim::Clip<T>& clip, const GltfExportOptions& options);
+template <std::floating_point T>
+[[nodiscard]] Result<std::size_t> write_gltf_files(const std::string& path, const anim::Skeleton<T>& skeleton,
+                                                   const anim::BakedClip<T>& frames, const GltfExportOptions& options);
+template <std::floating_point T>
+[[nodiscard]] Result<std::size_t> write_gltf_files(const std::string& path, const anim::Skeleton<T>& skeleton,
+                                                   const anim::Pose<T>& pose, const GltfExportOptions& options);
+template <std::floating_point T>
+[[nodiscard]] Result<std::size_t> write_gltf_files(const std::string& path, const anim::Skeleton<T>& skeleton,
+                                                   const anim::Clip<T>& clip);
+template <std::floating_point T>
+[[nodiscard]] Result<std::size_t> write_gltf_files(const std::string& path, const anim::Skeleton<T>& skeleton,
+                                                   const anim::BakedClip<T>& frames);
+template <std::floating_point T>
+[[nodiscard]] Result<std::size_t> write_gltf_files(const std::string& path, const anim::Skeleton<T>& skeleton,
+                                                   const anim::Pose<T>& pose);
+
 template <std::floating_point T>
 struct GltfAnimation {
     anim::Skeleton<T> skeleton;
     anim::Clip<T> clip;
-    std::vector<std::string> warnings;  ///< what was read but not used (scale channels, morph weights)
+    std::vector<std::string> warnings;  ///< what was read but not used (morph weights, nodes outside the scene)
     /// The uncertainty of the clip's duration (seconds): key times are float32 in glTF, so the
     /// last key may lie a float's rounding past a whole frame. Pass it as
     /// `anim::BakeOptions::duration_slack` when baking at the keys' rate.
@@ -52,8 +102,9 @@ struct GltfAnimation {
 };
 
 /// Reads `.gltf` or `.glb`: the default scene's node hierarchy (depth first; names made unique
-/// with `#index` where the file repeats them; a node matrix is split into rotation and
-/// translation) and animation `animation`'s rotation and translation channels. STEP becomes
+/// with `#index` where the file repeats them; a node matrix is split into translation,
+/// rotation and scale, a reflection being a negative x scale) and animation `animation`'s
+/// rotation, translation and scale channels. STEP becomes
 /// `Interpolation::step`, LINEAR `Interpolation::slerp` (slerp), CUBICSPLINE
 /// `Interpolation::cubic_spline` with the file's tangents. Times are kept as they are (the
 /// clip runs from 0 to the last key). Float and normalised-integer accessors are read.
