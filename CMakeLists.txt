@@ -36,6 +36,13 @@ target_compile_options(orient_warnings INTERFACE
   $<$<BOOL:${ORIENT_WERROR}>:-Werror>)
 
 configure_file(cmake/version.hpp.in ${PROJECT_BINARY_DIR}/include/orient/version.hpp @ONLY)
+# Checked or not is a property of the build, not of each translation unit (docs/design.md §4).
+if(ORIENT_CHECKED)
+  set(ORIENT_CHECKED_BUILD 1)
+else()
+  set(ORIENT_CHECKED_BUILD 0)
+endif()
+configure_file(cmake/config.hpp.in ${PROJECT_BINARY_DIR}/include/orient/config.hpp @ONLY)
 
 add_library(orient
   src/align.cpp
@@ -166,7 +173,8 @@ if(NOT ORIENT_WITH_BATCH)
   list(APPEND ORIENT_OPTIONAL_HEADERS PATTERN batch.hpp EXCLUDE PATTERN batch EXCLUDE)
 endif()
 install(DIRECTORY include/orient DESTINATION ${CMAKE_INSTALL_INCLUDEDIR} ${ORIENT_OPTIONAL_HEADERS})
-install(FILES ${PROJECT_BINARY_DIR}/include/orient/version.hpp DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/orient)
+install(FILES ${PROJECT_BINARY_DIR}/include/orient/version.hpp ${PROJECT_BINARY_DIR}/include/orient/config.hpp
+        DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/orient)
 set(ORIENT_CMAKE_DIR ${CMAKE_INSTALL_LIBDIR}/cmake/orient)
 install(EXPORT orientTargets NAMESPACE orient:: DESTINATION ${ORIENT_CMAKE_DIR})
 configure_package_config_file(cmake/orientConfig.cmake.in ${PROJECT_BINARY_DIR}/orientConfig.cmake

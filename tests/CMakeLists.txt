@@ -13,7 +13,7 @@ add_executable(orient_unit_tests
   unit/test_lecture.cpp unit/test_long_double.cpp unit/test_numeric.cpp unit/test_quat.cpp unit/test_fast.cpp unit/test_rotation_matrix.cpp unit/test_track.cpp
   unit/test_conventions.cpp unit/test_convert.cpp unit/test_mat3.cpp unit/test_mrp.cpp unit/test_random.cpp unit/test_result.cpp unit/test_vec3.cpp)
 if(ORIENT_CHECKED)
-  target_sources(orient_unit_tests PRIVATE unit/test_checked.cpp)
+  target_sources(orient_unit_tests PRIVATE unit/test_checked.cpp unit/test_checked_without_macro.cpp)
 endif()
 target_link_libraries(orient_unit_tests PRIVATE orient_test_support orient_warnings Eigen3::Eigen glm::glm)
 # test_numeric.cpp tests the private helpers of src/numeric.hpp.
@@ -147,3 +147,6 @@ orient_compile_fail_test(deprecated_euler_name "use orient::intrinsic::XYZ")
 orient_compile_fail_test(positional_quat "no positional constructor: write Quat<T>::from_wxyz")
 orient_compile_fail_test(sampler_of_temporary "deleted (function|constructor)")
 orient_compile_fail_test(deprecated_names "deprecated" CASES 6)
+if(NOT ORIENT_CHECKED)
+  orient_compile_fail_test(checked_in_one_file "ORIENT_CHECKED is a property of orient's build")
+endif()

@@ -1,8 +1,22 @@
 cmake_minimum_required(VERSION 3.25)
 project(orient_consumer LANGUAGES CXX)
 # CORE_ONLY: the package was built with neither orient::gltf nor orient::batch.
+# CORE_OF_FULL: the full package, consumed for orient::orient alone on a machine without the
+# other components' dependencies (CMAKE_DISABLE_FIND_PACKAGE_hwy and the others, as run.cmake
+# passes them): find_package succeeds, and says gltf and batch are not usable.
 option(CORE_ONLY "Link orient::orient alone" OFF)
-if(CORE_ONLY)
+option(CORE_OF_FULL "Link orient::orient alone from the full package" OFF)
+option(WANT_BATCH "Ask for the batch component (run.cmake expects this to fail without Highway)" OFF)
+if(WANT_BATCH)
+  find_package(orient 0.1 CONFIG REQUIRED COMPONENTS batch)
+elseif(CORE_OF_FULL)
+  find_package(orient 0.1 CONFIG REQUIRED)
+  if(orient_batch_FOUND OR orient_gltf_FOUND)
+    message(FATAL_ERROR "without their dependencies, orient_batch_FOUND and orient_gltf_FOUND must be false")
+  endif()
+  add_executable(consumer main.cpp)
+  target_link_libraries(consumer PRIVATE orient::orient)
+elseif(CORE_ONLY)
   find_package(orient 0.1 CONFIG REQUIRED)
   if(TARGET orient::gltf OR TARGET orient::batch)
     message(FATAL_ERROR "a core-only package exports orient::gltf or orient::batch")
