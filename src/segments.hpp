@@ -1,6 +1,6 @@
 #pragma once
 // Locating the segment of a time among sorted knot times, with a cursor: O(1) when samples
-// move forward by at most a segment (the common case in playback), O(log n) otherwise.
+// move forward by at most four segments (the common case in playback), O(log n) otherwise.
 
 #include <algorithm>
 #include <cmath>
@@ -24,7 +24,11 @@ std::size_t find_segment(const std::vector<T>& times, T t, std::size_t& cursor) 
         return times[i] <= t && (t < times[i + 1] || (i + 1 == n && t <= times[n]));
     };
     if (inside(cursor)) return cursor;
-    if (cursor + 1 < n && inside(cursor + 1)) return ++cursor;
+    // Playback moves forward by a few keys per frame (120 Hz keys at 60 Hz: two): a short walk
+    // forward before the binary search.
+    if (t > times[cursor])
+        for (std::size_t i = cursor + 1; i < n && i <= cursor + 4; ++i)
+            if (inside(i)) return cursor = i;
     const T tc = std::clamp(t, times.front(), times.back());
     std::size_t i = static_cast<std::size_t>(std::upper_bound(times.begin(), times.end(), tc) - times.begin());
     i = i == 0 ? 0 : std::min(i - 1, n - 1);

@@ -7,6 +7,7 @@
 #include "keys.hpp"
 #include "numeric.hpp"
 #include "segments.hpp"
+#include "track_sample.hpp"
 
 #include <cmath>
 #include <string>
@@ -55,6 +56,23 @@ Result<RotationTrack<T>> RotationTrack<T>::create(std::span<const T> times, std:
         if (!(e = pass(c))) r.hermite_ = std::move(c).value();
     }
     if (e) return *e;
+    if (mode == Interpolation::slerp || mode == Interpolation::nlerp) {
+        // ω from the half chords h = |b − a|/2 = sin(ω/2) and g = |b + a|/2 = cos(ω/2) (never acos of
+        // a dot product), and p = (b − a cos ω)/sin ω written as ((b − a) + 2h² a)/(2hg), which
+        // keeps its digits as ω → 0. Sampling then matches slerp (interpolate.cpp) to rounding.
+        using W = Wide;
+        for (std::size_t i = 0; i + 1 < r.keys_.size(); ++i) {
+            const Quat<W> a = detail::convert<W>(r.keys_[i]);
+            Quat<W> b = detail::convert<W>(r.keys_[i + 1]);
+            if (dot(a, b) < W(0)) b = -b;
+            const Quat<W> d = b - a;
+            const W h = std::sqrt(squared_norm(d)) / W(2), g = std::sqrt(squared_norm(b + a)) / W(2);
+            const W sin_omega = W(2) * h * g;
+            Arc arc{W(2) * std::atan2(h, g), W(1) / (W(r.times_[i + 1]) - W(r.times_[i])), Quat<W>::from_xyzw(0, 0, 0, 0)};
+            if (sin_omega > W(0)) arc.p = (W(1) / sin_omega) * (d + (W(2) * h * h) * a);
+            r.arcs_.push_back(arc);
+        }
+    }
     return r;
 }
 
@@ -97,19 +115,6 @@ typename RotationTrack<T>::Mapped RotationTrack<T>::map_time(T t) const noexcept
         }
     }
     return m;
-}
-
-template <std::floating_point T>
-Quat<T> RotationTrack<T>::sample(T time, std::size_t& cursor) const noexcept {
-    const bool plain = mode_ == Interpolation::step || mode_ == Interpolation::slerp || mode_ == Interpolation::nlerp;
-    if (std::isnan(time) || !plain) return evaluate(time, cursor).rotation;
-    const Mapped m = map_time(time);
-    if (keys_.size() == 1) return keys_[0];
-    const auto [i, u] = detail::locate<detail::Compute<T>>(times_, m.t, cursor);
-    // At a key's own time, the key itself (slerp at u = 1 need not round to it).
-    if (m.held || mode_ == Interpolation::step || m.t >= times_[i + 1]) return m.t >= times_[i + 1] ? keys_[i + 1] : keys_[i];
-    if (u == 0) return keys_[i];
-    return mode_ == Interpolation::slerp ? slerp(keys_[i], keys_[i + 1], T(u)) : nlerp(keys_[i], keys_[i + 1], T(u));
 }
 
 template <std::floating_point T>

@@ -89,6 +89,18 @@ if(ORIENT_BUILD_TOOLS)
 endif()
 add_subdirectory(package)
 
+# The documentation's code: every C++ line of docs/coming_from.md, compiled into one program that
+# compares each orient call with GLM's, Eigen's or a value it must give (tests/docs/).
+set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/docs/coming_from.md
+                                                             ${CMAKE_CURRENT_SOURCE_DIR}/docs/snippets.cmake)
+set(DOC ${PROJECT_SOURCE_DIR}/docs/coming_from.md)
+set(OUT ${CMAKE_CURRENT_BINARY_DIR}/coming_from_snippets.cpp)
+include(docs/snippets.cmake)
+add_executable(coming_from_snippets ${OUT})
+target_include_directories(coming_from_snippets PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/docs)
+target_link_libraries(coming_from_snippets PRIVATE orient::orient Eigen3::Eigen glm::glm)
+add_test(NAME coming_from_snippets COMMAND coming_from_snippets)
+
 # libFuzzer targets (Clang presets), one per parser: the BVH reader, the glTF importer (.gltf
 # and .glb, with an external buffer), the command line's row reader (`orient convert`) and the
 # key-file reader of `orient interpolate`. Each runs for a bounded time as a test, seeded with

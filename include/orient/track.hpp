@@ -9,6 +9,7 @@
 
 #include <concepts>
 #include <optional>
+#include <type_traits>
 #include <span>
 #include <vector>
 
@@ -35,6 +36,10 @@ enum class Extrapolation : unsigned char {
     loop,  ///< repeat with the track's duration as period
     ping_pong,  ///< play forward, then backward, and so on
 };
+
+namespace detail {
+struct TrackPlayback;  // the playback path, inlined where clips are sampled (src/track_sample.hpp)
+}  // namespace detail
 
 /// A rotation track. Built once (validated), sampled many times.
 template <std::floating_point T>
@@ -82,6 +87,7 @@ public:
     void sample(std::span<const T> times, std::span<Quat<T>> out) const noexcept;
 
 private:
+    friend struct detail::TrackPlayback;
     RotationTrack() = default;
     // `t` mapped into the keys' span by the extrapolation rule: `sign` −1 on the backward half
     // of ping-pong, `held` when a key is simply held (one key, zero length, clamped).
@@ -91,6 +97,17 @@ private:
         bool held;
     };
     [[nodiscard]] Mapped map_time(T t) const noexcept;
+    // Each slerp and nlerp segment's rate (1 / its duration) and, for slerp, its arc, worked out
+    // once (`create`): the angle ω and the unit quaternion p orthogonal to the first key in the
+    // plane of both, so that sampling is cos(uω)·a + sin(uω)·p (one sine and cosine, no inverse
+    // trigonometry), in double for float tracks.
+    using Wide = std::conditional_t<sizeof(T) <= 4, double, T>;
+    struct Arc {
+        Wide omega;
+        Wide rate;  // 1 / (t_{i+1} − t_i): u = (t − t_i)·rate
+        Quat<Wide> p;
+    };
+    std::vector<Arc> arcs_;
     std::vector<T> times_;
     std::vector<Quat<T>> keys_;  // normalised, each in the hemisphere of the one before
     Interpolation mode_ = Interpolation::slerp;

@@ -3,6 +3,7 @@
 
 #include "../keys.hpp"
 #include "../segments.hpp"
+#include "../track_sample.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -159,7 +160,8 @@ void ClipSampler<T>::sample_clip_time(T ct, Pose<T>& out) noexcept {
     const Clip<T>& c = *clip_;
     for (std::size_t j = 0; j < c.joint_count(); ++j) {
         const JointTracks<T>& jt = c.joint(j);
-        out.rotations[j] = jt.rotation ? jt.rotation->sample(ct, rotation_cursors_[j]) : c.rest(j).rotation;
+        out.rotations[j] =
+            jt.rotation ? detail::TrackPlayback::sample(*jt.rotation, ct, rotation_cursors_[j]) : c.rest(j).rotation;
         out.translations[j] =
             jt.translation ? jt.translation->evaluate(ct, translation_cursors_[j]) : c.rest(j).translation;
         out.scales[j] = jt.scale ? jt.scale->evaluate(ct, scale_cursors_[j]) : c.rest(j).scale;

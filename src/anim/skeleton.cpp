@@ -93,9 +93,20 @@ Pose<T> Pose<T>::rest(const Skeleton<T>& skeleton, std::size_t scalar_count) {
 template <std::floating_point T>
 void local_to_model(const Skeleton<T>& skeleton, const Pose<T>& pose, std::span<Transform<T>> out) noexcept {
     const std::span<const int> parents = skeleton.parents();
+    // The previous joint's model transform stays in registers: in a chain (the parent is the
+    // joint just before) it is read from there, not from the store just made, which the
+    // processor cannot forward to loads that straddle its pieces.
+    Transform<T> previous;
     for (std::size_t j = 0; j < parents.size(); ++j) {
         const Transform<T> local{pose.rotations[j], pose.translations[j], pose.scales[j]};
-        out[j] = parents[j] < 0 ? local : compose(out[static_cast<std::size_t>(parents[j])], local);
+        const int p = parents[j];
+        if (p < 0)
+            previous = local;
+        else if (std::size_t(p) + 1 == j)
+            previous = compose(previous, local);
+        else
+            previous = compose(out[static_cast<std::size_t>(p)], local);
+        out[j] = previous;
     }
 }
 
