@@ -8,6 +8,7 @@
 
 namespace orient {
 
+/// Which tier an operation computes in: `accurate` (the default: orient's accuracy, docs/accuracy.md) or `fast` (the peers' algorithms, a few ε more error; orient/fast.hpp).
 enum class Accuracy : unsigned char { accurate, fast };
 
 }  // namespace orient

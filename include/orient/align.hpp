@@ -14,6 +14,7 @@
 
 namespace orient {
 
+/// The result of `align_vectors`: the rotation, how well it fits, whether it is unique, and its error's covariance.
 template <std::floating_point T>
 struct Alignment {
     /// The rotation C minimising Σ wᵢ |aᵢ − C bᵢ|² (unit quaternion, w ≥ 0).

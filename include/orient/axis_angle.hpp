@@ -14,9 +14,12 @@ namespace orient {
 /// A rotation by `angle` radians about the unit vector `axis` (right-hand rule).
 template <std::floating_point T>
 struct AxisAngle {
+    /// Unit axis.
     Vec3<T> axis{T(1), T(0), T(0)};
+    /// Radians, right-handed about the axis.
     T angle{};
 
+    /// Component-wise equality.
     friend constexpr bool operator==(const AxisAngle&, const AxisAngle&) = default;
 };
 
@@ -24,8 +27,10 @@ struct AxisAngle {
 /// coordinates of the rotation). Its length may exceed π; the zero vector is the identity.
 template <std::floating_point T>
 struct RotationVector {
+    /// Axis times angle (radians).
     Vec3<T> vector{};
 
+    /// Component-wise equality.
     friend constexpr bool operator==(const RotationVector&, const RotationVector&) = default;
 };
 

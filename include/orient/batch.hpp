@@ -32,49 +32,74 @@ namespace orient::batch {
 /// Quaternions as four component arrays.
 template <std::floating_point T>
 struct Quats {
-    std::span<T> x, y, z, w;
+    std::span<T> x;  ///< the x components
+    std::span<T> y;  ///< the y components (as many)
+    std::span<T> z;  ///< the z components
+    std::span<T> w;  ///< the w components
+    /// The number of elements.
     [[nodiscard]] std::size_t size() const noexcept { return x.size(); }
 };
+/// Read-only quaternions, one array per component (`x, y, z, w`).
 template <std::floating_point T>
 struct ConstQuats {
-    std::span<const T> x, y, z, w;
+    std::span<const T> x;  ///< the x components
+    std::span<const T> y;  ///< the y components (as many)
+    std::span<const T> z;  ///< the z components
+    std::span<const T> w;  ///< the w components
     ConstQuats() = default;
+    /// \overload
     ConstQuats(std::span<const T> x_, std::span<const T> y_, std::span<const T> z_, std::span<const T> w_)
         : x(x_), y(y_), z(z_), w(w_) {}
+    /// \overload
     ConstQuats(const Quats<T>& q) : x(q.x), y(q.y), z(q.z), w(q.w) {}  // NOLINT: implicit by design
+    /// \overload
     [[nodiscard]] std::size_t size() const noexcept { return x.size(); }
 };
 
 /// Vectors as three component arrays.
 template <std::floating_point T>
 struct Vecs {
-    std::span<T> x, y, z;
+    std::span<T> x;  ///< the x components
+    std::span<T> y;  ///< the y components (as many)
+    std::span<T> z;  ///< the z components
+    /// \overload
     [[nodiscard]] std::size_t size() const noexcept { return x.size(); }
 };
+/// Read-only vectors, one array per component.
 template <std::floating_point T>
 struct ConstVecs {
-    std::span<const T> x, y, z;
+    std::span<const T> x;  ///< the x components
+    std::span<const T> y;  ///< the y components (as many)
+    std::span<const T> z;  ///< the z components
     ConstVecs() = default;
+    /// \overload
     ConstVecs(std::span<const T> x_, std::span<const T> y_, std::span<const T> z_) : x(x_), y(y_), z(z_) {}
+    /// \overload
     ConstVecs(const Vecs<T>& v) : x(v.x), y(v.y), z(v.z) {}  // NOLINT: implicit by design
+    /// \overload
     [[nodiscard]] std::size_t size() const noexcept { return x.size(); }
 };
 
 /// 3×3 matrices as nine arrays, `m[3 * row + col]`, row-major like `Mat3`.
 template <std::floating_point T>
 struct Mats {
+    /// Element `m[3·row + col]` of every matrix, each its own array.
     std::span<T> m[9];
+    /// \overload
     [[nodiscard]] std::size_t size() const noexcept { return m[0].size(); }
 };
 
 /// 3×3 matrices as nine read-only arrays.
 template <std::floating_point T>
 struct ConstMats {
+    /// Element `m[3·row + col]` of every matrix, each its own array.
     std::span<const T> m[9];
     ConstMats() = default;
+    /// \overload
     ConstMats(const Mats<T>& a) {  // NOLINT: implicit by design
         for (unsigned k = 0; k < 9; ++k) m[k] = a.m[k];
     }
+    /// The number of matrices.
     [[nodiscard]] std::size_t size() const noexcept { return m[0].size(); }
 };
 
@@ -93,25 +118,30 @@ using orient::Accuracy;  // orient/accuracy.hpp: the same tag as the scalar fast
 
 /// `q / |q|`, per element. Within 2 ε (components) of `normalize(q)`. Zero gives NaN, as there.
 void normalize(ConstQuats<float> q, Quats<float> out) noexcept;
+/// \overload
 void normalize(ConstQuats<double> q, Quats<double> out) noexcept;
 
 /// `conj(q)`, exact.
 void conjugate(ConstQuats<float> q, Quats<float> out) noexcept;
+/// \overload
 void conjugate(ConstQuats<double> q, Quats<double> out) noexcept;
 
 /// The Hamilton product `a b`, per element. Within 4 ε (components, unit inputs) of `a * b`
 /// (the kernels may fuse multiply-adds).
 void multiply(ConstQuats<float> a, ConstQuats<float> b, Quats<float> out) noexcept;
+/// \overload
 void multiply(ConstQuats<double> a, ConstQuats<double> b, Quats<double> out) noexcept;
 
 /// `q v q*` for unit q, per element. Within 6 ε · |v| of `rotate(q, v)`.
 void rotate(ConstQuats<float> q, ConstVecs<float> v, Vecs<float> out) noexcept;
+/// \overload
 void rotate(ConstQuats<double> q, ConstVecs<double> v, Vecs<double> out) noexcept;
 
 /// The rotation matrix of q (scaled by 2/|q|², as `to_matrix`), per element. The fast float
 /// variant assumes |q|² within 2·10⁻⁴ of 1 (any normalised float quaternion; it replaces the
 /// division by a first-order expansion whose error is 2(|q|² − 1)²).
 void to_matrix(ConstQuats<float> q, Mats<float> out, Accuracy accuracy = Accuracy::accurate) noexcept;
+/// \overload
 void to_matrix(ConstQuats<double> q, Mats<double> out, Accuracy accuracy = Accuracy::accurate) noexcept;
 
 /// The unit quaternion (w ≥ 0) of each rotation matrix. Accurate: the method of
@@ -123,6 +153,7 @@ void to_matrix(ConstQuats<double> q, Mats<double> out, Accuracy accuracy = Accur
 /// is unspecified (project with `orthonormalize` first).
 void to_quat(ConstMats<float> m, Quats<float> out, Accuracy accuracy = Accuracy::accurate,
              std::span<float> rotation_error = {}) noexcept;
+/// \overload
 void to_quat(ConstMats<double> m, Quats<double> out, Accuracy accuracy = Accuracy::accurate,
              std::span<double> rotation_error = {}) noexcept;
 
@@ -131,6 +162,7 @@ void to_quat(ConstMats<double> m, Quats<double> out, Accuracy accuracy = Accurac
 /// angle beyond ±6 000 rad (float) or 10⁸ rad (double), the range of the vector sine, go through the scalar function.
 void to_quat(ConstVecs<float> angles, EulerOrder order, Quats<float> out,
              Accuracy accuracy = Accuracy::accurate) noexcept;
+/// \overload
 void to_quat(ConstVecs<double> angles, EulerOrder order, Quats<double> out,
              Accuracy accuracy = Accuracy::accurate) noexcept;
 
@@ -141,6 +173,7 @@ void to_quat(ConstVecs<double> angles, EulerOrder order, Quats<double> out,
 /// same rotation back within 16 ε.
 void to_euler(ConstQuats<float> q, EulerOrder order, Vecs<float> angles, std::span<float> gimbal_lock = {},
               Accuracy accuracy = Accuracy::accurate) noexcept;
+/// \overload
 void to_euler(ConstQuats<double> q, EulerOrder order, Vecs<double> angles, std::span<double> gimbal_lock = {},
               Accuracy accuracy = Accuracy::accurate) noexcept;
 
@@ -148,26 +181,35 @@ void to_euler(ConstQuats<double> q, EulerOrder order, Vecs<double> angles, std::
 /// `to_rotation_vector` of axis_angle.hpp). Vectors longer than 4π (two turns) go through the
 /// scalar function.
 void from_rotation_vector(ConstVecs<float> r, Quats<float> out, Accuracy accuracy = Accuracy::accurate) noexcept;
+/// \overload
 void from_rotation_vector(ConstVecs<double> r, Quats<double> out, Accuracy accuracy = Accuracy::accurate) noexcept;
+/// Unit quaternion → rotation vector (`to_rotation_vector`).
 void to_rotation_vector(ConstQuats<float> q, Vecs<float> out, Accuracy accuracy = Accuracy::accurate) noexcept;
+/// \overload
 void to_rotation_vector(ConstQuats<double> q, Vecs<double> out, Accuracy accuracy = Accuracy::accurate) noexcept;
 
 /// Axis–angle → unit quaternion (unit axes), and back (angle in [0, π], identity about x), as
 /// axis_angle.hpp.
 void from_axis_angle(ConstVecs<float> axis, std::span<const float> angle, Quats<float> out,
                      Accuracy accuracy = Accuracy::accurate) noexcept;
+/// \overload
 void from_axis_angle(ConstVecs<double> axis, std::span<const double> angle, Quats<double> out,
                      Accuracy accuracy = Accuracy::accurate) noexcept;
+/// Unit quaternion → unit axis and angle in [0, π] (`to_axis_angle`).
 void to_axis_angle(ConstQuats<float> q, Vecs<float> axis, std::span<float> angle,
                    Accuracy accuracy = Accuracy::accurate) noexcept;
+/// \overload
 void to_axis_angle(ConstQuats<double> q, Vecs<double> axis, std::span<double> angle,
                    Accuracy accuracy = Accuracy::accurate) noexcept;
 
 /// `nlerp(a, b, t)` per element: b flipped to a's hemisphere, linear blend, normalised. With
 /// one `t` per element, or one shared `t`. Within 3 ε (components) of `nlerp`.
 void nlerp(ConstQuats<float> a, ConstQuats<float> b, std::span<const float> t, Quats<float> out) noexcept;
+/// \overload
 void nlerp(ConstQuats<double> a, ConstQuats<double> b, std::span<const double> t, Quats<double> out) noexcept;
+/// \overload
 void nlerp(ConstQuats<float> a, ConstQuats<float> b, float t, Quats<float> out) noexcept;
+/// \overload
 void nlerp(ConstQuats<double> a, ConstQuats<double> b, double t, Quats<double> out) noexcept;
 
 /// `slerp(a, b, t)` (shortest path) per element, with one `t` per element or one shared `t`.
@@ -178,16 +220,20 @@ void nlerp(ConstQuats<double> a, ConstQuats<double> b, double t, Quats<double> o
 /// (polynomial interpolants of the two weights as functions of cos ω, see docs/performance.md).
 void slerp(ConstQuats<float> a, ConstQuats<float> b, std::span<const float> t, Quats<float> out,
            Accuracy accuracy = Accuracy::accurate) noexcept;
+/// \overload
 void slerp(ConstQuats<double> a, ConstQuats<double> b, std::span<const double> t, Quats<double> out,
            Accuracy accuracy = Accuracy::accurate) noexcept;
+/// \overload
 void slerp(ConstQuats<float> a, ConstQuats<float> b, float t, Quats<float> out,
            Accuracy accuracy = Accuracy::accurate) noexcept;
+/// \overload
 void slerp(ConstQuats<double> a, ConstQuats<double> b, double t, Quats<double> out,
            Accuracy accuracy = Accuracy::accurate) noexcept;
 
 /// `angular_distance(a, b)` per element (radians, [0, π]).
 void angular_distance(ConstQuats<float> a, ConstQuats<float> b, std::span<float> out,
                       Accuracy accuracy = Accuracy::accurate) noexcept;
+/// \overload
 void angular_distance(ConstQuats<double> a, ConstQuats<double> b, std::span<double> out,
                       Accuracy accuracy = Accuracy::accurate) noexcept;
 
@@ -199,8 +245,10 @@ void angular_distance(ConstQuats<double> a, ConstQuats<double> b, std::span<doub
 /// (angles, t, distances, flags) stay plain spans.
 template <std::floating_point T>
 using QuatRows = std::span<const Quat<T>>;
+/// Vectors as they lie in memory (`Vec3` rows).
 template <std::floating_point T>
 using VecRows = std::span<const Vec3<T>>;
+/// Matrices as they lie in memory (`Mat3`, row-major).
 template <std::floating_point T>
 using MatRows = std::span<const Mat3<T>>;
 #define ORIENT_BATCH_ROWS(T)                                                                                          \
@@ -237,12 +285,19 @@ ORIENT_BATCH_ROWS(double)
 /// arrays and back, `Vec3`s into three. One pass with interleaved loads or stores, at about
 /// the speed of a copy of the same bytes (docs/performance.md).
 void to_soa(std::span<const Quat<float>> q, Quats<float> out) noexcept;
+/// \overload
 void to_soa(std::span<const Quat<double>> q, Quats<double> out) noexcept;
+/// Structure of arrays → `Quat` rows.
 void to_aos(ConstQuats<float> q, std::span<Quat<float>> out) noexcept;
+/// \overload
 void to_aos(ConstQuats<double> q, std::span<Quat<double>> out) noexcept;
+/// \overload
 void to_soa(std::span<const Vec3<float>> v, Vecs<float> out) noexcept;
+/// \overload
 void to_soa(std::span<const Vec3<double>> v, Vecs<double> out) noexcept;
+/// \overload
 void to_aos(ConstVecs<float> v, std::span<Vec3<float>> out) noexcept;
+/// \overload
 void to_aos(ConstVecs<double> v, std::span<Vec3<double>> out) noexcept;
 
 /// Which implementation the batch functions use (for every thread).
@@ -250,13 +305,17 @@ enum class Kernels : unsigned char {
     best,  ///< the best SIMD target this CPU supports (default)
     scalar,  ///< the scalar reference: orient's one-at-a-time functions in a loop
 };
+/// Chooses the implementation for every later call, on every thread.
 void set_kernels(Kernels kernels) noexcept;
+/// The implementation in use.
 [[nodiscard]] Kernels kernels() noexcept;
 
 /// The old names of `Kernels`, `set_kernels` and `kernels`, kept for one release: beside
 /// `orient::Path` (slerp's way round the circle) they read as the same thing.
 using Path [[deprecated("batch::Path is batch::Kernels")]] = Kernels;
+/// \overload
 [[deprecated("batch::set_path is batch::set_kernels")]] inline void set_path(Kernels k) noexcept { set_kernels(k); }
+/// \overload
 [[deprecated("batch::path is batch::kernels")]] [[nodiscard]] inline Kernels path() noexcept { return kernels(); }
 
 /// How many elements of the last call on this thread a SIMD kernel handed to the scalar

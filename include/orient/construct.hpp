@@ -33,7 +33,9 @@ template <std::floating_point T>
 /// perpendicular to it.
 template <std::floating_point T>
 struct SwingTwist {
+    /// The rotation about an axis perpendicular to the twist axis.
     Quat<T> swing;
+    /// The rotation about the twist axis (w ≥ 0).
     Quat<T> twist;
 };
 

@@ -33,10 +33,15 @@ enum class ToolKind : unsigned char { euler, xyzw };
 /// for its three numbers.
 struct ToolConvention {
     std::string name;  ///< as parsed: "ros:rpy", "threejs:ZYX", "unity", …
+    /// Euler angles or a quaternion's memory.
     ToolKind kind = ToolKind::euler;
+    /// The sequence in orient's terms (Euler conventions).
     EulerOrder order{};
+    /// `slots[k]`: which of the tool's numbers is the sequence's k-th angle.
     std::array<std::uint8_t, 3> slots{0, 1, 2};
+    /// Signs of a quaternion's x, y, z between the tool's frame and orient's.
     std::array<std::int8_t, 3> quaternion_signs{1, 1, 1};
+    /// The tool's names for its numbers (`pitch`, `yaw`, `roll`; `x`, `y`, `z`).
     std::array<std::string_view, 3> names{};
     /// How many numbers the tool has: 3 (Euler) or 4 (`xyzw`).
     [[nodiscard]] std::size_t count() const noexcept { return kind == ToolKind::euler ? 3 : 4; }
@@ -54,8 +59,11 @@ struct ToolConvention {
 /// is at the sequence's gimbal lock (see `to_euler`).
 template <std::floating_point T>
 struct ToolAngles {
+    /// Radians, in the tool's order.
     std::array<T, 3> angles{};
+    /// At the sequence's singularity (see `to_euler`).
     bool gimbal_lock = false;
+    /// The tool's number `i`.
     constexpr const T& operator[](std::size_t i) const noexcept { return angles[i]; }
 };
 
@@ -88,6 +96,7 @@ template <std::floating_point T>
 /// Aerospace 3-2-1 (body to NED): yaw, pitch, roll, `Rz(ψ)·Ry(θ)·Rx(φ)` (`intrinsic::ZYX`).
 template <std::floating_point T>
 [[nodiscard]] Quat<T> from_aerospace(T yaw, T pitch, T roll) noexcept;
+/// Yaw, pitch, roll of `q`.
 template <std::floating_point T>
 [[nodiscard]] ToolAngles<T> to_aerospace(const Quat<T>& q) noexcept;
 
@@ -102,6 +111,7 @@ template <std::floating_point T>
 /// named about the parent's axes (extrinsic: `'XYZ'` is `Rz·Ry·Rx`, orient's `extrinsic::xyz`).
 template <std::floating_point T>
 [[nodiscard]] Quat<T> from_blender(RotateOrder order, T x, T y, T z) noexcept;
+/// Blender's `rotation_euler` (x, y, z) of `q` in rotation mode `order`.
 template <std::floating_point T>
 [[nodiscard]] ToolAngles<T> to_blender(RotateOrder order, const Quat<T>& q) noexcept;
 
@@ -109,6 +119,7 @@ template <std::floating_point T>
 /// orient's `extrinsic::xyz`).
 template <std::floating_point T>
 [[nodiscard]] Quat<T> from_maya(RotateOrder order, T x, T y, T z) noexcept;
+/// Maya's rotateX, rotateY, rotateZ of `q` in rotate order `order`.
 template <std::floating_point T>
 [[nodiscard]] ToolAngles<T> to_maya(RotateOrder order, const Quat<T>& q) noexcept;
 

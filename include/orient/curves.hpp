@@ -22,8 +22,11 @@ namespace orient {
 /// world (fixed) frame, in radians per unit of the curve's time (and per unit time squared).
 template <std::floating_point T>
 struct CurvePoint {
+    /// The orientation (unit quaternion).
     Quat<T> rotation;
+    /// rad/s, world frame.
     Vec3<T> angular_velocity;
+    /// rad/s², world frame.
     Vec3<T> angular_acceleration;
 
     /// The angular velocity in the body (moving) frame: `R⁻¹ ω`.
@@ -42,8 +45,11 @@ struct CurvePoint {
 template <class Curve, std::floating_point T>
 class CurveAccessors {
 public:
+    /// The rotation at `t`.
     [[nodiscard]] Quat<T> value(T t) const noexcept { return self().evaluate(t).rotation; }
+    /// The angular velocity at `t` (world frame, rad/s).
     [[nodiscard]] Vec3<T> angular_velocity(T t) const noexcept { return self().evaluate(t).angular_velocity; }
+    /// The angular acceleration at `t` (world frame, rad/s²).
     [[nodiscard]] Vec3<T> angular_acceleration(T t) const noexcept { return self().evaluate(t).angular_acceleration; }
 
 private:
@@ -55,16 +61,20 @@ private:
 template <class Curve, std::floating_point T>
 class KeyedCurve : public CurveAccessors<Curve, T> {
 public:
+    /// The number of segments: keys minus one.
     [[nodiscard]] std::size_t segments() const noexcept { return times_.size() - 1; }
+    /// The first key's time.
     [[nodiscard]] T start_time() const noexcept { return times_.front(); }
+    /// The last key's time.
     [[nodiscard]] T end_time() const noexcept { return times_.back(); }
+    /// The rotation and its derivatives at `t`, without a cursor (an O(log n) lookup).
     [[nodiscard]] CurvePoint<T> evaluate(T t) const noexcept {
         std::size_t cursor = 0;
         return static_cast<const Curve&>(*this).evaluate(t, cursor);
     }
 
 protected:
-    std::vector<T> times_;  // at least two, strictly increasing
+    std::vector<T> times_;  ///< the keys' times: at least two, strictly increasing
 };
 
 /// Cumulative cubic B-spline on the unit quaternions (Kim, Kim & Shin, "A general
@@ -93,10 +103,13 @@ public:
     /// the curve covers `[times[1], times[n − 2]]`. The error names the offending control or time.
     static Result<CumulativeBSpline> create(std::span<const Quat<T>> controls, std::span<const T> times);
 
+    /// The first time the curve is defined at.
     [[nodiscard]] T start_time() const noexcept { return knots_.empty() ? t0_ : knots_[3]; }
+    /// The last time the curve is defined at.
     [[nodiscard]] T end_time() const noexcept {
         return knots_.empty() ? t0_ + T(segments()) * dt_ : knots_[controls_.size()];
     }
+    /// \overload
     [[nodiscard]] std::size_t segments() const noexcept { return controls_.size() - 3; }
 
     /// Rotation, angular velocity and angular acceleration at time `t` (clamped to the range:
@@ -125,9 +138,13 @@ public:
     /// At least 2 controls, each finite and non-zero (normalised here); `t0 < t1`, finite.
     static Result<BezierCurve> create(std::span<const Quat<T>> controls, T t0 = T(0), T t1 = T(1));
 
+    /// The number of control points minus one.
     [[nodiscard]] std::size_t degree() const noexcept { return controls_.size() - 1; }
+    /// The time of the first control point.
     [[nodiscard]] T start_time() const noexcept { return t0_; }
+    /// The time of the last control point.
     [[nodiscard]] T end_time() const noexcept { return t1_; }
+    /// The rotation and its derivatives at `t` (clamped into the curve's times).
     [[nodiscard]] CurvePoint<T> evaluate(T t) const noexcept;
 
 private:
@@ -156,6 +173,7 @@ public:
     /// Keys at the given times (as many, finite, strictly increasing). Errors name the key.
     static Result<BezierSpline> create(std::span<const Quat<T>> keys, std::span<const T> times);
 
+    /// The rotation and its derivatives at `t`; `cursor` (start it at 0) makes forward playback O(1).
     [[nodiscard]] CurvePoint<T> evaluate(T t, std::size_t& cursor) const noexcept;
     using KeyedCurve<BezierSpline<T>, T>::evaluate;
 
@@ -164,10 +182,14 @@ public:
     /// spline at t is `BezierCurve` of those controls at u; `de_casteljau_levels(controls, u)`
     /// is its construction.
     struct Segment {
+        /// The segment: between key `index` and `index + 1`.
         std::size_t index = 0;
+        /// Its four Bézier control points.
         std::array<Quat<T>, 4> controls;
+        /// The fraction of the way through it.
         T u = T(0);
     };
+    /// The segment at `t` and its control points (what the page draws).
     [[nodiscard]] Segment segment_at(T t) const noexcept;
 
 private:
@@ -203,6 +225,7 @@ public:
     /// Keys at the given times (as many, finite, strictly increasing). Errors name the key.
     static Result<Squad> create(std::span<const Quat<T>> keys, std::span<const T> times);
 
+    /// The rotation and its derivatives at `t`; `cursor` (start it at 0) makes forward playback O(1).
     [[nodiscard]] CurvePoint<T> evaluate(T t, std::size_t& cursor) const noexcept;
     using KeyedCurve<Squad<T>, T>::evaluate;
 
@@ -231,6 +254,7 @@ public:
     static Result<HermiteSpline> create(std::span<const Quat<T>> keys, std::span<const T> times,
                                         std::span<const Vec3<T>> angular_velocities);
 
+    /// The rotation and its derivatives at `t`; `cursor` (start it at 0) makes forward playback O(1).
     [[nodiscard]] CurvePoint<T> evaluate(T t, std::size_t& cursor) const noexcept;
     using KeyedCurve<HermiteSpline<T>, T>::evaluate;
 
@@ -280,7 +304,9 @@ enum class SegmentFrame : unsigned char { midpoint, start };
 
 /// The choices of `InterpolatingSpline` besides its end conditions.
 struct SplineForm {
+    /// What happens before the first knot and after the last.
     Outside outside = Outside::clamp;
+    /// The frame each segment is computed in.
     SegmentFrame frame = SegmentFrame::midpoint;
 };
 
@@ -288,7 +314,9 @@ struct SplineForm {
 /// (world frame) or, when absent, "natural" (zero angular acceleration there).
 template <std::floating_point T>
 struct SplineEnds {
+    /// The angular velocity at the first key (world frame, rad/s); natural (zero acceleration) when none.
     std::optional<Vec3<T>> start_velocity;
+    /// The angular velocity at the last key; natural when none.
     std::optional<Vec3<T>> end_velocity;
 };
 
@@ -312,6 +340,7 @@ public:
     static Result<InterpolatingSpline> create(std::span<const Quat<T>> keys, std::span<const T> times,
                                               const SplineEnds<T>& ends = {}, SplineForm form = {});
 
+    /// The rotation and its derivatives at `t`; `cursor` (start it at 0) makes forward playback O(1).
     [[nodiscard]] CurvePoint<T> evaluate(T t, std::size_t& cursor) const noexcept;
     using KeyedCurve<InterpolatingSpline<T>, T>::evaluate;
 

@@ -19,7 +19,9 @@ namespace orient {
 /// `R(e₁, a) R(e₂, b) R(e₃, c)`, extrinsic is `R(e₃, c) R(e₂, b) R(e₁, a)`, as for Euler angles.
 template <std::floating_point T>
 struct DavenportAxes {
+    /// The three unit axes, in order.
     std::array<Vec3<T>, 3> axes{};
+    /// About the moving axes (intrinsic) or the fixed ones.
     Frame frame = Frame::intrinsic;
 
     /// Normalises the axes and checks them: finite, non-zero, and e₁ ⟂ e₂, e₂ ⟂ e₃ (to 1e-7 in
@@ -35,7 +37,9 @@ template <std::floating_point T>
 /// (gimbal lock: then the third angle is 0, exactly, and the first carries the rotation).
 template <std::floating_point T>
 struct DavenportResult {
+    /// Radians, one per axis.
     std::array<T, 3> angles{};
+    /// At the sequence's singularity.
     bool gimbal_lock = false;
 };
 

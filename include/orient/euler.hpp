@@ -17,6 +17,7 @@
 
 namespace orient {
 
+/// A coordinate axis.
 enum class Axis : unsigned char { x = 0, y = 1, z = 2 };
 
 /// Intrinsic: each rotation about an axis of the frame the previous ones moved.
@@ -26,15 +27,20 @@ enum class Frame : unsigned char { intrinsic, extrinsic };
 /// An Euler convention: three axes, in the order they are written, and the frame.
 /// Euler orders are data; one table-driven implementation serves all 24.
 struct EulerOrder {
-    Axis first = Axis::z, second = Axis::y, third = Axis::x;
+    Axis first = Axis::z;  ///< the first axis written (`ZYX`: z)
+    Axis second = Axis::y;  ///< the middle one
+    Axis third = Axis::x;  ///< the last one
+    /// Intrinsic (upper case) or extrinsic (lower case).
     Frame frame = Frame::intrinsic;
 
     /// Proper Euler (first axis repeated, `ZXZ`) rather than Tait–Bryan (`ZYX`).
     [[nodiscard]] constexpr bool is_proper() const noexcept { return first == third; }
     /// Consecutive axes differ (the only requirement of a valid sequence).
     [[nodiscard]] constexpr bool is_valid() const noexcept { return first != second && second != third; }
+    /// Axis `i` (0, 1, 2) of the sequence.
     [[nodiscard]] constexpr Axis axis(int i) const noexcept { return i == 0 ? first : (i == 1 ? second : third); }
 
+    /// The same axes in the same frame.
     friend constexpr bool operator==(const EulerOrder&, const EulerOrder&) = default;
 };
 
@@ -76,17 +82,29 @@ inline constexpr std::array<EulerOrder, 24> all = detail::make_all();
 /// letter applied first (`intrinsic::ZYX` is yaw, pitch, roll). Upper case, as in the string
 /// form `parse_euler_order("ZYX")`.
 namespace intrinsic {
+/// "XYZ": about x, then the new y, then the newest z (Rx·Ry·Rz).
 inline constexpr EulerOrder XYZ{Axis::x, Axis::y, Axis::z, Frame::intrinsic};
+/// "XZY": about x, then the new z, then the newest y (Rx·Rz·Ry).
 inline constexpr EulerOrder XZY{Axis::x, Axis::z, Axis::y, Frame::intrinsic};
+/// "YXZ": about y, then the new x, then the newest z (Ry·Rx·Rz).
 inline constexpr EulerOrder YXZ{Axis::y, Axis::x, Axis::z, Frame::intrinsic};
+/// "YZX": about y, then the new z, then the newest x (Ry·Rz·Rx).
 inline constexpr EulerOrder YZX{Axis::y, Axis::z, Axis::x, Frame::intrinsic};
+/// "ZXY": about z, then the new x, then the newest y (Rz·Rx·Ry).
 inline constexpr EulerOrder ZXY{Axis::z, Axis::x, Axis::y, Frame::intrinsic};
+/// "ZYX": about z, then the new y, then the newest x (Rz·Ry·Rx).
 inline constexpr EulerOrder ZYX{Axis::z, Axis::y, Axis::x, Frame::intrinsic};
+/// "XYX": about x, then the new y, then the newest x (Rx·Ry·Rx).
 inline constexpr EulerOrder XYX{Axis::x, Axis::y, Axis::x, Frame::intrinsic};
+/// "XZX": about x, then the new z, then the newest x (Rx·Rz·Rx).
 inline constexpr EulerOrder XZX{Axis::x, Axis::z, Axis::x, Frame::intrinsic};
+/// "YXY": about y, then the new x, then the newest y (Ry·Rx·Ry).
 inline constexpr EulerOrder YXY{Axis::y, Axis::x, Axis::y, Frame::intrinsic};
+/// "YZY": about y, then the new z, then the newest y (Ry·Rz·Ry).
 inline constexpr EulerOrder YZY{Axis::y, Axis::z, Axis::y, Frame::intrinsic};
+/// "ZXZ": about z, then the new x, then the newest z (Rz·Rx·Rz).
 inline constexpr EulerOrder ZXZ{Axis::z, Axis::x, Axis::z, Frame::intrinsic};
+/// "ZYZ": about z, then the new y, then the newest z (Rz·Ry·Rz).
 inline constexpr EulerOrder ZYZ{Axis::z, Axis::y, Axis::z, Frame::intrinsic};
 }  // namespace intrinsic
 
@@ -95,29 +113,48 @@ inline constexpr EulerOrder ZYZ{Axis::z, Axis::y, Axis::z, Frame::intrinsic};
 /// the string form `parse_euler_order("xyz")`; `extrinsic::xyz` is `intrinsic::ZYX` read in
 /// reverse.
 namespace extrinsic {
+/// "xyz": about the fixed x, then y, then z (Rz·Ry·Rx).
 inline constexpr EulerOrder xyz{Axis::x, Axis::y, Axis::z, Frame::extrinsic};
+/// "xzy": about the fixed x, then z, then y (Ry·Rz·Rx).
 inline constexpr EulerOrder xzy{Axis::x, Axis::z, Axis::y, Frame::extrinsic};
+/// "yxz": about the fixed y, then x, then z (Rz·Rx·Ry).
 inline constexpr EulerOrder yxz{Axis::y, Axis::x, Axis::z, Frame::extrinsic};
+/// "yzx": about the fixed y, then z, then x (Rx·Rz·Ry).
 inline constexpr EulerOrder yzx{Axis::y, Axis::z, Axis::x, Frame::extrinsic};
+/// "zxy": about the fixed z, then x, then y (Ry·Rx·Rz).
 inline constexpr EulerOrder zxy{Axis::z, Axis::x, Axis::y, Frame::extrinsic};
+/// "zyx": about the fixed z, then y, then x (Rx·Ry·Rz).
 inline constexpr EulerOrder zyx{Axis::z, Axis::y, Axis::x, Frame::extrinsic};
+/// "xyx": about the fixed x, then y, then x (Rx·Ry·Rx).
 inline constexpr EulerOrder xyx{Axis::x, Axis::y, Axis::x, Frame::extrinsic};
+/// "xzx": about the fixed x, then z, then x (Rx·Rz·Rx).
 inline constexpr EulerOrder xzx{Axis::x, Axis::z, Axis::x, Frame::extrinsic};
+/// "yxy": about the fixed y, then x, then y (Ry·Rx·Ry).
 inline constexpr EulerOrder yxy{Axis::y, Axis::x, Axis::y, Frame::extrinsic};
+/// "yzy": about the fixed y, then z, then y (Ry·Rz·Ry).
 inline constexpr EulerOrder yzy{Axis::y, Axis::z, Axis::y, Frame::extrinsic};
+/// "zxz": about the fixed z, then x, then z (Rz·Rx·Rz).
 inline constexpr EulerOrder zxz{Axis::z, Axis::x, Axis::z, Frame::extrinsic};
+/// "zyz": about the fixed z, then y, then z (Rz·Ry·Rz).
 inline constexpr EulerOrder zyz{Axis::z, Axis::y, Axis::z, Frame::extrinsic};
 }  // namespace extrinsic
 
 // The seven names of earlier releases, which differ only in case between intrinsic and
 // extrinsic (intrinsic::XYZ against extrinsic::xyz): deprecated for one release.
 namespace euler_order {
+/// Deprecated: `orient::intrinsic::XYZ`.
 [[deprecated("use orient::intrinsic::XYZ")]] inline constexpr EulerOrder XYZ = intrinsic::XYZ;
+/// Deprecated: `orient::intrinsic::ZYX`.
 [[deprecated("use orient::intrinsic::ZYX")]] inline constexpr EulerOrder ZYX = intrinsic::ZYX;
+/// Deprecated: `orient::intrinsic::ZXY`.
 [[deprecated("use orient::intrinsic::ZXY")]] inline constexpr EulerOrder ZXY = intrinsic::ZXY;
+/// Deprecated: `orient::intrinsic::ZXZ`.
 [[deprecated("use orient::intrinsic::ZXZ")]] inline constexpr EulerOrder ZXZ = intrinsic::ZXZ;
+/// Deprecated: `orient::intrinsic::ZYZ`.
 [[deprecated("use orient::intrinsic::ZYZ")]] inline constexpr EulerOrder ZYZ = intrinsic::ZYZ;
+/// Deprecated: `orient::extrinsic::xyz`.
 [[deprecated("use orient::extrinsic::xyz")]] inline constexpr EulerOrder xyz = extrinsic::xyz;
+/// Deprecated: `orient::extrinsic::zyx`.
 [[deprecated("use orient::extrinsic::zyx")]] inline constexpr EulerOrder zyx = extrinsic::zyx;
 }  // namespace euler_order
 
@@ -125,13 +162,17 @@ namespace euler_order {
 /// `order.first`, and so on.
 template <std::floating_point T>
 struct EulerAngles {
+    /// Radians, in the order of the sequence.
     std::array<T, 3> angles{};
+    /// Their convention.
     EulerOrder order{};
 
     /// Angle `i` (0: first, 1: middle, 2: third): `e[1]` for `e.angles[1]`.
     constexpr T& operator[](std::size_t i) noexcept { return angles[i]; }
+    /// \overload
     constexpr const T& operator[](std::size_t i) const noexcept { return angles[i]; }
 
+    /// The same numbers in the same convention.
     friend constexpr bool operator==(const EulerAngles&, const EulerAngles&) = default;
 };
 
@@ -144,7 +185,9 @@ enum class GimbalZero : unsigned char { third, first };
 /// input's precision can resolve.
 template <std::floating_point T>
 struct EulerResult {
+    /// The angles and their convention.
     EulerAngles<T> euler;
+    /// Whether the middle angle is at its singularity.
     bool gimbal_lock = false;
 
     /// Angle `i` of the result: `to_euler(q, o)[1]` for `to_euler(q, o).euler.angles[1]`.

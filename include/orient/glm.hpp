@@ -18,15 +18,18 @@
 
 namespace orient {
 
+/// As GLM's quaternion (the same rotation; GLM's constructor takes w first).
 template <std::floating_point T>
 [[nodiscard]] glm::qua<T> to_glm(const Quat<T>& q) {
     return glm::qua<T>(q.w, q.x, q.y, q.z);
 }
+/// From GLM's quaternion.
 template <std::floating_point T>
 [[nodiscard]] Quat<T> from_glm(const glm::qua<T>& q) {
     return Quat<T>::from_wxyz(q.w, q.x, q.y, q.z);
 }
 
+/// \overload
 template <std::floating_point T>
 [[nodiscard]] glm::mat<3, 3, T> to_glm(const Mat3<T>& m) {
     glm::mat<3, 3, T> r;
@@ -34,6 +37,7 @@ template <std::floating_point T>
         for (int j = 0; j < 3; ++j) r[j][i] = m(i, j);
     return r;
 }
+/// From GLM's column-major 3×3 matrix (the same matrix, row-major).
 template <std::floating_point T>
 [[nodiscard]] Mat3<T> from_glm(const glm::mat<3, 3, T>& m) {
     Mat3<T> r;
@@ -42,10 +46,12 @@ template <std::floating_point T>
     return r;
 }
 
+/// As GLM's 3-vector.
 template <std::floating_point T>
 [[nodiscard]] glm::vec<3, T> to_glm(const Vec3<T>& v) {
     return glm::vec<3, T>(v.x, v.y, v.z);
 }
+/// From GLM's 3-vector.
 template <std::floating_point T>
 [[nodiscard]] Vec3<T> from_glm(const glm::vec<3, T>& v) {
     return {v.x, v.y, v.z};

@@ -31,10 +31,13 @@ template <std::floating_point T>
 /// in l-major order among equals).
 template <std::floating_point T>
 struct Reduction {
+    /// The reduced rotation.
     Quat<T> rotation;
-    std::size_t left = 0, right = 0;
+    std::size_t left = 0;  ///< the index of the group element used on the left
+    std::size_t right = 0;  ///< and on the right
 };
 
+/// \overload
 template <std::floating_point T>
 [[nodiscard]] Reduction<T> reduce(const Quat<T>& p, std::span<const Quat<T>> left,
                                   std::span<const Quat<T>> right) noexcept;

@@ -13,9 +13,12 @@ namespace orient {
 /// semantics: `M * v` transforms `v`, and `(A * B) * v == A * (B * v)`.
 template <std::floating_point T>
 struct Mat3 {
+    /// Row-major: `data[3 * row + col]`.
     std::array<T, 9> data{};
 
+    /// Element (row, col), 0-based.
     constexpr T& operator()(int row, int col) noexcept { return data[static_cast<unsigned>(3 * row + col)]; }
+    /// \overload
     constexpr const T& operator()(int row, int col) const noexcept {
         return data[static_cast<unsigned>(3 * row + col)];
     }
@@ -28,9 +31,11 @@ struct Mat3 {
         return {{m00, m01, m02, m10, m11, m12, m20, m21, m22}};
     }
 
+    /// Element-wise equality.
     friend constexpr bool operator==(const Mat3&, const Mat3&) = default;
 };
 
+/// The matrix product.
 template <std::floating_point T>
 constexpr Mat3<T> operator*(const Mat3<T>& a, const Mat3<T>& b) noexcept {
     Mat3<T> r;
@@ -39,6 +44,7 @@ constexpr Mat3<T> operator*(const Mat3<T>& a, const Mat3<T>& b) noexcept {
     return r;
 }
 
+/// \overload
 template <std::floating_point T>
 constexpr Vec3<T> operator*(const Mat3<T>& m, const Vec3<T>& v) noexcept {
     return {m(0, 0) * v.x + m(0, 1) * v.y + m(0, 2) * v.z, m(1, 0) * v.x + m(1, 1) * v.y + m(1, 2) * v.z,

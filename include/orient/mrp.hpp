@@ -19,8 +19,10 @@ namespace orient {
 /// identity, |p| = 1 a half turn, and |p| → ∞ tends to the identity again (θ → 2π).
 template <std::floating_point T>
 struct ModifiedRodrigues {
+    /// `axis · tan(angle/4)`.
     Vec3<T> vector{};
 
+    /// Component-wise equality.
     friend constexpr bool operator==(const ModifiedRodrigues&, const ModifiedRodrigues&) = default;
 };
 

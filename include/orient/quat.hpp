@@ -19,9 +19,14 @@ namespace orient {
 /// stop the build with a message that says so).
 template <std::floating_point T>
 struct Quat {
-    T x{}, y{}, z{}, w{1};
+    T x{};  ///< the vector part's x
+    T y{};  ///< its y
+    T z{};  ///< its z
+    T w{1};  ///< the scalar part
 
+    /// The quaternion with these components, scalar first.
     static constexpr Quat from_wxyz(T w_, T x_, T y_, T z_) noexcept { return Quat(Raw{}, x_, y_, z_, w_); }
+    /// The quaternion with these components, scalar last.
     static constexpr Quat from_xyzw(T x_, T y_, T z_, T w_) noexcept { return Quat(Raw{}, x_, y_, z_, w_); }
     /// Reads four numbers in `w, x, y, z` order from `p[0..3]`.
     static constexpr Quat from_wxyz(const T* p) noexcept { return Quat(Raw{}, p[1], p[2], p[3], p[0]); }
@@ -29,6 +34,7 @@ struct Quat {
     static constexpr Quat from_xyzw(const T* p) noexcept { return Quat(Raw{}, p[0], p[1], p[2], p[3]); }
     /// `(w, v)` from a scalar part and a vector part.
     static constexpr Quat from_scalar_vector(T w_, const Vec3<T>& v) noexcept { return Quat(Raw{}, v.x, v.y, v.z, w_); }
+    /// The identity rotation (0, 0, 0, 1).
     static constexpr Quat identity() noexcept { return Quat(Raw{}, T(0), T(0), T(0), T(1)); }
 
     /// Writes `w, x, y, z` to `p[0..3]`.
@@ -55,6 +61,7 @@ struct Quat {
     /// Composes in place: `q *= r` is `q = q * r` (`r` applied first, then the old `q`).
     constexpr Quat& operator*=(const Quat& r) noexcept;
 
+    /// Component-wise equality: `q == -q` is false although they are one rotation (`approx_equal` says that).
     friend constexpr bool operator==(const Quat&, const Quat&) = default;
 
 private:
@@ -84,22 +91,27 @@ constexpr Quat<T>& Quat<T>::operator*=(const Quat<T>& r) noexcept {
     return *this = *this * r;
 }
 
+/// Negation: the same rotation.
 template <std::floating_point T>
 constexpr Quat<T> operator-(const Quat<T>& q) noexcept {
     return Quat<T>::from_xyzw(-q.x, -q.y, -q.z, -q.w);
 }
+/// Component-wise sum (not a rotation in general).
 template <std::floating_point T>
 constexpr Quat<T> operator+(const Quat<T>& a, const Quat<T>& b) noexcept {
     return Quat<T>::from_xyzw(a.x + b.x, a.y + b.y, a.z + b.z, a.w + b.w);
 }
+/// \overload
 template <std::floating_point T>
 constexpr Quat<T> operator-(const Quat<T>& a, const Quat<T>& b) noexcept {
     return Quat<T>::from_xyzw(a.x - b.x, a.y - b.y, a.z - b.z, a.w - b.w);
 }
+/// Scaling by `s`.
 template <std::floating_point T>
 constexpr Quat<T> operator*(T s, const Quat<T>& q) noexcept {
     return Quat<T>::from_xyzw(s * q.x, s * q.y, s * q.z, s * q.w);
 }
+/// \overload
 template <std::floating_point T>
 constexpr Quat<T> operator*(const Quat<T>& q, T s) noexcept {
     return s * q;

@@ -67,10 +67,13 @@ enum class OrthonormalizeStatus : unsigned char {
     singular,  ///< the input is (numerically) singular or not finite: no nearest rotation
 };
 
+/// The nearest rotation to a matrix (`orthonormalize`), and whether there is one.
 template <std::floating_point T>
 struct Orthonormalized {
     Mat3<T> rotation = Mat3<T>::identity();  ///< valid only when `status == ok`
+    /// Whether `rotation` is the nearest rotation, or why there is none.
     OrthonormalizeStatus status = OrthonormalizeStatus::ok;
+    /// Whether `status` is `ok`.
     [[nodiscard]] explicit operator bool() const noexcept { return status == OrthonormalizeStatus::ok; }
 };
 

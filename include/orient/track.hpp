@@ -62,16 +62,22 @@ public:
                                                      std::span<const Quat<T>> out_tangents,
                                                      Extrapolation extrapolation = Extrapolation::clamp);
 
+    /// The first key's time.
     [[nodiscard]] T start_time() const noexcept { return times_.front(); }
+    /// The last key's time.
     [[nodiscard]] T end_time() const noexcept { return times_.back(); }
+    /// How the track interpolates.
     [[nodiscard]] Interpolation interpolation() const noexcept { return mode_; }
+    /// What it does outside its keys.
     [[nodiscard]] Extrapolation extrapolation() const noexcept { return extrapolation_; }
+    /// The number of keys.
     [[nodiscard]] std::size_t size() const noexcept { return keys_.size(); }
 
     /// The rotation and its angular velocity and acceleration (world frame) at time `t`;
     /// `cursor` (start it at 0) remembers the segment between calls, so forward playback costs
     /// O(1) per sample and random access O(log n). NaN time gives NaN.
     [[nodiscard]] CurvePoint<T> evaluate(T t, std::size_t& cursor) const noexcept;
+    /// \overload
     [[nodiscard]] CurvePoint<T> evaluate(T t) const noexcept {
         std::size_t cursor = 0;
         return evaluate(t, cursor);
@@ -79,6 +85,7 @@ public:
     /// The rotation alone at `t` (what playback needs): as `evaluate(t, cursor).rotation`, to
     /// rounding, but step, slerp and nlerp tracks skip the derivatives (about 5× cheaper).
     [[nodiscard]] Quat<T> sample(T t, std::size_t& cursor) const noexcept;
+    /// \overload
     [[nodiscard]] Quat<T> sample(T t) const noexcept {
         std::size_t cursor = 0;
         return sample(t, cursor);

@@ -19,8 +19,11 @@ namespace orient::anim {
 /// the pose and the mask's values must outlive the layer.
 template <std::floating_point T>
 struct BlendLayer {
+    /// The pose blended (not owned).
     const Pose<T>* pose = nullptr;
+    /// Its weight (any finite value; the weights are normalised by their sum per joint).
     T weight = T(1);
+    /// Per-joint factors of the weight: empty for 1 everywhere, otherwise one per joint (not owned).
     std::span<const T> mask = {};
 };
 

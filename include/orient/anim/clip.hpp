@@ -40,12 +40,17 @@ public:
     static Result<ValueTrack> create_cubic_spline(std::span<const T> times, std::span<const V> in_tangents,
                                                   std::span<const V> values, std::span<const V> out_tangents);
 
+    /// The number of keys.
     [[nodiscard]] std::size_t size() const noexcept { return values_.size(); }
+    /// The first key's time.
     [[nodiscard]] T start_time() const noexcept { return times_.front(); }
+    /// The last key's time.
     [[nodiscard]] T end_time() const noexcept { return times_.back(); }
+    /// How the track interpolates.
     [[nodiscard]] ValueInterpolation interpolation() const noexcept { return mode_; }
     /// The value at `t`; `cursor` (start at 0) makes forward playback O(1).
     [[nodiscard]] V evaluate(T t, std::size_t& cursor) const noexcept;
+    /// \overload
     [[nodiscard]] V evaluate(T t) const noexcept {
         std::size_t cursor = 0;
         return evaluate(t, cursor);
@@ -58,8 +63,10 @@ private:
     ValueInterpolation mode_ = ValueInterpolation::linear;
 };
 
+/// A joint's translation over time.
 template <std::floating_point T>
 using TranslationTrack = ValueTrack<T, Vec3<T>>;
+/// A named scalar channel's value over time (a blend shape weight, a foot contact).
 template <std::floating_point T>
 using ScalarTrack = ValueTrack<T, T>;
 /// A joint's scale per axis over time (glTF's scale channels; BVH has none).
@@ -69,15 +76,20 @@ using ScaleTrack = ValueTrack<T, Vec3<T>>;
 /// The tracks of one joint; a joint without a track keeps its rest value.
 template <std::floating_point T>
 struct JointTracks {
+    /// The local rotation over time, if animated.
     std::optional<RotationTrack<T>> rotation;
+    /// The local translation over time, if animated.
     std::optional<TranslationTrack<T>> translation;
+    /// The local scale over time, if animated (glTF; BVH has none).
     std::optional<ScaleTrack<T>> scale;
 };
 
 /// A named scalar channel.
 template <std::floating_point T>
 struct NamedScalarTrack {
+    /// The channel's name, unique within its clip.
     std::string name;
+    /// Its values over time.
     ScalarTrack<T> track;
 };
 
@@ -92,11 +104,17 @@ public:
     static Result<Clip> create(const Skeleton<T>& skeleton, T duration, std::vector<JointTracks<T>> joints,
                                std::vector<NamedScalarTrack<T>> scalars = {}, bool looping = false);
 
+    /// Seconds: the clip runs over [0, duration].
     [[nodiscard]] T duration() const noexcept { return duration_; }
+    /// Whether times beyond the duration wrap around (`clip_time`).
     [[nodiscard]] bool looping() const noexcept { return looping_; }
+    /// The number of joints, the skeleton's.
     [[nodiscard]] std::size_t joint_count() const noexcept { return joints_.size(); }
+    /// Joint `j`'s tracks.
     [[nodiscard]] const JointTracks<T>& joint(std::size_t j) const noexcept { return joints_[j]; }
+    /// The scalar channels, in order.
     [[nodiscard]] const std::vector<NamedScalarTrack<T>>& scalars() const noexcept { return scalars_; }
+    /// Joint `j`'s rest transform (the skeleton's), used where it has no track.
     [[nodiscard]] const Transform<T>& rest(std::size_t j) const noexcept { return rest_[j]; }
     /// Whether any joint has a scale track or a rest scale other than 1.
     [[nodiscard]] bool scaled() const noexcept { return scaled_; }
@@ -175,9 +193,12 @@ template <std::floating_point T>
 /// the clip at its duration (the end of the motion, however the duration falls between frames).
 template <std::floating_point T>
 struct BakedClip {
+    /// Seconds from one frame to the next.
     double frame_time = 0;
     double end_time = 0;  ///< the clip's duration: the time of the last frame
-    std::size_t frames = 0, joints = 0, scalar_count = 0;
+    std::size_t frames = 0;  ///< how many frames
+    std::size_t joints = 0;  ///< joints per frame
+    std::size_t scalar_count = 0;  ///< scalars per frame
     std::vector<Quat<T>> rotations;  ///< frames × joints, frame by frame (rest where not animated)
     std::vector<Vec3<T>> translations;  ///< frames × joints, frame by frame (rest where not animated)
     std::vector<T> scalars;  ///< frames × scalar_count, frame by frame
@@ -189,21 +210,27 @@ struct BakedClip {
     [[nodiscard]] double time(std::size_t k) const noexcept {
         return k + 1 == frames ? end_time : double(k) * frame_time;
     }
+    /// Joint `joint`'s local rotation at frame `frame`.
     [[nodiscard]] const Quat<T>& rotation(std::size_t frame, std::size_t joint) const noexcept {
         return rotations[frame * joints + joint];
     }
+    /// Joint `joint`'s local translation at frame `frame`.
     [[nodiscard]] const Vec3<T>& translation(std::size_t frame, std::size_t joint) const noexcept {
         return translations[frame * joints + joint];
     }
+    /// \overload
     [[nodiscard]] Quat<T>& rotation(std::size_t frame, std::size_t joint) noexcept {
         return rotations[frame * joints + joint];
     }
+    /// \overload
     [[nodiscard]] Vec3<T>& translation(std::size_t frame, std::size_t joint) noexcept {
         return translations[frame * joints + joint];
     }
+    /// Joint `joint`'s local scale at frame `frame` (1, 1, 1 when the clip does not scale).
     [[nodiscard]] Vec3<T> scale(std::size_t frame, std::size_t joint) const noexcept {
         return scales.empty() ? Vec3<T>{T(1), T(1), T(1)} : scales[frame * joints + joint];
     }
+    /// Scalar channel `k` at frame `frame`.
     [[nodiscard]] T scalar(std::size_t frame, std::size_t k) const noexcept {
         return scalars[frame * scalar_count + k];
     }

@@ -26,10 +26,15 @@ namespace orient::anim {
 /// rotation and no scale).
 template <std::floating_point T>
 struct RawJoint {
+    /// Unique and not empty.
     std::string name;
+    /// The parent's index, −1 for a root; parents come before their children.
     int parent = -1;
+    /// The rest translation from the parent (BVH's OFFSET).
     Vec3<T> offset{};
+    /// The rest rotation relative to the parent (normalised by `create`).
     Quat<T> rest_rotation = Quat<T>::identity();
+    /// The rest scale per axis (glTF node scales; 1 for BVH).
     Vec3<T> rest_scale{T(1), T(1), T(1)};
 };
 
@@ -43,11 +48,15 @@ public:
     /// topological), a non-finite offset or scale, or a zero/non-finite rest rotation.
     static Result<Skeleton> create(std::span<const RawJoint<T>> joints);
 
+    /// The number of joints.
     [[nodiscard]] std::size_t size() const noexcept { return names_.size(); }
+    /// The joint's name.
     [[nodiscard]] const std::string& name(std::size_t joint) const noexcept { return names_[joint]; }
     /// The parent's index, or −1 for a root.
     [[nodiscard]] int parent(std::size_t joint) const noexcept { return parents_[joint]; }
+    /// The joint's rest transform relative to its parent.
     [[nodiscard]] const Transform<T>& rest(std::size_t joint) const noexcept { return rest_[joint]; }
+    /// Every joint's parent index (−1 for roots), in joint order.
     [[nodiscard]] std::span<const int> parents() const noexcept { return parents_; }
     /// The joint called `name`, if there is one (O(log n)).
     [[nodiscard]] std::optional<std::size_t> find(std::string_view name) const;
@@ -67,15 +76,20 @@ private:
 /// Blending treats the rotations as quaternions, never as four independent numbers.
 template <std::floating_point T>
 struct Pose {
+    /// One local rotation per joint (unit quaternions).
     std::vector<Quat<T>> rotations;
+    /// One local translation per joint.
     std::vector<Vec3<T>> translations;
+    /// The named scalar channels' values, in the clip's order.
     std::vector<T> scalars;
     /// One per joint (1, 1, 1 unless a glTF file or a clip scales it).
     std::vector<Vec3<T>> scales;
 
     /// The skeleton's rest pose (with `scalar_count` zero scalars).
     [[nodiscard]] static Pose rest(const Skeleton<T>& skeleton, std::size_t scalar_count = 0);
+    /// The number of joints.
     [[nodiscard]] std::size_t size() const noexcept { return rotations.size(); }
+    /// The joint's local transform.
     [[nodiscard]] Transform<T> local(std::size_t joint) const noexcept {
         return {rotations[joint], translations[joint], scales[joint]};
     }

@@ -18,10 +18,14 @@ namespace orient::anim {
 /// `translation` (`p ↦ t + r (s ⊙ p)`). `compose(a, b)` applies `b` first, then `a`.
 template <std::floating_point T>
 struct Transform {
+    /// Applied after the scale (unit quaternion).
     Quat<T> rotation = Quat<T>::identity();
+    /// Applied last.
     Vec3<T> translation{};
+    /// Applied first, per axis.
     Vec3<T> scale{T(1), T(1), T(1)};
 
+    /// Component-wise equality (`q` and `−q` compare unequal).
     friend constexpr bool operator==(const Transform&, const Transform&) = default;
 };
 
@@ -107,9 +111,12 @@ template <std::floating_point T>
 /// lecture's other road); exact under composition whatever the scales.
 template <std::floating_point T>
 struct Affine {
+    /// Rotation times scale.
     Mat3<T> linear = Mat3<T>::identity();
+    /// Applied after the linear part.
     Vec3<T> translation{};
 };
+/// `a · b`: `b`, then `a` (exact for any scales).
 template <std::floating_point T>
 [[nodiscard]] constexpr Affine<T> compose(const Affine<T>& a, const Affine<T>& b) noexcept {
     return {a.linear * b.linear, a.translation + a.linear * b.translation};

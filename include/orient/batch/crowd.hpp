@@ -30,14 +30,19 @@ public:
     /// than `bake` allows.
     static Result<CrowdClip> create(const Skeleton<float>& skeleton, const Clip<float>& clip, double fps);
 
+    /// The skeleton's joint count.
     [[nodiscard]] std::size_t joints() const noexcept { return joints_; }
+    /// The number of baked frames.
     [[nodiscard]] std::size_t frames() const noexcept { return frames_; }
+    /// Frames per second.
     [[nodiscard]] float fps() const noexcept { return fps_; }
+    /// Seconds from the first frame to the last.
     [[nodiscard]] float duration() const noexcept { return float(frames_ - 1) / fps_; }
     /// Component `k` (0–3: rotation x, y, z, w; 4–6: translation x, y, z) of `joint` at `frame`.
     [[nodiscard]] float key(std::size_t joint, unsigned k, std::size_t frame) const noexcept {
         return keys_[(joint * 7 + k) * frames_ + frame];
     }
+    /// All keys: per joint and component, then per frame (`key`).
     [[nodiscard]] const float* data() const noexcept { return keys_.data(); }
 
 private:
@@ -47,8 +52,10 @@ private:
     float fps_ = 1;
 };
 
+/// Many characters of one skeleton: their local and model poses, updated together (see the file's comment).
 class Crowd {
 public:
+    /// Characters per SIMD block.
     static constexpr std::size_t kBlock = 16;
 
     /// `characters` characters of `skeleton`, all in the rest pose; `threads` ≥ 1.
@@ -65,9 +72,13 @@ public:
     /// Only local → model, from the current local poses.
     void local_to_model() noexcept;
 
+    /// The number of characters.
     [[nodiscard]] std::size_t size() const noexcept { return characters_; }
+    /// The skeleton's joint count.
     [[nodiscard]] std::size_t joints() const noexcept { return parents_.size(); }
+    /// A character's joint, local (after `sample` or `update`).
     [[nodiscard]] Transform<float> local(std::size_t character, std::size_t joint) const noexcept;
+    /// A character's joint, in model space (after `local_to_model` or `update`).
     [[nodiscard]] Transform<float> model(std::size_t character, std::size_t joint) const noexcept;
 
 private:

@@ -22,15 +22,20 @@
 
 namespace orient::io {
 
+/// A BVH channel: a position or a rotation (degrees) along or about one axis.
 enum class BvhChannel : unsigned char { x_position, y_position, z_position, x_rotation, y_rotation, z_rotation };
 
 /// `"Xposition"` … `"Zrotation"`.
 [[nodiscard]] std::string_view to_string(BvhChannel c) noexcept;
 
+/// One joint of a BVH hierarchy (an End Site too, with no channels).
 struct BvhJoint {
+    /// As the file names it.
     std::string name;
     int parent = -1;  ///< index of the parent joint, −1 for a root
+    /// OFFSET: the rest translation from the parent.
     Vec3<double> offset{};
+    /// CHANNELS, in the file's order.
     std::vector<BvhChannel> channels;
     std::vector<Vec3<double>> end_sites;  ///< offsets of the End Site blocks inside this joint
     std::size_t first_channel = 0;  ///< index of this joint's first channel in a frame
@@ -39,14 +44,19 @@ struct BvhJoint {
 /// A BVH file as data: the hierarchy, and `frames × channel_count()` motion values (degrees
 /// for rotations), frame by frame.
 struct Bvh {
+    /// Depth first, as in the file.
     std::vector<BvhJoint> joints;
+    /// Seconds per frame (`Frame Time:`).
     double frame_time = 1.0 / 30.0;
     /// How far the true frame time may lie from `frame_time`: half a unit in the last digit of
     /// the `Frame Time` as written in the file (0.033333: 5·10⁻⁷), 0 when not read from text.
     double frame_time_resolution = 0;
+    /// `Frames:`.
     std::size_t frames = 0;
+    /// frames × channel_count() values, frame by frame.
     std::vector<double> motion;
 
+    /// The channels of all joints together.
     [[nodiscard]] std::size_t channel_count() const noexcept {
         return joints.empty() ? 0 : joints.back().first_channel + joints.back().channels.size();
     }
@@ -60,11 +70,13 @@ struct Bvh {
     [[nodiscard]] double value(std::size_t frame, std::size_t channel) const noexcept {
         return motion[frame * channel_count() + channel];
     }
+    /// \overload
     [[nodiscard]] double& value(std::size_t frame, std::size_t channel) noexcept {
         return motion[frame * channel_count() + channel];
     }
 };
 
+/// How a BVH file is read.
 struct BvhReadOptions {
     /// Accept a `Frames:` count that disagrees with the motion lines (use the lines there are),
     /// and a last motion line cut short (a file truncated mid-write: the line is dropped), and
@@ -73,7 +85,9 @@ struct BvhReadOptions {
     bool lenient_frame_count = false;
 };
 
+/// A read file, and what was noticed about it.
 struct BvhReadResult {
+    /// The file's contents.
     Bvh bvh;
     std::vector<std::string> warnings;  ///< "file:line: warning: …"
 };
@@ -87,6 +101,7 @@ struct BvhReadResult {
 /// Reads a file (errors: the file cannot be read, or as `read_bvh`).
 [[nodiscard]] Result<BvhReadResult> read_bvh_file(const std::string& path, const BvhReadOptions& options = {});
 
+/// How a BVH file is written.
 struct BvhWriteOptions {
     /// Significant digits for motion values; 0: the shortest text that reads back exactly.
     int precision = 0;

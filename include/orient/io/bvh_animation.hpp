@@ -16,7 +16,9 @@ namespace orient::io {
 /// A skeleton with a clip, as converted from a BVH file.
 template <std::floating_point T>
 struct Animation {
+    /// The file's joints.
     anim::Skeleton<T> skeleton;
+    /// Its motion.
     anim::Clip<T> clip;
     double frame_time;  ///< the file's
     double duration_slack;  ///< the uncertainty of the clip's duration from the rounded frame time (seconds)
@@ -47,6 +49,7 @@ template <std::floating_point T>
 template <std::floating_point T>
 [[nodiscard]] Bvh bvh_hierarchy(const anim::Skeleton<T>& skeleton);
 
+/// How a clip becomes BVH frames (`to_bvh`).
 struct BvhFromClipOptions {
     /// The frames written (`anim::bake`): their frame time (becomes the file's `Frame Time`),
     /// the slack of the clip's duration, and a progress callback.

@@ -18,11 +18,13 @@
 
 namespace orient::io {
 
+/// How `to_gltf` writes.
 struct GltfExportOptions {
     /// The keys written (`anim::bake`): their frame time, the slack of the clip's duration, and
     /// a progress callback.
     anim::BakeOptions bake;
     double scale = 1;  ///< lengths are multiplied by this (glTF is in metres: 0.01 for centimetres)
+    /// The asset's `generator`.
     std::string generator = "orient";
     /// `write_gltf_files` replaces existing files only when this is set (otherwise an existing
     /// file is an error and nothing is written).
@@ -31,7 +33,9 @@ struct GltfExportOptions {
 
 /// A file to write: its path and its bytes.
 struct GltfFile {
+    /// Where it goes.
     std::string path;
+    /// What it holds.
     std::string bytes;
 };
 
@@ -74,25 +78,33 @@ template <std::floating_point T>
 template <std::floating_point T>
 [[nodiscard]] Result<std::size_t> write_gltf_files(const std::string& path, const anim::Skeleton<T>& skeleton,
                                                    const anim::Clip<T>& clip, const GltfExportOptions& options);
+/// \overload
 template <std::floating_point T>
 [[nodiscard]] Result<std::size_t> write_gltf_files(const std::string& path, const anim::Skeleton<T>& skeleton,
                                                    const anim::BakedClip<T>& frames, const GltfExportOptions& options);
+/// \overload
 template <std::floating_point T>
 [[nodiscard]] Result<std::size_t> write_gltf_files(const std::string& path, const anim::Skeleton<T>& skeleton,
                                                    const anim::Pose<T>& pose, const GltfExportOptions& options);
+/// \overload
 template <std::floating_point T>
 [[nodiscard]] Result<std::size_t> write_gltf_files(const std::string& path, const anim::Skeleton<T>& skeleton,
                                                    const anim::Clip<T>& clip);
+/// \overload
 template <std::floating_point T>
 [[nodiscard]] Result<std::size_t> write_gltf_files(const std::string& path, const anim::Skeleton<T>& skeleton,
                                                    const anim::BakedClip<T>& frames);
+/// \overload
 template <std::floating_point T>
 [[nodiscard]] Result<std::size_t> write_gltf_files(const std::string& path, const anim::Skeleton<T>& skeleton,
                                                    const anim::Pose<T>& pose);
 
+/// A glTF file's hierarchy and one animation, as `read_gltf` gives them.
 template <std::floating_point T>
 struct GltfAnimation {
+    /// The default scene's nodes as joints.
     anim::Skeleton<T> skeleton;
+    /// The animation's channels as tracks.
     anim::Clip<T> clip;
     std::vector<std::string> warnings;  ///< what was read but not used (morph weights, nodes outside the scene)
     /// The uncertainty of the clip's duration (seconds): key times are float32 in glTF, so the
@@ -116,14 +128,20 @@ struct GltfChannelInfo {
     std::size_t node = 0;  ///< the target node's index
     std::string path;  ///< "rotation", "translation", "scale" or "weights"
     std::string interpolation;  ///< "STEP", "LINEAR" or "CUBICSPLINE"
+    /// How many key times.
     std::size_t keys = 0;
-    double start = 0, end = 0;  ///< its first and last key time (seconds)
+    double start = 0;  ///< its first key time (seconds)
+    double end = 0;  ///< its last key time
 };
 
+/// One animation of a glTF file.
 struct GltfAnimationInfo {
+    /// As the file names it (may be empty).
     std::string name;
+    /// Its channels, in the file's order.
     std::vector<GltfChannelInfo> channels;
-    double start = 0, end = 0;  ///< the first and last key time over its channels
+    double start = 0;  ///< the first key time over its channels
+    double end = 0;  ///< the last
     /// Frames per second, when the keys of every channel with two or more keys are evenly spaced
     /// (each within a thousandth of a frame of its place), all at one spacing: snapped to the
     /// whole or NTSC rate that spacing stands for within float precision (`nominal_frame_rate`),
@@ -131,18 +149,26 @@ struct GltfAnimationInfo {
     std::optional<double> key_rate;
 };
 
+/// One node of a glTF file.
 struct GltfNodeInfo {
     std::string name;  ///< for a node of the default scene, its joint's name in `read_gltf`
     int parent = -1;  ///< the parent node, −1 for a root
     int joint = -1;  ///< its joint in `read_gltf`'s skeleton, −1 for a node outside the scene
-    bool mesh = false, camera = false, skin = false;  ///< what the node carries
+    bool mesh = false;  ///< whether the node carries a mesh
+    bool camera = false;  ///< a camera
+    bool skin = false;  ///< a skin
 };
 
 /// What a glTF file holds, for a report: the asset, its nodes, and every animation's channels.
 struct GltfInfo {
-    std::string version, generator;
-    std::size_t scenes = 0, meshes = 0, skins = 0;
+    std::string version;  ///< the asset's version ("2.0")
+    std::string generator;  ///< and generator
+    std::size_t scenes = 0;  ///< how many scenes
+    std::size_t meshes = 0;  ///< meshes
+    std::size_t skins = 0;  ///< and skins
+    /// Every node, in the file's order.
     std::vector<GltfNodeInfo> nodes;
+    /// Every animation, in the file's order.
     std::vector<GltfAnimationInfo> animations;
     std::vector<std::string> warnings;  ///< the loader's
 };
