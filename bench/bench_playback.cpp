@@ -54,8 +54,10 @@ void playback(benchmark::State& state) {
         benchmark::DoNotOptimize(pose.rotations.data());
         benchmark::ClobberMemory();
     }
-    state.counters["ns/joint"] = benchmark::Counter(double(a.skeleton.size()), benchmark::Counter::kIsIterationInvariantRate |
-                                                                                  benchmark::Counter::kInvert);
+    const double joints = double(a.skeleton.size());
+    state.counters["joints/s"] = benchmark::Counter(joints, benchmark::Counter::kIsIterationInvariantRate);
+    state.counters["ns/joint"] =
+        benchmark::Counter(joints, benchmark::Counter::kIsIterationInvariantRate | benchmark::Counter::kInvert);
 }
 
 void modes(benchmark::internal::Benchmark* b) {

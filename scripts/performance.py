@@ -51,7 +51,7 @@ def load(path):
             best[name] = (speed, b)
     for name, (_, b) in best.items():
         parts = name.split("/")
-        if parts[0] == "crowd":
+        if parts[0] in ("crowd", "playback"):
             crowd[name.replace("/real_time", "")] = b
             continue
         if parts[0] == "fk" or len(parts) < 4:
@@ -282,10 +282,25 @@ def main():
               "| step | threads | joints/s | ns per joint per frame |", "|---|---|---|---|"]
         for name, b in sorted(crowd.items()):
             parts = name.split("/")
+            if parts[0] != "crowd":
+                continue
             threads = parts[2] if len(parts) > 2 else "1"
             L.append(f"| {parts[1]} | {threads} | {b['joints/s'] / 1e6:.0f} M | {b['ns/joint'] * 1e9:.2f} |")
         L += ["", "Targets: sampling + local → model ≥ 115 M joints/s on one core (2× ozz-animation 0.16's",
               "58 M measured on this machine) and ≥ 200 M on both.", ""]
+        modes = {"0": "step", "1": "slerp", "2": "nlerp"}
+        one = [(n, b) for n, b in sorted(crowd.items()) if n.startswith("playback/")]
+        if one:
+            L += ["One character, as a game with a handful of them plays it: the CMU walk (31 joints, 120 Hz",
+                  "keys, float) sampled by a `ClipSampler` at 60 Hz and taken to model space by `local_to_model`",
+                  "(`bench/bench_playback.cpp`).", "",
+                  "| step | rotations | ns per joint per frame |", "|---|---|---|"]
+            for name, b in one:
+                parts = name.split("/")
+                rotations = "—" if parts[2] == "local_to_model" else modes.get(parts[3], parts[3])
+                L.append(f"| {parts[2]} | {rotations} | {b['ns/joint'] * 1e9:.2f} |")
+            L += ["", "Target (issue 28): sampling + local → model ≤ 17 ns per joint with slerp, ozz-animation's",
+                  "sampling plus local-to-model measured on this machine.", ""]
 
     ins = json.load(open(a.instructions)) if a.instructions else {}
     L += ["## Instruction counts", ""]
