@@ -68,6 +68,11 @@ class Animation:
         q, _ = self.sample(times)
         return Rotation.from_quat(q.reshape(-1, 4))
 
+    def scales(self, times):
+        """Local joint scales (T, J, 3) at each time: glTF's scale channels and node scales (1 for BVH,
+        which has none). `positions` already includes them."""
+        return self._a.scales(_times(times))
+
     def positions(self, times):
         """World (model-space) joint positions (T, J, 3) at each time: forward kinematics."""
         return self._a.positions(_times(times))

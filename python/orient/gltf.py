@@ -13,7 +13,7 @@ __all__ = ["read", "write"]
 
 def read(path, animation=0):
     """Read animation number `animation` of a .gltf or .glb file: the default scene's nodes as
-    the skeleton, its rotation and translation channels as the clip. Raises
+    the skeleton, its rotation, translation and scale channels as the clip. Raises
     ``orient.FileFormatError`` (with the path) on a file orient cannot read."""
     path = os.fspath(path)
     _check_readable(path)

@@ -185,6 +185,30 @@ struct Animation {
         return py::make_tuple(rot, tr);
     }
 
+    // Local scales (n, J, 3) at the times given: glTF's scale channels and node scales; 1 for BVH.
+    Array<double> scales(const Array<double>& times) const {
+        const std::size_t n = static_cast<std::size_t>(times.size()), J = skeleton.size();
+        auto out = empty<double>({static_cast<py::ssize_t>(n), static_cast<py::ssize_t>(J), 3});
+        const double* t = times.data();
+        double* o = out.mutable_data();
+        py::gil_scoped_release release;
+        parallel_for(
+            n,
+            [&](std::size_t b, std::size_t e) {
+                anim::ClipSampler<double> sampler(clip);
+                auto pose = anim::Pose<double>::rest(skeleton, clip.scalars().size());
+                for (std::size_t k = b; k < e; ++k) {
+                    sampler.sample(t[k], pose);
+                    for (std::size_t j = 0; j < J; ++j) {
+                        double* q = o + 3 * (k * J + j);
+                        q[0] = pose.scales[j].x, q[1] = pose.scales[j].y, q[2] = pose.scales[j].z;
+                    }
+                }
+            },
+            64);
+        return out;
+    }
+
     // Model-space (world) joint positions (n, J, 3) at the times given: forward kinematics.
     Array<double> positions(const Array<double>& times) const {
         const std::size_t n = static_cast<std::size_t>(times.size()), J = skeleton.size();
@@ -412,6 +436,7 @@ void bind_mocap(py::module_& m) {
         .def("rest", &Animation::rest)
         .def("sample", &Animation::sample, py::arg("times"))
         .def("positions", &Animation::positions, py::arg("times"))
+        .def("scales", &Animation::scales, py::arg("times"))
         .def("bake", &Animation::bake, py::arg("seconds_per_frame"))
         .def("blend", &Animation::blend, py::arg("other"), py::arg("weight"), py::arg("seconds_per_frame"),
              py::arg("mask"))

@@ -284,3 +284,33 @@ def test_a_joint_that_is_nearly_named_says_which_it_could_be():
         b.blend(b, 0.5, mask=["Hips"])
     with pytest.raises(ValueError, match=r"'mixamorig:Spine'"):
         b.blend(b, 0.5, mask=["spine"])
+
+
+def test_gltf_scale_channels_reach_python():
+    """The fixture's LINEAR scale channel on `child` (accessor 4, at accessor 0's times), read
+    straight from the file's buffer here, is what Animation.scales gives at its keys and halfway;
+    a BVH's scales are 1."""
+    import base64
+    import json
+    import struct
+    path = ROOT / "data" / "gltf" / "two_animations.gltf"
+    doc = json.loads(path.read_text())
+    data = base64.b64decode(doc["buffers"][0]["uri"].split(",", 1)[1])
+
+    def floats(accessor, width):
+        a = doc["accessors"][accessor]
+        view = doc["bufferViews"][a["bufferView"]]
+        values = struct.unpack_from(f"<{a['count'] * width}f", data, view.get("byteOffset", 0))
+        return np.array(values, dtype=float).reshape(a["count"], width)
+
+    times, scales = floats(0, 1)[:, 0], floats(4, 3)
+    a = orient.gltf.read(path)
+    child = a.names.index("child")
+    got = a.scales(times)  # the keys' own times (the clip runs from 0, holding its first keys)
+    assert got.shape == (len(times), len(a.names), 3)
+    assert_allclose(got[:, child], scales, rtol=0, atol=1e-12)
+    mid = a.scales([(times[1] + times[2]) / 2])[0, child]
+    assert_allclose(mid, (scales[1] + scales[2]) / 2, rtol=0, atol=1e-12)
+    assert not any("scale" in w for w in a.warnings)
+    walk = orient.bvh.read(ROOT / "data" / "bvh" / "walk01.bvh").animation()
+    assert np.all(walk.scales([0.0, 0.5]) == 1)
