@@ -36,18 +36,25 @@ ToolConvention per_axis_tool(std::string tool, RotateOrder r, Frame frame) {
     const EulerOrder o = order_of(r, frame);
     return euler(std::move(tool), o, per_axis, slots_per_axis(o));
 }
-ToolConvention threejs(RotateOrder r) {
+// The order's name in capitals (three.js's and Blender's spelling) or as it is (Maya's).
+std::string spelled(RotateOrder r, bool capitals) {
     std::string n = kOrderNames[std::size_t(r)];
-    for (char& c : n) c = char(c - 'a' + 'A');
-    return per_axis_tool("threejs:" + n, r, Frame::intrinsic);
+    if (capitals)
+        for (char& c : n) c = char(c - 'a' + 'A');
+    return n;
 }
-ToolConvention blender(RotateOrder r) {
-    std::string n = kOrderNames[std::size_t(r)];
-    for (char& c : n) c = char(c - 'a' + 'A');
-    return per_axis_tool("blender:" + n, r, Frame::extrinsic);
-}
-ToolConvention maya(RotateOrder r) {
-    return per_axis_tool(std::string("maya:") + kOrderNames[std::size_t(r)], r, Frame::extrinsic);
+ToolConvention threejs(RotateOrder r) { return per_axis_tool("threejs:" + spelled(r, true), r, Frame::intrinsic); }
+ToolConvention blender(RotateOrder r) { return per_axis_tool("blender:" + spelled(r, true), r, Frame::extrinsic); }
+ToolConvention maya(RotateOrder r) { return per_axis_tool("maya:" + spelled(r, false), r, Frame::extrinsic); }
+// Built once for the named calls (`from_maya` and the others), which are made per frame.
+template <ToolConvention (*Make)(RotateOrder)>
+const ToolConvention& of_order(RotateOrder r) {
+    static const std::array<ToolConvention, 6> table = [] {
+        std::array<ToolConvention, 6> t;
+        for (std::size_t i = 0; i < t.size(); ++i) t[i] = Make(RotateOrder(i));
+        return t;
+    }();
+    return table[std::size_t(r)];
 }
 // roll, pitch, yaw about the fixed x, y, z
 ToolConvention ros_rpy() { return euler("ros:rpy", extrinsic::xyz, {"roll", "pitch", "yaw"}, {0, 1, 2}); }
@@ -62,6 +69,12 @@ ToolConvention unity() {
 // z-mirror of intrinsic ZYX (yaw, pitch, roll); orient's frame mirrors y (x forward, y left, z up,
 // as ROS): together a half turn about x, which negates y and z.
 ToolConvention unreal() { return euler("unreal", intrinsic::ZYX, {"pitch", "yaw", "roll"}, {1, 0, 2}, {1, -1, -1}); }
+
+template <ToolConvention (*Make)()>
+const ToolConvention& once() {
+    static const ToolConvention t = Make();
+    return t;
+}
 
 // A quaternion carried between a tool's frame and orient's (the same signs both ways).
 template <class T>
@@ -91,11 +104,8 @@ Result<ToolConvention> tool_convention(std::string_view text) {
         const bool capitals = tool != "maya";
         const std::string_view order = text.substr(colon + 1);
         for (std::size_t r = 0; r < kOrderNames.size(); ++r) {
-            std::string spelled = kOrderNames[r];
-            if (capitals)
-                for (char& c : spelled) c = char(c - 'a' + 'A');
-            if (order != spelled) continue;
             const auto ro = RotateOrder(r);
+            if (order != spelled(ro, capitals)) continue;
             return tool == "threejs" ? threejs(ro) : tool == "blender" ? blender(ro) : maya(ro);
         }
         return Error{ErrorCode::invalid_argument,
@@ -132,59 +142,59 @@ ToolAngles<T> to_tool(const ToolConvention& t, const Quat<T>& q) noexcept {
 
 template <std::floating_point T>
 Quat<T> from_ros_rpy(T roll, T pitch, T yaw) noexcept {
-    return from_tool<T>(ros_rpy(), {roll, pitch, yaw});
+    return from_tool<T>(once<ros_rpy>(), {roll, pitch, yaw});
 }
 template <std::floating_point T>
 ToolAngles<T> to_ros_rpy(const Quat<T>& q) noexcept {
-    return to_tool(ros_rpy(), q);
+    return to_tool(once<ros_rpy>(), q);
 }
 template <std::floating_point T>
 Quat<T> from_aerospace(T yaw, T pitch, T roll) noexcept {
-    return from_tool<T>(aerospace(), {yaw, pitch, roll});
+    return from_tool<T>(once<aerospace>(), {yaw, pitch, roll});
 }
 template <std::floating_point T>
 ToolAngles<T> to_aerospace(const Quat<T>& q) noexcept {
-    return to_tool(aerospace(), q);
+    return to_tool(once<aerospace>(), q);
 }
 template <std::floating_point T>
 Quat<T> from_threejs(RotateOrder order, T x, T y, T z) noexcept {
-    return from_tool<T>(threejs(order), {x, y, z});
+    return from_tool<T>(of_order<threejs>(order), {x, y, z});
 }
 template <std::floating_point T>
 ToolAngles<T> to_threejs(RotateOrder order, const Quat<T>& q) noexcept {
-    return to_tool(threejs(order), q);
+    return to_tool(of_order<threejs>(order), q);
 }
 template <std::floating_point T>
 Quat<T> from_blender(RotateOrder order, T x, T y, T z) noexcept {
-    return from_tool<T>(blender(order), {x, y, z});
+    return from_tool<T>(of_order<blender>(order), {x, y, z});
 }
 template <std::floating_point T>
 ToolAngles<T> to_blender(RotateOrder order, const Quat<T>& q) noexcept {
-    return to_tool(blender(order), q);
+    return to_tool(of_order<blender>(order), q);
 }
 template <std::floating_point T>
 Quat<T> from_maya(RotateOrder order, T x, T y, T z) noexcept {
-    return from_tool<T>(maya(order), {x, y, z});
+    return from_tool<T>(of_order<maya>(order), {x, y, z});
 }
 template <std::floating_point T>
 ToolAngles<T> to_maya(RotateOrder order, const Quat<T>& q) noexcept {
-    return to_tool(maya(order), q);
+    return to_tool(of_order<maya>(order), q);
 }
 template <std::floating_point T>
 Quat<T> from_unity(T x, T y, T z) noexcept {
-    return from_tool<T>(unity(), {x, y, z});
+    return from_tool<T>(once<unity>(), {x, y, z});
 }
 template <std::floating_point T>
 ToolAngles<T> to_unity(const Quat<T>& q) noexcept {
-    return to_tool(unity(), q);
+    return to_tool(once<unity>(), q);
 }
 template <std::floating_point T>
 Quat<T> from_unreal(T pitch, T yaw, T roll) noexcept {
-    return from_tool<T>(unreal(), {pitch, yaw, roll});
+    return from_tool<T>(once<unreal>(), {pitch, yaw, roll});
 }
 template <std::floating_point T>
 ToolAngles<T> to_unreal(const Quat<T>& q) noexcept {
-    return to_tool(unreal(), q);
+    return to_tool(once<unreal>(), q);
 }
 
 #define ORIENT_INST(T)                                                                    \

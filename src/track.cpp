@@ -62,14 +62,17 @@ Result<RotationTrack<T>> RotationTrack<T>::create(std::span<const T> times, std:
         // keeps its digits as ω → 0. Sampling then matches slerp (interpolate.cpp) to rounding.
         using W = Wide;
         for (std::size_t i = 0; i + 1 < r.keys_.size(); ++i) {
-            const Quat<W> a = detail::convert<W>(r.keys_[i]);
-            Quat<W> b = detail::convert<W>(r.keys_[i + 1]);
-            if (dot(a, b) < W(0)) b = -b;
-            const Quat<W> d = b - a;
-            const W h = std::sqrt(squared_norm(d)) / W(2), g = std::sqrt(squared_norm(b + a)) / W(2);
-            const W sin_omega = W(2) * h * g;
-            Arc arc{W(2) * std::atan2(h, g), W(1) / (W(r.times_[i + 1]) - W(r.times_[i])), Quat<W>::from_xyzw(0, 0, 0, 0)};
-            if (sin_omega > W(0)) arc.p = (W(1) / sin_omega) * (d + (W(2) * h * h) * a);
+            Arc arc{W(0), W(1) / (W(r.times_[i + 1]) - W(r.times_[i])), Quat<W>::from_xyzw(0, 0, 0, 0)};
+            if (mode == Interpolation::slerp) {  // nlerp needs the rate alone
+                const Quat<W> a = detail::convert<W>(r.keys_[i]);
+                Quat<W> b = detail::convert<W>(r.keys_[i + 1]);
+                if (dot(a, b) < W(0)) b = -b;
+                const Quat<W> d = b - a;
+                const W h = std::sqrt(squared_norm(d)) / W(2), g = std::sqrt(squared_norm(b + a)) / W(2);
+                const W sin_omega = W(2) * h * g;
+                arc.omega = W(2) * std::atan2(h, g);
+                if (sin_omega > W(0)) arc.p = (W(1) / sin_omega) * (d + (W(2) * h * h) * a);
+            }
             r.arcs_.push_back(arc);
         }
     }

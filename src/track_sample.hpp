@@ -34,7 +34,9 @@ struct TrackPlayback {
             if (m.held || t >= times.back()) return t >= times.back() ? keys[n - 1] : keys[0];
         }
         // The cursor's segment or one a few keys on (forward playback moves a few keys per frame:
-        // 120 Hz keys at 60 Hz, two), before the general search.
+        // 120 Hz keys at 60 Hz, two), before the general search. find_segment walks the same way,
+        // but with the checks for NaN and for the last key's own time, which t (inside the span,
+        // above) does not need: calling it here cost 1.5 ns per joint (bench_playback.cpp).
         std::size_t i = cursor;
         if (i + 1 < n && times[i] <= t) {
             for (int k = 0; k < 4 && i + 2 < n && t >= times[i + 1]; ++k) ++i;

@@ -161,77 +161,63 @@ struct Animation {
     double frame_time = 0;  // of the file it came from, 0 if none (glTF)
     double duration_slack = 0;
 
+    // The pose at each of `times`, handed to f(k, pose, model) in parallel blocks without the
+    // GIL; each block has its sampler, its pose and `model`, scratch for J model transforms.
+    template <class F>
+    void each_pose(const Array<double>& times, F&& f) const {
+        const double* t = times.data();
+        py::gil_scoped_release release;
+        parallel_for(
+            static_cast<std::size_t>(times.size()),
+            [&](std::size_t b, std::size_t e) {
+                anim::ClipSampler<double> sampler(clip);
+                auto pose = anim::Pose<double>::rest(skeleton, clip.scalars().size());
+                std::vector<anim::Transform<double>> model(skeleton.size());
+                for (std::size_t k = b; k < e; ++k) {
+                    sampler.sample(t[k], pose);
+                    f(k, pose, model);
+                }
+            },
+            64);
+    }
+
+    // An (n, J, 3) array for `times`, and where vector (k, j) goes in it.
+    Array<double> per_joint_vectors(const Array<double>& times) const {
+        return empty<double>({static_cast<py::ssize_t>(times.size()), static_cast<py::ssize_t>(skeleton.size()), 3});
+    }
+    void put(double* o, std::size_t k, std::size_t j, const Vec3<double>& v) const {
+        double* q = o + 3 * (k * skeleton.size() + j);
+        q[0] = v.x, q[1] = v.y, q[2] = v.z;
+    }
+
     // Local rotations (n, J, 4) and translations (n, J, 3) at the times given.
     py::tuple sample(const Array<double>& times) const {
-        const std::size_t n = static_cast<std::size_t>(times.size()), J = skeleton.size();
-        auto rot = empty<double>({static_cast<py::ssize_t>(n), static_cast<py::ssize_t>(J), 4});
-        auto tr = empty<double>({static_cast<py::ssize_t>(n), static_cast<py::ssize_t>(J), 3});
-        const double* t = times.data();
+        const auto n = static_cast<py::ssize_t>(times.size()), J = static_cast<py::ssize_t>(skeleton.size());
+        auto rot = empty<double>({n, J, 4});
+        auto tr = empty<double>({n, J, 3});
         double *r = rot.mutable_data(), *p = tr.mutable_data();
-        {
-            py::gil_scoped_release release;
-            parallel_for(
-                n,
-                [&](std::size_t b, std::size_t e) {
-                    anim::ClipSampler<double> sampler(clip);
-                    auto pose = anim::Pose<double>::rest(skeleton, clip.scalars().size());
-                    for (std::size_t k = b; k < e; ++k) {
-                        sampler.sample(t[k], pose);
-                        store(pose, k, r, p);
-                    }
-                },
-                64);
-        }
+        each_pose(times, [&](std::size_t k, const anim::Pose<double>& pose, auto&) { store(pose, k, r, p); });
         return py::make_tuple(rot, tr);
     }
 
     // Local scales (n, J, 3) at the times given: glTF's scale channels and node scales; 1 for BVH.
     Array<double> scales(const Array<double>& times) const {
-        const std::size_t n = static_cast<std::size_t>(times.size()), J = skeleton.size();
-        auto out = empty<double>({static_cast<py::ssize_t>(n), static_cast<py::ssize_t>(J), 3});
-        const double* t = times.data();
+        auto out = per_joint_vectors(times);
         double* o = out.mutable_data();
-        py::gil_scoped_release release;
-        parallel_for(
-            n,
-            [&](std::size_t b, std::size_t e) {
-                anim::ClipSampler<double> sampler(clip);
-                auto pose = anim::Pose<double>::rest(skeleton, clip.scalars().size());
-                for (std::size_t k = b; k < e; ++k) {
-                    sampler.sample(t[k], pose);
-                    for (std::size_t j = 0; j < J; ++j) {
-                        double* q = o + 3 * (k * J + j);
-                        q[0] = pose.scales[j].x, q[1] = pose.scales[j].y, q[2] = pose.scales[j].z;
-                    }
-                }
-            },
-            64);
+        each_pose(times, [&](std::size_t k, const anim::Pose<double>& pose, auto&) {
+            for (std::size_t j = 0; j < skeleton.size(); ++j) put(o, k, j, pose.scales[j]);
+        });
         return out;
     }
 
     // Model-space (world) joint positions (n, J, 3) at the times given: forward kinematics.
     Array<double> positions(const Array<double>& times) const {
-        const std::size_t n = static_cast<std::size_t>(times.size()), J = skeleton.size();
-        auto out = empty<double>({static_cast<py::ssize_t>(n), static_cast<py::ssize_t>(J), 3});
-        const double* t = times.data();
+        auto out = per_joint_vectors(times);
         double* o = out.mutable_data();
-        py::gil_scoped_release release;
-        parallel_for(
-            n,
-            [&](std::size_t b, std::size_t e) {
-                anim::ClipSampler<double> sampler(clip);
-                auto pose = anim::Pose<double>::rest(skeleton, clip.scalars().size());
-                std::vector<anim::Transform<double>> model(J);
-                for (std::size_t k = b; k < e; ++k) {
-                    sampler.sample(t[k], pose);
-                    anim::local_to_model(skeleton, pose, std::span<anim::Transform<double>>(model));
-                    for (std::size_t j = 0; j < J; ++j) {
-                        double* q = o + 3 * (k * J + j);
-                        q[0] = model[j].translation.x, q[1] = model[j].translation.y, q[2] = model[j].translation.z;
-                    }
-                }
-            },
-            64);
+        each_pose(times, [&](std::size_t k, const anim::Pose<double>& pose, std::vector<anim::Transform<double>>& model) {
+            anim::local_to_model(skeleton, pose, model);
+            for (std::size_t j = 0; j < skeleton.size(); ++j) put(o, k, j, model[j].translation);
+        });
         return out;
     }
 

@@ -258,26 +258,27 @@ Result<std::size_t> write_files(std::span<const GltfFile> files, bool overwrite)
     return files.size();
 }
 
+namespace {
+// `to_gltf`'s files, then written (`write_gltf_files`).
+auto writer(const GltfExportOptions& options) {
+    return [overwrite = options.overwrite](const std::vector<GltfFile>& files) { return write_files(files, overwrite); };
+}
+}  // namespace
+
 template <std::floating_point T>
 Result<std::size_t> write_gltf_files(const std::string& path, const anim::Skeleton<T>& skeleton,
                                      const anim::Clip<T>& clip, const GltfExportOptions& options) {
-    auto files = to_gltf(skeleton, clip, path, options);
-    if (!files) return files.error();
-    return write_files(*files, options.overwrite);
+    return to_gltf(skeleton, clip, path, options).and_then(writer(options));
 }
 template <std::floating_point T>
 Result<std::size_t> write_gltf_files(const std::string& path, const anim::Skeleton<T>& skeleton,
                                      const anim::BakedClip<T>& frames, const GltfExportOptions& options) {
-    auto files = to_gltf(skeleton, frames, path, options);
-    if (!files) return files.error();
-    return write_files(*files, options.overwrite);
+    return to_gltf(skeleton, frames, path, options).and_then(writer(options));
 }
 template <std::floating_point T>
 Result<std::size_t> write_gltf_files(const std::string& path, const anim::Skeleton<T>& skeleton,
                                      const anim::Pose<T>& pose, const GltfExportOptions& options) {
-    auto files = to_gltf(skeleton, pose, path, options);
-    if (!files) return files.error();
-    return write_files(*files, options.overwrite);
+    return to_gltf(skeleton, pose, path, options).and_then(writer(options));
 }
 
 template <std::floating_point T>
