@@ -48,6 +48,7 @@ add_library(orient
   src/align.cpp
   src/anim/blend.cpp
   src/anim/clip.cpp
+  src/anim/ik.cpp
   src/anim/skeleton.cpp
   src/anim/skinning.cpp
   src/average.cpp
