@@ -105,7 +105,8 @@ endif()
 if(ORIENT_WITH_BATCH)
   find_package(hwy REQUIRED)
   find_package(Threads REQUIRED)
-  add_library(orient_batch src/batch/api.cpp src/batch/kernels.cpp src/batch/crowd.cpp src/batch/crowd_kernels.cpp)
+  add_library(orient_batch src/batch/api.cpp src/batch/kernels.cpp src/batch/crowd.cpp src/batch/crowd_kernels.cpp
+                           src/batch/ik_kernels.cpp)
   add_library(orient::batch ALIAS orient_batch)
   target_include_directories(orient_batch PRIVATE ${PROJECT_SOURCE_DIR}/src)  # for HWY_TARGET_INCLUDE
   if(ORIENT_BATCH_DISABLED_TARGETS)  # PUBLIC in the build tree: the batch tests visit the same targets

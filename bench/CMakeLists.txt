@@ -3,7 +3,7 @@
 find_package(benchmark REQUIRED)
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(glm REQUIRED)
-add_executable(orient_bench bench_fk.cpp bench_batch.cpp bench_crowd.cpp bench_playback.cpp bench_skinning.cpp
+add_executable(orient_bench bench_fk.cpp bench_batch.cpp bench_crowd.cpp bench_playback.cpp bench_skinning.cpp bench_ik.cpp
                             call_overhead.cpp)
 target_link_libraries(orient_bench PRIVATE orient::orient orient::batch orient_warnings benchmark::benchmark
                                            Eigen3::Eigen glm::glm)

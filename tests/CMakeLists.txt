@@ -45,7 +45,7 @@ gtest_discover_tests(orient_gltf_tests DISCOVERY_TIMEOUT 60)
 
 # Batch kernels on every SIMD target this machine supports.
 add_executable(orient_batch_tests batch/test_batch.cpp batch/test_batch_convert.cpp batch/test_batch_rows.cpp
-                                  batch/test_crowd.cpp)
+                                  batch/test_crowd.cpp batch/test_ik_batch.cpp)
 target_link_libraries(orient_batch_tests PRIVATE orient_test_support orient_warnings orient::batch hwy::hwy)
 gtest_discover_tests(orient_batch_tests DISCOVERY_TIMEOUT 60)
 

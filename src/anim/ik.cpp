@@ -80,6 +80,18 @@ Vec3<T> conditioned(const Vec3<T>& strong, T sine, const Vec3<T>& fallback) noex
     return strong / std::max(sine, s0) + (T(1) - std::min(sine / s0, T(1))) * fallback;
 }
 
+// The angle between the sides l1 and l2 of a triangle whose third side is d (the law of
+// cosines), by the half-angle form tan(β/2) = √((s − l1)(s − l2) / (s(s − d))), s the half
+// perimeter: accurate where the chain is nearly straight (β near π), where acos of the cosine
+// loses half the digits (√ε).
+template <class T>
+T interior_angle(T l1, T l2, T d) noexcept {
+    const T s = (l1 + l2 + d) / 2;
+    const T a = std::max((l2 - l1 + d) / 2, T(0)), b = std::max((l1 - l2 + d) / 2, T(0));
+    const T c = std::max((l1 + l2 - d) / 2, T(0));
+    return 2 * std::atan2(std::sqrt(a * b), std::sqrt(s * c));
+}
+
 template <class T>
 Quat<T> weighted(const Quat<T>& q, T weight) noexcept {
     if (weight >= T(1)) return q;
@@ -152,9 +164,8 @@ TwoBoneSolution<T> solve_two_bone(const Vec3<T>& a, const Vec3<T>& b, const Vec3
 
     // The interior angle at the mid joint, now (between a − b and c − b) and wanted.
     const T current = std::atan2(nn, -dot(ab, bc));
-    const T cos_wanted = std::clamp((l1 * l1 + l2 * l2 - d * d) / (2 * l1 * l2), T(-1), T(1));
     const T weight = std::clamp(goal.weight, T(0), T(1));
-    const Quat<T> hinge = about(axis, (current - std::acos(cos_wanted)) * weight);
+    const Quat<T> hinge = about(axis, (current - interior_angle(l1, l2, d)) * weight);
     const Vec3<T> bent = ab + rotate(hinge, bc);  // the end, from the root, after bending
 
     // Swing the bent chain onto u, then twist about u so that the bend axis is where the pole
