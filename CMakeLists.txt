@@ -49,6 +49,7 @@ add_library(orient
   src/anim/blend.cpp
   src/anim/clip.cpp
   src/anim/ik.cpp
+  src/anim/retarget.cpp
   src/anim/skeleton.cpp
   src/anim/skinning.cpp
   src/average.cpp

@@ -27,7 +27,7 @@ target_link_libraries(orient_anim_tests PRIVATE orient_test_support orient_warni
 gtest_discover_tests(orient_anim_tests DISCOVERY_TIMEOUT 60)
 
 # File formats: fixtures in data/, and the real files in ../shared/data/bvh when present.
-add_executable(orient_io_tests io/test_bvh.cpp io/test_bvh_animation.cpp io/test_bvh_report.cpp)
+add_executable(orient_io_tests io/test_bvh.cpp io/test_bvh_animation.cpp io/test_bvh_report.cpp io/test_retarget.cpp)
 target_link_libraries(orient_io_tests PRIVATE orient_test_support orient_warnings)
 target_compile_definitions(orient_io_tests PRIVATE ORIENT_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
   ORIENT_SHARED_BVH_DIR="${PROJECT_SOURCE_DIR}/../shared/data/bvh")
