@@ -18,8 +18,6 @@
 
 namespace orient::cli {
 
-namespace {
-
 std::optional<io::Bvh> load(const BvhInput& in, std::FILE* err) {
     io::BvhReadOptions ro;
     ro.lenient_frame_count = in.lenient;
@@ -48,15 +46,6 @@ std::optional<Interpolation> method(const std::string& m, std::FILE* err) {
     return std::nullopt;
 }
 
-std::string channel_list(const io::BvhJoint& j) {
-    std::string s;
-    for (io::BvhChannel c : j.channels) {
-        if (!s.empty()) s += ' ';
-        s += io::to_string(c);
-    }
-    return s;
-}
-
 // The clip of `in`: keys at its frames, interpolated between them by the method.
 std::optional<io::Animation<double>> animate(const io::Bvh& in, const std::string& path, const std::string& how,
                                              std::FILE* err) {
@@ -69,6 +58,18 @@ std::optional<io::Animation<double>> animate(const io::Bvh& in, const std::strin
     }
     return std::move(a).value();
 }
+
+namespace {
+
+std::string channel_list(const io::BvhJoint& j) {
+    std::string s;
+    for (io::BvhChannel c : j.channels) {
+        if (!s.empty()) s += ' ';
+        s += io::to_string(c);
+    }
+    return s;
+}
+
 
 bool check_fps(const Resampling& r, std::FILE* err) { return parse_fps(r.fps, true, err).has_value(); }
 
@@ -138,6 +139,8 @@ std::string quoted_name(const std::string& name) {
     return s + '"';
 }
 
+}  // namespace
+
 // "A:B" (either side may be empty) into frames [first, last) of `count`; false after reporting.
 bool parse_frames(const std::string& text, std::size_t count, std::size_t& first, std::size_t& last, std::FILE* err) {
     const std::size_t colon = text.find(':');
@@ -158,6 +161,8 @@ bool parse_frames(const std::string& text, std::size_t count, std::size_t& first
     }
     return true;
 }
+
+namespace {
 
 }  // namespace
 

@@ -7,10 +7,8 @@
 #include <string>
 #include <vector>
 
-namespace orient::io {
-struct Bvh;
-struct BvhFromClipOptions;
-}  // namespace orient::io
+#include <orient/interpolate.hpp>
+#include <orient/io/bvh_animation.hpp>
 
 namespace orient::cli {
 
@@ -81,6 +79,52 @@ struct BvhToGltfOptions {
     double scale = 1;  // multiply lengths (e.g. 0.01 for centimetres to metres)
 };
 
+struct BvhRetargetOptions {
+    BvhInput input;
+    std::string onto;  // the target skeleton's BVH file
+    OutputFile output;  // .bvh (the target's channels) or .glb/.gltf
+    std::string map;  // a map file (docs/animation.md); empty: the automatic map
+    std::string rest = "tpose";  // the source's rest pose: tpose, frame:N, or a BVH of the source's skeleton
+    std::string target_rest = "tpose";  // the target's: tpose, or a BVH of the target's skeleton
+    std::string feet = "auto";  // auto or off
+    double contact_height = 0.06, contact_speed = 0.25;  // fractions of the hip height (per second)
+    std::string order;  // as for convert
+    double scale = 1;  // glTF only
+    int precision = 0;
+};
+
+struct BvhIkOptions {
+    BvhInput input;
+    OutputFile output;
+    std::string solver = "two-bone";  // two-bone, ccd, fabrik or aim
+    std::string end;  // the joint that reaches (two-bone: the wrist or ankle; aim: the joint turned)
+    std::string root;  // ccd/fabrik: the chain's first joint; two-bone: the upper joint (default: end's grandparent)
+    std::string target;  // X,Y,Z in world space
+    std::string path;  // CSV of targets, one row per frame of the range: x,y,z (or frame,x,y,z)
+    std::string pole;  // two-bone: X,Y,Z in world space
+    std::string frames;  // A:B
+    double weight = 1;
+    double soften = 1;
+    std::string axis = "0,0,1", up = "0,1,0", up_world = "0,1,0";  // aim
+    int iterations = 64;
+    double tolerance = 1e-10;
+    int precision = 0;
+};
+
+// Parts the BVH commands share.
+
+/// The BVH file of `in` (warnings printed), or none after reporting.
+std::optional<io::Bvh> load(const BvhInput& in, std::FILE* err);
+/// The joints' names in file order.
+std::vector<std::string> joint_names(const io::Bvh& b);
+/// The interpolation method called `m`, or none after reporting.
+std::optional<Interpolation> method(const std::string& m, std::FILE* err);
+/// The clip of `in`: keys at its frames, interpolated between them by `how`; none after reporting.
+std::optional<io::Animation<double>> animate(const io::Bvh& in, const std::string& path, const std::string& how,
+                                             std::FILE* err);
+/// `A:B`, `A:`, `:B` or `A` into the frames first … last − 1 of `count`; false after reporting.
+bool parse_frames(const std::string& text, std::size_t count, std::size_t& first, std::size_t& last, std::FILE* err);
+
 // Parts the glTF commands share.
 
 /// "1 frame", "2 frames".
@@ -100,5 +144,7 @@ int run_bvh_convert(const BvhConvertOptions& o, std::FILE* out, std::FILE* err);
 int run_bvh_blend(const BvhBlendOptions& o, std::FILE* out, std::FILE* err);
 int run_bvh_positions(const BvhPositionsOptions& o, std::FILE* out, std::FILE* err);
 int run_bvh_to_gltf(const BvhToGltfOptions& o, std::FILE* out, std::FILE* err);
+int run_bvh_retarget(const BvhRetargetOptions& o, std::FILE* out, std::FILE* err);
+int run_bvh_ik(const BvhIkOptions& o, std::FILE* out, std::FILE* err);
 
 }  // namespace orient::cli

@@ -122,7 +122,8 @@ int main(int argc, char** argv) {
                             "in the --svg");
 
     using namespace orient::cli;
-    auto* bvh_cmd = app.add_subcommand("bvh", "Motion-capture (BVH) files: report, convert, blend, pose, export");
+    auto* bvh_cmd =
+        app.add_subcommand("bvh", "Motion-capture (BVH) files: report, convert, blend, pose, retarget, IK, export");
     bvh_cmd->require_subcommand(1);
     const auto input = [](CLI::App* c, BvhInput& in, const char* name, const char* what) {
         c->add_option(name, in.path, what)->required();
@@ -208,6 +209,56 @@ int main(int argc, char** argv) {
                "(as for bvh convert)");
     bvh_gltf->add_option("--scale", gltf.scale, "Multiply lengths by this (glTF is in metres: 0.01 for centimetres)");
 
+    BvhRetargetOptions retarget;
+    auto* bvh_retarget = bvh_cmd->add_subcommand(
+        "retarget",
+        "Put a clip on another skeleton: joints mapped by name (or a map file), the rest poses aligned, the root "
+        "path scaled by hip height, foot contacts held by two-bone IK");
+    input(bvh_retarget, retarget.input, "SRC", "The BVH clip to retarget");
+    bvh_retarget->add_option("--onto", retarget.onto, "The BVH file whose skeleton receives the motion")->required();
+    output(bvh_retarget, retarget.output, "OUT", "OUT.bvh (in the target's channels), OUT.glb or OUT.gltf");
+    bvh_retarget->add_option("--map", retarget.map,
+                             "A map file: one 'source target' pair of joint names per line (docs/animation.md); "
+                             "default: by the names of common rigs");
+    bvh_retarget->add_option("--rest", retarget.rest,
+                             "The source's rest pose: tpose (its skeleton's zero pose, the default), frame:N, or a "
+                             "BVH of the same skeleton whose first frame is the pose");
+    bvh_retarget->add_option("--target-rest", retarget.target_rest,
+                             "The target's rest pose: tpose (the default) or a BVH of its skeleton");
+    bvh_retarget->add_option("--feet", retarget.feet, "auto (hold foot contacts, the default) or off");
+    bvh_retarget->add_option("--contact-height", retarget.contact_height,
+                             "A foot is low within this fraction of the hip height above its ground (default 0.06)");
+    bvh_retarget->add_option("--contact-speed", retarget.contact_speed,
+                             "… and slow below this many hip heights per second (default 0.25)");
+    bvh_retarget->add_option("--order", retarget.order, "BVH output: rotation orders as for convert");
+    bvh_retarget->add_option("--scale", retarget.scale, "glTF output: multiply lengths by this");
+    bvh_retarget->add_option("--precision", retarget.precision, "BVH output: significant digits");
+
+    BvhIkOptions ik;
+    auto* bvh_ik = bvh_cmd->add_subcommand(
+        "ik", "Pose a joint chain by inverse kinematics over a range of frames: two-bone, CCD, FABRIK or aim");
+    input(bvh_ik, ik.input, "IN", "The BVH clip");
+    output(bvh_ik, ik.output, "OUT", "The BVH file to write");
+    bvh_ik->add_option("--solver", ik.solver, "two-bone (the default), ccd, fabrik or aim");
+    bvh_ik->add_option("--end", ik.end, "The joint that reaches the target (aim: the joint turned)")->required();
+    bvh_ik->add_option(
+        "--root", ik.root,
+        "ccd, fabrik: the chain's first joint; two-bone: the upper joint (default: --end's grandparent)");
+    bvh_ik->add_option("--target", ik.target, "The goal X,Y,Z in world space, for every frame of the range");
+    bvh_ik->add_option("--path", ik.path, "A CSV of goals, one row x,y,z (or frame,x,y,z) per frame of the range");
+    bvh_ik->add_option("--pole", ik.pole, "two-bone: the point X,Y,Z the mid joint bends towards");
+    bvh_ik->add_option("--frames", ik.frames, "Frames A:B, that is A to B − 1 (default all)");
+    bvh_ik->add_option("--weight", ik.weight, "How much of the solve is applied, 0 to 1 (default 1)");
+    bvh_ik->add_option("--soften", ik.soften,
+                       "two-bone: start softening the reach at this fraction of it (default 1: off)");
+    bvh_ik->add_option("--axis", ik.axis, "aim: the joint's local axis to point at the target (default 0,0,1)");
+    bvh_ik->add_option("--up", ik.up, "aim: the joint's local up axis (default 0,1,0)");
+    bvh_ik->add_option("--up-world", ik.up_world, "aim: the world direction up leans to (default 0,1,0)");
+    bvh_ik->add_option("--iterations", ik.iterations, "ccd, fabrik: at most this many sweeps (default 64)");
+    bvh_ik->add_option("--tolerance", ik.tolerance,
+                       "ccd, fabrik: stop within this fraction of the reach (default 1e-10)");
+    bvh_ik->add_option("--precision", ik.precision, "Significant digits (default: shortest exact)");
+
     auto* gltf_cmd = app.add_subcommand("gltf", "glTF 2.0 files: report, convert an animation to BVH, validate");
     gltf_cmd->require_subcommand(1);
     GltfInfoOptions gltf_info;
@@ -253,6 +304,8 @@ int main(int argc, char** argv) {
     if (bvh_blend->parsed()) return run_bvh_blend(blend, stdout, stderr);
     if (bvh_positions->parsed()) return run_bvh_positions(positions, stdout, stderr);
     if (bvh_gltf->parsed()) return run_bvh_to_gltf(gltf, stdout, stderr);
+    if (bvh_retarget->parsed()) return run_bvh_retarget(retarget, stdout, stderr);
+    if (bvh_ik->parsed()) return run_bvh_ik(ik, stdout, stderr);
     if (gltf_info_cmd->parsed()) return run_gltf_info(gltf_info, stdout, stderr);
     if (gltf_bvh->parsed()) return run_gltf_to_bvh(to_bvh, stdout, stderr);
     if (gltf_validate->parsed()) return run_gltf_validate(validate, stdout, stderr);
