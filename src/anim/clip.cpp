@@ -249,33 +249,41 @@ Result<BakedClip<T>> bake(const Clip<T>& clip, const BakeOptions& options) {
     return b;
 }
 
-template <std::floating_point T>
-Result<Clip<T>> resample(const Skeleton<T>& skeleton, const Clip<T>& clip, const BakeOptions& options) {
-    auto baked = bake(clip, options);
-    if (!baked) return baked.error();
-    const BakedClip<T>& b = *baked;
+namespace {
+
+// Which tracks a clip made from frames has, per joint.
+struct TrackSet {
+    bool rotation = false, translation = false, scale = false;
+};
+
+// The frames as linear (slerp) tracks, one key per frame at its time, where `which` says; the
+// scalar channels named `scalar_names`.
+template <class T, class Which>
+Result<Clip<T>> frames_to_clip(const Skeleton<T>& skeleton, const BakedClip<T>& b, T duration, Which which,
+                               const std::vector<std::string>& scalar_names, bool looping) {
     const std::size_t frames = b.frames;
     std::vector<T> times(frames);
     // Strictly increasing: frame_count leaves more than T's rounding of the duration between the
     // last whole frame and the end.
     for (std::size_t k = 0; k < frames; ++k) times[k] = T(b.time(k));
-    std::vector<JointTracks<T>> joints(clip.joint_count());
+    std::vector<JointTracks<T>> joints(b.joints);
     std::vector<Quat<T>> q(frames);
     std::vector<Vec3<T>> v(frames);
-    for (std::size_t j = 0; j < clip.joint_count(); ++j) {
-        if (clip.joint(j).rotation) {
+    for (std::size_t j = 0; j < b.joints; ++j) {
+        const TrackSet w = which(j);
+        if (w.rotation) {
             for (std::size_t k = 0; k < frames; ++k) q[k] = b.rotation(k, j);
             auto r = RotationTrack<T>::create(times, q, Interpolation::slerp);
             if (!r) return r.error();
             joints[j].rotation = std::move(r).value();
         }
-        if (clip.joint(j).translation) {
+        if (w.translation) {
             for (std::size_t k = 0; k < frames; ++k) v[k] = b.translation(k, j);
             auto r = TranslationTrack<T>::create(times, v, ValueInterpolation::linear);
             if (!r) return r.error();
             joints[j].translation = std::move(r).value();
         }
-        if (clip.joint(j).scale) {
+        if (w.scale) {
             for (std::size_t k = 0; k < frames; ++k) v[k] = b.scale(k, j);
             auto r = ScaleTrack<T>::create(times, v, ValueInterpolation::linear);
             if (!r) return r.error();
@@ -288,9 +296,46 @@ Result<Clip<T>> resample(const Skeleton<T>& skeleton, const Clip<T>& clip, const
         for (std::size_t k = 0; k < frames; ++k) s[k] = b.scalar(k, c);
         auto r = ScalarTrack<T>::create(times, s, ValueInterpolation::linear);
         if (!r) return r.error();
-        scalars.push_back({clip.scalars()[c].name, std::move(r).value()});
+        scalars.push_back({c < scalar_names.size() ? scalar_names[c] : "scalar" + std::to_string(c), std::move(r).value()});
     }
-    return Clip<T>::create(skeleton, clip.duration(), std::move(joints), std::move(scalars), clip.looping());
+    return Clip<T>::create(skeleton, duration, std::move(joints), std::move(scalars), looping);
+}
+
+}  // namespace
+
+template <std::floating_point T>
+Result<Clip<T>> resample(const Skeleton<T>& skeleton, const Clip<T>& clip, const BakeOptions& options) {
+    auto baked = bake(clip, options);
+    if (!baked) return baked.error();
+    std::vector<std::string> names;
+    for (const auto& s : clip.scalars()) names.push_back(s.name);
+    return frames_to_clip(
+        skeleton, *baked, clip.duration(),
+        [&](std::size_t j) {
+            const auto& t = clip.joint(j);
+            return TrackSet{t.rotation.has_value(), t.translation.has_value(), t.scale.has_value()};
+        },
+        names, clip.looping());
+}
+
+template <std::floating_point T>
+Result<Clip<T>> clip_from_frames(const Skeleton<T>& skeleton, const BakedClip<T>& frames, bool looping) {
+    if (frames.joints != skeleton.size())
+        return Error{ErrorCode::invalid_argument,
+                     "clip_from_frames: the frames have " + std::to_string(frames.joints) + " joints, the skeleton " +
+                         std::to_string(skeleton.size()),
+                     0, 0};
+    if (frames.frames == 0)
+        return Clip<T>::create(skeleton, T(0), std::vector<JointTracks<T>>(skeleton.size()), {}, looping);
+    return frames_to_clip(
+        skeleton, frames, T(frames.time(frames.frames - 1)),
+        [&](std::size_t j) {
+            bool moves = false;
+            for (std::size_t k = 0; k < frames.frames && !moves; ++k)
+                moves = frames.translation(k, j) != skeleton.rest(j).translation;
+            return TrackSet{true, moves, !frames.scales.empty()};
+        },
+        {}, looping);
 }
 
 #define ORIENT_ANIM_CLIP(T)                                                                       \
@@ -301,7 +346,8 @@ Result<Clip<T>> resample(const Skeleton<T>& skeleton, const Clip<T>& clip, const
     template struct BakedClip<T>;                                                                 \
     template Result<BakedClip<T>> bake(const Clip<T>&, const BakeOptions&);                       \
     template std::optional<std::size_t> frame_count(const Clip<T>&, const BakeOptions&) noexcept; \
-    template Result<Clip<T>> resample(const Skeleton<T>&, const Clip<T>&, const BakeOptions&);
+    template Result<Clip<T>> resample(const Skeleton<T>&, const Clip<T>&, const BakeOptions&);                    \
+    template Result<Clip<T>> clip_from_frames(const Skeleton<T>&, const BakedClip<T>&, bool);
 ORIENT_ANIM_CLIP(float)
 ORIENT_ANIM_CLIP(double)
 #undef ORIENT_ANIM_CLIP

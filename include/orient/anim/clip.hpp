@@ -249,4 +249,13 @@ template <std::floating_point T>
 template <std::floating_point T>
 [[nodiscard]] Result<Clip<T>> resample(const Skeleton<T>& skeleton, const Clip<T>& clip, const BakeOptions& options);
 
+/// Frames (baked, then edited: retargeted, posed by IK, built from arrays) as a clip of linear
+/// (slerp) tracks, one key per frame at its time: a rotation track for every joint, a
+/// translation track where a joint's translation ever differs from its rest, a scale track for
+/// every joint when the frames scale. The duration is the last frame's time. Errors: frames for
+/// another joint count.
+template <std::floating_point T>
+[[nodiscard]] Result<Clip<T>> clip_from_frames(const Skeleton<T>& skeleton, const BakedClip<T>& frames,
+                                               bool looping = false);
+
 }  // namespace orient::anim

@@ -84,6 +84,23 @@ TYPED_TEST(ClipTest, ClipSamplingLoopingAndResampling) {
         EXPECT_LT(angular_distance(rp.rotations[1], pose.rotations[1]), tol * 8) << k;
         EXPECT_LT(norm(rp.translations[2] - pose.translations[2]), tol * 4) << k;
     }
+    // Frames edited and made a clip again: baking it at the same rate gives the frames back.
+    at40.frame_time = 1.0 / 40;
+    auto frames = *bake(clip, at40);
+    frames.rotation(3, 2) = to_quat(AxisAngle<T>{rng.unit_vec<T>(), T(1)});
+    frames.translation(5, 0) = Vec3<T>{T(7), T(8), T(9)};
+    const auto edited = *clip_from_frames(s, frames);
+    EXPECT_NEAR(edited.duration(), T(1), tol);
+    EXPECT_TRUE(edited.joint(0).translation.has_value());  // moved from its rest at frame 5
+    EXPECT_FALSE(edited.joint(3).translation.has_value());  // never moved
+    const auto again = *bake(edited, at40);
+    ASSERT_EQ(again.frames, frames.frames);
+    for (std::size_t k = 0; k < frames.frames; ++k)
+        for (std::size_t j = 0; j < s.size(); ++j) {
+            EXPECT_LT(angular_distance(again.rotation(k, j), frames.rotation(k, j)), tol * 4) << k << " " << j;
+            EXPECT_LT(norm(again.translation(k, j) - frames.translation(k, j)), tol * 4) << k << " " << j;
+        }
+    EXPECT_FALSE(clip_from_frames(random_skeleton<T>(rng, 7), frames).ok());
     at40.frame_time = 0;
     EXPECT_FALSE(resample(s, clip, at40).ok());
     EXPECT_FALSE(Clip<T>::create(s, T(1), std::vector<JointTracks<T>>(2)).ok());
