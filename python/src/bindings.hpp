@@ -11,5 +11,6 @@ void bind_mocap(pybind11::module_& m);
 void bind_single(pybind11::module_& m);  // single.cpp: the one-rotation fast paths
 void bind_conventions(pybind11::module_& m);  // conventions.cpp: other tools' conventions
 void bind_rigid(pybind11::module_& m);  // rigid.cpp: RigidTransform's kernels
+void bind_edit(pybind11::module_& m);  // edit.cpp: retargeting, IK, BVH from arrays
 
 }  // namespace orient::python

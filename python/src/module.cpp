@@ -14,4 +14,5 @@ PYBIND11_MODULE(_core, m) {
     orient::python::bind_single(m);
     orient::python::bind_conventions(m);
     orient::python::bind_rigid(m);
+    orient::python::bind_edit(m);
 }

@@ -97,18 +97,20 @@ void blend_into(BakedClip<T>& frames, const Skeleton<T>& skeleton, const Clip<T>
     ClipSampler<T> sampler(other);
     if (frames.scales.empty() && other.scaled())  // the other clip scales: the frames gain their scales
         frames.scales.assign(frames.frames * frames.joints, Vec3<T>{T(1), T(1), T(1)});
-    Pose<T> theirs = Pose<T>::rest(skeleton, other.scalars().size()), mine = theirs, mixed = theirs;
+    Pose<T> theirs = Pose<T>::rest(skeleton, other.scalars().size());
     for (std::size_t f = 0; f < frames.frames; ++f) {
         sampler.sample(T(frames.time(f)), theirs);
-        for (std::size_t j = 0; j < frames.joints; ++j)
-            mine.rotations[j] = frames.rotation(f, j), mine.translations[j] = frames.translation(f, j),
-            mine.scales[j] = frames.scale(f, j);
-        mine.scalars = theirs.scalars;  // scalars are not blended (frames keep theirs)
-        const BlendLayer<T> layers[2] = {{&mine, T(1) - weight, {}}, {&theirs, weight, mask}};
-        blend_poses<T>(layers, mixed);
         for (std::size_t j = 0; j < frames.joints; ++j) {
-            frames.rotation(f, j) = mixed.rotations[j], frames.translation(f, j) = mixed.translations[j];
-            if (!frames.scales.empty()) frames.scales[f * frames.joints + j] = mixed.scales[j];
+            // Two poses: the rotation at the weight along the geodesic (slerp, exact at any
+            // angle; a normalised sum would be up to 0.13 rad off for a 179° pair at 0.3),
+            // translations and scales by linear interpolation.
+            const T w = mask.empty() ? weight : weight * mask[j];
+            frames.rotation(f, j) = slerp(frames.rotation(f, j), theirs.rotations[j], w);
+            frames.translation(f, j) = frames.translation(f, j) + w * (theirs.translations[j] - frames.translation(f, j));
+            if (!frames.scales.empty()) {
+                Vec3<T>& s = frames.scales[f * frames.joints + j];
+                s = s + w * (theirs.scales[j] - s);
+            }
         }
     }
 }

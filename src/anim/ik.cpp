@@ -547,6 +547,86 @@ std::optional<std::vector<std::size_t>> joint_path(const Skeleton<T>& skeleton, 
     return path;
 }
 
+template <std::floating_point T>
+Result<FramesIkReport<T>> ik_frames(const Skeleton<T>& skeleton, BakedClip<T>& frames, const FramesIk<T>& goal) {
+    using S = typename FramesIk<T>::Solver;
+    if (frames.joints != skeleton.size())
+        return ik_error("IK: the frames have " + std::to_string(frames.joints) + " joints, the skeleton " +
+                        std::to_string(skeleton.size()));
+    if (goal.first >= goal.last || goal.last > frames.frames)
+        return ik_error("IK: frames " + std::to_string(goal.first) + " to " + std::to_string(goal.last) +
+                        " are not a range of the " + std::to_string(frames.frames) + " frames");
+    const std::size_t range = goal.last - goal.first;
+    if (goal.targets.size() != 1 && goal.targets.size() != range)
+        return ik_error("IK: " + std::to_string(goal.targets.size()) + " targets for the " + std::to_string(range) +
+                        " frames of the range: give one, or one per frame");
+    const std::size_t need = goal.solver == S::aim ? 1 : (goal.solver == S::two_bone ? 3 : 2);
+    if (goal.solver == S::two_bone ? goal.joints.size() != 3 : goal.joints.size() < need)
+        return ik_error("IK: the solver needs " + std::string(goal.solver == S::two_bone ? "three joints" : "") +
+                        (goal.solver == S::aim ? "a joint" : "") +
+                        (goal.solver == S::ccd || goal.solver == S::fabrik ? "a chain of at least two joints" : ""));
+    for (const std::size_t j : goal.joints)
+        if (j >= skeleton.size()) return ik_error("IK: joint index " + std::to_string(j) + " is out of range");
+    FramesIkReport<T> report;
+    Pose<T> pose = Pose<T>::rest(skeleton);
+    std::vector<Transform<T>> model(skeleton.size());
+    for (std::size_t f = goal.first; f < goal.last; ++f) {
+        for (std::size_t j = 0; j < skeleton.size(); ++j) {
+            pose.rotations[j] = frames.rotation(f, j);
+            pose.translations[j] = frames.translation(f, j);
+            pose.scales[j] = frames.scale(f, j);
+        }
+        const Vec3<T> target = goal.targets.size() == 1 ? goal.targets[0] : goal.targets[f - goal.first];
+        T error = 0;
+        if (goal.solver == S::two_bone) {
+            TwoBoneGoal<T> g;
+            g.target = target;
+            g.pole = goal.pole;
+            g.soften = goal.soften;
+            g.weight = goal.weight;
+            auto r = two_bone_ik(skeleton, pose, TwoBoneJoints{goal.joints[0], goal.joints[1], goal.joints[2]}, g);
+            if (!r) return r.error();
+            report.missed += !r->reachable;
+            report.ill_conditioned += r->ill_conditioned;
+            error = r->error;
+        } else if (goal.solver == S::aim) {
+            const std::size_t j = goal.joints[0];
+            local_to_model(skeleton, pose, std::span<Transform<T>>(model));
+            AimGoal<T> g;
+            g.target = target;
+            g.forward = goal.forward;
+            g.up = goal.up;
+            g.pole = goal.world_up;
+            g.weight = goal.weight;
+            const AimSolution<T> r = solve_aim(model[j], g);
+            pose.rotations[j] = normalize(pose.rotations[j] * r.correction);
+            report.missed += !r.reached;
+            report.ill_conditioned += r.ill_conditioned;
+            local_to_model(skeleton, pose, std::span<Transform<T>>(model));
+            const Vec3<T> axis = rotate(model[j].rotation, goal.forward), to = target - model[j].translation;
+            error = std::atan2(norm(cross(axis, to)), dot(axis, to));
+        } else {
+            auto c = chain_from_pose(skeleton, pose, goal.joints);
+            if (!c) return c.error();
+            const ChainSolution<T> r =
+                goal.solver == S::ccd ? solve_ccd(*c, target, goal.chain) : solve_fabrik(*c, target, goal.chain);
+            for (std::size_t i = 0; i + 1 < goal.joints.size(); ++i)
+                pose.rotations[goal.joints[i]] = weighted(
+                    normalize(c->rotations[i] * conjugate(pose.rotations[goal.joints[i]])), goal.weight) *
+                    pose.rotations[goal.joints[i]];
+            report.missed += !r.converged;
+            error = goal.weight >= T(1) ? r.error : T(0);
+            if (goal.weight < T(1)) {
+                local_to_model(skeleton, pose, std::span<Transform<T>>(model));
+                error = norm(model[goal.joints.back()].translation - target);
+            }
+        }
+        report.worst = std::max(report.worst, error);
+        for (std::size_t j = 0; j < skeleton.size(); ++j) frames.rotation(f, j) = normalize(pose.rotations[j]);
+    }
+    return report;
+}
+
 #define ORIENT_IK(T)                                                                                               \
     template TwoBoneSolution<T> solve_two_bone(const Vec3<T>&, const Vec3<T>&, const Vec3<T>&,                     \
                                                const TwoBoneGoal<T>&) noexcept;                                    \
@@ -559,7 +639,8 @@ std::optional<std::vector<std::size_t>> joint_path(const Skeleton<T>& skeleton, 
     template ChainSolution<T> solve_ccd(IkChain<T>&, const Vec3<T>&, const ChainOptions<T>&);                      \
     template ChainSolution<T> solve_fabrik(IkChain<T>&, const Vec3<T>&, const ChainOptions<T>&);                   \
     template Result<IkChain<T>> chain_from_pose(const Skeleton<T>&, const Pose<T>&, std::span<const std::size_t>); \
-    template std::optional<std::vector<std::size_t>> joint_path(const Skeleton<T>&, std::size_t, std::size_t);
+    template std::optional<std::vector<std::size_t>> joint_path(const Skeleton<T>&, std::size_t, std::size_t);     \
+    template Result<FramesIkReport<T>> ik_frames(const Skeleton<T>&, BakedClip<T>&, const FramesIk<T>&);
 ORIENT_IK(float)
 ORIENT_IK(double)
 #undef ORIENT_IK

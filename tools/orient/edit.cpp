@@ -372,65 +372,29 @@ int run_bvh_ik(const BvhIkOptions& o, std::FILE* out, std::FILE* err) {
         }
     }
 
-    std::size_t unreachable = 0, ill = 0;
-    double worst = 0;
-    for (std::size_t f = first; f < last; ++f) {
-        anim::Pose<double> pose = anim::Pose<double>::rest(s);
-        for (std::size_t j = 0; j < s.size(); ++j) {
-            pose.rotations[j] = frames->rotation(f, j);
-            pose.translations[j] = frames->translation(f, j);
-        }
-        const Vec3<double> goal = fixed ? *fixed : goals[f - first];
-        double error = 0;
-        if (o.solver == "two-bone") {
-            anim::TwoBoneGoal<double> g;
-            g.target = goal;
-            g.pole = pole;
-            g.weight = o.weight;
-            g.soften = o.soften;
-            auto r = anim::two_bone_ik(s, pose, anim::TwoBoneJoints{chain[0], chain[1], chain[2]}, g);
-            if (!r) {
-                report(err, "--end", r.error());
-                return 2;
-            }
-            unreachable += !r->reachable;
-            ill += r->ill_conditioned;
-            error = r->error;
-        } else if (o.solver == "aim") {
-            std::vector<anim::Transform<double>> m(s.size());
-            anim::local_to_model(s, pose, m);
-            anim::AimGoal<double> g;
-            g.target = goal;
-            g.forward = *axis;
-            g.up = *up;
-            g.pole = *up_world;
-            g.weight = o.weight;
-            const auto r = anim::solve_aim(m[*end], g);
-            pose.rotations[*end] = normalize(pose.rotations[*end] * r.correction);
-            unreachable += !r.reached;
-            ill += r.ill_conditioned;
-            anim::local_to_model(s, pose, m);
-            const Vec3<double> f_axis = rotate(m[*end].rotation, *axis);
-            const Vec3<double> to = goal - m[*end].translation;
-            error = std::atan2(norm(cross(f_axis, to)), dot(f_axis, to));
-        } else {
-            auto c = anim::chain_from_pose(s, pose, chain);
-            if (!c) {
-                report(err, "--root", c.error());
-                return 2;
-            }
-            anim::ChainOptions<double> co;
-            co.max_iterations = std::size_t(o.iterations);
-            co.tolerance = o.tolerance;
-            const auto r = o.solver == "ccd" ? anim::solve_ccd(*c, goal, co) : anim::solve_fabrik(*c, goal, co);
-            for (std::size_t i = 0; i + 1 < chain.size(); ++i)
-                pose.rotations[chain[i]] = slerp(pose.rotations[chain[i]], c->rotations[i], o.weight);
-            unreachable += !r.converged;
-            error = r.error;
-        }
-        worst = std::max(worst, error);
-        for (std::size_t j = 0; j < s.size(); ++j) frames->rotation(f, j) = pose.rotations[j];
+    using Solver = anim::FramesIk<double>::Solver;
+    anim::FramesIk<double> goal;
+    goal.solver = o.solver == "two-bone" ? Solver::two_bone
+                                         : (o.solver == "ccd" ? Solver::ccd : (o.solver == "fabrik" ? Solver::fabrik : Solver::aim));
+    goal.joints = o.solver == "aim" ? std::vector<std::size_t>{*end} : chain;
+    goal.first = first;
+    goal.last = last;
+    goal.targets = fixed ? std::vector<Vec3<double>>{*fixed} : goals;
+    goal.pole = pole;
+    goal.soften = o.soften;
+    goal.weight = o.weight;
+    goal.forward = *axis;
+    goal.up = *up;
+    goal.world_up = *up_world;
+    goal.chain.max_iterations = std::size_t(o.iterations);
+    goal.chain.tolerance = o.tolerance;
+    const auto solved = anim::ik_frames(s, *frames, goal);
+    if (!solved) {
+        report(err, "--end", solved.error());
+        return 2;
     }
+    const std::size_t unreachable = solved->missed, ill = solved->ill_conditioned;
+    const double worst = solved->worst;
     io::BvhFromClipOptions co;
     co.filter_euler = true;
     auto written = io::to_bvh(*b, *frames, co);

@@ -68,8 +68,9 @@ template <std::floating_point T>
 void apply_additive(const Pose<T>& base, const Pose<T>& delta, T weight, Pose<T>& out) noexcept;
 
 /// Blends clip `other` into baked frames, frame by frame: each frame k becomes the blend of
-/// itself (weight 1 − `weight`) and `other` sampled at `frames.time(k)` (weight `weight`, times
-/// `mask[j]` for joint j when a mask is given; `other` holds its ends where it is shorter).
+/// itself and `other` sampled at `frames.time(k)` at weight w = `weight` (times `mask[j]` for
+/// joint j when a mask is given; `other` holds its ends where it is shorter): rotations by
+/// slerp (the geodesic at w, the shorter way), translations and scales by lerp.
 /// `skeleton` is the frames' (and `other`'s: the same joints, in the same order, precondition)
 /// and `other`'s scalars are not blended. What `orient bvh blend` and the Python package's
 /// blending do; allocates one pose per call.

@@ -10,6 +10,7 @@
 /// solvers work in world (model) space; rotations they return are applied as documented on
 /// each, and the `Pose` forms apply them to a skeleton's local rotations.
 
+#include <orient/anim/clip.hpp>
 #include <orient/anim/skeleton.hpp>
 #include <orient/quat.hpp>
 #include <orient/result.hpp>
@@ -235,5 +236,48 @@ template <std::floating_point T>
 template <std::floating_point T>
 [[nodiscard]] std::optional<std::vector<std::size_t>> joint_path(const Skeleton<T>& skeleton, std::size_t from,
                                                                  std::size_t to);
+
+/// The solvers above, applied to a range of baked frames (what `orient bvh ik` and the Python
+/// package's `BvhFile.ik` do).
+template <std::floating_point T>
+struct FramesIk {
+    /// Which solver.
+    enum class Solver { two_bone, ccd, fabrik, aim } solver = Solver::two_bone;
+    /// two-bone: the root, mid and end joints (`TwoBoneJoints`); ccd, fabrik: the joints from
+    /// the chain's first down to the effector (`joint_path`); aim: the one joint turned.
+    std::vector<std::size_t> joints;
+    /// The frames solved: first … last − 1.
+    std::size_t first = 0, last = 0;
+    /// One world target for every frame, or one per frame of the range.
+    std::vector<Vec3<T>> targets;
+    /// two-bone: `TwoBoneGoal::pole`, `soften`.
+    std::optional<Vec3<T>> pole;
+    T soften = T(1);
+    /// All solvers: the share applied (two-bone and aim: their weight; the chains: slerp from
+    /// each joint's rotation towards the solved one).
+    T weight = T(1);
+    /// aim: `AimGoal::forward`, `up`, `pole` (the world up).
+    Vec3<T> forward{T(0), T(0), T(1)}, up{T(0), T(1), T(0)}, world_up{T(0), T(1), T(0)};
+    /// ccd, fabrik.
+    ChainOptions<T> chain;
+};
+
+/// What `ik_frames` reached.
+template <std::floating_point T>
+struct FramesIkReport {
+    /// The largest distance from the effector to its target (aim: the largest angle, radians).
+    T worst = T(0);
+    /// Frames out of reach (two-bone), not reached (aim), or not converged (chains).
+    std::size_t missed = 0;
+    /// Frames the solver flagged ill-conditioned (two-bone, aim).
+    std::size_t ill_conditioned = 0;
+};
+
+/// Solves every frame of the range in `frames` (a clip of `skeleton` baked) and writes the
+/// joints' new local rotations into it. Errors: joints that do not form the solver's chain, a
+/// range outside the frames, or a target count that is neither 1 nor the range's length.
+template <std::floating_point T>
+[[nodiscard]] Result<FramesIkReport<T>> ik_frames(const Skeleton<T>& skeleton, BakedClip<T>& frames,
+                                                  const FramesIk<T>& goal);
 
 }  // namespace orient::anim
