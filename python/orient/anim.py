@@ -1,6 +1,6 @@
 """Animations as arrays: a skeleton and a clip (from a BVH or glTF file), sampled at any
-times into local rotations and translations, forward kinematics into joint positions,
-blending, and glTF export."""
+times into local rotations and translations, forward kinematics into joint positions and
+world transforms, blending, retargeting onto another skeleton, and BVH and glTF export."""
 
 from __future__ import annotations
 
@@ -11,7 +11,7 @@ import numpy as np
 from . import _core
 from ._rotation import Rotation
 
-__all__ = ["Animation"]
+__all__ = ["Animation", "retarget", "joint_roles"]
 
 
 def _times(times):
@@ -82,17 +82,60 @@ class Animation:
         end: (times (F,), rotations (F, J, 4), translations (F, J, 3))."""
         return self._a.bake(self._seconds_per_frame(fps))
 
-    def blend(self, other, weight, fps=None, mask=None):
-        """This animation and `other` (the same joints) blended frame by frame: `weight` of
-        `other` (0 gives this one), rotations as quaternions (``orient bvh blend``). `mask`: joint
-        names whose subtrees take `other`'s motion (the rest keep this one's). Returns
-        (rotations (F, J, 4), translations (F, J, 3)) at this animation's frames."""
-        return self._a.blend(other._a, float(weight), self._seconds_per_frame(fps), subtree_mask(self, mask))
+    def world(self, times):
+        """World (model-space) joint transforms at each time: (rotations (T, J, 4) as quaternions
+        x, y, z, w, positions (T, J, 3))."""
+        r, p, _ = _core.world(self._a, _times(times), None)
+        return r, p
 
-    def to_gltf(self, path, fps=None, scale=1.0, overwrite=False):
+    def world_rotations(self, times):
+        """World joint rotations at each time as one Rotation of shape (T, J)."""
+        r, _ = self.world(times)
+        return Rotation.from_quat(r)
+
+    def world_transforms(self, times):
+        """World joint transforms at each time as 4×4 matrices (T, J, 4, 4): rotation and
+        position (and no scale), column vectors, as scipy's ``RigidTransform.as_matrix``."""
+        r, p = self.world(times)
+        m = np.zeros(r.shape[:2] + (4, 4))
+        m[..., :3, :3] = Rotation.from_quat(r.reshape(-1, 4)).as_matrix().reshape(r.shape[:2] + (3, 3))
+        m[..., :3, 3] = p
+        m[..., 3, 3] = 1
+        return m
+
+    def blend(self, other, weight, fps=None, mask=None):
+        """This animation and `other` (the same joints) blended frame by frame into a new
+        Animation at this one's frames (`fps`: another rate): `weight` of `other` (0 gives this
+        one, 1 `other`), rotations by slerp (the geodesic at the weight, the shorter way; exact
+        for any angle, where a normalised sum is up to 0.13 rad off for a 179° pair at 0.3),
+        translations by lerp; ``orient bvh blend`` does the same. `mask`: joint names whose
+        subtrees take `other`'s motion (the rest keep this one's)."""
+        spf = self._seconds_per_frame(fps)
+        return Animation(_core.animation_blended(self._a, other._a, float(weight), spf, subtree_mask(self, mask)))
+
+    def to_bvh(self, fps=None, order=None, scale=1.0, filter_euler=True):
+        """The animation as a new ``orient.bvh.BvhFile`` (a glTF's, for instance): the joints in
+        their order, rest translations as OFFSETs, position channels on the roots, rotation
+        channels in `order` (intrinsic Tait–Bryan, default ZXY), keyed at `fps` (default the
+        file's rate, else 30); `scale` multiplies lengths (100 for metres to centimetres), and
+        `filter_euler` keeps every joint's angles continuous."""
+        from .bvh import BvhFile
+
+        return BvhFile(_core.animation_to_bvh(self._a, self._seconds_per_frame(fps), order, float(scale),
+                                              bool(filter_euler)))
+
+    def to_gltf(self, path, fps=None, scale=1.0, up="y", overwrite=False):
         """Write a .glb (or a .gltf with its .bin): the skeleton as nodes, the motion as LINEAR
-        channels keyed at `fps`. Refuses to replace an existing file unless `overwrite`."""
-        self._a.to_gltf(os.fspath(path), self._seconds_per_frame(fps), float(scale), bool(overwrite))
+        channels keyed at `fps`. glTF is in metres with +Y up; lengths are written as they are
+        (`scale` 1, the default) unless `scale` converts them (0.01 for centimetres, 0.001 for
+        millimetres), and `up` names the animation's own up axis ('z' for a Z-up file: the whole
+        motion is turned so that it comes out Y-up). Refuses to replace an existing file unless
+        `overwrite`."""
+        scale = float(scale)
+        if not scale > 0 or not np.isfinite(scale):
+            raise ValueError(f"scale must be positive and finite, got {scale}")
+        _core.animation_to_gltf(self._a, os.fspath(path), self._seconds_per_frame(fps), scale, str(up),
+                                bool(overwrite))
 
     def _seconds_per_frame(self, fps):
         if fps is None:
@@ -142,3 +185,72 @@ def subtree_mask(skeleton, names):
 
 def _animation_of(bvh, method):
     return bvh.animation(method)
+
+
+def joint_roles(names):
+    """The humanoid role each joint name plays ('hips', 'spine', 'left_upper_arm', 'right_foot',
+    'left_index_1', …; '' where none), as the automatic retargeting map reads them: the names of
+    CMU/cgspeed, Mixamo (with or without ``mixamorig:``), Biovision, 3ds Max Biped, MotionBuilder
+    and Daz, H36M and SMPL skeletons."""
+    return list(_core.joint_roles([str(n) for n in names]))
+
+
+def _map_text(map):
+    if map is None:
+        return None
+    if isinstance(map, (str, os.PathLike)):
+        with open(os.fspath(map), encoding="utf-8") as f:
+            return f.read()
+    pairs = map.items() if isinstance(map, dict) else map
+    quote = lambda n: '"' + str(n) + '"'  # noqa: E731 (names may hold spaces)
+    return "".join(f"{quote(a)} {quote(b)}\n" for a, b in pairs)
+
+
+def _rest(rest, animation, allow_frame):
+    from .bvh import BvhFile
+
+    if rest is None or (isinstance(rest, str) and rest == "tpose"):
+        return None
+    if isinstance(rest, str) and rest.startswith("frame:"):
+        rest = int(rest[6:])
+    if isinstance(rest, (int, np.integer)):
+        if not allow_frame:
+            raise ValueError("the target has no frames to choose a rest pose from: give 'tpose', a BvhFile or a pose")
+        return int(rest)
+    if isinstance(rest, BvhFile):
+        if rest.names != animation.names:
+            raise ValueError("a rest pose is a BvhFile of the same skeleton (the same joints in the same order)")
+        return (np.ascontiguousarray(rest.rotations[0]), np.ascontiguousarray(rest.translations[0]))
+    rotations, translations = rest
+    if isinstance(rotations, Rotation):
+        rotations = rotations.as_quat()
+    return (np.ascontiguousarray(rotations, dtype=float), np.ascontiguousarray(translations, dtype=float))
+
+
+def retarget(source, target, map=None, rest="tpose", target_rest="tpose", feet=True, contact_height=0.06,
+             contact_speed=0.25, contact_min_duration=0.05, contact_blend=0.1):
+    """Put the motion of `source` on the skeleton of `target` (each a ``BvhFile`` or an
+    ``Animation``), as ``orient bvh retarget`` does (docs/animation.md, "Retargeting").
+
+    `map`: None for the automatic map (by the names of common rigs), a dict or a list of
+    (source joint, target joint) names, or the path of a map file. `rest`: the source's rest
+    pose, 'tpose' (its skeleton's zero pose), a frame number (or 'frame:N'), a BvhFile of the same
+    skeleton (its first frame), or (rotations, translations); `target_rest` the same without
+    frames. With `feet`, foot contacts (a foot lower than `contact_height` and slower than
+    `contact_speed` hip heights per second, for at least `contact_min_duration` s) are held by
+    two-bone IK, blended over `contact_blend` s.
+
+    Returns (result, report): the result is a BvhFile in the target's channels when `target` is a
+    BvhFile, an Animation otherwise, at the source's frames; the report is a dict with the map
+    used, the unmapped joints of both sides, the scale (hip-height ratio), the up axes, and per
+    foot the contacts and the skate before and after."""
+    from .bvh import BvhFile
+
+    src = source.animation() if isinstance(source, BvhFile) else source
+    dst = target.animation() if isinstance(target, BvhFile) else target
+    spf = src._seconds_per_frame(None)
+    result, report = _core.retarget(src._a, spf, dst._a, _map_text(map), _rest(rest, src, True),
+                                    _rest(target_rest, dst, False), bool(feet), float(contact_height),
+                                    float(contact_speed), float(contact_min_duration), float(contact_blend),
+                                    target._b if isinstance(target, BvhFile) else None)
+    return (BvhFile(result) if isinstance(target, BvhFile) else Animation(result)), report

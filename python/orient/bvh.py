@@ -1,6 +1,7 @@
-"""BVH motion capture as NumPy arrays: read a file, look at its skeleton and channels, get
-every joint's local rotation per frame as quaternions, joint positions by forward
-kinematics, the info report, conversion (rotation order, frame rate, interpolation), and
+"""BVH motion capture as NumPy arrays: read a file (or build one from arrays), look at its
+skeleton, channels and end sites, get every joint's local rotation per frame as quaternions,
+world positions and transforms by forward kinematics, the info report, slicing by frames,
+conversion (rotation order per joint, frame rate, interpolation), retargeting and IK, and
 writing BVH or glTF.
 
 Errors in a file raise ``orient.FileFormatError`` with its path, line and column."""
@@ -16,7 +17,7 @@ from . import _core
 from ._errors import FileFormatError
 from .anim import Animation
 
-__all__ = ["BvhFile", "read", "parse"]
+__all__ = ["BvhFile", "read", "parse", "from_arrays"]
 
 _METHODS = ("step", "slerp", "nlerp", "squad", "bezier", "spline")
 
@@ -96,6 +97,61 @@ class BvhFile:
     def __len__(self):
         return self._b.frames
 
+    def __getitem__(self, index):
+        """Frames as a new BvhFile: ``b[10:20]`` (frames 10 to 19), ``b[::2]`` (every other frame,
+        at twice the frame time), ``b[5]`` (one frame)."""
+        if isinstance(index, (int, np.integer)):
+            n = self.frame_count
+            i = int(index) + n if index < 0 else int(index)
+            if not 0 <= i < n:
+                raise IndexError(f"frame {index} is out of range ({n} frames)")
+            return self[i:i + 1]
+        if not isinstance(index, slice):
+            raise TypeError("a BvhFile is indexed by a frame number or a slice of frames")
+        first, last, step = index.indices(self.frame_count)
+        if step < 1:
+            raise ValueError("frames run forwards: a slice step must be positive")
+        return BvhFile(_core.bvh_slice(self._b, first, max(first, last), step))
+
+    def frames(self, first, last=None):
+        """Frames `first` to `last` − 1 (to the end when None) as a new BvhFile: what the command
+        line's ``--frames A:B`` keeps."""
+        return self[first:last]
+
+    # -- end sites and world transforms ----------------------------------------------------
+    @property
+    def end_sites(self):
+        """The End Site blocks: (joints (E,), the joint each belongs to, and offsets (E, 3) from
+        it): the toe tips and fingertips a contact or a reach is measured at."""
+        return _core.bvh_end_sites(self._b)
+
+    def end_site_positions(self):
+        """World positions (F, E, 3) of the end sites at every frame."""
+        if self.frame_count == 0:
+            return np.zeros((0, len(self.end_sites[0]), 3))
+        return _core.world(self.animation()._a, self._baked()[0], self.end_sites)[2]
+
+    def world(self):
+        """World joint transforms at every frame: (rotations (F, J, 4) as quaternions x, y, z, w,
+        positions (F, J, 3)); ``orient bvh positions --rotations`` prints the same."""
+        if self.frame_count == 0:
+            j = len(self.names)
+            return np.zeros((0, j, 4)), np.zeros((0, j, 3))
+        return self.animation().world(self._baked()[0])
+
+    def world_rotations(self):
+        """World joint rotations at every frame as a Rotation of shape (F, J)."""
+        from ._rotation import Rotation
+
+        r, _ = self.world()
+        return Rotation.from_quat(r)
+
+    def world_transforms(self):
+        """World joint transforms at every frame as 4×4 matrices (F, J, 4, 4)."""
+        if self.frame_count == 0:
+            return np.zeros((0, len(self.names), 4, 4))
+        return self.animation().world_transforms(self._baked()[0])
+
     # -- arrays of the motion --------------------------------------------------------------
     def _baked(self):
         if self._frames is None:
@@ -160,16 +216,22 @@ class BvhFile:
         }
 
     def convert(self, order=None, fps=None, method="slerp", filter_euler=False):
-        """A new BvhFile: every joint's rotation channels in `order` (an intrinsic Tait–Bryan
-        sequence such as 'ZXY'; None keeps each joint's), resampled at `fps` frames per
-        second (None keeps the file's frames) by `method`, and with `filter_euler` the Euler
-        angles made continuous over time."""
+        """A new BvhFile: the joints' rotation channels in `order` (an intrinsic Tait–Bryan
+        sequence such as 'ZXY' for every joint; 'ZXY,Hips=ZYX' or a dict {'Hips': 'ZYX'} for some
+        joints, the rest keeping theirs or taking the bare sequence; None keeps each joint's),
+        resampled at `fps` frames per second (None keeps the file's frames; 'nominal' keeps them
+        and writes the whole or NTSC rate the file's rounded Frame Time stands for, 0.033333: 30)
+        by `method`, and with `filter_euler` the Euler angles made continuous over time."""
         _check_method(method)
-        if fps is not None:
+        nominal = isinstance(fps, str) and fps == "nominal"
+        if nominal:
+            fps = None
+        elif fps is not None:
             fps = float(fps)
             if not fps > 0 or not np.isfinite(fps):
                 raise ValueError(f"fps must be positive and finite, got {fps}")
-        return BvhFile(self._b.convert(order, fps, method, bool(filter_euler)))
+        default, per_joint = _orders(order, self.names)
+        return BvhFile(self._b.convert(default, per_joint, fps, nominal, method, bool(filter_euler)))
 
     def blend(self, other, weight, method="slerp", filter_euler=False, mask=None):
         """A new BvhFile: this file's frames with `other` (the same skeleton) blended in by
@@ -201,10 +263,64 @@ class BvhFile:
                 os.remove(tmp)
             raise type(e)(e.errno, e.strerror, path) from None
 
-    def to_gltf(self, path, fps=None, method="slerp", scale=1.0, overwrite=False):
+    def to_gltf(self, path, fps=None, method="slerp", scale=1.0, up="y", overwrite=False):
         """Write the motion as glTF (.glb, or .gltf with its .bin), keyed at `fps` (default the
-        file's rate)."""
-        self.animation(method).to_gltf(path, fps=fps, scale=scale, overwrite=overwrite)
+        file's rate). glTF is in metres and Y-up: `scale` converts the file's lengths (default 1,
+        written as they are; 0.01 for centimetres, 0.001 for millimetres) and `up` names the
+        file's up axis ('z' turns a Z-up capture upright)."""
+        self.animation(method).to_gltf(path, fps=fps, scale=scale, up=up, overwrite=overwrite)
+
+    def retarget(self, target, **options):
+        """``orient.anim.retarget(self, target, **options)``: (result, report)."""
+        from .anim import retarget
+
+        return retarget(self, target, **options)
+
+    def ik(self, end, target=None, path=None, solver="two-bone", root=None, pole=None, frames=None, weight=1.0,
+           soften=1.0, axis=(0, 0, 1), up=(0, 1, 0), up_world=(0, 1, 0), iterations=64, tolerance=1e-10):
+        """A new BvhFile with a joint chain posed by inverse kinematics over `frames` (a slice or
+        (first, last); default all), as ``orient bvh ik``: `solver` 'two-bone' (`end` a wrist or
+        ankle, `root` its upper joint, default end's grandparent; `pole`, `soften`), 'ccd' or
+        'fabrik' (the chain from `root` down to `end`), or 'aim' (`end` turned so that its local
+        `axis` points at the target, `up` towards `up_world`). The goal: one world `target`
+        (3,), or `path`, one target per frame of the range (n, 3). Returns (BvhFile, report:
+        the worst distance or angle, the frames missed and ill-conditioned)."""
+        names = self.names
+        n = self.frame_count
+        first, last = (0, n) if frames is None else (
+            frames.indices(n)[:2] if isinstance(frames, slice) else (int(frames[0]), int(frames[1])))
+
+        def joint(name):
+            if name not in names:
+                from .anim import _unknown_joint
+
+                raise ValueError(_unknown_joint(name, names))
+            return names.index(name)
+
+        e = joint(end)
+        parents = list(self.parents)
+        if solver == "two-bone":
+            r = joint(root) if root is not None else (parents[parents[e]] if parents[e] >= 0 else -1)
+            chain = _path(parents, r, e) if r >= 0 else None
+            if not chain or len(chain) < 3:
+                raise ValueError(f"no two-bone chain ends at {end!r}: name a root two or more joints above it")
+            joints = [chain[0], chain[-2], chain[-1]]
+        elif solver in ("ccd", "fabrik"):
+            if root is None:
+                raise ValueError("name the chain's first joint: root=")
+            joints = _path(parents, joint(root), e)
+            if not joints:
+                raise ValueError(f"{root!r} is not above {end!r}")
+        else:
+            joints = [e]
+        if (target is None) == (path is None):
+            raise ValueError("give one goal: target=(x, y, z) or path=(n, 3) targets")
+        goals = np.ascontiguousarray(np.atleast_2d(np.asarray(target if path is None else path, dtype=float)))
+        out, report = _core.bvh_ik(self._b, str(solver), joints, first, last, goals,
+                                   None if pole is None else tuple(float(v) for v in pole), float(soften),
+                                   float(weight), tuple(map(float, axis)), tuple(map(float, up)),
+                                   tuple(map(float, up_world)), int(iterations), float(tolerance))
+        return BvhFile(out), report
 
     def __reduce__(self):
         return _parse_with_warnings, (self.text(), self.path, self.warnings)
@@ -212,6 +328,82 @@ class BvhFile:
     def __repr__(self):
         return (f"<orient.bvh.BvhFile {self.path!r}: {len(self.names)} joints, {self.frame_count} frames at "
                 f"{self.frame_time:g} s>")
+
+
+def _path(parents, first, last):
+    """The joints from `first` down to `last`, or None when `first` is not above it."""
+    out = [last]
+    while out[-1] != first:
+        p = parents[out[-1]]
+        if p < 0:
+            return None
+        out.append(p)
+    return out[::-1]
+
+
+def _orders(order, names):
+    """`order` as (the order for every joint, or None; per-joint orders, or [])."""
+    if order is None:
+        return None, []
+    if isinstance(order, dict):
+        items = list(order.items())
+        default = None
+    else:
+        default, items = None, []
+        for part in str(order).split(","):
+            if "=" in part:
+                joint, seq = part.rsplit("=", 1)
+                items.append((joint, seq))
+            else:
+                default = part
+    if not items:
+        return default, []
+    per = [None] * len(names)
+    for joint, seq in items:
+        if joint not in names:
+            from .anim import _unknown_joint
+
+            raise ValueError(_unknown_joint(joint, names))
+        per[names.index(joint)] = seq
+    return default, per
+
+
+def from_arrays(names, parents, offsets, frame_time, rotations=None, translations=None, orders="ZXY",
+                positions=None, channels=None, channel_names=None, end_sites=None):
+    """Build a BvhFile from arrays (ML output, filtered motion) and write it with ``write``.
+
+    `names`, `parents` (−1 for a root; a parent before its children, depth first) and `offsets`
+    (J, 3) give the hierarchy, `frame_time` the seconds per frame. The motion is either
+    `rotations` (F, J, 4) quaternions (x, y, z, w) or a Rotation of shape (F, J), with optional
+    `translations` (F, J, 3) (default: the offsets), written as Euler angles in `orders` (one
+    intrinsic Tait–Bryan sequence for all, or one per joint); `positions` (J,) says which joints
+    get position channels (default: the roots); or `channels` (F, C) as a file holds them
+    (degrees), with `channel_names`, one list per joint ('Xposition' … 'Zrotation').
+    `end_sites`: (joint, offset) pairs. Errors are ValueErrors that name what is wrong; the
+    result is read back as a file would be."""
+    names = [str(n) for n in names]
+    parents = [int(p) for p in parents]
+    offsets = np.ascontiguousarray(np.asarray(offsets, dtype=float))
+    sites = [(int(j), tuple(float(v) for v in o)) for j, o in (end_sites or [])]
+    if channels is not None:
+        if channel_names is None:
+            raise ValueError("channels need channel_names: each joint's list of channels")
+        return BvhFile(_core.bvh_from_channels(names, parents, offsets, float(frame_time),
+                                               [list(c) for c in channel_names],
+                                               np.ascontiguousarray(np.asarray(channels, dtype=float)), sites))
+    if rotations is None:
+        raise ValueError("give the motion: rotations= (F, J, 4) or channels= (F, C) with channel_names=")
+    from ._rotation import Rotation
+
+    if isinstance(rotations, Rotation):
+        q = rotations.as_quat()
+    else:
+        q = np.asarray(rotations, dtype=float)
+    q = np.ascontiguousarray(q)
+    t = None if translations is None else np.ascontiguousarray(np.asarray(translations, dtype=float))
+    per = [orders] * len(names) if isinstance(orders, str) else [str(o) for o in orders]
+    pos = [p < 0 for p in parents] if positions is None else [bool(p) for p in positions]
+    return BvhFile(_core.bvh_from_rotations(names, parents, offsets, float(frame_time), q, t, per, pos, sites))
 
 
 def _check_writable(path, overwrite):

@@ -69,13 +69,18 @@ Array<double> vec_array(const Vec3<double>& v) {
     return a;
 }
 
+// The result is an Animation, or with `like` (the target's BVH) a BvhFile in its channels, as
+// `orient bvh retarget` writes it.
 py::tuple retarget(const Animation& source, double seconds_per_frame, const Animation& target,
                    const std::optional<std::string>& map_text, const py::object& rest, const py::object& target_rest,
-                   bool feet, double height, double speed, double min_duration, double blend) {
+                   bool feet, double height, double speed, double min_duration, double blend, const BvhFile* like) {
     const auto frames = take(anim::bake(source.clip, bake_at(seconds_per_frame, source.duration_slack)), "");
     anim::RetargetOptions<double> o;
     o.feet = feet;
-    o.contacts = {height, speed, min_duration, blend};
+    o.contacts.height = height;
+    o.contacts.speed = speed;
+    o.contacts.min_duration = min_duration;
+    o.contacts.blend = blend;
     if (!(height > 0 && speed > 0 && min_duration >= 0 && blend >= 0))
         throw py::value_error("retarget: the contact thresholds must be positive");
     o.source_rest = rest_of(rest, source.skeleton);
@@ -116,6 +121,11 @@ py::tuple retarget(const Animation& source, double seconds_per_frame, const Anim
         fl.append(e);
     }
     d["feet"] = fl;
+    if (like) {
+        io::BvhFromClipOptions co;
+        co.filter_euler = true;
+        return py::make_tuple(BvhFile{take(io::to_bvh(like->bvh, r.frames, co), like->path), like->path}, d);
+    }
     Animation out{target.skeleton, take(anim::clip_from_frames(target.skeleton, r.frames), ""), seconds_per_frame, 0};
     return py::make_tuple(std::move(out), d);
 }
@@ -152,7 +162,8 @@ io::Bvh hierarchy(const std::vector<std::string>& names, const std::vector<int>&
         b.joints.push_back(bj);
     }
     for (const auto& [j, o] : end_sites) {
-        if (j < 0 || std::size_t(j) >= J) throw py::value_error("an end site's joint " + std::to_string(j) + " is out of range");
+        if (j < 0 || std::size_t(j) >= J)
+            throw py::value_error("an end site's joint " + std::to_string(j) + " is out of range");
         b.joints[std::size_t(j)].end_sites.push_back({o[0], o[1], o[2]});
     }
     return b;
@@ -169,17 +180,18 @@ BvhFile bvh_from_channels(const std::vector<std::string>& names, const std::vect
                           const std::vector<std::pair<int, std::array<double, 3>>>& end_sites) {
     io::Bvh b = hierarchy(names, parents, offsets, frame_time, end_sites);
     if (channels.size() != b.joints.size())
-        throw py::value_error("channels must list each joint's channels (" + std::to_string(b.joints.size()) + " lists)");
+        throw py::value_error("channels must list each joint's channels (" + std::to_string(b.joints.size()) +
+                              " lists)");
     static const std::pair<const char*, io::BvhChannel> kinds[] = {
         {"Xposition", io::BvhChannel::x_position}, {"Yposition", io::BvhChannel::y_position},
         {"Zposition", io::BvhChannel::z_position}, {"Xrotation", io::BvhChannel::x_rotation},
         {"Yrotation", io::BvhChannel::y_rotation}, {"Zrotation", io::BvhChannel::z_rotation}};
     for (std::size_t j = 0; j < channels.size(); ++j)
         for (const auto& c : channels[j]) {
-            const auto it = std::find_if(std::begin(kinds), std::end(kinds), [&](const auto& k) { return c == k.first; });
+            const auto it =
+                std::find_if(std::begin(kinds), std::end(kinds), [&](const auto& k) { return c == k.first; });
             if (it == std::end(kinds))
-                throw py::value_error("joint '" + names[j] + "': unknown channel '" + c +
-                                      "' (Xposition … Zrotation)");
+                throw py::value_error("joint '" + names[j] + "': unknown channel '" + c + "' (Xposition … Zrotation)");
             b.joints[j].channels.push_back(it->second);
         }
     number_channels(b);
@@ -200,13 +212,15 @@ BvhFile bvh_from_rotations(const std::vector<std::string>& names, const std::vec
     io::Bvh b = hierarchy(names, parents, offsets, frame_time, end_sites);
     const std::size_t J = b.joints.size();
     if (rotations.ndim() != 3 || std::size_t(rotations.shape(1)) != J || rotations.shape(2) != 4)
-        throw py::value_error("rotations must have shape (frames, " + std::to_string(J) + ", 4), quaternions x, y, z, w");
+        throw py::value_error("rotations must have shape (frames, " + std::to_string(J) +
+                              ", 4), quaternions x, y, z, w");
     const std::size_t F = std::size_t(rotations.shape(0));
     if (translations &&
         (translations->ndim() != 3 || std::size_t(translations->shape(0)) != F ||
          std::size_t(translations->shape(1)) != J || translations->shape(2) != 3))
         throw py::value_error("translations must have shape (" + std::to_string(F) + ", " + std::to_string(J) + ", 3)");
-    if (orders.size() != J || positions.size() != J) throw py::value_error("orders and positions must have one entry per joint");
+    if (orders.size() != J || positions.size() != J)
+        throw py::value_error("orders and positions must have one entry per joint");
     io::BvhFromClipOptions co;
     co.joint_orders.resize(J);
     for (std::size_t j = 0; j < J; ++j) {
@@ -228,7 +242,9 @@ BvhFile bvh_from_rotations(const std::vector<std::string>& names, const std::vec
     for (std::size_t f = 0; f < F; ++f)
         for (std::size_t j = 0; j < J; ++j) {
             const auto q = try_normalize(quat_at(rotations.data() + 4 * (f * J + j)));
-            if (!q) throw py::value_error("rotations[" + std::to_string(f) + ", " + std::to_string(j) + "] is not a rotation");
+            if (!q)
+                throw py::value_error("rotations[" + std::to_string(f) + ", " + std::to_string(j) +
+                                      "] is not a rotation");
             frames.rotations.push_back(*q);
             frames.translations.push_back(translations ? vec_at(translations->data() + 3 * (f * J + j))
                                                        : b.joints[j].offset);
@@ -275,7 +291,8 @@ py::tuple world(const Animation& a, const Array<double>& times, const std::optio
     if (sites) {
         const auto js = (*sites)[0].cast<py::array_t<std::int64_t>>();
         const auto os = (*sites)[1].cast<Array<double>>();
-        for (py::ssize_t i = 0; i < js.size(); ++i) e.emplace_back(std::size_t(js.data()[i]), vec_at(os.data() + 3 * i));
+        for (py::ssize_t i = 0; i < js.size(); ++i)
+            e.emplace_back(std::size_t(js.data()[i]), vec_at(os.data() + 3 * i));
     }
     auto ends = empty<double>({py::ssize_t(n), py::ssize_t(e.size()), 3});
     double *r = rot.mutable_data(), *p = pos.mutable_data(), *x = ends.mutable_data();
@@ -330,10 +347,9 @@ BvhFile animation_to_bvh(const Animation& a, double seconds_per_frame, const std
 
 // The rotation that takes the axis named `up` ("y", "z", "-x"…) onto +Y, glTF's up.
 Quat<double> up_to_y(const std::string& up) {
-    static const std::pair<const char*, Vec3<double>> axes[] = {{"x", {1, 0, 0}}, {"y", {0, 1, 0}}, {"z", {0, 0, 1}},
-                                                                {"-x", {-1, 0, 0}}, {"-y", {0, -1, 0}},
-                                                                {"-z", {0, 0, -1}}, {"+x", {1, 0, 0}},
-                                                                {"+y", {0, 1, 0}}, {"+z", {0, 0, 1}}};
+    static const std::pair<const char*, Vec3<double>> axes[] = {
+        {"x", {1, 0, 0}},   {"y", {0, 1, 0}},  {"z", {0, 0, 1}},  {"-x", {-1, 0, 0}}, {"-y", {0, -1, 0}},
+        {"-z", {0, 0, -1}}, {"+x", {1, 0, 0}}, {"+y", {0, 1, 0}}, {"+z", {0, 0, 1}}};
     for (const auto& [n, v] : axes)
         if (up == n || (up.size() == std::strlen(n) && std::equal(up.begin(), up.end(), n, [](char a, char b) {
                             return std::tolower(static_cast<unsigned char>(a)) == b;
@@ -342,8 +358,8 @@ Quat<double> up_to_y(const std::string& up) {
     throw py::value_error("up must name an axis (x, y, z, -x, -y, -z), got '" + up + "'");
 }
 
-void to_gltf(const Animation& a, const std::string& path, double seconds_per_frame, double scale,
-             const std::string& up, bool overwrite) {
+void to_gltf(const Animation& a, const std::string& path, double seconds_per_frame, double scale, const std::string& up,
+             bool overwrite) {
     io::GltfExportOptions o;
     o.bake = bake_at(seconds_per_frame, a.duration_slack);
     o.scale = scale;
@@ -399,7 +415,8 @@ py::dict two_bone(const Array<double>& root, const Array<double>& mid, const Arr
                   const std::optional<Array<double>>& hinge, double soften, double weight) {
     const std::size_t n = rows_of(root, 3, "root");
     for (const auto* a : {&mid, &end, &target})
-        if (rows_of(*a, 3, "mid, end and target") != n) throw py::value_error("mid, end and target must have N rows like root");
+        if (rows_of(*a, 3, "mid, end and target") != n)
+            throw py::value_error("mid, end and target must have N rows like root");
     if ((pole && rows_of(*pole, 3, "pole") != n) || (hinge && rows_of(*hinge, 3, "hinge") != n))
         throw py::value_error("pole and hinge must have N rows like root");
     auto rr = empty<double>({py::ssize_t(n), 4}), mr = empty<double>({py::ssize_t(n), 4});
@@ -448,9 +465,8 @@ py::dict aim(const Array<double>& rotation, const Array<double>& position, const
         g.pole = {pole[0], pole[1], pole[2]};
         g.offset = {offset[0], offset[1], offset[2]};
         g.weight = weight;
-        const auto s = anim::solve_aim(anim::Transform<double>{normalize(quat_at(rotation.data() + 4 * i)),
-                                                               vec_at(position.data() + 3 * i)},
-                                       g);
+        const auto s = anim::solve_aim(
+            anim::Transform<double>{normalize(quat_at(rotation.data() + 4 * i)), vec_at(position.data() + 3 * i)}, g);
         put_quat(c.mutable_data() + 4 * i, s.correction);
         reached.mutable_data()[i] = s.reached;
         ill.mutable_data()[i] = s.ill_conditioned;
@@ -461,8 +477,8 @@ py::dict aim(const Array<double>& rotation, const Array<double>& position, const
 }
 
 // A limit from Python: (reference xyzw, twist_axis, swing_axis, swing_1, swing_2, twist_min, twist_max).
-using LimitTuple = std::tuple<std::array<double, 4>, std::array<double, 3>, std::array<double, 3>, double, double,
-                              double, double>;
+using LimitTuple =
+    std::tuple<std::array<double, 4>, std::array<double, 3>, std::array<double, 3>, double, double, double, double>;
 
 anim::SwingTwistLimit<double> limit_of(const LimitTuple& t) {
     const auto& [q, ta, sa, s1, s2, lo, hi] = t;
@@ -473,7 +489,8 @@ anim::SwingTwistLimit<double> limit_of(const LimitTuple& t) {
     if (!(norm(l.twist_axis) > 0)) throw py::value_error("a limit's twist axis must not be zero");
     l.twist_axis = l.twist_axis / norm(l.twist_axis);
     l.swing_1 = s1, l.swing_2 = s2, l.twist_min = lo, l.twist_max = hi;
-    if (!(s1 >= 0 && s2 >= 0 && lo <= hi)) throw py::value_error("a limit needs swing angles ≥ 0 and twist_min ≤ twist_max");
+    if (!(s1 >= 0 && s2 >= 0 && lo <= hi))
+        throw py::value_error("a limit needs swing angles ≥ 0 and twist_min ≤ twist_max");
     return l;
 }
 
@@ -482,7 +499,8 @@ py::dict chain(const std::string& solver, const std::array<double, 4>& base_rota
                const std::array<double, 3>& target, const std::vector<std::optional<LimitTuple>>& limits,
                std::size_t iterations, double tolerance) {
     anim::IkChain<double> c;
-    c.base.rotation = normalize(Quat<double>::from_xyzw(base_rotation[0], base_rotation[1], base_rotation[2], base_rotation[3]));
+    c.base.rotation =
+        normalize(Quat<double>::from_xyzw(base_rotation[0], base_rotation[1], base_rotation[2], base_rotation[3]));
     c.base.translation = {base_position[0], base_position[1], base_position[2]};
     const std::size_t n = rows_of(rotations, 4, "rotations");
     if (rows_of(offsets, 3, "offsets") != n + 1)
@@ -534,9 +552,10 @@ py::tuple limit_apply(const LimitTuple& limit, const Array<double>& q) {
 std::vector<std::string> roles(const std::vector<std::string>& names) { return anim::joint_roles(names); }
 
 // anim::ik_frames on a BVH's frames, written back in its channels.
-py::tuple bvh_ik(const BvhFile& in, const std::string& solver, const std::vector<std::size_t>& joints, std::size_t first,
-                 std::size_t last, const Array<double>& targets, const std::optional<std::array<double, 3>>& pole,
-                 double soften, double weight, const std::array<double, 3>& forward, const std::array<double, 3>& up,
+py::tuple bvh_ik(const BvhFile& in, const std::string& solver, const std::vector<std::size_t>& joints,
+                 std::size_t first, std::size_t last, const Array<double>& targets,
+                 const std::optional<std::array<double, 3>>& pole, double soften, double weight,
+                 const std::array<double, 3>& forward, const std::array<double, 3>& up,
                  const std::array<double, 3>& world_up, std::size_t iterations, double tolerance) {
     using S = anim::FramesIk<double>::Solver;
     anim::FramesIk<double> g;
@@ -553,7 +572,8 @@ py::tuple bvh_ik(const BvhFile& in, const std::string& solver, const std::vector
     g.joints = joints;
     g.first = first;
     g.last = last;
-    for (std::size_t i = 0, n = rows_of(targets, 3, "targets"); i < n; ++i) g.targets.push_back(vec_at(targets.data() + 3 * i));
+    for (std::size_t i = 0, n = rows_of(targets, 3, "targets"); i < n; ++i)
+        g.targets.push_back(vec_at(targets.data() + 3 * i));
     if (pole) g.pole = Vec3<double>{(*pole)[0], (*pole)[1], (*pole)[2]};
     g.soften = soften;
     g.weight = weight;
@@ -563,7 +583,8 @@ py::tuple bvh_ik(const BvhFile& in, const std::string& solver, const std::vector
     g.chain.max_iterations = iterations;
     g.chain.tolerance = tolerance;
     const Animation a = in.animation("slerp");
-    auto frames = take(anim::bake(a.clip, bake_at(in.bvh.frame_time > 0 ? in.bvh.frame_time : 1.0 / 30, a.duration_slack)), in.path);
+    auto frames = take(
+        anim::bake(a.clip, bake_at(in.bvh.frame_time > 0 ? in.bvh.frame_time : 1.0 / 30, a.duration_slack)), in.path);
     const auto r = take(anim::ik_frames(a.skeleton, frames, g), in.path);
     io::BvhFromClipOptions o;
     o.filter_euler = true;
@@ -577,7 +598,7 @@ py::tuple bvh_ik(const BvhFile& in, const std::string& solver, const std::vector
 void bind_edit(py::module_& m) {
     m.def("retarget", &retarget, py::arg("source"), py::arg("seconds_per_frame"), py::arg("target"), py::arg("map"),
           py::arg("rest"), py::arg("target_rest"), py::arg("feet"), py::arg("height"), py::arg("speed"),
-          py::arg("min_duration"), py::arg("blend"));
+          py::arg("min_duration"), py::arg("blend"), py::arg("like"));
     m.def("joint_roles", &roles, py::arg("names"));
     m.def("bvh_ik", &bvh_ik, py::arg("bvh"), py::arg("solver"), py::arg("joints"), py::arg("first"), py::arg("last"),
           py::arg("targets"), py::arg("pole"), py::arg("soften"), py::arg("weight"), py::arg("forward"), py::arg("up"),
@@ -585,8 +606,8 @@ void bind_edit(py::module_& m) {
     m.def("bvh_from_channels", &bvh_from_channels, py::arg("names"), py::arg("parents"), py::arg("offsets"),
           py::arg("frame_time"), py::arg("channels"), py::arg("motion"), py::arg("end_sites"));
     m.def("bvh_from_rotations", &bvh_from_rotations, py::arg("names"), py::arg("parents"), py::arg("offsets"),
-          py::arg("frame_time"), py::arg("rotations"), py::arg("translations"), py::arg("orders"),
-          py::arg("positions"), py::arg("end_sites"));
+          py::arg("frame_time"), py::arg("rotations"), py::arg("translations"), py::arg("orders"), py::arg("positions"),
+          py::arg("end_sites"));
     m.def("bvh_slice", &slice, py::arg("bvh"), py::arg("first"), py::arg("last"), py::arg("step"));
     m.def("bvh_end_sites", &end_sites, py::arg("bvh"));
     m.def("world", &world, py::arg("animation"), py::arg("times"), py::arg("sites"));

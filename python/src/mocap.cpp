@@ -72,7 +72,8 @@ void bind_mocap(py::module_& m) {
         .def("channel_labels", &BvhFile::channel_labels)
         .def("animation", &BvhFile::animation, py::arg("method"))
         .def("report", &BvhFile::report, py::arg("lock_degrees"))
-        .def("convert", &BvhFile::convert, py::arg("order"), py::arg("fps"), py::arg("method"), py::arg("filter_euler"))
+        .def("convert", &BvhFile::convert, py::arg("order"), py::arg("joint_orders"), py::arg("fps"),
+             py::arg("nominal"), py::arg("method"), py::arg("filter_euler"))
         .def("blend", &BvhFile::blend, py::arg("other"), py::arg("weight"), py::arg("method"), py::arg("filter_euler"),
              py::arg("mask"))
         .def("text", &BvhFile::text, py::arg("precision"));

@@ -23,7 +23,6 @@
 
 namespace orient::python::mocap {
 
-
 // Text from a file (a joint name, a message quoting one) as a Python str: UTF-8, with any
 // byte that is not UTF-8 (a Latin-1 name) kept as a lone surrogate (Python's
 // "surrogateescape", as os.fsdecode does), so that nothing raises UnicodeDecodeError and the
@@ -51,7 +50,8 @@ inline py::list texts_of(const std::vector<std::string>& v) {
 }
 
 // Raises the OSError subclass `type` (FileExistsError, FileNotFoundError…) naming `path`.
-[[noreturn]] inline void raise_os_error(PyObject* type, int error, const std::string& message, const std::string& path) {
+[[noreturn]] inline void raise_os_error(PyObject* type, int error, const std::string& message,
+                                        const std::string& path) {
     PyErr_SetObject(type, py::make_tuple(error, message_of(message), text_of(path)).ptr());
     throw py::error_already_set();
 }
@@ -64,7 +64,7 @@ inline auto take(R&& r, const std::string& path) {
 
 inline Interpolation method_of(const std::string& m) {
     static const std::pair<const char*, Interpolation> names[] = {
-        {"step", Interpolation::step},   {"slerp", Interpolation::slerp},  {"nlerp", Interpolation::nlerp},
+        {"step", Interpolation::step},   {"slerp", Interpolation::slerp},   {"nlerp", Interpolation::nlerp},
         {"squad", Interpolation::squad}, {"bezier", Interpolation::bezier}, {"spline", Interpolation::spline}};
     for (const auto& [n, i] : names)
         if (m == n) return i;
@@ -203,10 +203,11 @@ struct Animation {
     Array<double> positions(const Array<double>& times) const {
         auto out = per_joint_vectors(times);
         double* o = out.mutable_data();
-        each_pose(times, [&](std::size_t k, const anim::Pose<double>& pose, std::vector<anim::Transform<double>>& model) {
-            anim::local_to_model(skeleton, pose, model);
-            for (std::size_t j = 0; j < skeleton.size(); ++j) put(o, k, j, model[j].translation);
-        });
+        each_pose(times,
+                  [&](std::size_t k, const anim::Pose<double>& pose, std::vector<anim::Transform<double>>& model) {
+                      anim::local_to_model(skeleton, pose, model);
+                      for (std::size_t j = 0; j < skeleton.size(); ++j) put(o, k, j, model[j].translation);
+                  });
         return out;
     }
 
@@ -345,21 +346,38 @@ struct BvhFile {
             d["discontinuities"] = r.discontinuities.size();
             d["first_discontinuity"] = first(r.discontinuities);
             d["frames_filter_changes"] = r.filter_changes.size();
+            // The frame lists, as `orient bvh info --json` has them.
+            d["near_lock_at"] = r.near_lock;
+            d["discontinuities_at"] = r.discontinuities;
+            d["filter_changes_at"] = r.filter_changes;
             out.append(d);
         }
         return out;
     }
 
-    // Resampled (fps: frames per second; None keeps the file's frame time), in another rotation
-    // order (None keeps each joint's), interpolated by `method`, Euler angles filtered or not.
-    [[nodiscard]] BvhFile convert(const std::optional<std::string>& order, const std::optional<double>& fps,
-                                  const std::string& method, bool filter_euler) const {
+    // Resampled (fps: frames per second; None keeps the file's frame time; `nominal`: the file's
+    // frames kept, written at the whole or NTSC rate its rounded frame time stands for), in
+    // another rotation order (None keeps each joint's; `joint_orders` by joint, None where the
+    // default applies), interpolated by `method`, Euler angles filtered or not.
+    [[nodiscard]] BvhFile convert(const std::optional<std::string>& order,
+                                  const std::vector<std::optional<std::string>>& joint_orders,
+                                  const std::optional<double>& fps, bool nominal, const std::string& method,
+                                  bool filter_euler) const {
         const Animation a = animation(method);
         io::BvhFromClipOptions o;
         o.bake = bake_at(fps ? 1.0 / *fps : bvh.frame_time, a.duration_slack);
         o.order = order_of(order);
+        if (!joint_orders.empty()) {
+            if (joint_orders.size() != bvh.joints.size())
+                throw py::value_error("one order per joint (" + std::to_string(bvh.joints.size()) + "), or none");
+            for (const auto& jo : joint_orders) o.joint_orders.push_back(order_of(jo));
+        }
         o.filter_euler = filter_euler;
-        return BvhFile{take(io::to_bvh(bvh, a.clip, o), path), path};
+        io::Bvh out = take(io::to_bvh(bvh, a.clip, o), path);
+        if (nominal)
+            if (const auto rate = io::nominal_frame_rate(bvh.frame_time, bvh.frame_time_resolution))
+                out.frame_time = 1 / *rate;
+        return BvhFile{std::move(out), path};
     }
 
     // `other` blended into this file's frames (Animation::blended), written in this file's

@@ -46,7 +46,7 @@ def test_help_reads_like_scipys():
 
 
 def test_stubs_are_shipped():
-    for stub in ("__init__.pyi", "bvh.pyi", "gltf.pyi", "anim.pyi", "conventions.pyi", "py.typed"):
+    for stub in ("__init__.pyi", "bvh.pyi", "gltf.pyi", "anim.pyi", "ik.pyi", "conventions.pyi", "py.typed"):
         assert (PKG / stub).exists(), stub
     text = (PKG / "__init__.pyi").read_text()
     for name in ("class Rotation", "def from_euler", "def align_vectors", "class Slerp", "class RotationSpline"):

@@ -110,8 +110,8 @@ def test_gltf_round_trip(walk, tmp_path):
 
 def test_blend_and_pickle(walk):
     a = walk.animation()
-    q0, _ = a.blend(a, 0.0)
-    q1, _ = a.blend(a, 1.0)
+    q0 = a.blend(a, 0.0).bake()[1]
+    q1 = a.blend(a, 1.0).bake()[1]
     assert_allclose(np.abs((q0 * walk.rotations).sum(-1)), 1, atol=1e-12)
     assert_allclose(np.abs((q1 * walk.rotations).sum(-1)), 1, atol=1e-12)
     b = pickle.loads(pickle.dumps(walk))
