@@ -5,7 +5,10 @@
 #include "cli_support.hpp"
 
 #include <orient/anim/retarget.hpp>
+#include <orient/anim/ik.hpp>
 #include <orient/io/bvh_animation.hpp>
+
+#include <nlohmann/json.hpp>
 
 #include <gtest/gtest.h>
 
@@ -203,4 +206,65 @@ TEST(IkCli, BadInputIsAClearError) {
         EXPECT_NE(r.err.find(message), std::string::npos) << r.err;
         EXPECT_FALSE(std::filesystem::exists(scratch("never.bvh")));
     }
+}
+
+TEST(IkCli, OneProblemAsTextAndJson) {
+    const auto r =
+        run("ik two-bone --root 0,0,0 --mid 0,-1,0.1 --end 0,-2,0 --target 0.3,-1.2,0.5 --pole 0,0,5 --json");
+    ASSERT_EQ(r.status, 0) << r.err;
+    const auto j = nlohmann::json::parse(r.out);
+    anim::TwoBoneGoal<double> g;
+    g.target = {0.3, -1.2, 0.5};
+    g.pole = Vec3<double>{0, 0, 5};
+    const auto s = anim::solve_two_bone<double>({0, 0, 0}, {0, -1, 0.1}, {0, -2, 0}, g);
+    for (int k = 0; k < 3; ++k) {
+        EXPECT_EQ(j["mid"][std::size_t(k)].get<double>(), s.mid[k]);
+        EXPECT_EQ(j["end"][std::size_t(k)].get<double>(), s.end[k]);
+    }
+    EXPECT_TRUE(j["reachable"].get<bool>());
+    EXPECT_DOUBLE_EQ(j["reach"].get<double>(), std::sqrt(1.01) * 2);
+    const auto far = run("ik two-bone --root 0,0,0 --mid 1,0,0 --end 2,0,0 --target 10,0,0");
+    ASSERT_EQ(far.status, 0) << far.err;
+    EXPECT_NE(far.out.find("out of reach"), std::string::npos) << far.out;
+    const auto c =
+        run("ik chain --offsets '0,0,0;1,0,0;1,0,0;0.5,0,0' --target 1,1.5,0 --limit 0:30,30,-10,10 "
+            "--limit 1:60,20,-5,5 --degrees --json --cones 8 --solver ccd");
+    ASSERT_EQ(c.status, 0) << c.err;
+    const auto cj = nlohmann::json::parse(c.out);
+    ASSERT_EQ(cj["cones"].size(), 2u);
+    for (const auto& cone : cj["cones"]) {
+        EXPECT_EQ(cone["rays"].size(), 8u);
+        EXPECT_EQ(cone["violation"].get<double>(), 0.0);
+    }
+    EXPECT_EQ(cj["positions"].size(), 4u);
+    const std::pair<std::string, std::string> bad[] = {
+        {"ik two-bone --root 0,0,0 --mid 0,0,0 --end 1,0,0 --target 1,1,0", "the joints coincide"},
+        {"ik two-bone --root 0,0 --mid 1,0,0 --end 2,0,0 --target 1,1,0", "expected three numbers"},
+        {"ik two-bone --root 0,0,0 --mid 1,0,0 --end 2,0,0 --target 1,1,0 --soften 0", "soften ratio"},
+        {"ik chain --offsets '0,0,0;1,0,0' --target 1,1,0 --limit 3:1,1,0,0", "joint 3 is out of range"},
+        {"ik chain --offsets '0,0,0;1,0,0' --target 1,1,0 --limit x", "expected JOINT:SWING1"},
+        {"ik chain --offsets '0,0,0;1,0,0' --target 1,1,0 --solver newton", "use ccd or fabrik"},
+    };
+    for (const auto& [args, message] : bad) {
+        const auto e = run(args);
+        EXPECT_EQ(e.status, 2) << args;
+        EXPECT_NE(e.err.find(message), std::string::npos) << args << ": " << e.err;
+    }
+}
+
+TEST(RetargetCli, JsonReport) {
+    const auto out = scratch("json.bvh");
+    std::filesystem::remove(out);
+    const auto r = run("bvh retarget '" + data("cmu_walk.bvh") + "' --onto '" + data("mixamo_tpose.bvh") + "' '" +
+                       out.string() + "' --json");
+    ASSERT_EQ(r.status, 0) << r.err;
+    const auto j = nlohmann::json::parse(r.out);
+    EXPECT_EQ(j["map"].size(), 22u);
+    EXPECT_EQ(j["unmapped_target"].size(), 0u);
+    EXPECT_EQ(j["feet"].size(), 2u);
+    for (const auto& f : j["feet"]) {
+        EXPECT_GE(f["contacts"].size(), 2u);
+        EXPECT_LE(f["skate_after_max"].get<double>(), 1e-9 * j["target_hip_height"].get<double>());
+    }
+    EXPECT_EQ(j["frames"].get<int>(), 344);
 }

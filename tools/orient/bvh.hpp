@@ -91,6 +91,7 @@ struct BvhRetargetOptions {
     std::string order;  // as for convert
     double scale = 1;  // glTF only
     int precision = 0;
+    bool json = false;  // the report as one JSON document
 };
 
 struct BvhIkOptions {

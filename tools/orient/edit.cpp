@@ -10,6 +10,8 @@
 #include <orient/anim/retarget.hpp>
 #include <orient/io/gltf.hpp>
 
+#include <nlohmann/json.hpp>
+
 #include <algorithm>
 #include <cmath>
 #include <fstream>
@@ -208,6 +210,50 @@ int run_bvh_retarget(const BvhRetargetOptions& o, std::FILE* out, std::FILE* err
         }
     }
 
+    if (o.json) {
+        using nlohmann::json;
+        const auto names = [](const anim::Skeleton<double>& s, const std::vector<std::size_t>& js) {
+            json list = json::array();
+            for (std::size_t j : js) list.push_back(s.name(j));
+            return list;
+        };
+        json pairs = json::array();
+        for (const auto& [j, k] : rep.map.pairs) pairs.push_back({a->skeleton.name(j), t->skeleton.name(k)});
+        json feet = json::array();
+        for (const auto& f : rep.feet) {
+            json ranges = json::array();
+            for (std::size_t k = 0; k < f.contact.size(); ++k)
+                if (f.contact[k] && (k == 0 || !f.contact[k - 1])) {
+                    std::size_t e = k;
+                    while (e + 1 < f.contact.size() && f.contact[e + 1]) ++e;
+                    ranges.push_back({k, e});
+                }
+            feet.push_back({{"source_joint", f.source_joint},
+                            {"target_joint", f.target_joint},
+                            {"contacts", ranges},
+                            {"contact_frames", f.contact_frames},
+                            {"skate_before_mean", f.skate_before_mean},
+                            {"skate_before_max", f.skate_before_max},
+                            {"skate_after_mean", f.skate_after_mean},
+                            {"skate_after_max", f.skate_after_max}});
+        }
+        const auto v = [](const Vec3<double>& x) { return json{x.x, x.y, x.z}; };
+        const json j = {{"map", pairs},
+                        {"map_from", o.map.empty() ? "names" : "file"},
+                        {"unmapped_source", names(a->skeleton, rep.map.unmapped_source)},
+                        {"unmapped_target", names(t->skeleton, rep.map.unmapped_target)},
+                        {"scale", rep.scale},
+                        {"source_hip_height", rep.source_hip_height},
+                        {"target_hip_height", rep.target_hip_height},
+                        {"source_up", v(rep.source_up)},
+                        {"target_up", v(rep.target_up)},
+                        {"feet", feet},
+                        {"lowest_hips", rep.lowest_hips},
+                        {"frames", r->frames.frames},
+                        {"output", path}};
+        std::fprintf(out, "%s\n", j.dump(2).c_str());
+        return 0;
+    }
     std::fprintf(out, "map (%zu pairs%s):\n", rep.map.pairs.size(),
                  o.map.empty() ? ", by joint names" : ", from the file");
     for (const auto& [j, k] : rep.map.pairs)
@@ -374,8 +420,9 @@ int run_bvh_ik(const BvhIkOptions& o, std::FILE* out, std::FILE* err) {
 
     using Solver = anim::FramesIk<double>::Solver;
     anim::FramesIk<double> goal;
-    goal.solver = o.solver == "two-bone" ? Solver::two_bone
-                                         : (o.solver == "ccd" ? Solver::ccd : (o.solver == "fabrik" ? Solver::fabrik : Solver::aim));
+    goal.solver = o.solver == "two-bone"
+        ? Solver::two_bone
+        : (o.solver == "ccd" ? Solver::ccd : (o.solver == "fabrik" ? Solver::fabrik : Solver::aim));
     goal.joints = o.solver == "aim" ? std::vector<std::size_t>{*end} : chain;
     goal.first = first;
     goal.last = last;

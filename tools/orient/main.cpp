@@ -1,6 +1,7 @@
 // orient: the command-line tool. Subcommands live in their own files.
 #include "bvh.hpp"
 #include "gltf.hpp"
+#include "ik.hpp"
 #include "convert.hpp"
 #include "demo.hpp"
 #include "interpolate.hpp"
@@ -233,6 +234,9 @@ int main(int argc, char** argv) {
     bvh_retarget->add_option("--order", retarget.order, "BVH output: rotation orders as for convert");
     bvh_retarget->add_option("--scale", retarget.scale, "glTF output: multiply lengths by this");
     bvh_retarget->add_option("--precision", retarget.precision, "BVH output: significant digits");
+    bvh_retarget->add_flag("--json", retarget.json,
+                           "The report as one JSON document (the map, the unmapped joints, the scale, the up axes, "
+                           "and per foot its contacts as frame ranges and the skate)");
 
     BvhIkOptions ik;
     auto* bvh_ik = bvh_cmd->add_subcommand(
@@ -258,6 +262,39 @@ int main(int argc, char** argv) {
     bvh_ik->add_option("--tolerance", ik.tolerance,
                        "ccd, fabrik: stop within this fraction of the reach (default 1e-10)");
     bvh_ik->add_option("--precision", ik.precision, "Significant digits (default: shortest exact)");
+
+    auto* ik_cmd =
+        app.add_subcommand("ik", "One inverse-kinematics problem: two-bone, or a chain by CCD or FABRIK with limits");
+    ik_cmd->require_subcommand(1);
+    IkTwoBoneOptions two;
+    auto* ik_two = ik_cmd->add_subcommand(
+        "two-bone", "The analytic two-bone solve of three joints' world positions (law of cosines, pole, soft reach)");
+    ik_two->add_option("--root", two.root, "The root joint X,Y,Z (shoulder, hip)")->required();
+    ik_two->add_option("--mid", two.mid, "The mid joint X,Y,Z (elbow, knee)")->required();
+    ik_two->add_option("--end", two.end, "The end joint X,Y,Z (wrist, ankle)")->required();
+    ik_two->add_option("--target", two.target, "Where the end should go, X,Y,Z")->required();
+    ik_two->add_option("--pole", two.pole, "The point X,Y,Z the mid joint bends towards (default: keep the plane)");
+    ik_two->add_option("--hinge", two.hinge, "The axis X,Y,Z a straight chain bends about");
+    ik_two->add_option("--soften", two.soften, "Start softening the reach at this fraction of it (default 1: off)");
+    ik_two->add_option("--weight", two.weight, "How much of the solve is applied, 0 to 1 (default 1)");
+    ik_two->add_flag("--json", two.json, "One JSON object (with the reach and the soft zone)");
+    IkChainOptions chain_opt;
+    auto* ik_chain = ik_cmd->add_subcommand("chain", "A chain of joints by CCD or FABRIK, with swing–twist limits");
+    ik_chain->add_option("--solver", chain_opt.solver, "ccd or fabrik (default)");
+    ik_chain
+        ->add_option("--offsets", chain_opt.offsets,
+                     "x,y,z;x,y,z;…: the first joint's position, each next joint's offset from the one "
+                     "before, the effector's last (the rest pose: no rotation)")
+        ->required();
+    ik_chain->add_option("--target", chain_opt.target, "The effector's goal X,Y,Z")->required();
+    ik_chain->add_option("--limit", chain_opt.limits,
+                         "JOINT:SWING1,SWING2,TWISTMIN,TWISTMAX, a swing–twist cone about the joint's bone "
+                         "(repeatable)");
+    ik_chain->add_flag("--degrees", chain_opt.degrees, "Limit angles in degrees");
+    ik_chain->add_option("--iterations", chain_opt.iterations, "At most this many sweeps (default 64)");
+    ik_chain->add_option("--tolerance", chain_opt.tolerance, "Stop within this fraction of the reach (default 1e-10)");
+    ik_chain->add_option("--cones", chain_opt.cones, "With --json: this many rays along each limit cone's edge");
+    ik_chain->add_flag("--json", chain_opt.json, "One JSON object");
 
     auto* gltf_cmd = app.add_subcommand("gltf", "glTF 2.0 files: report, convert an animation to BVH, validate");
     gltf_cmd->require_subcommand(1);
@@ -306,6 +343,8 @@ int main(int argc, char** argv) {
     if (bvh_gltf->parsed()) return run_bvh_to_gltf(gltf, stdout, stderr);
     if (bvh_retarget->parsed()) return run_bvh_retarget(retarget, stdout, stderr);
     if (bvh_ik->parsed()) return run_bvh_ik(ik, stdout, stderr);
+    if (ik_two->parsed()) return run_ik_two_bone(two, stdout, stderr);
+    if (ik_chain->parsed()) return run_ik_chain(chain_opt, stdout, stderr);
     if (gltf_info_cmd->parsed()) return run_gltf_info(gltf_info, stdout, stderr);
     if (gltf_bvh->parsed()) return run_gltf_to_bvh(to_bvh, stdout, stderr);
     if (gltf_validate->parsed()) return run_gltf_validate(validate, stdout, stderr);
