@@ -39,12 +39,13 @@ if [ ! -f "$web/wasm/CMakeCache.txt" ]; then
 fi
 cmake --build "$web/wasm" -j2
 
-# The site: the page, orient's module, three.js, the bundled CMU walk.
+# The site: the page, orient's module, three.js, the bundled clips (the CMU walk; walk01 and the
+# Mixamo rig for the retargeting preview).
 site="$web/site"
 rm -rf "$site"
 mkdir -p "$site/vendor" "$site/data"
 cp "$ORIENT_ROOT"/web/site/* "$site/"
-cp "$ORIENT_ROOT/data/bvh/cmu_walk.bvh" "$site/data/"
+cp "$ORIENT_ROOT/data/bvh/cmu_walk.bvh" "$ORIENT_ROOT/data/bvh/walk01.bvh" "$ORIENT_ROOT/data/bvh/mixamo_tpose.bvh" "$site/data/"
 cp "$web/wasm/orient.mjs" "$web/wasm/orient.wasm" "$site/"
 cp "$npm_dir"/node_modules/three/build/three.module.js "$npm_dir"/node_modules/three/build/three.core.js "$site/vendor/"
 

@@ -24,7 +24,8 @@ target_compile_options(orient_web_gltf PRIVATE -O2)
 
 set(cli ${ORIENT_ROOT}/tools/orient)
 add_executable(orient_web src/bindings.cpp ${cli}/convert.cpp ${cli}/interpolate.cpp ${cli}/curve_build.cpp ${cli}/svg.cpp ${cli}/files.cpp ${cli}/common.cpp
-                          ${cli}/numbers.cpp ${cli}/representation.cpp ${cli}/bvh.cpp src/mocap.cpp)
+                          ${cli}/numbers.cpp ${cli}/representation.cpp ${cli}/bvh.cpp ${cli}/edit.cpp ${cli}/ik.cpp src/mocap.cpp
+                          src/edit.cpp)
 target_include_directories(orient_web PRIVATE ${cli} ${CMAKE_BINARY_DIR}/host-include)
 target_link_libraries(orient_web PRIVATE orient::orient orient_web_gltf orient_warnings)
 target_compile_options(orient_web PRIVATE -O2)

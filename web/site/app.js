@@ -1,11 +1,12 @@
-// The page's entry: the Euler-angle view (here), the curves view (curves.js) and the
-// motion-capture view (mocap.js). The Euler view: a convention, three angles, the body in its
+// The page's entry: the Euler-angle view (here), the curves view (curves.js), the
+// motion-capture view (mocap.js) and the IK and retargeting view (edit.js). The Euler view: a convention, three angles, the body in its
 // gimbal rig, and the same rotation in every other representation and convention. Every number comes from orient
 // (orient_api.js); this file only lays them out and draws them.
 import * as THREE from 'three';
 import { loadOrient, READOUTS } from './orient_api.js';
 import { initCurves } from './curves.js';
 import { initMocap } from './mocap.js';
+import { initEdit } from './edit.js';
 import { View3D } from './view3d.js';
 
 const AXIS_COLOR = { x: 0xdd3333, y: 0x22aa22, z: 0x3366cc };
@@ -261,8 +262,9 @@ async function main() {
   $('euler-view').setAttribute('aria-busy', 'false');
   const curves = initCurves(orient);
   const mocap = initMocap(orient);
+  const edit = initEdit(orient);
   // Tabs: click, or the arrow keys on the tab list.
-  const tabs = [$('tab-euler'), $('tab-curves'), $('tab-mocap')];
+  const tabs = [$('tab-euler'), $('tab-curves'), $('tab-mocap'), $('tab-edit')];
   const show = tab => {
     for (const t of tabs) {
       const on = t === tab;
@@ -274,6 +276,7 @@ async function main() {
     rig.resize();
     curves.resize();
     mocap.resize();
+    edit.resize();
   };
   tabs.forEach((t, i) => {
     t.addEventListener('click', () => show(t));
@@ -282,6 +285,7 @@ async function main() {
     });
   });
   await mocap.loaded;
+  await edit.loaded;
   document.body.dataset.ready = '1';
 }
 

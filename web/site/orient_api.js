@@ -73,6 +73,24 @@ export class Orient {
     return this.module.bvh_to_gltf(name, output);
   }
 
+  // `orient ik two-bone --json` for three joints' positions and a target (each "x,y,z"; pole ''
+  // for none): { status, out (the JSON), err }.
+  ikTwoBone(root, mid, end, target, pole, soften, weight) {
+    return this.module.ik_two_bone(root, mid, end, target, pole, soften, weight);
+  }
+
+  // `orient ik chain --solver SOLVER --offsets O --target T --limit …  --degrees --cones N --json`
+  // (`limits` separated by '|'): { status, out, err }.
+  ikChain(solver, offsets, target, limits, cones) {
+    return this.module.ik_chain(solver, offsets, target, limits, cones);
+  }
+
+  // `orient bvh retarget --json --force SOURCE --onto TARGET OUTPUT` on files in memory:
+  // { status, out (the report), err }; OUTPUT is then a file bvhPositions can read.
+  bvhRetarget(source, onto, output) {
+    return this.module.bvh_retarget(source, onto, output);
+  }
+
   // A joint's rotation channels frame by frame, as the file has them (order '' and no filter)
   // or as `orient bvh convert --order JOINT=ORDER [--filter-euler]` writes them: { status, err,
   // order, names, degrees (Float64Array, frames × 3), near_lock, jumps (frame numbers) }.

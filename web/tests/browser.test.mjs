@@ -492,11 +492,79 @@ await page.screenshot({ path: join(args.out, 'euler_1280x720.png') });
   await page.click('#tab-euler');
 }
 
+// The IK and retargeting view: the arm's and the leg's solves are `orient ik`'s, number for
+// number, as the targets are typed or dragged; the preview's skeletons and contacts are `orient bvh
+// retarget --json`'s and `orient bvh positions`'.
+{
+  await page.click('#tab-edit');
+  await page.waitForFunction(() => document.getElementById('edit-view').dataset.retargeted === 'walk01.bvh,mixamo_tpose.bvh', null, { timeout: 30000 });
+  const ARM = ['--root', '0.2,1.45,0', '--mid', '0.22,1.17,-0.05', '--end', '0.2,0.9,0'];
+  const LEG = ['--offsets', '-0.1,0.95,0;0,-0.45,0;0,-0.42,0;0,-0.04,0.15', '--limit', '0:70,45,-20,20', '--limit', '1:80,10,-5,5', '--degrees', '--cones', '24', '--json', '--solver', 'fabrik'];
+  const nativeArm = (target, pole, soften) => JSON.parse(execFileSync(args.orient, ['ik', 'two-bone', ...ARM, '--target', target,
+    ...(pole ? ['--pole', pole] : []), '--soften', String(soften), '--json'], { encoding: 'utf8' }));
+  const shown = async () => [JSON.parse(await page.$eval('#edit-view', v => v.dataset.arm)), JSON.parse(await page.$eval('#edit-view', v => v.dataset.leg))];
+  const setInput = (id, value) => page.$eval(`#${id}`, (e, v) => { e.value = v; e.dispatchEvent(new Event('change')); }, value);
+  const same = (a, b) => JSON.stringify(a) === JSON.stringify(b);
+  // The same structure, the numbers equal to 1e-12 (WebAssembly's libm may round the last digit
+  // of an atan2 or a square root differently, as in the motion-capture view's positions).
+  const near = (a, b) => typeof a === 'number' ? Math.abs(a - b) <= 1e-12 * Math.max(1, Math.abs(a), Math.abs(b))
+    : (Array.isArray(a) ? Array.isArray(b) && a.length === b.length && a.every((x, i) => near(x, b[i]))
+      : (a && typeof a === 'object' ? Object.keys(a).length === Object.keys(b).length && Object.keys(a).every(k => near(a[k], b[k])) : a === b));
+  let [arm, leg] = await shown();
+  check(near(arm, nativeArm('0.45,1.15,0.3', '0.3,1.1,-0.6', 0.9)), 'the arm is orient ik two-bone\'s answer');
+  check(near(leg, JSON.parse(execFileSync(args.orient, ['ik', 'chain', ...LEG, '--target', '-0.1,0.15,0.35'], { encoding: 'utf8' }))), 'the leg is orient ik chain\'s answer');
+  check(leg.cones.length === 2 && leg.cones.every(c => c.violation === 0 && c.rays.length === 24), 'two limit cones, both held');
+  for (const [target, pole, soften, status] of [['2,1.45,0', '0.3,1.1,-0.6', 0.9, 'out of reach'], ['0.2,1.45,0.5', '0.2,1.45,-0.6', 1, 'ill-conditioned'],
+                                                  ['0.2,0.95,0.2', '0.3,1.1,-0.6', 1, 'reached']]) {
+    await page.$eval('#ik-soften', (e, v) => { e.value = v; e.dispatchEvent(new Event('input')); }, String(soften));
+    await setInput('ik-pole', pole);
+    await setInput('ik-arm-target', target);
+    [arm] = await shown();
+    check(near(arm, nativeArm(target, pole, soften)), `arm target ${target}: orient ik two-bone's answer`);
+    check((await page.$eval('#ik-arm-status', e => e.textContent)).includes(status), `arm target ${target}: the status says ${status}`);
+  }
+  // Dragging the leg's target moves it, and the solve follows.
+  const before = await page.$eval('#ik-leg-target', e => e.value);
+  const [gx, gy] = (await page.$eval('#ik-scene', c => c.dataset.legTarget)).split(',').map(Number);
+  await page.mouse.move(gx, gy);
+  await page.mouse.down();
+  await page.mouse.move(gx + 40, gy - 30, { steps: 5 });
+  await page.mouse.up();
+  const after = await page.$eval('#ik-leg-target', e => e.value);
+  check(after !== before, `dragging the leg's target moves it (${before} → ${after})`);
+  [, leg] = await shown();
+  check(near(leg, JSON.parse(execFileSync(args.orient, ['ik', 'chain', ...LEG, '--target', after], { encoding: 'utf8' }))), 'after the drag the leg is still orient ik chain\'s answer');
+  check((await canvasColours('ik-scene')) >= 8, 'the IK view is drawn');
+  // The preview: both retargetings as the native tool reports them; contacts marked per frame.
+  const reports = ['walk01.bvh', 'mixamo_tpose.bvh'].map(onto => JSON.parse(execFileSync(args.orient, ['bvh', 'retarget', join(args.data, 'cmu_walk.bvh'),
+    '--onto', join(args.data, onto), join(args.out, `retargeted_${onto}`), '--json', '--force'], { encoding: 'utf8' })));
+  const rows = await page.$$eval('#retarget-report tbody tr', rs => rs.map(r => [...r.cells].map(c => c.textContent)));
+  check(rows.length === 2 && rows.every((r, i) => Number(r[1]) === reports[i].map.length && r[3] === reports[i].scale.toPrecision(6)),
+    `the report table is orient bvh retarget's (${rows.map(r => r.slice(0, 4).join(' ')).join('; ')})`);
+  for (const f of [20, 100, 170]) {
+    await page.$eval('#retarget-frame', (s, v) => { s.value = v; s.dispatchEvent(new Event('input')); }, f);
+    const planted = (await page.$eval('#retarget-scene', c => c.dataset.planted)).split(',').map(Number);
+    const expect = reports.map(r => r.feet.filter(foot => foot.contacts.some(([a, b]) => f >= a && f <= b)).length);
+    check(same(planted, expect), `frame ${f}: the feet marked in contact are the report's (${planted} against ${expect})`);
+  }
+  check((await canvasColours('retarget-scene')) >= 8, 'the retargeting preview is drawn');
+  await page.screenshot({ path: join(args.out, 'edit_1280x720.png') });
+  await page.focus('#tab-edit');
+  const seen = new Set();
+  for (let i = 0; i < 14; ++i) {
+    await page.keyboard.press('Tab');
+    seen.add(await page.evaluate(() => document.activeElement && document.activeElement.id));
+  }
+  for (const id of ['ik-arm-target', 'ik-pole-on', 'ik-pole', 'ik-soften', 'ik-leg-target', 'ik-scene', 'retarget-play', 'retarget-frame', 'retarget-scene'])
+    check(seen.has(id), `Tab reaches #${id}`);
+  await page.click('#tab-euler');
+}
+
 // A phone-sized viewport: in every view nothing is wider than the screen, and its 3D view is
 // still drawn.
 {
   await page.setViewportSize({ width: 390, height: 844 });
-  for (const [tab, canvas, shot] of [['tab-curves', 'sphere', 'curves'], ['tab-mocap', 'skeleton', 'mocap'], ['tab-euler', 'rig', 'euler']]) {
+  for (const [tab, canvas, shot] of [['tab-curves', 'sphere', 'curves'], ['tab-mocap', 'skeleton', 'mocap'], ['tab-edit', 'ik-scene', 'edit'], ['tab-euler', 'rig', 'euler']]) {
     await page.click(`#${tab}`);
     await page.waitForTimeout(200);
     const [overflow, wide] = await page.evaluate(() => [document.documentElement.scrollWidth - window.innerWidth,
