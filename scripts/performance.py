@@ -54,6 +54,9 @@ def load(path):
         if parts[0] in ("crowd", "playback"):
             crowd[name.replace("/real_time", "")] = b
             continue
+        if parts[0].startswith(("BM_Skin", "BM_TwoBone")):  # per vertex or per chain, beside a peer
+            crowd["edit/" + parts[0][3:]] = b
+            continue
         if parts[0] == "fk" or len(parts) < 4:
             continue
         op, typ, impl, n = parts[:4]
@@ -301,6 +304,14 @@ def main():
                 L.append(f"| {parts[2]} | {rotations} | {b['ns/joint'] * 1e9:.2f} |")
             L += ["", "Target (issue 28): sampling + local → model ≤ 17 ns per joint with slerp, ozz-animation's",
                   "sampling plus local-to-model measured on this machine.", ""]
+        edit = [(n.split("/", 1)[1], b) for n, b in sorted(crowd.items()) if n.startswith("edit/")]
+        if edit:
+            L += ["Skinning (`bench/bench_skinning.cpp`: 10⁵ vertices, four influences each, float) and two-bone",
+                  "IK (`bench/bench_ik.cpp`: 10⁵ reachable chains with poles, float), one core, beside the same",
+                  "written with GLM.", "", "| benchmark | per second |", "|---|---|"]
+            for name, b in edit:
+                L.append(f"| {name} | {b['items_per_second'] / 1e6:.1f} M |")
+            L += ["", "Target (issue 30): two-bone solves ≥ 20 M/s in float on one core.", ""]
 
     ins = json.load(open(a.instructions)) if a.instructions else {}
     L += ["## Instruction counts", ""]

@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 
 #include "anim_support.hpp"
 
@@ -61,6 +62,7 @@ TYPED_TEST(AnimTest, TwoBoneReachesKeepsLengthsAndBendsTowardThePole) {
     using T = TypeParam;
     test::Random rng(301);
     int reached = 0;
+    T worst_reach = 0, worst_length = 0;
     for (int trial = 0; trial < 2000; ++trial) {
         const Chain3<T> k = random_arm<T>(rng);
         const T lo = std::abs(k.l1 - k.l2), hi = k.l1 + k.l2;
@@ -72,6 +74,9 @@ TYPED_TEST(AnimTest, TwoBoneReachesKeepsLengthsAndBendsTowardThePole) {
         const T reach = hi;
         ASSERT_TRUE(s.reachable);
         EXPECT_LE(s.error, reach_tolerance<T>() * reach) << trial;
+        worst_reach = std::max(worst_reach, s.error / reach);
+        worst_length = std::max({worst_length, std::abs(norm(s.mid - k.a) - k.l1) / k.l1,
+                                 std::abs(norm(s.end - s.mid) - k.l2) / k.l2});
         EXPECT_NEAR(norm(s.mid - k.a), k.l1, length_tolerance<T>() * k.l1);
         EXPECT_NEAR(norm(s.end - s.mid), k.l2, length_tolerance<T>() * k.l2);
         // The rotations say where the joints are.
@@ -93,6 +98,8 @@ TYPED_TEST(AnimTest, TwoBoneReachesKeepsLengthsAndBendsTowardThePole) {
         ++reached;
     }
     EXPECT_GT(reached, 1900);
+    std::printf("[orient] two-bone (%s, 2000 reachable targets): largest error %.2e of the reach, bone lengths within %.2e\n",
+                sizeof(T) == 4 ? "float" : "double", double(worst_reach), double(worst_length));
 }
 
 TYPED_TEST(AnimTest, TwoBoneWithoutAPoleKeepsTheBendPlaneAsFarAsItCan) {
@@ -398,6 +405,8 @@ void check_chain_solver(Solve solve, unsigned seed) {
     }
     // Reachable targets are reached; the rare miss is a local minimum of the method, reported.
     EXPECT_GE(converged, trials * 95 / 100) << converged << " of " << trials;
+    std::printf("[orient] chain solver %u (%s): %d of %d random reachable targets reached within %.0e of the reach\n",
+                seed, sizeof(T) == 4 ? "float" : "double", converged, trials, double(reach_tolerance<T>()));
     // With limits: every limit holds afterwards, whatever the target.
     for (int trial = 0; trial < 200; ++trial) {
         IkChain<T> chain = random_chain<T>(rng, 2 + std::size_t(trial % 6));
