@@ -19,8 +19,8 @@ from ._rotation import Rotation
 __all__ = ["TwoBoneResult", "two_bone", "AimResult", "aim", "SwingTwistLimit", "ChainResult", "ccd", "fabrik"]
 
 
-def _points(x, name):
-    a = np.ascontiguousarray(np.asarray(x, dtype=float))
+def _points(x, name, dtype=float):
+    a = np.ascontiguousarray(np.asarray(x, dtype=dtype))
     if a.shape == (3,):
         return a[None, :], True
     if a.ndim != 2 or a.shape[1] != 3:
@@ -78,9 +78,14 @@ def two_bone(root, mid, end, target, pole=None, hinge=None, soften=1.0, weight=1
     the world axis a straight chain bends about. `soften` in (0, 1]: beyond that fraction of the
     reach, the end approaches full extension smoothly instead of snapping straight. `weight` in
     [0, 1] scales both turns. Bone lengths are kept exactly; the joints' twist is not touched
-    (the hinge is about the bend axis). Returns a `TwoBoneResult` (shapes follow the input)."""
+    (the hinge is about the bend axis). float32 arrays (without a hinge) are solved in float on the
+    SIMD batch kernels; anything else in double. Returns a `TwoBoneResult` (shapes follow the input)."""
     named = {"root": root, "mid": mid, "end": end, "target": target, "pole": pole, "hinge": hinge}
-    parsed = {k: _points(v, k) for k, v in named.items() if v is not None}
+    # float32 input (and no hinge) runs on the SIMD batch kernels, in float.
+    single_precision = hinge is None and all(isinstance(v, np.ndarray) and v.dtype == np.float32
+                                             for v in named.values() if v is not None)
+    dtype = np.float32 if single_precision else float
+    parsed = {k: _points(v, k, dtype) for k, v in named.items() if v is not None}
     single = all(s for _, s in parsed.values())
     n = max(a.shape[0] for a, _ in parsed.values())
     arrays = {}
@@ -92,8 +97,12 @@ def two_bone(root, mid, end, target, pole=None, hinge=None, soften=1.0, weight=1
         raise ValueError(f"soften must be in (0, 1], got {soften}")
     if not 0 <= weight <= 1:
         raise ValueError(f"weight must be in [0, 1], got {weight}")
-    d = _core.two_bone(arrays["root"], arrays["mid"], arrays["end"], arrays["target"], arrays.get("pole"),
-                       arrays.get("hinge"), float(soften), float(weight))
+    if single_precision:
+        d = _core.two_bone_float(arrays["root"], arrays["mid"], arrays["end"], arrays["target"], arrays.get("pole"),
+                                 float(soften), float(weight))
+    else:
+        d = _core.two_bone(arrays["root"], arrays["mid"], arrays["end"], arrays["target"], arrays.get("pole"),
+                           arrays.get("hinge"), float(soften), float(weight))
     pick = (lambda a: a[0]) if single else (lambda a: a)
     return TwoBoneResult(Rotation.from_quat(pick(d["root_rotation"])), Rotation.from_quat(pick(d["mid_rotation"])),
                          pick(d["mid"]), pick(d["end"]), pick(d["error"]), pick(d["reachable"]),

@@ -6,6 +6,7 @@
 
 #include <orient/anim/ik.hpp>
 #include <orient/anim/retarget.hpp>
+#include <orient/batch/ik.hpp>
 #include <orient/construct.hpp>
 #include <orient/euler_filter.hpp>
 
@@ -449,6 +450,67 @@ py::dict two_bone(const Array<double>& root, const Array<double>& mid, const Arr
     return d;
 }
 
+// Two-bone IK over float32 arrays on the SIMD kernels (orient/batch/ik.hpp): the same answers as
+// `two_bone` in float, many times faster.
+py::dict two_bone_float(const Array<float>& root, const Array<float>& mid, const Array<float>& end,
+                        const Array<float>& target, const std::optional<Array<float>>& pole, float soften,
+                        float weight) {
+    const auto rows3 = [](const Array<float>& a, const char* what) {
+        if (a.ndim() != 2 || a.shape(1) != 3) throw py::value_error(std::string(what) + " must have shape (N, 3)");
+        return std::size_t(a.shape(0));
+    };
+    const std::size_t n = rows3(root, "root");
+    if (rows3(mid, "mid") != n || rows3(end, "end") != n || rows3(target, "target") != n || (pole && rows3(*pole, "pole") != n))
+        throw py::value_error("mid, end, target and pole must have N rows like root");
+    // Structure of arrays: the batch reads x, y and z each from its own array.
+    std::vector<float> in(15 * n);
+    const Array<float>* sources[] = {&root, &mid, &end, &target, pole ? &*pole : nullptr};
+    for (std::size_t p = 0; p < 5; ++p)
+        if (sources[p])
+            for (std::size_t i = 0; i < n; ++i)
+                for (std::size_t k = 0; k < 3; ++k) in[(3 * p + k) * n + i] = sources[p]->data()[3 * i + k];
+    std::vector<float> outs(15 * n);
+    std::vector<std::uint8_t> flags(n);
+    anim::TwoBoneBatch b;
+    b.count = n;
+    for (int k = 0; k < 3; ++k) {
+        const auto K = std::size_t(k);
+        b.root[k] = in.data() + (0 + K) * n, b.mid[k] = in.data() + (3 + K) * n, b.end[k] = in.data() + (6 + K) * n;
+        b.target[k] = in.data() + (9 + K) * n;
+        if (pole) b.pole[k] = in.data() + (12 + K) * n;
+        b.mid_out[k] = outs.data() + (8 + K) * n, b.end_out[k] = outs.data() + (11 + K) * n;
+    }
+    for (int k = 0; k < 4; ++k) {
+        b.root_rotation[k] = outs.data() + std::size_t(k) * n;
+        b.mid_rotation[k] = outs.data() + (4 + std::size_t(k)) * n;
+    }
+    b.error = outs.data() + 14 * n;
+    b.flags = flags.data();
+    b.soften = soften;
+    b.weight = weight;
+    {
+        py::gil_scoped_release release;
+        anim::solve_two_bone(b);
+    }
+    const auto gather = [&](std::size_t first, py::ssize_t width) {
+        auto a = empty<float>({py::ssize_t(n), width});
+        for (std::size_t i = 0; i < n; ++i)
+            for (py::ssize_t k = 0; k < width; ++k) a.mutable_data()[i * std::size_t(width) + std::size_t(k)] = outs[(first + std::size_t(k)) * n + i];
+        return a;
+    };
+    auto reach = py::array_t<bool>(py::ssize_t(n)), ill = py::array_t<bool>(py::ssize_t(n));
+    for (std::size_t i = 0; i < n; ++i) {
+        reach.mutable_data()[i] = (flags[i] & anim::two_bone_reachable) != 0;
+        ill.mutable_data()[i] = (flags[i] & anim::two_bone_ill_conditioned) != 0;
+    }
+    auto err = empty<float>({py::ssize_t(n)});
+    std::copy(outs.begin() + std::ptrdiff_t(14 * n), outs.end(), err.mutable_data());
+    py::dict d;
+    d["root_rotation"] = gather(0, 4), d["mid_rotation"] = gather(4, 4), d["mid"] = gather(8, 3), d["end"] = gather(11, 3);
+    d["error"] = err, d["reachable"] = reach, d["ill_conditioned"] = ill;
+    return d;
+}
+
 py::dict aim(const Array<double>& rotation, const Array<double>& position, const Array<double>& target,
              const std::array<double, 3>& forward, const std::array<double, 3>& up, const std::array<double, 3>& pole,
              const std::array<double, 3>& offset, double weight) {
@@ -622,6 +684,8 @@ void bind_edit(py::module_& m) {
     m.def("euler_filter", &euler_filter, py::arg("angles"), py::arg("seq"));
     m.def("two_bone", &two_bone, py::arg("root"), py::arg("mid"), py::arg("end"), py::arg("target"), py::arg("pole"),
           py::arg("hinge"), py::arg("soften"), py::arg("weight"));
+    m.def("two_bone_float", &two_bone_float, py::arg("root"), py::arg("mid"), py::arg("end"), py::arg("target"),
+          py::arg("pole"), py::arg("soften"), py::arg("weight"));
     m.def("aim", &aim, py::arg("rotation"), py::arg("position"), py::arg("target"), py::arg("forward"), py::arg("up"),
           py::arg("pole"), py::arg("offset"), py::arg("weight"));
     m.def("chain", &chain, py::arg("solver"), py::arg("base_rotation"), py::arg("base_position"), py::arg("offsets"),

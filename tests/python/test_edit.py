@@ -141,6 +141,23 @@ def test_two_bone_reaches_keeps_lengths_and_uses_the_pole():
         orient.ik.two_bone(a, b, c, t, soften=0)
 
 
+def test_two_bone_in_float32_runs_on_the_batch_kernels_and_agrees():
+    rng = np.random.default_rng(13)
+    n = 1003
+    a = rng.uniform(-1, 1, (n, 3))
+    b = a + 0.8 * random_unit(rng, n)
+    c = b + 0.6 * random_unit(rng, n)
+    t = a + rng.uniform(0.3, 1.3, (n, 1)) * random_unit(rng, n)
+    p = a + rng.uniform(-3, 3, (n, 3))
+    d = orient.ik.two_bone(a, b, c, t, pole=p)
+    f = orient.ik.two_bone(*(x.astype(np.float32) for x in (a, b, c, t)), pole=p.astype(np.float32))
+    assert f.end.dtype == np.float32
+    ok = ~d.ill_conditioned
+    assert np.abs(f.end - d.end).max() < 2e-5 * 1.4
+    assert np.abs(f.mid[ok] - d.mid[ok]).max() < 2e-5 * 1.4
+    assert (f.reachable == d.reachable).all()
+
+
 def test_aim_and_limits():
     rng = np.random.default_rng(8)
     n = 500
