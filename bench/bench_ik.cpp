@@ -1,4 +1,4 @@
-// Two-bone IK, solves per second on one core, float: orient's batch solver (SIMD lanes over
+// Two-bone IK and FABRIK, solves per second on one core, float. Two-bone: orient's batch solver (SIMD lanes over
 // arrays of chains, orient/batch/ik.hpp), its scalar solver in a loop, and the textbook
 // two-joint solver written with GLM as engine code often has it (the law of cosines through
 // acos, axis–angle corrections: glm::angleAxis, no pole). 100,000 random reachable chains with
@@ -11,6 +11,7 @@
 #include <glm/gtc/quaternion.hpp>
 
 #include <array>
+#include <optional>
 #include <random>
 #include <vector>
 
@@ -124,5 +125,70 @@ void BM_TwoBone_glm_textbook(benchmark::State& state) {
     state.SetItemsProcessed(state.iterations() * std::int64_t(chains));
 }
 BENCHMARK(BM_TwoBone_glm_textbook);
+
+// FABRIK, 10⁴ characters sharing a 4-joint chain with two limited joints, 8 sweeps each (a
+// frame's budget), float: the batch against the scalar solver chain by chain.
+struct Crowd {
+    static constexpr std::size_t n = 4, count = 10'000;
+    std::vector<float> offsets;
+    std::vector<std::optional<SwingTwistLimit<float>>> limits;
+    std::array<std::vector<float>, 4> rotations;
+    std::array<std::vector<float>, 3> targets;
+    Crowd() {
+        std::mt19937_64 gen(31);
+        std::uniform_real_distribution<float> u(-1, 1);
+        for (std::size_t j = 0; j <= n; ++j)
+            offsets.insert(offsets.end(), {0.1f * u(gen), 0.4f + 0.1f * u(gen), 0.1f * u(gen)});
+        limits.resize(n);
+        SwingTwistLimit<float> l;
+        l.swing_1 = 1.0f, l.swing_2 = 0.6f, l.twist_min = -0.3f, l.twist_max = 0.3f;
+        limits[0] = limits[2] = l;
+        for (auto& r : rotations) r.resize(n * count);
+        for (std::size_t i = 0; i < n * count; ++i) rotations[3][i] = 1;
+        for (auto& t : targets) t.resize(count);
+        for (std::size_t i = 0; i < count; ++i)
+            targets[0][i] = u(gen), targets[1][i] = 1.0f + u(gen), targets[2][i] = u(gen);
+    }
+};
+
+void BM_Fabrik_orient_batch(benchmark::State& state) {
+    static const Crowd c;
+    std::array<std::vector<float>, 4> r;
+    ChainBatch b;
+    b.count = Crowd::count, b.joints = Crowd::n, b.offsets = c.offsets.data(), b.limits = c.limits.data();
+    b.max_iterations = 8;
+    b.tolerance = 1e-5f;
+    for (int k = 0; k < 3; ++k) b.target[k] = c.targets[std::size_t(k)].data();
+    for (auto _ : state) {
+        state.PauseTiming();
+        r = c.rotations;
+        for (int k = 0; k < 4; ++k) b.rotations[k] = r[std::size_t(k)].data();
+        state.ResumeTiming();
+        solve_fabrik(b);
+        benchmark::DoNotOptimize(r[0].data());
+    }
+    state.SetItemsProcessed(state.iterations() * std::int64_t(Crowd::count));
+}
+BENCHMARK(BM_Fabrik_orient_batch);
+
+void BM_Fabrik_orient_scalar(benchmark::State& state) {
+    static const Crowd c;
+    IkChain<float> chain;
+    for (std::size_t j = 0; j <= Crowd::n; ++j)
+        chain.offsets.push_back({c.offsets[3 * j], c.offsets[3 * j + 1], c.offsets[3 * j + 2]});
+    chain.limits = c.limits;
+    ChainOptions<float> o;
+    o.max_iterations = 8;
+    o.tolerance = 1e-5f;
+    for (auto _ : state) {
+        for (std::size_t i = 0; i < Crowd::count; ++i) {
+            chain.rotations.assign(Crowd::n, Quat<float>::identity());
+            const auto s = solve_fabrik(chain, Vec3<float>{c.targets[0][i], c.targets[1][i], c.targets[2][i]}, o);
+            benchmark::DoNotOptimize(s.error);
+        }
+    }
+    state.SetItemsProcessed(state.iterations() * std::int64_t(Crowd::count));
+}
+BENCHMARK(BM_Fabrik_orient_scalar);
 
 }  // namespace

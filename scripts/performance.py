@@ -54,7 +54,7 @@ def load(path):
         if parts[0] in ("crowd", "playback"):
             crowd[name.replace("/real_time", "")] = b
             continue
-        if parts[0].startswith(("BM_Skin", "BM_TwoBone")):  # per vertex or per chain, beside a peer
+        if parts[0].startswith(("BM_Skin", "BM_TwoBone", "BM_Fabrik")):  # per vertex or per chain, beside a peer
             crowd["edit/" + parts[0][3:]] = b
             continue
         if parts[0] == "fk" or len(parts) < 4:
@@ -307,8 +307,9 @@ def main():
         edit = [(n.split("/", 1)[1], b) for n, b in sorted(crowd.items()) if n.startswith("edit/")]
         if edit:
             L += ["Skinning (`bench/bench_skinning.cpp`: 10⁵ vertices, four influences each, float) and two-bone",
-                  "IK (`bench/bench_ik.cpp`: 10⁵ reachable chains with poles, float), one core, beside the same",
-                  "written with GLM.", "", "| benchmark | per second |", "|---|---|"]
+                  "IK (`bench/bench_ik.cpp`: 10⁵ reachable chains with poles, float; FABRIK: 10⁴ characters of a",
+                  "4-joint chain with two limited joints, 8 sweeps each), one core, beside the same written with GLM.",
+                  "", "| benchmark | per second |", "|---|---|"]
             for name, b in edit:
                 L.append(f"| {name} | {b['items_per_second'] / 1e6:.1f} M |")
             L += ["", "Target (issue 30): two-bone solves ≥ 20 M/s in float on one core.", ""]

@@ -460,7 +460,8 @@ py::dict two_bone_float(const Array<float>& root, const Array<float>& mid, const
         return std::size_t(a.shape(0));
     };
     const std::size_t n = rows3(root, "root");
-    if (rows3(mid, "mid") != n || rows3(end, "end") != n || rows3(target, "target") != n || (pole && rows3(*pole, "pole") != n))
+    if (rows3(mid, "mid") != n || rows3(end, "end") != n || rows3(target, "target") != n ||
+        (pole && rows3(*pole, "pole") != n))
         throw py::value_error("mid, end, target and pole must have N rows like root");
     // Structure of arrays: the batch reads x, y and z each from its own array.
     std::vector<float> in(15 * n);
@@ -495,7 +496,8 @@ py::dict two_bone_float(const Array<float>& root, const Array<float>& mid, const
     const auto gather = [&](std::size_t first, py::ssize_t width) {
         auto a = empty<float>({py::ssize_t(n), width});
         for (std::size_t i = 0; i < n; ++i)
-            for (py::ssize_t k = 0; k < width; ++k) a.mutable_data()[i * std::size_t(width) + std::size_t(k)] = outs[(first + std::size_t(k)) * n + i];
+            for (py::ssize_t k = 0; k < width; ++k)
+                a.mutable_data()[i * std::size_t(width) + std::size_t(k)] = outs[(first + std::size_t(k)) * n + i];
         return a;
     };
     auto reach = py::array_t<bool>(py::ssize_t(n)), ill = py::array_t<bool>(py::ssize_t(n));
@@ -506,7 +508,8 @@ py::dict two_bone_float(const Array<float>& root, const Array<float>& mid, const
     auto err = empty<float>({py::ssize_t(n)});
     std::copy(outs.begin() + std::ptrdiff_t(14 * n), outs.end(), err.mutable_data());
     py::dict d;
-    d["root_rotation"] = gather(0, 4), d["mid_rotation"] = gather(4, 4), d["mid"] = gather(8, 3), d["end"] = gather(11, 3);
+    d["root_rotation"] = gather(0, 4), d["mid_rotation"] = gather(4, 4), d["mid"] = gather(8, 3),
+    d["end"] = gather(11, 3);
     d["error"] = err, d["reachable"] = reach, d["ill_conditioned"] = ill;
     return d;
 }

@@ -1,4 +1,4 @@
-// Two-bone IK over arrays of chains (orient/batch/ik.hpp), compiled once per SIMD target
+// Two-bone IK and FABRIK over arrays of chains (orient/batch/ik.hpp), compiled once per SIMD target
 // (Highway foreach_target) and dispatched at run time. Lane by lane the same steps as the
 // scalar solver in src/anim/ik.cpp (its comments give the maths): the interior angle by the law
 // of cosines, the hinge about the bend axis, the swing of the bent chain onto the target line
@@ -17,6 +17,10 @@
 #include <algorithm>
 #include <cstring>
 #include <limits>
+#include <optional>
+#include <vector>
+
+#include <hwy/aligned_allocator.h>
 
 HWY_BEFORE_NAMESPACE();
 namespace orient::anim::HWY_NAMESPACE {
@@ -280,12 +284,231 @@ void SolveTwoBone(const TwoBoneBatch& batch) {
     }
 }
 
+// ---- FABRIK over a batch of characters --------------------------------------------------------
+
+HWY_INLINE hb::Q<D> Conj(const hb::Q<D>& q) { return {hn::Neg(q.x), hn::Neg(q.y), hn::Neg(q.z), q.w}; }
+
+// A limit's constants as the scalar limit_parts makes them (the reference, the twist axis and
+// the two swing axes), kept as plain floats (vectors in a std::vector would not be aligned for
+// the wider targets) and broadcast where used.
+struct LimitConstants {
+    Quat<float> reference;
+    Vec3<float> axis, e1, e2;
+    float swing_1, swing_2, twist_min, twist_max;
+};
+
+struct Limit {
+    hb::Q<D> reference;
+    V3 axis, e1, e2;
+    float swing_1, swing_2, twist_min, twist_max;
+};
+
+LimitConstants MakeLimitConstants(const SwingTwistLimit<float>& l) {
+    const Vec3<float> a = l.twist_axis / norm(l.twist_axis);
+    Vec3<float> e1 = l.swing_axis - dot(l.swing_axis, a) * a;
+    if (!(norm(e1) > 0.01f)) {
+        const float ax = std::abs(a.x), ay = std::abs(a.y), az = std::abs(a.z);
+        const Vec3<float> e =
+            ax <= ay && ax <= az ? Vec3<float>{1, 0, 0} : (ay <= az ? Vec3<float>{0, 1, 0} : Vec3<float>{0, 0, 1});
+        e1 = cross(a, e);
+    }
+    e1 = e1 / norm(e1);
+    return {normalize(l.reference),    a,           e1,         cross(a, e1), std::max(l.swing_1, 0.0f),
+            std::max(l.swing_2, 0.0f), l.twist_min, l.twist_max};
+}
+
+HWY_INLINE Limit Broadcast(const LimitConstants& c) {
+    const D d;
+    const auto v = [&](const Vec3<float>& x) { return V3{hn::Set(d, x.x), hn::Set(d, x.y), hn::Set(d, x.z)}; };
+    return {
+        {hn::Set(d, c.reference.x), hn::Set(d, c.reference.y), hn::Set(d, c.reference.z), hn::Set(d, c.reference.w)},
+        v(c.axis),
+        v(c.e1),
+        v(c.e2),
+        c.swing_1,
+        c.swing_2,
+        c.twist_min,
+        c.twist_max};
+}
+
+// The scalar `clamp` lane by lane: the swing (a rotation vector on e1, e2) scaled back to the
+// cone's edge, the twist clamped; lanes inside keep their rotation.
+HWY_INLINE hb::Q<D> ClampLimit(const Limit& l, const hb::Q<D>& q) {
+    const D d;
+    const VF zero = hn::Zero(d), one = hn::Set(d, 1.0f), two = hn::Set(d, 2.0f), half = hn::Set(d, 0.5f);
+    const hb::Q<D> r = hb::Mul<D>(Conj(l.reference), q);
+    // The twist: r's projection onto the rotations about the axis, w ≥ 0 (identity where r
+    // turns the axis by π).
+    const VF p = Dot(V3{r.x, r.y, r.z}, l.axis);
+    const VF tn = hn::Sqrt(hn::MulAdd(r.w, r.w, hn::Mul(p, p)));
+    const auto defined = hn::Gt(tn, hn::Set(d, 1e-6f));
+    const VF flip = hn::IfThenElse(hn::Lt(r.w, zero), hn::Neg(one), one);
+    const VF tw = hn::IfThenElse(defined, hn::Div(hn::Mul(flip, r.w), tn), one);
+    const VF tp = hn::IfThenElseZero(defined, hn::Div(hn::Mul(flip, p), hn::IfThenElse(defined, tn, one)));
+    const hb::Q<D> twist{hn::Mul(tp, l.axis.x), hn::Mul(tp, l.axis.y), hn::Mul(tp, l.axis.z), tw};
+    hb::Q<D> swing = hb::Mul<D>(r, Conj(twist));
+    const VF sflip = hn::IfThenElse(hn::Lt(swing.w, zero), hn::Neg(one), one);
+    const V3 sv = Scale(sflip, V3{swing.x, swing.y, swing.z});
+    const VF sw = hn::Mul(sflip, swing.w);
+    const VF svn = Norm(sv);
+    const VF angle = hn::Mul(two, hb::Atan2Positive(d, svn, sw));
+    const V3 dir = DivideOrZero(sv, svn);
+    VF s1 = hn::Mul(angle, Dot(dir, l.e1)), s2 = hn::Mul(angle, Dot(dir, l.e2));
+    const VF tau = hn::Mul(two, hb::Atan2(d, tp, tw));
+    auto outside = hn::Or(hn::Gt(tau, hn::Set(d, l.twist_max)), hn::Lt(tau, hn::Set(d, l.twist_min)));
+    if (l.swing_1 == 0.0f) outside = hn::Or(outside, hn::Ne(s1, zero)), s1 = zero;
+    if (l.swing_2 == 0.0f) outside = hn::Or(outside, hn::Ne(s2, zero)), s2 = zero;
+    VF r2 = zero;
+    if (l.swing_1 > 0.0f) r2 = hn::MulAdd(hn::Div(s1, hn::Set(d, l.swing_1)), hn::Div(s1, hn::Set(d, l.swing_1)), r2);
+    if (l.swing_2 > 0.0f) r2 = hn::MulAdd(hn::Div(s2, hn::Set(d, l.swing_2)), hn::Div(s2, hn::Set(d, l.swing_2)), r2);
+    const auto beyond = hn::Gt(r2, one);
+    outside = hn::Or(outside, beyond);
+    if (hn::AllFalse(d, outside)) return q;
+    const VF k = hn::IfThenElse(beyond, hn::Div(one, hn::Sqrt(hn::IfThenElse(beyond, r2, one))), one);
+    s1 = hn::Mul(s1, k), s2 = hn::Mul(s2, k);
+    const VF t2 = hn::Min(hn::Max(tau, hn::Set(d, l.twist_min)), hn::Set(d, l.twist_max));
+    const V3 nv = Add(Scale(s1, l.e1), Scale(s2, l.e2));
+    const VF na = Norm(nv);
+    VF ss, sc, ts, tc;
+    hb::SinCosHalfTurn(d, hn::Mul(half, na), ss, sc);
+    hb::SinCosHalfTurn(d, hn::Mul(half, t2), ts, tc);
+    const V3 sa =
+        Scale(hn::IfThenElseZero(hn::Gt(na, zero), hn::Div(ss, hn::IfThenElse(hn::Gt(na, zero), na, one))), nv);
+    const hb::Q<D> new_swing{sa.x, sa.y, sa.z, sc};
+    const hb::Q<D> new_twist{hn::Mul(ts, l.axis.x), hn::Mul(ts, l.axis.y), hn::Mul(ts, l.axis.z), tc};
+    return Select(outside, Normalize(hb::Mul<D>(hb::Mul<D>(l.reference, new_swing), new_twist)), q);
+}
+
+void SolveFabrik(const ChainBatch& b) {
+    const D d;
+    const std::size_t N = hn::Lanes(d), n = b.joints, count = b.count;
+    if (n == 0 || count == 0) return;
+    const VF zero = hn::Zero(d), one = hn::Set(d, 1.0f);
+    std::vector<Vec3<float>> o(n + 1);
+    std::vector<float> length(n);
+    float reach = 0;
+    for (std::size_t j = 0; j <= n; ++j) o[j] = {b.offsets[3 * j], b.offsets[3 * j + 1], b.offsets[3 * j + 2]};
+    for (std::size_t j = 0; j < n; ++j) reach += length[j] = norm(o[j + 1]);
+    std::vector<std::optional<LimitConstants>> limits(n);
+    if (b.limits)
+        for (std::size_t j = 0; j < n; ++j)
+            if (b.limits[j]) limits[j] = MakeLimitConstants(*b.limits[j]);
+    const auto set3 = [&](const Vec3<float>& v) { return V3{hn::Set(d, v.x), hn::Set(d, v.y), hn::Set(d, v.z)}; };
+    // Per vector of characters: rotations, positions x and the passes' y, in aligned scratch.
+    auto scratch = hwy::AllocateAligned<float>((4 * n + 6 * (n + 1)) * N);
+    float* qs = scratch.get();
+    float* xs = qs + 4 * n * N;
+    float* ys = xs + 3 * (n + 1) * N;
+    const auto loadq = [&](std::size_t j) {
+        return hb::Q<D>{hn::Load(d, qs + (4 * j) * N), hn::Load(d, qs + (4 * j + 1) * N),
+                        hn::Load(d, qs + (4 * j + 2) * N), hn::Load(d, qs + (4 * j + 3) * N)};
+    };
+    const auto storeq = [&](std::size_t j, const hb::Q<D>& q) {
+        hn::Store(q.x, d, qs + (4 * j) * N), hn::Store(q.y, d, qs + (4 * j + 1) * N);
+        hn::Store(q.z, d, qs + (4 * j + 2) * N), hn::Store(q.w, d, qs + (4 * j + 3) * N);
+    };
+    const auto load3 = [&](const float* base, std::size_t j) {
+        return V3{hn::Load(d, base + (3 * j) * N), hn::Load(d, base + (3 * j + 1) * N),
+                  hn::Load(d, base + (3 * j + 2) * N)};
+    };
+    const auto store3 = [&](float* base, std::size_t j, const V3& v) {
+        hn::Store(v.x, d, base + (3 * j) * N), hn::Store(v.y, d, base + (3 * j + 1) * N),
+            hn::Store(v.z, d, base + (3 * j + 2) * N);
+    };
+    HWY_ALIGN float lane[hn::MaxLanes(d)];
+    for (std::size_t i = 0; i < count; i += N) {
+        const std::size_t lanes = std::min(N, count - i);
+        // A short last vector repeats its last character in the spare lanes.
+        const auto gather = [&](const float* p) {
+            for (std::size_t k = 0; k < N; ++k) lane[k] = p[i + std::min(k, lanes - 1)];
+            return hn::Load(d, lane);
+        };
+        const hb::Q<D> base = b.base_rotation[0]
+            ? Normalize(hb::Q<D>{gather(b.base_rotation[0]), gather(b.base_rotation[1]), gather(b.base_rotation[2]),
+                                 gather(b.base_rotation[3])})
+            : hb::Q<D>{zero, zero, zero, one};
+        const V3 base_t = b.base_position[0]
+            ? V3{gather(b.base_position[0]), gather(b.base_position[1]), gather(b.base_position[2])}
+            : V3{zero, zero, zero};
+        const V3 target{gather(b.target[0]), gather(b.target[1]), gather(b.target[2])};
+        for (std::size_t j = 0; j < n; ++j) {
+            hb::Q<D> q = Normalize(hb::Q<D>{gather(b.rotations[0] + j * count), gather(b.rotations[1] + j * count),
+                                            gather(b.rotations[2] + j * count), gather(b.rotations[3] + j * count)});
+            if (limits[j]) q = ClampLimit(Broadcast(*limits[j]), q);  // every limit holds from the start
+            storeq(j, q);
+        }
+        const auto forward_kinematics = [&] {
+            hb::Q<D> w = base;
+            V3 x = Add(base_t, Rotate(base, set3(o[0])));
+            store3(xs, 0, x);
+            for (std::size_t j = 0; j < n; ++j) {
+                w = hb::Mul<D>(w, loadq(j));
+                x = Add(x, Rotate(w, set3(o[j + 1])));
+                store3(xs, j + 1, x);
+            }
+            return Norm(Sub(x, target));
+        };
+        VF error = forward_kinematics();
+        const VF tolerance = hn::Set(d, b.tolerance * reach);
+        for (std::size_t it = 0; it < b.max_iterations; ++it) {
+            const auto active = hn::Gt(error, tolerance);
+            if (hn::AllFalse(d, active)) break;
+            // Backward from the target, then forward from the fixed root; where two points
+            // coincide, along the bone as it is.
+            const auto towards = [&](const V3& from, const V3& to, float len, const V3& fallback) {
+                const V3 dv = Sub(to, from);
+                const VF dn = Norm(dv);
+                const V3 dir = Select(hn::Gt(dn, zero), DivideOrZero(dv, dn), DivideOrZero(fallback, Norm(fallback)));
+                return Add(from, Scale(hn::Set(d, len), dir));
+            };
+            store3(ys, n, target);
+            for (std::size_t j = n; j-- > 0;)
+                store3(ys, j, towards(load3(ys, j + 1), load3(xs, j), length[j], Sub(load3(xs, j), load3(xs, j + 1))));
+            store3(ys, 0, load3(xs, 0));
+            for (std::size_t j = 0; j < n; ++j)
+                store3(ys, j + 1,
+                       towards(load3(ys, j), load3(ys, j + 1), length[j], Sub(load3(xs, j + 1), load3(xs, j))));
+            // The positions as rotations, root first, each limited; the positions follow.
+            hb::Q<D> wp = base;
+            V3 x = load3(xs, 0);
+            for (std::size_t j = 0; j < n; ++j) {
+                const hb::Q<D> q = loadq(j);
+                const hb::Q<D> wj = hb::Mul<D>(wp, q);
+                const V3 from = Rotate(wj, set3(o[j + 1])), to = Sub(load3(ys, j + 1), x);
+                const auto valid = hn::And(active, hn::And(hn::Gt(Norm(from), zero), hn::Gt(Norm(to), zero)));
+                hb::Q<D> turned = Normalize(hb::Mul<D>(hb::Mul<D>(Conj(wp), FromTwoVectors(from, to)), wj));
+                if (limits[j]) turned = ClampLimit(Broadcast(*limits[j]), turned);
+                const hb::Q<D> next = Select(valid, turned, q);
+                storeq(j, next);
+                wp = hb::Mul<D>(wp, next);
+                x = Add(x, Rotate(wp, set3(o[j + 1])));
+                store3(xs, j + 1, x);
+            }
+            error = hn::IfThenElse(active, Norm(Sub(x, target)), error);
+        }
+        for (std::size_t j = 0; j < n; ++j) {
+            const hb::Q<D> q = loadq(j);
+            const VF c[4] = {q.x, q.y, q.z, q.w};
+            for (int k = 0; k < 4; ++k) {
+                hn::Store(c[k], d, lane);
+                std::memcpy(b.rotations[k] + j * count + i, lane, lanes * sizeof(float));
+            }
+        }
+        if (b.error) {
+            hn::Store(error, d, lane);
+            std::memcpy(b.error + i, lane, lanes * sizeof(float));
+        }
+    }
+}
+
 }  // namespace orient::anim::HWY_NAMESPACE
 HWY_AFTER_NAMESPACE();
 
 #if HWY_ONCE
 namespace orient::anim {
 HWY_EXPORT(SolveTwoBone);
+HWY_EXPORT(SolveFabrik);
 void solve_two_bone(const TwoBoneBatch& batch) noexcept { HWY_DYNAMIC_DISPATCH(SolveTwoBone)(batch); }
+void solve_fabrik(const ChainBatch& batch) { HWY_DYNAMIC_DISPATCH(SolveFabrik)(batch); }
 }  // namespace orient::anim
 #endif

@@ -9,7 +9,9 @@
 #include <hwy/targets.h>
 
 #include <array>
+#include <optional>
 #include <cmath>
+#include <cstdio>
 #include <limits>
 #include <string>
 #include <vector>
@@ -126,6 +128,126 @@ TEST(TwoBoneBatch, EveryTargetMatchesTheScalarSolver) {
                     // A lane right at the 0.01 rad boundary may be flagged on one side only.
                     EXPECT_LE(ill_differs, int(count / 100) + 1);
                 }
+            }
+        }
+    }
+    hwy::SetSupportedTargetsForTest(0);
+}
+
+// FABRIK over a batch of characters sharing one chain (offsets, limits) against the scalar
+// solver on each: one sweep agrees to float rounding; run to the end, both reach the reachable
+// targets, and the batch keeps every limit and every bone length.
+TEST(FabrikBatch, EveryTargetMatchesTheScalarSolver) {
+    test::Random rng(402);
+    const std::size_t n = 4, count = 203;
+    std::vector<float> offsets;
+    std::vector<Vec3<float>> o;
+    for (std::size_t j = 0; j <= n; ++j) {
+        const Vec3<float> v{float(rng.uniform(-1, 1)), float(rng.uniform(-1, 1)), float(rng.uniform(-1, 1))};
+        o.push_back(float(rng.uniform(0.3, 1)) / norm(v) * v);
+        offsets.insert(offsets.end(), {o.back().x, o.back().y, o.back().z});
+    }
+    std::vector<std::optional<SwingTwistLimit<float>>> limits(n);
+    for (std::size_t j : {std::size_t(0), std::size_t(2)}) {
+        SwingTwistLimit<float> l;
+        l.twist_axis = o[j + 1] / norm(o[j + 1]);
+        l.swing_1 = 0.9f, l.swing_2 = 0.5f, l.twist_min = -0.3f, l.twist_max = 0.3f;
+        limits[j] = l;
+    }
+    std::array<std::vector<float>, 4> base_q, q0;
+    std::array<std::vector<float>, 3> base_t, target;
+    for (auto& v : base_q) v.resize(count);
+    for (auto& v : q0) v.resize(count * n);
+    for (auto& v : base_t) v.resize(count);
+    for (auto& v : target) v.resize(count);
+    std::vector<IkChain<float>> chains(count);
+    for (std::size_t i = 0; i < count; ++i) {
+        IkChain<float>& c = chains[i];
+        c.base.rotation = rng.unit_quat<float>();
+        c.base.translation = {float(rng.uniform(-1, 1)), float(rng.uniform(-1, 1)), float(rng.uniform(-1, 1))};
+        c.offsets = o;
+        c.limits = limits;
+        for (std::size_t j = 0; j < n; ++j) c.rotations.push_back(rng.unit_quat<float>());
+        // Reachable (another pose's effector) for two in three, anywhere for the rest.
+        IkChain<float> other = c;
+        for (auto& q : other.rotations) q = rng.unit_quat<float>();
+        std::vector<Vec3<float>> x(n + 1);
+        chain_positions(other, std::span<Vec3<float>>(x));
+        const Vec3<float> t = i % 3 ? x[n] : c.base.translation + Vec3<float>{float(rng.uniform(-3, 3)), 0.5f, 0.2f};
+        const Quat<float> b = c.base.rotation;
+        base_q[0][i] = b.x, base_q[1][i] = b.y, base_q[2][i] = b.z, base_q[3][i] = b.w;
+        for (int k = 0; k < 3; ++k) base_t[std::size_t(k)][i] = c.base.translation[k], target[std::size_t(k)][i] = t[k];
+        for (std::size_t j = 0; j < n; ++j) {
+            const Quat<float>& q = c.rotations[j];
+            q0[0][j * count + i] = q.x, q0[1][j * count + i] = q.y, q0[2][j * count + i] = q.z,
+                              q0[3][j * count + i] = q.w;
+        }
+    }
+    for (const std::size_t iterations : {std::size_t(1), std::size_t(64)}) {
+        // The scalar solver, chain by chain.
+        std::vector<IkChain<float>> scalar = chains;
+        std::vector<ChainSolution<float>> solved;
+        ChainOptions<float> options;
+        options.max_iterations = iterations;
+        options.tolerance = 1e-5f;
+        for (auto& c : scalar) solved.push_back(solve_fabrik(c, Vec3<float>{}, options));
+        for (std::size_t i = 0; i < count; ++i) {
+            scalar[i] = chains[i];
+            solved[i] = solve_fabrik(scalar[i], Vec3<float>{target[0][i], target[1][i], target[2][i]}, options);
+        }
+        for (const std::int64_t simd : hwy::SupportedAndGeneratedTargets()) {
+            hwy::SetSupportedTargetsForTest(simd);
+            SCOPED_TRACE(std::string(hwy::TargetName(simd)) + " iterations " + std::to_string(iterations));
+            std::array<std::vector<float>, 4> q = q0;
+            std::vector<float> error(count, -1);
+            ChainBatch b;
+            b.count = count, b.joints = n, b.offsets = offsets.data(), b.limits = limits.data();
+            for (int k = 0; k < 4; ++k)
+                b.base_rotation[k] = base_q[std::size_t(k)].data(), b.rotations[k] = q[std::size_t(k)].data();
+            for (int k = 0; k < 3; ++k)
+                b.base_position[k] = base_t[std::size_t(k)].data(), b.target[k] = target[std::size_t(k)].data();
+            b.max_iterations = iterations;
+            b.tolerance = 1e-5f;
+            b.error = error.data();
+            solve_fabrik(b);
+            std::size_t both = 0, reachable = 0, scalar_reached = 0, batch_reached = 0;
+            for (std::size_t i = 0; i < count; ++i) {
+                IkChain<float> mine = chains[i];
+                for (std::size_t j = 0; j < n; ++j)
+                    mine.rotations[j] = Quat<float>::from_xyzw(q[0][j * count + i], q[1][j * count + i],
+                                                               q[2][j * count + i], q[3][j * count + i]);
+                std::vector<Vec3<float>> x(n + 1);
+                chain_positions(mine, std::span<Vec3<float>>(x));
+                const Vec3<float> t{target[0][i], target[1][i], target[2][i]};
+                EXPECT_NEAR(error[i], norm(x[n] - t), 1e-5f) << i;
+                for (std::size_t j = 0; j < n; ++j) {
+                    EXPECT_NEAR(norm(x[j + 1] - x[j]), norm(o[j + 1]), 2e-6f) << i << " joint " << j;
+                    if (limits[j]) {
+                        EXPECT_LE(violation(*limits[j], mine.rotations[j]), 1e-5f) << i << " joint " << j;
+                    }
+                }
+                if (iterations == 1) {
+                    // One sweep: the same steps, to float rounding.
+                    for (std::size_t j = 0; j < n; ++j)
+                        EXPECT_LE(angular_distance(mine.rotations[j], scalar[i].rotations[j]), 2e-3f)
+                            << i << " joint " << j;
+                    both += std::abs(error[i] - solved[i].error) < 1e-3f;
+                } else if (i % 3) {
+                    ++reachable;
+                    scalar_reached += solved[i].converged;
+                    batch_reached += error[i] <= 1e-5f * (norm(o[1]) + norm(o[2]) + norm(o[3]) + norm(o[4])) * 1.01f;
+                }
+            }
+            if (iterations == 1) {
+                EXPECT_GE(both, count * 98 / 100);
+            } else {
+                if (simd == hwy::SupportedAndGeneratedTargets().front())
+                    std::printf(
+                        "[orient] FABRIK batch (%s): %zu of %zu reachable targets reached, the scalar solver %zu\n",
+                        hwy::TargetName(simd), batch_reached, reachable, scalar_reached);
+                // The limits may leave a target out of reach; the two reach as many, within a few.
+                EXPECT_GE(batch_reached + 3, scalar_reached)
+                    << batch_reached << " and " << scalar_reached << " of " << reachable;
             }
         }
     }

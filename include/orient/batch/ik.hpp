@@ -1,11 +1,15 @@
 #pragma once
 /// \file batch/ik.hpp
-/// Two-bone IK for many chains at once (the legs of a crowd), in float, by the SIMD kernels of
-/// `orient::batch` (part of that library): the solver of `anim::solve_two_bone` lane by lane,
-/// over structure-of-arrays inputs, dispatched to the best target of the machine.
+/// IK for many characters at once (the legs of a crowd), in float, by the SIMD kernels of
+/// `orient::batch` (part of that library): the solvers of `anim::solve_two_bone` and
+/// `anim::solve_fabrik` lane by lane, over structure-of-arrays inputs, dispatched to the best
+/// target of the machine.
+
+#include <orient/anim/ik.hpp>
 
 #include <cstddef>
 #include <cstdint>
+#include <optional>
 
 namespace orient::anim {
 
@@ -41,5 +45,30 @@ struct TwoBoneBatch {
 /// without a pole bends about a fixed perpendicular and is flagged). Agrees with the scalar
 /// solver to float rounding (tests/batch: positions within 2·10⁻⁵ of the chain's reach).
 void solve_two_bone(const TwoBoneBatch& batch) noexcept;
+
+/// One chain (a skeleton's arm or leg) for `count` characters: the offsets and limits shared,
+/// as a crowd shares its skeleton; each character's base, rotations and target its own. Arrays
+/// are per component, then per joint, then per character: rotation component c of joint j of
+/// character i is `rotations[c][j * count + i]`.
+struct ChainBatch {
+    std::size_t count = 0;  ///< characters
+    std::size_t joints = 0;  ///< n (at least 1)
+    const float* offsets = nullptr;  ///< (n + 1) × 3: each joint's offset in its parent's frame, then the effector's
+    const std::optional<SwingTwistLimit<float>>* limits = nullptr;  ///< n, or null for none
+    const float* base_rotation[4]{};  ///< per character x, y, z, w (all null: identity)
+    const float* base_position[3]{};  ///< per character (all null: the origin)
+    float* rotations[4]{};  ///< in and out: the joints' local rotations, x, y, z, w
+    const float* target[3]{};  ///< per character
+    std::size_t max_iterations = 64;  ///< `ChainOptions::max_iterations`
+    float tolerance = 1e-5f;  ///< `ChainOptions::tolerance`: a fraction of the reach
+    float* error = nullptr;  ///< out (optional): |effector − target| per character
+};
+
+/// FABRIK (`anim::solve_fabrik`) for every character of `batch`, the same steps lane by lane: the
+/// backward and forward passes over the positions, the positions turned into rotations joint by
+/// joint and clamped to their limits (in float lanes), until every lane of a vector is within the
+/// tolerance or the iterations run out. Bone lengths are kept (only rotations change) and every
+/// limit holds to float rounding. Precondition: the arrays hold what `count` and `joints` say.
+void solve_fabrik(const ChainBatch& batch);
 
 }  // namespace orient::anim
