@@ -441,8 +441,13 @@ bool chain_valid(const IkChain<T>& chain, const Vec3<T>& target) noexcept {
 
 }  // namespace
 
-template <std::floating_point T>
-ChainSolution<T> solve_ccd(IkChain<T>& chain, const Vec3<T>& target, const ChainOptions<T>& options) {
+namespace {
+
+// What both chain solvers do around their sweeps: refuse an invalid chain (an infinite error),
+// clamp every joint to its limit first, then sweep until the tolerance or the iteration count.
+// `sweep(x)` does one sweep and leaves `x` the chain's positions after it.
+template <class T, class Sweep>
+ChainSolution<T> iterate(IkChain<T>& chain, const Vec3<T>& target, const ChainOptions<T>& options, Sweep sweep) {
     ChainSolution<T> s;
     if (!chain_valid(chain, target)) {
         s.error = std::numeric_limits<T>::infinity();
@@ -455,10 +460,7 @@ ChainSolution<T> solve_ccd(IkChain<T>& chain, const Vec3<T>& target, const Chain
     chain_positions(chain, std::span<Vec3<T>>(x));
     s.error = norm(x[n] - target);
     while (s.error > tolerance && s.iterations < options.max_iterations) {
-        for (std::size_t k = n; k-- > 0;) {
-            turn_joint(chain, k, x[n] - x[k], target - x[k]);
-            chain_positions(chain, std::span<Vec3<T>>(x));
-        }
+        sweep(x);
         ++s.iterations;
         s.error = norm(x[n] - target);
     }
@@ -466,22 +468,25 @@ ChainSolution<T> solve_ccd(IkChain<T>& chain, const Vec3<T>& target, const Chain
     return s;
 }
 
+}  // namespace
+
+template <std::floating_point T>
+ChainSolution<T> solve_ccd(IkChain<T>& chain, const Vec3<T>& target, const ChainOptions<T>& options) {
+    return iterate(chain, target, options, [&](std::vector<Vec3<T>>& x) {
+        const std::size_t n = chain.rotations.size();
+        for (std::size_t k = n; k-- > 0;) {
+            turn_joint(chain, k, x[n] - x[k], target - x[k]);
+            chain_positions(chain, std::span<Vec3<T>>(x));
+        }
+    });
+}
+
 template <std::floating_point T>
 ChainSolution<T> solve_fabrik(IkChain<T>& chain, const Vec3<T>& target, const ChainOptions<T>& options) {
-    ChainSolution<T> s;
-    if (!chain_valid(chain, target)) {
-        s.error = std::numeric_limits<T>::infinity();
-        return s;
-    }
-    const std::size_t n = chain.rotations.size();
-    const T tolerance = options.tolerance * chain_reach(chain);
-    apply_limits(chain);
-    std::vector<Vec3<T>> x(n + 1), y(n + 1);
     std::vector<T> length;  // pushed, not sized: GCC 12 warns of a huge size it cannot rule out
-    for (std::size_t i = 1; i <= n; ++i) length.push_back(norm(chain.offsets[i]));
-    chain_positions(chain, std::span<Vec3<T>>(x));
-    s.error = norm(x[n] - target);
-    // A point `length` from `from` towards `to`; where the two coincide, along `fallback`.
+    for (std::size_t i = 1; i < chain.offsets.size(); ++i) length.push_back(norm(chain.offsets[i]));
+    std::vector<Vec3<T>> y;
+    // A point `len` from `from` towards `to`; where the two coincide, along `fallback`.
     const auto towards = [](const Vec3<T>& from, const Vec3<T>& to, T len, const Vec3<T>& fallback) {
         const Vec3<T> d = to - from;
         const T dn = norm(d);
@@ -489,7 +494,9 @@ ChainSolution<T> solve_fabrik(IkChain<T>& chain, const Vec3<T>& target, const Ch
         const T fn = norm(fallback);
         return fn > T(0) ? from + (len / fn) * fallback : from;
     };
-    while (s.error > tolerance && s.iterations < options.max_iterations) {
+    return iterate(chain, target, options, [&](std::vector<Vec3<T>>& x) {
+        const std::size_t n = chain.rotations.size();
+        y.resize(n + 1);
         // Backward from the target, then forward from the fixed root.
         y[n] = target;
         for (std::size_t i = n; i-- > 0;) y[i] = towards(y[i + 1], x[i], length[i], x[i] - x[i + 1]);
@@ -500,11 +507,7 @@ ChainSolution<T> solve_fabrik(IkChain<T>& chain, const Vec3<T>& target, const Ch
             turn_joint(chain, i, x[i + 1] - x[i], y[i + 1] - x[i]);
             chain_positions(chain, std::span<Vec3<T>>(x));
         }
-        ++s.iterations;
-        s.error = norm(x[n] - target);
-    }
-    s.converged = s.error <= tolerance;
-    return s;
+    });
 }
 
 template <std::floating_point T>
@@ -611,8 +614,8 @@ Result<FramesIkReport<T>> ik_frames(const Skeleton<T>& skeleton, BakedClip<T>& f
             const ChainSolution<T> r =
                 goal.solver == S::ccd ? solve_ccd(*c, target, goal.chain) : solve_fabrik(*c, target, goal.chain);
             for (std::size_t i = 0; i + 1 < goal.joints.size(); ++i)
-                pose.rotations[goal.joints[i]] = weighted(
-                    normalize(c->rotations[i] * conjugate(pose.rotations[goal.joints[i]])), goal.weight) *
+                pose.rotations[goal.joints[i]] =
+                    weighted(normalize(c->rotations[i] * conjugate(pose.rotations[goal.joints[i]])), goal.weight) *
                     pose.rotations[goal.joints[i]];
             report.missed += !r.converged;
             error = goal.weight >= T(1) ? r.error : T(0);

@@ -4,6 +4,7 @@
 
 #include "common.hpp"
 #include "files.hpp"
+#include "ik.hpp"
 #include "numbers.hpp"
 
 #include <orient/anim/ik.hpp>
@@ -26,22 +27,6 @@ std::string quote(std::string_view text) {
     q += printable(text);
     q += '\'';
     return q;
-}
-
-// "X,Y,Z" (or with spaces) as a vector; none after reporting.
-std::optional<Vec3<double>> parse_vector(const std::string& text, const char* option, std::FILE* err) {
-    std::vector<Field> f;
-    std::string problem;
-    std::size_t column = 0;
-    if (!split_numbers(text, f, problem, column)) {
-        report(err, option, quote(text) + ": " + problem + " at column " + std::to_string(column));
-        return std::nullopt;
-    }
-    if (f.size() != 3) {
-        report(err, option, quote(text) + ": expected three numbers X,Y,Z, found " + std::to_string(f.size()));
-        return std::nullopt;
-    }
-    return Vec3<double>{f[0].value, f[1].value, f[2].value};
 }
 
 std::string axis_name(const Vec3<double>& v) {
@@ -315,10 +300,10 @@ int run_bvh_ik(const BvhIkOptions& o, std::FILE* out, std::FILE* err) {
         return 2;
     }
     std::optional<Vec3<double>> fixed, pole;
-    if (!o.target.empty() && !(fixed = parse_vector(o.target, "--target", err))) return 2;
-    if (!o.pole.empty() && !(pole = parse_vector(o.pole, "--pole", err))) return 2;
-    const auto axis = parse_vector(o.axis, "--axis", err), up = parse_vector(o.up, "--up", err),
-               up_world = parse_vector(o.up_world, "--up-world", err);
+    if (!o.target.empty() && !(fixed = parse_point(o.target, "--target", err))) return 2;
+    if (!o.pole.empty() && !(pole = parse_point(o.pole, "--pole", err))) return 2;
+    const auto axis = parse_point(o.axis, "--axis", err), up = parse_point(o.up, "--up", err),
+               up_world = parse_point(o.up_world, "--up-world", err);
     if (!axis || !up || !up_world) return 2;
     if (!check_output(o.output, {o.input.path, o.path}, err)) return 2;
     const auto b = load(o.input, err);

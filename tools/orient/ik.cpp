@@ -16,7 +16,19 @@
 namespace orient::cli {
 namespace {
 
-std::optional<Vec3<double>> vector_of(const std::string& text, const char* option, std::FILE* err) {
+nlohmann::json js(const Vec3<double>& v) { return {v.x, v.y, v.z}; }
+nlohmann::json js(const Quat<double>& q) { return {q.w, q.x, q.y, q.z}; }
+
+std::string text(const Vec3<double>& v) {
+    return format_number(v.x) + " " + format_number(v.y) + " " + format_number(v.z);
+}
+std::string text(const Quat<double>& q) {
+    return format_number(q.w) + " " + format_number(q.x) + " " + format_number(q.y) + " " + format_number(q.z);
+}
+
+}  // namespace
+
+std::optional<Vec3<double>> parse_point(const std::string& text, const char* option, std::FILE* err) {
     std::vector<Field> f;
     std::string problem;
     std::size_t column = 0;
@@ -31,26 +43,14 @@ std::optional<Vec3<double>> vector_of(const std::string& text, const char* optio
     return Vec3<double>{f[0].value, f[1].value, f[2].value};
 }
 
-nlohmann::json js(const Vec3<double>& v) { return {v.x, v.y, v.z}; }
-nlohmann::json js(const Quat<double>& q) { return {q.w, q.x, q.y, q.z}; }
-
-std::string text(const Vec3<double>& v) {
-    return format_number(v.x) + " " + format_number(v.y) + " " + format_number(v.z);
-}
-std::string text(const Quat<double>& q) {
-    return format_number(q.w) + " " + format_number(q.x) + " " + format_number(q.y) + " " + format_number(q.z);
-}
-
-}  // namespace
-
 int run_ik_two_bone(const IkTwoBoneOptions& o, std::FILE* out, std::FILE* err) {
-    const auto a = vector_of(o.root, "--root", err), b = vector_of(o.mid, "--mid", err),
-               c = vector_of(o.end, "--end", err), t = vector_of(o.target, "--target", err);
+    const auto a = parse_point(o.root, "--root", err), b = parse_point(o.mid, "--mid", err),
+               c = parse_point(o.end, "--end", err), t = parse_point(o.target, "--target", err);
     if (!a || !b || !c || !t) return 2;
     anim::TwoBoneGoal<double> g;
     g.target = *t;
-    if (!o.pole.empty() && !(g.pole = vector_of(o.pole, "--pole", err))) return 2;
-    if (!o.hinge.empty() && !(g.hinge = vector_of(o.hinge, "--hinge", err))) return 2;
+    if (!o.pole.empty() && !(g.pole = parse_point(o.pole, "--pole", err))) return 2;
+    if (!o.hinge.empty() && !(g.hinge = parse_point(o.hinge, "--hinge", err))) return 2;
     if (!(o.soften > 0 && o.soften <= 1)) {
         report(err, "--soften", "the soften ratio must be in (0, 1], got " + format_number(o.soften));
         return 2;
@@ -95,7 +95,7 @@ int run_ik_chain(const IkChainOptions& o, std::FILE* out, std::FILE* err) {
     }
     anim::IkChain<double> chain;
     for (const std::string& item : split_list(o.offsets, ';')) {
-        const auto v = vector_of(item, "--offsets", err);
+        const auto v = parse_point(item, "--offsets", err);
         if (!v) return 2;
         chain.offsets.push_back(*v);
     }
@@ -104,7 +104,7 @@ int run_ik_chain(const IkChainOptions& o, std::FILE* out, std::FILE* err) {
         return 2;
     }
     chain.rotations.assign(chain.offsets.size() - 1, Quat<double>::identity());
-    const auto t = vector_of(o.target, "--target", err);
+    const auto t = parse_point(o.target, "--target", err);
     if (!t) return 2;
     const double unit = o.degrees ? std::numbers::pi / 180 : 1;
     for (const std::string& item : o.limits) {

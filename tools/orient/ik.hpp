@@ -1,7 +1,10 @@
 #pragma once
 // `orient ik`: one inverse-kinematics problem given on the command line, solved and printed.
 
+#include <orient/vec3.hpp>
+
 #include <cstdio>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -25,6 +28,9 @@ struct IkChainOptions {
     int cones = 0;  // rays per limit cone in the output
     bool json = false;
 };
+
+/// "X,Y,Z" (or with spaces) as a point; none after reporting the problem under `option`.
+std::optional<Vec3<double>> parse_point(const std::string& text, const char* option, std::FILE* err);
 
 int run_ik_two_bone(const IkTwoBoneOptions& o, std::FILE* out, std::FILE* err);
 int run_ik_chain(const IkChainOptions& o, std::FILE* out, std::FILE* err);
