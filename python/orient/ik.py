@@ -16,7 +16,8 @@ import numpy as np
 from . import _core
 from ._rotation import Rotation
 
-__all__ = ["TwoBoneResult", "two_bone", "AimResult", "aim", "SwingTwistLimit", "ChainResult", "ccd", "fabrik"]
+__all__ = ["TwoBoneResult", "two_bone", "AimResult", "aim", "SwingTwistLimit", "ChainResult", "ccd", "fabrik",
+           "fabrik_crowd"]
 
 
 def _points(x, name, dtype=float):
@@ -219,3 +220,16 @@ def fabrik(offsets, rotations, target, base_rotation=None, base_position=(0, 0, 
     from the fixed root over the joint positions, turned into rotations joint by joint (each
     clamped to its limit) before the next sweep. Returns a `ChainResult`."""
     return _chain("fabrik", offsets, rotations, target, base_rotation, base_position, limits, iterations, tolerance)
+
+
+def fabrik_crowd(offsets, rotations, targets, base_rotation=None, base_position=None, limits=None, iterations=64,
+                 tolerance=1e-5):
+    """FABRIK for many characters sharing one chain, in float32 on the SIMD batch kernels: the
+    chain's `offsets` (n + 1, 3) and `limits` shared, each character's local `rotations`
+    (C, n, 4), `targets` (C, 3) and optional `base_rotation` (C, 4) and `base_position` (C, 3)
+    its own. The steps of `fabrik`, lane by lane. Returns (rotations (C, n, 4) float32, errors
+    (C,) float32)."""
+    f32 = lambda x: None if x is None else np.ascontiguousarray(np.asarray(x, dtype=np.float32))  # noqa: E731
+    lim = [] if limits is None else [None if l is None else l._tuple() for l in limits]
+    return _core.fabrik_crowd(np.ascontiguousarray(np.asarray(offsets, dtype=float)), f32(rotations), f32(targets),
+                              f32(base_rotation), f32(base_position), lim, int(iterations), float(tolerance))

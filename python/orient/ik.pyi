@@ -54,3 +54,6 @@ def ccd(offsets: ArrayLike, rotations: Any, target: ArrayLike, base_rotation: An
 def fabrik(offsets: ArrayLike, rotations: Any, target: ArrayLike, base_rotation: Any = ...,
            base_position: ArrayLike = ..., limits: Optional[Sequence[Optional[SwingTwistLimit]]] = ...,
            iterations: int = ..., tolerance: float = ...) -> ChainResult: ...
+def fabrik_crowd(offsets: ArrayLike, rotations: ArrayLike, targets: ArrayLike, base_rotation: Optional[ArrayLike] = ...,
+                 base_position: Optional[ArrayLike] = ..., limits: Optional[Sequence[Optional[SwingTwistLimit]]] = ...,
+                 iterations: int = ..., tolerance: float = ...) -> Any: ...

@@ -601,6 +601,77 @@ py::dict chain(const std::string& solver, const std::array<double, 4>& base_rota
     return d;
 }
 
+// FABRIK for a crowd in float32 on the SIMD kernels (orient/batch/ik.hpp): one chain's offsets
+// and limits, each character's rotations (C, n, 4), target (C, 3) and optional base.
+py::tuple fabrik_crowd(const Array<double>& offsets, const Array<float>& rotations, const Array<float>& targets,
+                       const std::optional<Array<float>>& base_rotation,
+                       const std::optional<Array<float>>& base_position,
+                       const std::vector<std::optional<LimitTuple>>& limits, std::size_t iterations, float tolerance) {
+    const std::size_t n1 = rows_of(offsets, 3, "offsets");
+    if (n1 < 2) throw py::value_error("a chain needs at least one joint and its effector (two offsets)");
+    const std::size_t n = n1 - 1;
+    if (rotations.ndim() != 3 || std::size_t(rotations.shape(1)) != n || rotations.shape(2) != 4)
+        throw py::value_error("rotations must have shape (characters, " + std::to_string(n) + ", 4)");
+    const std::size_t count = std::size_t(rotations.shape(0));
+    const auto rows = [&](const Array<float>& a, py::ssize_t k, const char* what) {
+        if (a.ndim() != 2 || std::size_t(a.shape(0)) != count || a.shape(1) != k)
+            throw py::value_error(std::string(what) + " must have shape (characters, " + std::to_string(k) + ")");
+    };
+    rows(targets, 3, "targets");
+    if (base_rotation) rows(*base_rotation, 4, "base_rotation");
+    if (base_position) rows(*base_position, 3, "base_position");
+    if (!limits.empty() && limits.size() != n)
+        throw py::value_error("limits must be empty or one per joint (None where free)");
+    std::vector<float> o(offsets.data(), offsets.data() + offsets.size());
+    std::vector<std::optional<anim::SwingTwistLimit<float>>> lim(limits.size());
+    for (std::size_t j = 0; j < limits.size(); ++j)
+        if (limits[j]) {
+            const auto l = limit_of(*limits[j]);
+            anim::SwingTwistLimit<float> f;
+            f.reference = Quat<float>::from_xyzw(float(l.reference.x), float(l.reference.y), float(l.reference.z),
+                                                 float(l.reference.w));
+            f.twist_axis = {float(l.twist_axis.x), float(l.twist_axis.y), float(l.twist_axis.z)};
+            f.swing_axis = {float(l.swing_axis.x), float(l.swing_axis.y), float(l.swing_axis.z)};
+            f.swing_1 = float(l.swing_1), f.swing_2 = float(l.swing_2), f.twist_min = float(l.twist_min),
+            f.twist_max = float(l.twist_max);
+            lim[j] = f;
+        }
+    // Per component, per joint, per character.
+    const auto split = [&](const float* p, std::size_t per, std::size_t width) {
+        std::vector<float> v(per * width * count);
+        for (std::size_t i = 0; i < count; ++i)
+            for (std::size_t j = 0; j < per; ++j)
+                for (std::size_t k = 0; k < width; ++k) v[(k * per + j) * count + i] = p[(i * per + j) * width + k];
+        return v;
+    };
+    std::vector<float> q = split(rotations.data(), n, 4), t = split(targets.data(), 1, 3);
+    std::vector<float> br = base_rotation ? split(base_rotation->data(), 1, 4) : std::vector<float>{};
+    std::vector<float> bp = base_position ? split(base_position->data(), 1, 3) : std::vector<float>{};
+    auto error = empty<float>({py::ssize_t(count)});
+    anim::ChainBatch b;
+    b.count = count, b.joints = n, b.offsets = o.data(), b.limits = lim.empty() ? nullptr : lim.data();
+    for (std::size_t k = 0; k < 4; ++k) {
+        b.rotations[k] = q.data() + k * n * count;
+        if (base_rotation) b.base_rotation[k] = br.data() + k * count;
+    }
+    for (std::size_t k = 0; k < 3; ++k) {
+        b.target[k] = t.data() + k * count;
+        if (base_position) b.base_position[k] = bp.data() + k * count;
+    }
+    b.max_iterations = iterations;
+    b.tolerance = tolerance;
+    b.error = error.mutable_data();
+    {
+        py::gil_scoped_release release;
+        anim::solve_fabrik(b);
+    }
+    auto out = empty<float>({py::ssize_t(count), py::ssize_t(n), 4});
+    for (std::size_t i = 0; i < count; ++i)
+        for (std::size_t j = 0; j < n; ++j)
+            for (std::size_t k = 0; k < 4; ++k) out.mutable_data()[(i * n + j) * 4 + k] = q[(k * n + j) * count + i];
+    return py::make_tuple(out, error);
+}
+
 py::tuple limit_apply(const LimitTuple& limit, const Array<double>& q) {
     const auto l = limit_of(limit);
     const std::size_t n = rows_of(q, 4, "quaternions");
@@ -693,6 +764,9 @@ void bind_edit(py::module_& m) {
           py::arg("pole"), py::arg("offset"), py::arg("weight"));
     m.def("chain", &chain, py::arg("solver"), py::arg("base_rotation"), py::arg("base_position"), py::arg("offsets"),
           py::arg("rotations"), py::arg("target"), py::arg("limits"), py::arg("iterations"), py::arg("tolerance"));
+    m.def("fabrik_crowd", &fabrik_crowd, py::arg("offsets"), py::arg("rotations"), py::arg("targets"),
+          py::arg("base_rotation"), py::arg("base_position"), py::arg("limits"), py::arg("iterations"),
+          py::arg("tolerance"));
     m.def("limit_apply", &limit_apply, py::arg("limit"), py::arg("quaternions"));
 }
 

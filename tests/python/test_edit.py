@@ -201,6 +201,25 @@ def test_chains_reach_and_keep_their_limits():
         orient.ik.ccd(np.zeros((2, 3)), orient.Rotation.random(2), [0, 0, 0])
 
 
+def test_fabrik_crowd_agrees_with_the_chain_solver():
+    rng = np.random.default_rng(14)
+    n, count = 3, 101
+    offsets = rng.uniform(0.3, 1, (n + 1, 1)) * random_unit(rng, n + 1)
+    limits = [orient.ik.SwingTwistLimit(swing_1=0.8, swing_2=0.5, twist_min=-0.3, twist_max=0.3,
+                                        twist_axis=tuple(offsets[1] / np.linalg.norm(offsets[1]))), None, None]
+    rot = SR.random(count * n, random_state=15).as_quat().reshape(count, n, 4)
+    targets = rng.uniform(-1.5, 1.5, (count, 3))
+    q, err = orient.ik.fabrik_crowd(offsets, rot, targets, limits=limits, iterations=1)
+    assert q.dtype == np.float32 and err.shape == (count,)
+    for i in range(0, count, 10):
+        one = orient.ik.fabrik(offsets, rot[i], targets[i], limits=limits, iterations=1, tolerance=1e-5)
+        assert abs(one.error - err[i]) < 1e-3
+        assert (one.rotations.inv() * orient.Rotation.from_quat(q[i].astype(float))).magnitude().max() < 2e-3
+        assert limits[0].violation(orient.Rotation.from_quat(q[i, 0].astype(float))) < 1e-5
+    with pytest.raises(ValueError, match="shape"):
+        orient.ik.fabrik_crowd(offsets, rot[:, :2], targets)
+
+
 def test_bvh_ik_matches_the_command_line(walk, tmp_path):
     out, report = walk.ik("RightHand", target=(20, 120, 10), frames=(10, 30))
     path = tmp_path / "cli.bvh"
