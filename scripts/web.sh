@@ -59,7 +59,7 @@ case "$mode" in
       --validator "$ORIENT_ROOT/tools/orient/validate_gltf.cjs" --validator-modules "$ORIENT_BUILD/gltf-validator"
     if [ "$mode" = figures ]; then
       mkdir -p "$ORIENT_ROOT/docs/figures"
-      for f in euler_lock_1280x720 euler_390x844 curves_1280x720 mocap_1280x720; do cp "$web/artefacts/$f.png" "$ORIENT_ROOT/docs/figures/web_$f.png"; done
+      for f in euler_lock_1280x720 euler_390x844 curves_1280x720 mocap_1280x720 edit_1280x720; do cp "$web/artefacts/$f.png" "$ORIENT_ROOT/docs/figures/web_$f.png"; done
       echo "orient: wrote docs/figures/web_*.png"
     fi
     ;;
