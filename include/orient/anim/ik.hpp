@@ -54,8 +54,10 @@ struct TwoBoneSolution {
     /// joint's new world rotation is `root_rotation · mid_rotation · R_mid`. Its axis is the
     /// bend axis, so neither bone's twist changes.
     Quat<T> mid_rotation = Quat<T>::identity();
-    /// Where the mid and end joints are after the solve.
-    Vec3<T> mid{}, end{};
+    /// Where the mid joint is after the solve.
+    Vec3<T> mid{};
+    /// Where the end joint is after the solve.
+    Vec3<T> end{};
     /// |end − target|.
     T error = T(0);
     /// The target lies within the chain's reach, [|l₁ − l₂|, l₁ + l₂] (to 8 ε of the reach).
@@ -242,22 +244,29 @@ template <std::floating_point T>
 template <std::floating_point T>
 struct FramesIk {
     /// Which solver.
-    enum class Solver { two_bone, ccd, fabrik, aim } solver = Solver::two_bone;
+    enum class Solver { two_bone, ccd, fabrik, aim };
+    Solver solver = Solver::two_bone;  ///< \copydoc Solver
     /// two-bone: the root, mid and end joints (`TwoBoneJoints`); ccd, fabrik: the joints from
     /// the chain's first down to the effector (`joint_path`); aim: the one joint turned.
     std::vector<std::size_t> joints;
     /// The frames solved: first … last − 1.
-    std::size_t first = 0, last = 0;
+    std::size_t first = 0;
+    std::size_t last = 0;  ///< \copydoc first
     /// One world target for every frame, or one per frame of the range.
     std::vector<Vec3<T>> targets;
-    /// two-bone: `TwoBoneGoal::pole`, `soften`.
+    /// two-bone: `TwoBoneGoal::pole`.
     std::optional<Vec3<T>> pole;
+    /// two-bone: `TwoBoneGoal::soften`.
     T soften = T(1);
     /// All solvers: the share applied (two-bone and aim: their weight; the chains: slerp from
     /// each joint's rotation towards the solved one).
     T weight = T(1);
-    /// aim: `AimGoal::forward`, `up`, `pole` (the world up).
-    Vec3<T> forward{T(0), T(0), T(1)}, up{T(0), T(1), T(0)}, world_up{T(0), T(1), T(0)};
+    /// aim: `AimGoal::forward`.
+    Vec3<T> forward{T(0), T(0), T(1)};
+    /// aim: `AimGoal::up`.
+    Vec3<T> up{T(0), T(1), T(0)};
+    /// aim: `AimGoal::pole`, the world up.
+    Vec3<T> world_up{T(0), T(1), T(0)};
     /// ccd, fabrik.
     ChainOptions<T> chain;
 };

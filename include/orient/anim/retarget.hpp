@@ -60,7 +60,8 @@ template <std::floating_point T>
 struct RestPose {
     /// `skeleton`: the skeleton's own rest (a BVH's zero pose, usually a T-pose); `frame`: that
     /// frame of the clip (`frame`); `pose`: the given pose.
-    enum class Kind { skeleton, frame, pose } kind = Kind::skeleton;
+    enum class Kind { skeleton, frame, pose };
+    Kind kind = Kind::skeleton;  ///< which of the three
     std::size_t frame = 0;  ///< with Kind::frame
     Pose<T> pose;  ///< with Kind::pose
 };
@@ -85,8 +86,10 @@ template <std::floating_point T>
 struct RetargetOptions {
     /// Unset: `auto_map`.
     std::optional<JointMap> map;
-    /// The source's rest pose, and the target's (`RestPose`).
-    RestPose<T> source_rest, target_rest;
+    /// The source's rest pose (`RestPose`).
+    RestPose<T> source_rest;
+    /// The target's (`RestPose`; a frame is not allowed: the target has no clip).
+    RestPose<T> target_rest;
     /// Hold foot contacts with two-bone IK (needs each side's upper leg, lower leg and foot in
     /// the target, and the foot in the source, by role).
     bool feet = true;
@@ -97,12 +100,16 @@ struct RetargetOptions {
 /// What a foot did, before and after the contacts were held.
 template <std::floating_point T>
 struct FootReport {
-    std::string source_joint, target_joint;  ///< the feet (ankles) by name
+    std::string source_joint;  ///< the source's foot (ankle) by name
+    std::string target_joint;  ///< the target's foot (ankle) by name
     std::size_t contacts = 0;  ///< how many contacts
     std::size_t contact_frames = 0;  ///< frames inside them
     /// Foot skate: the foot's horizontal movement from one contact frame to the next (target
     /// units per frame), mean and largest, in the retargeted clip without IK and with it.
-    T skate_before_mean = 0, skate_before_max = 0, skate_after_mean = 0, skate_after_max = 0;
+    T skate_before_mean = 0;
+    T skate_before_max = 0;  ///< \copydoc skate_before_mean
+    T skate_after_mean = 0;  ///< \copydoc skate_before_mean
+    T skate_after_max = 0;  ///< \copydoc skate_before_mean
     /// Per frame: 1 inside a contact, 0 outside.
     std::vector<unsigned char> contact;
 };
@@ -112,8 +119,10 @@ template <std::floating_point T>
 struct RetargetReport {
     JointMap map;  ///< the map used
     T scale = 1;  ///< target hip height ÷ source hip height: the root path's scale
-    T source_hip_height = 0, target_hip_height = 0;  ///< in each skeleton's units
-    Vec3<T> source_up{}, target_up{};  ///< the up axes found (unit coordinate axes)
+    T source_hip_height = 0;  ///< in the source's units
+    T target_hip_height = 0;  ///< in the target's units
+    Vec3<T> source_up{};  ///< the source's up axis found (a unit coordinate axis)
+    Vec3<T> target_up{};  ///< the target's
     Quat<T> axes = Quat<T>::identity();  ///< the rotation from the source's axes to the target's
     std::vector<FootReport<T>> feet;  ///< one per foot held (left, then right)
     /// The most the hips were lowered to bring a held foot within its leg's reach (target units).
@@ -124,7 +133,7 @@ struct RetargetReport {
 template <std::floating_point T>
 struct Retargeted {
     BakedClip<T> frames;  ///< the target's frames, at the source's frame times
-    RetargetReport<T> report;
+    RetargetReport<T> report;  ///< what was done, and the figures
 };
 
 /// Retargets `frames` of `source` onto `target`. For each mapped pair (j, k), the target's world

@@ -24,7 +24,7 @@ enum TwoBoneFlag : std::uint8_t {
 /// `count` two-bone problems as arrays: each pointer holds `count` floats (x, y, z of each
 /// point in its own array). The optional arrays are null when not wanted.
 struct TwoBoneBatch {
-    std::size_t count = 0;
+    std::size_t count = 0;  ///< how many chains
     const float* root[3]{};  ///< the root joints' world positions
     const float* mid[3]{};  ///< the mid joints'
     const float* end[3]{};  ///< the end joints'
