@@ -111,7 +111,7 @@ class Animation:
         translations by lerp; ``orient bvh blend`` does the same. `mask`: joint names whose
         subtrees take `other`'s motion (the rest keep this one's)."""
         spf = self._seconds_per_frame(fps)
-        return Animation(_core.animation_blended(self._a, other._a, float(weight), spf, subtree_mask(self, mask)))
+        return Animation(self._a.blend(other._a, float(weight), spf, subtree_mask(self, mask)))
 
     def to_bvh(self, fps=None, order=None, scale=1.0, filter_euler=True):
         """The animation as a new ``orient.bvh.BvhFile`` (a glTF's, for instance): the joints in
@@ -134,8 +134,7 @@ class Animation:
         scale = float(scale)
         if not scale > 0 or not np.isfinite(scale):
             raise ValueError(f"scale must be positive and finite, got {scale}")
-        _core.animation_to_gltf(self._a, os.fspath(path), self._seconds_per_frame(fps), scale, str(up),
-                                bool(overwrite))
+        self._a.to_gltf(os.fspath(path), self._seconds_per_frame(fps), scale, str(up), bool(overwrite))
 
     def _seconds_per_frame(self, fps):
         if fps is None:

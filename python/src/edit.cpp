@@ -313,16 +313,6 @@ py::tuple world(const Animation& a, const Array<double>& times, const std::optio
 
 // ---- Animations out: BVH, and glTF with another up axis ---------------------------------------
 
-BvhFile bvh_of(const BvhFile& like, const Animation& a, double seconds_per_frame, bool filter_euler) {
-    io::BvhFromClipOptions o;
-    o.bake = bake_at(seconds_per_frame, a.duration_slack);
-    o.filter_euler = filter_euler;
-    if (like.bvh.joints.size() != a.skeleton.size())
-        throw py::value_error("the animation has " + std::to_string(a.skeleton.size()) + " joints, the BVH " +
-                              std::to_string(like.bvh.joints.size()));
-    return BvhFile{take(io::to_bvh(like.bvh, a.clip, o), like.path), like.path};
-}
-
 BvhFile animation_to_bvh(const Animation& a, double seconds_per_frame, const std::optional<std::string>& order,
                          double scale, bool filter_euler) {
     if (!(scale > 0) || !std::isfinite(scale)) throw py::value_error("scale must be positive");
@@ -344,53 +334,6 @@ BvhFile animation_to_bvh(const Animation& a, double seconds_per_frame, const std
     }
     b.frame_time = seconds_per_frame;
     return checked(b, "<animation>");
-}
-
-// The rotation that takes the axis named `up` ("y", "z", "-x"…) onto +Y, glTF's up.
-Quat<double> up_to_y(const std::string& up) {
-    static const std::pair<const char*, Vec3<double>> axes[] = {
-        {"x", {1, 0, 0}},   {"y", {0, 1, 0}},  {"z", {0, 0, 1}},  {"-x", {-1, 0, 0}}, {"-y", {0, -1, 0}},
-        {"-z", {0, 0, -1}}, {"+x", {1, 0, 0}}, {"+y", {0, 1, 0}}, {"+z", {0, 0, 1}}};
-    for (const auto& [n, v] : axes)
-        if (up == n || (up.size() == std::strlen(n) && std::equal(up.begin(), up.end(), n, [](char a, char b) {
-                            return std::tolower(static_cast<unsigned char>(a)) == b;
-                        })))
-            return from_two_vectors(v, Vec3<double>{0, 1, 0});
-    throw py::value_error("up must name an axis (x, y, z, -x, -y, -z), got '" + up + "'");
-}
-
-void to_gltf(const Animation& a, const std::string& path, double seconds_per_frame, double scale, const std::string& up,
-             bool overwrite) {
-    io::GltfExportOptions o;
-    o.bake = bake_at(seconds_per_frame, a.duration_slack);
-    o.scale = scale;
-    const Quat<double> r = up_to_y(up);
-    if (r == Quat<double>::identity()) {
-        write_files(take(io::to_gltf(a.skeleton, a.clip, path, o), path), overwrite);
-        return;
-    }
-    // Turned as a whole: each root's rest and motion turned by r (its children follow).
-    auto frames = take(anim::bake(a.clip, o.bake), path);
-    std::vector<anim::RawJoint<double>> raw;
-    for (std::size_t j = 0; j < a.skeleton.size(); ++j) {
-        const auto& rest = a.skeleton.rest(j);
-        const bool root = a.skeleton.parent(j) < 0;
-        raw.push_back({a.skeleton.name(j), a.skeleton.parent(j), root ? rotate(r, rest.translation) : rest.translation,
-                       root ? r * rest.rotation : rest.rotation, rest.scale});
-        if (!root) continue;
-        for (std::size_t f = 0; f < frames.frames; ++f) {
-            frames.rotation(f, j) = normalize(r * frames.rotation(f, j));
-            frames.translation(f, j) = rotate(r, frames.translation(f, j));
-        }
-    }
-    const auto turned = take(anim::Skeleton<double>::create(raw), path);
-    write_files(take(io::to_gltf(turned, frames, path, o), path), overwrite);
-}
-
-Animation blended(const Animation& a, const Animation& other, double weight, double seconds_per_frame,
-                  const std::vector<double>& mask) {
-    const auto frames = a.blended(other, weight, seconds_per_frame, mask);
-    return Animation{a.skeleton, take(anim::clip_from_frames(a.skeleton, frames), ""), seconds_per_frame, 0};
 }
 
 // The Euler filter over an (N, 3) array of one convention (radians).
@@ -747,14 +690,8 @@ void bind_edit(py::module_& m) {
     m.def("bvh_slice", &slice, py::arg("bvh"), py::arg("first"), py::arg("last"), py::arg("step"));
     m.def("bvh_end_sites", &end_sites, py::arg("bvh"));
     m.def("world", &world, py::arg("animation"), py::arg("times"), py::arg("sites"));
-    m.def("bvh_of", &bvh_of, py::arg("like"), py::arg("animation"), py::arg("seconds_per_frame"),
-          py::arg("filter_euler"));
     m.def("animation_to_bvh", &animation_to_bvh, py::arg("animation"), py::arg("seconds_per_frame"), py::arg("order"),
           py::arg("scale"), py::arg("filter_euler"));
-    m.def("animation_to_gltf", &to_gltf, py::arg("animation"), py::arg("path"), py::arg("seconds_per_frame"),
-          py::arg("scale"), py::arg("up"), py::arg("overwrite"));
-    m.def("animation_blended", &blended, py::arg("animation"), py::arg("other"), py::arg("weight"),
-          py::arg("seconds_per_frame"), py::arg("mask"));
     m.def("euler_filter", &euler_filter, py::arg("angles"), py::arg("seq"));
     m.def("two_bone", &two_bone, py::arg("root"), py::arg("mid"), py::arg("end"), py::arg("target"), py::arg("pole"),
           py::arg("hinge"), py::arg("soften"), py::arg("weight"));

@@ -48,7 +48,7 @@ void bind_mocap(py::module_& m) {
         .def("blend", &Animation::blend, py::arg("other"), py::arg("weight"), py::arg("seconds_per_frame"),
              py::arg("mask"))
         .def("to_gltf", &Animation::to_gltf, py::arg("path"), py::arg("seconds_per_frame"), py::arg("scale"),
-             py::arg("overwrite"));
+             py::arg("up"), py::arg("overwrite"));
 
     py::class_<BvhFile>(m, "BvhFile")
         .def_property_readonly("path", [](const BvhFile& b) { return text_of(b.path); })

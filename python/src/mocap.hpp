@@ -8,6 +8,7 @@
 #include <orient/anim/blend.hpp>
 #include <orient/anim/clip.hpp>
 #include <orient/anim/skeleton.hpp>
+#include <orient/construct.hpp>
 #include <orient/io/bvh.hpp>
 #include <orient/io/bvh_animation.hpp>
 #include <orient/io/bvh_report.hpp>
@@ -15,6 +16,7 @@
 #include <pybind11/stl.h>
 #include <cerrno>
 #include <cmath>
+#include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <optional>
@@ -143,6 +145,19 @@ inline py::tuple frame_arrays(const anim::BakedClip<double>& b) {
     return py::make_tuple(rot, tr);
 }
 
+// The rotation that takes the axis named `up` ("y", "z", "-x"…) onto +Y, glTF's up.
+inline Quat<double> up_to_y(const std::string& up) {
+    static const std::pair<const char*, Vec3<double>> axes[] = {
+        {"x", {1, 0, 0}},   {"y", {0, 1, 0}},  {"z", {0, 0, 1}},  {"-x", {-1, 0, 0}}, {"-y", {0, -1, 0}},
+        {"-z", {0, 0, -1}}, {"+x", {1, 0, 0}}, {"+y", {0, 1, 0}}, {"+z", {0, 0, 1}}};
+    for (const auto& [n, v] : axes)
+        if (up == n || (up.size() == std::strlen(n) && std::equal(up.begin(), up.end(), n, [](char a, char b) {
+                            return std::tolower(static_cast<unsigned char>(a)) == b;
+                        })))
+            return from_two_vectors(v, Vec3<double>{0, 1, 0});
+    throw py::value_error("up must name an axis (x, y, z, -x, -y, -z), got '" + up + "'");
+}
+
 // A skeleton and a clip (double), sampled into arrays.
 struct Animation {
     anim::Skeleton<double> skeleton;
@@ -243,17 +258,40 @@ struct Animation {
         return b;
     }
 
-    // The blend as arrays: rotations (F, J, 4), translations (F, J, 3).
-    py::tuple blend(const Animation& other, double weight, double seconds_per_frame,
-                    const std::vector<double>& mask) const {
-        return frame_arrays(blended(other, weight, seconds_per_frame, mask));
+    // The blend as a new animation: one linear key per frame (anim::clip_from_frames).
+    [[nodiscard]] Animation blend(const Animation& other, double weight, double seconds_per_frame,
+                                  const std::vector<double>& mask) const {
+        const auto frames = blended(other, weight, seconds_per_frame, mask);
+        return Animation{skeleton, take(anim::clip_from_frames(skeleton, frames), ""), seconds_per_frame, 0};
     }
 
-    void to_gltf(const std::string& path, double seconds_per_frame, double scale, bool overwrite) const {
+    // glTF keyed at `seconds_per_frame`, lengths × `scale`, the axis named `up` turned onto +Y:
+    // each root's rest and motion turned (its children follow).
+    void to_gltf(const std::string& path, double seconds_per_frame, double scale, const std::string& up,
+                 bool overwrite) const {
         io::GltfExportOptions o;
         o.bake = bake_at(seconds_per_frame, duration_slack);
         o.scale = scale;
-        write_files(take(io::to_gltf(skeleton, clip, path, o), path), overwrite);
+        const Quat<double> r = up_to_y(up);
+        if (r == Quat<double>::identity()) {
+            write_files(take(io::to_gltf(skeleton, clip, path, o), path), overwrite);
+            return;
+        }
+        auto frames = take(anim::bake(clip, o.bake), path);
+        std::vector<anim::RawJoint<double>> raw;
+        for (std::size_t j = 0; j < skeleton.size(); ++j) {
+            const auto& rest = skeleton.rest(j);
+            const bool root = skeleton.parent(j) < 0;
+            raw.push_back({skeleton.name(j), skeleton.parent(j), root ? rotate(r, rest.translation) : rest.translation,
+                           root ? r * rest.rotation : rest.rotation, rest.scale});
+            if (!root) continue;
+            for (std::size_t f = 0; f < frames.frames; ++f) {
+                frames.rotation(f, j) = normalize(r * frames.rotation(f, j));
+                frames.translation(f, j) = rotate(r, frames.translation(f, j));
+            }
+        }
+        const auto turned = take(anim::Skeleton<double>::create(raw), path);
+        write_files(take(io::to_gltf(turned, frames, path, o), path), overwrite);
     }
 
     [[nodiscard]] py::list names() const {

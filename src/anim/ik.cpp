@@ -342,38 +342,46 @@ SwingTwistLimit<double> wide(const SwingTwistLimit<T>& l) noexcept {
     return {q(l.reference), v(l.twist_axis), v(l.swing_axis), l.swing_1, l.swing_2, l.twist_min, l.twist_max};
 }
 
-Quat<double> clamp_wide(const SwingTwistLimit<double>& limit, const Quat<double>& q) noexcept {
-    LimitParts<double> p = limit_parts(limit, q);
-    clamp_swing(limit, p.s1, p.s2);
-    const double twist = std::clamp(p.twist, limit.twist_min, limit.twist_max);
-    const Quat<double> swing = to_quat(RotationVector<double>{p.s1 * p.e1 + p.s2 * p.e2});
-    return normalize(limit.reference * swing * about(p.twist_axis, twist));
-}
+// `q` split against the limit once: how far outside it lies (0 within `rounding`, what `clamp`'s
+// own answer may show when split again), and, when outside, the rotation brought inside.
+struct Judged {
+    double excess = 0;
+    Quat<double> clamped = Quat<double>::identity();
+};
 
-double violation_wide(const SwingTwistLimit<double>& limit, const Quat<double>& q, double rounding) noexcept {
+Judged judge(const SwingTwistLimit<double>& limit, const Quat<double>& q, double rounding) noexcept {
     const LimitParts<double> p = limit_parts(limit, q);
     double s1 = p.s1, s2 = p.s2;
     clamp_swing(limit, s1, s2);
     const double swing_excess = std::hypot(p.s1, p.s2) - std::hypot(s1, s2);
     const double twist_excess = std::max(p.twist - limit.twist_max, limit.twist_min - p.twist);
-    // An excess of rounding's size (what `clamp`'s own answer may show when split again) is
-    // inside.
+    Judged j;
     const double excess = std::max(swing_excess, twist_excess);
-    return excess > rounding ? excess : 0.0;
+    if (!(excess > rounding)) return j;
+    j.excess = excess;
+    const double twist = std::clamp(p.twist, limit.twist_min, limit.twist_max);
+    const Quat<double> swing = to_quat(RotationVector<double>{s1 * p.e1 + s2 * p.e2});
+    j.clamped = normalize(limit.reference * swing * about(p.twist_axis, twist));
+    return j;
+}
+
+template <class T>
+Judged judge(const SwingTwistLimit<T>& limit, const Quat<T>& q) noexcept {
+    return judge(wide(limit), Quat<double>::from_xyzw(q.x, q.y, q.z, q.w), double(kLimitRounding<T>));
 }
 
 }  // namespace
 
 template <std::floating_point T>
 T violation(const SwingTwistLimit<T>& limit, const Quat<T>& q) noexcept {
-    return T(violation_wide(wide(limit), Quat<double>::from_xyzw(q.x, q.y, q.z, q.w), double(kLimitRounding<T>)));
+    return T(judge(limit, q).excess);
 }
 
 template <std::floating_point T>
 Quat<T> clamp(const SwingTwistLimit<T>& limit, const Quat<T>& q) noexcept {
-    if (violation(limit, q) == T(0)) return q;
-    const Quat<double> c = clamp_wide(wide(limit), Quat<double>::from_xyzw(q.x, q.y, q.z, q.w));
-    return normalize(Quat<T>::from_xyzw(T(c.x), T(c.y), T(c.z), T(c.w)));
+    const Judged j = judge(limit, q);
+    if (j.excess == 0) return q;
+    return normalize(Quat<T>::from_xyzw(T(j.clamped.x), T(j.clamped.y), T(j.clamped.z), T(j.clamped.w)));
 }
 
 template <std::floating_point T>
