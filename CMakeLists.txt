@@ -12,8 +12,9 @@ option(ORIENT_WERROR "Treat warnings in orient's own code as errors" OFF)
 option(ORIENT_CHECKED "Check documented preconditions with ORIENT_ASSERT" OFF)
 option(ORIENT_BUILD_BENCHMARKS "Build the benchmarks (Google Benchmark)" OFF)
 option(ORIENT_FUZZ "Build the libFuzzer targets (Clang) and run a short fuzz session as a test" OFF)
-# The core library needs nothing but the standard library; these two need Debian packages.
+# The core library needs nothing but the standard library; these three need Debian packages.
 option(ORIENT_WITH_GLTF "Build orient::gltf (glTF import and export; needs tinygltf and nlohmann-json)" ON)
+option(ORIENT_WITH_ASSIMP "Build orient::assimp (FBX, Collada and other formats in; needs assimp)" ON)
 option(ORIENT_WITH_BATCH "Build orient::batch (SIMD kernels and crowds; needs Google Highway)" ON)
 # The Python package (python/, docs/python.md): needs pybind11, Python's headers, and both of the above.
 option(ORIENT_WITH_PYTHON "Build the Python package orient (needs pybind11-dev and python3-dev)" OFF)
@@ -101,6 +102,18 @@ if(ORIENT_WITH_GLTF)
   list(APPEND ORIENT_INSTALLED_TARGETS orient_gltf)
 endif()
 
+# FBX, Collada and the other formats assimp reads (Debian's libassimp-dev, a shared library):
+# a library of its own like orient::gltf, assimp private to it.
+if(ORIENT_WITH_ASSIMP)
+  find_package(assimp 5 REQUIRED)
+  add_library(orient_assimp src/io/assimp.cpp src/io/assimp_scene.cpp)
+  add_library(orient::assimp ALIAS orient_assimp)
+  target_link_libraries(orient_assimp PUBLIC orient PRIVATE assimp::assimp $<BUILD_INTERFACE:orient_warnings>)
+  set_target_properties(orient_assimp PROPERTIES EXPORT_NAME assimp VERSION ${PROJECT_VERSION}
+                                                 SOVERSION ${PROJECT_VERSION_MAJOR} POSITION_INDEPENDENT_CODE ON)
+  list(APPEND ORIENT_INSTALLED_TARGETS orient_assimp)
+endif()
+
 # Batched SIMD kernels (Google Highway, dynamic dispatch) and crowds: a library of their own;
 # Highway stays private to it (docs/design.md: SIMD only in src/batch/, behind a plain span API).
 if(ORIENT_WITH_BATCH)
@@ -123,9 +136,9 @@ endif()
 if(ORIENT_BUILD_TOOLS AND NOT ORIENT_WITH_GLTF)
   message(FATAL_ERROR "the orient tool exports glTF: configure with ORIENT_WITH_GLTF=ON or ORIENT_BUILD_TOOLS=OFF")
 endif()
-if((ORIENT_BUILD_TESTS OR ORIENT_BUILD_BENCHMARKS) AND NOT (ORIENT_WITH_GLTF AND ORIENT_WITH_BATCH))
-  message(FATAL_ERROR "the tests and benchmarks cover orient::gltf and orient::batch: configure with both "
-                      "ORIENT_WITH_GLTF and ORIENT_WITH_BATCH, or without tests and benchmarks")
+if((ORIENT_BUILD_TESTS OR ORIENT_BUILD_BENCHMARKS) AND NOT (ORIENT_WITH_GLTF AND ORIENT_WITH_BATCH AND ORIENT_WITH_ASSIMP))
+  message(FATAL_ERROR "the tests and benchmarks cover orient::gltf, orient::assimp and orient::batch: configure with "
+                      "ORIENT_WITH_GLTF, ORIENT_WITH_ASSIMP and ORIENT_WITH_BATCH, or without tests and benchmarks")
 endif()
 
 if(ORIENT_WITH_PYTHON AND NOT (ORIENT_WITH_GLTF AND ORIENT_WITH_BATCH))
@@ -173,6 +186,9 @@ install(TARGETS ${ORIENT_INSTALLED_TARGETS} EXPORT orientTargets
 set(ORIENT_OPTIONAL_HEADERS "")
 if(NOT ORIENT_WITH_GLTF)
   list(APPEND ORIENT_OPTIONAL_HEADERS PATTERN gltf.hpp EXCLUDE)
+endif()
+if(NOT ORIENT_WITH_ASSIMP)
+  list(APPEND ORIENT_OPTIONAL_HEADERS PATTERN assimp.hpp EXCLUDE)
 endif()
 if(NOT ORIENT_WITH_BATCH)
   list(APPEND ORIENT_OPTIONAL_HEADERS PATTERN batch.hpp EXCLUDE PATTERN batch EXCLUDE)

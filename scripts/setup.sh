@@ -8,11 +8,12 @@ ORIENT_ROOT="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 ORIENT_PRESET="${ORIENT_PRESET:-release}"
 ORIENT_BUILD="$ORIENT_ROOT/build/$ORIENT_PRESET"
 
-# Build tools; the libraries of the CLI, of glTF (tinygltf) and of the batch kernels (Highway);
+# Build tools; the libraries of the CLI, of glTF (tinygltf), of FBX and Collada (assimp) and of the
+# batch kernels (Highway);
 # the test and benchmark dependencies (GoogleTest, RapidCheck, Eigen 3.4 as the accuracy and
 # speed peer, GLM for the interop test and as a peer, Google Benchmark). Clang (with libFuzzer)
 # only for the clang preset.
-packages=(cmake make g++ libcli11-dev nlohmann-json3-dev libtinygltf-dev libgtest-dev libgmock-dev librapidcheck-dev libeigen3-dev libglm-dev libbenchmark-dev libhwy-dev)
+packages=(cmake make g++ libcli11-dev nlohmann-json3-dev libtinygltf-dev libassimp-dev libgtest-dev libgmock-dev librapidcheck-dev libeigen3-dev libglm-dev libbenchmark-dev libhwy-dev)
 [ "$ORIENT_PRESET" = clang ] && packages+=(clang libclang-rt-14-dev)  # libFuzzer for the fuzz test
 # The Python package (release preset): pybind11 and NumPy; its tests run pytest, hypothesis,
 # scipy's own rotation tests (from the installed scipy) and a Dask run, on the installed wheel.

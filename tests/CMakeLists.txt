@@ -43,6 +43,13 @@ target_compile_definitions(orient_gltf_tests PRIVATE ORIENT_SOURCE_DIR="${PROJEC
   ORIENT_GLTF_VALIDATOR_DIR="${PROJECT_BINARY_DIR}/gltf-validator")
 gtest_discover_tests(orient_gltf_tests DISCOVERY_TIMEOUT 60)
 
+# FBX and Collada through assimp: the fixtures in data/fbx against the BVH clips they were made from.
+add_executable(orient_assimp_tests io/test_assimp.cpp)
+target_link_libraries(orient_assimp_tests PRIVATE orient_test_support orient_warnings orient::assimp)
+target_compile_definitions(orient_assimp_tests PRIVATE ORIENT_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+  ORIENT_SHARED_BVH_DIR="${PROJECT_SOURCE_DIR}/../shared/data/bvh")
+gtest_discover_tests(orient_assimp_tests DISCOVERY_TIMEOUT 60)
+
 # Batch kernels on every SIMD target this machine supports.
 add_executable(orient_batch_tests batch/test_batch.cpp batch/test_batch_convert.cpp batch/test_batch_rows.cpp
                                   batch/test_crowd.cpp batch/test_ik_batch.cpp)

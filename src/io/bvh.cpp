@@ -2,6 +2,7 @@
 // nominal frame rate.
 #include <orient/io/bvh.hpp>
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 
@@ -44,6 +45,30 @@ std::optional<double> nominal_frame_rate(double frame_time, double resolution) n
     const auto [ntsc, ntsc_rate] = fitting(1000.0 / 1001.0);
     if (ntsc == 1) return ntsc_rate;
     return std::nullopt;
+}
+
+std::optional<double> even_key_rate(const std::vector<std::vector<double>>& channel_times, double precision) {
+    double spacing = 0, resolution = 0;  // of the channel with the most keys
+    std::size_t most = 0;
+    std::vector<std::pair<double, double>> found;  // (spacing, resolution) per channel
+    for (const auto& t : channel_times) {
+        const std::size_t n = t.size();
+        if (n < 2) continue;
+        const double d = (t.back() - t.front()) / double(n - 1);
+        if (!(d > 0)) return std::nullopt;
+        double deviation = 0;
+        for (std::size_t k = 0; k < n; ++k)
+            deviation = std::max(deviation, std::abs(t[k] - (t.front() + double(k) * d)));
+        if (deviation > 1e-3 * d) return std::nullopt;
+        // The times carry a relative error of `precision`; the deviation bounds the rest.
+        const double r = ((std::abs(t.front()) + std::abs(t.back())) * precision + 2 * deviation) / double(n - 1);
+        found.push_back({d, r});
+        if (n > most) most = n, spacing = d, resolution = r;
+    }
+    if (found.empty()) return std::nullopt;
+    for (const auto& [d, r] : found)
+        if (std::abs(d - spacing) > r + resolution) return std::nullopt;
+    return nominal_frame_rate(spacing, resolution).value_or(1 / spacing);
 }
 
 }  // namespace orient::io

@@ -295,36 +295,6 @@ Result<GltfAnimation<T>> read_gltf(const std::string& path, std::size_t animatio
     return GltfAnimation<T>{std::move(skeleton).value(), std::move(clip).value(), std::move(warnings), slack};
 }
 
-namespace {
-
-// The rate at which the keys of every channel with two or more of them are evenly spaced, all
-// at one spacing: each key within a thousandth of a frame of its place, and the spacings
-// equal within what float times allow. Snapped to the nominal rate they stand for, if any.
-std::optional<double> key_rate(const std::vector<std::vector<double>>& channel_times) {
-    double spacing = 0, resolution = 0;  // of the channel with the most keys
-    std::size_t most = 0;
-    std::vector<std::pair<double, double>> found;  // (spacing, resolution) per channel
-    for (const auto& t : channel_times) {
-        const std::size_t n = t.size();
-        if (n < 2) continue;
-        const double d = (t.back() - t.front()) / double(n - 1);
-        if (!(d > 0)) return std::nullopt;
-        double deviation = 0;
-        for (std::size_t k = 0; k < n; ++k)
-            deviation = std::max(deviation, std::abs(t[k] - (t.front() + double(k) * d)));
-        if (deviation > 1e-3 * d) return std::nullopt;
-        // Float times carry a relative error of 2⁻²⁴; the deviation bounds the rest.
-        const double r = (std::ldexp(std::abs(t.front()) + std::abs(t.back()), -24) + 2 * deviation) / double(n - 1);
-        found.push_back({d, r});
-        if (n > most) most = n, spacing = d, resolution = r;
-    }
-    if (found.empty()) return std::nullopt;
-    for (const auto& [d, r] : found)
-        if (std::abs(d - spacing) > r + resolution) return std::nullopt;
-    return nominal_frame_rate(spacing, resolution).value_or(1 / spacing);
-}
-
-}  // namespace
 
 Result<GltfInfo> describe_gltf(const std::string& path) {
     tinygltf::Model m;
@@ -379,7 +349,7 @@ Result<GltfInfo> describe_gltf(const std::string& path) {
             out.channels.push_back(std::move(c));
             times.push_back(std::move(t));
         }
-        out.key_rate = key_rate(times);
+        out.key_rate = even_key_rate(times, std::ldexp(1.0, -24));  // float32 key times
         info.animations.push_back(std::move(out));
     }
     return info;

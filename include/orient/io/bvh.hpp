@@ -122,4 +122,12 @@ struct BvhWriteOptions {
 /// `resolution` of 0 allows the rounding of a double.
 [[nodiscard]] std::optional<double> nominal_frame_rate(double frame_time, double resolution) noexcept;
 
+/// The frame rate of keys that are evenly spaced: every channel (its key times, in seconds) with
+/// two or more keys has each key within a thousandth of a frame of its place, and all share one
+/// spacing within what times of relative precision `precision` allow (2⁻²⁴ for glTF's float32
+/// times). Snapped to the nominal rate that spacing stands for (`nominal_frame_rate`), or else
+/// 1 / spacing. None when there are no such channels, or the keys are not evenly spaced.
+[[nodiscard]] std::optional<double> even_key_rate(const std::vector<std::vector<double>>& channel_times,
+                                                  double precision);
+
 }  // namespace orient::io
