@@ -91,8 +91,21 @@ def make(bvh, stem, collada):
     scene = bpy.context.scene
     # The importer only ever extends the scene's range (from Blender's default 1..250): the
     # range is set to the action's, one frame per BVH frame.
-    action = bpy.context.object.animation_data.action
+    armature = bpy.context.object
+    action = armature.animation_data.action
     scene.frame_start, scene.frame_end = (int(round(f)) for f in action.frame_range)
+    # Both exporters write each node's static transform as the pose at the current frame, not
+    # the armature's rest. The rest pose is keyed at the frame before the first (outside the
+    # range they bake) and made current, so that the nodes hold the rest pose: the BVH's zero pose.
+    rest_frame = scene.frame_start - 1
+    for bone in armature.pose.bones:
+        bone.location = (0, 0, 0)
+        bone.rotation_euler = (0, 0, 0)
+        bone.rotation_quaternion = (1, 0, 0, 0)
+        bone.keyframe_insert("location", frame=rest_frame)
+        bone.keyframe_insert("rotation_quaternion" if bone.rotation_mode == "QUATERNION" else "rotation_euler",
+                             frame=rest_frame)
+    scene.frame_set(rest_frame)
     print(f"{stem}: frames {scene.frame_start}..{scene.frame_end}, fps {scene.render.fps}/{scene.render.fps_base}")
     bpy.ops.export_scene.fbx(filepath=os.path.join(HERE, stem + ".fbx"), **FBX_EXPORT)
     if collada:

@@ -316,7 +316,7 @@ py::tuple world(const Animation& a, const Array<double>& times, const std::optio
 BvhFile animation_to_bvh(const Animation& a, double seconds_per_frame, const std::optional<std::string>& order,
                          double scale, bool filter_euler) {
     if (!(scale > 0) || !std::isfinite(scale)) throw py::value_error("scale must be positive");
-    io::Bvh like = io::bvh_hierarchy(a.skeleton);
+    io::Bvh like = io::bvh_hierarchy(a.skeleton, a.clip);
     io::BvhFromClipOptions o;
     o.bake = bake_at(seconds_per_frame, a.duration_slack);
     o.order = order_of(order);

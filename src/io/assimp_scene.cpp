@@ -14,6 +14,7 @@
 #include <orient/io/bvh.hpp>
 #include <orient/rotation_matrix.hpp>
 
+#include <assimp/material.h>
 #include <assimp/scene.h>
 
 #include <algorithm>
@@ -129,6 +130,15 @@ std::string number(double x) {
     char buf[32];
     std::snprintf(buf, sizeof buf, "%.9g", x);
     return buf;
+}
+
+// assimp's stand-in for a scene without meshes (its SkeletonMeshBuilder: a mesh drawn from the
+// nodes, with material "SkeletonMaterial"): its bones are the nodes again, not a bind pose.
+bool placeholder(const aiScene& s, const aiMesh& mesh) {
+    if (!s.mMaterials || mesh.mMaterialIndex >= s.mNumMaterials || !s.mMaterials[mesh.mMaterialIndex]) return false;
+    aiString name;
+    return s.mMaterials[mesh.mMaterialIndex]->Get(AI_MATKEY_NAME, name) == aiReturn_SUCCESS &&
+           std::string(name.C_Str()) == "SkeletonMaterial";
 }
 
 struct Node {
@@ -304,8 +314,9 @@ void mark(const aiScene& s, Model& m) {
     if (s.mMeshes)
         for (unsigned i = 0; i < s.mNumMeshes; ++i) {
             const aiMesh* mesh = s.mMeshes[i];
-            if (!mesh || !mesh->mBones) continue;
+            if (!mesh || placeholder(s, *mesh)) continue;
             ++m.meshes;
+            if (!mesh->mBones) continue;
             for (unsigned b = 0; b < mesh->mNumBones; ++b) {
                 if (!mesh->mBones[b]) continue;
                 const std::string name = str(mesh->mBones[b]->mName);
@@ -318,7 +329,6 @@ void mark(const aiScene& s, Model& m) {
                 bones.insert(node);
             }
         }
-    m.meshes = s.mNumMeshes;
     if (s.mSkeletons)
         for (unsigned i = 0; i < s.mNumSkeletons; ++i) {
             const aiSkeleton* sk = s.mSkeletons[i];
@@ -501,28 +511,25 @@ void compose_chain(const std::vector<const NodeKeys*>& keys, const std::vector<T
     }
 }
 
-// Keys that never change and equal the rest value (within a float's rounding: the file stores
-// both as floats) become that rest value, so that a file keying every bone at every frame
-// (Blender's) does not give every joint tracks; rotations are kept in one hemisphere.
+// Keys that all equal the rest value within 10⁻⁶ (relative; radians for rotations: some 16
+// roundings of a float, in which the file stores both) are dropped for it, so that a file keying
+// every bone at every frame (Blender's scale and location keys) does not give every joint tracks
+// that hold nothing. Rotations are kept in one hemisphere.
+constexpr double same_within = 1e-6;
+
 void collapse(JointData& j) {
     auto& r = j.rotation;
     for (std::size_t k = 1; k < r.rotations.size(); ++k)
         if (dot(r.rotations[k - 1], r.rotations[k]) < 0) r.rotations[k] = -r.rotations[k];
-    if (!r.times.empty() &&
-        std::all_of(r.rotations.begin(), r.rotations.end(), [&](const Q& q) { return q == r.rotations.front(); }) &&
-        angular_distance(r.rotations.front(), j.rest.rotation) <= 1e-6) {
-        j.rest.rotation = r.rotations.front();
+    if (std::all_of(r.rotations.begin(), r.rotations.end(),
+                    [&](const Q& q) { return angular_distance(q, j.rest.rotation) <= same_within; }))
         r = {};
-    }
     for (auto pair : {std::pair{&j.translation, &j.rest.translation}, std::pair{&j.scale, &j.rest.scale}}) {
         Keys& k = *pair.first;
         const V3& rest = *pair.second;
-        if (!k.times.empty() &&
-            std::all_of(k.values.begin(), k.values.end(), [&](const V3& v) { return v == k.values.front(); }) &&
-            norm(k.values.front() - rest) <= 1e-6 * (norm(rest) + 1e-30)) {
-            *pair.second = k.values.front();
+        if (std::all_of(k.values.begin(), k.values.end(),
+                        [&](const V3& v) { return norm(v - rest) <= same_within * norm(rest); }))
             k = {};
-        }
     }
 }
 
@@ -654,7 +661,7 @@ Result<SceneAnimation<T>> animation_from_scene(const aiScene& s, const SceneRead
         bool differs = false;
         for (unsigned i = 0; s.mMeshes && i < s.mNumMeshes; ++i) {
             const aiMesh* mesh = s.mMeshes[i];
-            if (!mesh || !mesh->mBones) continue;
+            if (!mesh || !mesh->mBones || placeholder(s, *mesh)) continue;
             Affine mesh_world;  // the first node carrying this mesh
             for (std::size_t k = 0; k < m.nodes.size(); ++k) {
                 const aiNode* ai = m.nodes[k].ai;
@@ -831,6 +838,30 @@ Result<SceneAnimation<T>> animation_from_scene(const aiScene& s, const SceneRead
         if (d.scale.times.empty() && uniform(d.rest.scale)) {
             factor[j] = above * d.rest.scale.x;
             d.rest.scale = {1, 1, 1};
+        }
+    }
+
+    // Rest rotations to the identity (BVH's convention): joint j's frame becomes its rest world
+    // frame F_j, so q' = F_p q F_j⁻¹ (keys too: slerp commutes with both products) and
+    // t' = F_p t; positions are unchanged. Needs scales that do not turn with the frame.
+    if (options.zero_rest) {
+        bool scaled = false;
+        for (const JointData& d : data) scaled = scaled || !d.scale.times.empty() || !uniform(d.rest.scale);
+        if (scaled) {
+            m.warnings.push_back("a joint has a scale: the rest rotations are kept (a scale does not turn with its "
+                                 "joint's frame)");
+        } else {
+            std::vector<Q> frame(joints);
+            for (std::size_t j = 0; j < joints; ++j) {
+                JointData& d = data[j];
+                const Q fp = parent[j] >= 0 ? frame[std::size_t(parent[j])] : Q::identity();
+                frame[j] = normalize(fp * d.rest.rotation);
+                const Q fj_inv = conjugate(frame[j]);
+                d.rest.rotation = Q::identity();
+                d.rest.translation = rotate(fp, d.rest.translation);
+                for (Q& q : d.rotation.rotations) q = fp * q * fj_inv;
+                for (V3& v : d.translation.values) v = rotate(fp, v);
+            }
         }
     }
 

@@ -82,8 +82,10 @@ Result<Animation<T>> to_animation(const Bvh& bvh, Interpolation mode) {
                         frames > 1 ? double(frames - 1) * bvh.frame_time_resolution : 0.0};
 }
 
+namespace {
+
 template <std::floating_point T>
-Bvh bvh_hierarchy(const anim::Skeleton<T>& skeleton) {
+Bvh bvh_hierarchy_with(const anim::Skeleton<T>& skeleton, const anim::Clip<T>* clip) {
     Bvh out;
     out.frames = 0;
     std::size_t channel = 0;
@@ -95,7 +97,8 @@ Bvh bvh_hierarchy(const anim::Skeleton<T>& skeleton) {
         n.parent = skeleton.parent(j);
         const Vec3<T>& t = skeleton.rest(j).translation;
         n.offset = {double(t.x), double(t.y), double(t.z)};
-        if (n.parent < 0) n.channels = {BvhChannel::x_position, BvhChannel::y_position, BvhChannel::z_position};
+        if (n.parent < 0 || (clip && j < clip->joint_count() && clip->joint(j).translation))
+            n.channels = {BvhChannel::x_position, BvhChannel::y_position, BvhChannel::z_position};
         for (BvhChannel c : {BvhChannel::z_rotation, BvhChannel::x_rotation, BvhChannel::y_rotation})
             n.channels.push_back(c);
         n.first_channel = channel;
@@ -103,6 +106,18 @@ Bvh bvh_hierarchy(const anim::Skeleton<T>& skeleton) {
         out.joints.push_back(std::move(n));
     }
     return out;
+}
+
+}  // namespace
+
+template <std::floating_point T>
+Bvh bvh_hierarchy(const anim::Skeleton<T>& skeleton) {
+    return bvh_hierarchy_with<T>(skeleton, nullptr);
+}
+
+template <std::floating_point T>
+Bvh bvh_hierarchy(const anim::Skeleton<T>& skeleton, const anim::Clip<T>& clip) {
+    return bvh_hierarchy_with(skeleton, &clip);
 }
 
 namespace {
@@ -305,6 +320,8 @@ Result<Bvh> to_bvh(const Bvh& like, const anim::BakedClip<T>& frames, const BvhF
 
 template Bvh bvh_hierarchy(const anim::Skeleton<float>&);
 template Bvh bvh_hierarchy(const anim::Skeleton<double>&);
+template Bvh bvh_hierarchy(const anim::Skeleton<float>&, const anim::Clip<float>&);
+template Bvh bvh_hierarchy(const anim::Skeleton<double>&, const anim::Clip<double>&);
 template Result<Animation<float>> to_animation(const Bvh&, Interpolation);
 template Result<Animation<double>> to_animation(const Bvh&, Interpolation);
 template Result<Bvh> to_bvh(const Bvh&, const anim::Clip<float>&, const BvhFromClipOptions&);

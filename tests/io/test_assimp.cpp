@@ -78,6 +78,26 @@ TEST(Assimp, FixturesMatchTheirBvhAtEveryFrame) {
             for (const auto& a : p)
                 for (const auto& b : p) size = std::max(size, norm(a - b));
         }
+        // What float32 storage allows: each stored number is rounded by up to 2⁻²⁴ of itself, and
+        // a joint's position is a sum over its chain of rotated offsets (rotations rounded too),
+        // so its error is of the order of 2⁻²⁴ · depth · (|root position| + chain length).
+        double reach = 0;  // the largest |root position| + chain length
+        std::size_t depth = 0;
+        {
+            std::vector<double> chain(ref->skeleton.size(), 0);
+            std::vector<std::size_t> level(ref->skeleton.size(), 1);
+            for (std::size_t j = 0; j < ref->skeleton.size(); ++j) {
+                const int p = ref->skeleton.parent(j);
+                chain[j] = norm(ref->skeleton.rest(j).translation) + (p >= 0 ? chain[std::size_t(p)] : 0);
+                level[j] = p >= 0 ? level[std::size_t(p)] + 1 : 1;
+                depth = std::max(depth, level[j]);
+            }
+            double root = 0;
+            for (std::size_t k = 0; k < frames; ++k)
+                root = std::max(root, norm(world(ref->skeleton, ref->clip, double(k) * file.frame_time)[0]));
+            reach = root + *std::max_element(chain.begin(), chain.end());
+        }
+        const double storage = std::ldexp(1.0, -24) * double(depth) * reach / size;
         double worst = 0;
         const double step = frames > 1 ? got->clip.duration() / double(frames - 1) : 0;
         for (std::size_t k = 0; k < frames; ++k) {
@@ -85,9 +105,75 @@ TEST(Assimp, FixturesMatchTheirBvhAtEveryFrame) {
             const auto b = world(got->skeleton, got->clip, double(k) * step);
             for (const auto& [i, j] : pairs) worst = std::max(worst, norm(a[i] - b[j]) / size);
         }
-        std::printf("[orient] %s: %zu frames, %zu joints, size %.4g, largest position error %.3g of the size\n",
-                    f.file.c_str(), frames, got->skeleton.size(), size, worst);
+        std::printf("[orient] %s: %zu frames, %zu joints, size %.4g, largest position error %.3g of the size "
+                    "(float storage: %.3g, depth %zu)\n",
+                    f.file.c_str(), frames, got->skeleton.size(), size, worst, storage, depth);
         EXPECT_LE(worst, 1e-4);
+        // Blender computes in float32 too (its matrices): measured up to 1.5× the storage estimate.
+        EXPECT_LE(worst, 2 * storage);
+    }
+}
+
+}  // namespace
+
+namespace {
+
+// Local rotations of every frame, by joint name.
+std::map<std::string, std::vector<Quat<double>>> local_rotations(const io::Bvh& b) {
+    auto a = io::to_animation<double>(b);
+    EXPECT_TRUE(a);
+    std::map<std::string, std::vector<Quat<double>>> out;
+    anim::Pose<double> pose = anim::Pose<double>::rest(a->skeleton);
+    anim::ClipSampler<double> sampler(a->clip);
+    for (std::size_t k = 0; k < b.frames; ++k) {
+        sampler.sample(double(k) * b.frame_time, pose);
+        for (std::size_t j = 0; j < a->skeleton.size(); ++j) out[a->skeleton.name(j)].push_back(pose.rotations[j]);
+    }
+    return out;
+}
+
+// BVH → FBX (Blender) → orient → BVH text → orient: the frame count, and each joint's rotation at
+// every frame, as the original's, once the rest rotations Blender gave the bones are zeroed.
+TEST(Assimp, BvhThroughFbxAndBackKeepsFramesAndRotations) {
+    for (const Fixture& f : fixtures()) {
+        SCOPED_TRACE(f.file);
+        if (!fs::exists(f.bvh)) continue;  // said by the test above
+        auto original = io::read_bvh_file(f.bvh);
+        ASSERT_TRUE(original);
+        io::SceneReadOptions o;
+        o.metres_per_unit = 1;
+        o.zero_rest = true;
+        auto got = io::read_scene<double>(data("fbx/" + f.file), o);
+        ASSERT_TRUE(got) << got.error().message;
+        ASSERT_TRUE(got->take_info.key_rate);
+        io::BvhFromClipOptions co;
+        co.bake.frame_time = 1 / *got->take_info.key_rate;
+        auto bvh = io::to_bvh(io::bvh_hierarchy(got->skeleton, got->clip), got->clip, co);
+        ASSERT_TRUE(bvh) << bvh.error().message;
+        auto back = io::read_bvh(io::write_bvh(*bvh));
+        ASSERT_TRUE(back) << back.error().message;
+        const io::Bvh& a = original->bvh;
+        const io::Bvh& b = back->bvh;
+        EXPECT_EQ(b.frames, a.frames);
+        EXPECT_NEAR(b.frame_time, a.frame_time, 1e-6 * a.frame_time);
+        const auto ra = local_rotations(a), rb = local_rotations(b);
+        double worst = 0;
+        for (const auto& [name, qs] : ra) {
+            const auto it = rb.find(name);
+            ASSERT_NE(it, rb.end()) << name;
+            ASSERT_EQ(it->second.size(), qs.size());
+            for (std::size_t k = 0; k < qs.size(); ++k) worst = std::max(worst, angular_distance(qs[k], it->second[k]));
+        }
+        // The joints the file adds above the BVH's (Blender's armature) hold no rotation.
+        for (const auto& [name, qs] : rb) {
+            if (ra.count(name)) continue;
+            for (const auto& q : qs) EXPECT_LE(angular_distance(q, Quat<double>::identity()), 1e-6) << name;
+        }
+        std::printf("[orient] %s → BVH: %zu frames, largest rotation error %.3g rad\n", f.file.c_str(), b.frames,
+                    worst);
+        // Float32 storage of the angles (FBX: Euler degrees; Collada: matrices) and Blender's float
+        // arithmetic: a few 2⁻²⁴ of a turn.
+        EXPECT_LE(worst, 1e-5);
     }
 }
 

@@ -175,7 +175,7 @@ int run_gltf_to_bvh(const GltfToBvhOptions& o, std::FILE* out, std::FILE* err) {
     } else {
         rate_note = " (the keys are not evenly spaced: sampled at 30 fps; --fps sets another rate)";
     }
-    io::Bvh like = io::bvh_hierarchy(g->skeleton);
+    io::Bvh like = io::bvh_hierarchy(g->skeleton, g->clip);
     io::BvhFromClipOptions co;
     if (!parse_orders(o.order, like, co, err)) return 2;
     co.filter_euler = o.filter_euler;

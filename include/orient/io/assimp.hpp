@@ -33,6 +33,11 @@ struct SceneReadOptions {
     std::optional<double> metres_per_unit;
     /// The result's axes.
     SceneUp up = SceneUp::y;
+    /// Re-express every joint's frame so that the rest pose has no rotation (each frame its rest
+    /// world frame; offsets and keys turned to match): BVH's convention, where all channels
+    /// zero is the rest pose. Positions are unchanged. Not done (with a warning) when a joint
+    /// has a scale.
+    bool zero_rest = false;
 };
 
 /// One take of a file, for a report.

@@ -48,6 +48,10 @@ template <std::floating_point T>
 /// by '_' (a BVH name ends at the line's end).
 template <std::floating_point T>
 [[nodiscard]] Bvh bvh_hierarchy(const anim::Skeleton<T>& skeleton);
+/// The same with position channels also on every joint whose translation `clip` animates (an
+/// FBX or glTF hips joint under an armature node), so that `to_bvh` loses no motion.
+template <std::floating_point T>
+[[nodiscard]] Bvh bvh_hierarchy(const anim::Skeleton<T>& skeleton, const anim::Clip<T>& clip);
 
 /// How a clip becomes BVH frames (`to_bvh`).
 struct BvhFromClipOptions {
