@@ -133,16 +133,17 @@ if(ORIENT_WITH_BATCH)
   list(APPEND ORIENT_INSTALLED_TARGETS orient_batch)
 endif()
 
-if(ORIENT_BUILD_TOOLS AND NOT ORIENT_WITH_GLTF)
-  message(FATAL_ERROR "the orient tool exports glTF: configure with ORIENT_WITH_GLTF=ON or ORIENT_BUILD_TOOLS=OFF")
+if(ORIENT_BUILD_TOOLS AND NOT (ORIENT_WITH_GLTF AND ORIENT_WITH_ASSIMP))
+  message(FATAL_ERROR "the orient tool exports glTF and reads FBX: configure with ORIENT_WITH_GLTF=ON and "
+                      "ORIENT_WITH_ASSIMP=ON, or ORIENT_BUILD_TOOLS=OFF")
 endif()
 if((ORIENT_BUILD_TESTS OR ORIENT_BUILD_BENCHMARKS) AND NOT (ORIENT_WITH_GLTF AND ORIENT_WITH_BATCH AND ORIENT_WITH_ASSIMP))
   message(FATAL_ERROR "the tests and benchmarks cover orient::gltf, orient::assimp and orient::batch: configure with "
                       "ORIENT_WITH_GLTF, ORIENT_WITH_ASSIMP and ORIENT_WITH_BATCH, or without tests and benchmarks")
 endif()
 
-if(ORIENT_WITH_PYTHON AND NOT (ORIENT_WITH_GLTF AND ORIENT_WITH_BATCH))
-  message(FATAL_ERROR "the Python package binds orient::gltf and orient::batch: configure with both")
+if(ORIENT_WITH_PYTHON AND NOT (ORIENT_WITH_GLTF AND ORIENT_WITH_BATCH AND ORIENT_WITH_ASSIMP))
+  message(FATAL_ERROR "the Python package binds orient::gltf, orient::assimp and orient::batch: configure with all three")
 endif()
 
 if(ORIENT_BUILD_TESTS)

@@ -8,6 +8,8 @@ set(ORIENT_ROOT ${CMAKE_CURRENT_SOURCE_DIR}/.. CACHE PATH "orient's source tree"
 # below (it writes its JSON with nlohmann; tinygltf, a host library, is only for reading).
 set(ORIENT_WITH_BATCH OFF CACHE BOOL "" FORCE)
 set(ORIENT_WITH_GLTF OFF CACHE BOOL "" FORCE)
+# assimp is a host library too (Debian builds none for WebAssembly): the page reads no FBX.
+set(ORIENT_WITH_ASSIMP OFF CACHE BOOL "" FORCE)
 add_subdirectory(${ORIENT_ROOT} orient EXCLUDE_FROM_ALL)
 
 # nlohmann-json (header-only, Debian's nlohmann-json3-dev) for the JSON output: linked into the

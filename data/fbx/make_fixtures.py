@@ -23,11 +23,13 @@ HERE = os.path.dirname(os.path.abspath(__file__))
 DATA = os.path.dirname(HERE)
 SHARED = os.path.join(os.path.dirname(os.path.dirname(DATA)), "shared", "data", "bvh")
 
-# (BVH path, fixture stem, write Collada too)
+# (BVH path, fixture stem, write Collada too, bake the animation)
 CLIPS = [
-    (os.path.join(DATA, "bvh", "walk01.bvh"), "walk01", True),
-    (os.path.join(DATA, "bvh", "cmu_walk.bvh"), "cmu_walk", False),
-    (os.path.join(SHARED, "pybvh__bvh_test2.bvh"), "pybvh_test2", True),
+    (os.path.join(DATA, "bvh", "walk01.bvh"), "walk01", True, True),
+    (os.path.join(DATA, "bvh", "cmu_walk.bvh"), "cmu_walk", False, True),
+    (os.path.join(SHARED, "pybvh__bvh_test2.bvh"), "pybvh_test2", True, True),
+    # A rig with no animation at all (no take): what the converters refuse.
+    (os.path.join(DATA, "bvh", "mixamo_tpose.bvh"), "mixamo_tpose_static", False, False),
 ]
 
 BVH_IMPORT = dict(
@@ -85,7 +87,7 @@ DAE_EXPORT = dict(
 )
 
 
-def make(bvh, stem, collada):
+def make(bvh, stem, collada, animated):
     bpy.ops.wm.read_factory_settings(use_empty=True)
     bpy.ops.import_anim.bvh(filepath=bvh, **BVH_IMPORT)
     scene = bpy.context.scene
@@ -107,18 +109,18 @@ def make(bvh, stem, collada):
                              frame=rest_frame)
     scene.frame_set(rest_frame)
     print(f"{stem}: frames {scene.frame_start}..{scene.frame_end}, fps {scene.render.fps}/{scene.render.fps_base}")
-    bpy.ops.export_scene.fbx(filepath=os.path.join(HERE, stem + ".fbx"), **FBX_EXPORT)
+    bpy.ops.export_scene.fbx(filepath=os.path.join(HERE, stem + ".fbx"), **dict(FBX_EXPORT, bake_anim=animated))
     if collada:
         bpy.ops.wm.collada_export(filepath=os.path.join(HERE, stem + ".dae"), **DAE_EXPORT)
 
 
 def main():
     print("Blender", bpy.app.version_string)
-    for bvh, stem, collada in CLIPS:
+    for bvh, stem, collada, animated in CLIPS:
         if not os.path.exists(bvh):
             print(f"{stem}: {bvh} is absent; its fixtures are left as they are", file=sys.stderr)
             continue
-        make(bvh, stem, collada)
+        make(bvh, stem, collada, animated)
 
 
 main()

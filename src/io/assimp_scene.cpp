@@ -116,6 +116,14 @@ std::optional<double> meta_number(const aiMetadata* md, const char* key) {
     return std::nullopt;
 }
 
+std::optional<bool> meta_bool(const aiMetadata* md, const char* key) {
+    if (!md || !md->mKeys || !md->mValues) return std::nullopt;
+    for (unsigned i = 0; i < md->mNumProperties; ++i)
+        if (std::string(md->mKeys[i].C_Str()) == key && md->mValues[i].mType == AI_BOOL && md->mValues[i].mData)
+            return *static_cast<const bool*>(md->mValues[i].mData);
+    return std::nullopt;
+}
+
 std::string meta_string(const aiMetadata* md, const char* key) {
     if (!md || !md->mKeys || !md->mValues) return {};
     for (unsigned i = 0; i < md->mNumProperties; ++i)
@@ -267,7 +275,7 @@ void read_frame(const aiScene& s, Model& m) {
     if (m.format.find("FBX") != std::string::npos) {
         if (auto u = meta_number(s.mMetaData, "UnitScaleFactor"); u && std::isfinite(*u) && *u > 0) {
             f.metres_per_unit = *u / 100;
-            f.unit_source = "FBX UnitScaleFactor " + number(*u) + " (centimetres per unit)";
+            f.unit_source = "FBX UnitScaleFactor " + number(*u) + ", in centimetres";
         }
         const auto axis = [&](const char* key, const char* sign) -> std::optional<V3> {
             const auto a = meta_number(s.mMetaData, key);
@@ -346,6 +354,12 @@ void mark(const aiScene& s, Model& m) {
         }
     m.bones = bones.size();
     for (int b : bones) m.nodes[std::size_t(b)].bone = true;
+    // FBX skeleton nodes (LimbNode) of a rig without meshes: assimp gives them no bone, but says
+    // which nodes are not Null ones; a node without a mesh that is not a Null is a skeleton's.
+    if (m.format.find("FBX") != std::string::npos)
+        for (Node& n : m.nodes) {
+            if (n.ai->mNumMeshes == 0 && n.owner < 0 && meta_bool(n.ai->mMetaData, "IsNull") == false) n.bone = true;
+        }
     if (s.mAnimations)
         for (unsigned a = 0; a < s.mNumAnimations; ++a) {
             const aiAnimation* an = s.mAnimations[a];

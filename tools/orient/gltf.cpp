@@ -58,6 +58,68 @@ void print_tree(const io::GltfInfo& info, int parent, int depth, std::FILE* out)
 
 }  // namespace
 
+int write_clip_as_bvh(const std::string& input, const OutputFile& output, const anim::Skeleton<double>& skeleton,
+                      const anim::Clip<double>& clip, std::optional<double> key_rate, double slack, const ClipToBvh& c,
+                      std::string& summary, std::FILE* err) {
+    // BVH holds no scale: say which joints lose theirs.
+    for (std::size_t j = 0; j < skeleton.size(); ++j) {
+        const Vec3<double>& s = skeleton.rest(j).scale;
+        const bool rest_scaled = s.x != 1 || s.y != 1 || s.z != 1;
+        if (clip.joint(j).scale || rest_scaled)
+            std::fprintf(err, "%s: warning: joint '%s' has %s, which BVH cannot hold: it is not written\n",
+                         input.c_str(), printable(skeleton.name(j)).c_str(),
+                         clip.joint(j).scale ? "a scale channel" : "a rest scale");
+    }
+    // The frame rate: --fps, or the keys' own, or 30.
+    std::string rate_note;
+    double rate = 30;
+    if (c.fps) {
+        rate = *c.fps;
+        rate_note = key_rate && std::abs(*key_rate - rate) <= 1e-9 * rate
+            ? " (the keys' own rate)"
+            : " (resampled" + (key_rate ? " from keys at " + format_number(*key_rate, 6) + " fps)" : ")");
+    } else if (key_rate) {
+        rate = *key_rate;
+        rate_note = " (the keys' own rate)";
+    } else {
+        rate_note = " (the keys are not evenly spaced: sampled at 30 fps; --fps sets another rate)";
+    }
+    io::Bvh like = io::bvh_hierarchy(skeleton, clip);
+    io::BvhFromClipOptions co;
+    if (!parse_orders(c.order, like, co, err)) return 2;
+    co.filter_euler = c.filter_euler;
+    co.bake.frame_time = 1 / rate;
+    co.bake.duration_slack = slack;  // the key times' rounding
+    if (!anim::frame_count(clip, co.bake)) {
+        report(err, "--fps",
+               "at " + format_number(rate, 6) + " fps the animation's " + format_number(clip.duration(), 6) +
+                   " s make too many frames");
+        return 2;
+    }
+    auto converted = io::to_bvh(like, clip, co);
+    if (!converted) {
+        report(err, input, converted.error());
+        return 1;
+    }
+    io::Bvh& bvh = converted.value();
+    bvh.frame_time = 1 / rate;
+    if (c.scale != 1) {  // lengths: the offsets and the position channels
+        for (auto& j : bvh.joints) {
+            j.offset = j.offset * c.scale;
+            for (std::size_t k = 0; k < j.channels.size(); ++k)
+                if (j.channels[k] <= io::BvhChannel::z_position)
+                    for (std::size_t f = 0; f < bvh.frames; ++f) bvh.value(f, j.first_channel + k) *= c.scale;
+        }
+    }
+    if (auto e = write_bvh_file(output, c.precision, bvh)) {
+        report(err, output.path, *e);
+        return 1;
+    }
+    summary = "wrote " + output.path + ": " + plural(bvh.joints.size(), "joint", "joints") + ", " +
+              plural(bvh.frames, "frame", "frames") + " at " + format_number(rate, 6) + " fps" + rate_note;
+    return 0;
+}
+
 int run_gltf_info(const GltfInfoOptions& o, std::FILE* out, std::FILE* err) {
     const auto info = io::describe_gltf(o.path);
     if (!info) {
@@ -151,64 +213,13 @@ int run_gltf_to_bvh(const GltfToBvhOptions& o, std::FILE* out, std::FILE* err) {
         return 1;
     }
     for (const std::string& w : g->warnings) std::fprintf(err, "%s: warning: %s\n", o.input.c_str(), w.c_str());
-    // BVH holds no scale: say which joints lose theirs.
-    for (std::size_t j = 0; j < g->skeleton.size(); ++j) {
-        const Vec3<double>& s = g->skeleton.rest(j).scale;
-        const bool rest_scaled = s.x != 1 || s.y != 1 || s.z != 1;
-        if (g->clip.joint(j).scale || rest_scaled)
-            std::fprintf(err, "%s: warning: joint '%s' has %s, which BVH cannot hold: it is not written\n",
-                         o.input.c_str(), printable(g->skeleton.name(j)).c_str(),
-                         g->clip.joint(j).scale ? "a scale channel" : "a rest scale");
-    }
     const io::GltfAnimationInfo& a = info->animations[*index];
-    // The frame rate: --fps, or the keys' own, or 30.
-    std::string rate_note;
-    double rate = 30;
-    if (*fps) {
-        rate = **fps;
-        rate_note = a.key_rate && std::abs(*a.key_rate - rate) <= 1e-9 * rate
-            ? " (the keys' own rate)"
-            : " (resampled" + (a.key_rate ? " from keys at " + format_number(*a.key_rate, 6) + " fps)" : ")");
-    } else if (a.key_rate) {
-        rate = *a.key_rate;
-        rate_note = " (the keys' own rate)";
-    } else {
-        rate_note = " (the keys are not evenly spaced: sampled at 30 fps; --fps sets another rate)";
-    }
-    io::Bvh like = io::bvh_hierarchy(g->skeleton, g->clip);
-    io::BvhFromClipOptions co;
-    if (!parse_orders(o.order, like, co, err)) return 2;
-    co.filter_euler = o.filter_euler;
-    co.bake.frame_time = 1 / rate;
-    co.bake.duration_slack = g->duration_slack;  // key times are floats (io::GltfAnimation)
-    if (!anim::frame_count(g->clip, co.bake)) {
-        report(err, "--fps",
-               "at " + format_number(rate, 6) + " fps the animation's " + format_number(g->clip.duration(), 6) +
-                   " s make too many frames");
-        return 2;
-    }
-    auto converted = io::to_bvh(like, g->clip, co);
-    if (!converted) {
-        report(err, o.input, converted.error());
-        return 1;
-    }
-    io::Bvh& bvh = converted.value();
-    bvh.frame_time = 1 / rate;
-    if (o.scale != 1) {  // lengths: the offsets and the position channels
-        for (auto& j : bvh.joints) {
-            j.offset = j.offset * o.scale;
-            for (std::size_t k = 0; k < j.channels.size(); ++k)
-                if (j.channels[k] <= io::BvhChannel::z_position)
-                    for (std::size_t f = 0; f < bvh.frames; ++f) bvh.value(f, j.first_channel + k) *= o.scale;
-        }
-    }
-    if (auto e = write_bvh_file(o.output, o.precision, bvh)) {
-        report(err, o.output.path, *e);
-        return 1;
-    }
-    std::fprintf(out, "wrote %s: %s, %s at %s fps%s, from animation %zu%s\n", o.output.path.c_str(),
-                 plural(bvh.joints.size(), "joint", "joints").c_str(), plural(bvh.frames, "frame", "frames").c_str(),
-                 format_number(rate, 6).c_str(), rate_note.c_str(), *index,
+    ClipToBvh c{*fps, o.order, o.scale, o.filter_euler, o.precision};
+    std::string summary;
+    if (const int rc = write_clip_as_bvh(o.input, o.output, g->skeleton, g->clip, a.key_rate, g->duration_slack, c,
+                                         summary, err))
+        return rc;
+    std::fprintf(out, "%s, from animation %zu%s\n", summary.c_str(), *index,
                  a.name.empty() ? "" : (" '" + a.name + "'").c_str());
     if (a.start > 0)
         std::fprintf(out, "the animation's keys start at %s s: the frames start at 0, holding its first keys\n",

@@ -32,6 +32,23 @@ struct GltfValidateOptions {
     std::string validator;  // the directory holding node_modules/gltf-validator
 };
 
+/// How a skeleton and clip from another format (glTF, FBX) become a BVH file.
+struct ClipToBvh {
+    std::optional<double> fps;  // unset: the keys' own rate when they are evenly spaced, else 30
+    std::string order;  // SEQ for every joint and/or JOINT=SEQ, comma-separated
+    double scale = 1;  // multiply lengths
+    bool filter_euler = false;
+    int precision = 0;
+};
+
+/// Writes `clip` of `skeleton` (read from `input`) as the BVH file `output`: warnings for the
+/// scales BVH cannot hold, the rate, the orders, every joint whose translation is animated with
+/// position channels. 0 with `summary` ("wrote OUT: 20 joints, 101 frames at 24 fps (the keys'
+/// own rate)"), or the exit status after reporting.
+int write_clip_as_bvh(const std::string& input, const OutputFile& output, const anim::Skeleton<double>& skeleton,
+                      const anim::Clip<double>& clip, std::optional<double> key_rate, double slack, const ClipToBvh& c,
+                      std::string& summary, std::FILE* err);
+
 int run_gltf_info(const GltfInfoOptions& o, std::FILE* out, std::FILE* err);
 int run_gltf_to_bvh(const GltfToBvhOptions& o, std::FILE* out, std::FILE* err);
 int run_gltf_validate(const GltfValidateOptions& o, std::FILE* out, std::FILE* err);

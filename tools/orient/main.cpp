@@ -4,6 +4,7 @@
 #include "ik.hpp"
 #include "convert.hpp"
 #include "demo.hpp"
+#include "fbx.hpp"
 #include "interpolate.hpp"
 
 #include <orient/version.hpp>
@@ -327,6 +328,47 @@ int main(int argc, char** argv) {
                               "The directory where 'npm install gltf-validator' was run (default: "
                               "$ORIENT_GLTF_VALIDATOR, then beside the tool)");
 
+    auto* fbx_cmd = app.add_subcommand(
+        "fbx", "FBX and Collada (.dae) files, through assimp: report, convert a take to BVH or glTF");
+    fbx_cmd->require_subcommand(1);
+    const auto read_options = [](CLI::App* c, orient::cli::FbxRead& r, const char* units, const char* rest) {
+        c->add_option("--take", r.take, "The take (animation stack), by index or name (default: the first)");
+        c->add_option("--units", r.units,
+                      std::string("Lengths in: file (as stored), m, cm, mm, in, ft, or metres per unit (default ") +
+                          units + ")");
+        c->add_option("--up", r.up, "Axes: y (Y up, the default), z (Z up) or file (as stored)");
+        c->add_option("--rest", r.rest,
+                      std::string("zero (every joint's rest rotation made the identity, as BVH has it) or keep "
+                                  "(default ") +
+                          rest + ")");
+    };
+    orient::cli::FbxInfoOptions fbx_info;
+    auto* fbx_info_cmd = fbx_cmd->add_subcommand(
+        "info", "Format, units, axes, the node tree (joints, pivot helpers, bones) and every take with its keys");
+    fbx_info_cmd->add_option("FILE", fbx_info.path, "The .fbx or .dae file")->required();
+    fbx_info_cmd->add_flag("--json", fbx_info.json, "One JSON document");
+    orient::cli::FbxToBvhOptions fbx_bvh;
+    auto* fbx_bvh_cmd = fbx_cmd->add_subcommand(
+        "to-bvh", "Convert one take to BVH: bones and animated nodes as joints, sampled at a fixed rate");
+    fbx_bvh_cmd->add_option("IN", fbx_bvh.input, "The .fbx or .dae file")->required();
+    output(fbx_bvh_cmd, fbx_bvh.output, "OUT", "The BVH file to write (replaced only once complete)");
+    read_options(fbx_bvh_cmd, fbx_bvh.read, "file", "zero");
+    fbx_bvh_cmd->add_option("--fps", fbx_bvh.fps,
+                            "Frame rate of the BVH (default: the keys' own rate when they are evenly spaced, else 30)");
+    fbx_bvh_cmd->add_option("--order", fbx_bvh.order,
+                            "Rotation order for every joint (ZXY, the default), and/or for single joints (Hips=ZYX)");
+    fbx_bvh_cmd->add_flag("--filter-euler", fbx_bvh.filter_euler,
+                          "Make every joint's Euler angles continuous over time");
+    fbx_bvh_cmd->add_option("--precision", fbx_bvh.precision, "Significant digits (default: shortest exact)");
+    orient::cli::FbxToGltfOptions fbx_gltf;
+    auto* fbx_gltf_cmd = fbx_cmd->add_subcommand(
+        "to-gltf", "Convert one take to glTF 2.0 (.gltf + .bin, or .glb), sampled at a fixed rate");
+    fbx_gltf_cmd->add_option("IN", fbx_gltf.input, "The .fbx or .dae file")->required();
+    output(fbx_gltf_cmd, fbx_gltf.output, "OUT", "The .gltf or .glb file to write (replaced only once complete)");
+    read_options(fbx_gltf_cmd, fbx_gltf.read, "m", "keep");
+    fbx_gltf_cmd->add_option("--fps", fbx_gltf.fps,
+                             "Frame rate of the keys (default: the file's own when they are evenly spaced, else 30)");
+
     try {
         app.parse(argc, argv);
     } catch (const CLI::ParseError& e) {
@@ -345,6 +387,9 @@ int main(int argc, char** argv) {
     if (bvh_ik->parsed()) return run_bvh_ik(ik, stdout, stderr);
     if (ik_two->parsed()) return run_ik_two_bone(two, stdout, stderr);
     if (ik_chain->parsed()) return run_ik_chain(chain_opt, stdout, stderr);
+    if (fbx_info_cmd->parsed()) return run_fbx_info(fbx_info, stdout, stderr);
+    if (fbx_bvh_cmd->parsed()) return run_fbx_to_bvh(fbx_bvh, stdout, stderr);
+    if (fbx_gltf_cmd->parsed()) return run_fbx_to_gltf(fbx_gltf, stdout, stderr);
     if (gltf_info_cmd->parsed()) return run_gltf_info(gltf_info, stdout, stderr);
     if (gltf_bvh->parsed()) return run_gltf_to_bvh(to_bvh, stdout, stderr);
     if (gltf_validate->parsed()) return run_gltf_validate(validate, stdout, stderr);
