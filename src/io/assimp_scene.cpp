@@ -768,6 +768,23 @@ Result<SceneAnimation<T>> animation_from_scene(const aiScene& s, const SceneRead
                 statics.push_back(decompose(m.nodes[std::size_t(c)].local));
             }
             if (!animated) continue;
+            // assimp 5.2 (its issue 3390, fixed in 5.4 by pull request 5815) animates a joint
+            // whose only extras are pre- and post-rotations by one channel on the joint's own
+            // node, holding its whole local transform, while still giving it helper nodes: that
+            // channel alone is the joint's. Its rotations are Rpre·R·Rpost where FBX means
+            // Rpre·R·Rpost⁻¹ (the PostRotation helper holds Rpost⁻¹, rightly), so they are
+            // multiplied by that helper's rotation twice. Helpers with channels of their own
+            // (pivots, offsets, and every helper in a fixed assimp) are composed instead.
+            if (chain.size() > 1 && chain_keys.back()) {
+                const NodeKeys& k = *chain_keys.back();
+                data[j].rotation = k.rotation, data[j].translation = k.translation, data[j].scale = k.scale;
+                for (int c : chain)
+                    if (m.nodes[std::size_t(c)].name.ends_with(std::string(helper_tag) + "PostRotation")) {
+                        const Q post_inv = decompose(m.nodes[std::size_t(c)].local).rotation;
+                        for (Q& q : data[j].rotation.rotations) q = normalize(q * post_inv * post_inv);
+                    }
+                continue;
+            }
             if (chain.size() == 1) {
                 const NodeKeys& k = *chain_keys[0];
                 data[j].rotation = k.rotation, data[j].translation = k.translation, data[j].scale = k.scale;

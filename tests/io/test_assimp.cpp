@@ -178,3 +178,84 @@ TEST(Assimp, BvhThroughFbxAndBackKeepsFramesAndRotations) {
 }
 
 }  // namespace
+
+namespace {
+
+// data/fbx/walk01_pivots_ascii.fbx (data/fbx/make_ascii_fbx.py): ASCII FBX, Z-up, with pre- and
+// post-rotations, rotation offsets and pivots, all six rotation orders, a skinned mesh holding
+// the bind pose, and two takes, one with uneven key times. Every one of them must be undone.
+TEST(Assimp, PivotsOrdersAxesBindPoseAndTakesOfAnAsciiFbx) {
+    const std::string path = data("fbx/walk01_pivots_ascii.fbx");
+    auto bvh = io::read_bvh_file(data("bvh/walk01.bvh"));
+    ASSERT_TRUE(bvh);
+    const io::Bvh& file = bvh->bvh;
+    auto ref = io::to_animation<double>(file);
+    ASSERT_TRUE(ref);
+
+    auto info = io::describe_scene(path);
+    ASSERT_TRUE(info) << info.error().message;
+    EXPECT_EQ(info->joints, 19u);
+    std::size_t helpers = 0;
+    for (const auto& n : info->nodes)
+        if (n.folded_into >= 0) {
+            ++helpers;
+            EXPECT_NE(n.name.find("_$AssimpFbx$_"), std::string::npos) << n.name;
+            EXPECT_EQ(n.joint, -1) << n.name;
+            EXPECT_EQ(n.name.rfind(info->nodes[std::size_t(n.folded_into)].name + "_$AssimpFbx$_", 0), 0u) << n.name;
+        }
+    EXPECT_GE(helpers, 19u * 3);  // at least Translation, PreRotation and Rotation of every joint
+    ASSERT_EQ(info->takes.size(), 2u);
+    EXPECT_EQ(info->takes[0].name, "Walk");
+    EXPECT_EQ(info->takes[1].name, "WalkEnd");
+    EXPECT_FALSE(info->takes[0].key_rate);  // uneven keys
+    ASSERT_TRUE(info->takes[1].key_rate);
+    EXPECT_NEAR(*info->takes[1].key_rate, 1 / file.frame_time, 1e-6);
+    ASSERT_TRUE(info->up && info->front);
+    EXPECT_EQ(info->up->z, 1.0);
+    EXPECT_EQ(info->front->y, -1.0);
+    EXPECT_EQ(info->metres_per_unit, 0.01);
+
+    std::vector<std::size_t> walk, end;
+    for (std::size_t f = 0; f < 60; ++f)
+        if (f <= 30 || f % 3 != 0) walk.push_back(f);
+    for (std::size_t f = 60; f < file.frames; ++f) end.push_back(f);
+    const double size = 159.0;  // walk01's extent (the test above)
+    for (const auto& [take, frames] : {std::pair{std::string("Walk"), walk}, std::pair{std::string("1"), end}}) {
+        SCOPED_TRACE(take);
+        io::SceneReadOptions o;
+        o.take = take;
+        o.metres_per_unit = 0.01;  // centimetres, the BVH's numbers
+        auto got = io::read_scene<double>(path, o);
+        ASSERT_TRUE(got) << got.error().message;
+        for (const auto& w : got->warnings) ADD_FAILURE() << w;
+        ASSERT_EQ(got->skeleton.size(), 19u);
+        EXPECT_EQ(got->rest, "bind pose");
+        EXPECT_NEAR(got->clip.duration(), double(frames.back() - frames.front()) * file.frame_time, 1e-9);
+        // The keys keep the file's times: one per frame kept, uneven where the file's are.
+        const auto hips = got->skeleton.find("Hips");
+        ASSERT_TRUE(hips);
+        ASSERT_TRUE(got->clip.joint(*hips).rotation);
+        EXPECT_EQ(got->clip.joint(*hips).rotation->size(), frames.size());
+        std::vector<std::pair<std::size_t, std::size_t>> pairs;
+        for (std::size_t j = 0; j < ref->skeleton.size(); ++j) pairs.push_back({j, *got->skeleton.find(ref->skeleton.name(j))});
+        // The rest pose is the bind pose, the BVH's zero pose (not the models' transforms, frame 10).
+        {
+            anim::Pose<double> rest = anim::Pose<double>::rest(got->skeleton), zero = anim::Pose<double>::rest(ref->skeleton);
+            std::vector<anim::Transform<double>> a(ref->skeleton.size()), b(got->skeleton.size());
+            anim::local_to_model(ref->skeleton, zero, a);
+            anim::local_to_model(got->skeleton, rest, b);
+            for (const auto& [i, j] : pairs) EXPECT_LE(norm(a[i].translation - b[j].translation), 1e-4) << i;
+        }
+        double worst = 0;
+        for (std::size_t f : frames) {
+            const auto a = world(ref->skeleton, ref->clip, double(f) * file.frame_time);
+            const auto b = world(got->skeleton, got->clip, double(f - frames.front()) * file.frame_time);
+            for (const auto& [i, j] : pairs) worst = std::max(worst, norm(a[i] - b[j]) / size);
+        }
+        std::printf("[orient] walk01_pivots_ascii.fbx take %s: %zu keys, largest position error %.3g of the size\n",
+                    take.c_str(), frames.size(), worst);
+        EXPECT_LE(worst, 2e-6);
+    }
+}
+
+}  // namespace
