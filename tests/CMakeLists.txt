@@ -44,8 +44,11 @@ target_compile_definitions(orient_gltf_tests PRIVATE ORIENT_SOURCE_DIR="${PROJEC
 gtest_discover_tests(orient_gltf_tests DISCOVERY_TIMEOUT 60)
 
 # FBX and Collada through assimp: the fixtures in data/fbx against the BVH clips they were made from.
-add_executable(orient_assimp_tests io/test_assimp.cpp)
-target_link_libraries(orient_assimp_tests PRIVATE orient_test_support orient_warnings orient::assimp)
+# The importer boundary is also tested on scenes built in memory (its private header, and assimp's).
+find_package(assimp 5 REQUIRED)
+add_executable(orient_assimp_tests io/test_assimp.cpp io/test_assimp_scene.cpp)
+target_link_libraries(orient_assimp_tests PRIVATE orient_test_support orient_warnings orient::assimp assimp::assimp)
+target_include_directories(orient_assimp_tests PRIVATE ${PROJECT_SOURCE_DIR}/src)
 target_compile_definitions(orient_assimp_tests PRIVATE ORIENT_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
   ORIENT_SHARED_BVH_DIR="${PROJECT_SOURCE_DIR}/../shared/data/bvh")
 gtest_discover_tests(orient_assimp_tests DISCOVERY_TIMEOUT 60)
