@@ -18,9 +18,12 @@ find_package(pybind11 2.10 CONFIG REQUIRED)
 # command about a minute and a half for nothing measurable (the kernels live in the static
 # libraries, which are not LTO-built); the hidden visibility it would set is set here.
 pybind11_add_module(orient_python MODULE NO_EXTRAS src/module.cpp src/rotation.cpp src/curves.cpp src/mocap.cpp
-                    src/single.cpp src/conventions.cpp src/rigid.cpp src/buffers.cpp src/edit.cpp)
+                    src/single.cpp src/conventions.cpp src/rigid.cpp src/buffers.cpp src/edit.cpp src/fbx.cpp)
 set_target_properties(orient_python PROPERTIES CXX_VISIBILITY_PRESET hidden VISIBILITY_INLINES_HIDDEN ON)
-target_link_libraries(orient_python PRIVATE orient::orient orient::batch orient::gltf orient_warnings Python::NumPy)
+# orient::assimp links Debian's shared libassimp (there is no static one): the wheel needs
+# libassimp5 installed beside it (docs/python.md).
+target_link_libraries(orient_python PRIVATE orient::orient orient::batch orient::gltf orient::assimp orient_warnings
+                                            Python::NumPy)
 set_target_properties(orient_python PROPERTIES OUTPUT_NAME _core
                                                LIBRARY_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/python/orient)
 

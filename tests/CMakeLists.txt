@@ -130,15 +130,18 @@ if(ORIENT_FUZZ)
     ${PROJECT_SOURCE_DIR}/src/io/bvh.cpp ${PROJECT_SOURCE_DIR}/src/io/bvh_read.cpp ${PROJECT_SOURCE_DIR}/src/io/bvh_write.cpp
     ${PROJECT_SOURCE_DIR}/src/io/bvh_report.cpp ${PROJECT_SOURCE_DIR}/src/io/bvh_animation.cpp
     ${PROJECT_SOURCE_DIR}/src/io/gltf.cpp ${PROJECT_SOURCE_DIR}/src/io/gltf_read.cpp
+    ${PROJECT_SOURCE_DIR}/src/io/assimp.cpp ${PROJECT_SOURCE_DIR}/src/io/assimp_scene.cpp
     ${orient_cli_dir}/bvh.cpp ${orient_cli_dir}/common.cpp ${orient_cli_dir}/convert.cpp ${orient_cli_dir}/curve_build.cpp
     ${orient_cli_dir}/files.cpp ${orient_cli_dir}/gltf.cpp
     ${orient_cli_dir}/interpolate.cpp ${orient_cli_dir}/numbers.cpp ${orient_cli_dir}/representation.cpp
     ${orient_cli_dir}/svg.cpp)
   target_compile_options(orient_fuzz_code PRIVATE ${orient_fuzz_flags})
   target_link_libraries(orient_fuzz_code PUBLIC orient::orient CLI11::CLI11 nlohmann_json::nlohmann_json
-                                                TinyGLTF::TinyGLTF)
+                                                TinyGLTF::TinyGLTF assimp::assimp)
+  # fuzz_assimp builds scenes with tests/support/ai_scene.hpp for src/io/assimp_scene.hpp.
+  target_include_directories(orient_fuzz_code PUBLIC ${PROJECT_SOURCE_DIR}/src ${CMAKE_CURRENT_SOURCE_DIR})
   set(orient_fuzz_time 20)  # seconds per target per run (ctest runs two at a time)
-  foreach(target bvh gltf rows keys)
+  foreach(target bvh gltf rows keys assimp)
     add_executable(fuzz_${target} fuzz/fuzz_${target}.cpp)
     target_compile_options(fuzz_${target} PRIVATE ${orient_fuzz_flags})
     target_link_options(fuzz_${target} PRIVATE ${orient_fuzz_link})

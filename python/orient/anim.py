@@ -25,8 +25,9 @@ class Animation:
     """A skeleton (joint names, parents, rest transforms) and a clip of joint tracks.
 
     Rotations are quaternions (x, y, z, w) unless a method says otherwise; lengths are in the
-    file's units; times in seconds. Made by ``orient.bvh.BvhFile.animation`` or
-    ``orient.gltf.read``; pickles (a BVH-made one as the file and the method).
+    file's units; times in seconds. Made by ``orient.bvh.BvhFile.animation``,
+    ``orient.gltf.read`` or ``orient.fbx.read``; pickles (a BVH-made one as the file and the
+    method).
     """
 
     def __init__(self, core, source=None, warnings=()):
@@ -34,6 +35,8 @@ class Animation:
         self._source = source  # (BvhFile, method) when made from a BVH, for pickling
         #: What the reader accepted but reported (a lenient BVH's, a glTF's unused channels).
         self.warnings = list(warnings)
+        #: The times of the file's keys where the reader gives them (``orient.fbx.read``), else None.
+        self.key_times = None
 
     @property
     def names(self):
@@ -54,6 +57,12 @@ class Animation:
     def frame_time(self):
         """Seconds per frame of the file the animation came from (0 for glTF)."""
         return self._a.frame_time
+
+    @property
+    def offsets(self):
+        """Each joint's rest translation from its parent (J, 3): a BVH's OFFSETs, a glTF's or an
+        FBX's node translations."""
+        return self.rest()[1]
 
     def rest(self):
         """Rest pose: (rotations (J, 4), translations (J, 3)) — a BVH's OFFSETs, a glTF's nodes."""

@@ -7,6 +7,9 @@ from . import Rotation
 
 class Animation:
     warnings: List[str]
+    key_times: Optional[np.ndarray]
+    @property
+    def offsets(self) -> np.ndarray: ...
     @property
     def names(self) -> List[str]: ...
     @property

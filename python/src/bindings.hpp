@@ -12,5 +12,6 @@ void bind_single(pybind11::module_& m);  // single.cpp: the one-rotation fast pa
 void bind_conventions(pybind11::module_& m);  // conventions.cpp: other tools' conventions
 void bind_rigid(pybind11::module_& m);  // rigid.cpp: RigidTransform's kernels
 void bind_edit(pybind11::module_& m);  // edit.cpp: retargeting, IK, BVH from arrays
+void bind_fbx(pybind11::module_& m);  // fbx.cpp: FBX, Collada and the rest of assimp's formats
 
 }  // namespace orient::python

@@ -15,4 +15,5 @@ PYBIND11_MODULE(_core, m) {
     orient::python::bind_conventions(m);
     orient::python::bind_rigid(m);
     orient::python::bind_edit(m);
+    orient::python::bind_fbx(m);
 }

@@ -19,6 +19,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <map>
 #include <unordered_map>
 #include <unordered_set>
@@ -641,6 +642,7 @@ Result<SceneAnimation<T>> animation_from_scene(const aiScene& s, const SceneRead
         SceneTakeInfo take_info;
         std::optional<double> metres_per_unit;
         std::string rest;
+        std::vector<double> key_times;
     } out;
     const std::size_t joints = m.node_of_joint.size();
     if (joints == 0)
@@ -756,6 +758,11 @@ Result<SceneAnimation<T>> animation_from_scene(const aiScene& s, const SceneRead
             if (!k.any()) m.warnings.push_back(where + " has no keys");
         }
         looping = all_repeat;
+        for (const auto& [node, k] : keys)
+            for (const Keys* c : {&k.rotation, &k.translation, &k.scale})
+                out.key_times.insert(out.key_times.end(), c->times.begin(), c->times.end());
+        std::sort(out.key_times.begin(), out.key_times.end());
+        out.key_times.erase(std::unique(out.key_times.begin(), out.key_times.end()), out.key_times.end());
         for (std::size_t j = 0; j < joints; ++j) {
             const std::vector<int>& chain = chains[j];
             std::vector<const NodeKeys*> chain_keys;
@@ -896,6 +903,21 @@ Result<SceneAnimation<T>> animation_from_scene(const aiScene& s, const SceneRead
         }
     }
 
+    // Every number must fit T with room to interpolate (a difference of two keys, a sum of
+    // offsets along a chain): a result of infinities would be garbage passed off as motion.
+    const double largest = double(std::numeric_limits<T>::max()) / 1024;
+    for (std::size_t j = 0; j < joints; ++j) {
+        const JointData& d = data[j];
+        double worst = std::max({norm(d.rest.translation), norm(d.rest.scale)});
+        for (const Keys* k : {&d.translation, &d.scale})
+            for (const V3& v : k->values) worst = std::max(worst, norm(v));
+        for (const Keys* k : {&d.rotation, &d.translation, &d.scale})
+            for (double t : k->times) worst = std::max(worst, std::abs(t));
+        if (!(worst <= largest))
+            return error("joint '" + m.joint_names[j] + "': a length, scale or time of " + number(worst) +
+                         " is too large for " + (sizeof(T) == 4 ? "float" : "double") + " results");
+    }
+
     // Orient's skeleton and clip.
     std::vector<anim::RawJoint<T>> raw(joints);
     for (std::size_t j = 0; j < joints; ++j) {
@@ -936,7 +958,7 @@ Result<SceneAnimation<T>> animation_from_scene(const aiScene& s, const SceneRead
     auto clip = anim::Clip<T>::create(*skeleton, T(out.take_info.duration), std::move(tracks), {}, looping);
     if (!clip) return clip.error();
     return SceneAnimation<T>{std::move(skeleton).value(), std::move(clip).value(), out.take, std::move(out.take_info),
-                             out.metres_per_unit, std::move(out.rest), std::move(m.warnings)};
+                             out.metres_per_unit, std::move(out.rest), std::move(out.key_times), std::move(m.warnings)};
 }
 
 template Result<SceneAnimation<float>> animation_from_scene(const aiScene&, const SceneReadOptions&);

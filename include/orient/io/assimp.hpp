@@ -112,6 +112,9 @@ struct SceneAnimation {
     std::optional<double> metres_per_unit;
     /// The rest pose: "bind pose" (the meshes' inverse bind matrices) or "node transforms".
     std::string rest;
+    /// Every time at which the take has a key (seconds from its start, increasing): the file's
+    /// own times, uneven where the file's are.
+    std::vector<double> key_times;
     std::vector<std::string> warnings;  ///< what was read but not used, and what was repaired
 };
 
