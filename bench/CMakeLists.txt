@@ -3,10 +3,11 @@
 find_package(benchmark REQUIRED)
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(glm REQUIRED)
+find_package(assimp 5 REQUIRED)
 add_executable(orient_bench bench_fk.cpp bench_batch.cpp bench_crowd.cpp bench_playback.cpp bench_skinning.cpp bench_ik.cpp
-                            call_overhead.cpp)
-target_link_libraries(orient_bench PRIVATE orient::orient orient::batch orient_warnings benchmark::benchmark
-                                           Eigen3::Eigen glm::glm)
+                            bench_import.cpp call_overhead.cpp)
+target_link_libraries(orient_bench PRIVATE orient::orient orient::batch orient::assimp orient_warnings benchmark::benchmark
+                                           Eigen3::Eigen glm::glm assimp::assimp)
 target_compile_definitions(orient_bench PRIVATE ORIENT_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
 # Fixed work for instruction counting under callgrind (scripts/instructions.py).

@@ -239,8 +239,21 @@ export function initMocap(orient) {
     }
   }
 
+  // FBX and Collada are read through assimp, which this build cannot include (docs/web.md):
+  // the page says so, and how to convert the file, and keeps the clip it shows.
+  const assimpOnly = /\.(fbx|dae)$/i;
+  function refuse(name) {
+    $('mocap-error').textContent =
+      `${name}: FBX and Collada files are read through assimp, which this page's WebAssembly build does not ` +
+      `include (Debian builds assimp for this machine only, and orient compiles no other project's code). ` +
+      `Convert it with the command line: orient fbx to-bvh ${name} ${name.replace(/\.[^.]*$/, '')}.bvh, ` +
+      `and drop the BVH file here.`;
+    view.dataset.refused = String(Number(view.dataset.refused || 0) + 1);
+  }
+
   // A file from the picker or dropped on the view: its bytes, as given, under its name.
   async function take(file) {
+    if (assimpOnly.test(file.name)) return refuse(file.name);
     const bytes = new Uint8Array(await file.arrayBuffer());
     const put = orient.putFile(file.name, bytes);
     if (put.status !== 0) {

@@ -474,6 +474,17 @@ await page.screenshot({ path: join(args.out, 'euler_1280x720.png') });
   check(/^bad_number\.bvh:\d+:\d+: error: /.test(error) && error === nativeError, `a malformed file shows the reader's error: ${error} (native: ${nativeError})`);
   check(await page.$eval('#mocap-view', v => v.dataset.clip) === 'cmu_walk.bvh', 'the walk stays loaded after a bad file');
   await page.screenshot({ path: join(args.out, 'mocap_error_1280x720.png') });
+  // An FBX or Collada file: the page says why it cannot read one and how to convert it, and
+  // keeps the walk.
+  for (const name of ['walk01.fbx', 'walk01.dae']) {
+    const refused = Number(await page.$eval('#mocap-view', v => v.dataset.refused || 0));
+    await drop(name, readFileSync(join(args.data, '..', 'fbx', name), 'latin1'));
+    await page.waitForFunction(n => Number(document.getElementById('mocap-view').dataset.refused || 0) > n, refused, { timeout: 10000 });
+    const why = await page.$eval('#mocap-error', e => e.textContent);
+    check(why.startsWith(`${name}: FBX and Collada files are read through assimp`) && why.includes(`orient fbx to-bvh ${name} walk01.bvh`),
+          `a dropped ${name} says why the page cannot read it and how to convert it: ${why}`);
+    check(await page.$eval('#mocap-view', v => v.dataset.clip) === 'cmu_walk.bvh', `the walk stays loaded after ${name}`);
+  }
   // Another file dropped in replaces the clip.
   await drop('walk01.bvh', readFileSync(join(dirname(bad), 'walk01.bvh'), 'utf8'));
   await page.waitForFunction(() => document.getElementById('mocap-view').dataset.clip === 'walk01.bvh', null, { timeout: 10000 });
