@@ -57,6 +57,9 @@ def load(path):
         if parts[0].startswith(("BM_Skin", "BM_TwoBone", "BM_Fabrik")):  # per vertex or per chain, beside a peer
             crowd["edit/" + parts[0][3:]] = b
             continue
+        if parts[0].startswith("import_"):  # keys per second of a file read (bench_import.cpp)
+            crowd["import/" + parts[0][len("import_"):]] = b
+            continue
         if parts[0] == "fk" or len(parts) < 4:
             continue
         op, typ, impl, n = parts[:4]
@@ -313,6 +316,16 @@ def main():
             for name, b in edit:
                 L.append(f"| {name} | {b['items_per_second'] / 1e6:.1f} M |")
             L += ["", "Target (issue 30): two-bone solves ≥ 20 M/s in float on one core.", ""]
+        imports = [(n.split("/", 1)[1], b) for n, b in sorted(crowd.items()) if n.startswith("import/")]
+        if imports:
+            L += ["Reading files (`bench/bench_import.cpp`): the largest FBX fixture (`data/fbx/cmu_walk.fbx`, 33,024",
+                  "keys) through orient::assimp, assimp's reader alone on it, and the BVH it was made from",
+                  "(`data/bvh/cmu_walk.bvh`, 11,008 keys) through orient's reader and its conversion to a clip.", "",
+                  "| read | ms | keys per second |", "|---|---|---|"]
+            for name, b in imports:
+                ms = b["real_time"] if b.get("time_unit") == "ms" else b["real_time"] / 1e6
+                L.append(f"| {name} | {ms:.1f} | {b['keys/s'] / 1e6:.2f} M |")
+            L.append("")
 
     ins = json.load(open(a.instructions)) if a.instructions else {}
     L += ["## Instruction counts", ""]

@@ -118,12 +118,19 @@ TEST(FbxCli, BadInputsAreClearErrorsAndWriteNothing) {
     };
     const auto garbage = scratch("garbage.fbx");
     { std::ofstream(garbage, std::ios::binary) << "Kaydara FBX Binary  \x00\x1a\x00 not really"; }
+    const auto old = scratch("old_version.fbx");  // FBX 6.1, which assimp does not read
+    {
+        std::string text = orient::test::slurp(fbx("walk01_pivots_ascii.fbx"));
+        text.replace(text.find("FBXVersion: 7400"), 16, "FBXVersion: 6100");
+        std::ofstream(old, std::ios::binary) << text;
+    }
     const auto obj = scratch("triangle.obj");  // a mesh, no skeleton, no unit
     { std::ofstream(obj) << "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n"; }
     const std::vector<Case> cases = {
         {"fbx to-bvh /nonexistent/x.fbx" + o, 1, "/nonexistent/x.fbx: error: cannot read the file"},
         {"fbx info " + q(garbage.string()), 1, garbage.string() + ": error: assimp cannot read it: "},
         {"fbx to-bvh " + q(fbx("mixamo_tpose_static.fbx")) + o, 1, "has no animation (no take)"},
+        {"fbx to-bvh " + q(old.string()) + o, 1, "assimp cannot read it: FBX-DOM unsupported, old format version"},
         {"fbx to-bvh " + q(obj.string()) + o, 1, "the scene has no skeleton"},
         {"fbx to-bvh " + q(fbx("walk01.fbx")) + o + " --take 3", 2,
          "there is no take '3': the file has 1 take (0 'Scene')"},

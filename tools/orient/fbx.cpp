@@ -131,7 +131,8 @@ void print_tree(const io::SceneInfo& info, int parent, int depth, std::FILE* out
         if (node.parent != parent) continue;
         std::string notes;
         if (node.joint >= 0) notes += " joint " + std::to_string(node.joint);
-        if (node.folded_into >= 0) notes += " (pivot helper, folded into '" + printable(info.nodes[std::size_t(node.folded_into)].name) + "')";
+        if (node.folded_into >= 0)
+            notes += " pivot helper, folded into '" + printable(info.nodes[std::size_t(node.folded_into)].name) + "'";
         if (node.bone) notes += " bone";
         if (node.mesh) notes += " mesh";
         std::fprintf(out, "  %*s%s%s\n", 2 * depth, "", printable(node.name).c_str(),
