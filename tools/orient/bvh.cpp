@@ -519,6 +519,26 @@ int run_bvh_positions(const BvhPositionsOptions& o, std::FILE* out, std::FILE* e
     return 0;
 }
 
+int write_gltf_outputs(Result<std::vector<io::GltfFile>> files, const OutputFile& output,
+                       const std::vector<std::string>& inputs, std::string& written, std::FILE* err) {
+    if (!files) {
+        report(err, output.path, files.error());
+        return 1;
+    }
+    std::vector<std::pair<std::string, std::string>> named;
+    for (auto& f : *files) {
+        if (!check_output(OutputFile{f.path, output.force}, inputs, err)) return 2;
+        named.emplace_back(std::move(f.path), std::move(f.bytes));
+    }
+    if (auto e = write_files_atomically(named)) {
+        report(err, output.path, *e);
+        return 1;
+    }
+    written.clear();
+    for (const auto& f : named) written += (written.empty() ? "" : " and ") + f.first;
+    return 0;
+}
+
 int run_bvh_to_gltf(const BvhToGltfOptions& o, std::FILE* out, std::FILE* err) {
     if (!check_fps(o.resampling, err) || !method(o.resampling.method, err)) return 2;
     if (!(o.scale > 0) || !std::isfinite(o.scale)) {
@@ -545,21 +565,8 @@ int run_bvh_to_gltf(const BvhToGltfOptions& o, std::FILE* out, std::FILE* err) {
     go.bake.progress = [&](double f) { progress.update(f); };
     auto files = io::to_gltf(a->skeleton, a->clip, path, go);
     progress.done();
-    if (!files) {
-        report(err, path, files.error());
-        return 1;
-    }
-    std::vector<std::pair<std::string, std::string>> named;
-    for (auto& f : *files) {
-        if (!check_output(OutputFile{f.path, o.output.force}, {o.input.path}, err)) return 2;
-        named.emplace_back(f.path, f.bytes);
-    }
-    if (auto e = write_files_atomically(named)) {
-        report(err, path, *e);
-        return 1;
-    }
     std::string list;
-    for (const auto& f : named) list += (list.empty() ? "" : " and ") + f.first;
+    if (const int rc = write_gltf_outputs(std::move(files), o.output, {o.input.path}, list, err)) return rc;
     std::fprintf(out, "wrote %s: %s, %s s, %s\n", list.c_str(), plural(a->skeleton.size(), "joint", "joints").c_str(),
                  format_number(double(a->clip.duration()), 6).c_str(),
                  rate_note(*rate, anim::frame_count(a->clip, rate->bake).value_or(0)).c_str());

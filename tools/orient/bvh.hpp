@@ -9,6 +9,7 @@
 
 #include <orient/interpolate.hpp>
 #include <orient/io/bvh_animation.hpp>
+#include <orient/io/gltf.hpp>
 
 namespace orient::cli {
 
@@ -137,6 +138,11 @@ std::optional<std::optional<double>> parse_fps(const std::optional<std::string>&
 bool check_output(const OutputFile& out, const std::vector<std::string>& inputs, std::FILE* err);
 /// `--order SEQ` and/or `JOINT=SEQ,…` into the orders of `co` for joints of `b`; false after reporting.
 bool parse_orders(const std::string& list, const io::Bvh& b, io::BvhFromClipOptions& co, std::FILE* err);
+/// Writes `to_gltf`'s files (each refused where it is one of `inputs`, unless --force) together
+/// or not at all: 0 with `written` naming them ("a.gltf and a.bin"), or the exit status after
+/// reporting.
+int write_gltf_outputs(Result<std::vector<io::GltfFile>> files, const OutputFile& output,
+                       const std::vector<std::string>& inputs, std::string& written, std::FILE* err);
 /// Writes `b` to `o` atomically at `precision` significant digits (0: shortest exact); the error, if any.
 std::optional<std::string> write_bvh_file(const OutputFile& o, int precision, const io::Bvh& b);
 

@@ -257,22 +257,10 @@ int run_fbx_to_gltf(const FbxToGltfOptions& o, std::FILE* out, std::FILE* err) {
                    " s make too many frames");
         return 2;
     }
-    auto files = io::to_gltf(g->skeleton, g->clip, path, go);
-    if (!files) {
-        report(err, path, files.error());
-        return 1;
-    }
-    std::vector<std::pair<std::string, std::string>> named;
-    for (auto& f : *files) {
-        if (!check_output(OutputFile{f.path, o.output.force}, {o.input}, err)) return 2;
-        named.emplace_back(f.path, f.bytes);
-    }
-    if (auto e = write_files_atomically(named)) {
-        report(err, path, *e);
-        return 1;
-    }
     std::string list;
-    for (const auto& f : named) list += (list.empty() ? "" : " and ") + f.first;
+    if (const int status = write_gltf_outputs(io::to_gltf(g->skeleton, g->clip, path, go), o.output, {o.input}, list,
+                                              err))
+        return status;
     std::fprintf(out, "wrote %s: %s, %s at %s fps%s, %s\n", list.c_str(),
                  plural(g->skeleton.size(), "joint", "joints").c_str(), plural(*frames, "frame", "frames").c_str(),
                  format_number(rate, 6).c_str(), note.c_str(), read_note(*g, ro).c_str());
