@@ -82,9 +82,10 @@ struct SceneInfo {
     std::optional<double> metres_per_unit;
     /// Where that came from ("FBX UnitScaleFactor 1 (cm)", "Collada <unit meter=\"1\">").
     std::string unit_source;
-    /// The file's up and forward axes (unit vectors in its own coordinates); none when the file
-    /// does not say.
-    std::optional<Vec3<double>> up, front;
+    /// The file's up axis (a unit vector in its own coordinates); none when the file does not say.
+    std::optional<Vec3<double>> up;
+    /// The file's front axis, likewise.
+    std::optional<Vec3<double>> front;
     std::size_t meshes = 0;  ///< how many meshes
     std::size_t bones = 0;  ///< distinct bones over the meshes' and skeletons'
     /// Every node, depth first from the root.
