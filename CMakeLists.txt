@@ -49,6 +49,7 @@ add_library(orient
   src/align.cpp
   src/anim/blend.cpp
   src/anim/clip.cpp
+  src/anim/compressed_clip.cpp
   src/anim/ik.cpp
   src/anim/retarget.cpp
   src/anim/skeleton.cpp

@@ -21,9 +21,11 @@ target_include_directories(orient_unit_tests PRIVATE ${PROJECT_SOURCE_DIR}/src)
 gtest_discover_tests(orient_unit_tests DISCOVERY_TIMEOUT 60)
 
 # Animation: its own binary, since it counts allocations with a replaced operator new.
-add_executable(orient_anim_tests unit/anim/allocations.cpp unit/anim/test_blend.cpp unit/anim/test_clip.cpp unit/anim/test_ik.cpp
+add_executable(orient_anim_tests unit/anim/allocations.cpp unit/anim/test_blend.cpp unit/anim/test_clip.cpp
+                                 unit/anim/test_compressed_clip.cpp unit/anim/test_ik.cpp
                                  unit/anim/test_skeleton.cpp unit/anim/test_skinning.cpp unit/anim/test_transform.cpp)
 target_link_libraries(orient_anim_tests PRIVATE orient_test_support orient_warnings glm::glm)
+target_compile_definitions(orient_anim_tests PRIVATE ORIENT_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 gtest_discover_tests(orient_anim_tests DISCOVERY_TIMEOUT 60)
 
 # File formats: fixtures in data/, and the real files in ../shared/data/bvh when present.
