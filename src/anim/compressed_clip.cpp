@@ -61,6 +61,14 @@ float dequantise(std::uint32_t q, float lo, float extent, unsigned bits) noexcep
     return float(double(lo) + double(q) / double((1u << bits) - 1u) * extent);
 }
 
+// A segment's range of one component, from its 255ths of the clip's range.
+inline void segment_range(const float* clip_range, const std::uint8_t lo_q[3], const std::uint8_t extent_q[3], int a,
+                          float& lo, float& extent) noexcept {
+    const float step = clip_range[3 + a] / 255.0f;
+    lo = clip_range[a] + float(lo_q[a]) * step;
+    extent = float(extent_q[a]) * step;
+}
+
 template <std::floating_point T>
 Quat<T> raw_rotation(const float c[4]) noexcept {  // x, y, z, w as float32
     return normalize(Quat<T>::from_wxyz(T(c[3]), T(c[0]), T(c[1]), T(c[2])));
@@ -130,6 +138,30 @@ Result<CompressedClip<T>> CompressedClipBuilder::run(const Skeleton<T>& skeleton
             c.translation_kind_[j] = CompressedClip<T>::constant, bytes += 12;
     }
 
+    // Each animated channel's range over the whole clip (rotations as w ≥ 0 quaternions); the
+    // segments' ranges are stored in 255ths of it (Frechette's ACL quantises them likewise).
+    c.range_.assign(J * 2 * 6, 0.0f);
+    const auto value = [&](std::size_t k, std::size_t j, int kind, std::size_t a) -> float {
+        if (kind == 0) {
+            Quat<T> q = f.rotation(k, j);
+            if (q.w < 0) q = -q;
+            return float(a == 0 ? q.x : a == 1 ? q.y : a == 2 ? q.z : q.w);
+        }
+        const Vec3<T>& t = f.translation(k, j);
+        return float(a == 0 ? t.x : a == 1 ? t.y : t.z);
+    };
+    for (std::size_t j = 0; j < J; ++j)
+        for (int kind = 0; kind < 2; ++kind) {
+            if ((kind == 0 ? c.rotation_kind_[j] : c.translation_kind_[j]) != CompressedClip<T>::animated) continue;
+            float* r = &c.range_[(2 * j + std::size_t(kind)) * 6];
+            for (std::size_t a = 0; a < 3; ++a) {
+                float lo = value(0, j, kind, a), hi = lo;
+                for (std::size_t k = 1; k < K; ++k) lo = std::min(lo, value(k, j, kind, a)), hi = std::max(hi, value(k, j, kind, a));
+                r[a] = lo, r[3 + a] = hi - lo;
+            }
+            bytes += 24;
+        }
+
     // Per segment: the reference object-space transforms at its frames and midpoints, then the
     // bits of each animated channel.
     c.tracks_.resize(c.segments_ * J * 2);
@@ -185,10 +217,16 @@ Result<CompressedClip<T>> CompressedClipBuilder::run(const Skeleton<T>& skeleton
                     }
                 }
                 auto& track = c.tracks_[(s * J + j) * 2 + std::size_t(kind)];
+                const float* r = &c.range_[(2 * j + std::size_t(kind)) * 6];
                 for (std::size_t a = 0; a < 3; ++a) {
                     float lo = v[a], hi = lo;
                     for (std::size_t k = 0; k < n; ++k) lo = std::min(lo, v[4 * k + a]), hi = std::max(hi, v[4 * k + a]);
-                    track.lo[a] = lo, track.extent[a] = hi - lo;
+                    // Widened outward to whole 255ths of the clip's range.
+                    const double unit = double(r[3 + a]) / 255;
+                    const double lq = unit > 0 ? std::floor((double(lo) - r[a]) / unit) : 0;
+                    const double hq = unit > 0 ? std::ceil((double(hi) - r[a]) / unit) : 0;
+                    track.lo[a] = std::uint8_t(std::clamp(lq, 0.0, 255.0));
+                    track.extent[a] = std::uint8_t(std::clamp(hq - lq, 0.0, 255.0 - track.lo[a]));
                 }
             }
         // The decoded channels at `bits`, exactly as `decode` rebuilds them.
@@ -196,7 +234,10 @@ Result<CompressedClip<T>> CompressedClipBuilder::run(const Skeleton<T>& skeleton
             const auto& track = c.tracks_[(s * J + j) * 2 + std::size_t(kind)];
             const unsigned b = bits[2 * j + std::size_t(kind)];
             const float x = channel[2 * j + std::size_t(kind)][4 * k + a];
-            return b == 32 ? x : dequantise(quantise(x, track.lo[a], track.extent[a], b), track.lo[a], track.extent[a], b);
+            if (b == 32) return x;
+            float lo, extent;
+            segment_range(&c.range_[(2 * j + std::size_t(kind)) * 6], track.lo, track.extent, int(a), lo, extent);
+            return dequantise(quantise(x, lo, extent, b), lo, extent, b);
         };
         const auto dec_rot = [&](std::size_t k, std::size_t j) {
             if (c.rotation_kind_[j] != CompressedClip<T>::animated) return c.rest_rotation_[j];
@@ -264,14 +305,18 @@ Result<CompressedClip<T>> CompressedClipBuilder::run(const Skeleton<T>& skeleton
                     for (std::size_t a = 0; a < comps; ++a) {
                         const float x = v[4 * k + a];
                         std::uint32_t q;
-                        if (b == 32)
+                        if (b == 32) {
                             std::memcpy(&q, &x, 4);
-                        else
-                            q = quantise(x, track.lo[a], track.extent[a], b);
+                        } else {
+                            float lo, extent;
+                            segment_range(&c.range_[(2 * j + std::size_t(kind)) * 6], track.lo, track.extent, int(a),
+                                          lo, extent);
+                            q = quantise(x, lo, extent, b);
+                        }
                         write_bits(c.data_, bit_offset, b, q);
                         bit_offset += b;
                     }
-                bytes += 25;  // the range (six floats) and the bit count
+                bytes += 7;  // the segment's range (six 255ths) and the bit count
             }
     }
     bytes += (bit_offset + 7) / 8;
@@ -294,7 +339,7 @@ template <std::floating_point T>
 void CompressedClip<T>::decode(std::size_t segment, std::size_t local_frame, std::size_t joint, Quat<T>& r,
                                Vec3<T>& t) const noexcept {
     const std::size_t base = (segment * rest_rotation_.size() + joint) * 2;
-    const auto component = [&](const Track& track, std::size_t comps, int a) {
+    const auto component = [&](const Track& track, std::size_t channel, std::size_t comps, int a) {
         const std::size_t at = track.offset + (comps * local_frame + std::size_t(a)) * track.bits;
         const std::uint32_t q = read_bits(data_, at, track.bits);
         if (track.bits == 32) {
@@ -302,23 +347,27 @@ void CompressedClip<T>::decode(std::size_t segment, std::size_t local_frame, std
             std::memcpy(&x, &q, 4);
             return x;
         }
-        return dequantise(q, track.lo[a], track.extent[a], track.bits);
+        float lo, extent;
+        segment_range(&range_[channel * 6], track.lo, track.extent, a, lo, extent);
+        return dequantise(q, lo, extent, track.bits);
     };
     r = rest_rotation_[joint], t = rest_translation_[joint];
     if (rotation_kind_[joint] == animated) {
         const Track& track = tracks_[base];
         if (track.bits == 32) {
-            const float x[4] = {component(track, 4, 0), component(track, 4, 1), component(track, 4, 2),
-                                component(track, 4, 3)};
+            const float x[4] = {component(track, 2 * joint, 4, 0), component(track, 2 * joint, 4, 1),
+                                component(track, 2 * joint, 4, 2), component(track, 2 * joint, 4, 3)};
             r = raw_rotation<T>(x);
         } else {
-            const float x[3] = {component(track, 3, 0), component(track, 3, 1), component(track, 3, 2)};
+            const float x[3] = {component(track, 2 * joint, 3, 0), component(track, 2 * joint, 3, 1),
+                                component(track, 2 * joint, 3, 2)};
             r = rotation_of<T>(x);
         }
     }
     if (translation_kind_[joint] == animated) {
         const Track& track = tracks_[base + 1];
-        t = {T(component(track, 3, 0)), T(component(track, 3, 1)), T(component(track, 3, 2))};
+        t = {T(component(track, 2 * joint + 1, 3, 0)), T(component(track, 2 * joint + 1, 3, 1)),
+             T(component(track, 2 * joint + 1, 3, 2))};
     }
 }
 

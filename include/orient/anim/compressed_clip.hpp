@@ -36,7 +36,11 @@ struct CompressionOptions {
 /// What the compressor measured.
 struct CompressionReport {
     std::size_t raw_bytes = 0;  ///< 10 float32 per joint per frame (rotation, translation, scale)
-    std::size_t compressed_bytes = 0;  ///< what `CompressedClip` keeps of the motion
+    /// The compressed motion as a serialised form holds it: each moving channel's range over the
+    /// clip (six float32), per segment its range in 255ths of that (six bytes) and bit count (one
+    /// byte), the packed values, and still channels other than the rest (float32). In memory,
+    /// each segment's track also keeps its bit offset, and the still values are T.
+    std::size_t compressed_bytes = 0;
     double ratio = 0;  ///< raw ÷ compressed
     double max_error = 0;  ///< the largest virtual-vertex displacement at any frame or midpoint
     std::size_t samples_checked = 0;  ///< frames and midpoints, times joints, times vertices
@@ -70,7 +74,8 @@ public:
 private:
     CompressedClip() = default;
     struct Track {  // one channel (a joint's rotation or translation) of one segment
-        float lo[3], extent[3];
+        // Its range per component, in 255ths of the channel's range over the clip.
+        std::uint8_t lo[3], extent[3];
         std::uint8_t bits;  // per component: 0 to 16, or 32 for raw floats
         std::uint32_t offset;  // into data_, in bits
     };
@@ -82,6 +87,7 @@ private:
     std::vector<Vec3<T>> rest_translation_;
     std::vector<Kind> rotation_kind_, translation_kind_;
     std::vector<Track> tracks_;  // segments × joints × 2 (rotation, translation), animated ones used
+    std::vector<float> range_;  // joints × 2 × 6: each channel's minimum and extent per component over the clip
     std::vector<std::uint8_t> data_;
     std::size_t frames_ = 0, segment_frames_ = 16, segments_ = 0;
     double frame_time_ = 0, end_time_ = 0;

@@ -74,9 +74,9 @@ void bound_holds(const char* file, double frame_time, double bound) {
     EXPECT_NEAR(measured, c->report().max_error, rounding);
     EXPECT_GT(c->report().ratio, 3.0);
     std::printf("[orient] %s at %.4g fps, bound %g (%s): ratio %.2f, largest error %.3g (in double %.3g; T's "
-                "rounding up to %.2g)\n",
+                "rounding up to %.2g); %.2f MB of raw frames a second\n",
                 file, 1 / frame_time, bound, sizeof(T) == 4 ? "float" : "double", c->report().ratio, measured,
-                c->report().max_error, rounding);
+                c->report().max_error, rounding, double(c->report().raw_bytes) / 1e6 / c->report().seconds);
 }
 
 }  // namespace
