@@ -38,14 +38,14 @@ double vertex_error(const Transform<double>& a, const Transform<double>& b, doub
 std::uint32_t read_bits(const std::vector<std::uint8_t>& data, std::size_t offset, unsigned bits) noexcept {
     std::uint32_t v = 0;
     for (unsigned i = 0; i < bits; ++i, ++offset)
-        v |= std::uint32_t((data[offset >> 3] >> (offset & 7)) & 1u) << i;
+        v |= ((unsigned(data[offset >> 3]) >> (offset & 7u)) & 1u) << i;
     return v;
 }
 
 void write_bits(std::vector<std::uint8_t>& data, std::size_t offset, unsigned bits, std::uint32_t v) {
     for (unsigned i = 0; i < bits; ++i, ++offset) {
         if ((offset >> 3) >= data.size()) data.push_back(0);
-        if ((v >> i) & 1u) data[offset >> 3] = std::uint8_t(data[offset >> 3] | (1u << (offset & 7)));
+        if ((v >> i) & 1u) data[offset >> 3] = std::uint8_t(unsigned(data[offset >> 3]) | (1u << (offset & 7u)));
     }
 }
 
