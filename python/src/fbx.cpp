@@ -9,7 +9,6 @@
 #include <pybind11/numpy.h>
 #include <pybind11/stl.h>
 
-#include <cmath>
 
 namespace orient::python {
 namespace {
@@ -63,10 +62,8 @@ py::tuple read_scene(const std::string& path, const std::string& take_name, std:
     meta["metres_per_unit"] = g.metres_per_unit ? py::object(py::float_(*g.metres_per_unit)) : py::none();
     meta["rest"] = g.rest;
     meta["key_times"] = py::array_t<double>(py::ssize_t(g.key_times.size()), g.key_times.data());
-    // An Animation keyed at the file's rate where its keys are evenly spaced (frame_time), else 0;
-    // the duration's slack: a few roundings of the file's double times.
-    const double slack = std::ldexp(g.take_info.start + g.take_info.duration, -40);
-    Animation a{std::move(g.skeleton), std::move(g.clip), rate > 0 ? 1 / rate : 0, slack};
+    // An Animation keyed at the file's rate where its keys are evenly spaced (frame_time), else 0.
+    Animation a{std::move(g.skeleton), std::move(g.clip), rate > 0 ? 1 / rate : 0, g.duration_slack};
     return py::make_tuple(std::move(a), texts_of(g.warnings), meta);
 }
 

@@ -958,7 +958,8 @@ Result<SceneAnimation<T>> animation_from_scene(const aiScene& s, const SceneRead
     auto clip = anim::Clip<T>::create(*skeleton, T(out.take_info.duration), std::move(tracks), {}, looping);
     if (!clip) return clip.error();
     return SceneAnimation<T>{std::move(skeleton).value(), std::move(clip).value(), out.take, std::move(out.take_info),
-                             out.metres_per_unit, std::move(out.rest), std::move(out.key_times), std::move(m.warnings)};
+                             out.metres_per_unit, std::move(out.rest), std::move(out.key_times),
+                             std::ldexp(out.take_info.start + out.take_info.duration, -40), std::move(m.warnings)};
 }
 
 template Result<SceneAnimation<float>> animation_from_scene(const aiScene&, const SceneReadOptions&);

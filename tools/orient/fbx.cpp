@@ -105,26 +105,6 @@ std::string read_note(const io::SceneAnimation<double>& g, const io::SceneReadOp
     return s;
 }
 
-// The rate for fixed-rate output: --fps, else the keys' own, else 30; its note.
-double output_rate(const std::optional<double>& fps, const std::optional<double>& key_rate, std::string& note) {
-    if (fps) {
-        note = key_rate && std::abs(*key_rate - *fps) <= 1e-9 * *fps
-            ? " (the keys' own rate)"
-            : " (resampled" + (key_rate ? " from keys at " + format_number(*key_rate, 6) + " fps)" : ")");
-        return *fps;
-    }
-    if (key_rate) {
-        note = " (the keys' own rate)";
-        return *key_rate;
-    }
-    note = " (the keys are not evenly spaced: sampled at 30 fps; --fps sets another rate)";
-    return 30;
-}
-
-// The take's duration is a difference of the file's times (doubles from its ticks): known to
-// a few of a double's roundings.
-double slack(const io::SceneAnimation<double>& g) { return std::ldexp(g.take_info.duration + g.take_info.start, -40); }
-
 void print_tree(const io::SceneInfo& info, int parent, int depth, std::FILE* out) {
     for (std::size_t n = 0; n < info.nodes.size(); ++n) {
         const auto& node = info.nodes[n];
@@ -223,8 +203,8 @@ int run_fbx_to_bvh(const FbxToBvhOptions& o, std::FILE* out, std::FILE* err) {
     if (!g) return rc;
     std::string summary;
     const ClipToBvh c{*fps, o.order, 1, o.filter_euler, o.precision};
-    if (const int status = write_clip_as_bvh(o.input, o.output, g->skeleton, g->clip, g->take_info.key_rate, slack(*g),
-                                             c, summary, err))
+    if (const int status = write_clip_as_bvh(o.input, o.output, g->skeleton, g->clip, g->take_info.key_rate,
+                                             g->duration_slack, c, summary, err))
         return status;
     std::fprintf(out, "%s, %s\n", summary.c_str(), read_note(*g, ro).c_str());
     return 0;
@@ -249,7 +229,7 @@ int run_fbx_to_gltf(const FbxToGltfOptions& o, std::FILE* out, std::FILE* err) {
     const double rate = output_rate(*fps, g->take_info.key_rate, note);
     io::GltfExportOptions go;
     go.bake.frame_time = 1 / rate;
-    go.bake.duration_slack = slack(*g);
+    go.bake.duration_slack = g->duration_slack;
     const auto frames = anim::frame_count(g->clip, go.bake);
     if (!frames) {
         report(err, "--fps",

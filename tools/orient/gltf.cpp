@@ -58,6 +58,21 @@ void print_tree(const io::GltfInfo& info, int parent, int depth, std::FILE* out)
 
 }  // namespace
 
+double output_rate(const std::optional<double>& fps, const std::optional<double>& key_rate, std::string& note) {
+    if (fps) {
+        note = key_rate && std::abs(*key_rate - *fps) <= 1e-9 * *fps
+            ? " (the keys' own rate)"
+            : " (resampled" + (key_rate ? " from keys at " + format_number(*key_rate, 6) + " fps)" : ")");
+        return *fps;
+    }
+    if (key_rate) {
+        note = " (the keys' own rate)";
+        return *key_rate;
+    }
+    note = " (the keys are not evenly spaced: sampled at 30 fps; --fps sets another rate)";
+    return 30;
+}
+
 int write_clip_as_bvh(const std::string& input, const OutputFile& output, const anim::Skeleton<double>& skeleton,
                       const anim::Clip<double>& clip, std::optional<double> key_rate, double slack, const ClipToBvh& c,
                       std::string& summary, std::FILE* err) {
@@ -70,20 +85,8 @@ int write_clip_as_bvh(const std::string& input, const OutputFile& output, const 
                          input.c_str(), printable(skeleton.name(j)).c_str(),
                          clip.joint(j).scale ? "a scale channel" : "a rest scale");
     }
-    // The frame rate: --fps, or the keys' own, or 30.
     std::string rate_note;
-    double rate = 30;
-    if (c.fps) {
-        rate = *c.fps;
-        rate_note = key_rate && std::abs(*key_rate - rate) <= 1e-9 * rate
-            ? " (the keys' own rate)"
-            : " (resampled" + (key_rate ? " from keys at " + format_number(*key_rate, 6) + " fps)" : ")");
-    } else if (key_rate) {
-        rate = *key_rate;
-        rate_note = " (the keys' own rate)";
-    } else {
-        rate_note = " (the keys are not evenly spaced: sampled at 30 fps; --fps sets another rate)";
-    }
+    const double rate = output_rate(c.fps, key_rate, rate_note);
     io::Bvh like = io::bvh_hierarchy(skeleton, clip);
     io::BvhFromClipOptions co;
     if (!parse_orders(c.order, like, co, err)) return 2;

@@ -41,6 +41,10 @@ struct ClipToBvh {
     int precision = 0;
 };
 
+/// The rate of fixed-rate output from keys: `fps` (--fps), else the keys' own `key_rate` when
+/// they are evenly spaced, else 30; `note` says which (" (the keys' own rate)").
+double output_rate(const std::optional<double>& fps, const std::optional<double>& key_rate, std::string& note);
+
 /// Writes `clip` of `skeleton` (read from `input`) as the BVH file `output`: warnings for the
 /// scales BVH cannot hold, the rate, the orders, every joint whose translation is animated with
 /// position channels. 0 with `summary` ("wrote OUT: 20 joints, 101 frames at 24 fps (the keys'

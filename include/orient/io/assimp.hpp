@@ -116,6 +116,9 @@ struct SceneAnimation {
     /// Every time at which the take has a key (seconds from its start, increasing): the file's
     /// own times, uneven where the file's are.
     std::vector<double> key_times;
+    /// The uncertainty of the clip's duration (seconds): a difference of the file's times, known
+    /// to a few of a double's roundings. Pass it as `anim::BakeOptions::duration_slack`.
+    double duration_slack = 0;
     std::vector<std::string> warnings;  ///< what was read but not used, and what was repaired
 };
 
